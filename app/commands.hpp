@@ -1,0 +1,13 @@
+#pragma once
+// Each sub-command lives in a cmd_*.cpp of its own and registers itself on the root app.
+// A command's callback throws keyscope::cli::Exit to end the program with a code.
+#include <CLI/CLI.hpp>
+
+namespace keyscope::cli {
+
+struct Exit {
+  int code;
+};
+
+// One line per command; main.cpp calls them in this order, which is also --help's order.
+}  // namespace keyscope::cli

@@ -1,0 +1,26 @@
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "keyscope/motion/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"KeyScope: find, inspect and judge key-frames in motion-capture data"};
+  app.set_version_flag("--version", keyscope::version());
+  app.require_subcommand(0, 1);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // A bad option prints the usage and exits 2 (CLI11's own code for --help is 0).
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 2;
+  } catch (const keyscope::cli::Exit& exit) {
+    return exit.code;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cout << app.help();
+  }
+  return 0;
+}

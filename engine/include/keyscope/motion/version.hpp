@@ -1,0 +1,4 @@
+#pragma once
+namespace keyscope {
+const char* version();
+}

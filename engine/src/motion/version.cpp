@@ -1,0 +1,4 @@
+#include "keyscope/motion/version.hpp"
+namespace keyscope {
+const char* version() { return "0.1.0"; }
+}

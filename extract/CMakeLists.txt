@@ -1,0 +1,7 @@
+# keyscope_extract: pure computation on plain matrices. Eigen and the standard library only:
+# no GL, no files, no UI. Nothing else may be linked here.
+add_library(keyscope_extract
+  src/motion_data.cpp
+)
+target_include_directories(keyscope_extract PUBLIC include)
+target_link_libraries(keyscope_extract PUBLIC Eigen3::Eigen PRIVATE keyscope_warnings)
