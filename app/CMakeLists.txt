@@ -1,7 +1,17 @@
+# The viewer's state model: pure logic (no GL, no ImGui), shared by the window, `keyscope render`
+# and the UI-state tests.
+add_library(keyscope_viewer_state STATIC
+  viewer/playback.cpp
+  viewer/viewer_state.cpp
+)
+target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract
+  PRIVATE keyscope_warnings)
+
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.
 add_executable(keyscope
   main.cpp
 )
-target_link_libraries(keyscope PRIVATE keyscope_motion keyscope_extract CLI11::CLI11
-  nlohmann_json::nlohmann_json keyscope_warnings)
+target_link_libraries(keyscope PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract
+  CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)
 install(TARGETS keyscope RUNTIME DESTINATION bin)

@@ -1,0 +1,138 @@
+#include "viewer_state.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <utility>
+
+namespace keyscope::viewer {
+
+extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b) {
+  extract::KeySet out;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+ViewerState::ViewerState(ClipLoader loader, Extractor extractor)
+    : loader_(std::move(loader)), extractor_(std::move(extractor)) {
+  if (!extractor_.methods.empty()) request_.method = extractor_.methods.front();
+}
+
+bool ViewerState::open(const std::string& path) {
+  LoadResult result = loader_ ? loader_(path) : LoadResult{nullptr, path + ": no loader"};
+  if (!result.clip) {
+    load_error_ = result.error.empty() ? path + ": could not be loaded" : result.error;
+    load_error_path_ = path;
+    return false;
+  }
+  load_error_.clear();
+  load_error_path_.clear();
+  set_clip(std::move(result.clip));
+  return true;
+}
+
+void ViewerState::set_clip(std::shared_ptr<const ViewerClip> clip) {
+  if (!clip) return;
+  clip_ = std::move(clip);
+  playback_.reset(clip_->frame_count(), clip_->motion.frame_time);
+  selected_cluster_ = -1;
+  // Weights are per joint of this skeleton: a new clip starts from the current preset (a custom
+  // set of another skeleton means nothing here, so it falls back to the hierarchy default).
+  if (preset_ == WeightPreset::Custom) preset_ = WeightPreset::Hierarchy;
+  request_.joint_weights = extractor_.preset_weights
+                               ? extractor_.preset_weights(*clip_, preset_)
+                               : std::vector<double>(clip_->motion.joints.size(), 1.0);
+  // A new clip has no "previous" key set: nothing is marked added or removed.
+  extraction_ = {};
+  rerun_extraction();
+  added_keys_.clear();
+  removed_keys_.clear();
+}
+
+void ViewerState::set_method(const std::string& method) {
+  if (method == request_.method) return;
+  if (std::find(extractor_.methods.begin(), extractor_.methods.end(), method) ==
+      extractor_.methods.end())
+    return;
+  request_.method = method;
+  rerun_extraction();
+}
+
+void ViewerState::set_key_count(int keys) {
+  keys = std::max(keys, 0);
+  if (keys == request_.keys) return;
+  request_.keys = keys;
+  rerun_extraction();
+}
+
+void ViewerState::set_interpolation(Interpolation interpolation) {
+  if (interpolation == request_.interpolation) return;
+  request_.interpolation = interpolation;
+  rerun_extraction();
+}
+
+void ViewerState::set_wrap_angles(bool wrap) {
+  if (wrap == request_.wrap_angles) return;
+  request_.wrap_angles = wrap;
+  rerun_extraction();
+}
+
+void ViewerState::set_pose_space_clusters(bool pose_space) {
+  if (pose_space == request_.pose_space_clusters) return;
+  request_.pose_space_clusters = pose_space;
+  rerun_extraction();
+}
+
+void ViewerState::set_joint_weight(int joint, double weight) {
+  if (joint < 0 || joint >= static_cast<int>(request_.joint_weights.size())) return;
+  weight = std::clamp(weight, 0.0, 1.0);
+  if (request_.joint_weights[joint] == weight) return;
+  request_.joint_weights[joint] = weight;
+  preset_ = WeightPreset::Custom;
+  rerun_extraction();
+}
+
+void ViewerState::apply_weight_preset(WeightPreset preset) {
+  if (!clip_ || preset == WeightPreset::Custom) return;
+  std::vector<double> weights = extractor_.preset_weights
+                                    ? extractor_.preset_weights(*clip_, preset)
+                                    : std::vector<double>(clip_->motion.joints.size(), 1.0);
+  preset_ = preset;
+  if (weights == request_.joint_weights) return;
+  request_.joint_weights = std::move(weights);
+  rerun_extraction();
+}
+
+void ViewerState::select_cluster(int cluster) {
+  const int count = static_cast<int>(extraction_.clusters.size());
+  selected_cluster_ = cluster >= 0 && cluster < count ? cluster : -1;
+}
+
+void ViewerState::jump_to_key(int key_index) {
+  if (key_index < 0 || key_index >= static_cast<int>(extraction_.keys.size())) return;
+  playback_.seek(extraction_.keys[key_index]);
+}
+
+void ViewerState::jump_to_adjacent_key(int direction) {
+  const auto& keys = extraction_.keys;
+  if (keys.empty()) return;
+  const int frame = playback_.frame();
+  if (direction > 0) {
+    auto it = std::upper_bound(keys.begin(), keys.end(), frame);
+    if (it != keys.end()) playback_.seek(*it);
+  } else {
+    auto it = std::lower_bound(keys.begin(), keys.end(), frame);
+    if (it != keys.begin()) playback_.seek(*std::prev(it));
+  }
+}
+
+void ViewerState::rerun_extraction() {
+  if (!clip_ || !extractor_.run) return;
+  ExtractionView next = extractor_.run(*clip_, request_);
+  added_keys_ = key_difference(next.keys, extraction_.keys);
+  removed_keys_ = key_difference(extraction_.keys, next.keys);
+  extraction_ = std::move(next);
+  ++extraction_count_;
+  if (selected_cluster_ >= static_cast<int>(extraction_.clusters.size())) selected_cluster_ = -1;
+}
+
+}  // namespace keyscope::viewer

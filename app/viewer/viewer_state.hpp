@@ -1,0 +1,166 @@
+#pragma once
+// The viewer's state model: everything the window shows, as plain data and pure logic (no GL, no
+// ImGui). The window, `keyscope render` and the UI-state tests drive the same object; what the
+// panels draw is read from here, and every user action is a method here.
+//
+// Loading and extraction come in as functions (ClipLoader, Extractor) so that this file does not
+// depend on the reader's or the extraction library's types; viewer/library_bridge.cpp supplies
+// the real ones (keyscope::motion's reader + FK, keyscope::extract's methods).
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keyscope/extract/motion_data.hpp"
+#include "playback.hpp"
+
+namespace keyscope::viewer {
+
+// World positions of every drawn point (joints and end sites), frames x (3 * points), row-major so
+// one frame is contiguous: what the skeleton renderer draws for a frame.
+using PositionMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// A clip as the viewer holds it: the channels, the skeleton's drawable points and their forward
+// kinematics cached for every frame (computed once at load, never per UI frame).
+struct ViewerClip {
+  std::string path;
+  std::string name;                     // file name, for titles
+  extract::MotionData motion;           // the extraction library's input
+  std::vector<std::string> warnings;    // the reader's warnings, shown in the window
+  std::vector<std::string> point_names; // joints and end sites, depth-first
+  std::vector<int> point_parents;       // -1 for a root
+  std::vector<int> point_joint;         // index into motion.joints, -1 for an end site
+  PositionMatrix positions;             // FK of motion.channels
+  double units_to_cm = 1.0;             // from the reader's units guess
+  // FK of any channel matrix of this skeleton (the reconstruction's), same layout as positions.
+  std::function<PositionMatrix(const extract::ChannelMatrix&)> forward_kinematics;
+
+  int frame_count() const { return motion.frame_count(); }
+  int point_count() const { return static_cast<int>(point_names.size()); }
+};
+
+struct LoadResult {
+  std::shared_ptr<const ViewerClip> clip;  // null on failure
+  std::string error;                       // file, line, what was expected
+};
+using ClipLoader = std::function<LoadResult(const std::string& path)>;
+
+enum class Interpolation { Linear, Slerp };
+enum class WeightPreset { Hierarchy, Equal, NoFingersAndThumbs, Custom };
+
+// What the method panel sets. The method names are the extraction library's (Extractor::methods).
+struct ExtractionRequest {
+  std::string method = "isodata";
+  int keys = 0;  // key count for the fixed-count methods; 0 = the count ISODATA finds
+  Interpolation interpolation = Interpolation::Linear;
+  bool wrap_angles = true;
+  bool pose_space_clusters = false;  // paper-notes.md section 6: runs (default) or pose space
+  std::vector<double> joint_weights; // one per motion.joints entry
+};
+
+struct ClusterRow {
+  int first = 0;
+  int last = 0;
+  int size = 0;
+  int key_frame = -1;
+  double dispersion = 0.0;
+};
+
+// Everything the panels show of one extraction, in the viewer's own terms.
+struct ExtractionView {
+  std::string method;
+  extract::KeySet keys;
+  std::vector<int> cluster_of_frame;  // empty for methods without clusters
+  std::vector<ClusterRow> clusters;
+  std::vector<double> dispersion_curve;  // Eq. 2 over T; empty for methods without it
+  int threshold_T = -1;
+  double threshold_D_T = 0.0;
+  double eq7 = 0.0;               // Eq. 7 over the rotation channels
+  double position_mean_cm = 0.0;  // world joint position error of the reconstruction
+  double position_max_cm = 0.0;
+  std::vector<float> frame_error_cm;  // mean joint position error per frame (the timeline curve)
+  PositionMatrix reconstruction;      // FK of the reconstructed channels
+  double time_ms = 0.0;               // the extraction alone
+  std::string error;                  // non-empty when the method refused the input
+};
+
+struct Extractor {
+  std::vector<std::string> methods;  // every method the library has, first is the default
+  std::function<ExtractionView(const ViewerClip&, const ExtractionRequest&)> run;
+  std::function<std::vector<double>(const ViewerClip&, WeightPreset)> preset_weights;
+};
+
+class ViewerState {
+ public:
+  ViewerState(ClipLoader loader, Extractor extractor);
+
+  // --- the clip ----------------------------------------------------------------------------
+  // Loads a file. On failure the current clip, its extraction and playback stay as they were and
+  // the error is kept for the window to show; returns false.
+  bool open(const std::string& path);
+  // Uses an already loaded clip (tests, drag-and-drop after a background load).
+  void set_clip(std::shared_ptr<const ViewerClip> clip);
+  const ViewerClip* clip() const { return clip_.get(); }
+  bool has_clip() const { return clip_ != nullptr; }
+  const std::string& load_error() const { return load_error_; }
+  const std::string& load_error_path() const { return load_error_path_; }
+  void dismiss_load_error() { load_error_.clear(); }
+
+  // --- playback ----------------------------------------------------------------------------
+  Playback& playback() { return playback_; }
+  const Playback& playback() const { return playback_; }
+  int frame() const { return playback_.frame(); }
+
+  // --- method, settings, weights -------------------------------------------------------------
+  const std::vector<std::string>& methods() const { return extractor_.methods; }
+  const ExtractionRequest& request() const { return request_; }
+  void set_method(const std::string& method);
+  void set_key_count(int keys);
+  void set_interpolation(Interpolation interpolation);
+  void set_wrap_angles(bool wrap);
+  void set_pose_space_clusters(bool pose_space);
+  void set_joint_weight(int joint, double weight);  // clamped to [0, 1]
+  void apply_weight_preset(WeightPreset preset);
+  WeightPreset weight_preset() const { return preset_; }
+
+  // --- the extraction result ---------------------------------------------------------------
+  const ExtractionView& extraction() const { return extraction_; }
+  // Keys present now and absent before the last change, and the reverse (the timeline marks them).
+  const extract::KeySet& added_keys() const { return added_keys_; }
+  const extract::KeySet& removed_keys() const { return removed_keys_; }
+  // How many extractions have run (each change of settings runs one at once).
+  int extraction_count() const { return extraction_count_; }
+
+  // --- selection ---------------------------------------------------------------------------
+  int selected_cluster() const { return selected_cluster_; }
+  void select_cluster(int cluster);  // -1 clears; out of range clears
+  void jump_to_key(int key_index);   // seeks to the key's frame
+  // The key-frame nearest the current frame in the given direction (+1 next, -1 previous).
+  void jump_to_adjacent_key(int direction);
+
+ private:
+  void rerun_extraction();
+
+  ClipLoader loader_;
+  Extractor extractor_;
+  std::shared_ptr<const ViewerClip> clip_;
+  std::string load_error_;
+  std::string load_error_path_;
+  Playback playback_;
+  ExtractionRequest request_;
+  WeightPreset preset_ = WeightPreset::Hierarchy;
+  ExtractionView extraction_;
+  extract::KeySet added_keys_;
+  extract::KeySet removed_keys_;
+  int extraction_count_ = 0;
+  int selected_cluster_ = -1;
+};
+
+// Sorted set differences (a \ b) of two sorted key sets.
+extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b);
+
+}  // namespace keyscope::viewer
