@@ -1,0 +1,101 @@
+#pragma once
+// The motion model: a skeleton (joints and end sites in file order) plus a frames x channels
+// matrix of channel values, exactly as a BVH file holds them. Everything else in engine/ and
+// app/ (forward kinematics, the writer, `keyscope info`, the viewer) works on a Clip.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "keyscope/extract/motion_data.hpp"
+
+namespace keyscope::motion {
+
+// The six BVH channels. Rotations are in degrees, positions in the file's length unit.
+enum class ChannelType : std::uint8_t {
+  Xposition = 0,
+  Yposition = 1,
+  Zposition = 2,
+  Xrotation = 3,
+  Yrotation = 4,
+  Zrotation = 5,
+};
+
+// "Xposition", "Zrotation", ... as BVH spells them.
+std::string_view channel_type_name(ChannelType type);
+bool is_rotation(ChannelType type);
+bool is_position(ChannelType type);
+// X, Y or Z.
+extract::Axis channel_axis(ChannelType type);
+
+struct Joint {
+  // As written in the file (ROOT/JOINT name, or the optional name after "End Site", which is
+  // empty when the file gives none). May hold spaces, dots, colons, non-ASCII bytes.
+  std::string name;
+  // Index into Clip::joints of the parent; -1 for a ROOT. Always smaller than the joint's own
+  // index (file order is depth-first).
+  int parent = -1;
+  bool is_end_site = false;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  // In the order of the CHANNELS line; 0 to 6 entries, no type twice. Empty for an end site.
+  std::vector<ChannelType> channels;
+  // Column in the motion matrix of channels[0]; a joint's channels are consecutive columns.
+  int first_column = 0;
+  // 1-based line of the ROOT/JOINT/End Site keyword in the source (0 for a hand-built clip).
+  int source_line = 0;
+};
+
+struct Clip {
+  // The file name (or any label) messages use.
+  std::string source_name;
+  // Every ROOT, JOINT and End Site in file (depth-first) order. A file with several ROOTs holds
+  // several joints with parent -1 (see README, "The motion model").
+  std::vector<Joint> joints;
+  double frame_time = 1.0 / 120.0;  // seconds per frame (the file's "Frame Time:")
+  int channel_count = 0;            // columns: the sum of every joint's channel count
+  int frame_count = 0;              // rows read: the header's Frames: (rows past it are ignored)
+  // frame_count x channel_count values, row-major (one frame is contiguous).
+  std::vector<double> values;
+
+  std::span<const double> frame(int frame_index) const {
+    return {values.data() + static_cast<std::size_t>(frame_index) * channel_count,
+            static_cast<std::size_t>(channel_count)};
+  }
+  std::span<double> frame(int frame_index) {
+    return {values.data() + static_cast<std::size_t>(frame_index) * channel_count,
+            static_cast<std::size_t>(channel_count)};
+  }
+  double value(int frame_index, int column) const {
+    return values[static_cast<std::size_t>(frame_index) * channel_count + column];
+  }
+  // The values as a frames x channels matrix view (no copy).
+  Eigen::Map<const extract::ChannelMatrix> motion() const {
+    return {values.data(), frame_count, channel_count};
+  }
+
+  double fps() const { return frame_time > 0 ? 1.0 / frame_time : 0.0; }
+  // Playback length: frame_count * frame_time.
+  double duration() const { return frame_count * frame_time; }
+
+  int joint_count() const;     // ROOTs and JOINTs, end sites excluded
+  int end_site_count() const;  // End Sites
+  std::vector<int> roots() const;
+  std::vector<int> children(int joint_index) const;
+  // Index of the first ROOT/JOINT named `name` (end sites are not searched); -1 if none.
+  int find_joint(std::string_view name) const;
+  // The joint owning motion column `column`, or -1 when out of range.
+  int joint_of_column(int column) const;
+  // "LeftForeArm.Zrotation": how messages and tables name a column.
+  std::string column_label(int column) const;
+};
+
+// The extraction input (keyscope::extract::MotionData) for a clip: the channel matrix copied,
+// one JointChannels per ROOT/JOINT (end sites excluded, parents re-indexed to that list), with
+// rotation_column/position_column/rotation_order/rotation_count filled from the channels.
+extract::MotionData to_motion_data(const Clip& clip);
+
+}  // namespace keyscope::motion

@@ -1,0 +1,42 @@
+#pragma once
+// What can be guessed about a clip beyond what the file states: its length unit, and whether
+// frame 0 is the extra T-pose that the cgspeed conversion of the CMU database puts first.
+
+#include <string_view>
+
+#include "keyscope/motion/clip.hpp"
+
+namespace keyscope::motion {
+
+enum class LengthUnit {
+  Millimeters,
+  Centimeters,
+  Meters,
+  Inches,
+  // The CMU database's own unit, kept by the cgspeed BVH conversion: the ASF files say
+  // ":units length 0.45", i.e. one unit is 1/0.45 inch (5.644 cm).
+  CmuUnits,
+};
+
+std::string_view unit_name(LengthUnit unit);  // "cm", "m", "mm", "in", "cmu"
+double meters_per_unit(LengthUnit unit);
+
+struct UnitsGuess {
+  LengthUnit unit = LengthUnit::Centimeters;
+  // The skeleton's size in file units: the largest extent of the rest pose (summed offsets)
+  // along x, y or z. For a standing rest pose that is the height; for a T-pose the arm span,
+  // which is about the height too.
+  double skeleton_height = 0.0;
+  double height_in_meters = 0.0;  // skeleton_height in the guessed unit, converted
+};
+
+// The unit for which the skeleton's size is nearest (by ratio) to an adult's 1.7 m.
+UnitsGuess guess_units(const Clip& clip);
+
+// True when frame 0 looks like the cgspeed conversion's added T-pose: every rotation value of
+// frame 0 is a whole number of degrees, most of them zero, and the step from frame 0 to frame 1
+// is far larger than any later step between neighbouring frames. The frame is kept (the
+// paper's frame counts include it); callers may skip it.
+bool first_frame_is_tpose(const Clip& clip);
+
+}  // namespace keyscope::motion

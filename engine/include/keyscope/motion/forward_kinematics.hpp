@@ -1,0 +1,38 @@
+#pragma once
+// Forward kinematics on a Clip. "Points" are all entries of Clip::joints (ROOTs, JOINTs and End
+// Sites) in the same order, so point i is joints[i].
+//
+// BVH convention used: a joint's local transform is
+//     T(offset + position channels) * R(c0) * R(c1) * R(c2)
+// where c0, c1, c2 are its rotation channels in the order the CHANNELS line lists them (so
+// "Zrotation Yrotation Xrotation" is R = Rz * Ry * Rx) and angles are degrees. Its world
+// transform is the parent's world transform times the local one.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <span>
+#include <vector>
+
+#include "keyscope/motion/clip.hpp"
+
+namespace keyscope::motion {
+
+// frames x (3 * points), row-major: row f holds x, y, z of point 0, then point 1, ...
+using PositionMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The rotation a joint's channels give for one frame's values (all channels of the clip).
+Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const double> frame_values);
+// offset + the joint's position channels (zero where absent).
+Eigen::Vector3d local_translation(const Joint& joint, std::span<const double> frame_values);
+
+// World transform of every point for one frame (0 <= frame < clip.frame_count).
+std::vector<Eigen::Isometry3d> world_transforms(const Clip& clip, int frame);
+// World position of every point for one frame.
+std::vector<Eigen::Vector3d> world_positions(const Clip& clip, int frame);
+// Every point with all channel values zero: each point is the sum of the offsets on its path.
+std::vector<Eigen::Vector3d> rest_positions(const Clip& clip);
+// World position of every point for every frame, frames x (3 * points).
+PositionMatrix world_positions_all_frames(const Clip& clip);
+
+}  // namespace keyscope::motion

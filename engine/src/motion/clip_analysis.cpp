@@ -1,0 +1,92 @@
+#include "keyscope/motion/clip_analysis.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "keyscope/motion/forward_kinematics.hpp"
+
+namespace keyscope::motion {
+
+std::string_view unit_name(LengthUnit unit) {
+  switch (unit) {
+    case LengthUnit::Millimeters: return "mm";
+    case LengthUnit::Centimeters: return "cm";
+    case LengthUnit::Meters: return "m";
+    case LengthUnit::Inches: return "in";
+    case LengthUnit::CmuUnits: return "cmu";
+  }
+  return "?";
+}
+
+double meters_per_unit(LengthUnit unit) {
+  switch (unit) {
+    case LengthUnit::Millimeters: return 0.001;
+    case LengthUnit::Centimeters: return 0.01;
+    case LengthUnit::Meters: return 1.0;
+    case LengthUnit::Inches: return 0.0254;
+    case LengthUnit::CmuUnits: return 0.0254 / 0.45;
+  }
+  return 1.0;
+}
+
+UnitsGuess guess_units(const Clip& clip) {
+  UnitsGuess guess;
+  const std::vector<Eigen::Vector3d> rest = rest_positions(clip);
+  if (rest.empty()) return guess;
+  Eigen::Vector3d low = rest.front();
+  Eigen::Vector3d high = rest.front();
+  for (const Eigen::Vector3d& point : rest) {
+    low = low.cwiseMin(point);
+    high = high.cwiseMax(point);
+  }
+  guess.skeleton_height = (high - low).maxCoeff();
+  if (!(guess.skeleton_height > 0)) return guess;
+  // The unit whose reading of the size is nearest, by ratio, to an adult's height.
+  constexpr double kAdultHeightMeters = 1.7;
+  constexpr std::array kUnits{LengthUnit::Millimeters, LengthUnit::Centimeters, LengthUnit::Meters,
+                              LengthUnit::Inches, LengthUnit::CmuUnits};
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (LengthUnit unit : kUnits) {
+    const double distance = std::abs(std::log(guess.skeleton_height * meters_per_unit(unit) / kAdultHeightMeters));
+    if (distance < best_distance) {
+      best_distance = distance;
+      guess.unit = unit;
+    }
+  }
+  guess.height_in_meters = guess.skeleton_height * meters_per_unit(guess.unit);
+  return guess;
+}
+
+bool first_frame_is_tpose(const Clip& clip) {
+  if (clip.frame_count < 3) return false;
+  std::vector<int> rotation_columns;
+  for (const Joint& joint : clip.joints)
+    for (std::size_t c = 0; c < joint.channels.size(); ++c)
+      if (is_rotation(joint.channels[c])) rotation_columns.push_back(joint.first_column + static_cast<int>(c));
+  if (rotation_columns.empty()) return false;
+
+  // The added pose is written by hand: whole degrees, mostly zero.
+  int zeros = 0;
+  for (int column : rotation_columns) {
+    const double value = clip.value(0, column);
+    if (value != std::round(value)) return false;
+    zeros += value == 0.0 ? 1 : 0;
+  }
+  if (2 * zeros < static_cast<int>(rotation_columns.size())) return false;
+
+  // And it does not belong to the motion: the step into frame 1 dwarfs every later step.
+  const auto step = [&](int from) {
+    double largest = 0;
+    for (int column : rotation_columns)
+      largest = std::max(largest, std::abs(clip.value(from + 1, column) - clip.value(from, column)));
+    return largest;
+  };
+  double largest_later_step = 0;
+  for (int frame = 1; frame + 1 < clip.frame_count; ++frame) largest_later_step = std::max(largest_later_step, step(frame));
+  return step(0) > 2.0 * largest_later_step;
+}
+
+}  // namespace keyscope::motion
