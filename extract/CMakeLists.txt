@@ -2,6 +2,11 @@
 # no GL, no files, no UI. Nothing else may be linked here.
 add_library(keyscope_extract
   src/motion_data.cpp
+  src/chord_cost.cpp
+  src/optimal.cpp
+  src/simplify.cpp
+  src/max_error.cpp
+  src/kmeans.cpp
 )
 target_include_directories(keyscope_extract PUBLIC include)
 target_link_libraries(keyscope_extract PUBLIC Eigen3::Eigen PRIVATE keyscope_warnings)

@@ -1,0 +1,60 @@
+#pragma once
+// The cost of one reconstruction segment in O(D): the squared error of linear interpolation (the
+// chord) between two key frames, summed over the frames strictly between them and over a chosen
+// set of columns. This is the numerator of the paper's Eq. 7 (paper-notes.md section 8) split by
+// segment, so the Eq. 7 sum of a key set is the sum of its segments' costs. Every method of the
+// "beyond the paper" family (optimal, minimax, simplify, error budget) is built on it.
+
+#include <vector>
+
+#include "keyscope/extract/motion_data.hpp"
+
+namespace keyscope::extract {
+
+class ChordCost {
+ public:
+  // `values` is frames x columns-in-use: pass MotionData::channels with rotation_columns() for
+  // the Eq. 7 objective, or a positions matrix (frames x 3P) with every column for world joint
+  // positions. Each column is centred on its mean first: the chord residual does not change under
+  // a per-column shift, and the prefix sums lose less to cancellation.
+  ChordCost(const ChannelMatrix& values, const std::vector<int>& columns);
+  // Every column of `values`.
+  explicit ChordCost(const ChannelMatrix& values);
+
+  int frame_count() const { return frames_; }
+  int column_count() const { return columns_; }
+
+  // Sum over frames t in (i, j) and columns c of (x[t][c] - chord_ij(t)[c])^2, where chord_ij is
+  // the straight line from x[i] to x[j]. 0 when j <= i + 1. O(D) from prefix sums of x, t*x and
+  // |x|^2; clamped at 0 against rounding.
+  double segment(int i, int j) const;
+
+  // A lower bound of segment(i, j) that never decreases as the segment grows (i down or j up):
+  // the least-squares line fit of the interior frames (i, j), per column. The chord is one line
+  // through those frames, so its residual is at least the best line's; and the best line for a
+  // larger frame set, restricted to a subset, is one line for that subset. O(D).
+  double interior_line_fit(int i, int j) const;
+
+  // The squared error of the whole clip reconstructed linearly from `keys` (which must hold the
+  // first and last frame): the sum of its segments.
+  double key_set(const KeySet& keys) const;
+
+  // The same sum computed directly, frame by frame (O(N D)): the reference the prefix-sum
+  // formula is tested against.
+  double key_set_direct(const KeySet& keys) const;
+
+  // Row t of the centred values (for per-frame error measures).
+  const double* row(int t) const { return centred_.data() + static_cast<long>(t) * columns_; }
+
+ private:
+  void build();
+
+  int frames_ = 0;
+  int columns_ = 0;
+  ChannelMatrix centred_;    // frames x columns
+  ChannelMatrix sum_x_;      // (frames+1) x columns: sum over u < t of x[u]
+  ChannelMatrix sum_tx_;     // (frames+1) x columns: sum over u < t of u * x[u]
+  std::vector<double> sum_xx_;  // frames+1: sum over u < t of |x[u]|^2
+};
+
+}  // namespace keyscope::extract

@@ -1,0 +1,54 @@
+#pragma once
+// The exact optimum: the key set of a given size, first and last frame included, whose linear
+// reconstruction has the smallest total squared error (the numerator of Eq. 7, paper-notes.md
+// section 8) over the columns a ChordCost covers (rotation channels for Eq. 7, or a world joint
+// positions matrix). It is the floor every other method is measured against.
+//
+// Two solvers that give the same optimum:
+// - optimal_keys_plain: the textbook dynamic programme over every pair of frames, O(K N^2 D)
+//   (about 20 s on a 4511-frame clip). The reference for the tests.
+// - optimal_keys: the same programme over a pruned segment set, exact by these three facts
+//   (each proved where the code uses it):
+//   1. a feasible key set of cost UB (curve simplification, uniform) bounds the optimum, so a
+//      segment whose own cost exceeds UB is in no optimal key set;
+//   2. a segment's cost is at least the least-squares line fit of its interior frames, which
+//      never decreases as the segment grows, so each end frame j needs only the starts
+//      i >= reach(j), and reach() is found with two pointers;
+//   3. Lagrangian relaxation over the key count: for a price lambda per segment, the best key
+//      set of any size is found in one pass; if it has exactly K keys it is optimal for K (no
+//      K-key set can cost less, or it would beat it at the same price). When no price gives
+//      exactly K (the cost is not convex in K there), the per-segment Lagrangian bound
+//      G(i) + c(i,j) + lambda + H(j) - lambda (K-1) <= UB drops segments that cannot be in a
+//      set better than UB, and the plain layered programme runs over the rest.
+
+#include <cstdint>
+
+#include "keyscope/extract/chord_cost.hpp"
+
+namespace keyscope::extract {
+
+struct OptimalOptions {
+  // Try the Lagrangian certificate first (fact 3). Off: always run the layered programme over
+  // the pruned segments (tests use it to exercise that path).
+  bool lagrangian = true;
+};
+
+struct OptimalStats {
+  double upper_bound = 0.0;            // cost of the feasible key set used as UB
+  std::int64_t candidate_segments = 0; // segments left after facts 1 and 2
+  std::int64_t layered_segments = 0;   // segments the layered programme scanned per layer (0: none)
+  int lagrangian_iterations = 0;
+  bool certified_by_lagrangian = false;
+};
+
+struct OptimalResult {
+  KeySet keys;
+  double cost = 0.0;  // ChordCost::key_set(keys)
+  OptimalStats stats;
+};
+
+// key_count is clamped to [min(2, N), N]; an empty clip gives an empty key set.
+OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options = {});
+OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count);
+
+}  // namespace keyscope::extract

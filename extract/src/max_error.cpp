@@ -1,0 +1,127 @@
+#include "keyscope/extract/max_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace keyscope::extract {
+
+SegmentMaxError channel_max_error(const ChordCost& values) {
+  return [&values](int i, int j) {
+    const int d = values.column_count();
+    const double* a = values.row(i);
+    const double* b = values.row(j);
+    double worst = 0.0;
+    for (int u = i + 1; u < j; ++u) {
+      const double s = static_cast<double>(u - i) / static_cast<double>(j - i);
+      const double* x = values.row(u);
+      for (int c = 0; c < d; ++c) worst = std::max(worst, std::abs(x[c] - (a[c] + s * (b[c] - a[c]))));
+    }
+    return worst;
+  };
+}
+
+SegmentMaxError point_max_error(const ChannelMatrix& positions) {
+  return [&positions](int i, int j) {
+    const int points = static_cast<int>(positions.cols() / 3);
+    double worst = 0.0;
+    for (int u = i + 1; u < j; ++u) {
+      const double s = static_cast<double>(u - i) / static_cast<double>(j - i);
+      for (int p = 0; p < points; ++p) {
+        double squared = 0.0;
+        for (int axis = 0; axis < 3; ++axis) {
+          const int c = 3 * p + axis;
+          const double r = positions(u, c) - ((1.0 - s) * positions(i, c) + s * positions(j, c));
+          squared += r * r;
+        }
+        worst = std::max(worst, squared);
+      }
+    }
+    return std::sqrt(worst);
+  };
+}
+
+namespace {
+
+// The farthest end frame the greedy accepts from key `from`: doubles the length while the
+// segment stays within the tolerance, then bisects between the last good and first bad length.
+int farthest_within(const SegmentMaxError& error, int from, int last, double tolerance) {
+  int good = from + 1;  // a segment with no interior frame is exact
+  if (good >= last) return last;
+  int step = 2;
+  int bad = -1;
+  while (true) {
+    const int probe = std::min(from + step, last);
+    if (error(from, probe) <= tolerance) {
+      good = probe;
+      if (probe == last) return last;
+      step *= 2;
+    } else {
+      bad = probe;
+      break;
+    }
+  }
+  while (bad - good > 1) {
+    const int middle = good + (bad - good) / 2;
+    (error(from, middle) <= tolerance ? good : bad) = middle;
+  }
+  return good;
+}
+
+}  // namespace
+
+KeySet budget_keys(const SegmentMaxError& error, int frame_count, double tolerance) {
+  if (frame_count <= 0) return {};
+  KeySet keys{0};
+  while (keys.back() < frame_count - 1)
+    keys.push_back(farthest_within(error, keys.back(), frame_count - 1, tolerance));
+  return keys;
+}
+
+double key_set_max_error(const SegmentMaxError& error, const KeySet& keys) {
+  double worst = 0.0;
+  for (size_t k = 1; k < keys.size(); ++k) worst = std::max(worst, error(keys[k - 1], keys[k]));
+  return worst;
+}
+
+MinimaxResult minimax_keys(const SegmentMaxError& error, int frame_count, int key_count) {
+  MinimaxResult result;
+  if (frame_count <= 0) return result;
+  if (frame_count == 1) {
+    result.keys = {0};
+    return result;
+  }
+  key_count = std::clamp(key_count, 2, frame_count);
+  // Bisect on the tolerance: high always has a greedy set of <= key_count keys.
+  double low = 0.0;
+  double high = error(0, frame_count - 1);
+  KeySet best{0, frame_count - 1};
+  for (int iteration = 0; iteration < 60 && high - low > 1e-6 * high; ++iteration) {
+    const double middle = 0.5 * (low + high);
+    KeySet keys = budget_keys(error, frame_count, middle);
+    if (static_cast<int>(keys.size()) <= key_count) {
+      high = middle;
+      best = std::move(keys);
+    } else {
+      low = middle;
+    }
+  }
+  // Keys left over go where the error is worst: split the worst segment in the middle.
+  while (static_cast<int>(best.size()) < key_count) {
+    size_t worst = 0;
+    double worst_error = -1.0;
+    for (size_t k = 1; k < best.size(); ++k) {
+      if (best[k] - best[k - 1] < 2) continue;
+      const double e = error(best[k - 1], best[k]);
+      if (e > worst_error) {
+        worst_error = e;
+        worst = k;
+      }
+    }
+    best.insert(best.begin() + static_cast<long>(worst), (best[worst - 1] + best[worst]) / 2);
+  }
+  result.max_error = key_set_max_error(error, best);
+  result.keys = std::move(best);
+  return result;
+}
+
+}  // namespace keyscope::extract

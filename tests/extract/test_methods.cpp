@@ -1,0 +1,229 @@
+// The methods beyond the paper: the chord cost, the exact optimum (against brute force and the
+// plain dynamic programme), curve simplification, minimax, the error budget and k-means.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/kmeans.hpp"
+#include "keyscope/extract/max_error.hpp"
+#include "keyscope/extract/optimal.hpp"
+#include "keyscope/extract/simplify.hpp"
+
+namespace ke = keyscope::extract;
+
+namespace {
+
+// A smooth random motion: each column a sum of a few sines plus a slow random walk, in a range
+// like joint angles in degrees. Seeded, so every run sees the same clip.
+ke::ChannelMatrix random_motion(int frames, int columns, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  ke::ChannelMatrix m(frames, columns);
+  for (int c = 0; c < columns; ++c) {
+    const double a1 = 40 * unit(rng), f1 = 0.01 + 0.05 * unit(rng), p1 = 6.28 * unit(rng);
+    const double a2 = 10 * unit(rng), f2 = 0.05 + 0.2 * unit(rng), p2 = 6.28 * unit(rng);
+    double walk = 0.0;
+    for (int t = 0; t < frames; ++t) {
+      walk += unit(rng) - 0.5;
+      m(t, c) = a1 * std::sin(f1 * t + p1) + a2 * std::sin(f2 * t + p2) + walk;
+    }
+  }
+  return m;
+}
+
+// Piecewise linear columns with corners at `corners` (and the ends): a clip with a known answer.
+ke::ChannelMatrix piecewise_linear(int frames, int columns, const std::vector<int>& corners,
+                                   unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> value(-90.0, 90.0);
+  std::vector<int> knots{0};
+  knots.insert(knots.end(), corners.begin(), corners.end());
+  knots.push_back(frames - 1);
+  ke::ChannelMatrix m(frames, columns);
+  for (int c = 0; c < columns; ++c) {
+    std::vector<double> at;
+    for (size_t k = 0; k < knots.size(); ++k) at.push_back(value(rng));
+    for (size_t k = 1; k < knots.size(); ++k)
+      for (int t = knots[k - 1]; t <= knots[k]; ++t) {
+        const double s = static_cast<double>(t - knots[k - 1]) / (knots[k] - knots[k - 1]);
+        m(t, c) = (1 - s) * at[k - 1] + s * at[k];
+      }
+  }
+  return m;
+}
+
+void expect_valid_key_set(const ke::KeySet& keys, int frames, int count) {
+  ASSERT_EQ(static_cast<int>(keys.size()), count);
+  EXPECT_EQ(keys.front(), 0);
+  EXPECT_EQ(keys.back(), frames - 1);
+  for (size_t k = 1; k < keys.size(); ++k) EXPECT_LT(keys[k - 1], keys[k]);
+}
+
+// The best key set by trying every one: C(N-2, K-2) sets.
+double brute_force_optimum(const ke::ChordCost& cost, int key_count) {
+  const int n = cost.frame_count();
+  std::vector<int> choose(n - 2, 0);
+  std::fill(choose.begin(), choose.begin() + (key_count - 2), 1);
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    ke::KeySet keys{0};
+    for (int t = 0; t < n - 2; ++t)
+      if (choose[t]) keys.push_back(t + 1);
+    keys.push_back(n - 1);
+    best = std::min(best, cost.key_set_direct(keys));
+  } while (std::prev_permutation(choose.begin(), choose.end()));
+  return best;
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
+
+}  // namespace
+
+TEST(ChordCost, PrefixSumFormulaMatchesDirectSum) {
+  const ke::ChannelMatrix m = random_motion(400, 12, 1);
+  const ke::ChordCost cost(m);
+  std::mt19937 rng(2);
+  for (int trial = 0; trial < 200; ++trial) {
+    int i = static_cast<int>(rng() % 400), j = static_cast<int>(rng() % 400);
+    if (i > j) std::swap(i, j);
+    const double direct = cost.key_set_direct({i, j});
+    EXPECT_LE(relative(cost.segment(i, j), direct), 1e-9) << i << " " << j;
+  }
+}
+
+TEST(ChordCost, ColumnsSelectAndLineFitIsAMonotoneLowerBound) {
+  const ke::ChannelMatrix m = random_motion(300, 8, 3);
+  const ke::ChordCost some(m, {1, 4, 6});
+  ke::ChannelMatrix picked(300, 3);
+  picked << m.col(1), m.col(4), m.col(6);
+  const ke::ChordCost same(picked);
+  EXPECT_LE(relative(some.segment(10, 90), same.segment(10, 90)), 1e-12);
+  for (int i = 0; i < 250; i += 7) {
+    double previous = 0.0;
+    for (int j = i + 1; j < 300; j += 3) {
+      const double fit = some.interior_line_fit(i, j);
+      EXPECT_LE(fit, some.segment(i, j) * (1 + 1e-9) + 1e-9);
+      EXPECT_GE(fit, previous * (1 - 1e-9) - 1e-9);  // never decreases as j grows
+      previous = fit;
+    }
+  }
+  EXPECT_THROW(ke::ChordCost(m, {9}), std::invalid_argument);
+}
+
+TEST(Optimal, MatchesBruteForceOnSmallClips) {
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    const ke::ChannelMatrix m = random_motion(14, 4, 10 + seed);
+    const ke::ChordCost cost(m);
+    for (int k = 2; k <= 7; ++k) {
+      const double brute = brute_force_optimum(cost, k);
+      for (bool lagrangian : {true, false}) {
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        expect_valid_key_set(fast.keys, 14, k);
+        EXPECT_LE(relative(fast.cost, brute), 1e-9) << "seed " << seed << " k " << k;
+      }
+      const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
+      expect_valid_key_set(plain.keys, 14, k);
+      EXPECT_LE(relative(plain.cost, brute), 1e-9);
+    }
+  }
+}
+
+TEST(Optimal, MatchesThePlainProgrammeOnLargerClips) {
+  int certified = 0;
+  for (unsigned seed = 0; seed < 4; ++seed) {
+    const ke::ChannelMatrix m = random_motion(500, 10, 100 + seed);
+    const ke::ChordCost cost(m);
+    for (int k : {3, 8, 22, 40, 90}) {
+      const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
+      for (bool lagrangian : {true, false}) {
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        expect_valid_key_set(fast.keys, 500, k);
+        EXPECT_LE(relative(fast.cost, plain.cost), 1e-9) << "seed " << seed << " k " << k;
+        EXPECT_LE(fast.cost, fast.stats.upper_bound * (1 + 1e-12));
+        if (lagrangian && fast.stats.certified_by_lagrangian) ++certified;
+      }
+    }
+  }
+  EXPECT_GT(certified, 0);  // the certificate path is exercised, not only the fallback
+}
+
+TEST(Optimal, FindsTheCornersOfAPiecewiseLinearClip) {
+  const std::vector<int> corners{17, 40, 41, 90, 133};
+  const ke::ChordCost cost(piecewise_linear(160, 5, corners, 7));
+  const ke::OptimalResult best = ke::optimal_keys(cost, 7);
+  EXPECT_EQ(best.keys, (ke::KeySet{0, 17, 40, 41, 90, 133, 159}));
+  EXPECT_LE(best.cost, 1e-6);
+  // With one key fewer no set is exact.
+  EXPECT_GT(ke::optimal_keys(cost, 6).cost, 1e-3);
+  EXPECT_EQ(ke::simplify_keys(cost, {7, 0.0}), best.keys);
+  EXPECT_EQ(ke::budget_keys(ke::channel_max_error(cost), 160, 1e-6), best.keys);
+}
+
+TEST(Optimal, ClampsTheCountAndHandlesTinyClips) {
+  const ke::ChordCost cost(random_motion(5, 3, 4));
+  EXPECT_EQ(ke::optimal_keys(cost, 1).keys, (ke::KeySet{0, 4}));
+  EXPECT_EQ(ke::optimal_keys(cost, 99).keys, (ke::KeySet{0, 1, 2, 3, 4}));
+  const ke::ChordCost one(random_motion(1, 3, 4));
+  EXPECT_EQ(ke::optimal_keys(one, 5).keys, (ke::KeySet{0}));
+  const ke::ChordCost none(ke::ChannelMatrix(0, 3));
+  EXPECT_TRUE(ke::optimal_keys(none, 5).keys.empty());
+}
+
+TEST(Methods, EveryMethodReturnsTheCountAskedForWithTheEnds) {
+  const ke::ChannelMatrix m = random_motion(700, 9, 55);
+  const ke::ChordCost cost(m);
+  const double optimum_floor = ke::optimal_keys(cost, 30).cost;
+  for (int k : {2, 3, 10, 30, 100, 700}) {
+    const ke::KeySet simplified = ke::simplify_keys(cost, {k, 0.0});
+    expect_valid_key_set(simplified, 700, k);
+    const ke::KeySet clustered = ke::kmeans_keys(cost, {k, 50});
+    expect_valid_key_set(clustered, 700, k);
+    const ke::MinimaxResult minimax = ke::minimax_keys(ke::channel_max_error(cost), 700, k);
+    expect_valid_key_set(minimax.keys, 700, k);
+    if (k == 30) {
+      // The optimum is the floor of every method's squared error.
+      EXPECT_GE(cost.key_set(simplified), optimum_floor * (1 - 1e-9));
+      EXPECT_GE(cost.key_set(clustered), optimum_floor * (1 - 1e-9));
+      EXPECT_GE(cost.key_set(minimax.keys), optimum_floor * (1 - 1e-9));
+    }
+  }
+  // Deterministic: the same input, the same keys.
+  EXPECT_EQ(ke::kmeans_keys(cost, {30, 50}), ke::kmeans_keys(cost, {30, 50}));
+}
+
+TEST(Methods, MinimaxHasTheSmallestLargestErrorAmongTheMethods) {
+  const ke::ChordCost cost(random_motion(600, 6, 77));
+  const ke::SegmentMaxError error = ke::channel_max_error(cost);
+  const ke::MinimaxResult minimax = ke::minimax_keys(error, 600, 25);
+  EXPECT_DOUBLE_EQ(minimax.max_error, ke::key_set_max_error(error, minimax.keys));
+  EXPECT_LE(minimax.max_error, ke::key_set_max_error(error, ke::optimal_keys(cost, 25).keys));
+  EXPECT_LE(minimax.max_error, ke::key_set_max_error(error, ke::simplify_keys(cost, {25, 0.0})));
+}
+
+TEST(ErrorBudget, MeetsTheToleranceAndLosesItWithOneKeyFewer) {
+  const ke::ChannelMatrix m = random_motion(900, 8, 91);
+  const ke::ChordCost cost(m);
+  const ke::SegmentMaxError channels = ke::channel_max_error(cost);
+  ke::ChannelMatrix positions = random_motion(900, 12, 92);  // 4 points
+  const ke::SegmentMaxError points = ke::point_max_error(positions);
+  for (const auto& [error, tolerance] : {std::pair{channels, 2.0}, std::pair{channels, 0.5},
+                                         std::pair{points, 1.0}, std::pair{points, 3.0}}) {
+    const ke::KeySet keys = ke::budget_keys(error, 900, tolerance);
+    const int count = static_cast<int>(keys.size());
+    expect_valid_key_set(keys, 900, count);
+    EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
+    ASSERT_GT(count, 2);
+    EXPECT_GT(ke::minimax_keys(error, 900, count - 1).max_error, tolerance);
+  }
+}
+
+TEST(ErrorBudget, PointErrorIsEuclideanPerPoint) {
+  ke::ChannelMatrix positions(3, 3);
+  positions << 0, 0, 0, 3, 4, 0, 0, 0, 0;  // the middle frame is 5 away from the chord
+  EXPECT_DOUBLE_EQ(ke::point_max_error(positions)(0, 2), 5.0);
+  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), 3, 4.9), (ke::KeySet{0, 1, 2}));
+  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), 3, 5.0), (ke::KeySet{0, 2}));
+}
