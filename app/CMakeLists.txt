@@ -3,9 +3,19 @@
 add_library(keyscope_viewer_state STATIC
   viewer/playback.cpp
   viewer/viewer_state.cpp
+  viewer/camera.cpp
+  viewer/scene.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract
+  PRIVATE keyscope_warnings)
+
+# Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(keyscope_viewer_ui STATIC
+  viewer/ui.cpp
+)
+target_link_libraries(keyscope_viewer_ui PUBLIC keyscope_viewer_state PkgConfig::IMGUI
   PRIVATE keyscope_warnings)
 
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.

@@ -22,7 +22,8 @@ namespace keyscope::viewer {
 
 // World positions of every drawn point (joints and end sites), frames x (3 * points), row-major so
 // one frame is contiguous: what the skeleton renderer draws for a frame.
-using PositionMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// (The same layout keyscope::motion's forward kinematics and extract's position_error use.)
+using PositionMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // A clip as the viewer holds it: the channels, the skeleton's drawable points and their forward
 // kinematics cached for every frame (computed once at load, never per UI frame).
@@ -82,7 +83,7 @@ struct ExtractionView {
   double eq7 = 0.0;               // Eq. 7 over the rotation channels
   double position_mean_cm = 0.0;  // world joint position error of the reconstruction
   double position_max_cm = 0.0;
-  std::vector<float> frame_error_cm;  // mean joint position error per frame (the timeline curve)
+  std::vector<double> frame_error_cm;  // mean joint position error per frame (the timeline curve)
   PositionMatrix reconstruction;      // FK of the reconstructed channels
   double time_ms = 0.0;               // the extraction alone
   std::string error;                  // non-empty when the method refused the input

@@ -1,0 +1,121 @@
+#include "scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace keyscope::viewer {
+
+Rgba error_colour(float error_cm, float full_scale_cm) {
+  const float t = std::clamp(full_scale_cm > 0.0f ? error_cm / full_scale_cm : 1.0f, 0.0f, 1.0f);
+  // Green to yellow over the first half, yellow to red over the second.
+  if (t < 0.5f) return {0.20f + 1.5f * t, 0.80f, 0.25f, 1.0f};
+  return {0.95f, 0.80f - 1.3f * (t - 0.5f), 0.25f - 0.3f * (t - 0.5f), 1.0f};
+}
+
+Rgba original_colour() { return {0.72f, 0.76f, 0.82f, 1.0f}; }
+
+Rgba cluster_colour(int cluster) {
+  // A fixed qualitative palette (Tableau 10), repeated: neighbouring clusters always differ.
+  static constexpr std::array<Rgba, 10> palette{{
+      {0.306f, 0.475f, 0.655f, 1.0f}, {0.949f, 0.557f, 0.169f, 1.0f},
+      {0.882f, 0.341f, 0.349f, 1.0f}, {0.463f, 0.718f, 0.698f, 1.0f},
+      {0.349f, 0.631f, 0.310f, 1.0f}, {0.929f, 0.788f, 0.282f, 1.0f},
+      {0.690f, 0.478f, 0.631f, 1.0f}, {1.000f, 0.616f, 0.655f, 1.0f},
+      {0.612f, 0.459f, 0.373f, 1.0f}, {0.729f, 0.690f, 0.675f, 1.0f},
+  }};
+  if (cluster < 0) return {0.5f, 0.5f, 0.5f, 1.0f};
+  return palette[static_cast<std::size_t>(cluster) % palette.size()];
+}
+
+void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
+  box_min.setConstant(0.0f);
+  box_max.setConstant(0.0f);
+  const auto& p = clip.positions;
+  if (p.rows() == 0 || p.cols() < 3) return;
+  box_min.setConstant(std::numeric_limits<float>::max());
+  box_max.setConstant(std::numeric_limits<float>::lowest());
+  for (Eigen::Index f = 0; f < p.rows(); ++f) {
+    for (Eigen::Index c = 0; c + 2 < p.cols(); c += 3) {
+      const Eigen::Vector3f q = Eigen::Vector3d(p(f, c), p(f, c + 1), p(f, c + 2)).cast<float>();
+      if (!q.allFinite()) continue;
+      box_min = box_min.cwiseMin(q);
+      box_max = box_max.cwiseMax(q);
+    }
+  }
+  if (box_min.x() > box_max.x()) box_min = box_max = Eigen::Vector3f::Zero();
+}
+
+float side_by_side_spacing(const ViewerClip& clip) {
+  // One skeleton height apart (at least 1 unit), so the two never overlap in a pose.
+  Eigen::Vector3f lo, hi;
+  clip_bounds(clip, lo, hi);
+  if (clip.positions.rows() == 0) return 1.0f;
+  // Height of frame 0 is steadier than the whole clip's box (a walk spans metres).
+  float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();
+  for (Eigen::Index c = 1; c < clip.positions.cols(); c += 3) {
+    low = std::min(low, static_cast<float>(clip.positions(0, c)));
+    high = std::max(high, static_cast<float>(clip.positions(0, c)));
+  }
+  return std::max(0.8f * (high - low), 1.0f);
+}
+
+namespace {
+
+SkeletonDraw skeleton_at(const ViewerClip& clip, const PositionMatrix& positions, int frame,
+                         const Eigen::Vector3f& offset) {
+  SkeletonDraw draw;
+  const int points = clip.point_count();
+  draw.parents = clip.point_parents;
+  draw.points.resize(points);
+  draw.point_colours.assign(points, original_colour());
+  if (frame < 0 || frame >= positions.rows() || positions.cols() < 3 * points) return draw;
+  for (int i = 0; i < points; ++i)
+    draw.points[i] = Eigen::Vector3d(positions(frame, 3 * i), positions(frame, 3 * i + 1),
+                                     positions(frame, 3 * i + 2)).cast<float>() + offset;
+  return draw;
+}
+
+}  // namespace
+
+Scene build_scene(const ViewerState& state, const OrbitCamera& camera, const SceneOptions& options) {
+  Scene scene;
+  scene.camera = camera;
+  const ViewerClip* clip = state.clip();
+  if (!clip || clip->frame_count() == 0) return scene;
+  scene.units_to_cm = static_cast<float>(clip->units_to_cm);
+  Eigen::Vector3f lo, hi;
+  clip_bounds(*clip, lo, hi);
+  scene.ground_height = lo.y();
+
+  const int frame = state.frame();
+  const PositionMatrix& recon = state.extraction().reconstruction;
+  const bool have_recon = options.reconstruction_view != ReconstructionView::Off &&
+                          recon.rows() == clip->positions.rows() &&
+                          recon.cols() == clip->positions.cols();
+  const float spacing = side_by_side_spacing(*clip);
+  const Eigen::Vector3f shift(0.5f * spacing, 0.0f, 0.0f);
+  const bool side = have_recon && options.reconstruction_view == ReconstructionView::SideBySide;
+
+  SkeletonDraw original = skeleton_at(*clip, clip->positions, frame, side ? Eigen::Vector3f(-shift) : Eigen::Vector3f::Zero());
+  if (have_recon && options.reconstruction_view == ReconstructionView::Overlay) {
+    // Overlaid: the original fades so the coloured reconstruction reads on top of it.
+    for (auto& c : original.point_colours) c[3] = 0.35f;
+  }
+  scene.skeletons.push_back(std::move(original));
+
+  if (have_recon) {
+    SkeletonDraw rebuilt = skeleton_at(*clip, recon, frame, side ? shift : Eigen::Vector3f::Zero());
+    const float to_cm = static_cast<float>(clip->units_to_cm);
+    for (int i = 0; i < clip->point_count(); ++i) {
+      const Eigen::Vector3d a(clip->positions(frame, 3 * i), clip->positions(frame, 3 * i + 1),
+                              clip->positions(frame, 3 * i + 2));
+      const Eigen::Vector3d b(recon(frame, 3 * i), recon(frame, 3 * i + 1), recon(frame, 3 * i + 2));
+      rebuilt.point_colours[i] = error_colour(static_cast<float>((a - b).norm()) * to_cm, options.error_full_scale_cm);
+    }
+    scene.skeletons.push_back(std::move(rebuilt));
+  }
+  return scene;
+}
+
+}  // namespace keyscope::viewer

@@ -1,0 +1,53 @@
+#pragma once
+// What the viewport draws for the current state: which skeletons (the original, the
+// reconstruction beside it or over it), where, and in which colours. Pure logic: the window and
+// `keyscope render` hand the same Scene to the GL renderer, and tests check it without pixels.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+#include "camera.hpp"
+#include "viewer_state.hpp"
+
+namespace keyscope::viewer {
+
+using Rgba = std::array<float, 4>;
+
+enum class ReconstructionView { Off, SideBySide, Overlay };
+
+struct SkeletonDraw {
+  std::vector<Eigen::Vector3f> points;  // world positions of this frame, offset applied
+  std::vector<int> parents;             // -1 for a root
+  std::vector<Rgba> point_colours;      // a bone takes its child point's colour
+};
+
+struct Scene {
+  std::vector<SkeletonDraw> skeletons;
+  OrbitCamera camera;
+  float ground_height = 0.0f;  // lowest point of the clip
+  float units_to_cm = 1.0f;
+};
+
+struct SceneOptions {
+  ReconstructionView reconstruction_view = ReconstructionView::SideBySide;
+  float error_full_scale_cm = 10.0f;  // the position error that colours a bone fully red
+};
+
+// The colour of a position error on the ramp green (0) -> yellow -> red (full scale and above).
+Rgba error_colour(float error_cm, float full_scale_cm);
+
+// Original skeleton colour, and the palette the clusters use everywhere (timeline, strip, table).
+Rgba original_colour();
+Rgba cluster_colour(int cluster);
+
+// Distance between the two skeletons of the side-by-side view, in the clip's units.
+float side_by_side_spacing(const ViewerClip& clip);
+
+Scene build_scene(const ViewerState& state, const OrbitCamera& camera, const SceneOptions& options);
+
+// The bounding box of the clip over all frames (for framing and the ground).
+void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
+
+}  // namespace keyscope::viewer

@@ -1,0 +1,666 @@
+#include "ui.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace keyscope::viewer {
+
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse |
+                                         ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+ImU32 to_u32(const Rgba& c, float alpha_scale = 1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3] * alpha_scale));
+}
+
+constexpr ImU32 kAccent = IM_COL32(66, 150, 250, 255);
+constexpr ImU32 kAdded = IM_COL32(90, 220, 120, 255);
+constexpr ImU32 kRemoved = IM_COL32(240, 80, 80, 255);
+constexpr ImU32 kCursor = IM_COL32(255, 255, 255, 230);
+constexpr ImU32 kErrorCurve = IM_COL32(250, 170, 60, 255);
+constexpr ImU32 kTrack = IM_COL32(30, 32, 36, 255);
+constexpr ImU32 kGridLine = IM_COL32(70, 74, 82, 255);
+constexpr ImU32 kLabel = IM_COL32(170, 175, 185, 255);
+
+void begin_panel(const char* title, const PixelRect& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+  ImGui::SetNextWindowSize(ImVec2(r.width, r.height));
+  ImGui::Begin(title, nullptr, kPanelFlags);
+}
+
+int frame_at(float x, float x0, float width, int frames) {
+  if (frames <= 0 || width <= 0) return 0;
+  return std::clamp(static_cast<int>((x - x0) / width * static_cast<float>(frames)), 0, frames - 1);
+}
+
+float x_of_frame(int frame, float x0, float width, int frames) {
+  return x0 + (static_cast<float>(frame) + 0.5f) * width / static_cast<float>(std::max(frames, 1));
+}
+
+// --- toolbar ------------------------------------------------------------------------------------
+
+void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
+  begin_panel("##toolbar", r);
+  ImGui::TextColored(ImVec4(0.26f, 0.59f, 0.98f, 1.0f), "KeyScope");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(280.0f);
+  const bool enter = ImGui::InputTextWithHint("##path", "path to a .bvh file", &ui.path_field,
+                                              ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Open") || enter) && !ui.path_field.empty()) {
+    if (state.open(ui.path_field)) ui.camera_framed = false;
+  }
+  ImGui::SameLine(0, 18.0f);
+
+  Playback& playback = state.playback();
+  if (ImGui::Button("|<")) playback.first();
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##back", ImGuiDir_Left)) playback.step(-1);
+  ImGui::SameLine();
+  if (ImGui::Button(playback.playing() ? "Pause" : "Play", ImVec2(52, 0))) playback.toggle_playing();
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##fwd", ImGuiDir_Right)) playback.step(1);
+  ImGui::SameLine();
+  if (ImGui::Button(">|")) playback.last();
+  ImGui::SameLine();
+  float speed = static_cast<float>(playback.speed());
+  ImGui::SetNextItemWidth(110.0f);
+  if (ImGui::SliderFloat("##speed", &speed, static_cast<float>(Playback::kMinSpeed),
+                         static_cast<float>(Playback::kMaxSpeed), "speed %.1fx",
+                         ImGuiSliderFlags_Logarithmic))
+    playback.set_speed(speed);
+  ImGui::SameLine();
+  bool loop = playback.loop();
+  if (ImGui::Checkbox("Loop", &loop)) playback.set_loop(loop);
+  ImGui::SameLine();
+  ImGui::Text("frame %d / %d  %.3f s", playback.frame(), std::max(playback.frame_count() - 1, 0),
+              playback.time());
+
+  ImGui::SameLine(0, 18.0f);
+  const bool has = state.has_clip();
+  if (!has) ImGui::BeginDisabled();
+  if (ImGui::Button("Export keys")) ui.want_export = true;
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(130.0f);
+  ImGui::InputText("##export", &ui.export_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Screenshot")) ui.want_screenshot = true;
+  if (!has) ImGui::EndDisabled();
+  ImGui::End();
+}
+
+// --- joint weights --------------------------------------------------------------------------------
+
+void draw_weights(ViewerState& state, float height) {
+  ImGui::TextUnformatted("Joint weights (Eq. 1)");
+  ImGui::Separator();
+  const WeightPreset preset = state.weight_preset();
+  auto preset_button = [&](const char* label, WeightPreset which) {
+    const bool active = preset == which;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::SmallButton(label)) state.apply_weight_preset(which);
+    if (active) ImGui::PopStyleColor();
+  };
+  preset_button("Hierarchy", WeightPreset::Hierarchy);
+  ImGui::SameLine();
+  preset_button("Equal", WeightPreset::Equal);
+  ImGui::SameLine();
+  preset_button("No fingers/thumbs", WeightPreset::NoFingersAndThumbs);
+  if (preset == WeightPreset::Custom) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("custom");
+  }
+  const ViewerClip* clip = state.clip();
+  ImGui::BeginChild("##weights", ImVec2(0, height), false);
+  if (clip) {
+    const auto& joints = clip->motion.joints;
+    std::vector<int> depth(joints.size(), 0);
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      if (joints[j].parent >= 0) depth[j] = depth[joints[j].parent] + 1;
+    const float slider_x = ImGui::GetContentRegionAvail().x * 0.52f;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      ImGui::PushID(static_cast<int>(j));
+      ImGui::SetCursorPosX(ImGui::GetCursorPosX() + 7.0f * static_cast<float>(std::min(depth[j], 12)));
+      ImGui::AlignTextToFramePadding();
+      ImGui::TextUnformatted(joints[j].name.c_str());
+      ImGui::SameLine(slider_x);
+      float weight = j < state.request().joint_weights.size()
+                         ? static_cast<float>(state.request().joint_weights[j])
+                         : 0.0f;
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::SliderFloat("##w", &weight, 0.0f, 1.0f, "%.2f"))
+        state.set_joint_weight(static_cast<int>(j), weight);
+      ImGui::PopID();
+    }
+  }
+  ImGui::EndChild();
+}
+
+// --- method and settings ---------------------------------------------------------------------------
+
+void draw_method(ViewerState& state) {
+  ImGui::TextUnformatted("Method and settings");
+  ImGui::Separator();
+  const auto& methods = state.methods();
+  const std::string current = state.request().method;
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##method", current.c_str())) {
+    for (const auto& m : methods)
+      if (ImGui::Selectable(m.c_str(), m == current)) state.set_method(m);
+    ImGui::EndCombo();
+  }
+  int keys = state.request().keys;
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::InputInt("key count (0 = ISODATA's)", &keys, 1, 10)) state.set_key_count(keys);
+  bool wrap = state.request().wrap_angles;
+  if (ImGui::Checkbox("wrap angle differences", &wrap)) state.set_wrap_angles(wrap);
+  bool pose = state.request().pose_space_clusters;
+  if (ImGui::Checkbox("clusters in pose space", &pose)) state.set_pose_space_clusters(pose);
+
+  const ExtractionView& x = state.extraction();
+  ImGui::Spacing();
+  if (!x.error.empty()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", x.error.c_str());
+    return;
+  }
+  if (ImGui::BeginTable("##results", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    auto row = [](const char* name, const char* fmt, double value) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(name);
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text(fmt, value);
+    };
+    const int frames = state.clip() ? state.clip()->frame_count() : 0;
+    row("key-frames", "%.0f", static_cast<double>(x.keys.size()));
+    row("compression", "%.1f %%", frames > 0 ? 100.0 * static_cast<double>(x.keys.size()) / frames : 0.0);
+    row("E (Eq. 7, rotations)", "%.4f", x.eq7);
+    row("position error mean", "%.2f cm", x.position_mean_cm);
+    row("position error max", "%.2f cm", x.position_max_cm);
+    row("clusters", "%.0f", static_cast<double>(x.clusters.size()));
+    row("time", "%.2f ms", x.time_ms);
+    ImGui::EndTable();
+  }
+}
+
+// --- threshold curve --------------------------------------------------------------------------------
+
+void draw_threshold(const ViewerState& state, UiState& ui, float height) {
+  ImGui::TextUnformatted("Threshold curve (Eq. 2)");
+  const ExtractionView& x = state.extraction();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x;
+  const ImVec2 p1(p0.x + w, p0.y + height);
+  dl->AddRectFilled(p0, p1, kTrack, 3.0f);
+  ImGui::Dummy(ImVec2(w, height));
+  const auto& curve = x.dispersion_curve;
+  if (curve.size() < 2) {
+    dl->AddText(ImVec2(p0.x + 8, p0.y + 8), kLabel, "no threshold for this method");
+    return;
+  }
+  // One value per pixel column (the minimum in the column, so the minimum stays visible), on a
+  // log scale: the curve spans decades near its ends.
+  const int columns = std::max(static_cast<int>(w), 2);
+  if (ui.cache_curve_extraction != state.extraction_count() || ui.cache_curve_width != w) {
+    ui.curve_columns.assign(columns, 0.0f);
+    const double n = static_cast<double>(curve.size());
+    for (int c = 0; c < columns; ++c) {
+      const auto a = static_cast<std::size_t>(c * n / columns);
+      const auto b = std::max(a + 1, static_cast<std::size_t>((c + 1) * n / columns));
+      double lo = std::numeric_limits<double>::max();
+      for (std::size_t i = a; i < std::min(b, curve.size()); ++i)
+        if (std::isfinite(curve[i])) lo = std::min(lo, curve[i]);
+      ui.curve_columns[c] = static_cast<float>(std::log10(std::max(lo, 1e-12)));
+    }
+    ui.cache_curve_extraction = state.extraction_count();
+    ui.cache_curve_width = w;
+  }
+  const auto [mn, mx] = std::minmax_element(ui.curve_columns.begin(), ui.curve_columns.end());
+  const float lo = *mn, hi = std::max(*mx, *mn + 1e-6f);
+  const float top = p0.y + 18, bottom = p1.y - 6;
+  auto y_of = [&](float v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+  for (int c = 1; c < columns; ++c)
+    dl->AddLine(ImVec2(p0.x + static_cast<float>(c - 1), y_of(ui.curve_columns[c - 1])),
+                ImVec2(p0.x + static_cast<float>(c), y_of(ui.curve_columns[c])), kAccent, 1.5f);
+  if (x.threshold_T >= 1) {
+    // curve[T - 1] is the value at T (T is 1-based).
+    const std::size_t ti = std::min<std::size_t>(static_cast<std::size_t>(x.threshold_T - 1), curve.size() - 1);
+    const float tx = p0.x + (static_cast<float>(ti) + 0.5f) * w / static_cast<float>(curve.size());
+    dl->AddLine(ImVec2(tx, top - 4), ImVec2(tx, bottom), kErrorCurve, 1.0f);
+    const float ty = y_of(static_cast<float>(std::log10(std::max(curve[ti], 1e-12))));
+    dl->AddCircleFilled(ImVec2(tx, ty), 4.0f, kErrorCurve);
+    char label[96];
+    std::snprintf(label, sizeof label, "min at T = %d   D_T = %.3f", x.threshold_T, x.threshold_D_T);
+    dl->AddText(ImVec2(p0.x + 6, p0.y + 3), kLabel, label);
+  }
+}
+
+// --- clusters --------------------------------------------------------------------------------------
+
+void draw_clusters(ViewerState& state, float height) {
+  const ExtractionView& x = state.extraction();
+  ImGui::Text("Clusters (%d)", static_cast<int>(x.clusters.size()));
+  constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
+                                    ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("##clusters", 6, flags, ImVec2(0, height))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("#");
+  ImGui::TableSetupColumn("first");
+  ImGui::TableSetupColumn("last");
+  ImGui::TableSetupColumn("size");
+  ImGui::TableSetupColumn("key");
+  ImGui::TableSetupColumn("dispersion");
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(x.clusters.size()));
+  while (clipper.Step()) {
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+      const ClusterRow& c = x.clusters[i];
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::PushID(i);
+      const ImVec2 chip = ImGui::GetCursorScreenPos();
+      ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(chip.x, chip.y + 2),
+                                                ImVec2(chip.x + 8, chip.y + 12),
+                                                to_u32(cluster_colour(i)));
+      char label[16];
+      std::snprintf(label, sizeof label, "   %d", i);
+      if (ImGui::Selectable(label, state.selected_cluster() == i,
+                            ImGuiSelectableFlags_SpanAllColumns)) {
+        state.select_cluster(state.selected_cluster() == i ? -1 : i);
+        if (state.selected_cluster() == i && c.key_frame >= 0) state.playback().seek(c.key_frame);
+      }
+      ImGui::PopID();
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("%d", c.first);
+      ImGui::TableSetColumnIndex(2);
+      ImGui::Text("%d", c.last);
+      ImGui::TableSetColumnIndex(3);
+      ImGui::Text("%d", c.size);
+      ImGui::TableSetColumnIndex(4);
+      ImGui::Text("%d", c.key_frame);
+      ImGui::TableSetColumnIndex(5);
+      ImGui::Text("%.3f", c.dispersion);
+    }
+  }
+  ImGui::EndTable();
+}
+
+// --- reconstruction ---------------------------------------------------------------------------------
+
+void draw_reconstruction(ViewerState& state, UiState& ui) {
+  ImGui::TextUnformatted("Reconstruction");
+  ImGui::Separator();
+  int view = static_cast<int>(ui.scene.reconstruction_view);
+  ImGui::RadioButton("off", &view, static_cast<int>(ReconstructionView::Off));
+  ImGui::SameLine();
+  ImGui::RadioButton("side by side", &view, static_cast<int>(ReconstructionView::SideBySide));
+  ImGui::SameLine();
+  ImGui::RadioButton("overlaid", &view, static_cast<int>(ReconstructionView::Overlay));
+  ui.scene.reconstruction_view = static_cast<ReconstructionView>(view);
+  int interp = state.request().interpolation == Interpolation::Slerp ? 1 : 0;
+  bool changed = ImGui::RadioButton("linear", &interp, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("slerp", &interp, 1);
+  if (changed) state.set_interpolation(interp == 1 ? Interpolation::Slerp : Interpolation::Linear);
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("red at (cm)", &ui.scene.error_full_scale_cm, 1.0f, 50.0f, "%.0f");
+  // The colour ramp of the bones.
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x;
+  for (int i = 0; i < 32; ++i) {
+    const float a = w * static_cast<float>(i) / 32.0f, b = w * static_cast<float>(i + 1) / 32.0f;
+    dl->AddRectFilled(ImVec2(p.x + a, p.y), ImVec2(p.x + b, p.y + 8),
+                      to_u32(error_colour(ui.scene.error_full_scale_cm * static_cast<float>(i) / 31.0f, ui.scene.error_full_scale_cm)));
+  }
+  ImGui::Dummy(ImVec2(w, 10));
+  const auto& errors = state.extraction().frame_error_cm;
+  const int f = state.frame();
+  if (f >= 0 && f < static_cast<int>(errors.size()))
+    ImGui::Text("this frame: %.2f cm mean joint error", errors[f]);
+}
+
+// --- timeline ----------------------------------------------------------------------------------------
+
+void rebuild_timeline_cache(const ViewerState& state, UiState& ui, float width) {
+  const ExtractionView& x = state.extraction();
+  const int frames = state.clip() ? state.clip()->frame_count() : 0;
+  const int columns = std::max(static_cast<int>(width), 1);
+  ui.error_columns.assign(columns, 0.0f);
+  ui.cluster_columns.assign(columns, -1);
+  for (int c = 0; c < columns && frames > 0; ++c) {
+    const int a = static_cast<int>(static_cast<long long>(c) * frames / columns);
+    const int b = std::max(a + 1, static_cast<int>(static_cast<long long>(c + 1) * frames / columns));
+    float worst = 0.0f;
+    for (int f = a; f < b && f < static_cast<int>(x.frame_error_cm.size()); ++f)
+      worst = std::max(worst, static_cast<float>(x.frame_error_cm[f]));
+    ui.error_columns[c] = worst;  // max over the column: an error spike never disappears
+    const int mid = std::min((a + b) / 2, frames - 1);
+    if (mid < static_cast<int>(x.cluster_of_frame.size())) ui.cluster_columns[c] = x.cluster_of_frame[mid];
+  }
+  ui.cache_extraction = state.extraction_count();
+  ui.cache_clip = state.clip();
+  ui.cache_width = width;
+}
+
+void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
+  begin_panel("Timeline", r);
+  const ViewerClip* clip = state.clip();
+  const int frames = clip ? clip->frame_count() : 0;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const float label_w = 64.0f;
+  const float x0 = origin.x + label_w, width = std::max(avail.x - label_w, 1.0f);
+  // Rows, top to bottom: axis, error curve, key markers, added/removed, cluster strip.
+  const float axis_h = 16, curve_h = std::max(avail.y - 16 - 18 - 10 - 16 - 4, 20.0f), key_h = 18,
+              diff_h = 10, strip_h = 16;
+  const float y_axis = origin.y, y_curve = y_axis + axis_h, y_keys = y_curve + curve_h,
+              y_diff = y_keys + key_h, y_strip = y_diff + diff_h, y_end = y_strip + strip_h;
+
+  dl->AddText(ImVec2(origin.x, y_curve + 2), kLabel, "error cm");
+  dl->AddText(ImVec2(origin.x, y_keys + 2), kLabel, "keys");
+  dl->AddText(ImVec2(origin.x, y_strip + 1), kLabel, "clusters");
+  dl->AddRectFilled(ImVec2(x0, y_curve), ImVec2(x0 + width, y_end), kTrack);
+
+  ImGui::SetCursorScreenPos(ImVec2(x0, y_axis));
+  ImGui::InvisibleButton("##timeline", ImVec2(width, y_end - y_axis));
+  const bool active = ImGui::IsItemActive();
+  const bool clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
+  if (frames == 0) {
+    ImGui::End();
+    return;
+  }
+  if (ui.cache_extraction != state.extraction_count() || ui.cache_clip != clip || ui.cache_width != width)
+    rebuild_timeline_cache(state, ui, width);
+
+  // Axis ticks at a step that keeps labels ~80 px apart.
+  const int raw_step = std::max(1, static_cast<int>(80.0f * static_cast<float>(frames) / width));
+  int step = 1;
+  for (int s : {1, 2, 5, 10, 20, 50, 100, 120, 200, 250, 500, 1000, 2000, 5000, 10000, 50000})
+    if (s >= raw_step) { step = s; break; } else step = s;
+  for (int f = 0; f < frames; f += step) {
+    const float x = x_of_frame(f, x0, width, frames);
+    dl->AddLine(ImVec2(x, y_axis + 10), ImVec2(x, y_curve), kGridLine);
+    dl->AddLine(ImVec2(x, y_curve), ImVec2(x, y_keys), IM_COL32(50, 53, 60, 255));
+    char t[16];
+    std::snprintf(t, sizeof t, "%d", f);
+    dl->AddText(ImVec2(x + 2, y_axis - 2), kLabel, t);
+  }
+
+  // Error curve (max per column), scaled to the clip's worst frame.
+  const ExtractionView& x = state.extraction();
+  const float peak = std::max(*std::max_element(ui.error_columns.begin(), ui.error_columns.end()), 1e-3f);
+  const int columns = static_cast<int>(ui.error_columns.size());
+  for (int c = 1; c < columns; ++c) {
+    const float ya = y_keys - 2 - ui.error_columns[c - 1] / peak * (curve_h - 6);
+    const float yb = y_keys - 2 - ui.error_columns[c] / peak * (curve_h - 6);
+    dl->AddLine(ImVec2(x0 + static_cast<float>(c - 1), ya), ImVec2(x0 + static_cast<float>(c), yb), kErrorCurve, 1.0f);
+  }
+  char peak_label[32];
+  std::snprintf(peak_label, sizeof peak_label, "%.1f", peak);
+  dl->AddText(ImVec2(origin.x, y_curve + 16), kLabel, peak_label);
+
+  // Cluster strip (dimmed outside the selected cluster).
+  const int selected = state.selected_cluster();
+  for (int c = 0; c < columns; ++c) {
+    const int k = ui.cluster_columns[c];
+    if (k < 0) continue;
+    const float alpha = selected < 0 || selected == k ? 1.0f : 0.25f;
+    dl->AddRectFilled(ImVec2(x0 + static_cast<float>(c), y_strip + 2), ImVec2(x0 + static_cast<float>(c + 1), y_end - 2), to_u32(cluster_colour(k), alpha));
+  }
+  if (selected >= 0 && selected < static_cast<int>(x.clusters.size())) {
+    const ClusterRow& s = x.clusters[selected];
+    const float a = x_of_frame(s.first, x0, width, frames) - 1, b = x_of_frame(s.last, x0, width, frames) + 1;
+    dl->AddRectFilled(ImVec2(a, y_curve), ImVec2(b, y_end), IM_COL32(255, 255, 255, 28));
+    dl->AddRect(ImVec2(a, y_curve), ImVec2(b, y_end), IM_COL32(255, 255, 255, 160));
+  }
+
+  // Key markers coloured by their cluster; added keys ringed green, removed keys as red ghosts.
+  auto key_cluster = [&](int key) {
+    return key < static_cast<int>(x.cluster_of_frame.size()) ? x.cluster_of_frame[key] : -1;
+  };
+  for (int key : state.removed_keys()) {
+    const float kx = x_of_frame(key, x0, width, frames);
+    dl->AddLine(ImVec2(kx - 3, y_diff + 1), ImVec2(kx + 3, y_diff + diff_h - 1), kRemoved, 1.5f);
+    dl->AddLine(ImVec2(kx + 3, y_diff + 1), ImVec2(kx - 3, y_diff + diff_h - 1), kRemoved, 1.5f);
+  }
+  for (int key : x.keys) {
+    const float kx = x_of_frame(key, x0, width, frames);
+    const ImVec2 a(kx, y_keys + 2), b(kx - 4, y_keys + key_h - 3), c(kx + 4, y_keys + key_h - 3);
+    dl->AddTriangleFilled(a, b, c, to_u32(cluster_colour(key_cluster(key))));
+  }
+  for (int key : state.added_keys()) {
+    const float kx = x_of_frame(key, x0, width, frames);
+    dl->AddCircleFilled(ImVec2(kx, y_diff + diff_h * 0.5f), 3.0f, kAdded);
+  }
+
+  // Cursor.
+  const float cx = x_of_frame(state.frame(), x0, width, frames);
+  dl->AddLine(ImVec2(cx, y_axis), ImVec2(cx, y_end), kCursor, 1.5f);
+  dl->AddTriangleFilled(ImVec2(cx - 5, y_axis), ImVec2(cx + 5, y_axis), ImVec2(cx, y_axis + 7), kCursor);
+
+  // Input: a click on a key marker jumps to it (and holds there until release); any other click
+  // or drag scrubs.
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  if (clicked) {
+    ui.timeline_key_grab = false;
+    if (mouse.y >= y_keys && mouse.y < y_diff) {
+      int best = -1;
+      float best_d = 6.0f;
+      for (std::size_t i = 0; i < x.keys.size(); ++i) {
+        const float d = std::fabs(x_of_frame(x.keys[i], x0, width, frames) - mouse.x);
+        if (d <= best_d) {
+          best_d = d;
+          best = static_cast<int>(i);
+        }
+      }
+      if (best >= 0) {
+        state.jump_to_key(best);
+        ui.timeline_key_grab = true;
+      }
+    }
+  }
+  if (active && !ui.timeline_key_grab) state.playback().seek(frame_at(mouse.x, x0, width, frames));
+  if (!active) ui.timeline_key_grab = false;
+  if (ImGui::IsItemHovered()) {
+    const int hover = frame_at(mouse.x, x0, width, frames);
+    ImGui::SetTooltip("frame %d  (%.3f s)%s", hover, hover * clip->motion.frame_time,
+                      hover < static_cast<int>(x.frame_error_cm.size())
+                          ? (std::string("  error ") + std::to_string(x.frame_error_cm[hover]).substr(0, 5) + " cm").c_str()
+                          : "");
+  }
+  ImGui::End();
+}
+
+// --- status bar ----------------------------------------------------------------------------------------
+
+void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
+  begin_panel("##status", r);
+  const ViewerClip* clip = state.clip();
+  if (clip) {
+    ImGui::Text("%s   %d frames   %.0f fps   %d joints", clip->name.c_str(), clip->frame_count(),
+                1.0 / clip->motion.frame_time, static_cast<int>(clip->motion.joints.size()));
+  } else {
+    ImGui::TextDisabled("no clip: type a path above or drop a .bvh file on the window");
+  }
+  if (clip && !clip->warnings.empty()) {
+    ImGui::SameLine(0, 16);
+    ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "%d warning%s", static_cast<int>(clip->warnings.size()),
+                       clip->warnings.size() == 1 ? "" : "s");
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      for (const auto& w : clip->warnings) ImGui::TextUnformatted(w.c_str());
+      ImGui::EndTooltip();
+    }
+  }
+  if (!state.load_error().empty()) {
+    ImGui::SameLine(0, 16);
+    ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.42f, 1), "%s", state.load_error().c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("dismiss")) state.dismiss_load_error();
+  } else if (!ui.message.empty()) {
+    ImGui::SameLine(0, 16);
+    ImGui::TextColored(ui.message_is_error ? ImVec4(1, 0.42f, 0.42f, 1) : ImVec4(0.55f, 0.85f, 0.6f, 1), "%s",
+                       ui.message.c_str());
+  }
+  ImGui::End();
+}
+
+void handle_keys(ViewerState& state) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  Playback& p = state.playback();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) p.toggle_playing();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) p.step(-1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) p.step(1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home), false)) p.first();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_End), false)) p.last();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp))) state.jump_to_adjacent_key(-1);
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown))) state.jump_to_adjacent_key(1);
+}
+
+void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRect& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+  ImGui::SetNextWindowSize(ImVec2(r.width, r.height));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##viewport", nullptr,
+               kPanelFlags | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoTitleBar |
+                   ImGuiWindowFlags_NoScrollbar);
+  ImGui::PopStyleVar();
+  ImGui::InvisibleButton("##scene", ImVec2(r.width, r.height),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemActive()) {
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) ui.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) {
+      ui.camera.pan(io.MouseDelta.x, io.MouseDelta.y, r.height);
+      ui.follow_root = false;
+    }
+  }
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) ui.camera.zoom(io.MouseWheel);
+  // Overlay controls in the viewport's corner.
+  ImGui::SetCursorPos(ImVec2(8, 8));
+  ImGui::Checkbox("follow root", &ui.follow_root);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("frame skeleton")) ui.camera_framed = false;
+  if (const ViewerClip* clip = state.clip()) {
+    ImGui::SetCursorPos(ImVec2(8, r.height - 24));
+    ImGui::TextDisabled("%s%s", clip->name.c_str(),
+                        ui.scene.reconstruction_view == ReconstructionView::SideBySide
+                            ? "   left: original   right: reconstruction"
+                            : (ui.scene.reconstruction_view == ReconstructionView::Overlay ? "   overlaid: reconstruction in colour" : ""));
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
+Layout compute_layout(float display_width, float display_height) {
+  Layout l;
+  const float w = std::max(display_width, 320.0f), h = std::max(display_height, 240.0f);
+  const float toolbar_h = 34, status_h = 26, timeline_h = std::clamp(h * 0.24f, 120.0f, 220.0f);
+  const float left_w = std::clamp(w * 0.22f, 220.0f, 340.0f), right_w = std::clamp(w * 0.26f, 260.0f, 400.0f);
+  const float middle_h = h - toolbar_h - status_h - timeline_h;
+  l.toolbar = {0, 0, w, toolbar_h};
+  l.left = {0, toolbar_h, left_w, middle_h};
+  l.right = {w - right_w, toolbar_h, right_w, middle_h};
+  l.viewport = {left_w, toolbar_h, w - left_w - right_w, middle_h};
+  l.timeline = {0, toolbar_h + middle_h, w, timeline_h};
+  l.status = {0, h - status_h, w, status_h};
+  return l;
+}
+
+void apply_theme() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 0.0f;
+  s.FrameRounding = 3.0f;
+  s.GrabRounding = 3.0f;
+  s.WindowBorderSize = 1.0f;
+  s.FramePadding = ImVec2(6, 3);
+  s.ItemSpacing = ImVec2(6, 4);
+  s.WindowPadding = ImVec2(8, 6);
+  ImVec4* c = s.Colors;
+  c[ImGuiCol_WindowBg] = ImVec4(0.105f, 0.11f, 0.125f, 1.0f);
+  c[ImGuiCol_ChildBg] = ImVec4(0.09f, 0.095f, 0.11f, 1.0f);
+  c[ImGuiCol_TitleBg] = ImVec4(0.14f, 0.15f, 0.17f, 1.0f);
+  c[ImGuiCol_TitleBgActive] = ImVec4(0.16f, 0.18f, 0.21f, 1.0f);
+  c[ImGuiCol_Border] = ImVec4(0.04f, 0.04f, 0.05f, 1.0f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.17f, 0.18f, 0.21f, 1.0f);
+  c[ImGuiCol_FrameBgHovered] = ImVec4(0.22f, 0.24f, 0.28f, 1.0f);
+  c[ImGuiCol_Header] = ImVec4(0.26f, 0.59f, 0.98f, 0.35f);
+  c[ImGuiCol_TableRowBgAlt] = ImVec4(1, 1, 1, 0.03f);
+}
+
+void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewport) {
+  (void)viewport;
+  const ViewerClip* clip = state.clip();
+  if (!clip || clip->frame_count() == 0 || clip->positions.cols() < 3) return;
+  if (!ui.camera_framed) {
+    // Frame the first frame's skeleton (the whole clip's box would be a walk's length).
+    const int f = state.frame();
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f hi = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
+    for (Eigen::Index c = 0; c + 2 < clip->positions.cols(); c += 3) {
+      const Eigen::Vector3f q =
+          Eigen::Vector3d(clip->positions(f, c), clip->positions(f, c + 1), clip->positions(f, c + 2)).cast<float>();
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    if (ui.scene.reconstruction_view == ReconstructionView::SideBySide) {
+      const float s = side_by_side_spacing(*clip);
+      lo.x() -= 0.5f * s;
+      hi.x() += 0.5f * s;
+    }
+    ui.camera.frame(lo, hi);
+    ui.camera_framed = true;
+  }
+  if (ui.follow_root) {
+    const int f = state.frame();
+    // Follow the root across the floor; keep the height so the ground does not bob.
+    ui.camera.target.x() = static_cast<float>(clip->positions(f, 0));
+    ui.camera.target.z() = static_cast<float>(clip->positions(f, 2));
+  }
+}
+
+PixelRect draw_ui(ViewerState& state, UiState& ui) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const Layout layout = compute_layout(io.DisplaySize.x, io.DisplaySize.y);
+  handle_keys(state);
+  draw_toolbar(state, ui, layout.toolbar);
+
+  begin_panel("Joint weights and method", layout.left);
+  const float method_h = 250.0f;
+  draw_weights(state, std::max(ImGui::GetContentRegionAvail().y - method_h, 60.0f));
+  ImGui::Spacing();
+  draw_method(state);
+  ImGui::End();
+
+  begin_panel("Analysis", layout.right);
+  draw_threshold(state, ui, 110.0f);
+  ImGui::Spacing();
+  draw_clusters(state, std::max(ImGui::GetContentRegionAvail().y - 150.0f, 60.0f));
+  ImGui::Spacing();
+  draw_reconstruction(state, ui);
+  ImGui::End();
+
+  draw_timeline(state, ui, layout.timeline);
+  draw_status(state, ui, layout.status);
+  handle_viewport_input(state, ui, layout.viewport);
+  update_camera(state, ui, layout.viewport);
+  return layout.viewport;
+}
+
+}  // namespace keyscope::viewer

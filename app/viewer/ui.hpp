@@ -1,0 +1,66 @@
+#pragma once
+// Every panel of the viewer as Dear ImGui code. It draws into whatever ImGui context and GL
+// context are current, so the window (GLFW) and `keyscope render --view full` (OSMesa) run the
+// very same code. The 3D viewport is a hole in the layout: draw_ui returns its rectangle and
+// the host draws the Scene there before ImGui's draw data.
+
+#include <string>
+#include <vector>
+
+#include "camera.hpp"
+#include "scene.hpp"
+#include "viewer_state.hpp"
+
+namespace keyscope::viewer {
+
+// Rectangle in pixels, origin top-left (ImGui's convention).
+struct PixelRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+
+// The fixed layout of the main window for a display size: a toolbar, the weights/method column
+// on the left, the analysis column on the right, the timeline at the bottom, the viewport in the
+// middle. Fixed (not user-dockable) so that a state always looks the same, on screen and in tests.
+struct Layout {
+  PixelRect toolbar, left, right, timeline, viewport, status;
+};
+Layout compute_layout(float display_width, float display_height);
+
+// View state that is not the model's: what the user arranged, plus requests for the host.
+struct UiState {
+  std::string path_field;
+  std::string export_path = "keyframes.json";
+  std::string screenshot_path = "keyscope-screenshot.png";
+  SceneOptions scene;
+  OrbitCamera camera;
+  bool follow_root = true;
+  bool camera_framed = false;  // set once the camera has been framed on the clip
+  std::string message;         // last result of an action (export, screenshot)
+  bool message_is_error = false;
+
+  // Requests for the host, set by a frame of draw_ui and cleared by the host.
+  bool want_screenshot = false;
+  bool want_export = false;
+  bool timeline_key_grab = false;  // the press started on a key marker
+
+  // Caches of what does not change per frame (rebuilt when the extraction or the width changes).
+  int cache_extraction = -1;
+  const void* cache_clip = nullptr;
+  float cache_width = -1.0f;
+  std::vector<float> error_columns;    // timeline error curve, one value per pixel column
+  std::vector<int> cluster_columns;    // cluster strip, one cluster per pixel column
+  std::vector<float> curve_columns;    // threshold panel: dispersion curve, one per column
+  float cache_curve_width = -1.0f;
+  int cache_curve_extraction = -1;
+};
+
+// Applies the dark theme shared by every panel.
+void apply_theme();
+
+// Draws every panel for this frame and handles their input; returns the viewport rectangle.
+PixelRect draw_ui(ViewerState& state, UiState& ui);
+
+// Keeps the camera on the clip: frames it on a new clip, follows the root while asked to.
+void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewport);
+
+}  // namespace keyscope::viewer
