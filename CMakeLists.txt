@@ -27,6 +27,10 @@ if(KEYSCOPE_SANITIZE OR KEYSCOPE_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(KEYSCOPE_FUZZ)
+  # Coverage feedback for libFuzzer in every library the fuzz targets link (tests/fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(FastFloat REQUIRED)

@@ -27,3 +27,8 @@ endforeach()
 if(KEYSCOPE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# libFuzzer targets: only with clang and -DKEYSCOPE_FUZZ=ON (scripts/fuzz.sh).
+if(KEYSCOPE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,4 @@
+# The malformed-input corpus (valid/, invalid/, manifest.json; see make_corpus.py), the stated
+# limits, and writes that never leave half a file.
+keyscope_add_test(test_corpus SOURCES test_corpus.cpp
+  LIBS keyscope_motion nlohmann_json::nlohmann_json)

@@ -1,0 +1,73 @@
+// libFuzzer target: the BVH reader on raw bytes. Beyond "no crash, no sanitizer report, no
+// hang", every result must be self-consistent: a clip or an error (never both, never neither),
+// errors placed on a real line, clips whose matrix, joints and columns agree.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "keyscope/motion/bvh_reader.hpp"
+
+namespace {
+
+void require(bool condition, const char* what) {
+  if (!condition) {
+    std::fprintf(stderr, "fuzz_bvh_read: violated: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace keyscope::motion;
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const BvhReadResult result = read_bvh(text, "fuzz.bvh");
+  require(result.clip.has_value() != result.error.has_value(), "exactly one of clip and error");
+  for (const auto& warning : result.warnings) {
+    require(warning.line >= 1, "warning has a line");
+    (void)warning.to_string();
+  }
+  if (result.error) {
+    const auto& error = *result.error;
+    // Only a limit on the whole input has no place in the text (line 0).
+    if (error.code != BvhErrorCode::InputTooLarge) {
+      require(error.line >= 1 && error.column >= 1, "error has a line and a column");
+    }
+    require(!error.message.empty(), "error has a message");
+    require(error.file == "fuzz.bvh", "error names the source");
+    (void)error.to_string();
+    return 0;
+  }
+  const Clip& clip = *result.clip;
+  require(clip.frame_count >= 0 && clip.channel_count >= 0, "non-negative sizes");
+  require(clip.values.size() ==
+              static_cast<std::size_t>(clip.frame_count) * static_cast<std::size_t>(clip.channel_count),
+          "values hold frames x channels");
+  require(std::isfinite(clip.frame_time) && clip.frame_time > 0, "frame time positive, finite");
+  for (double value : clip.values) require(std::isfinite(value), "values finite");
+  int column = 0;
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) {
+    const Joint& joint = clip.joints[j];
+    require(joint.parent < static_cast<int>(j), "parent before child");
+    require(joint.parent == -1 || !clip.joints[joint.parent].is_end_site, "end sites are leaves");
+    require(joint.channels.size() <= 6, "at most six channels");
+    require(!joint.is_end_site || joint.channels.empty(), "end sites have no channels");
+    require(joint.offset.allFinite(), "offsets finite");
+    if (!joint.channels.empty()) {
+      require(joint.first_column == column, "columns in file order");
+    }
+    column += static_cast<int>(joint.channels.size());
+  }
+  require(column == clip.channel_count, "channel count is the sum over joints");
+  for (int c = 0; c < clip.channel_count; ++c) {
+    require(clip.joint_of_column(c) >= 0, "every column has a joint");
+    (void)clip.column_label(c);
+  }
+  const auto motion = to_motion_data(clip);
+  require(motion.frame_count() == clip.frame_count, "motion data frames");
+  require(motion.channel_count() == clip.channel_count, "motion data channels");
+  return 0;
+}
