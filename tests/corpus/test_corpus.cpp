@@ -46,6 +46,33 @@ void expect_same_clip(const Clip& a, const Clip& b) {
   EXPECT_EQ(a.values, b.values);
 }
 
+// CRLF and lone CR turned into LF (the line count stays: each is one line end).
+std::string to_lf(const std::string& bytes) {
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    if (bytes[i] == '\r') {
+      out += '\n';
+      if (i + 1 < bytes.size() && bytes[i + 1] == '\n') ++i;
+    } else {
+      out += bytes[i];
+    }
+  }
+  return out;
+}
+
+std::string replace_all(const std::string& text, std::string_view from, std::string_view to) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, from.size(), from) == 0) {
+      out += to;
+      i += from.size();
+    } else {
+      out += text[i++];
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> warning_names(const BvhReadResult& result) {
   std::vector<std::string> names;
   for (const auto& warning : result.warnings) {
@@ -131,27 +158,16 @@ TEST_P(ValidFile, EveryPrefixReadsOrFailsCleanly) {
   }
 }
 
-// The same file with CRLF, CR-only line ends, and tabs for the spaces between words, reads the
-// same. (Files whose names hold spaces keep them: a tab there would change the name.)
+// The file as it is, with LF, CRLF and CR-only line ends, and with tabs for the spaces between
+// words, reads the same. (Files whose names hold spaces keep them: a tab would change the name.)
 TEST_P(ValidFile, LineEndingsAndTabsDoNotMatter) {
-  const std::string bytes = read_bytes(corpus_dir() / "valid" / GetParam());
-  if (bytes.find('\r') != std::string::npos) GTEST_SKIP() << "already not LF-only";
+  const std::string original = read_bytes(corpus_dir() / "valid" / GetParam());
+  const std::string bytes = to_lf(original);
   const BvhReadResult lf = motion::read_bvh(bytes, "lf");
-  ASSERT_TRUE(lf.ok());
+  ASSERT_TRUE(lf.ok()) << describe(lf);
 
-  auto replace_all = [](std::string text, std::string_view from, std::string_view to) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size();) {
-      if (text.compare(i, from.size(), from) == 0) {
-        out += to;
-        i += from.size();
-      } else {
-        out += text[i++];
-      }
-    }
-    return out;
-  };
   std::vector<std::pair<std::string, std::string>> variants = {
+      {"as is", original},
       {"crlf", replace_all(bytes, "\n", "\r\n")},
       {"cr", replace_all(bytes, "\n", "\r")},
   };
@@ -199,24 +215,16 @@ TEST_P(InvalidFile, GivesItsErrorAtItsLine) {
   }
 }
 
-// The same error at the same line whatever the line endings.
+// The same error at the same line whatever the line endings (LF, CRLF, CR).
 TEST_P(InvalidFile, SameErrorWithCrlfAndCr) {
   const auto& entry = manifest()["invalid"][GetParam()];
-  const std::string bytes = read_bytes(corpus_dir() / "invalid" / GetParam());
-  if (bytes.find('\r') != std::string::npos) GTEST_SKIP() << "not LF-only";
+  const std::string bytes = to_lf(read_bytes(corpus_dir() / "invalid" / GetParam()));
   const auto limits = limits_for(entry);
-  if (entry.contains("limits") && entry["limits"].contains("max_input_bytes")) {
-    GTEST_SKIP() << "size limit: CRLF makes the file larger";
-  }
   const BvhReadResult lf = motion::read_bvh(bytes, "lf", limits);
   ASSERT_TRUE(lf.error.has_value());
+  EXPECT_EQ(motion::error_code_name(lf.error->code), entry["code"].get<std::string>());
   for (const std::string ending : {"\r\n", "\r"}) {
-    std::string text;
-    for (char c : bytes) {
-      if (c == '\n') text += ending;
-      else text += c;
-    }
-    const BvhReadResult other = motion::read_bvh(text, "other", limits);
+    const BvhReadResult other = motion::read_bvh(replace_all(bytes, "\n", ending), "other", limits);
     ASSERT_TRUE(other.error.has_value()) << (ending == "\r" ? "CR" : "CRLF");
     EXPECT_EQ(other.error->code, lf.error->code) << other.error->to_string();
     EXPECT_EQ(other.error->line, lf.error->line) << other.error->to_string();

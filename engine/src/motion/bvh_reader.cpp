@@ -439,6 +439,7 @@ class Reader {
       fail(BvhErrorCode::InvalidFrameCount, value_line_, value_column_,
            "expected a frame count from 0 to " + std::to_string(limits_.max_frames) + ", found " + found(frames_text));
     const int frames_line = value_line_;
+    const int frames_column = value_column_;
 
     const Token frame_word = next_token();
     if (!equals_ignoring_case(frame_word.text, "Frame"))
@@ -452,7 +453,7 @@ class Reader {
 
     const std::int64_t channels = clip().channel_count;
     if (header_frames * channels > limits_.max_motion_values)
-      fail(BvhErrorCode::MotionTooLarge, frames_line, 0,
+      fail(BvhErrorCode::MotionTooLarge, frames_line, frames_column,
            "Frames: " + std::to_string(header_frames) + " x " + std::to_string(channels) +
                " channels is more values than the limit of " + std::to_string(limits_.max_motion_values));
 
