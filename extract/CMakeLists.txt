@@ -2,6 +2,14 @@
 # no GL, no files, no UI. Nothing else may be linked here.
 add_library(keyscope_extract
   src/motion_data.cpp
+  src/settings.cpp
+  src/distance.cpp
+  src/threshold.cpp
+  src/isodata.cpp
+  src/reconstruct.cpp
+  src/error.cpp
+  src/baselines.cpp
+  src/methods.cpp
   src/chord_cost.cpp
   src/optimal.cpp
   src/simplify.cpp

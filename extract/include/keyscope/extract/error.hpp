@@ -1,0 +1,49 @@
+#pragma once
+// Reconstruction error: the paper's Eq. 7 over channels and the world joint position error.
+// Stable API (see reconstruct.hpp).
+
+#include <vector>
+
+#include "keyscope/extract/motion_data.hpp"
+
+namespace keyscope::extract {
+
+struct ChannelError {
+  // Eq. 7: E = log10( sum over frames n and the covered channels c of (Q - Q')^2 / N ), N the
+  // frame count. -infinity when the reconstruction is exact (sum 0); NaN never.
+  double eq7 = 0.0;
+  double sum_squared = 0.0;          // the sum inside the log, in degrees^2 for rotation channels
+  std::vector<double> per_frame;     // per frame n: sum over covered channels of (Q - Q')^2
+  std::vector<int> columns;          // the channels covered, in column order
+};
+
+// Eq. 7 over the rotation channels (MotionData::rotation_columns(): every joint's Euler angle
+// channels in degrees; root translation excluded), which is how Table 1's 2.8-3.8 range comes
+// out (paper-notes.md section 8). The difference is the raw channel difference, as printed.
+ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed);
+
+// Eq. 7 over any chosen columns (sorted, in range).
+ChannelError channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
+                           const std::vector<int>& columns);
+
+struct PositionError {
+  // Euclidean distance between original and reconstructed world position of each point, in the
+  // clip's units (the *_cm fields multiply by units_to_cm).
+  double mean = 0.0;                      // over all frames and points
+  double max = 0.0;                       // over all frames and points
+  std::vector<double> per_frame_mean;     // per frame: mean over points
+  std::vector<double> per_frame_max;      // per frame: max over points
+  std::vector<double> per_joint_mean;     // per point: mean over frames
+  std::vector<double> per_joint_max;      // per point: max over frames
+  double units_to_cm = 1.0;
+  double mean_cm() const { return mean * units_to_cm; }
+  double max_cm() const { return max * units_to_cm; }
+};
+
+// World joint position error from position matrices (frames x 3*points, x y z of each point in
+// turn), as forward kinematics gives them; extract/ does no kinematics itself. Throws
+// std::invalid_argument when the shapes differ or the column count is not a multiple of 3.
+PositionError position_error(const ChannelMatrix& original_positions,
+                             const ChannelMatrix& reconstructed_positions, double units_to_cm = 1.0);
+
+}  // namespace keyscope::extract

@@ -1,0 +1,38 @@
+#pragma once
+// Reconstruction of a whole clip from a key set: what every key-frame method is judged by.
+// Stable API: the "methods" work (optimal DP, minimax, curve simplification, k-means) builds on
+// these functions; extend, do not change.
+
+#include <string_view>
+
+#include "keyscope/extract/motion_data.hpp"
+
+namespace keyscope::extract {
+
+enum class Interpolation {
+  // Each channel interpolated linearly between the two keys around a frame: the paper's
+  // reconstruction ("a sequence of the motion is reconstructed in linear interpolation").
+  Linear,
+  // Per joint with three rotation channels: quaternion slerp between the keys' rotations (built
+  // in the joint's own rotation order), converted back to Euler angles in that order and chosen
+  // among the equivalent triples as the one nearest the linear reconstruction, so the channels
+  // stay comparable with the original. Position channels (root translation) stay linear.
+  // Joints with fewer than three rotation channels fall back to linear.
+  Slerp,
+};
+
+std::string_view to_string(Interpolation interpolation);
+// "linear" or "slerp"; returns false for anything else.
+bool parse_interpolation(std::string_view text, Interpolation& out);
+
+// Checks that keys are sorted, unique, inside [0, frame_count) and non-empty when frame_count > 0.
+// Throws std::invalid_argument with what is wrong.
+void check_key_set(const KeySet& keys, int frame_count);
+
+// The full-rate reconstruction from the key frames: a frames x channels matrix. Rows at the keys
+// are copied from the original exactly. Frames before the first key or after the last one hold
+// that key's values. An empty clip gives an empty matrix.
+ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys,
+                          Interpolation interpolation = Interpolation::Linear);
+
+}  // namespace keyscope::extract

@@ -1,0 +1,101 @@
+#pragma once
+// Every setting of the paper's pipeline (Zhang et al., adaptive threshold + ISODATA) with its
+// default, unit and source. Section numbers "§n" refer to docs/../shared/design/paper-notes.md as
+// copied into docs/paper-readings.md, which also measures each reading against the other.
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace keyscope::extract {
+
+// Eq. 1's per-joint weights w_t.
+enum class WeightScheme {
+  // w_t proportional to the number of joints in t's subtree (t included), normalised to sum 1:
+  // "the parent joint [is] important" (§1) with values taken from the skeleton itself.
+  Hierarchy,
+  Equal,   // w_t = 1/n for the n joints with rotation channels
+  Custom,  // by joint name (Settings::custom_weights), then normalised to sum 1
+};
+
+// How Eq. 1 takes the difference of two Euler angles (§1).
+enum class AngleDifference {
+  Wrapped,  // wrapped to (-180, 180]: a 359-degree step is the 1-degree turn it is (default)
+  Raw,      // the plain difference, as printed
+};
+
+// Eq. 2's class dispersion delta^2, whose printed form lacks a square (§2).
+enum class Dispersion {
+  Variance,       // delta^2 = 1/T * sum (D_i - mean)^2: the class variance (default)
+  Printed,        // delta^2 = 1/T * sqrt(sum (D_i - mean)^2): as printed with the square restored
+};
+
+// Step 3: how the initial classes are cut (§3).
+enum class InitialClasses {
+  CentreScan,    // a frame at distance >= D_T from its class's running mean starts a class (default)
+  AdjacentCut,   // a class ends wherever D_i >= D_T: exactly T + 1 classes as in Picture 1
+};
+
+// What a cluster is (§6).
+enum class ClusterSpace {
+  Runs,   // clusters stay runs of consecutive frames; split = a cut inside the run (default)
+  Pose,   // classic ISODATA: every frame goes to its nearest centre each iteration
+};
+
+// How K and O_N, given for 120 Hz (Eq. 3), follow other frame rates (§4).
+enum class RateScaling {
+  PerSecond,  // K = floor(N * (120 Hz / rate) / 25): the same keys per second as at 120 Hz (default)
+  PerFrame,   // K = floor(N / 25) whatever the rate, as printed
+};
+
+// Whether O_s and O_c follow the classification after each split or merge step (§4).
+enum class ThresholdUpdate {
+  Dynamic,  // re-run Eq. 2 on the distances of adjacent cluster centres, Eq. 4/5 on that pair (default)
+  Static,   // O_s and O_c stay the values from the first step's D_T pair
+};
+
+struct Settings {
+  // Eq. 1
+  WeightScheme weights = WeightScheme::Hierarchy;
+  std::vector<std::pair<std::string, double>> custom_weights;  // joint name -> weight (>= 0)
+  // Custom from the API: one weight per MotionData::joints entry (the viewer's sliders); when
+  // given, names in custom_weights override entries of it. Empty: every joint starts at
+  // unnamed_weight.
+  std::vector<double> joint_weight_values;
+  double unnamed_weight = 1.0;  // Custom: weight of joints the list does not name (before normalising)
+  AngleDifference angle_difference = AngleDifference::Wrapped;
+
+  // Eq. 2 and step 3
+  Dispersion dispersion = Dispersion::Variance;
+  InitialClasses initial_classes = InitialClasses::CentreScan;
+
+  // ISODATA, Eq. 3-6
+  ClusterSpace cluster_space = ClusterSpace::Runs;
+  RateScaling rate_scaling = RateScaling::PerSecond;
+  double reference_rate_hz = 120.0;      // Hz: the rate Eq. 3 is stated for ("120 Hz")
+  double frames_per_cluster = 25.0;      // frames at the reference rate: K = floor(N / 25), Eq. 3
+  double min_cluster_frames = 25.0;      // O_N, frames at the reference rate ("O_N = 25")
+  // L: most merges per iteration. The paper gives no number; 0 means "half the current count",
+  // its own bound ("the classification number after each iteration is at most half the number
+  // of the last classification", under Eq. 6).
+  int max_merges_per_iteration = 0;
+  int max_iterations = 0;                // I; 0 means Eq. 6: I = floor(N / (2K))
+  ThresholdUpdate threshold_update = ThresholdUpdate::Dynamic;
+  // After the last iteration, merge (split) until the count lies in [K/2, 2K], the band the
+  // split/merge rules aim at (§5); the paper's loop can end outside it after I iterations.
+  bool enforce_count_band = true;
+
+  // Validation: one line per problem, empty when the settings can be used.
+  std::vector<std::string> validate() const;
+};
+
+std::string_view to_string(WeightScheme v);
+std::string_view to_string(AngleDifference v);
+std::string_view to_string(Dispersion v);
+std::string_view to_string(InitialClasses v);
+std::string_view to_string(ClusterSpace v);
+std::string_view to_string(RateScaling v);
+std::string_view to_string(ThresholdUpdate v);
+
+}  // namespace keyscope::extract

@@ -1,0 +1,130 @@
+#include "keyscope/extract/distance.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace keyscope::extract {
+namespace {
+
+void normalise(std::vector<double>& weights) {
+  double total = 0.0;
+  for (double w : weights) total += w;
+  if (total > 0.0)
+    for (double& w : weights) w /= total;
+}
+
+}  // namespace
+
+std::vector<double> hierarchy_weights(const MotionData& motion) {
+  const std::size_t n = motion.joints.size();
+  std::vector<double> subtree(n, 1.0);
+  // Joints are in depth-first file order, so every child comes after its parent: one backward
+  // pass adds each subtree into its parent.
+  for (std::size_t j = n; j-- > 0;) {
+    const int parent = motion.joints[j].parent;
+    if (parent >= 0 && static_cast<std::size_t>(parent) < j)
+      subtree[static_cast<std::size_t>(parent)] += subtree[j];
+  }
+  for (std::size_t j = 0; j < n; ++j)
+    if (!motion.joints[j].has_rotation()) subtree[j] = 0.0;
+  normalise(subtree);
+  return subtree;
+}
+
+std::vector<double> equal_weights(const MotionData& motion) {
+  std::vector<double> weights(motion.joints.size(), 0.0);
+  for (std::size_t j = 0; j < weights.size(); ++j)
+    if (motion.joints[j].has_rotation()) weights[j] = 1.0;
+  normalise(weights);
+  return weights;
+}
+
+std::vector<double> joint_weights(const MotionData& motion, const Settings& settings) {
+  switch (settings.weights) {
+    case WeightScheme::Hierarchy: return hierarchy_weights(motion);
+    case WeightScheme::Equal: return equal_weights(motion);
+    case WeightScheme::Custom: break;
+  }
+  std::map<std::string, std::size_t> index;
+  for (std::size_t j = 0; j < motion.joints.size(); ++j) index.emplace(motion.joints[j].name, j);
+  std::vector<double> weights(motion.joints.size(), settings.unnamed_weight);
+  if (!settings.joint_weight_values.empty()) {
+    if (settings.joint_weight_values.size() != motion.joints.size())
+      throw std::invalid_argument("got " + std::to_string(settings.joint_weight_values.size()) +
+                                  " joint weights for a clip of " + std::to_string(motion.joints.size()) +
+                                  " joints");
+    weights = settings.joint_weight_values;
+  }
+  for (const auto& [name, weight] : settings.custom_weights) {
+    const auto found = index.find(name);
+    if (found == index.end())
+      throw std::invalid_argument("weight given for joint '" + name + "', which the clip does not have");
+    weights[found->second] = weight;
+  }
+  for (std::size_t j = 0; j < weights.size(); ++j)
+    if (!motion.joints[j].has_rotation()) weights[j] = 0.0;
+  normalise(weights);
+  return weights;
+}
+
+double wrap_degrees(double difference) {
+  if (difference > -180.0 && difference <= 180.0) return difference;
+  if (!std::isfinite(difference)) return difference;
+  double wrapped = std::fmod(difference, 360.0);  // (-360, 360)
+  if (wrapped > 180.0) wrapped -= 360.0;
+  if (wrapped <= -180.0) wrapped += 360.0;
+  return wrapped;
+}
+
+FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weights,
+                             AngleDifference difference)
+    : weights_(std::move(weights)), wrap_(difference == AngleDifference::Wrapped) {
+  if (weights_.size() != motion.joints.size())
+    throw std::invalid_argument("FrameDistance: one weight per joint expected");
+  // Features grouped joint by joint (X, Y, Z columns of each joint in turn), so a joint's triple
+  // is contiguous.
+  for (std::size_t j = 0; j < motion.joints.size(); ++j) {
+    const JointChannels& joint = motion.joints[j];
+    const int offset = static_cast<int>(columns_.size());
+    for (int column : joint.rotation_column)
+      if (column >= 0 && column < motion.channel_count()) columns_.push_back(column);
+    const int count = static_cast<int>(columns_.size()) - offset;
+    if (count > 0) groups_.push_back({offset, count, weights_[j]});
+    for (int k = 0; k < count; ++k) feature_weights_.push_back(weights_[j]);
+  }
+  features_.resize(motion.channels.rows(), static_cast<Eigen::Index>(columns_.size()));
+  for (Eigen::Index f = 0; f < motion.channels.rows(); ++f)
+    for (std::size_t c = 0; c < columns_.size(); ++c)
+    {
+      // A non-finite channel value (which a reader should have refused) counts as 0 so that no
+      // NaN reaches the sort of Eq. 2 or the cluster statistics.
+      const double value = motion.channels(f, columns_[c]);
+      features_(f, static_cast<Eigen::Index>(c)) = std::isfinite(value) ? value : 0.0;
+    }
+}
+
+double FrameDistance::sum(const double* a, const double* b, bool weighted) const {
+  double total = 0.0;
+  for (const Group& group : groups_) {
+    if (weighted && group.weight == 0.0) continue;
+    double squared = 0.0;
+    for (int k = group.offset; k < group.offset + group.count; ++k) {
+      const double d = difference(a[k], b[k]);
+      squared += d * d;
+    }
+    total += (weighted ? group.weight : 1.0) * std::sqrt(squared);
+  }
+  return total;
+}
+
+std::vector<double> FrameDistance::adjacent_differences() const {
+  const Eigen::Index frames = features_.rows();
+  std::vector<double> dif(frames > 1 ? static_cast<std::size_t>(frames - 1) : 0);
+  for (Eigen::Index f = 0; f + 1 < frames; ++f)
+    dif[static_cast<std::size_t>(f)] = (*this)(row(static_cast<int>(f)), row(static_cast<int>(f + 1)));
+  return dif;
+}
+
+}  // namespace keyscope::extract

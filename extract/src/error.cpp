@@ -1,0 +1,90 @@
+#include "keyscope/extract/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace keyscope::extract {
+
+ChannelError channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
+                           const std::vector<int>& columns) {
+  if (reconstructed.rows() != original.channels.rows() ||
+      reconstructed.cols() != original.channels.cols())
+    throw std::invalid_argument("reconstruction has " + std::to_string(reconstructed.rows()) + "x" +
+                                std::to_string(reconstructed.cols()) + " values, the clip " +
+                                std::to_string(original.channels.rows()) + "x" +
+                                std::to_string(original.channels.cols()));
+  for (int column : columns)
+    if (column < 0 || column >= original.channel_count())
+      throw std::invalid_argument("channel column " + std::to_string(column) + " out of range");
+
+  ChannelError error;
+  error.columns = columns;
+  const int frames = original.frame_count();
+  error.per_frame.assign(static_cast<std::size_t>(frames), 0.0);
+  for (int f = 0; f < frames; ++f) {
+    const double* q = original.channels.row(f).data();
+    const double* r = reconstructed.row(f).data();
+    double sum = 0.0;
+    for (int column : columns) sum += (q[column] - r[column]) * (q[column] - r[column]);
+    error.per_frame[static_cast<std::size_t>(f)] = sum;
+    error.sum_squared += sum;
+  }
+  // Eq. 7. An exact reconstruction (or an empty clip) has no finite logarithm: -infinity.
+  error.eq7 = (frames > 0 && error.sum_squared > 0.0)
+                  ? std::log10(error.sum_squared / static_cast<double>(frames))
+                  : -std::numeric_limits<double>::infinity();
+  return error;
+}
+
+ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed) {
+  return channel_error(original, reconstructed, original.rotation_columns());
+}
+
+PositionError position_error(const ChannelMatrix& original_positions,
+                             const ChannelMatrix& reconstructed_positions, double units_to_cm) {
+  if (original_positions.rows() != reconstructed_positions.rows() ||
+      original_positions.cols() != reconstructed_positions.cols())
+    throw std::invalid_argument("position matrices differ in shape");
+  if (original_positions.cols() % 3 != 0)
+    throw std::invalid_argument("position matrix has " + std::to_string(original_positions.cols()) +
+                                " columns, not a multiple of 3");
+  PositionError error;
+  error.units_to_cm = units_to_cm;
+  const auto frames = static_cast<std::size_t>(original_positions.rows());
+  const auto points = static_cast<std::size_t>(original_positions.cols() / 3);
+  error.per_frame_mean.assign(frames, 0.0);
+  error.per_frame_max.assign(frames, 0.0);
+  error.per_joint_mean.assign(points, 0.0);
+  error.per_joint_max.assign(points, 0.0);
+  if (frames == 0 || points == 0) return error;
+
+  double total = 0.0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double* a = original_positions.row(static_cast<Eigen::Index>(f)).data();
+    const double* b = reconstructed_positions.row(static_cast<Eigen::Index>(f)).data();
+    double frame_sum = 0.0;
+    double frame_max = 0.0;
+    for (std::size_t p = 0; p < points; ++p) {
+      const double dx = a[3 * p] - b[3 * p];
+      const double dy = a[3 * p + 1] - b[3 * p + 1];
+      const double dz = a[3 * p + 2] - b[3 * p + 2];
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      frame_sum += d;
+      frame_max = std::max(frame_max, d);
+      error.per_joint_mean[p] += d;
+      error.per_joint_max[p] = std::max(error.per_joint_max[p], d);
+    }
+    error.per_frame_mean[f] = frame_sum / static_cast<double>(points);
+    error.per_frame_max[f] = frame_max;
+    error.max = std::max(error.max, frame_max);
+    total += frame_sum;
+  }
+  for (double& m : error.per_joint_mean) m /= static_cast<double>(frames);
+  error.mean = total / static_cast<double>(frames * points);
+  return error;
+}
+
+}  // namespace keyscope::extract

@@ -1,0 +1,505 @@
+#include "keyscope/extract/isodata.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <tuple>
+
+#include "keyscope/extract/distance.hpp"
+
+namespace keyscope::extract {
+namespace {
+
+struct Cluster {
+  std::vector<int> frames;  // sorted; a contiguous run in ClusterSpace::Runs
+  Eigen::VectorXd centre;
+  double dispersion = 0.0;  // mean Eq. 1 distance of the members to the centre
+  double max_std = 0.0;     // largest per-feature standard deviation ("along each axis")
+  int widest = 0;           // the feature of max_std
+};
+
+// Frame-rate factor of §4: this clip's frames expressed as frames at the reference rate.
+double rate_factor(double frame_time, const Settings& settings) {
+  if (settings.rate_scaling == RateScaling::PerFrame) return 1.0;
+  const double factor = settings.reference_rate_hz * frame_time;
+  return (std::isfinite(factor) && factor > 0.0) ? factor : 1.0;
+}
+
+class Isodata {
+ public:
+  Isodata(const FrameDistance& distance, const Settings& settings, ExtractionResult& result)
+      : distance_(distance), settings_(settings), result_(result),
+        dims_(distance.dimension()), frames_(result.frame_count) {}
+
+  void run(const std::vector<int>& initial_class) {
+    // The initial classes are runs of frames in order (step 3).
+    for (int f = 0; f < frames_; ++f) {
+      if (f == 0 || initial_class[static_cast<std::size_t>(f)] != initial_class[static_cast<std::size_t>(f - 1)])
+        clusters_.emplace_back();
+      clusters_.back().frames.push_back(f);
+    }
+    update_all();
+    O_s_ = result_.O_s;
+    O_c_ = result_.O_c;
+    const int K = result_.K;
+    int iteration = 0;
+    for (iteration = 1; iteration <= result_.I; ++iteration) {
+      // "When the expected number of clusters is achieved ... end the cycle" (read as count == K).
+      if (count() == K) {
+        result_.reached_expected_count = true;
+        break;
+      }
+      // Pose space (§6): reassignment costs N x count distances, so it starts once the merges
+      // of the runs have brought the count down to 2K (before that, clusters are still runs).
+      if (settings_.cluster_space == ClusterSpace::Pose && count() <= 2 * K) reassign();
+      IterationRecord record;
+      record.iteration = iteration;
+      record.count_before = count();
+      record.O_s = O_s_;
+      record.O_c = O_c_;
+      // §5: split below K/2, merge above 2K; in between split on odd, merge on even iterations.
+      const double c = static_cast<double>(count());
+      bool split;
+      if (c < K / 2.0) split = true;
+      else if (c > 2.0 * K) split = false;
+      else split = (iteration % 2) == 1;
+      if (split) {
+        record.phase = Phase::Split;
+        record.splits = split_step(false, K);
+      } else {
+        record.phase = Phase::Merge;
+        record.merges = merge_step(O_c_, merge_limit(), K);
+      }
+      record.count_after = count();
+      result_.iterations.push_back(record);
+      if (record.splits + record.merges > 0) update_thresholds();
+    }
+    if (count() == K) result_.reached_expected_count = true;
+    result_.iterations_run = std::min(iteration, result_.I);
+    if (settings_.enforce_count_band) enforce_band(K, iteration);
+    finish();
+  }
+
+ private:
+  int count() const { return static_cast<int>(clusters_.size()); }
+
+  int merge_limit() const {
+    // L; 0 reads the paper's "at most half the number of the last classification" (Eq. 6 text).
+    return settings_.max_merges_per_iteration > 0 ? settings_.max_merges_per_iteration
+                                                  : std::max(1, count() / 2);
+  }
+
+  // Centre, dispersion and per-feature spread of one cluster. With wrapped angle differences the
+  // centre is taken relative to the first member (mean of wrapped deviations), so a channel that
+  // crosses +-180 inside the cluster still gets a centre between its frames.
+  void update(Cluster& cluster) const {
+    const auto n = static_cast<double>(cluster.frames.size());
+    const double* ref = distance_.row(cluster.frames.front());
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(dims_);
+    Eigen::VectorXd sum2 = Eigen::VectorXd::Zero(dims_);
+    for (int f : cluster.frames) {
+      const double* x = distance_.row(f);
+      for (int k = 0; k < dims_; ++k) {
+        const double d = distance_.difference(x[k], ref[k]);
+        sum[k] += d;
+        sum2[k] += d * d;
+      }
+    }
+    cluster.centre.resize(dims_);
+    cluster.max_std = 0.0;
+    cluster.widest = 0;
+    for (int k = 0; k < dims_; ++k) {
+      const double mean = sum[k] / n;
+      cluster.centre[k] = ref[k] + mean;
+      const double sd = std::sqrt(std::max(0.0, sum2[k] / n - mean * mean));
+      if (sd > cluster.max_std) {
+        cluster.max_std = sd;
+        cluster.widest = k;
+      }
+    }
+    double dispersion = 0.0;
+    for (int f : cluster.frames) dispersion += distance_(distance_.row(f), cluster.centre.data());
+    cluster.dispersion = dispersion / n;
+  }
+
+  void update_all() {
+    std::sort(clusters_.begin(), clusters_.end(),
+              [](const Cluster& a, const Cluster& b) { return a.frames.front() < b.frames.front(); });
+    for (Cluster& cluster : clusters_) update(cluster);
+  }
+
+  // Pose space (§6): every frame to its nearest centre (ties: the lower cluster), empty ones go.
+  void reassign() {
+    std::vector<Cluster> next(clusters_.size());
+    for (int f = 0; f < frames_; ++f) {
+      std::size_t best = 0;
+      double best_distance = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < clusters_.size(); ++c) {
+        const double d = distance_(distance_.row(f), clusters_[c].centre.data());
+        if (d < best_distance) {
+          best_distance = d;
+          best = c;
+        }
+      }
+      next[best].frames.push_back(f);
+    }
+    clusters_.clear();
+    for (Cluster& cluster : next)
+      if (!cluster.frames.empty()) clusters_.push_back(std::move(cluster));
+    update_all();
+  }
+
+  // Splits a cluster in two; false when it cannot be split.
+  bool split_cluster(const Cluster& cluster, Cluster& first, Cluster& second) const {
+    const std::size_t n = cluster.frames.size();
+    if (n < 2) return false;
+    if (settings_.cluster_space == ClusterSpace::Pose) {
+      // Classic ISODATA: along the widest axis, members above the centre and the rest.
+      for (int f : cluster.frames) {
+        const double d = distance_.difference(distance_.row(f)[cluster.widest], cluster.centre[cluster.widest]);
+        (d > 0.0 ? second : first).frames.push_back(f);
+      }
+      return !first.frames.empty() && !second.frames.empty();
+    }
+    // A run: the cut that leaves the least weighted sum of squared deviations in the two parts
+    // (§5 leaves the how open). One pass of running sums: O(n * R).
+    const std::vector<double>& w = distance_.feature_weights();
+    const double* ref = distance_.row(cluster.frames.front());
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(dims_), total2 = Eigen::VectorXd::Zero(dims_);
+    for (int f : cluster.frames)
+      for (int k = 0; k < dims_; ++k) {
+        const double d = distance_.difference(distance_.row(f)[k], ref[k]);
+        total[k] += d;
+        total2[k] += d * d;
+      }
+    Eigen::VectorXd left = Eigen::VectorXd::Zero(dims_), left2 = Eigen::VectorXd::Zero(dims_);
+    std::size_t best_cut = n / 2;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (std::size_t cut = 1; cut < n; ++cut) {  // first part = frames[0, cut)
+      const double* x = distance_.row(cluster.frames[cut - 1]);
+      for (int k = 0; k < dims_; ++k) {
+        const double d = distance_.difference(x[k], ref[k]);
+        left[k] += d;
+        left2[k] += d * d;
+      }
+      const auto nl = static_cast<double>(cut);
+      const auto nr = static_cast<double>(n - cut);
+      double cost = 0.0;
+      for (int k = 0; k < dims_; ++k) {
+        const double right = total[k] - left[k];
+        const double right2 = total2[k] - left2[k];
+        cost += w[static_cast<std::size_t>(k)] *
+                ((left2[k] - left[k] * left[k] / nl) + (right2 - right * right / nr));
+      }
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_cut = cut;
+      }
+    }
+    first.frames.assign(cluster.frames.begin(), cluster.frames.begin() + static_cast<std::ptrdiff_t>(best_cut));
+    second.frames.assign(cluster.frames.begin() + static_cast<std::ptrdiff_t>(best_cut), cluster.frames.end());
+    return true;
+  }
+
+  // §5 rule (1) with the guards of the ISODATA the paper cites (Memarsadeghi et al. 2007): split
+  // when the largest standard deviation exceeds O_s and either the cluster is more dispersed than
+  // the mean and large enough to give two clusters of O_N, or the count is at most K/2. `band`
+  // relaxes this to "any spread at all" for the final band step. Splits stop when the count
+  // reaches `target` from below.
+  int split_step(bool band, int target) {
+    double weighted = 0.0;
+    for (const Cluster& cluster : clusters_)
+      weighted += cluster.dispersion * static_cast<double>(cluster.frames.size());
+    const double mean_dispersion = weighted / static_cast<double>(frames_);
+    const bool few = static_cast<double>(count()) <= result_.K / 2.0;
+    std::vector<std::size_t> candidates;
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      const Cluster& cluster = clusters_[c];
+      if (cluster.frames.size() < 2) continue;
+      bool wanted;
+      if (band) {
+        wanted = cluster.max_std > 0.0;
+      } else {
+        const bool large = static_cast<double>(cluster.frames.size()) > 2.0 * (result_.O_N + 1.0);
+        wanted = cluster.max_std > O_s_ && ((cluster.dispersion > mean_dispersion && large) || few);
+      }
+      if (wanted) candidates.push_back(c);
+    }
+    // Most dispersed first (ties: earlier cluster).
+    std::stable_sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
+      return clusters_[a].dispersion > clusters_[b].dispersion;
+    });
+    const bool below = count() < target;
+    int splits = 0;
+    std::vector<Cluster> added;
+    std::vector<bool> replaced(clusters_.size(), false);
+    for (std::size_t c : candidates) {
+      if (below && count() + splits >= target) break;
+      Cluster first, second;
+      if (!split_cluster(clusters_[c], first, second)) continue;
+      replaced[c] = true;
+      added.push_back(std::move(first));
+      added.push_back(std::move(second));
+      ++splits;
+    }
+    if (splits == 0) return 0;
+    std::vector<Cluster> next;
+    for (std::size_t c = 0; c < clusters_.size(); ++c)
+      if (!replaced[c]) next.push_back(std::move(clusters_[c]));
+    for (Cluster& cluster : added) next.push_back(std::move(cluster));
+    clusters_ = std::move(next);
+    update_all();
+    return splits;
+  }
+
+  // Pairs of clusters adjacent in frame order (§4 "L": "adjacent frames are dealt with ...
+  // according to the order of the frames"): neighbouring runs, or in pose space clusters whose
+  // frames follow each other somewhere. At most N - 1 pairs, so no clusters x clusters table.
+  std::vector<std::pair<int, int>> adjacent_pairs() const {
+    std::vector<std::pair<int, int>> pairs;
+    if (settings_.cluster_space == ClusterSpace::Runs) {
+      for (int c = 0; c + 1 < count(); ++c) pairs.emplace_back(c, c + 1);
+      return pairs;
+    }
+    std::vector<int> label(static_cast<std::size_t>(frames_), 0);
+    for (int c = 0; c < count(); ++c)
+      for (int f : clusters_[static_cast<std::size_t>(c)].frames) label[static_cast<std::size_t>(f)] = c;
+    for (int f = 0; f + 1 < frames_; ++f) {
+      const int a = label[static_cast<std::size_t>(f)];
+      const int b = label[static_cast<std::size_t>(f + 1)];
+      if (a != b) pairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
+  }
+
+  // §5 rule (2): merge two adjacent clusters whose centres are closer than O_c, or of which one
+  // has fewer than O_N frames. Closest pairs first, each cluster in one merge per step, at most
+  // `limit` merges, and none once the count is down to `target`.
+  int merge_step(double O_c, int limit, int target) {
+    struct Candidate {
+      double distance;
+      int a, b;
+    };
+    std::vector<Candidate> candidates;
+    for (const auto& [a, b] : adjacent_pairs()) {
+      const Cluster& ca = clusters_[static_cast<std::size_t>(a)];
+      const Cluster& cb = clusters_[static_cast<std::size_t>(b)];
+      const double d = distance_(ca.centre.data(), cb.centre.data());
+      const bool small = static_cast<double>(ca.frames.size()) < result_.O_N ||
+                         static_cast<double>(cb.frames.size()) < result_.O_N;
+      if (d < O_c || small) candidates.push_back({d, a, b});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return std::tie(x.distance, x.a, x.b) < std::tie(y.distance, y.a, y.b);
+    });
+    const bool above = count() > target;
+    std::vector<int> into(clusters_.size());
+    std::iota(into.begin(), into.end(), 0);
+    std::vector<bool> used(clusters_.size(), false);
+    int merges = 0;
+    for (const Candidate& candidate : candidates) {
+      if (merges >= limit || (above && count() - merges <= target)) break;
+      if (used[static_cast<std::size_t>(candidate.a)] || used[static_cast<std::size_t>(candidate.b)]) continue;
+      used[static_cast<std::size_t>(candidate.a)] = used[static_cast<std::size_t>(candidate.b)] = true;
+      into[static_cast<std::size_t>(candidate.b)] = candidate.a;
+      ++merges;
+    }
+    if (merges == 0) return 0;
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      const auto target_cluster = static_cast<std::size_t>(into[c]);
+      if (target_cluster == c) continue;
+      std::vector<int>& frames = clusters_[target_cluster].frames;
+      std::vector<int> merged;
+      merged.reserve(frames.size() + clusters_[c].frames.size());
+      std::merge(frames.begin(), frames.end(), clusters_[c].frames.begin(), clusters_[c].frames.end(),
+                 std::back_inserter(merged));
+      frames = std::move(merged);
+      clusters_[c].frames.clear();
+    }
+    std::vector<Cluster> next;
+    for (Cluster& cluster : clusters_)
+      if (!cluster.frames.empty()) next.push_back(std::move(cluster));
+    clusters_ = std::move(next);
+    update_all();
+    return merges;
+  }
+
+  // §4: O_s and O_c "dynamically set according to the new classification after splitting or
+  // merging". Read as: Eq. 2 on the distances of consecutive cluster centres (in frame order)
+  // gives the new D_T and its pair; O_c = that D_T (Eq. 5), O_s = Eq. 4 on that pair.
+  void update_thresholds() {
+    if (settings_.threshold_update != ThresholdUpdate::Dynamic || count() < 3) return;
+    std::vector<double> gaps(clusters_.size() - 1);
+    for (std::size_t c = 0; c + 1 < clusters_.size(); ++c)
+      gaps[c] = distance_(clusters_[c].centre.data(), clusters_[c + 1].centre.data());
+    const Threshold threshold = adaptive_threshold(gaps, settings_.dispersion);
+    const auto p = static_cast<std::size_t>(threshold.pair_frame);
+    O_c_ = threshold.D_T;
+    O_s_ = distance_.unweighted(clusters_[p].centre.data(), clusters_[p + 1].centre.data());
+  }
+
+  // After the loop: bring the count into [ceil(K/2), 2K] (Settings::enforce_count_band).
+  void enforce_band(int K, int iteration) {
+    const int high = 2 * K;
+    const int low = (K + 1) / 2;
+    while (count() > high) {
+      IterationRecord record{iteration++, Phase::Band, count(), 0, 0, 0, O_s_, O_c_};
+      record.merges = merge_step(std::numeric_limits<double>::infinity(), count() - high, high);
+      record.count_after = count();
+      result_.iterations.push_back(record);
+      if (record.merges == 0) break;
+    }
+    while (count() < low) {
+      IterationRecord record{iteration++, Phase::Band, count(), 0, 0, 0, O_s_, O_c_};
+      record.splits = split_step(true, low);
+      record.count_after = count();
+      result_.iterations.push_back(record);
+      if (record.splits == 0) break;
+    }
+  }
+
+  // Key-frames (§7): the member nearest each centre (ties: earliest), plus first and last frame.
+  void finish() {
+    result_.cluster.assign(static_cast<std::size_t>(frames_), 0);
+    result_.centres.resize(count(), dims_);
+    KeySet keys{0, frames_ - 1};
+    for (int c = 0; c < count(); ++c) {
+      const Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
+      ClusterSummary summary;
+      summary.first_frame = cluster.frames.front();
+      summary.last_frame = cluster.frames.back();
+      summary.size = static_cast<int>(cluster.frames.size());
+      summary.dispersion = cluster.dispersion;
+      double best = std::numeric_limits<double>::infinity();
+      for (int f : cluster.frames) {
+        result_.cluster[static_cast<std::size_t>(f)] = c;
+        const double d = distance_(distance_.row(f), cluster.centre.data());
+        if (d < best) {
+          best = d;
+          summary.key_frame = f;
+        }
+      }
+      if (!(best < std::numeric_limits<double>::infinity())) summary.key_frame = cluster.frames.front();
+      keys.push_back(summary.key_frame);
+      if (dims_ > 0) result_.centres.row(c) = cluster.centre.transpose();
+      result_.clusters.push_back(summary);
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    result_.keys = std::move(keys);
+  }
+
+  const FrameDistance& distance_;
+  const Settings& settings_;
+  ExtractionResult& result_;
+  const int dims_;
+  const int frames_;
+  std::vector<Cluster> clusters_;
+  double O_s_ = 0.0;
+  double O_c_ = 0.0;
+};
+
+}  // namespace
+
+std::string_view to_string(Phase phase) {
+  switch (phase) {
+    case Phase::Split: return "split";
+    case Phase::Merge: return "merge";
+    case Phase::Band: return "band";
+  }
+  return "?";
+}
+
+int expected_cluster_count(int frames, double frame_time, const Settings& settings) {
+  if (frames <= 0) return 0;
+  const double scaled = static_cast<double>(frames) * rate_factor(frame_time, settings);
+  // Eq. 3; at least one cluster, so that even a short clip gets its centre frame (§4 K).
+  return std::max(1, static_cast<int>(std::floor(scaled / settings.frames_per_cluster)));
+}
+
+int paper_key_count(int frames, double frame_time, const Settings& settings) {
+  if (frames <= 0) return 0;
+  return std::min(frames, expected_cluster_count(frames, frame_time, settings) + 2);
+}
+
+ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
+  const std::vector<std::string> problems = settings.validate();
+  if (!problems.empty()) {
+    std::string message = "invalid extraction settings:";
+    for (const std::string& problem : problems) message += "\n  " + problem;
+    throw std::invalid_argument(message);
+  }
+  ExtractionResult result;
+  result.frame_count = motion.frame_count();
+  result.frame_time = motion.frame_time;
+  result.joint_weights = joint_weights(motion, settings);
+  if (result.frame_count == 0) return result;
+
+  const FrameDistance distance(motion, result.joint_weights, settings.angle_difference);
+  result.feature_columns = distance.columns();
+  const int n = result.frame_count;
+
+  // Steps 1 and 2: Dif and the adaptive threshold D_T (Eq. 2).
+  result.dif = distance.adjacent_differences();
+  result.threshold = adaptive_threshold(result.dif, settings.dispersion);
+  const double D_T = result.threshold.D_T;
+
+  // Eq. 3-6.
+  result.K = expected_cluster_count(n, motion.frame_time, settings);
+  result.O_N = settings.min_cluster_frames / rate_factor(motion.frame_time, settings);
+  result.L = settings.max_merges_per_iteration;
+  result.I = settings.max_iterations > 0 ? settings.max_iterations : std::max(1, n / (2 * result.K));
+  result.O_c = D_T;  // Eq. 5
+  if (result.threshold.pair_frame >= 0) {
+    const int i = result.threshold.pair_frame;
+    result.O_s = distance.unweighted(distance.row(i), distance.row(i + 1));  // Eq. 4
+  }
+
+  // Step 3: initial classes by one scan in frame order (§3). A distance of 0 never starts a
+  // class, so a constant clip (D_T = 0) is one class rather than N.
+  result.initial_class.assign(static_cast<std::size_t>(n), 0);
+  int label = 0;
+  if (settings.initial_classes == InitialClasses::AdjacentCut) {
+    for (int f = 1; f < n; ++f) {
+      const double d = result.dif[static_cast<std::size_t>(f - 1)];
+      if (d >= D_T && d > 0.0) ++label;
+      result.initial_class[static_cast<std::size_t>(f)] = label;
+    }
+  } else {
+    // The class centre is the mean of its frames; with wrapped differences the mean of the
+    // wrapped deviations from the class's first frame, as for the ISODATA centres.
+    const int dims = distance.dimension();
+    int first = 0;
+    Eigen::VectorXd deviation_sum = Eigen::VectorXd::Zero(dims);
+    Eigen::VectorXd centre = Eigen::Map<const Eigen::VectorXd>(distance.row(0), dims);
+    int members = 1;
+    for (int f = 1; f < n; ++f) {
+      const double* x = distance.row(f);
+      const double d = dims > 0 ? distance(x, centre.data()) : 0.0;
+      if (d >= D_T && d > 0.0) {
+        ++label;
+        first = f;
+        deviation_sum.setZero();
+        members = 1;
+      } else {
+        const double* origin = distance.row(first);
+        for (int k = 0; k < dims; ++k) deviation_sum[k] += distance.difference(x[k], origin[k]);
+        ++members;
+      }
+      const double* origin = distance.row(first);
+      for (int k = 0; k < dims; ++k) centre[k] = origin[k] + deviation_sum[k] / static_cast<double>(members);
+      result.initial_class[static_cast<std::size_t>(f)] = label;
+    }
+  }
+  result.initial_class_count = label + 1;
+
+  Isodata isodata(distance, settings, result);
+  isodata.run(result.initial_class);
+  return result;
+}
+
+}  // namespace keyscope::extract

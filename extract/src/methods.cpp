@@ -1,0 +1,59 @@
+#include "keyscope/extract/methods.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
+
+#include "keyscope/extract/baselines.hpp"
+#include "keyscope/extract/isodata.hpp"
+
+namespace keyscope::extract {
+namespace {
+
+KeySet isodata_method(const MotionData& motion, const Settings& settings, int /*key_count*/) {
+  return extract_isodata(motion, settings).keys;
+}
+
+KeySet uniform_method(const MotionData& motion, const Settings& settings, int key_count) {
+  return uniform_keys(motion.frame_count(), default_key_count(motion, settings, key_count));
+}
+
+KeySet saliency_method(const MotionData& motion, const Settings& settings, int key_count) {
+  return saliency_keys(motion, settings, default_key_count(motion, settings, key_count));
+}
+
+constexpr std::array kMethods{
+    KeyMethod{"isodata", "the paper: adaptive threshold + ISODATA (Zhang et al.)", false, isodata_method},
+    KeyMethod{"uniform", "uniform sampling at the asked count", true, uniform_method},
+    KeyMethod{"saliency", "curve saliency (Bulut and Capin 2007) at the asked count", true, saliency_method},
+};
+
+}  // namespace
+
+std::span<const KeyMethod> key_methods() { return kMethods; }
+
+const KeyMethod* find_key_method(std::string_view name) {
+  for (const KeyMethod& method : kMethods)
+    if (method.name == name) return &method;
+  return nullptr;
+}
+
+KeySet select_keys(std::string_view name, const MotionData& motion, const Settings& settings,
+                   int key_count) {
+  const KeyMethod* method = find_key_method(name);
+  if (method == nullptr) {
+    std::string known;
+    for (const KeyMethod& m : kMethods) known += (known.empty() ? "" : ", ") + std::string(m.name);
+    throw std::invalid_argument("unknown key-frame method '" + std::string(name) + "' (known: " + known + ")");
+  }
+  return method->select(motion, settings, key_count);
+}
+
+int default_key_count(const MotionData& motion, const Settings& settings, int key_count) {
+  const int frames = motion.frame_count();
+  const int count = key_count > 0 ? key_count : paper_key_count(frames, motion.frame_time, settings);
+  return std::clamp(count, std::min(2, frames), frames);
+}
+
+}  // namespace keyscope::extract

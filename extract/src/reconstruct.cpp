@@ -1,0 +1,160 @@
+#include "keyscope/extract/reconstruct.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace keyscope::extract {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kRadToDeg = 180.0 / kPi;
+
+Eigen::Vector3d unit_axis(Axis axis) {
+  switch (axis) {
+    case Axis::X: return Eigen::Vector3d::UnitX();
+    case Axis::Y: return Eigen::Vector3d::UnitY();
+    case Axis::Z: return Eigen::Vector3d::UnitZ();
+  }
+  return Eigen::Vector3d::UnitX();
+}
+
+int axis_index(Axis axis) { return static_cast<int>(axis); }
+
+// A joint whose rotation slerp can handle: three distinct rotation axes, all with a column.
+bool slerp_capable(const JointChannels& joint) {
+  if (joint.rotation_count != 3) return false;
+  const auto& order = joint.rotation_order;
+  if (order[0] == order[1] || order[1] == order[2] || order[0] == order[2]) return false;
+  for (Axis axis : order)
+    if (joint.rotation_column[static_cast<std::size_t>(axis_index(axis))] < 0) return false;
+  return true;
+}
+
+// The joint's rotation at one frame, composed in its channel order (BVH: R = R0 * R1 * R2).
+Eigen::Quaterniond joint_rotation(const JointChannels& joint, const double* row) {
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  for (Axis axis : joint.rotation_order) {
+    const int column = joint.rotation_column[static_cast<std::size_t>(axis_index(axis))];
+    q = q * Eigen::Quaterniond(Eigen::AngleAxisd(row[column] * kDegToRad, unit_axis(axis)));
+  }
+  return q;
+}
+
+double nearest_equivalent_angle(double angle, double reference) {
+  return angle + 360.0 * std::round((reference - angle) / 360.0);
+}
+
+// Euler angles (degrees, in the joint's channel order) of q, chosen among the two Tait-Bryan
+// solutions (a, b, c) and (a + 180, 180 - b, c + 180), each shifted by whole turns, as the
+// triple nearest `reference` (the linear reconstruction). Without this the decomposition's own
+// ranges would show up as 360-degree "errors" against the original channels.
+std::array<double, 3> euler_nearest(const Eigen::Quaterniond& q, const JointChannels& joint,
+                                    const std::array<double, 3>& reference) {
+  const Eigen::Vector3d e = q.toRotationMatrix().eulerAngles(
+      axis_index(joint.rotation_order[0]), axis_index(joint.rotation_order[1]),
+      axis_index(joint.rotation_order[2]));
+  const std::array<std::array<double, 3>, 2> candidates{{
+      {e[0] * kRadToDeg, e[1] * kRadToDeg, e[2] * kRadToDeg},
+      {e[0] * kRadToDeg + 180.0, 180.0 - e[1] * kRadToDeg, e[2] * kRadToDeg + 180.0},
+  }};
+  std::array<double, 3> best{};
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const auto& candidate : candidates) {
+    std::array<double, 3> shifted{};
+    double cost = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      shifted[i] = nearest_equivalent_angle(candidate[i], reference[i]);
+      cost += (shifted[i] - reference[i]) * (shifted[i] - reference[i]);
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = shifted;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::string_view to_string(Interpolation interpolation) {
+  return interpolation == Interpolation::Slerp ? "slerp" : "linear";
+}
+
+bool parse_interpolation(std::string_view text, Interpolation& out) {
+  if (text == "linear") {
+    out = Interpolation::Linear;
+    return true;
+  }
+  if (text == "slerp") {
+    out = Interpolation::Slerp;
+    return true;
+  }
+  return false;
+}
+
+void check_key_set(const KeySet& keys, int frame_count) {
+  if (frame_count > 0 && keys.empty()) throw std::invalid_argument("key set is empty");
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i] < 0 || keys[i] >= frame_count)
+      throw std::invalid_argument("key frame " + std::to_string(keys[i]) + " is outside [0, " +
+                                  std::to_string(frame_count) + ")");
+    if (i > 0 && keys[i] <= keys[i - 1])
+      throw std::invalid_argument("key set is not sorted and unique at position " +
+                                  std::to_string(i));
+  }
+}
+
+ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation) {
+  const int frames = motion.frame_count();
+  check_key_set(keys, frames);
+  const ChannelMatrix& original = motion.channels;
+  ChannelMatrix out(original.rows(), original.cols());
+  if (frames == 0) return out;
+
+  // Linear reconstruction of every channel first; slerp then replaces the rotation channels of
+  // the joints it handles and uses the linear values as the reference for the Euler branch.
+  for (int f = 0; f < keys.front(); ++f) out.row(f) = original.row(keys.front());
+  for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    const int a = keys[k];
+    const int b = keys[k + 1];
+    out.row(a) = original.row(a);
+    for (int f = a + 1; f < b; ++f) {
+      const double t = static_cast<double>(f - a) / static_cast<double>(b - a);
+      out.row(f) = original.row(a) + t * (original.row(b) - original.row(a));  // exact on constant channels
+    }
+  }
+  if (interpolation == Interpolation::Linear) return out;
+
+  for (const JointChannels& joint : motion.joints) {
+    if (!slerp_capable(joint)) continue;
+    std::array<int, 3> columns{};  // in the joint's rotation order
+    for (std::size_t i = 0; i < 3; ++i)
+      columns[i] = joint.rotation_column[static_cast<std::size_t>(axis_index(joint.rotation_order[i]))];
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+      const int a = keys[k];
+      const int b = keys[k + 1];
+      if (b - a < 2) continue;
+      const Eigen::Quaterniond qa = joint_rotation(joint, original.row(a).data());
+      const Eigen::Quaterniond qb = joint_rotation(joint, original.row(b).data());
+      for (int f = a + 1; f < b; ++f) {
+        const double t = static_cast<double>(f - a) / static_cast<double>(b - a);
+        // Eigen's slerp takes the shorter arc, so Euler flips in the file do not matter.
+        const Eigen::Quaterniond q = qa.slerp(t, qb);
+        const std::array<double, 3> reference{out(f, columns[0]), out(f, columns[1]),
+                                              out(f, columns[2])};
+        const std::array<double, 3> angles = euler_nearest(q, joint, reference);
+        for (std::size_t i = 0; i < 3; ++i) out(f, columns[i]) = angles[i];
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace keyscope::extract

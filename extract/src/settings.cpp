@@ -1,0 +1,77 @@
+#include "keyscope/extract/settings.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace keyscope::extract {
+namespace {
+
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<std::string> Settings::validate() const {
+  std::vector<std::string> problems;
+  auto positive = [&](double value, const char* name, const char* meaning) {
+    if (!std::isfinite(value) || value <= 0.0)
+      problems.push_back(std::string(name) + " must be a finite number > 0 (" + meaning + "), got " +
+                         number(value));
+  };
+  positive(reference_rate_hz, "reference_rate_hz", "the frame rate Eq. 3 is stated for, Hz");
+  positive(frames_per_cluster, "frames_per_cluster", "N / K of Eq. 3, frames");
+  positive(min_cluster_frames, "min_cluster_frames", "O_N, frames");
+  if (max_merges_per_iteration < 0)
+    problems.push_back("max_merges_per_iteration (L) must be >= 0 (0: half the count), got " +
+                       std::to_string(max_merges_per_iteration));
+  if (max_iterations < 0)
+    problems.push_back("max_iterations (I) must be >= 0 (0: Eq. 6), got " +
+                       std::to_string(max_iterations));
+  if (weights == WeightScheme::Custom) {
+    if (!std::isfinite(unnamed_weight) || unnamed_weight < 0.0)
+      problems.push_back("unnamed_weight must be a finite number >= 0, got " + number(unnamed_weight));
+    for (std::size_t j = 0; j < joint_weight_values.size(); ++j)
+      if (!std::isfinite(joint_weight_values[j]) || joint_weight_values[j] < 0.0)
+        problems.push_back("weight of joint #" + std::to_string(j) + " must be a finite number >= 0, got " +
+                           number(joint_weight_values[j]));
+    std::set<std::string> seen;
+    for (const auto& [name, weight] : custom_weights) {
+      if (!std::isfinite(weight) || weight < 0.0)
+        problems.push_back("weight of joint '" + name + "' must be a finite number >= 0, got " +
+                           number(weight));
+      if (!seen.insert(name).second) problems.push_back("joint '" + name + "' is weighted twice");
+    }
+  } else if (!custom_weights.empty() || !joint_weight_values.empty()) {
+    problems.push_back("custom weights given but weights is not 'custom'");
+  }
+  return problems;
+}
+
+std::string_view to_string(WeightScheme v) {
+  switch (v) {
+    case WeightScheme::Hierarchy: return "hierarchy";
+    case WeightScheme::Equal: return "equal";
+    case WeightScheme::Custom: return "custom";
+  }
+  return "?";
+}
+std::string_view to_string(AngleDifference v) {
+  return v == AngleDifference::Wrapped ? "wrapped" : "raw";
+}
+std::string_view to_string(Dispersion v) { return v == Dispersion::Variance ? "variance" : "printed"; }
+std::string_view to_string(InitialClasses v) {
+  return v == InitialClasses::CentreScan ? "centre" : "adjacent";
+}
+std::string_view to_string(ClusterSpace v) { return v == ClusterSpace::Runs ? "runs" : "pose"; }
+std::string_view to_string(RateScaling v) {
+  return v == RateScaling::PerSecond ? "per-second" : "per-frame";
+}
+std::string_view to_string(ThresholdUpdate v) {
+  return v == ThresholdUpdate::Dynamic ? "dynamic" : "static";
+}
+
+}  // namespace keyscope::extract

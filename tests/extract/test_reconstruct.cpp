@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "keyscope/extract/distance.hpp"
+#include "keyscope/extract/error.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "synthetic.hpp"
+
+namespace ke = keyscope::extract;
+
+namespace {
+
+Eigen::Quaterniond zxy(double z, double x, double y) {
+  constexpr double r = 3.14159265358979323846 / 180.0;
+  return Eigen::Quaterniond(Eigen::AngleAxisd(z * r, Eigen::Vector3d::UnitZ())) *
+         Eigen::Quaterniond(Eigen::AngleAxisd(x * r, Eigen::Vector3d::UnitX())) *
+         Eigen::Quaterniond(Eigen::AngleAxisd(y * r, Eigen::Vector3d::UnitY()));
+}
+
+}  // namespace
+
+TEST(Reconstruct, LinearIsExactAtKeysAndOnALinearRamp) {
+  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 11);
+  for (int f = 0; f < 11; ++f)
+    for (int k = 0; k < motion.channel_count(); ++k) motion.channels(f, k) = 3.0 * f - k;
+  const ke::ChannelMatrix out = ke::reconstruct(motion, {0, 10});
+  EXPECT_TRUE(out.isApprox(motion.channels, 1e-12));
+  const ke::ChannelError error = ke::rotation_channel_error(motion, out);
+  EXPECT_LT(error.eq7, -20.0);  // rounding only
+  EXPECT_EQ(error.columns, motion.rotation_columns());
+}
+
+TEST(Reconstruct, HoldsTheEndKeysOutsideTheKeyRange) {
+  ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(3, 10, 5);
+  const ke::ChannelMatrix out = ke::reconstruct(clip.motion, {4, 20});
+  for (int f = 0; f < 4; ++f) EXPECT_EQ(out.row(f), clip.motion.channels.row(4));
+  for (int f = 20; f < clip.motion.frame_count(); ++f) EXPECT_EQ(out.row(f), clip.motion.channels.row(20));
+}
+
+TEST(Reconstruct, RejectsBadKeySets) {
+  ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(2, 5, 2);
+  EXPECT_THROW(ke::reconstruct(clip.motion, {}), std::invalid_argument);
+  EXPECT_THROW(ke::reconstruct(clip.motion, {3, 3}), std::invalid_argument);
+  EXPECT_THROW(ke::reconstruct(clip.motion, {5, 2}), std::invalid_argument);
+  EXPECT_THROW(ke::reconstruct(clip.motion, {0, 12}), std::invalid_argument);
+  EXPECT_THROW(ke::reconstruct(clip.motion, {-1, 3}), std::invalid_argument);
+  ke::MotionData empty = ke::synthetic::chain_skeleton(1, 0);
+  EXPECT_EQ(ke::reconstruct(empty, {}).rows(), 0);
+}
+
+TEST(Reconstruct, BothInterpolationsAreExactAtEveryKey) {
+  ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(4, 12, 9);
+  const ke::KeySet keys{0, 7, 19, 30, 44, clip.motion.frame_count() - 1};
+  for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
+    const ke::ChannelMatrix out = ke::reconstruct(clip.motion, keys, interpolation);
+    ASSERT_TRUE(out.allFinite());
+    for (int key : keys) EXPECT_EQ(out.row(key), clip.motion.channels.row(key)) << key;
+  }
+}
+
+TEST(Reconstruct, SlerpFollowsTheJointRotationOrder) {
+  ke::MotionData motion = ke::synthetic::chain_skeleton(1, 9);
+  // Joint 0: Z at column 3, X at 4, Y at 5; order Z X Y.
+  motion.channels.row(0) << 0, 0, 0, 10, 70, -20;
+  motion.channels.row(8) << 0, 0, 0, 80, -30, 45;
+  const ke::ChannelMatrix out = ke::reconstruct(motion, {0, 8}, ke::Interpolation::Slerp);
+  const Eigen::Quaterniond a = zxy(10, 70, -20), b = zxy(80, -30, 45);
+  for (int f = 1; f < 8; ++f) {
+    const Eigen::Quaterniond expected = a.slerp(f / 8.0, b);
+    const Eigen::Quaterniond got = zxy(out(f, 3), out(f, 4), out(f, 5));
+    EXPECT_NEAR(std::abs(expected.dot(got)), 1.0, 1e-9) << f;
+  }
+}
+
+TEST(Reconstruct, SlerpIsImmuneToAnEulerFlipLinearIsNot) {
+  // A turn about Z from 170 to 190 degrees, written the way CMU files do: 170 .. 180, -179 .. -170.
+  ke::MotionData motion = ke::synthetic::chain_skeleton(1, 21);
+  for (int f = 0; f <= 20; ++f) motion.channels(f, 3) = ke::wrap_degrees(170.0 + f);
+  const ke::ChannelMatrix linear = ke::reconstruct(motion, {0, 20}, ke::Interpolation::Linear);
+  const ke::ChannelMatrix slerp = ke::reconstruct(motion, {0, 20}, ke::Interpolation::Slerp);
+  double worst_linear = 0.0, worst_slerp = 0.0;
+  for (int f = 0; f <= 20; ++f) {
+    worst_linear = std::max(worst_linear, std::abs(ke::wrap_degrees(linear(f, 3) - motion.channels(f, 3))));
+    worst_slerp = std::max(worst_slerp, std::abs(ke::wrap_degrees(slerp(f, 3) - motion.channels(f, 3))));
+  }
+  EXPECT_GT(worst_linear, 150.0);
+  EXPECT_LT(worst_slerp, 1e-6);
+}
+
+TEST(Error, Eq7SumsSquaredRotationDifferencesOverFrames) {
+  ke::MotionData motion = ke::synthetic::chain_skeleton(1, 4);
+  ke::ChannelMatrix other = motion.channels;
+  other(1, 3) = 2.0;   // rotation: counts
+  other(2, 4) = -1.0;  // rotation: counts
+  other(3, 0) = 50.0;  // root position: not in Eq. 7 over rotations
+  const ke::ChannelError error = ke::rotation_channel_error(motion, other);
+  EXPECT_DOUBLE_EQ(error.sum_squared, 5.0);
+  EXPECT_DOUBLE_EQ(error.eq7, std::log10(5.0 / 4.0));
+  ASSERT_EQ(error.per_frame.size(), 4u);
+  EXPECT_DOUBLE_EQ(error.per_frame[1], 4.0);
+  EXPECT_DOUBLE_EQ(error.per_frame[2], 1.0);
+  EXPECT_DOUBLE_EQ(error.per_frame[3], 0.0);
+  EXPECT_THROW(ke::rotation_channel_error(motion, other.leftCols(3)), std::invalid_argument);
+}
+
+TEST(Error, PositionErrorMeanMaxPerFrameAndJointInUnitsAndCm) {
+  ke::ChannelMatrix a = ke::ChannelMatrix::Zero(2, 6);
+  ke::ChannelMatrix b = a;
+  b(0, 0) = 3.0;  // frame 0, point 0: 3
+  b(1, 4) = 4.0;  // frame 1, point 1: 4
+  b(1, 5) = 3.0;  //                    -> 5
+  const ke::PositionError error = ke::position_error(a, b, 2.54);
+  EXPECT_DOUBLE_EQ(error.mean, 2.0);
+  EXPECT_DOUBLE_EQ(error.max, 5.0);
+  EXPECT_DOUBLE_EQ(error.max_cm(), 12.7);
+  EXPECT_EQ(error.per_frame_mean, (std::vector<double>{1.5, 2.5}));
+  EXPECT_EQ(error.per_frame_max, (std::vector<double>{3.0, 5.0}));
+  EXPECT_EQ(error.per_joint_mean, (std::vector<double>{1.5, 2.5}));
+  EXPECT_EQ(error.per_joint_max, (std::vector<double>{3.0, 5.0}));
+  EXPECT_THROW(ke::position_error(a, b.leftCols(3)), std::invalid_argument);
+  EXPECT_THROW(ke::position_error(a.leftCols(4), b.leftCols(4)), std::invalid_argument);
+}
