@@ -17,3 +17,54 @@ target_link_libraries(keyscope_motion PUBLIC keyscope_extract Eigen3::Eigen
 
 # keyscope_render (the GL renderer) is added here by the viewer work; it may link
 # keyscope_extract and keyscope_motion.
+
+if(KEYSCOPE_BUILD_VIEWER)
+  find_package(glm REQUIRED CONFIG)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+  # Dear ImGui's OpenGL3 backend, compiled from the source Debian ships in the doc folder (MIT)
+  # with IMGUI_IMPL_OPENGL_LOADER_CUSTOM: its gl* calls go through keyscope::render's GL table
+  # (force-included gl.hpp), so it works under OSMesa as well as in a GLFW window. libimgui.a's
+  # prebuilt backend (gl3w over GLX) fails under OSMesa. Third-party code: no project warnings.
+  find_path(KEYSCOPE_IMGUI_BACKEND_SOURCE_DIR imgui_impl_opengl3.cpp
+    PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH
+    DOC "Folder of Dear ImGui's imgui_impl_opengl3.cpp (Debian: libimgui-dev's doc folder)")
+  if(NOT KEYSCOPE_IMGUI_BACKEND_SOURCE_DIR)
+    message(FATAL_ERROR "imgui_impl_opengl3.cpp not found: install libimgui-dev (scripts/packages.txt) "
+      "or set KEYSCOPE_IMGUI_BACKEND_SOURCE_DIR")
+  endif()
+  add_library(keyscope_imgui_opengl3 STATIC src/render/imgui_opengl3_marker.cpp)
+  target_compile_definitions(keyscope_imgui_opengl3 PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+  target_include_directories(keyscope_imgui_opengl3 PRIVATE include ${KEYSCOPE_IMGUI_BACKEND_SOURCE_DIR}
+    ${IMGUI_INCLUDEDIR}/backends)
+  target_compile_options(keyscope_imgui_opengl3 PRIVATE
+    -include ${CMAKE_CURRENT_SOURCE_DIR}/include/keyscope/render/gl.hpp -w)
+  target_link_libraries(keyscope_imgui_opengl3 PUBLIC PkgConfig::IMGUI)
+
+  # keyscope_render: the GL renderer (loader, contexts, skeleton renderer, PNG, image compare).
+  add_library(keyscope_render
+    src/render/gl.cpp
+    src/render/offscreen_context.cpp
+    src/render/window_context.cpp
+    src/render/imgui_backend.cpp
+    src/render/shaders.cpp
+    src/render/shader_program.cpp
+    src/render/camera.cpp
+    src/render/skeleton_renderer.cpp
+    src/render/image.cpp
+    src/render/image_compare.cpp
+    src/render/atomic_write.cpp
+  )
+  target_include_directories(keyscope_render PUBLIC include)
+  target_compile_definitions(keyscope_render PRIVATE
+    KEYSCOPE_SHADER_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}/shaders")
+  # No libGL and no direct gl* calls: GL comes only through the table (gl.hpp). libOSMesa is
+  # linked for its OSMesa* functions; GLFW loads libGL itself for a window.
+  target_link_libraries(keyscope_render
+    PUBLIC keyscope_motion keyscope_imgui_opengl3 PkgConfig::IMGUI PkgConfig::GLFW glm::glm
+    PRIVATE PkgConfig::OSMESA PkgConfig::STB ${CMAKE_DL_LIBS} keyscope_warnings)
+  install(DIRECTORY ${KEYSCOPE_SOURCE_DIR}/shaders/ DESTINATION share/keyscope/shaders)
+endif()

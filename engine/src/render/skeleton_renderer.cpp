@@ -1,0 +1,559 @@
+#include "keyscope/render/skeleton_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "keyscope/render/gl.hpp"
+#include "keyscope/render/shaders.hpp"
+#include "shader_program.hpp"
+
+namespace keyscope::render {
+
+namespace {
+
+// One bone or joint for the instanced capsule mesh (matches skeleton.vert's i_* attributes).
+struct Instance {
+  glm::vec4 start;  // centre in metres, radius
+  glm::vec4 end;
+  glm::vec4 color;  // linear RGB, opacity
+};
+static_assert(sizeof(Instance) == 48);
+
+constexpr int kAzimuthSegments = 18;
+constexpr int kRingsPerCap = 5;
+// Shadows fall along this direction (towards the light), fixed in the world.
+const glm::vec3 kShadowLight = glm::normalize(glm::vec3(0.22f, 1.0f, 0.14f));
+
+glm::vec3 srgb_to_linear(const glm::vec3& c) { return glm::pow(glm::clamp(c, 0.0f, 1.0f), glm::vec3(2.2f)); }
+
+// Two caps of a unit sphere, rings from the start cap's pole (latitude -1) to its equator, then
+// from the end cap's equator to its pole. Consecutive rings are joined, so the last start ring
+// and the first end ring form the cone between the two spheres.
+struct CapsuleMesh {
+  std::vector<glm::vec4> vertices;
+  std::vector<unsigned short> indices;
+};
+
+CapsuleMesh make_capsule_mesh() {
+  CapsuleMesh mesh;
+  const int rings = 2 * (kRingsPerCap + 1);
+  for (int ring = 0; ring < rings; ++ring) {
+    const bool end_cap = ring > kRingsPerCap;
+    const int i = end_cap ? ring - (kRingsPerCap + 1) : ring;
+    const float angle = static_cast<float>(std::numbers::pi / 2.0) * static_cast<float>(i) / kRingsPerCap;
+    const float latitude = end_cap ? std::sin(angle) : -std::cos(angle);
+    for (int segment = 0; segment <= kAzimuthSegments; ++segment) {
+      const float azimuth = 2.0f * static_cast<float>(std::numbers::pi) * static_cast<float>(segment) / kAzimuthSegments;
+      mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), latitude, end_cap ? 1.0f : 0.0f);
+    }
+  }
+  const int row = kAzimuthSegments + 1;
+  for (int ring = 0; ring + 1 < rings; ++ring) {
+    for (int segment = 0; segment < kAzimuthSegments; ++segment) {
+      const auto a = static_cast<unsigned short>(ring * row + segment);
+      const auto b = static_cast<unsigned short>(a + 1);
+      const auto c = static_cast<unsigned short>(a + row);
+      const auto d = static_cast<unsigned short>(c + 1);
+      // Counter-clockwise seen from outside (the normal points away from the axis).
+      mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+    }
+  }
+  return mesh;
+}
+
+void set_instance_attributes(GLuint buffer, std::size_t first_instance, bool with_mesh_vertex) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  const std::size_t base = first_instance * sizeof(Instance);
+  for (GLuint i = 0; i < 3; ++i) {
+    const GLuint location = 1 + i;
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                          reinterpret_cast<const void*>(base + i * sizeof(glm::vec4)));
+    glVertexAttribDivisor(location, 1);
+  }
+  (void)with_mesh_vertex;
+}
+
+// Grows (never shrinks) a GL buffer to hold `bytes`, then uploads them.
+void upload(GLuint buffer, std::size_t& capacity, const void* data, std::size_t bytes) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  if (bytes > capacity) {
+    capacity = std::max(bytes, capacity * 2);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_DYNAMIC_DRAW);
+  }
+  if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+}
+
+}  // namespace
+
+Bounds skeleton_bounds(const SkeletonDraw& skeleton, float metres_per_unit) {
+  Bounds box;
+  for (const glm::vec3& joint : skeleton.joints) box.add((joint + skeleton.offset) * metres_per_unit);
+  return box;
+}
+
+glm::vec3 side_by_side_offset(const Bounds& first, float metres_per_unit) {
+  if (first.empty() || metres_per_unit <= 0.0f) return glm::vec3(0.0f);
+  const glm::vec3 size = first.size();
+  const float gap = std::max({size.x, size.z, size.y * 0.45f}) + size.y * 0.15f;
+  return glm::vec3(gap / metres_per_unit, 0.0f, 0.0f);
+}
+
+glm::vec3 error_color(float normalised_error) {
+  const float t = std::clamp(std::isfinite(normalised_error) ? normalised_error : 1.0f, 0.0f, 1.0f);
+  const glm::vec3 green(0.30f, 0.78f, 0.42f);
+  const glm::vec3 yellow(0.98f, 0.82f, 0.25f);
+  const glm::vec3 red(0.90f, 0.22f, 0.20f);
+  return t < 0.5f ? glm::mix(green, yellow, t * 2.0f) : glm::mix(yellow, red, (t - 0.5f) * 2.0f);
+}
+
+struct SkeletonRenderer::Impl {
+  RendererOptions options;
+  detail::ShaderProgram sky;
+  detail::ShaderProgram ground;
+  detail::ShaderProgram skeleton;
+  detail::ShaderProgram shadow;
+
+  GLuint empty_vao = 0;  // core profile draws need a VAO even without attributes
+  GLuint mesh_vao = 0;
+  GLuint mesh_vertices = 0;
+  GLuint mesh_indices = 0;
+  GLsizei mesh_index_count = 0;
+  GLuint instance_buffer = 0;
+  std::size_t instance_capacity = 0;
+  GLuint shadow_vao = 0;
+  GLuint shadow_buffer = 0;
+  std::size_t shadow_capacity = 0;
+  GLuint shadow_fbo = 0;
+  GLuint shadow_texture = 0;
+
+  // The viewport is drawn at `samples` into msaa_fbo, resolved into color_texture (color_fbo),
+  // then copied where the caller wants it.
+  int target_width = 0;
+  int target_height = 0;
+  GLuint msaa_fbo = 0;
+  GLuint msaa_color = 0;
+  GLuint msaa_depth = 0;
+  GLuint color_fbo = 0;
+  GLuint color_texture = 0;
+  GLuint color_depth = 0;  // used when drawing without multisampling
+
+  // Reused every frame: no allocation once the skeletons have been seen.
+  std::vector<Instance> opaque;
+  std::vector<Instance> ghosts;
+  std::vector<Instance> casters;
+  std::vector<Instance> all;
+  std::vector<glm::vec3> scaled;
+  std::vector<float> joint_radius;
+
+  Impl(const std::filesystem::path& dir, const RendererOptions& opts);
+  ~Impl();
+  void ensure_targets(int width, int height);
+  void add_skeleton(const SkeletonDraw& draw, float metres_per_unit);
+  void draw(int width, int height, const OrbitCamera& camera, const SceneOptions& scene,
+            std::span<const SkeletonDraw> skeletons);
+  void draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect);
+  void draw_capsules(std::size_t first, std::size_t count);
+};
+
+SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOptions& opts) : options(opts) {
+  if (!gl_loaded()) throw std::runtime_error("SkeletonRenderer: no GL context (load_gl first)");
+  options.samples = std::clamp(options.samples, 1, 16);
+  options.shadow_map_size = std::clamp(options.shadow_map_size, 64, 4096);
+  sky = detail::ShaderProgram(dir / "sky.vert", dir / "sky.frag");
+  ground = detail::ShaderProgram(dir / "ground.vert", dir / "ground.frag");
+  skeleton = detail::ShaderProgram(dir / "skeleton.vert", dir / "skeleton.frag");
+  shadow = detail::ShaderProgram(dir / "shadow.vert", dir / "shadow.frag");
+
+  glGenVertexArrays(1, &empty_vao);
+
+  const CapsuleMesh mesh = make_capsule_mesh();
+  mesh_index_count = static_cast<GLsizei>(mesh.indices.size());
+  glGenVertexArrays(1, &mesh_vao);
+  glBindVertexArray(mesh_vao);
+  glGenBuffers(1, &mesh_vertices);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh_vertices);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(glm::vec4)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+  glGenBuffers(1, &mesh_indices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(unsigned short)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &instance_buffer);
+  instance_capacity = 256 * sizeof(Instance);
+  glBindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instance_capacity), nullptr, GL_DYNAMIC_DRAW);
+  set_instance_attributes(instance_buffer, 0, true);
+
+  glGenVertexArrays(1, &shadow_vao);
+  glBindVertexArray(shadow_vao);
+  glGenBuffers(1, &shadow_buffer);
+  shadow_capacity = 256 * sizeof(Instance);
+  glBindBuffer(GL_ARRAY_BUFFER, shadow_buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadow_capacity), nullptr, GL_DYNAMIC_DRAW);
+  set_instance_attributes(shadow_buffer, 0, false);
+  glBindVertexArray(0);
+
+  glGenTextures(1, &shadow_texture);
+  glBindTexture(GL_TEXTURE_2D, shadow_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, options.shadow_map_size, options.shadow_map_size, 0, GL_RED,
+               GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenFramebuffers(1, &shadow_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_texture, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("SkeletonRenderer: the shadow mask framebuffer is incomplete");
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+SkeletonRenderer::Impl::~Impl() {
+  const GLuint vaos[] = {empty_vao, mesh_vao, shadow_vao};
+  glDeleteVertexArrays(3, vaos);
+  const GLuint buffers[] = {mesh_vertices, mesh_indices, instance_buffer, shadow_buffer};
+  glDeleteBuffers(4, buffers);
+  const GLuint framebuffers[] = {shadow_fbo, msaa_fbo, color_fbo};
+  glDeleteFramebuffers(3, framebuffers);
+  const GLuint textures[] = {shadow_texture, color_texture};
+  glDeleteTextures(2, textures);
+  const GLuint renderbuffers[] = {msaa_color, msaa_depth, color_depth};
+  glDeleteRenderbuffers(3, renderbuffers);
+}
+
+void SkeletonRenderer::Impl::ensure_targets(int width, int height) {
+  if (width == target_width && height == target_height && color_fbo != 0) return;
+  target_width = width;
+  target_height = height;
+  if (color_fbo == 0) {
+    glGenFramebuffers(1, &color_fbo);
+    glGenTextures(1, &color_texture);
+    glGenRenderbuffers(1, &color_depth);
+    if (options.samples > 1) {
+      glGenFramebuffers(1, &msaa_fbo);
+      glGenRenderbuffers(1, &msaa_color);
+      glGenRenderbuffers(1, &msaa_depth);
+    }
+  }
+  glBindTexture(GL_TEXTURE_2D, color_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, color_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture, 0);
+  if (options.samples <= 1) {
+    glBindRenderbuffer(GL_RENDERBUFFER, color_depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, color_depth);
+  }
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("SkeletonRenderer: the viewport framebuffer is incomplete");
+  }
+  if (options.samples > 1) {
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("SkeletonRenderer: the multisampled framebuffer is incomplete (" +
+                               std::to_string(options.samples) + " samples)");
+    }
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+}
+
+void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres_per_unit) {
+  const std::size_t count = std::min(draw.joints.size(), draw.parents.size());
+  if (count == 0) return;
+  scaled.resize(count);
+  for (std::size_t j = 0; j < count; ++j) scaled[j] = (draw.joints[j] + draw.offset) * metres_per_unit;
+
+  // Radii from the longest bone, which stays the same in every frame (bones are rigid): the
+  // figure keeps its thickness when it crouches. Short bones (fingers) get thinner ones.
+  float longest = 0.0f;
+  for (std::size_t j = 0; j < count; ++j) {
+    const int parent = draw.parents[j];
+    if (parent >= 0 && static_cast<std::size_t>(parent) < count) {
+      longest = std::max(longest, glm::distance(scaled[j], scaled[static_cast<std::size_t>(parent)]));
+    }
+  }
+  if (longest <= 0.0f) longest = 0.3f;
+  const float base = 0.1f * longest * std::max(draw.thickness, 0.05f);
+  constexpr float kTaper = 0.62f;
+
+  const float opacity = std::clamp(draw.opacity, 0.0f, 1.0f);
+  std::vector<Instance>& out = opacity < 0.999f ? ghosts : opaque;
+  const bool has_colors = draw.bone_colors.size() >= count;
+  const glm::vec4 default_bone(srgb_to_linear(draw.bone_color), opacity);
+  const glm::vec4 default_joint(srgb_to_linear(draw.joint_color), opacity);
+
+  joint_radius.assign(count, 0.0f);
+  const std::size_t first = out.size();
+  for (std::size_t j = 0; j < count; ++j) {
+    const int parent = draw.parents[j];
+    if (parent < 0 || static_cast<std::size_t>(parent) >= count) continue;
+    const auto p = static_cast<std::size_t>(parent);
+    const float length = glm::distance(scaled[j], scaled[p]);
+    if (length < 1e-5f) continue;  // zero-length bones (CMU's hip joints) are just a joint
+    const float start_radius = std::min(base, 0.32f * length);
+    const float end_radius = start_radius * kTaper;
+    joint_radius[p] = std::max(joint_radius[p], start_radius);
+    joint_radius[j] = std::max(joint_radius[j], end_radius);
+    const glm::vec4 color = has_colors ? glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity) : default_bone;
+    out.push_back({glm::vec4(scaled[p], start_radius), glm::vec4(scaled[j], end_radius), color});
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    const float radius = std::max(joint_radius[j] * 1.22f, base * 0.45f);
+    glm::vec4 color = default_joint;
+    if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
+    out.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
+  }
+  if (draw.cast_shadow) casters.insert(casters.end(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+void SkeletonRenderer::Impl::draw_capsules(std::size_t first, std::size_t count) {
+  if (count == 0) return;
+  glBindVertexArray(mesh_vao);
+  set_instance_attributes(instance_buffer, first, true);
+  glDrawElementsInstanced(GL_TRIANGLES, mesh_index_count, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(count));
+}
+
+void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect) {
+  // The mask covers the casters' projected footprint with a margin for the soft edges.
+  Bounds footprint;
+  float highest = 0.0f;
+  for (const Instance& instance : casters) {
+    for (const glm::vec4& point : {instance.start, instance.end}) {
+      const float height = std::max(point.y - scene.ground_height, 0.0f);
+      const glm::vec2 on_ground =
+          glm::vec2(point.x, point.z) - glm::vec2(kShadowLight.x, kShadowLight.z) * (height / kShadowLight.y);
+      footprint.add(glm::vec3(on_ground.x, 0.0f, on_ground.y));
+      highest = std::max(highest, height);
+    }
+  }
+  const float margin = 0.15f + 0.7f * highest;
+  const glm::vec3 centre = footprint.center();
+  const float side = std::max(footprint.size().x, footprint.size().z) + 2.0f * margin;
+  rect = glm::vec4(centre.x - side * 0.5f, centre.z - side * 0.5f, 1.0f / side, 1.0f / side);
+
+  upload(shadow_buffer, shadow_capacity, casters.data(), casters.size() * sizeof(Instance));
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glViewport(0, 0, options.shadow_map_size, options.shadow_map_size);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_MAX);
+  glBlendFunc(GL_ONE, GL_ONE);
+  shadow.use();
+  glUniform3fv(shadow.uniform("u_light"), 1, glm::value_ptr(kShadowLight));
+  glUniform1f(shadow.uniform("u_ground_height"), scene.ground_height);
+  glUniform4fv(shadow.uniform("u_mask_rect"), 1, glm::value_ptr(rect));
+  glBindVertexArray(shadow_vao);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(casters.size()));
+  glBlendEquation(GL_FUNC_ADD);
+  glDisable(GL_BLEND);
+}
+
+void SkeletonRenderer::Impl::draw(int width, int height, const OrbitCamera& camera, const SceneOptions& scene,
+                                  std::span<const SkeletonDraw> skeletons) {
+  ensure_targets(width, height);
+  opaque.clear();
+  ghosts.clear();
+  casters.clear();
+  const float metres_per_unit = scene.metres_per_unit > 0.0f ? scene.metres_per_unit : 1.0f;
+  for (const SkeletonDraw& draw : skeletons) add_skeleton(draw, metres_per_unit);
+  all.clear();
+  all.insert(all.end(), opaque.begin(), opaque.end());
+  all.insert(all.end(), ghosts.begin(), ghosts.end());
+
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+
+  glm::vec4 shadow_rect(0.0f);
+  const bool shadows = scene.shadows && !casters.empty();
+  if (shadows) draw_shadow_mask(scene, shadow_rect);
+
+  upload(instance_buffer, instance_capacity, all.data(), all.size() * sizeof(Instance));
+
+  glBindFramebuffer(GL_FRAMEBUFFER, options.samples > 1 ? msaa_fbo : color_fbo);
+  glViewport(0, 0, width, height);
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
+  const glm::vec3 eye = camera.eye();
+
+  // Background.
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  sky.use();
+  const glm::mat4 inverse_view_proj = glm::inverse(view_proj);
+  glUniformMatrix4fv(sky.uniform("u_inverse_view_proj"), 1, GL_FALSE, glm::value_ptr(inverse_view_proj));
+  glUniform3fv(sky.uniform("u_eye"), 1, glm::value_ptr(eye));
+  glUniform3fv(sky.uniform("u_zenith"), 1, glm::value_ptr(scene.sky_zenith));
+  glUniform3fv(sky.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  // Ground, centred under the camera's target so it reaches as far as one looks.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  if (eye.y > scene.ground_height) {
+    ground.use();
+    const float radius = std::max(25.0f, camera.distance * 10.0f);
+    const glm::vec3 centre(camera.target.x, scene.ground_height, camera.target.z);
+    glUniformMatrix4fv(ground.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+    glUniform3fv(ground.uniform("u_center"), 1, glm::value_ptr(centre));
+    glUniform1f(ground.uniform("u_radius"), radius);
+    glUniform3fv(ground.uniform("u_eye"), 1, glm::value_ptr(eye));
+    const glm::vec2 fade(std::max(5.0f, camera.distance * 1.6f), std::max(14.0f, camera.distance * 4.5f));
+    glUniform2fv(ground.uniform("u_fade"), 1, glm::value_ptr(fade));
+    glUniform1f(ground.uniform("u_cell"), scene.grid_cell > 0.0f ? scene.grid_cell : 0.5f);
+    glUniform1i(ground.uniform("u_grid"), scene.grid ? 1 : 0);
+    glUniform3fv(ground.uniform("u_ground_color"), 1, glm::value_ptr(scene.ground_color));
+    glUniform3fv(ground.uniform("u_horizon_color"), 1, glm::value_ptr(scene.sky_horizon));
+    glUniform1i(ground.uniform("u_shadows"), shadows ? 1 : 0);
+    glUniform4fv(ground.uniform("u_shadow_rect"), 1, glm::value_ptr(shadow_rect));
+    glUniform1i(ground.uniform("u_shadow_mask"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, shadow_texture);
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+
+  // Bones and joints, lit by lights that follow the camera.
+  if (!all.empty()) {
+    const glm::vec3 forward = glm::normalize(camera.target - eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+    const glm::vec3 key = glm::normalize(-0.55f * right + glm::vec3(0.0f, 0.95f, 0.0f) - 0.65f * forward);
+    const glm::vec3 fill = glm::normalize(0.85f * right + glm::vec3(0.0f, 0.15f, 0.0f) - 0.35f * forward);
+    skeleton.use();
+    glUniformMatrix4fv(skeleton.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+    glUniform3fv(skeleton.uniform("u_eye"), 1, glm::value_ptr(eye));
+    glUniform3fv(skeleton.uniform("u_key_direction"), 1, glm::value_ptr(key));
+    glUniform3fv(skeleton.uniform("u_fill_direction"), 1, glm::value_ptr(fill));
+    glUniform1f(skeleton.uniform("u_ground_height"), scene.ground_height);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    draw_capsules(0, opaque.size());
+    if (!ghosts.empty()) {
+      // See-through ghosts: a depth-only pass first, so each ghost shows its nearest surface
+      // once instead of its overlapping bones adding up.
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      draw_capsules(opaque.size(), ghosts.size());
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthFunc(GL_LEQUAL);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      draw_capsules(opaque.size(), ghosts.size());
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+    }
+    glDisable(GL_CULL_FACE);
+  }
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(0);
+  glUseProgram(0);
+
+  if (options.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, color_fbo);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+}
+
+SkeletonRenderer::SkeletonRenderer(const std::filesystem::path& shader_dir, const RendererOptions& options)
+    : impl_(std::make_unique<Impl>(shader_dir, options)) {}
+
+SkeletonRenderer::SkeletonRenderer() : SkeletonRenderer(find_shader_dir()) {}
+
+SkeletonRenderer::~SkeletonRenderer() = default;
+
+namespace {
+// The GL state the renderer changes and gives back.
+struct SavedState {
+  GLint draw_framebuffer = 0;
+  GLint read_framebuffer = 0;
+  GLint viewport[4] = {0, 0, 0, 0};
+  GLboolean scissor = GL_FALSE;
+  GLboolean blend = GL_FALSE;
+  GLboolean depth = GL_FALSE;
+  GLboolean cull = GL_FALSE;
+  GLint program = 0;
+
+  SavedState() {
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_framebuffer);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_framebuffer);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    scissor = glIsEnabled(GL_SCISSOR_TEST);
+    blend = glIsEnabled(GL_BLEND);
+    depth = glIsEnabled(GL_DEPTH_TEST);
+    cull = glIsEnabled(GL_CULL_FACE);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+  }
+  void restore() const {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_framebuffer));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_framebuffer));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    const auto set = [](GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); };
+    set(GL_SCISSOR_TEST, scissor);
+    set(GL_BLEND, blend);
+    set(GL_DEPTH_TEST, depth);
+    set(GL_CULL_FACE, cull);
+    glUseProgram(static_cast<GLuint>(program));
+  }
+};
+}  // namespace
+
+void SkeletonRenderer::render(const Viewport& viewport, const OrbitCamera& camera, const SceneOptions& scene,
+                              std::span<const SkeletonDraw> skeletons) {
+  if (viewport.width <= 0 || viewport.height <= 0) return;
+  const SavedState saved;
+  impl_->draw(viewport.width, viewport.height, camera, scene, skeletons);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->color_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(saved.draw_framebuffer));
+  glBlitFramebuffer(0, 0, viewport.width, viewport.height, viewport.x, viewport.y, viewport.x + viewport.width,
+                    viewport.y + viewport.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  saved.restore();
+}
+
+unsigned SkeletonRenderer::render_to_texture(int width, int height, const OrbitCamera& camera,
+                                             const SceneOptions& scene, std::span<const SkeletonDraw> skeletons) {
+  if (width <= 0 || height <= 0) return impl_->color_texture;
+  const SavedState saved;
+  impl_->draw(width, height, camera, scene, skeletons);
+  saved.restore();
+  return impl_->color_texture;
+}
+
+}  // namespace keyscope::render

@@ -1,0 +1,240 @@
+// The skeleton renderer through OSMesa: properties of the pictures (the figure is where the
+// camera says, the shadow darkens the ground under it, colours reach the bones) and screenshot
+// tests of the synthetic walk against goldens.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <vector>
+
+#include "golden.hpp"
+#include "keyscope/render/gl.hpp"
+#include "keyscope/render/offscreen_context.hpp"
+#include "keyscope/render/shaders.hpp"
+#include "keyscope/render/skeleton_renderer.hpp"
+#include "synthetic_figure.hpp"
+
+namespace keyscope::render {
+namespace {
+
+constexpr float kCentimetres = 0.01f;
+const Tolerance kScreenshotTolerance{16, 0.002};
+
+struct Walk {
+  test::SyntheticFigure figure = test::synthetic_figure();
+  std::vector<glm::vec3> pose;
+  explicit Walk(int frame) : pose(test::synthetic_walk_pose(figure, frame)) {}
+  SkeletonDraw draw() const {
+    SkeletonDraw d;
+    d.joints = pose;
+    d.parents = figure.parents;
+    return d;
+  }
+};
+
+class SkeletonRendererTest : public ::testing::Test {
+ protected:
+  static constexpr int kWidth = 640;
+  static constexpr int kHeight = 360;
+  OffscreenContext context{kWidth, kHeight};
+  SkeletonRenderer renderer{find_shader_dir()};
+  SceneOptions scene;
+
+  SkeletonRendererTest() { scene.metres_per_unit = kCentimetres; }
+
+  OrbitCamera framed(std::span<const SkeletonDraw> skeletons) const {
+    OrbitCamera camera;
+    Bounds box;
+    for (const auto& s : skeletons) box.add(skeleton_bounds(s, scene.metres_per_unit));
+    camera.frame(box, static_cast<float>(kWidth) / kHeight);
+    return camera;
+  }
+
+  Image draw(const OrbitCamera& camera, std::span<const SkeletonDraw> skeletons) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, kWidth, kHeight);
+    glClearColor(1, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    renderer.render({0, 0, kWidth, kHeight}, camera, scene, skeletons);
+    return context.read_pixels();
+  }
+};
+
+int brightness(const Image& image, int x, int y) {
+  const std::uint8_t* p = image.pixel(x, y);
+  return p[0] + p[1] + p[2];
+}
+
+TEST_F(SkeletonRendererTest, FigureAppearsAtTheFramedCentreAndNotInTheCorners) {
+  const Walk walk(0);
+  const std::array skeletons{walk.draw()};
+  const Image image = draw(framed(skeletons), skeletons);
+  // The sky behind the figure: the top corner's colour lies between the zenith's and the horizon's.
+  const std::uint8_t* corner = image.pixel(2, 2);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GE(corner[c], scene.sky_zenith[c] * 255 - 2) << c;
+    EXPECT_LE(corner[c], scene.sky_horizon[c] * 255 + 2) << c;
+  }
+  // The figure is in the framed centre: there the picture differs from the empty scene's, and
+  // it does not reach the left and right quarters.
+  const Image empty = draw(framed(skeletons), {});
+  const auto changed = [&](int x0, int x1) {
+    int count = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = x0; x < x1; ++x) count += std::abs(brightness(image, x, y) - brightness(empty, x, y)) > 60 ? 1 : 0;
+    }
+    return count;
+  };
+  EXPECT_GT(changed(kWidth / 2 - 40, kWidth / 2 + 40), 1500);
+  EXPECT_EQ(changed(0, kWidth / 4), 0);
+  EXPECT_EQ(changed(kWidth * 3 / 4, kWidth), 0);
+  // Nothing magenta is left: the renderer covers its whole viewport.
+  for (int y = 0; y < kHeight; y += 7) {
+    for (int x = 0; x < kWidth; x += 7) {
+      const std::uint8_t* p = image.pixel(x, y);
+      ASSERT_FALSE(p[0] > 240 && p[1] < 20 && p[2] > 240) << x << "," << y;
+    }
+  }
+}
+
+TEST_F(SkeletonRendererTest, ShadowDarkensTheGroundUnderTheFigure) {
+  const Walk walk(0);
+  const std::array skeletons{walk.draw()};
+  OrbitCamera camera = framed(skeletons);
+  camera.pitch = 1.45f;  // from above: the feet's shadow is on the ground around them
+  camera.target.y = 0.0f;
+  camera.distance = 3.0f;
+  const Image with_shadow = draw(camera, skeletons);
+  scene.shadows = false;
+  const Image without_shadow = draw(camera, skeletons);
+  long darker = 0;
+  for (std::size_t i = 0; i < with_shadow.rgba.size(); i += 4) {
+    darker += with_shadow.rgba[i + 1] + 8 < without_shadow.rgba[i + 1] ? 1 : 0;
+  }
+  EXPECT_GT(darker, 2000);
+}
+
+TEST_F(SkeletonRendererTest, BoneColoursReachTheBones) {
+  const Walk walk(10);
+  std::vector<glm::vec3> red(walk.pose.size(), glm::vec3(0.9f, 0.1f, 0.1f));
+  SkeletonDraw d = walk.draw();
+  d.bone_colors = red;
+  d.joints_follow_bone_colors = true;
+  const std::array skeletons{d};
+  const Image image = draw(framed(skeletons), skeletons);
+  long reddish = 0;
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    reddish += image.rgba[i] > 120 && image.rgba[i] > 2 * image.rgba[i + 1] + 20 ? 1 : 0;
+  }
+  EXPECT_GT(reddish, 1500);
+}
+
+TEST_F(SkeletonRendererTest, DrawsIntoTheViewportOnlyAndRestoresState) {
+  const Walk walk(0);
+  const std::array skeletons{walk.draw()};
+  glClearColor(1, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, kWidth, kHeight);
+  glViewport(5, 6, 7, 8);
+  renderer.render({kWidth / 2, 0, kWidth / 2, kHeight / 2}, framed(skeletons), scene, skeletons);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  EXPECT_EQ(viewport[0], 5);
+  EXPECT_EQ(viewport[3], 8);
+  EXPECT_TRUE(glIsEnabled(GL_SCISSOR_TEST));
+  glDisable(GL_SCISSOR_TEST);
+  const Image image = context.read_pixels();
+  // GL's bottom-right quarter is the picture's bottom-right quarter (rows flipped on read).
+  const std::uint8_t* outside = image.pixel(kWidth / 4, kHeight / 4);
+  EXPECT_EQ(outside[0], 255);
+  EXPECT_EQ(outside[1], 0);
+  const std::uint8_t* inside = image.pixel(kWidth * 3 / 4, kHeight * 3 / 4);
+  EXPECT_FALSE(inside[0] == 255 && inside[1] == 0);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(SkeletonRendererTest, EmptySceneDrawsSkyAboveTheGround) {
+  OrbitCamera camera;  // looks slightly down: sky near the horizon at the top, ground below
+  const Image image = draw(camera, {});
+  const std::uint8_t* top = image.pixel(kWidth / 2, 1);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(top[c], scene.sky_horizon[c] * 255, 14) << c;
+  EXPECT_GT(brightness(image, kWidth / 2, 1), brightness(image, kWidth / 2, kHeight - 2) + 20);
+}
+
+TEST(ScreenshotSkeleton, SyntheticWalkAtFixedFrames) {
+  OffscreenContext context(640, 360);
+  SkeletonRenderer renderer;
+  SceneOptions scene;
+  scene.metres_per_unit = kCentimetres;
+  for (const int frame : {0, 15, 40}) {
+    const Walk walk(frame);
+    const std::array skeletons{walk.draw()};
+    OrbitCamera camera;
+    camera.frame(skeleton_bounds(skeletons[0], kCentimetres), 640.0f / 360.0f);
+    renderer.render({0, 0, 640, 360}, camera, scene, skeletons);
+    EXPECT_MATCHES_GOLDEN(context.read_pixels(), "skeleton_walk_frame" + std::to_string(frame), kScreenshotTolerance);
+  }
+}
+
+// A stand-in for a reconstruction: the pose a few frames later, moved back onto the original's
+// root, so the limbs are off by a visible, known amount.
+struct Reconstruction {
+  Walk original;
+  Walk later;
+  std::vector<glm::vec3> colours;
+  Reconstruction(int frame, int frames_off) : original(frame), later(frame + frames_off) {
+    const glm::vec3 shift = original.pose[0] - later.pose[0];
+    for (glm::vec3& joint : later.pose) joint += shift;
+    float largest = 1e-6f;
+    for (std::size_t j = 0; j < original.pose.size(); ++j) {
+      largest = std::max(largest, glm::distance(original.pose[j], later.pose[j]));
+    }
+    for (std::size_t j = 0; j < original.pose.size(); ++j) {
+      colours.push_back(error_color(glm::distance(original.pose[j], later.pose[j]) / largest));
+    }
+  }
+};
+
+TEST(ScreenshotSkeleton, SideBySideWithErrorColours) {
+  OffscreenContext context(640, 360);
+  SkeletonRenderer renderer;
+  SceneOptions scene;
+  scene.metres_per_unit = kCentimetres;
+  const Reconstruction r(20, 6);
+  SkeletonDraw left = r.original.draw();
+  SkeletonDraw right = r.later.draw();
+  right.bone_colors = r.colours;
+  right.joints_follow_bone_colors = true;
+  right.offset = side_by_side_offset(skeleton_bounds(left, kCentimetres), kCentimetres);
+  const std::array skeletons{left, right};
+  Bounds box = skeleton_bounds(left, kCentimetres);
+  box.add(skeleton_bounds(right, kCentimetres));
+  OrbitCamera camera;
+  camera.frame(box, 640.0f / 360.0f);
+  renderer.render({0, 0, 640, 360}, camera, scene, skeletons);
+  EXPECT_MATCHES_GOLDEN(context.read_pixels(), "skeleton_side_by_side", kScreenshotTolerance);
+}
+
+TEST(ScreenshotSkeleton, OverlaidGhostReconstruction) {
+  OffscreenContext context(640, 360);
+  SkeletonRenderer renderer;
+  SceneOptions scene;
+  scene.metres_per_unit = kCentimetres;
+  const Reconstruction r(20, 6);
+  SkeletonDraw original = r.original.draw();
+  SkeletonDraw ghost = r.later.draw();
+  ghost.bone_colors = r.colours;
+  ghost.joints_follow_bone_colors = true;
+  ghost.opacity = 0.45f;
+  const std::array skeletons{original, ghost};
+  OrbitCamera camera;
+  camera.yaw = 1.2f;
+  camera.frame(skeleton_bounds(original, kCentimetres), 640.0f / 360.0f);
+  renderer.render({0, 0, 640, 360}, camera, scene, skeletons);
+  EXPECT_MATCHES_GOLDEN(context.read_pixels(), "skeleton_overlay", kScreenshotTolerance);
+}
+
+}  // namespace
+}  // namespace keyscope::render
