@@ -10,23 +10,31 @@ using RowMap = Eigen::Map<const Eigen::RowVectorXd>;
 }
 
 ChordCost::ChordCost(const ChannelMatrix& values, const std::vector<int>& columns)
-    : frames_(static_cast<int>(values.rows())), columns_(static_cast<int>(columns.size())) {
-  centred_.resize(frames_, columns_);
-  for (int c = 0; c < columns_; ++c) {
-    const int column = columns[c];
+    : frames_(static_cast<int>(values.rows())) {
+  std::vector<int> varying;
+  for (int column : columns) {
     if (column < 0 || column >= values.cols())
       throw std::invalid_argument("ChordCost: column " + std::to_string(column) + " out of range");
-    centred_.col(c) = values.col(column);
+    // A constant column is reconstructed exactly by any chord: it adds 0 to every cost and every
+    // distance, so it is left out (CMU clips have 20 such rotation channels of 93).
+    if (frames_ > 0 && values.col(column).maxCoeff() != values.col(column).minCoeff())
+      varying.push_back(column);
   }
+  columns_ = static_cast<int>(varying.size());
+  centred_.resize(frames_, columns_);
+  for (int c = 0; c < columns_; ++c) centred_.col(c) = values.col(varying[c]);
   build();
 }
 
-ChordCost::ChordCost(const ChannelMatrix& values)
-    : frames_(static_cast<int>(values.rows())),
-      columns_(static_cast<int>(values.cols())),
-      centred_(values) {
-  build();
+namespace {
+std::vector<int> every_column(const ChannelMatrix& values) {
+  std::vector<int> columns(static_cast<size_t>(values.cols()));
+  for (int c = 0; c < static_cast<int>(values.cols()); ++c) columns[c] = c;
+  return columns;
 }
+}  // namespace
+
+ChordCost::ChordCost(const ChannelMatrix& values) : ChordCost(values, every_column(values)) {}
 
 void ChordCost::build() {
   if (frames_ > 0) centred_.rowwise() -= centred_.colwise().mean();
@@ -38,26 +46,91 @@ void ChordCost::build() {
     sum_tx_.row(t + 1) = sum_tx_.row(t) + static_cast<double>(t) * centred_.row(t);
     sum_xx_[t + 1] = sum_xx_[t] + centred_.row(t).squaredNorm();
   }
+  own_sx_.resize(frames_);
+  own_stx_.resize(frames_);
+  own_xx_.resize(frames_);
+  for (int t = 0; t < frames_; ++t) {
+    own_sx_[t] = centred_.row(t).dot(sum_x_.row(t + 1));
+    own_stx_[t] = centred_.row(t).dot(sum_tx_.row(t + 1));
+    own_xx_[t] = centred_.row(t).squaredNorm();
+  }
 }
 
 double ChordCost::segment(int i, int j) const {
   const int h = j - i;  // the chord spans h frames; h - 1 of them are reconstructed
   if (h <= 1) return 0.0;
+  // Expressions only (no temporaries): this runs millions of times per optimum.
   const RowMap xi(row(i), columns_);
   const RowMap xj(row(j), columns_);
+  const auto d = xj - xi;
   // Sums over the interior u in [i+1, j-1].
   const auto sx = sum_x_.row(j) - sum_x_.row(i + 1);
   const auto stx = sum_tx_.row(j) - sum_tx_.row(i + 1);  // sum of u * x[u]
   const double sxx = sum_xx_[j] - sum_xx_[i + 1];
-  const Eigen::RowVectorXd d = xj - xi;
   const double hd = static_cast<double>(h);
   // chord(u) = x_i + s_u d with s_u = (u - i) / h; sum s_u = (h-1)/2, sum s_u^2 = (h-1)(2h-1)/(6h).
-  // sum |x_u - chord(u)|^2 = sxx - 2 sum x_u . chord(u) + sum |chord(u)|^2.
-  const Eigen::RowVectorXd s_weighted = (stx - static_cast<double>(i) * sx) / hd;  // sum s_u x_u
-  const double cross = xi.dot(sx) + d.dot(s_weighted);
-  const double chord_sq = (hd - 1.0) * xi.squaredNorm() + (hd - 1.0) * xi.dot(d) +
+  // sum |x_u - chord(u)|^2 = sxx - 2 sum x_u . chord(u) + sum |chord(u)|^2, where
+  // sum x_u . chord(u) = x_i . sx + d . (sum (u - i) x_u) / h.
+  const double cross = xi.dot(sx) + d.dot(stx - static_cast<double>(i) * sx) / hd;
+  const double chord_sq = (hd - 1.0) * (xi.squaredNorm() + xi.dot(d)) +
                           (hd - 1.0) * (2.0 * hd - 1.0) / (6.0 * hd) * d.squaredNorm();
   return std::max(0.0, sxx - 2.0 * cross + chord_sq);
+}
+
+void ChordCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out,
+                              BlockWorkspace& workspace) const {
+  const int m = j1 - 1 - first;  // starts first .. j1-2
+  const int b = j1 - j0;         // ends j0 .. j1-1
+  if (m <= 0 || b <= 0) return;
+  // Buffers grow to the largest block seen and are reused: reallocating them per block costs
+  // more than the products (page faults on every fresh allocation).
+  auto reserve = [](auto& matrix, Eigen::Index rows, Eigen::Index cols) {
+    if (matrix.rows() < rows || matrix.cols() != cols) matrix.resize(std::max(rows, 2 * matrix.rows()), cols);
+  };
+  reserve(out, m, b);
+  reserve(workspace.ends, 3 * b, columns_);
+  reserve(workspace.prefixes, 2 * m, columns_);
+  reserve(workspace.start_end, m, 3 * b);
+  reserve(workspace.prefix_end, 2 * m, b);
+  // segment(i, j) expanded into five dot products per pair, all taken in two matrix products:
+  //   x_i.SX[j], x_i.STX[j], x_i.x_j       (the starts against three rows of each end)
+  //   SX[i+1].x_j, STX[i+1].x_j            (the prefix rows of each start against the ends)
+  // with SX, STX the prefix sums of x and t*x; the terms of one frame alone are precomputed.
+  auto ends = workspace.ends.topRows(3 * b);
+  ends.topRows(b) = sum_x_.middleRows(j0, b);
+  ends.middleRows(b, b) = sum_tx_.middleRows(j0, b);
+  ends.bottomRows(b) = centred_.middleRows(j0, b);
+  auto start_end = workspace.start_end.topLeftCorner(m, 3 * b);
+  start_end.noalias() = centred_.middleRows(first, m) * ends.transpose();
+  auto prefixes = workspace.prefixes.topRows(2 * m);
+  prefixes.topRows(m) = sum_x_.middleRows(first + 1, m);
+  prefixes.bottomRows(m) = sum_tx_.middleRows(first + 1, m);
+  auto prefix_end = workspace.prefix_end.topLeftCorner(2 * m, b);
+  prefix_end.noalias() = prefixes * centred_.middleRows(j0, b).transpose();
+  for (int col = 0; col < b; ++col) {
+    const int j = j0 + col;
+    const double e_j = own_sx_[j] - own_xx_[j];                            // x_j . SX[j]
+    const double c_j = own_stx_[j] - static_cast<double>(j) * own_xx_[j];  // x_j . STX[j]
+    const double n_j = own_xx_[j];
+    for (int r = 0; r < m; ++r) {
+      const int i = first + r;
+      const int h = j - i;
+      if (h <= 1) break;  // starts past j - 2 give 0 (and past j, nothing)
+      const double hd = static_cast<double>(h);
+      const double xi_sxj = start_end(r, col);
+      const double xi_stxj = start_end(r, b + col);
+      const double xi_xj = start_end(r, 2 * b + col);
+      const double xi_sx = xi_sxj - own_sx_[i];                                  // x_i . sx
+      const double d_sx = (e_j - prefix_end(r, col)) - xi_sx;                    // d . sx
+      const double d_stx = (c_j - prefix_end(m + r, col)) - (xi_stxj - own_stx_[i]);  // d . stx
+      const double cross = xi_sx + (d_stx - static_cast<double>(i) * d_sx) / hd;
+      const double d_sq = n_j - 2.0 * xi_xj + own_xx_[i];
+      const double sxx = sum_xx_[j] - sum_xx_[i + 1];
+      const double value =
+          sxx - 2.0 * cross + (hd - 1.0) * xi_xj + (hd - 1.0) * (2.0 * hd - 1.0) / (6.0 * hd) * d_sq;
+      out(r, col) = std::max(0.0, value);
+    }
+  }
 }
 
 double ChordCost::interior_line_fit(int i, int j) const {
@@ -68,12 +141,10 @@ double ChordCost::interior_line_fit(int i, int j) const {
   const auto sx = sum_x_.row(j) - sum_x_.row(first);
   // Time measured from the first interior frame: sum tau x, sum tau = n(n-1)/2,
   // sum (tau - mean)^2 = n(n^2-1)/12.
-  const Eigen::RowVectorXd stx =
-      sum_tx_.row(j) - sum_tx_.row(first) - static_cast<double>(first) * sx;
-  const double sxx = sum_xx_[j] - sum_xx_[first];
   const double mean_tau = (nd - 1.0) / 2.0;
   const double var_tau = nd * (nd * nd - 1.0) / 12.0;
-  const Eigen::RowVectorXd cov = stx - mean_tau * sx;
+  const auto cov = sum_tx_.row(j) - sum_tx_.row(first) - (static_cast<double>(first) + mean_tau) * sx;
+  const double sxx = sum_xx_[j] - sum_xx_[first];
   return std::max(0.0, sxx - sx.squaredNorm() / nd - cov.squaredNorm() / var_tau);
 }
 

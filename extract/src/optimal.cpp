@@ -34,20 +34,36 @@ struct SegmentSet {
 // Facts 1 and 2 of optimal.hpp: every segment of cost <= bound, and no other whose interior
 // line fit is above it. reach(j) never decreases with j (a longer interior fits no better), so
 // two pointers find every reach in O(N) line fits.
-SegmentSet segments_within(const ChordCost& cost, double bound) {
+SegmentSet segments_within(const ChordCost& cost, double bound, int max_length = 0) {
   const int n = cost.frame_count();
+  std::vector<int> first(static_cast<size_t>(n), 0);
+  for (int j = 1, reach = 0; j < n; ++j) {
+    while (reach < j - 1 && cost.interior_line_fit(reach, j) > bound) ++reach;
+    first[j] = max_length > 0 ? std::max(reach, j - max_length) : reach;
+  }
   SegmentSet set;
   set.offset.assign(static_cast<size_t>(n) + 1, 0);
-  int reach = 0;
-  for (int j = 0; j < n; ++j) {
-    set.offset[j] = set.size();
-    if (j == 0) continue;
-    while (reach < j - 1 && cost.interior_line_fit(reach, j) > bound) ++reach;
-    for (int i = reach; i < j; ++i) {
-      const double c = cost.segment(i, j);
-      if (c <= bound) {
-        set.start.push_back(i);
-        set.cost.push_back(c);
+  // Ends in blocks, so that the costs come from a few large matrix products.
+  constexpr int kBlock = 32;
+  Eigen::MatrixXd block;
+  ChordCost::BlockWorkspace workspace;
+  // Reserve for the segments up to the reach (an upper bound on what is kept).
+  std::int64_t scanned = 0;
+  for (int j = 1; j < n; ++j) scanned += j - first[j];
+  set.start.reserve(static_cast<size_t>(scanned));
+  set.cost.reserve(static_cast<size_t>(scanned));
+  for (int j0 = 1; j0 < n; j0 += kBlock) {
+    const int j1 = std::min(n, j0 + kBlock);
+    const int block_first = first[j0];  // first[] never decreases
+    cost.segment_block(block_first, j0, j1, block, workspace);
+    for (int j = j0; j < j1; ++j) {
+      set.offset[j] = set.size();
+      for (int i = first[j]; i < j; ++i) {
+        const double c = i + 1 >= j ? 0.0 : block(i - block_first, j - j0);
+        if (c <= bound) {
+          set.start.push_back(i);
+          set.cost.push_back(c);
+        }
       }
     }
   }
@@ -100,6 +116,108 @@ std::vector<double> priced_backward(const SegmentSet& set, int frames, double pr
     }
   }
   return value;
+}
+
+// Fact 3: bisect the price for a best priced key set with exactly `segments` segments. The
+// smallest optimal count never increases with the price. Returns its keys (empty when no price
+// tried gives that count) and the price with the best Lagrangian lower bound.
+KeySet trace(const std::vector<int>& parent, int last);
+
+struct PriceSearch {
+  KeySet keys;
+  double best_price = 0.0;
+  double price = 0.0;  // the price that gave `keys`
+  int iterations = 0;
+};
+
+PriceSearch search_price(const SegmentSet& set, int frames, int segments, double upper,
+                         double hint = -1.0) {
+  PriceSearch search;
+  Priced priced;
+  double low = 0.0;
+  double high = upper * (1.0 + 1e-9) + 1.0;  // above it, no path beats the UB set's count
+  double best_dual = -kInfinity;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    // The first try is the hint (the price that worked before segments were added), if any.
+    const double price = iteration == 0 ? (hint >= 0.0 ? hint : high) : 0.5 * (low + high);
+    priced_forward(set, frames, price, priced);
+    search.iterations = iteration + 1;
+    if (priced.value[frames - 1] == kInfinity) return search;  // no path at all
+    const int count = priced.count[frames - 1];
+    const double dual = priced.value[frames - 1] - price * segments;  // <= the optimum
+    if (dual > best_dual) {
+      best_dual = dual;
+      search.best_price = price;
+    }
+    if (count == segments) {
+      search.keys = trace(priced.parent, frames - 1);
+      search.price = price;
+      return search;
+    }
+    if (iteration > 0 || hint >= 0.0) (count > segments ? low : high) = price;
+    if (high - low <= 1e-12 * high) break;
+  }
+  return search;
+}
+
+// Fact 4 (optimal.hpp): the priced values G of a programme run on segments no longer than `cap`
+// are the priced values over every segment when no longer segment (i, j) relaxes them,
+// G(i) + c(i, j) + price >= G(j): G then solves the Bellman equations of the whole graph, whose
+// solution on a DAG is unique. Scanning starts i downward from j - cap - 1, the interior line
+// fit LS(i, j) <= c(i, j) never decreases, so once M(i) + LS(i, j) + price >= G(j), with M(i)
+// the smallest G over starts <= i, no start at or below i relaxes j and the scan stops.
+struct Segment {
+  int start;
+  int end;
+  double cost;
+};
+
+std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Priced& priced,
+                                              double price, int cap, std::int64_t& checked) {
+  const int n = cost.frame_count();
+  std::vector<Segment> relaxing;
+  std::vector<double> prefix_min(priced.value.size());
+  for (size_t t = 0; t < prefix_min.size(); ++t)
+    prefix_min[t] = t == 0 ? priced.value[0] : std::min(prefix_min[t - 1], priced.value[t]);
+  for (int j = cap + 1; j < n; ++j) {
+    const double target = priced.value[j];
+    const double tolerance = 1e-9 * std::max(1.0, std::abs(target));
+    for (int i = j - cap - 1; i >= 0; --i) {
+      const double fit = cost.interior_line_fit(i, j);
+      if (prefix_min[i] + fit + price >= target) break;
+      if (priced.value[i] + fit + price >= target) continue;
+      ++checked;
+      const double c = cost.segment(i, j);
+      if (priced.value[i] + c + price < target - tolerance) relaxing.push_back({i, j, c});
+    }
+  }
+  return relaxing;
+}
+
+// The set with more segments added (each end's starts kept in increasing order).
+SegmentSet with_segments(const SegmentSet& set, std::vector<Segment> extra) {
+  std::sort(extra.begin(), extra.end(),
+            [](const Segment& a, const Segment& b) { return a.end != b.end ? a.end < b.end : a.start < b.start; });
+  const int n = static_cast<int>(set.offset.size()) - 1;
+  SegmentSet merged;
+  merged.offset.assign(set.offset.size(), 0);
+  merged.start.reserve(set.start.size() + extra.size());
+  merged.cost.reserve(set.cost.size() + extra.size());
+  size_t next = 0;
+  for (int j = 0; j < n; ++j) {
+    merged.offset[j] = merged.size();
+    // Extra segments are longer than the cap, so their starts come before the set's own.
+    for (; next < extra.size() && extra[next].end == j; ++next) {
+      merged.start.push_back(extra[next].start);
+      merged.cost.push_back(extra[next].cost);
+    }
+    for (std::int64_t e = set.offset[j]; e < set.offset[j + 1]; ++e) {
+      merged.start.push_back(set.start[e]);
+      merged.cost.push_back(set.cost[e]);
+    }
+  }
+  merged.offset[n] = merged.size();
+  return merged;
 }
 
 KeySet trace(const std::vector<int>& parent, int last) {
@@ -190,62 +308,83 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
     upper = u;
     best = uniform;
   }
+  // A closer bound from the same programme on short segments only (any key set it finds is
+  // feasible for the whole problem): the full segment set below shrinks with the bound.
+  // Fact 4 makes it the answer when no longer segment would improve it at the same price.
+  if (options.lagrangian) {
+    const int cap = std::max(8, 4 * (n - 1) / segments);
+    SegmentSet graph = segments_within(cost, kInfinity, cap);
+    double hint = -1.0;
+    for (int round = 0; round < 20; ++round) {
+      const PriceSearch search = search_price(graph, n, segments, upper, hint);
+      hint = search.price;
+      result.stats.lagrangian_iterations += search.iterations;
+      if (search.keys.empty()) break;  // a duality gap at this count: the full programme decides
+      if (const double c = cost.key_set(search.keys); c < upper) {
+        upper = c;
+        best = search.keys;
+      }
+      Priced priced;
+      priced_forward(graph, n, search.price, priced);
+      std::vector<Segment> relaxing =
+          long_segments_that_relax(cost, priced, search.price, cap, result.stats.verified_segments);
+      if (relaxing.empty()) {
+        result.keys = search.keys;
+        result.cost = cost.key_set(result.keys);
+        result.stats.upper_bound = upper;
+        result.stats.candidate_segments = graph.size();
+        result.stats.certified_by_lagrangian = true;
+        result.stats.segment_cap = cap;
+        result.stats.repair_rounds = round;
+        return result;
+      }
+      // Column generation: add the segments that would improve the priced values and solve again.
+      graph = with_segments(graph, std::move(relaxing));
+    }
+  }
   result.stats.upper_bound = upper;
   // A hair of slack so that rounding in the O(D) formulas never drops a segment of the optimum.
   const double slack = 1e-9 * upper + 1e-12;
   const SegmentSet candidates = segments_within(cost, upper + slack);
   result.stats.candidate_segments = candidates.size();
 
-  SegmentSet kept = candidates;
+  SegmentSet filtered;
+  const SegmentSet* kept = &candidates;
   if (options.lagrangian) {
-    // Fact 3. The smallest optimal count never increases with the price; bisect for K-1.
-    Priced priced;
-    double low = 0.0;
-    double high = upper * (1.0 + 1e-9) + 1.0;  // above it, no path beats the UB set's count
-    double best_price = 0.0;
-    double best_dual = -kInfinity;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const double price = iteration == 0 ? high : 0.5 * (low + high);
-      priced_forward(candidates, n, price, priced);
-      result.stats.lagrangian_iterations = iteration + 1;
-      const int count = priced.count[n - 1];
-      const double dual = priced.value[n - 1] - price * segments;  // a lower bound of the optimum
-      if (dual > best_dual) {
-        best_dual = dual;
-        best_price = price;
-      }
-      if (count == segments) {
-        result.keys = trace(priced.parent, n - 1);
-        result.cost = cost.key_set(result.keys);
-        result.stats.certified_by_lagrangian = true;
-        return result;
-      }
-      if (iteration > 0) (count > segments ? low : high) = price;
-      if (high - low <= 1e-12 * high) break;
+    PriceSearch search = search_price(candidates, n, segments, upper);
+    result.stats.lagrangian_iterations += search.iterations;
+    if (!search.keys.empty()) {
+      result.keys = std::move(search.keys);
+      result.cost = cost.key_set(result.keys);
+      result.stats.certified_by_lagrangian = true;
+      return result;
     }
+    const double best_price = search.best_price;
+    Priced priced;
     // No price gives exactly K keys: keep only segments that the Lagrangian bound at the best
     // price does not rule out, G(i) + c + price + H(j) <= UB + price (K-1).
     priced_forward(candidates, n, best_price, priced);
     const std::vector<double> backward = priced_backward(candidates, n, best_price);
     const double limit = upper + best_price * segments;
     const double limit_slack = 1e-9 * limit + 1e-12;
-    kept = SegmentSet{};
-    kept.offset.assign(static_cast<size_t>(n) + 1, 0);
+    SegmentSet& kept_set = filtered;
+    kept_set.offset.assign(static_cast<size_t>(n) + 1, 0);
     for (int j = 0; j < n; ++j) {
-      kept.offset[j] = kept.size();
+      kept_set.offset[j] = kept_set.size();
       if (j == 0) continue;
       for (std::int64_t e = candidates.offset[j]; e < candidates.offset[j + 1]; ++e) {
         const int i = candidates.start[e];
         if (priced.value[i] + candidates.cost[e] + best_price + backward[j] <= limit + limit_slack) {
-          kept.start.push_back(i);
-          kept.cost.push_back(candidates.cost[e]);
+          kept_set.start.push_back(i);
+          kept_set.cost.push_back(candidates.cost[e]);
         }
       }
     }
-    kept.offset[n] = kept.size();
+    kept_set.offset[n] = kept_set.size();
+    kept = &filtered;
   }
-  result.stats.layered_segments = kept.size();
-  result.keys = layered(kept, n, key_count);
+  result.stats.layered_segments = kept->size();
+  result.keys = layered(*kept, n, key_count);
   result.cost = cost.key_set(result.keys);
   if (upper < result.cost) {  // never, by fact 1; kept as a guard against rounding
     result.keys = best;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/kmeans.hpp"
@@ -226,4 +227,19 @@ TEST(ErrorBudget, PointErrorIsEuclideanPerPoint) {
   EXPECT_DOUBLE_EQ(ke::point_max_error(positions)(0, 2), 5.0);
   EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), 3, 4.9), (ke::KeySet{0, 1, 2}));
   EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), 3, 5.0), (ke::KeySet{0, 2}));
+}
+
+TEST(ChordCost, BlockFormulaMatchesOnePairAtATime) {
+  const ke::ChannelMatrix m = random_motion(300, 7, 12);
+  const ke::ChordCost cost(m);
+  Eigen::MatrixXd block;
+  ke::ChordCost::BlockWorkspace workspace;
+  // Both formulas subtract prefix sums of the whole clip: rounding is relative to its scale.
+  const double scale = cost.segment(0, 299);
+  for (const auto& [first, j0, j1] : {std::tuple{0, 1, 33}, std::tuple{40, 100, 132}, std::tuple{200, 250, 300}}) {
+    cost.segment_block(first, j0, j1, block, workspace);
+    for (int j = j0; j < j1; ++j)
+      for (int i = first; i + 1 < j; ++i)
+        EXPECT_NEAR(block(i - first, j - j0), cost.segment(i, j), 1e-12 * scale) << i << " " << j;
+  }
 }

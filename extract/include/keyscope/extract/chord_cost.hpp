@@ -15,7 +15,7 @@ class ChordCost {
  public:
   // `values` is frames x columns-in-use: pass MotionData::channels with rotation_columns() for
   // the Eq. 7 objective, or a positions matrix (frames x 3P) with every column for world joint
-  // positions. Each column is centred on its mean first: the chord residual does not change under
+  // positions. Constant columns are dropped (they add 0 everywhere). Each column is centred on its mean first: the chord residual does not change under
   // a per-column shift, and the prefix sums lose less to cancellation.
   ChordCost(const ChannelMatrix& values, const std::vector<int>& columns);
   // Every column of `values`.
@@ -28,6 +28,16 @@ class ChordCost {
   // the straight line from x[i] to x[j]. 0 when j <= i + 1. O(D) from prefix sums of x, t*x and
   // |x|^2; clamped at 0 against rounding.
   double segment(int i, int j) const;
+
+  // segment(i, j) for every start i in [first, j1 - 1) and end j in [j0, j1): out(i - first,
+  // j - j0), 0 where j <= i + 1. The same values in matrix products, several times faster than
+  // one call per pair.
+  // `workspace` keeps the buffers between calls (no allocation per block).
+  struct BlockWorkspace {
+    ChannelMatrix ends, prefixes;
+    Eigen::MatrixXd start_end, prefix_end;
+  };
+  void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const;
 
   // A lower bound of segment(i, j) that never decreases as the segment grows (i down or j up):
   // the least-squares line fit of the interior frames (i, j), per column. The chord is one line
@@ -55,6 +65,9 @@ class ChordCost {
   ChannelMatrix sum_x_;      // (frames+1) x columns: sum over u < t of x[u]
   ChannelMatrix sum_tx_;     // (frames+1) x columns: sum over u < t of u * x[u]
   std::vector<double> sum_xx_;  // frames+1: sum over u < t of |x[u]|^2
+  Eigen::VectorXd own_sx_;      // x[t] . sum_x_[t+1]
+  Eigen::VectorXd own_stx_;     // x[t] . sum_tx_[t+1]
+  Eigen::VectorXd own_xx_;      // |x[t]|^2
 };
 
 }  // namespace keyscope::extract

@@ -20,6 +20,14 @@
 //      exactly K (the cost is not convex in K there), the per-segment Lagrangian bound
 //      G(i) + c(i,j) + lambda + H(j) - lambda (K-1) <= UB drops segments that cannot be in a
 //      set better than UB, and the plain layered programme runs over the rest.
+//   4. the fast path before all that: the priced programme on segments of at most a few times
+//      the mean key spacing. Its priced values G are those of the whole problem when no longer
+//      segment (i, j) relaxes them (G(i) + c(i,j) + lambda >= G(j)): they then solve the
+//      Bellman equations of the full graph, which have one solution. The check stops for each j
+//      as soon as the interior line fit (fact 2) rules out every start further back, so it
+//      costs about one line fit per frame. With fact 3 this certifies the capped answer. Any
+//      segment that does relax is added to the capped set and the priced programme re-run
+//      (column generation) until none does.
 
 #include <cstdint>
 
@@ -39,6 +47,9 @@ struct OptimalStats {
   std::int64_t layered_segments = 0;   // segments the layered programme scanned per layer (0: none)
   int lagrangian_iterations = 0;
   bool certified_by_lagrangian = false;
+  int segment_cap = 0;                 // fact 4's cap when it certified the answer (0: it did not)
+  std::int64_t verified_segments = 0;  // long segments fact 4 had to cost out in full
+  int repair_rounds = 0;               // times fact 4 found relaxing segments, added them, re-ran
 };
 
 struct OptimalResult {
