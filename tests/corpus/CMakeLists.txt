@@ -2,3 +2,6 @@
 # limits, and writes that never leave half a file.
 keyscope_add_test(test_corpus SOURCES test_corpus.cpp
   LIBS keyscope_motion nlohmann_json::nlohmann_json)
+keyscope_add_test(test_limits SOURCES test_limits.cpp LIBS keyscope_motion)
+keyscope_add_test(test_nothing_lost SOURCES test_nothing_lost.cpp LIBS keyscope_motion)
+keyscope_add_test(test_degenerate SOURCES test_degenerate.cpp LIBS keyscope_extract)
