@@ -56,7 +56,7 @@ if(KEYSCOPE_BUILD_VIEWER)
     src/render/skeleton_renderer.cpp
     src/render/image.cpp
     src/render/image_compare.cpp
-    src/render/atomic_write.cpp
+    src/render/motion_pose.cpp
   )
   target_include_directories(keyscope_render PUBLIC include)
   target_compile_definitions(keyscope_render PRIVATE

@@ -20,4 +20,5 @@ keyscope_add_test(test_render_image
 # the screenshot tests (suites Screenshot*).
 keyscope_add_test(test_render_gl
   SOURCES synthetic_figure.cpp test_offscreen.cpp test_imgui_offscreen.cpp test_skeleton_renderer.cpp
+    test_cmu_screenshots.cpp
   LIBS keyscope_render keyscope_test_golden)

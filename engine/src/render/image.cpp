@@ -8,8 +8,9 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <string_view>
 
-#include "atomic_write.hpp"
+#include "keyscope/io/atomic_file.hpp"
 
 namespace keyscope::render {
 
@@ -37,7 +38,9 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
 void write_png(const std::filesystem::path& path, const Image& image) {
   const std::vector<std::uint8_t> png = encode_png(image);
   try {
-    detail::write_file_atomically(path, png);
+    const std::filesystem::path parent = path.parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    io::write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   } catch (const std::exception& error) {
     throw ImageError(path.string() + ": cannot write the PNG: " + error.what());
   }
