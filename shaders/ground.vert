@@ -1,5 +1,6 @@
 #version 330 core
-// A square on the ground plane around u_center, from gl_VertexID (a 4-vertex triangle strip).
+// The ground: a square on the plane y = u_center.y around u_center, reaching as far as the
+// fade into the horizon, from gl_VertexID (a 4-vertex triangle strip).
 uniform mat4 u_view_proj;
 uniform vec3 u_center;    // metres; y is the ground height
 uniform float u_radius;   // half the square's side

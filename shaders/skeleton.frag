@@ -1,7 +1,7 @@
 #version 330 core
 // Studio lighting: a warm key light and a cool fill that follow the camera, a sky/ground
 // hemisphere ambient, a soft specular, a rim light on the silhouette, and contact darkening
-// close to the ground. Lighting in linear RGB, written out as sRGB.
+// close to the ground. Lighting in linear RGB, written out with gamma 2.
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_color;
@@ -21,12 +21,19 @@ void main() {
   float hemisphere = 0.5 + 0.5 * n.y;
   vec3 ambient = mix(vec3(0.06, 0.055, 0.05), vec3(0.16, 0.17, 0.19), hemisphere);
   vec3 half_vector = normalize(u_key_direction + to_eye);
-  float specular = pow(max(dot(n, half_vector), 0.0), 48.0) * 0.16 * step(0.0, dot(n, u_key_direction));
-  float rim = pow(1.0 - max(dot(n, to_eye), 0.0), 3.0);
+  // x^32 by squaring: pow() is costly per pixel under llvmpipe.
+  float s1 = max(dot(n, half_vector), 0.0);
+  float s2 = s1 * s1;
+  float s4 = s2 * s2;
+  float s8 = s4 * s4;
+  float s16 = s8 * s8;
+  float specular = s16 * s16 * 0.16 * step(0.0, dot(n, u_key_direction));
+  float facing = 1.0 - max(dot(n, to_eye), 0.0);
+  float rim = facing * facing * facing;
   float contact = mix(0.55, 1.0, smoothstep(0.0, 0.25, v_world.y - u_ground_height));
 
   vec3 color = base * (ambient * contact + key * vec3(1.0, 0.96, 0.90) * 0.85 + fill * vec3(0.45, 0.52, 0.65) * 0.3);
   color += specular * vec3(1.0, 0.97, 0.92) + rim * 0.1 * (base + vec3(0.25, 0.3, 0.36));
   color = color / (1.0 + 0.2 * color);  // gentle roll-off of highlights
-  frag_color = vec4(pow(color, vec3(1.0 / 2.2)), v_color.a);
+  frag_color = vec4(sqrt(color), v_color.a);  // gamma 2 (sqrt is cheap, pow is not)
 }

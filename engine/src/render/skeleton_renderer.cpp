@@ -26,12 +26,17 @@ struct Instance {
 };
 static_assert(sizeof(Instance) == 48);
 
-constexpr int kAzimuthSegments = 18;
-constexpr int kRingsPerCap = 5;
+constexpr int kAzimuthSegments = 14;
+constexpr int kRingsPerCap = 3;
 // Shadows fall along this direction (towards the light), fixed in the world.
 const glm::vec3 kShadowLight = glm::normalize(glm::vec3(0.22f, 1.0f, 0.14f));
 
-glm::vec3 srgb_to_linear(const glm::vec3& c) { return glm::pow(glm::clamp(c, 0.0f, 1.0f), glm::vec3(2.2f)); }
+// The inverse of skeleton.frag's output curve (gamma 2), so a colour given is the colour a lit
+// surface facing the light shows.
+glm::vec3 srgb_to_linear(const glm::vec3& c) {
+  const glm::vec3 clamped = glm::clamp(c, 0.0f, 1.0f);
+  return clamped * clamped;
+}
 
 // Two caps of a unit sphere, rings from the start cap's pole (latitude -1) to its equator, then
 // from the end cap's equator to its pole. Consecutive rings are joined, so the last start ring
@@ -119,7 +124,8 @@ struct SkeletonRenderer::Impl {
   detail::ShaderProgram sky;
   detail::ShaderProgram ground;
   detail::ShaderProgram skeleton;
-  detail::ShaderProgram shadow;
+  detail::ShaderProgram shadow;        // bones into the shadow mask
+  detail::ShaderProgram shadow_apply;  // the mask onto the ground
 
   GLuint empty_vao = 0;  // core profile draws need a VAO even without attributes
   GLuint mesh_vao = 0;
@@ -134,16 +140,19 @@ struct SkeletonRenderer::Impl {
   GLuint shadow_fbo = 0;
   GLuint shadow_texture = 0;
 
-  // The viewport is drawn at `samples` into msaa_fbo, resolved into color_texture (color_fbo),
-  // then copied where the caller wants it.
-  int target_width = 0;
-  int target_height = 0;
+  // With multisampling the viewport is drawn into msaa_fbo and resolved into the target;
+  // without, straight into the target (no extra full-screen copy). render_to_texture's target
+  // is color_fbo (color_texture + color_depth).
+  int msaa_width = 0;
+  int msaa_height = 0;
   GLuint msaa_fbo = 0;
   GLuint msaa_color = 0;
   GLuint msaa_depth = 0;
+  int texture_width = 0;
+  int texture_height = 0;
   GLuint color_fbo = 0;
   GLuint color_texture = 0;
-  GLuint color_depth = 0;  // used when drawing without multisampling
+  GLuint color_depth = 0;
 
   // Reused every frame: no allocation once the skeletons have been seen.
   std::vector<Instance> opaque;
@@ -155,9 +164,10 @@ struct SkeletonRenderer::Impl {
 
   Impl(const std::filesystem::path& dir, const RendererOptions& opts);
   ~Impl();
-  void ensure_targets(int width, int height);
+  void ensure_msaa(int width, int height);
+  void ensure_texture(int width, int height);
   void add_skeleton(const SkeletonDraw& draw, float metres_per_unit);
-  void draw(int width, int height, const OrbitCamera& camera, const SceneOptions& scene,
+  void draw(GLuint target, const Viewport& viewport, const OrbitCamera& camera, const SceneOptions& scene,
             std::span<const SkeletonDraw> skeletons);
   void draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect);
   void draw_capsules(std::size_t first, std::size_t count);
@@ -169,6 +179,7 @@ SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOpt
   options.shadow_map_size = std::clamp(options.shadow_map_size, 64, 4096);
   sky = detail::ShaderProgram(dir / "sky.vert", dir / "sky.frag");
   ground = detail::ShaderProgram(dir / "ground.vert", dir / "ground.frag");
+  shadow_apply = detail::ShaderProgram(dir / "shadow_apply.vert", dir / "shadow_apply.frag");
   skeleton = detail::ShaderProgram(dir / "skeleton.vert", dir / "skeleton.frag");
   shadow = detail::ShaderProgram(dir / "shadow.vert", dir / "shadow.frag");
 
@@ -209,8 +220,9 @@ SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOpt
                GL_UNSIGNED_BYTE, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  // Outside the mask: the border colour, GL's default (0, 0, 0, 0) = no shadow.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
   glGenFramebuffers(1, &shadow_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadow_texture, 0);
@@ -234,19 +246,37 @@ SkeletonRenderer::Impl::~Impl() {
   glDeleteRenderbuffers(3, renderbuffers);
 }
 
-void SkeletonRenderer::Impl::ensure_targets(int width, int height) {
-  if (width == target_width && height == target_height && color_fbo != 0) return;
-  target_width = width;
-  target_height = height;
+void SkeletonRenderer::Impl::ensure_msaa(int width, int height) {
+  if (width == msaa_width && height == msaa_height && msaa_fbo != 0) return;
+  msaa_width = width;
+  msaa_height = height;
+  if (msaa_fbo == 0) {
+    glGenFramebuffers(1, &msaa_fbo);
+    glGenRenderbuffers(1, &msaa_color);
+    glGenRenderbuffers(1, &msaa_depth);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("SkeletonRenderer: the multisampled framebuffer is incomplete (" +
+                             std::to_string(options.samples) + " samples)");
+  }
+}
+
+void SkeletonRenderer::Impl::ensure_texture(int width, int height) {
+  if (width == texture_width && height == texture_height && color_fbo != 0) return;
+  texture_width = width;
+  texture_height = height;
   if (color_fbo == 0) {
     glGenFramebuffers(1, &color_fbo);
     glGenTextures(1, &color_texture);
     glGenRenderbuffers(1, &color_depth);
-    if (options.samples > 1) {
-      glGenFramebuffers(1, &msaa_fbo);
-      glGenRenderbuffers(1, &msaa_color);
-      glGenRenderbuffers(1, &msaa_depth);
-    }
   }
   glBindTexture(GL_TEXTURE_2D, color_texture);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
@@ -255,30 +285,15 @@ void SkeletonRenderer::Impl::ensure_targets(int width, int height) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, color_fbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture, 0);
-  if (options.samples <= 1) {
-    glBindRenderbuffer(GL_RENDERBUFFER, color_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, color_depth);
-  }
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, color_depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("SkeletonRenderer: the viewport framebuffer is incomplete");
+    throw std::runtime_error("SkeletonRenderer: the texture framebuffer is incomplete");
   }
-  if (options.samples > 1) {
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, options.samples, GL_DEPTH_COMPONENT24, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw std::runtime_error("SkeletonRenderer: the multisampled framebuffer is incomplete (" +
-                               std::to_string(options.samples) + " samples)");
-    }
-  }
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
 }
 
 void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres_per_unit) {
@@ -321,13 +336,14 @@ void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres
     const glm::vec4 color = has_colors ? glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity) : default_bone;
     out.push_back({glm::vec4(scaled[p], start_radius), glm::vec4(scaled[j], end_radius), color});
   }
+  // Bones cast the shadow; the joints' spheres hardly add to it and would double its cost.
+  if (draw.cast_shadow) casters.insert(casters.end(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   for (std::size_t j = 0; j < count; ++j) {
     const float radius = std::max(joint_radius[j] * 1.22f, base * 0.45f);
     glm::vec4 color = default_joint;
     if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
     out.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
   }
-  if (draw.cast_shadow) casters.insert(casters.end(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
 void SkeletonRenderer::Impl::draw_capsules(std::size_t first, std::size_t count) {
@@ -350,7 +366,8 @@ void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::ve
       highest = std::max(highest, height);
     }
   }
-  const float margin = 0.15f + 0.7f * highest;
+  // Room for the widest soft edge (shadow.vert's softness at the highest point, times 1.5).
+  const float margin = 0.08f + 0.35f * highest;
   const glm::vec3 centre = footprint.center();
   const float side = std::max(footprint.size().x, footprint.size().z) + 2.0f * margin;
   rect = glm::vec4(centre.x - side * 0.5f, centre.z - side * 0.5f, 1.0f / side, 1.0f / side);
@@ -375,9 +392,10 @@ void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::ve
   glDisable(GL_BLEND);
 }
 
-void SkeletonRenderer::Impl::draw(int width, int height, const OrbitCamera& camera, const SceneOptions& scene,
-                                  std::span<const SkeletonDraw> skeletons) {
-  ensure_targets(width, height);
+void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const OrbitCamera& camera,
+                                  const SceneOptions& scene, std::span<const SkeletonDraw> skeletons) {
+  const int width = viewport.width;
+  const int height = viewport.height;
   opaque.clear();
   ghosts.clear();
   casters.clear();
@@ -390,7 +408,6 @@ void SkeletonRenderer::Impl::draw(int width, int height, const OrbitCamera& came
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 
   glm::vec4 shadow_rect(0.0f);
   const bool shadows = scene.shadows && !casters.empty();
@@ -398,8 +415,15 @@ void SkeletonRenderer::Impl::draw(int width, int height, const OrbitCamera& came
 
   upload(instance_buffer, instance_capacity, all.data(), all.size() * sizeof(Instance));
 
-  glBindFramebuffer(GL_FRAMEBUFFER, options.samples > 1 ? msaa_fbo : color_fbo);
-  glViewport(0, 0, width, height);
+  // Where to draw: the target's viewport itself, or the multisampled buffer's origin.
+  const bool multisampled = options.samples > 1;
+  if (multisampled) ensure_msaa(width, height);
+  const int x = multisampled ? 0 : viewport.x;
+  const int y = multisampled ? 0 : viewport.y;
+  glBindFramebuffer(GL_FRAMEBUFFER, multisampled ? msaa_fbo : target);
+  glViewport(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, width, height);
   glDepthMask(GL_TRUE);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT);
@@ -408,48 +432,58 @@ void SkeletonRenderer::Impl::draw(int width, int height, const OrbitCamera& came
   const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
   const glm::vec3 eye = camera.eye();
 
-  // Background.
+  // Background, ground with grid, shadow: no depth (the skeletons are drawn over them).
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
+  glBindVertexArray(empty_vao);
   sky.use();
   const glm::mat4 inverse_view_proj = glm::inverse(view_proj);
   glUniformMatrix4fv(sky.uniform("u_inverse_view_proj"), 1, GL_FALSE, glm::value_ptr(inverse_view_proj));
   glUniform3fv(sky.uniform("u_eye"), 1, glm::value_ptr(eye));
   glUniform3fv(sky.uniform("u_zenith"), 1, glm::value_ptr(scene.sky_zenith));
   glUniform3fv(sky.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
-  glBindVertexArray(empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
-  // Ground, centred under the camera's target so it reaches as far as one looks.
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
   if (eye.y > scene.ground_height) {
+    // The ground square reaches to where it has faded into the horizon colour; past it the
+    // sky's horizon colour continues seamlessly.
+    const float fade_start = std::max(5.0f, camera.distance * 1.6f);
+    const float fade_end = std::max(14.0f, camera.distance * 4.5f);
+    const glm::vec3 centre(eye.x, scene.ground_height, eye.z);
     ground.use();
-    const float radius = std::max(25.0f, camera.distance * 10.0f);
-    const glm::vec3 centre(camera.target.x, scene.ground_height, camera.target.z);
     glUniformMatrix4fv(ground.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
     glUniform3fv(ground.uniform("u_center"), 1, glm::value_ptr(centre));
-    glUniform1f(ground.uniform("u_radius"), radius);
+    glUniform1f(ground.uniform("u_radius"), fade_end);
     glUniform3fv(ground.uniform("u_eye"), 1, glm::value_ptr(eye));
-    const glm::vec2 fade(std::max(5.0f, camera.distance * 1.6f), std::max(14.0f, camera.distance * 4.5f));
-    glUniform2fv(ground.uniform("u_fade"), 1, glm::value_ptr(fade));
-    glUniform1f(ground.uniform("u_cell"), scene.grid_cell > 0.0f ? scene.grid_cell : 0.5f);
-    glUniform1i(ground.uniform("u_grid"), scene.grid ? 1 : 0);
     glUniform3fv(ground.uniform("u_ground_color"), 1, glm::value_ptr(scene.ground_color));
-    glUniform3fv(ground.uniform("u_horizon_color"), 1, glm::value_ptr(scene.sky_horizon));
-    glUniform1i(ground.uniform("u_shadows"), shadows ? 1 : 0);
-    glUniform4fv(ground.uniform("u_shadow_rect"), 1, glm::value_ptr(shadow_rect));
-    glUniform1i(ground.uniform("u_shadow_mask"), 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, shadow_texture);
-    glBindVertexArray(empty_vao);
+    glUniform3fv(ground.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
+    glUniform1f(ground.uniform("u_inverse_cell"), 1.0f / (scene.grid_cell > 0.0f ? scene.grid_cell : 0.5f));
+    glUniform1f(ground.uniform("u_grid"), scene.grid ? 1.0f : 0.0f);
+    const glm::vec2 fade(1.0f / (fade_end - fade_start), -fade_start / (fade_end - fade_start));
+    glUniform2fv(ground.uniform("u_fade"), 1, glm::value_ptr(fade));
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    glBindTexture(GL_TEXTURE_2D, 0);
+
+    if (shadows) {
+      shadow_apply.use();
+      glUniformMatrix4fv(shadow_apply.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+      glUniform4fv(shadow_apply.uniform("u_mask_rect"), 1, glm::value_ptr(shadow_rect));
+      glUniform1f(shadow_apply.uniform("u_ground_height"), scene.ground_height);
+      glUniform1i(shadow_apply.uniform("u_shadow_mask"), 0);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, shadow_texture);
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+      glDisable(GL_BLEND);
+      glBindTexture(GL_TEXTURE_2D, 0);
+    }
   }
 
   // Bones and joints, lit by lights that follow the camera.
   if (!all.empty()) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
     const glm::vec3 forward = glm::normalize(camera.target - eye);
     const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
     const glm::vec3 key = glm::normalize(-0.55f * right + glm::vec3(0.0f, 0.95f, 0.0f) - 0.65f * forward);
@@ -480,15 +514,17 @@ void SkeletonRenderer::Impl::draw(int width, int height, const OrbitCamera& came
       glDepthFunc(GL_LESS);
     }
     glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
   }
-  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);
   glUseProgram(0);
 
-  if (options.samples > 1) {
+  if (multisampled) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, color_fbo);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width, height, viewport.x, viewport.y, viewport.x + width, viewport.y + height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
 }
 
@@ -505,6 +541,7 @@ struct SavedState {
   GLint draw_framebuffer = 0;
   GLint read_framebuffer = 0;
   GLint viewport[4] = {0, 0, 0, 0};
+  GLint scissor_box[4] = {0, 0, 0, 0};
   GLboolean scissor = GL_FALSE;
   GLboolean blend = GL_FALSE;
   GLboolean depth = GL_FALSE;
@@ -515,6 +552,7 @@ struct SavedState {
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_framebuffer);
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_framebuffer);
     glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_SCISSOR_BOX, scissor_box);
     scissor = glIsEnabled(GL_SCISSOR_TEST);
     blend = glIsEnabled(GL_BLEND);
     depth = glIsEnabled(GL_DEPTH_TEST);
@@ -525,6 +563,7 @@ struct SavedState {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_framebuffer));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_framebuffer));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
     const auto set = [](GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); };
     set(GL_SCISSOR_TEST, scissor);
     set(GL_BLEND, blend);
@@ -539,11 +578,7 @@ void SkeletonRenderer::render(const Viewport& viewport, const OrbitCamera& camer
                               std::span<const SkeletonDraw> skeletons) {
   if (viewport.width <= 0 || viewport.height <= 0) return;
   const SavedState saved;
-  impl_->draw(viewport.width, viewport.height, camera, scene, skeletons);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->color_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(saved.draw_framebuffer));
-  glBlitFramebuffer(0, 0, viewport.width, viewport.height, viewport.x, viewport.y, viewport.x + viewport.width,
-                    viewport.y + viewport.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  impl_->draw(static_cast<GLuint>(saved.draw_framebuffer), viewport, camera, scene, skeletons);
   saved.restore();
 }
 
@@ -551,7 +586,8 @@ unsigned SkeletonRenderer::render_to_texture(int width, int height, const OrbitC
                                              const SceneOptions& scene, std::span<const SkeletonDraw> skeletons) {
   if (width <= 0 || height <= 0) return impl_->color_texture;
   const SavedState saved;
-  impl_->draw(width, height, camera, scene, skeletons);
+  impl_->ensure_texture(width, height);
+  impl_->draw(impl_->color_fbo, Viewport{0, 0, width, height}, camera, scene, skeletons);
   saved.restore();
   return impl_->color_texture;
 }

@@ -64,8 +64,10 @@ glm::vec3 side_by_side_offset(const Bounds& first, float metres_per_unit);
 glm::vec3 error_color(float normalised_error);
 
 struct RendererOptions {
-  int samples = 4;  // multisampling of the viewport (1: none)
-  int shadow_map_size = 512;
+  // Multisampling of the viewport (1: none). Each sample count above 1 draws into a buffer of
+  // the renderer's own and resolves it: under llvmpipe that about doubles the frame's cost.
+  int samples = 1;
+  int shadow_map_size = 128;  // the soft shadow's mask (texels per side); it is blurred anyway
 };
 
 class SkeletonRenderer {
@@ -79,7 +81,9 @@ class SkeletonRenderer {
   SkeletonRenderer& operator=(const SkeletonRenderer&) = delete;
 
   // Draws the scene into the viewport of the currently bound draw framebuffer (its pixels
-  // outside the viewport stay). Leaves GL state as ImGui's backend expects: no depth test,
+  // outside the viewport stay). With samples == 1 it draws there directly and needs that
+  // framebuffer to have a depth buffer (WindowContext's and OffscreenContext's have one); the
+  // depth inside the viewport is cleared. Leaves GL state as ImGui's backend expects: no depth test,
   // blending off, the previous framebuffer and viewport bound again.
   void render(const Viewport& viewport, const OrbitCamera& camera, const SceneOptions& scene,
               std::span<const SkeletonDraw> skeletons);
