@@ -57,6 +57,7 @@ if(KEYSCOPE_BUILD_VIEWER)
     src/render/image.cpp
     src/render/image_compare.cpp
     src/render/motion_pose.cpp
+    src/render/readback.cpp
   )
   target_include_directories(keyscope_render PUBLIC include)
   target_compile_definitions(keyscope_render PRIVATE

@@ -2,6 +2,7 @@
 
 // gl.hpp first: it turns osmesa.h's include of GL/gl.h into a no-op.
 #include "keyscope/render/gl.hpp"
+#include "keyscope/render/readback.hpp"
 
 #include <GL/osmesa.h>
 
@@ -64,17 +65,8 @@ Image OffscreenContext::read_pixels() {
   GLint framebuffer = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &framebuffer);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image image(width_, height_);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  Image image = read_framebuffer(width_, height_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
-  // GL's rows go bottom-up; PNG's top-down.
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_ / 2; ++y) {
-    std::swap_ranges(image.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
-                     image.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                     image.rgba.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
-  }
   return image;
 }
 
