@@ -11,6 +11,7 @@
 #include "golden.hpp"
 #include "keyscope/render/gl.hpp"
 #include "keyscope/render/offscreen_context.hpp"
+#include "keyscope/render/readback.hpp"
 #include "keyscope/render/shaders.hpp"
 #include "keyscope/render/skeleton_renderer.hpp"
 #include "synthetic_figure.hpp"
@@ -153,6 +154,26 @@ TEST_F(SkeletonRendererTest, DrawsIntoTheViewportOnlyAndRestoresState) {
   const std::uint8_t* inside = image.pixel(kWidth * 3 / 4, kHeight * 3 / 4);
   EXPECT_FALSE(inside[0] == 255 && inside[1] == 0);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(SkeletonRendererTest, RenderToTextureGivesTheSamePicture) {
+  const Walk walk(33);
+  const std::array skeletons{walk.draw()};
+  const OrbitCamera camera = framed(skeletons);
+  const Image direct = draw(camera, skeletons);
+  const unsigned texture = renderer.render_to_texture(kWidth, kHeight, camera, scene, skeletons);
+  ASSERT_NE(texture, 0u);
+  GLuint framebuffer = 0;
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  const Image from_texture = read_framebuffer(kWidth, kHeight);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &framebuffer);
+  // The same up to rounding (a few pixels one level apart).
+  const ImageComparison same = compare_images(from_texture, direct, {1, 0.0005});
+  EXPECT_TRUE(same.passed) << same.summary;
 }
 
 TEST_F(SkeletonRendererTest, EmptySceneDrawsSkyAboveTheGround) {
