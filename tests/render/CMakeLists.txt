@@ -24,7 +24,8 @@ keyscope_add_test(test_render_gl
   LIBS keyscope_render keyscope_test_golden)
 
 # The GLFW window path, under Xvfb (xvfb-run, scripts/packages.txt): one ctest entry running
-# the whole executable on a virtual display.
+# the whole executable on a virtual display (numbers from 87 up, apart from the app tests' 99:
+# xvfb-run -a can race when two start at once on the same number).
 find_program(KEYSCOPE_XVFB_RUN xvfb-run REQUIRED)
 add_executable(test_render_window synthetic_figure.cpp test_window.cpp)
 target_link_libraries(test_render_window PRIVATE keyscope_render keyscope_test_golden GTest::gtest GTest::gtest_main
@@ -32,5 +33,5 @@ target_link_libraries(test_render_window PRIVATE keyscope_render keyscope_test_g
 target_compile_definitions(test_render_window PRIVATE
   KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}" KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME ScreenshotWindow.UnderXvfb
-  COMMAND ${KEYSCOPE_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_render_window>)
+  COMMAND ${KEYSCOPE_XVFB_RUN} -a -n 87 -s "-screen 0 1280x800x24" $<TARGET_FILE:test_render_window>)
 set_tests_properties(ScreenshotWindow.UnderXvfb PROPERTIES TIMEOUT 300)
