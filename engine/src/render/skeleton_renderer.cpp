@@ -339,7 +339,7 @@ void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres
   // Bones cast the shadow; the joints' spheres hardly add to it and would double its cost.
   if (draw.cast_shadow) casters.insert(casters.end(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
   for (std::size_t j = 0; j < count; ++j) {
-    const float radius = std::max(joint_radius[j] * 1.22f, base * 0.45f);
+    const float radius = std::max(joint_radius[j] * 1.3f, base * 0.45f);
     glm::vec4 color = default_joint;
     if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
     out.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
