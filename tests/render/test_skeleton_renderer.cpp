@@ -109,11 +109,18 @@ TEST_F(SkeletonRendererTest, ShadowDarkensTheGroundUnderTheFigure) {
   const Image with_shadow = draw(camera, skeletons);
   scene.shadows = false;
   const Image without_shadow = draw(camera, skeletons);
-  long darker = 0;
-  for (std::size_t i = 0; i < with_shadow.rgba.size(); i += 4) {
-    darker += with_shadow.rgba[i + 1] + 8 < without_shadow.rgba[i + 1] ? 1 : 0;
-  }
-  EXPECT_GT(darker, 2000);
+  // Darker ground around the figure (seen from above it hides part of its shadow), none far
+  // from it: the left and right quarters of the picture keep their ground.
+  const auto darker = [&](int x0, int x1) {
+    long count = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = x0; x < x1; ++x) count += with_shadow.pixel(x, y)[1] + 8 < without_shadow.pixel(x, y)[1] ? 1 : 0;
+    }
+    return count;
+  };
+  EXPECT_GT(darker(kWidth / 4, kWidth * 3 / 4), 1000);
+  EXPECT_EQ(darker(0, kWidth / 4), 0);
+  EXPECT_EQ(darker(kWidth * 3 / 4, kWidth), 0);
 }
 
 TEST_F(SkeletonRendererTest, BoneColoursReachTheBones) {
