@@ -69,8 +69,7 @@ std::vector<double> joint_weights(const MotionData& motion, const Settings& sett
   return weights;
 }
 
-double wrap_degrees(double difference) {
-  if (difference > -180.0 && difference <= 180.0) return difference;
+double wrap_degrees_slow(double difference) {
   if (!std::isfinite(difference)) return difference;
   double wrapped = std::fmod(difference, 360.0);  // (-360, 360)
   if (wrapped > 180.0) wrapped -= 360.0;
@@ -103,20 +102,14 @@ FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weigh
       const double value = motion.channels(f, columns_[c]);
       features_(f, static_cast<Eigen::Index>(c)) = std::isfinite(value) ? value : 0.0;
     }
-}
-
-double FrameDistance::sum(const double* a, const double* b, bool weighted) const {
-  double total = 0.0;
-  for (const Group& group : groups_) {
-    if (weighted && group.weight == 0.0) continue;
-    double squared = 0.0;
-    for (int k = group.offset; k < group.offset + group.count; ++k) {
-      const double d = difference(a[k], b[k]);
-      squared += d * d;
-    }
-    total += (weighted ? group.weight : 1.0) * std::sqrt(squared);
-  }
-  return total;
+  // With wrapped differences, unwrap every angle along time (each step taken as its wrapped
+  // value). Every wrapped difference stays the same (the values change by whole turns only), and
+  // the mean of a run of frames is then the mean of a continuous curve: cluster centres across a
+  // +-180 crossing (CMU's Euler flips) come out between their frames.
+  if (wrap_)
+    for (Eigen::Index f = 1; f < features_.rows(); ++f)
+      for (Eigen::Index c = 0; c < features_.cols(); ++c)
+        features_(f, c) = features_(f - 1, c) + wrap_degrees(features_(f, c) - features_(f - 1, c));
 }
 
 std::vector<double> FrameDistance::adjacent_differences() const {

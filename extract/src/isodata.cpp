@@ -14,10 +14,14 @@ namespace {
 
 struct Cluster {
   std::vector<int> frames;  // sorted; a contiguous run in ClusterSpace::Runs
+  Eigen::VectorXd sum;      // per feature: sum and sum of squares over the members, so that a
+  Eigen::VectorXd sum2;     // merge updates centre and spread in O(R) without a pass over frames
   Eigen::VectorXd centre;
-  double dispersion = 0.0;  // mean Eq. 1 distance of the members to the centre
+  double dispersion = 0.0;  // mean Eq. 1 distance of the members to the centre (lazy)
+  bool dispersion_valid = false;
   double max_std = 0.0;     // largest per-feature standard deviation ("along each axis")
   int widest = 0;           // the feature of max_std
+  bool stale = true;        // statistics to recompute (new or changed members)
 };
 
 // Frame-rate factor of §4: this clip's frames expressed as frames at the reference rate.
@@ -91,43 +95,55 @@ class Isodata {
                                                   : std::max(1, count() / 2);
   }
 
-  // Centre, dispersion and per-feature spread of one cluster. With wrapped angle differences the
-  // centre is taken relative to the first member (mean of wrapped deviations), so a channel that
-  // crosses +-180 inside the cluster still gets a centre between its frames.
+  // Sums, centre and per-feature spread of one cluster from its members (new clusters). The
+  // features are time-unwrapped (FrameDistance), so plain means are right across +-180.
   void update(Cluster& cluster) const {
-    const auto n = static_cast<double>(cluster.frames.size());
-    const double* ref = distance_.row(cluster.frames.front());
-    Eigen::VectorXd sum = Eigen::VectorXd::Zero(dims_);
-    Eigen::VectorXd sum2 = Eigen::VectorXd::Zero(dims_);
+    cluster.sum = Eigen::VectorXd::Zero(dims_);
+    cluster.sum2 = Eigen::VectorXd::Zero(dims_);
     for (int f : cluster.frames) {
-      const double* x = distance_.row(f);
-      for (int k = 0; k < dims_; ++k) {
-        const double d = distance_.difference(x[k], ref[k]);
-        sum[k] += d;
-        sum2[k] += d * d;
-      }
+      const Eigen::Map<const Eigen::VectorXd> x(distance_.row(f), dims_);
+      cluster.sum += x;
+      cluster.sum2 += x.cwiseAbs2();
     }
-    cluster.centre.resize(dims_);
+    derive(cluster);
+  }
+
+  // Centre and spread from the sums: O(R).
+  void derive(Cluster& cluster) const {
+    const auto n = static_cast<double>(cluster.frames.size());
+    cluster.centre = cluster.sum / n;
     cluster.max_std = 0.0;
     cluster.widest = 0;
     for (int k = 0; k < dims_; ++k) {
-      const double mean = sum[k] / n;
-      cluster.centre[k] = ref[k] + mean;
-      const double sd = std::sqrt(std::max(0.0, sum2[k] / n - mean * mean));
+      const double mean = cluster.centre[k];
+      const double sd = std::sqrt(std::max(0.0, cluster.sum2[k] / n - mean * mean));
       if (sd > cluster.max_std) {
         cluster.max_std = sd;
         cluster.widest = k;
       }
     }
-    double dispersion = 0.0;
-    for (int f : cluster.frames) dispersion += distance_(distance_.row(f), cluster.centre.data());
-    cluster.dispersion = dispersion / n;
+    cluster.dispersion_valid = false;
+  }
+
+  double dispersion(Cluster& cluster) const {
+    if (!cluster.dispersion_valid) {
+      double total = 0.0;
+      for (int f : cluster.frames) total += distance_(distance_.row(f), cluster.centre.data());
+      cluster.dispersion = total / static_cast<double>(cluster.frames.size());
+      cluster.dispersion_valid = true;
+    }
+    return cluster.dispersion;
   }
 
   void update_all() {
     std::sort(clusters_.begin(), clusters_.end(),
               [](const Cluster& a, const Cluster& b) { return a.frames.front() < b.frames.front(); });
-    for (Cluster& cluster : clusters_) update(cluster);
+    // Only clusters whose members changed: an iteration costs O(frames moved), at most O(N R).
+    for (Cluster& cluster : clusters_)
+      if (cluster.stale) {
+        update(cluster);
+        cluster.stale = false;
+      }
   }
 
   // Pose space (§6): every frame to its nearest centre (ties: the lower cluster), empty ones go.
@@ -166,23 +182,16 @@ class Isodata {
     // A run: the cut that leaves the least weighted sum of squared deviations in the two parts
     // (§5 leaves the how open). One pass of running sums: O(n * R).
     const std::vector<double>& w = distance_.feature_weights();
-    const double* ref = distance_.row(cluster.frames.front());
-    Eigen::VectorXd total = Eigen::VectorXd::Zero(dims_), total2 = Eigen::VectorXd::Zero(dims_);
-    for (int f : cluster.frames)
-      for (int k = 0; k < dims_; ++k) {
-        const double d = distance_.difference(distance_.row(f)[k], ref[k]);
-        total[k] += d;
-        total2[k] += d * d;
-      }
+    const Eigen::VectorXd& total = cluster.sum;
+    const Eigen::VectorXd& total2 = cluster.sum2;
     Eigen::VectorXd left = Eigen::VectorXd::Zero(dims_), left2 = Eigen::VectorXd::Zero(dims_);
     std::size_t best_cut = n / 2;
     double best_cost = std::numeric_limits<double>::infinity();
     for (std::size_t cut = 1; cut < n; ++cut) {  // first part = frames[0, cut)
       const double* x = distance_.row(cluster.frames[cut - 1]);
       for (int k = 0; k < dims_; ++k) {
-        const double d = distance_.difference(x[k], ref[k]);
-        left[k] += d;
-        left2[k] += d * d;
+        left[k] += x[k];
+        left2[k] += x[k] * x[k];
       }
       const auto nl = static_cast<double>(cut);
       const auto nr = static_cast<double>(n - cut);
@@ -210,8 +219,8 @@ class Isodata {
   // reaches `target` from below.
   int split_step(bool band, int target) {
     double weighted = 0.0;
-    for (const Cluster& cluster : clusters_)
-      weighted += cluster.dispersion * static_cast<double>(cluster.frames.size());
+    for (Cluster& cluster : clusters_)
+      weighted += dispersion(cluster) * static_cast<double>(cluster.frames.size());
     const double mean_dispersion = weighted / static_cast<double>(frames_);
     const bool few = static_cast<double>(count()) <= result_.K / 2.0;
     std::vector<std::size_t> candidates;
@@ -229,7 +238,7 @@ class Isodata {
     }
     // Most dispersed first (ties: earlier cluster).
     std::stable_sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
-      return clusters_[a].dispersion > clusters_[b].dispersion;
+      return clusters_[a].dispersion > clusters_[b].dispersion;  // valid: computed above
     });
     const bool below = count() < target;
     int splits = 0;
@@ -318,6 +327,9 @@ class Isodata {
       std::merge(frames.begin(), frames.end(), clusters_[c].frames.begin(), clusters_[c].frames.end(),
                  std::back_inserter(merged));
       frames = std::move(merged);
+      clusters_[target_cluster].sum += clusters_[c].sum;
+      clusters_[target_cluster].sum2 += clusters_[c].sum2;
+      derive(clusters_[target_cluster]);
       clusters_[c].frames.clear();
     }
     std::vector<Cluster> next;
@@ -368,12 +380,12 @@ class Isodata {
     result_.centres.resize(count(), dims_);
     KeySet keys{0, frames_ - 1};
     for (int c = 0; c < count(); ++c) {
-      const Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
+      Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
       ClusterSummary summary;
       summary.first_frame = cluster.frames.front();
       summary.last_frame = cluster.frames.back();
       summary.size = static_cast<int>(cluster.frames.size());
-      summary.dispersion = cluster.dispersion;
+      summary.dispersion = dispersion(clusters_[static_cast<std::size_t>(c)]);
       double best = std::numeric_limits<double>::infinity();
       for (int f : cluster.frames) {
         result_.cluster[static_cast<std::size_t>(f)] = c;
@@ -414,6 +426,26 @@ std::string_view to_string(Phase phase) {
   return "?";
 }
 
+int leading_tpose_frames(const MotionData& motion, const Settings& settings) {
+  const int n = motion.frame_count();
+  if (n < 3) return 0;
+  const std::vector<int> columns = motion.rotation_columns();
+  if (columns.empty()) return 0;
+  int zeros = 0;
+  for (int column : columns) {
+    const double value = motion.channels(0, column);
+    if (!std::isfinite(value) || std::abs(value - std::round(value)) > 1e-9) return 0;
+    zeros += value == 0.0 ? 1 : 0;
+  }
+  if (2 * zeros < static_cast<int>(columns.size())) return 0;
+  Settings plain = settings;
+  plain.skip_leading_frames = 0;
+  const FrameDistance distance(motion, joint_weights(motion, plain), settings.angle_difference);
+  const std::vector<double> dif = distance.adjacent_differences();
+  const double later = *std::max_element(dif.begin() + 1, dif.end());
+  return dif.front() > later ? 1 : 0;
+}
+
 int expected_cluster_count(int frames, double frame_time, const Settings& settings) {
   if (frames <= 0) return 0;
   const double scaled = static_cast<double>(frames) * rate_factor(frame_time, settings);
@@ -426,6 +458,43 @@ int paper_key_count(int frames, double frame_time, const Settings& settings) {
   return std::min(frames, expected_cluster_count(frames, frame_time, settings) + 2);
 }
 
+namespace {
+
+// Settings::skip_leading_frames: the pipeline runs on frames [skip, N); the skipped frames are
+// keys, belong to no cluster (-1) and keep their Dif entries, which Eq. 2 does not see.
+ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip) {
+  MotionData rest;
+  rest.joints = motion.joints;
+  rest.frame_time = motion.frame_time;
+  rest.channels = motion.channels.bottomRows(motion.frame_count() - skip);
+  Settings inner = settings;
+  inner.skip_leading_frames = 0;
+  ExtractionResult result = extract_isodata(rest, inner);
+
+  result.frame_count = motion.frame_count();
+  const FrameDistance distance(motion, result.joint_weights, settings.angle_difference);
+  std::vector<double> dif;
+  for (int f = 0; f < skip; ++f) dif.push_back(distance(distance.row(f), distance.row(f + 1)));
+  dif.insert(dif.end(), result.dif.begin(), result.dif.end());
+  result.dif = std::move(dif);
+  for (int& index : result.threshold.order) index += skip;
+  if (result.threshold.pair_frame >= 0) result.threshold.pair_frame += skip;
+  result.initial_class.insert(result.initial_class.begin(), static_cast<std::size_t>(skip), -1);
+  result.cluster.insert(result.cluster.begin(), static_cast<std::size_t>(skip), -1);
+  for (ClusterSummary& cluster : result.clusters) {
+    cluster.first_frame += skip;
+    cluster.last_frame += skip;
+    cluster.key_frame += skip;
+  }
+  KeySet keys;
+  for (int f = 0; f < skip; ++f) keys.push_back(f);
+  for (int key : result.keys) keys.push_back(key + skip);
+  result.keys = std::move(keys);
+  return result;
+}
+
+}  // namespace
+
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
   const std::vector<std::string> problems = settings.validate();
   if (!problems.empty()) {
@@ -433,6 +502,9 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
     for (const std::string& problem : problems) message += "\n  " + problem;
     throw std::invalid_argument(message);
   }
+  const int skip = std::min(settings.skip_leading_frames, std::max(0, motion.frame_count() - 1));
+  if (skip > 0) return extract_skipping(motion, settings, skip);
+
   ExtractionResult result;
   result.frame_count = motion.frame_count();
   result.frame_time = motion.frame_time;
@@ -455,7 +527,7 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
   result.I = settings.max_iterations > 0 ? settings.max_iterations : std::max(1, n / (2 * result.K));
   result.O_c = D_T;  // Eq. 5
   if (result.threshold.pair_frame >= 0) {
-    const int i = result.threshold.pair_frame;
+    const int i = result.threshold.pair_frame;  // the D_T pair (F_i, F_i+1)
     result.O_s = distance.unweighted(distance.row(i), distance.row(i + 1));  // Eq. 4
   }
 
@@ -470,28 +542,24 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
       result.initial_class[static_cast<std::size_t>(f)] = label;
     }
   } else {
-    // The class centre is the mean of its frames; with wrapped differences the mean of the
-    // wrapped deviations from the class's first frame, as for the ISODATA centres.
+    // The class centre is the running mean of its frames (time-unwrapped features, see
+    // FrameDistance, so a class across a +-180 crossing keeps its centre between its frames).
     const int dims = distance.dimension();
-    int first = 0;
-    Eigen::VectorXd deviation_sum = Eigen::VectorXd::Zero(dims);
-    Eigen::VectorXd centre = Eigen::Map<const Eigen::VectorXd>(distance.row(0), dims);
+    Eigen::VectorXd sum = Eigen::Map<const Eigen::VectorXd>(distance.row(0), dims);
+    Eigen::VectorXd centre = sum;
     int members = 1;
     for (int f = 1; f < n; ++f) {
-      const double* x = distance.row(f);
-      const double d = dims > 0 ? distance(x, centre.data()) : 0.0;
+      const Eigen::Map<const Eigen::VectorXd> x(distance.row(f), dims);
+      const double d = dims > 0 ? distance(x.data(), centre.data()) : 0.0;
       if (d >= D_T && d > 0.0) {
         ++label;
-        first = f;
-        deviation_sum.setZero();
+        sum = x;
         members = 1;
       } else {
-        const double* origin = distance.row(first);
-        for (int k = 0; k < dims; ++k) deviation_sum[k] += distance.difference(x[k], origin[k]);
+        sum += x;
         ++members;
       }
-      const double* origin = distance.row(first);
-      for (int k = 0; k < dims; ++k) centre[k] = origin[k] + deviation_sum[k] / static_cast<double>(members);
+      centre = sum / static_cast<double>(members);
       result.initial_class[static_cast<std::size_t>(f)] = label;
     }
   }

@@ -28,6 +28,8 @@ std::vector<std::string> Settings::validate() const {
   if (max_merges_per_iteration < 0)
     problems.push_back("max_merges_per_iteration (L) must be >= 0 (0: half the count), got " +
                        std::to_string(max_merges_per_iteration));
+  if (skip_leading_frames < 0)
+    problems.push_back("skip_leading_frames must be >= 0, got " + std::to_string(skip_leading_frames));
   if (max_iterations < 0)
     problems.push_back("max_iterations (I) must be >= 0 (0: Eq. 6), got " +
                        std::to_string(max_iterations));
@@ -62,7 +64,14 @@ std::string_view to_string(WeightScheme v) {
 std::string_view to_string(AngleDifference v) {
   return v == AngleDifference::Wrapped ? "wrapped" : "raw";
 }
-std::string_view to_string(Dispersion v) { return v == Dispersion::Variance ? "variance" : "printed"; }
+std::string_view to_string(Dispersion v) {
+  switch (v) {
+    case Dispersion::Within: return "within";
+    case Dispersion::Variance: return "variance";
+    case Dispersion::Printed: return "printed";
+  }
+  return "?";
+}
 std::string_view to_string(InitialClasses v) {
   return v == InitialClasses::CentreScan ? "centre" : "adjacent";
 }

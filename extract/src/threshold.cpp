@@ -47,11 +47,17 @@ Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersi
     return std::max(0.0, s2 - s * s / n);
   };
   // Eq. 2 (§2). As printed, delta^2 = 1/T * sqrt(sum (D_i - mean)): the sum of plain deviations
-  // is 0, so a square is missing. Variance reads delta^2 as the class variance; Printed keeps the
-  // printed 1/T and sqrt with the square restored.
+  // is 0, so a square is missing. Within reads delta^2 as the class's sum of squared deviations
+  // (two-class clustering of Dif), Variance as the class variance, Printed keeps the printed
+  // 1/T and sqrt with the square restored.
   auto delta2 = [&](std::size_t begin, std::size_t end) {
     const double n = static_cast<double>(end - begin);
-    return dispersion == Dispersion::Variance ? ssd(begin, end) / n : std::sqrt(ssd(begin, end)) / n;
+    switch (dispersion) {
+      case Dispersion::Within: return ssd(begin, end);
+      case Dispersion::Variance: return ssd(begin, end) / n;
+      case Dispersion::Printed: break;
+    }
+    return std::sqrt(ssd(begin, end)) / n;
   };
   result.curve.resize(m - 1);
   std::size_t best = 1;

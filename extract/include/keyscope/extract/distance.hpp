@@ -1,6 +1,7 @@
 #pragma once
 // Eq. 1, the weighted frame distance, and the per-joint weights it uses.
 
+#include <cmath>
 #include <vector>
 
 #include "keyscope/extract/motion_data.hpp"
@@ -20,11 +21,14 @@ std::vector<double> equal_weights(const MotionData& motion);
 // naming a custom-weight joint that the clip does not have.
 std::vector<double> joint_weights(const MotionData& motion, const Settings& settings);
 
-// Wrap an angle difference (degrees) to (-180, 180].
-double wrap_degrees(double difference);
+// Wrap an angle difference (degrees) to (-180, 180]. Inline: every Eq. 1 term goes through it.
+double wrap_degrees_slow(double difference);
+inline double wrap_degrees(double difference) {
+  return (difference > -180.0 && difference <= 180.0) ? difference : wrap_degrees_slow(difference);
+}
 
 // The rotation channels of a clip as one compact matrix (frames x R, R = rotation channel count,
-// columns in MotionData::rotation_columns() order), and Eq. 1 on rows of it. Every distance of the
+// grouped joint by joint; with wrapped differences unwrapped along time, see the constructor), and Eq. 1 on rows of it. Every distance of the
 // pipeline (Dif, distances to class centres, Eq. 4 and Eq. 5) goes through this one class.
 class FrameDistance {
  public:
@@ -58,7 +62,19 @@ class FrameDistance {
     int count;        // its rotation channels (1..3)
     double weight;    // w_t
   };
-  double sum(const double* a, const double* b, bool weighted) const;
+  double sum(const double* a, const double* b, bool weighted) const {
+    double total = 0.0;
+    for (const Group& group : groups_) {
+      if (weighted && group.weight == 0.0) continue;
+      double squared = 0.0;
+      for (int k = group.offset; k < group.offset + group.count; ++k) {
+        const double d = difference(a[k], b[k]);
+        squared += d * d;
+      }
+      total += (weighted ? group.weight : 1.0) * std::sqrt(squared);
+    }
+    return total;
+  }
 
   ChannelMatrix features_;
   std::vector<int> columns_;

@@ -41,6 +41,7 @@ struct ExtractionResult {
   std::vector<int> feature_columns;    // the channel columns Eq. 1 and the centres cover
   std::vector<double> dif;             // step 1: dif[i] = sim(F_i, F_i+1), 0-based
   Threshold threshold;                 // step 2: order, dispersion curve, T, D_T and its pair
+  // Frames skipped by Settings::skip_leading_frames have class and cluster -1 (and are keys).
   std::vector<int> initial_class;      // step 3: class of every frame
   int initial_class_count = 0;
   // Eq. 3-6 as used for this clip.
@@ -63,6 +64,11 @@ struct ExtractionResult {
 // lists every problem) or a custom weight names a joint the clip lacks. Deterministic; per
 // iteration O(N * R) for runs (R = rotation channels), O(N * R * clusters) in pose space.
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings);
+
+// 1 when frame 0 looks like the T-pose the cgspeed conversion of the CMU database puts first
+// (every rotation value a whole number of degrees, at least half of them 0, and its Eq. 1 step
+// to frame 1 larger than every later step), else 0: the value for Settings::skip_leading_frames.
+int leading_tpose_frames(const MotionData& motion, const Settings& settings);
 
 // K of Eq. 3 for a clip (>= 1 when frames > 0), with the rate scaling of the settings.
 int expected_cluster_count(int frames, double frame_time, const Settings& settings);

@@ -25,10 +25,16 @@ enum class AngleDifference {
   Raw,      // the plain difference, as printed
 };
 
-// Eq. 2's class dispersion delta^2, whose printed form lacks a square (§2).
+// Eq. 2's class dispersion delta^2, whose printed form lacks a square (§2). Step 2 "takes the
+// data in Dif as a set of samples to cluster and divide into two categories".
 enum class Dispersion {
-  Variance,       // delta^2 = 1/T * sum (D_i - mean)^2: the class variance (default)
-  Printed,        // delta^2 = 1/T * sqrt(sum (D_i - mean)^2): as printed with the square restored
+  // delta^2 = sum (D_i - mean)^2, the class's sum of squared deviations (T times its variance):
+  // the minimum of delta_1^2 + delta_2^2 is then the two-class clustering (2-means) of Dif.
+  // Default: the two literal readings below put the minimum at T = 1 on every CMU clip (a class
+  // of one value has no dispersion at all), against Picture 1's T = 36 of 417.
+  Within,
+  Variance,  // delta^2 = 1/T * sum (D_i - mean)^2: the class variance
+  Printed,   // delta^2 = 1/T * sqrt(sum (D_i - mean)^2): as printed with the square restored
 };
 
 // Step 3: how the initial classes are cut (§3).
@@ -51,8 +57,8 @@ enum class RateScaling {
 
 // Whether O_s and O_c follow the classification after each split or merge step (§4).
 enum class ThresholdUpdate {
-  Dynamic,  // re-run Eq. 2 on the distances of adjacent cluster centres, Eq. 4/5 on that pair (default)
-  Static,   // O_s and O_c stay the values from the first step's D_T pair
+  Static,   // O_s and O_c stay the values of Eq. 4 and 5 on the first step's D_T pair (default)
+  Dynamic,  // re-run Eq. 2 on the distances of adjacent cluster centres, Eq. 4/5 on that pair
 };
 
 struct Settings {
@@ -67,8 +73,14 @@ struct Settings {
   AngleDifference angle_difference = AngleDifference::Wrapped;
 
   // Eq. 2 and step 3
-  Dispersion dispersion = Dispersion::Variance;
+  Dispersion dispersion = Dispersion::Within;
   InitialClasses initial_classes = InitialClasses::CentreScan;
+
+  // Frames at the start that take no part in the clustering and are all keys: 1 for the T-pose
+  // that the cgspeed conversion of the CMU database puts before the motion (its step to frame 1
+  // dwarfs every other Dif and would be the threshold). The CLI sets it when the motion layer
+  // recognises that frame (`--tpose auto`, leading_tpose_frames()).
+  int skip_leading_frames = 0;
 
   // ISODATA, Eq. 3-6
   ClusterSpace cluster_space = ClusterSpace::Runs;
@@ -81,7 +93,7 @@ struct Settings {
   // of the last classification", under Eq. 6).
   int max_merges_per_iteration = 0;
   int max_iterations = 0;                // I; 0 means Eq. 6: I = floor(N / (2K))
-  ThresholdUpdate threshold_update = ThresholdUpdate::Dynamic;
+  ThresholdUpdate threshold_update = ThresholdUpdate::Static;
   // After the last iteration, merge (split) until the count lies in [K/2, 2K], the band the
   // split/merge rules aim at (§5); the paper's loop can end outside it after I iterations.
   bool enforce_count_band = true;
