@@ -51,6 +51,7 @@ double brute_dispersion(std::vector<double> values, int T, ke::Dispersion disper
     double ssd = 0.0;
     for (int i = begin; i < end; ++i)
       ssd += (values[static_cast<std::size_t>(i)] - mean) * (values[static_cast<std::size_t>(i)] - mean);
+    if (dispersion == ke::Dispersion::Within) return ssd;
     return dispersion == ke::Dispersion::Variance ? ssd / (end - begin) : std::sqrt(ssd) / (end - begin);
   };
   return delta(0, T) + delta(T, static_cast<int>(values.size()));
@@ -95,7 +96,7 @@ TEST(Distance, Eq1IsWeightedSumOfJointNormsWithWrapOrRaw) {
 TEST(Threshold, Eq2OnAHandMadeDifFindsTheKnownT) {
   // Three large steps among small ones: the split after the third largest value is the minimum.
   const std::vector<double> dif{1.0, 10.0, 1.2, 0.8, 10.5, 1.1, 0.9, 9.5, 1.0, 1.05};
-  for (ke::Dispersion dispersion : {ke::Dispersion::Variance, ke::Dispersion::Printed}) {
+  for (ke::Dispersion dispersion : {ke::Dispersion::Within, ke::Dispersion::Variance, ke::Dispersion::Printed}) {
     const ke::Threshold t = ke::adaptive_threshold(dif, dispersion);
     EXPECT_EQ(t.T, 3);
     EXPECT_DOUBLE_EQ(t.D_T, 9.5);
@@ -121,6 +122,35 @@ TEST(Threshold, TheTwoReadingsDifferWhereClassSizesDiffer) {
                   brute_dispersion(dif, T, t == &variance ? ke::Dispersion::Variance : ke::Dispersion::Printed), 1e-9);
   EXPECT_GE(variance.T, 1);
   EXPECT_GE(printed.T, 1);
+}
+
+TEST(Threshold, ALongTailPullsTheLiteralReadingsToTheTopValues) {
+  // Steps falling off smoothly from a few large ones, as in the CMU clips: a class of one or a
+  // few values has almost no dispersion, so the literal readings cut after the top value(s); the
+  // within-class reading (2-means) keeps the whole large-step tail together (docs/paper-readings.md).
+  std::vector<double> dif;
+  for (int i = 0; i < 400; ++i) dif.push_back(0.5 + 0.2 * std::sin(i) + 12.0 * std::exp(-i / 15.0));
+  EXPECT_EQ(ke::adaptive_threshold(dif, ke::Dispersion::Printed).T, 1);
+  EXPECT_EQ(ke::adaptive_threshold(dif, ke::Dispersion::Variance).T, 3);
+  EXPECT_EQ(ke::adaptive_threshold(dif, ke::Dispersion::Within).T, 17);
+}
+
+TEST(Isodata, TPoseFrameIsSkippedAndKept) {
+  ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(4, 50, 20);
+  clip.motion.channels.row(0).setZero();
+  clip.motion.channels(0, 3) = 90.0;  // whole degrees, mostly 0, far from frame 1
+  ke::Settings settings;
+  ASSERT_EQ(ke::leading_tpose_frames(clip.motion, settings), 1);
+  EXPECT_EQ(ke::leading_tpose_frames(ke::synthetic::pose_clip(4, 50, 20).motion, settings), 0);
+  settings.skip_leading_frames = 1;
+  const ke::ExtractionResult result = ke::extract_isodata(clip.motion, settings);
+  expect_well_formed(clip.motion, result);
+  EXPECT_EQ(result.keys[0], 0);
+  EXPECT_EQ(result.keys[1], 1);
+  EXPECT_EQ(result.cluster[0], -1);
+  EXPECT_EQ(result.initial_class[0], -1);
+  EXPECT_EQ(result.dif.size(), static_cast<std::size_t>(clip.motion.frame_count() - 1));
+  EXPECT_NE(result.threshold.pair_frame, 0);  // the T-pose step is not the threshold
 }
 
 TEST(Threshold, DegenerateDifs) {
