@@ -5,3 +5,8 @@ keyscope_add_test(test_extract
 keyscope_add_test(test_methods
   SOURCES test_methods.cpp
   LIBS keyscope_extract)
+
+# The pipeline on the real CMU clips: needs the motion layer's reader.
+keyscope_add_test(test_extract_cmu
+  SOURCES test_extract_cmu.cpp
+  LIBS keyscope_motion keyscope_extract)

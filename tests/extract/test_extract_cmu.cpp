@@ -1,0 +1,73 @@
+// The paper's pipeline and the baselines on the real CMU clips (they fail, not skip, when the
+// files are missing: the set-up is broken then).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "keyscope/extract/baselines.hpp"
+#include "keyscope/extract/error.hpp"
+#include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+
+namespace ke = keyscope::extract;
+
+namespace {
+
+ke::MotionData load(const std::string& name) {
+  const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
+  if (!result.ok()) {
+    ADD_FAILURE() << name << ": " << result.error->to_string();
+    return {};
+  }
+  return keyscope::motion::to_motion_data(*result.clip);
+}
+
+class CmuClip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CmuClip, IsodataIsDeterministicInRangeAndExactAtKeys) {
+  const ke::MotionData motion = load(GetParam());
+  ASSERT_GT(motion.frame_count(), 1000);
+  ke::Settings settings;
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion, settings);
+  const ke::ExtractionResult first = ke::extract_isodata(motion, settings);
+  const ke::ExtractionResult second = ke::extract_isodata(motion, settings);
+  EXPECT_EQ(first.keys, second.keys);
+  EXPECT_EQ(first.cluster, second.cluster);
+  EXPECT_NO_THROW(ke::check_key_set(first.keys, motion.frame_count()));
+  const int K = first.K;
+  const auto count = static_cast<int>(first.keys.size());
+  EXPECT_GE(count, K / 2 + 2);
+  EXPECT_LE(count, 2 * K + 2 + settings.skip_leading_frames);
+  // The threshold is interior on real data (Picture 1: T = 36 of 417), not the top value.
+  EXPECT_GT(first.threshold.T, 1);
+  EXPECT_LT(first.threshold.T, static_cast<int>(first.dif.size()));
+  for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
+    const ke::ChannelMatrix reconstruction = ke::reconstruct(motion, first.keys, interpolation);
+    const ke::ChannelError error = ke::rotation_channel_error(motion, reconstruction);
+    EXPECT_TRUE(std::isfinite(error.eq7));
+    EXPECT_GT(error.eq7, 0.0);
+    EXPECT_LT(error.eq7, 6.0);
+    for (int key : first.keys) EXPECT_EQ(error.per_frame[static_cast<std::size_t>(key)], 0.0) << key;
+  }
+}
+
+TEST_P(CmuClip, BaselinesGiveExactlyTheAskedCount) {
+  const ke::MotionData motion = load(GetParam());
+  const int n = motion.frame_count();
+  for (int count : {ke::paper_key_count(n, motion.frame_time, {}), n / 50, n / 12}) {
+    for (const char* method : {"uniform", "saliency"}) {
+      const ke::KeySet keys = ke::select_keys(method, motion, {}, count);
+      EXPECT_EQ(static_cast<int>(keys.size()), count) << method;
+      EXPECT_NO_THROW(ke::check_key_set(keys, n));
+      const ke::ChannelError error = ke::rotation_channel_error(motion, ke::reconstruct(motion, keys));
+      EXPECT_TRUE(std::isfinite(error.eq7)) << method;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cmu, CmuClip, ::testing::Values("01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"));
+
+}  // namespace
