@@ -1,5 +1,6 @@
 #include "keyscope/extract/distance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -97,10 +98,14 @@ FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weigh
   for (Eigen::Index f = 0; f < motion.channels.rows(); ++f)
     for (std::size_t c = 0; c < columns_.size(); ++c)
     {
-      // A non-finite channel value (which a reader should have refused) counts as 0 so that no
-      // NaN reaches the sort of Eq. 2 or the cluster statistics.
+      // A non-finite channel value (which a reader should have refused) counts as 0, and huge
+      // ones are brought into range (wrapped: the same angle within one turn, exactly, by fmod;
+      // raw: clamped to +-1e15 degrees), so that no sum of squares overflows and no NaN reaches
+      // the sort of Eq. 2 or the cluster statistics.
       const double value = motion.channels(f, columns_[c]);
-      features_(f, static_cast<Eigen::Index>(c)) = std::isfinite(value) ? value : 0.0;
+      double feature = std::isfinite(value) ? value : 0.0;
+      feature = wrap_ ? std::fmod(feature, 360.0) : std::clamp(feature, -1e15, 1e15);
+      features_(f, static_cast<Eigen::Index>(c)) = feature;
     }
   // With wrapped differences, unwrap every angle along time (each step taken as its wrapped
   // value). Every wrapped difference stays the same (the values change by whole turns only), and
