@@ -1,6 +1,23 @@
 #!/usr/bin/env bash
-# The README's test command (and .ci/run): set everything up, then the whole suite through ctest.
+# The README's test command (and .ci/run): set everything up, then the whole suite through ctest;
+# then the hardening part: the suite again built with ASan + UBSan (build-sanitize/, without the
+# viewer and the benchmarks), and every fuzzer for a short fixed time plus a replay of the corpus
+# (build-fuzz/, clang). KEYSCOPE_QUICK=1 stops after the first ctest (for local runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 KEYSCOPE_CMAKE_ARGS="-DKEYSCOPE_WERROR=ON ${KEYSCOPE_CMAKE_ARGS:-}" scripts/setup.sh
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+[ "${KEYSCOPE_QUICK:-0}" = 1 ] && exit 0
+
+started=$SECONDS
+# -O1 keeps the sanitizer build and its run short; no NDEBUG, so assertions are on too.
+cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
+  -DKEYSCOPE_SANITIZE=ON -DKEYSCOPE_BUILD_VIEWER=OFF -DKEYSCOPE_BUILD_BENCH=OFF >/dev/null
+cmake --build build-sanitize --parallel "$(nproc)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)"
+echo "test: sanitizer build and suite took $((SECONDS - started)) s"
+
+started=$SECONDS
+scripts/fuzz.sh --seconds "${KEYSCOPE_FUZZ_SECONDS:-25}"
+echo "test: fuzzers (build, replay, runs) took $((SECONDS - started)) s"

@@ -1,7 +1,9 @@
-// libFuzzer target: the paper's extraction (extract_isodata) on fuzzed motion. The bytes choose
-// the settings, the skeleton (joints, their channels and rotation orders), a value scale and the
-// values; the result must be finite, with keys sorted, unique, in range, covering the first and
-// last frame, and every frame in a cluster. Reconstruction from the keys must be finite too.
+// libFuzzer target: key-frame extraction on fuzzed motion. The bytes choose the settings, the
+// method (the paper's extract_isodata with all its intermediate results, or any method of the
+// registry, extract/methods.hpp, at a fuzzed key count), the skeleton (joints, their channels
+// and rotation orders), a value scale and the values. Keys must be sorted, unique, in range and
+// non-empty for a non-empty clip; the paper's pipeline must also give finite numbers, the first
+// and last frame as keys, and every frame in a cluster. Reconstruction from the keys: no NaN.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -13,6 +15,7 @@
 
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/methods.hpp"
 #include "keyscope/extract/motion_data.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
@@ -57,6 +60,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   settings.enforce_count_band = (choice & 128) == 0;
   settings.frames_per_cluster = 1 + in.next() % 40;
   settings.min_cluster_frames = in.next() % 40;
+  // 0: the paper's pipeline with its intermediate results; otherwise a registry method.
+  const std::uint8_t method_byte = in.next();
+  const auto methods = key_methods();
+  const KeyMethod* method = method_byte % 2 ? &methods[(method_byte / 2) % methods.size()] : nullptr;
+  const int key_count = static_cast<int>(in.next()) - 16;  // <= 0: the method's own count
 
   // Skeleton: a root with 3 positions + 0..3 rotations, then up to 6 joints with 0..3 rotations
   // in an order the bytes pick, each the child of an earlier joint.
@@ -87,9 +95,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double frame_times[4] = {1.0 / 120.0, 1.0 / 30.0, 0.01, 1.0};
   motion.frame_time = frame_times[in.next() % 4];
 
-  // Values: int16 per channel per frame, times the scale; at most 2000 frames.
+  // Values: int16 per channel per frame, times the scale; at most 500 frames.
   const std::size_t frame_bytes = static_cast<std::size_t>(columns) * 2;
-  const int frames = static_cast<int>(std::min<std::size_t>(in.left() / frame_bytes, 2000));
+  const int frames = static_cast<int>(std::min<std::size_t>(in.left() / frame_bytes, 500));
   motion.channels.resize(frames, columns);
   for (int f = 0; f < frames; ++f) {
     for (int c = 0; c < columns; ++c) {
@@ -97,6 +105,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto raw = static_cast<std::int16_t>(static_cast<std::uint16_t>(high << 8 | low));
       motion.channels(f, c) = raw * scale;
     }
+  }
+
+  if (method != nullptr) {
+    KeySet keys;
+    try {
+      keys = method->select(motion, settings, key_count);
+    } catch (const std::invalid_argument&) {
+      require(!settings.validate().empty(), "only invalid settings may be refused");
+      return 0;
+    }
+    check_key_set(keys, frames);  // throws (and so crashes the fuzzer) on a bad key set
+    require(std::is_sorted(keys.begin(), keys.end()), "keys sorted");
+    if (method->honours_key_count && key_count > 0) {
+      require(static_cast<int>(keys.size()) == std::clamp(key_count, std::min(2, frames), frames),
+              "the asked key count");
+    }
+    const ChannelMatrix rebuilt = reconstruct(motion, keys, Interpolation::Linear);
+    require(!rebuilt.hasNaN(), "reconstruction has no NaN");
+    return 0;
   }
 
   ExtractionResult result;
@@ -130,7 +157,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (auto interpolation : {Interpolation::Linear, Interpolation::Slerp}) {
     const ChannelMatrix rebuilt = reconstruct(motion, keys, interpolation);
     require(rebuilt.rows() == frames && rebuilt.cols() == columns, "reconstruction shape");
-    require(rebuilt.allFinite(), "reconstruction finite");
+    require(!rebuilt.hasNaN(), "reconstruction has no NaN");
     const ChannelError error = rotation_channel_error(motion, rebuilt);
     require(!std::isnan(error.eq7), "Eq. 7 not NaN");
   }

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes seeds/extract/*: inputs for fuzz_extract in its byte layout (see fuzz_extract.cpp):
-settings byte, frames_per_cluster, min_cluster_frames, joint count, per joint (parent byte for
+settings byte, frames_per_cluster, min_cluster_frames, method byte (even: the paper's pipeline,
+odd: registry method (byte / 2) % count), key count + 16, joint count, per joint (parent byte for
 non-roots) and layout byte, scale index, frame-time index, then int16 big-endian values."""
 import math
 import os
@@ -9,8 +10,8 @@ import struct
 HERE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "seeds", "extract")
 
 
-def seed(settings, joints, scale, frame_time, frames, motion):
-    out = bytearray([settings, 24, 24, joints - 1])
+def seed(settings, joints, scale, frame_time, frames, motion, method=0, keys=16):
+    out = bytearray([settings, 24, 24, method, keys, joints - 1])
     columns = 3
     for j in range(joints):
         if j:
@@ -34,6 +35,9 @@ seeds = {
     "three_frames.bin": seed(0, 2, 3, 0, 3, lambda f, c: f * 10 + c),
     "huge.bin": seed(0, 2, 7, 0, 60, lambda f, c: 32000 * math.cos(f + c)),
     "empty.bin": seed(0, 1, 3, 0, 0, lambda f, c: 0),
+    "uniform_10.bin": seed(0, 3, 3, 0, 200, lambda f, c: 40 * math.sin(f / 15 + c), 1, 26),
+    "saliency_8.bin": seed(0, 3, 3, 0, 200, lambda f, c: 40 * math.sin(f / 15 + c), 3, 24),
+    "method_own_count.bin": seed(0, 3, 3, 0, 150, lambda f, c: 20 * math.cos(f / 7 + c), 5, 0),
 }
 for name, data in seeds.items():
     with open(os.path.join(HERE, name), "wb") as f:
