@@ -15,6 +15,7 @@ add_library(keyscope_extract
   src/simplify.cpp
   src/max_error.cpp
   src/kmeans.cpp
+  src/beyond.cpp
 )
 target_include_directories(keyscope_extract PUBLIC include)
 target_link_libraries(keyscope_extract PUBLIC Eigen3::Eigen PRIVATE keyscope_warnings)

@@ -41,7 +41,9 @@ void ChordCost::build() {
   sum_x_.setZero(frames_ + 1, columns_);
   sum_tx_.setZero(frames_ + 1, columns_);
   sum_xx_.assign(static_cast<size_t>(frames_) + 1, 0.0);
+  sum_xx_column_.setZero(frames_ + 1, columns_);
   for (int t = 0; t < frames_; ++t) {
+    sum_xx_column_.row(t + 1) = sum_xx_column_.row(t) + centred_.row(t).cwiseAbs2();
     sum_x_.row(t + 1) = sum_x_.row(t) + centred_.row(t);
     sum_tx_.row(t + 1) = sum_tx_.row(t) + static_cast<double>(t) * centred_.row(t);
     sum_xx_[t + 1] = sum_xx_[t] + centred_.row(t).squaredNorm();
@@ -146,6 +148,18 @@ double ChordCost::interior_line_fit(int i, int j) const {
   const auto cov = sum_tx_.row(j) - sum_tx_.row(first) - (static_cast<double>(first) + mean_tau) * sx;
   const double sxx = sum_xx_[j] - sum_xx_[first];
   return std::max(0.0, sxx - sx.squaredNorm() / nd - cov.squaredNorm() / var_tau);
+}
+
+double ChordCost::largest_column_line_fit(int first, int last) const {
+  const int n = last - first + 1;
+  if (n <= 2 || columns_ == 0) return 0.0;
+  const double nd = static_cast<double>(n);
+  const double mean_tau = (nd - 1.0) / 2.0;
+  const double var_tau = nd * (nd * nd - 1.0) / 12.0;
+  const auto sx = sum_x_.row(last + 1) - sum_x_.row(first);
+  const auto cov = sum_tx_.row(last + 1) - sum_tx_.row(first) - (static_cast<double>(first) + mean_tau) * sx;
+  const auto sxx = sum_xx_column_.row(last + 1) - sum_xx_column_.row(first);
+  return std::max(0.0, (sxx - sx.cwiseAbs2() / nd - cov.cwiseAbs2() / var_tau).maxCoeff());
 }
 
 double ChordCost::key_set(const KeySet& keys) const {

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace keyscope::extract {
 
 SegmentMaxError channel_max_error(const ChordCost& values) {
-  return [&values](int i, int j) {
+  return [&values](int i, int j, double stop_above) {
     const int d = values.column_count();
     const double* a = values.row(i);
     const double* b = values.row(j);
@@ -15,14 +16,16 @@ SegmentMaxError channel_max_error(const ChordCost& values) {
       const double s = static_cast<double>(u - i) / static_cast<double>(j - i);
       const double* x = values.row(u);
       for (int c = 0; c < d; ++c) worst = std::max(worst, std::abs(x[c] - (a[c] + s * (b[c] - a[c]))));
+      if (worst > stop_above) return worst;
     }
     return worst;
   };
 }
 
 SegmentMaxError point_max_error(const ChannelMatrix& positions) {
-  return [&positions](int i, int j) {
+  return [&positions](int i, int j, double stop_above) {
     const int points = static_cast<int>(positions.cols() / 3);
+    const double stop_squared = stop_above * stop_above;
     double worst = 0.0;
     for (int u = i + 1; u < j; ++u) {
       const double s = static_cast<double>(u - i) / static_cast<double>(j - i);
@@ -35,6 +38,7 @@ SegmentMaxError point_max_error(const ChannelMatrix& positions) {
         }
         worst = std::max(worst, squared);
       }
+      if (worst > stop_squared) break;
     }
     return std::sqrt(worst);
   };
@@ -51,7 +55,7 @@ int farthest_within(const SegmentMaxError& error, int from, int last, double tol
   int bad = -1;
   while (true) {
     const int probe = std::min(from + step, last);
-    if (error(from, probe) <= tolerance) {
+    if (error(from, probe, tolerance) <= tolerance) {
       good = probe;
       if (probe == last) return last;
       step *= 2;
@@ -62,14 +66,50 @@ int farthest_within(const SegmentMaxError& error, int from, int last, double tol
   }
   while (bad - good > 1) {
     const int middle = good + (bad - good) / 2;
-    (error(from, middle) <= tolerance ? good : bad) = middle;
+    (error(from, middle, tolerance) <= tolerance ? good : bad) = middle;
   }
   return good;
 }
 
 }  // namespace
 
-KeySet budget_keys(const SegmentMaxError& error, int frame_count, double tolerance) {
+KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance) {
+  const int n = bounds.frame_count();
+  if (n <= 0) return {};
+  if (n == 1) return {0};
+  // Breadth-first over key frames: dist[j] = fewest segments from frame 0 to a key at j.
+  std::vector<int> parent(n, -1);
+  std::vector<char> reached(n, 0);
+  std::vector<int> queue{0};
+  reached[0] = 1;
+  const double allowed = tolerance * tolerance;
+  for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
+    const int i = queue[head];
+    for (int j = i + 1; j < n; ++j) {
+      // Frame j - 1 just joined the interior: if a window of the interior ending there fits no
+      // line within the tolerance, no chord from i to j or beyond does either.
+      bool hopeless = false;
+      for (int length = 4; length <= j - 1 - i; length *= 2)
+        if (bounds.largest_column_line_fit(j - length, j - 1) > length * allowed * (1 + 1e-9) + bounds.rounding()) {
+          hopeless = true;
+          break;
+        }
+      if (hopeless) break;
+      if (reached[j]) continue;
+      if (j == i + 1 || error(i, j, tolerance) <= tolerance) {
+        reached[j] = 1;
+        parent[j] = i;
+        queue.push_back(j);
+      }
+    }
+  }
+  KeySet keys;
+  for (int j = n - 1; j >= 0; j = parent[j]) keys.push_back(j);
+  std::reverse(keys.begin(), keys.end());
+  return keys;
+}
+
+KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance) {
   if (frame_count <= 0) return {};
   KeySet keys{0};
   while (keys.back() < frame_count - 1)
@@ -79,7 +119,8 @@ KeySet budget_keys(const SegmentMaxError& error, int frame_count, double toleran
 
 double key_set_max_error(const SegmentMaxError& error, const KeySet& keys) {
   double worst = 0.0;
-  for (size_t k = 1; k < keys.size(); ++k) worst = std::max(worst, error(keys[k - 1], keys[k]));
+  for (size_t k = 1; k < keys.size(); ++k)
+    worst = std::max(worst, error(keys[k - 1], keys[k], std::numeric_limits<double>::infinity()));
   return worst;
 }
 
@@ -93,11 +134,11 @@ MinimaxResult minimax_keys(const SegmentMaxError& error, int frame_count, int ke
   key_count = std::clamp(key_count, 2, frame_count);
   // Bisect on the tolerance: high always has a greedy set of <= key_count keys.
   double low = 0.0;
-  double high = error(0, frame_count - 1);
+  double high = error(0, frame_count - 1, std::numeric_limits<double>::infinity());
   KeySet best{0, frame_count - 1};
   for (int iteration = 0; iteration < 60 && high - low > 1e-6 * high; ++iteration) {
     const double middle = 0.5 * (low + high);
-    KeySet keys = budget_keys(error, frame_count, middle);
+    KeySet keys = budget_keys_greedy(error, frame_count, middle);
     if (static_cast<int>(keys.size()) <= key_count) {
       high = middle;
       best = std::move(keys);
@@ -111,7 +152,7 @@ MinimaxResult minimax_keys(const SegmentMaxError& error, int frame_count, int ke
     double worst_error = -1.0;
     for (size_t k = 1; k < best.size(); ++k) {
       if (best[k] - best[k - 1] < 2) continue;
-      const double e = error(best[k - 1], best[k]);
+      const double e = error(best[k - 1], best[k], std::numeric_limits<double>::infinity());
       if (e > worst_error) {
         worst_error = e;
         worst = k;

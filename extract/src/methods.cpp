@@ -6,6 +6,7 @@
 #include <string>
 
 #include "keyscope/extract/baselines.hpp"
+#include "keyscope/extract/beyond.hpp"
 #include "keyscope/extract/isodata.hpp"
 
 namespace keyscope::extract {
@@ -27,6 +28,10 @@ constexpr std::array kMethods{
     KeyMethod{"isodata", "the paper: adaptive threshold + ISODATA (Zhang et al.)", false, isodata_method},
     KeyMethod{"uniform", "uniform sampling at the asked count", true, uniform_method},
     KeyMethod{"saliency", "curve saliency (Bulut and Capin 2007) at the asked count", true, saliency_method},
+    KeyMethod{"optimal", "exact minimum of Eq. 7's squared error at the asked count", true, optimal_method},
+    KeyMethod{"minimax", "smallest largest channel error at the asked count (Salient Poses style)", true, minimax_method},
+    KeyMethod{"simplify", "curve simplification (Lim and Thalmann 2001) at the asked count", true, simplify_method},
+    KeyMethod{"kmeans", "frames nearest k-means centres plus the ends (clustering control)", true, kmeans_method},
 };
 
 }  // namespace

@@ -10,3 +10,8 @@ keyscope_add_test(test_methods
 keyscope_add_test(test_extract_cmu
   SOURCES test_extract_cmu.cpp
   LIBS keyscope_motion keyscope_extract)
+
+# The same methods on the real CMU clips (read with the motion layer's reader).
+keyscope_add_test(test_methods_cmu
+  SOURCES test_methods_cmu.cpp
+  LIBS keyscope_extract keyscope_motion)

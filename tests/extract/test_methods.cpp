@@ -160,7 +160,7 @@ TEST(Optimal, FindsTheCornersOfAPiecewiseLinearClip) {
   // With one key fewer no set is exact.
   EXPECT_GT(ke::optimal_keys(cost, 6).cost, 1e-3);
   EXPECT_EQ(ke::simplify_keys(cost, {7, 0.0}), best.keys);
-  EXPECT_EQ(ke::budget_keys(ke::channel_max_error(cost), 160, 1e-6), best.keys);
+  EXPECT_EQ(ke::budget_keys(ke::channel_max_error(cost), cost, 1e-6), best.keys);
 }
 
 TEST(Optimal, ClampsTheCountAndHandlesTinyClips) {
@@ -209,10 +209,19 @@ TEST(ErrorBudget, MeetsTheToleranceAndLosesItWithOneKeyFewer) {
   const ke::ChordCost cost(m);
   const ke::SegmentMaxError channels = ke::channel_max_error(cost);
   ke::ChannelMatrix positions = random_motion(900, 12, 92);  // 4 points
+  const ke::ChordCost position_bounds(positions);
   const ke::SegmentMaxError points = ke::point_max_error(positions);
-  for (const auto& [error, tolerance] : {std::pair{channels, 2.0}, std::pair{channels, 0.5},
-                                         std::pair{points, 1.0}, std::pair{points, 3.0}}) {
-    const ke::KeySet keys = ke::budget_keys(error, 900, tolerance);
+  struct Budget {
+    const ke::SegmentMaxError& error;
+    const ke::ChordCost& bounds;
+    double tolerance;
+  };
+  for (const Budget& budget : {Budget{channels, cost, 2.0}, Budget{channels, cost, 0.5},
+                               Budget{points, position_bounds, 1.0}, Budget{points, position_bounds, 3.0}}) {
+    const ke::SegmentMaxError& error = budget.error;
+    const double tolerance = budget.tolerance;
+    const ke::KeySet keys = ke::budget_keys(error, budget.bounds, tolerance);
+    EXPECT_LE(keys.size(), ke::budget_keys_greedy(error, 900, tolerance).size());
     const int count = static_cast<int>(keys.size());
     expect_valid_key_set(keys, 900, count);
     EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
@@ -224,9 +233,33 @@ TEST(ErrorBudget, MeetsTheToleranceAndLosesItWithOneKeyFewer) {
 TEST(ErrorBudget, PointErrorIsEuclideanPerPoint) {
   ke::ChannelMatrix positions(3, 3);
   positions << 0, 0, 0, 3, 4, 0, 0, 0, 0;  // the middle frame is 5 away from the chord
-  EXPECT_DOUBLE_EQ(ke::point_max_error(positions)(0, 2), 5.0);
-  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), 3, 4.9), (ke::KeySet{0, 1, 2}));
-  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), 3, 5.0), (ke::KeySet{0, 2}));
+  EXPECT_DOUBLE_EQ(ke::point_max_error(positions)(0, 2, 1e9), 5.0);
+  const ke::ChordCost bounds(positions);
+  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), bounds, 4.9), (ke::KeySet{0, 1, 2}));
+  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), bounds, 5.0), (ke::KeySet{0, 2}));
+}
+
+TEST(ErrorBudget, HasTheFewestKeysOfAnySetOnSmallClips) {
+  for (unsigned seed = 0; seed < 8; ++seed) {
+    const ke::ChannelMatrix m = random_motion(13, 3, 300 + seed);
+    const ke::ChordCost cost(m);
+    const ke::SegmentMaxError error = ke::channel_max_error(cost);
+    for (double tolerance : {0.3, 1.0, 3.0}) {
+      // Every subset of the 11 interior frames.
+      int fewest = 13;
+      for (int mask = 0; mask < (1 << 11); ++mask) {
+        ke::KeySet keys{0};
+        for (int t = 0; t < 11; ++t)
+          if (mask & (1 << t)) keys.push_back(t + 1);
+        keys.push_back(12);
+        if (ke::key_set_max_error(error, keys) <= tolerance)
+          fewest = std::min(fewest, static_cast<int>(keys.size()));
+      }
+      const ke::KeySet keys = ke::budget_keys(error, cost, tolerance);
+      EXPECT_EQ(static_cast<int>(keys.size()), fewest) << "seed " << seed << " tolerance " << tolerance;
+      EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
+    }
+  }
 }
 
 TEST(ChordCost, BlockFormulaMatchesOnePairAtATime) {

@@ -45,6 +45,14 @@ class ChordCost {
   // larger frame set, restricted to a subset, is one line for that subset. O(D).
   double interior_line_fit(int i, int j) const;
 
+  // The largest, over columns, of one column's least-squares line fit residual over frames
+  // [first, last]. If some line is within tau of every frame of a column (as a chord within a
+  // max-error tolerance is), this is <= (last - first + 1) tau^2 for every such window. O(D).
+  double largest_column_line_fit(int first, int last) const;
+  // An upper bound on the rounding error of the prefix-sum formulas (they subtract sums over the
+  // whole clip): 1e-10 of the clip's total squared deviation, far above N * epsilon of it.
+  double rounding() const { return 1e-10 * (sum_xx_.empty() ? 0.0 : sum_xx_.back()) + 1e-300; }
+
   // The squared error of the whole clip reconstructed linearly from `keys` (which must hold the
   // first and last frame): the sum of its segments.
   double key_set(const KeySet& keys) const;
@@ -65,6 +73,7 @@ class ChordCost {
   ChannelMatrix sum_x_;      // (frames+1) x columns: sum over u < t of x[u]
   ChannelMatrix sum_tx_;     // (frames+1) x columns: sum over u < t of u * x[u]
   std::vector<double> sum_xx_;  // frames+1: sum over u < t of |x[u]|^2
+  ChannelMatrix sum_xx_column_; // (frames+1) x columns: sum over u < t of x[u]^2 per column
   Eigen::VectorXd own_sx_;      // x[t] . sum_x_[t+1]
   Eigen::VectorXd own_stx_;     // x[t] . sum_tx_[t+1]
   Eigen::VectorXd own_xx_;      // |x[t]|^2

@@ -4,11 +4,14 @@
 // simplifier and Blender's decimate let animators set) and minimax (the key set of a given size
 // with the smallest largest error, after Roberts et al.'s Salient Poses).
 //
-// Both use the same greedy: from each key, reach as far as the segment's largest error allows
-// (found by doubling then bisecting the segment length) and put the next key there. The largest
-// error of a chord segment need not grow with the segment, so the greedy is a heuristic for the
-// fewest keys, not a proof; what it guarantees is the tolerance: every segment it returns was
-// measured to be within it.
+// The largest error of a chord segment need not grow with the segment (a longer chord can fit
+// better), so "reach as far as the tolerance allows" is a heuristic for the fewest keys. The
+// budget is therefore exact: a breadth-first search over key frames, where each start tries every
+// end until a monotone necessary condition fails: some window of the interior whose best line fit
+// already exceeds what a chord within the tolerance allows (ChordCost::largest_column_line_fit).
+// Minimax, which runs many budgets, bisects the tolerance over the fast greedy instead (reach by
+// doubling then bisecting the segment length); every segment either returns was measured to be
+// within the tolerance.
 
 #include <functional>
 
@@ -19,7 +22,9 @@ namespace keyscope::extract {
 // The largest error over the frames strictly between keys i and j when those frames are
 // reconstructed from keys i and j alone. Any reconstruction that is local to a segment fits
 // (linear channels, slerp, forward kinematics of either, done by a caller in a higher layer).
-using SegmentMaxError = std::function<double(int i, int j)>;
+// `stop_above`: the caller only needs to know whether the error exceeds it, so the measure may
+// return any value above it as soon as one frame does (infinity: the exact largest error).
+using SegmentMaxError = std::function<double(int i, int j, double stop_above)>;
 
 // Linear chord, the largest absolute difference of any single column (degrees for rotation
 // channels): the "--max-error 2deg" measure.
@@ -28,9 +33,16 @@ SegmentMaxError channel_max_error(const ChordCost& values);
 // Linear chord of a positions matrix (frames x 3P): the largest Euclidean distance of any point.
 SegmentMaxError point_max_error(const ChannelMatrix& positions);
 
-// Fewest keys (greedy) so that every segment's largest error is <= tolerance. First and last
-// frame included; 0 frames give {}, 1 frame {0}.
-KeySet budget_keys(const SegmentMaxError& error, int frame_count, double tolerance);
+// The fewest keys so that every segment's largest error is <= tolerance (exact). `bounds` holds
+// the same values the error measures (rotation channels, or the positions matrix): every column
+// of a segment within the tolerance is within it of the chord, which gives the stopping rule.
+// First and last frame included; 0 frames give {}, 1 frame {0}. Among sets of the fewest keys,
+// the one whose keys come earliest (breadth-first order): deterministic.
+KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance);
+
+// The greedy (not always the fewest): from each key, the farthest end found by doubling and
+// bisecting that is within the tolerance.
+KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance);
 
 // The largest error of a key set (the max over its segments).
 double key_set_max_error(const SegmentMaxError& error, const KeySet& keys);

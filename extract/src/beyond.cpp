@@ -1,0 +1,34 @@
+#include "keyscope/extract/beyond.hpp"
+
+#include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/kmeans.hpp"
+#include "keyscope/extract/max_error.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/optimal.hpp"
+#include "keyscope/extract/simplify.hpp"
+
+namespace keyscope::extract {
+
+KeySet optimal_method(const MotionData& motion, const Settings& settings, int key_count) {
+  const ChordCost cost(motion.channels, motion.rotation_columns());
+  return optimal_keys(cost, default_key_count(motion, settings, key_count)).keys;
+}
+
+KeySet minimax_method(const MotionData& motion, const Settings& settings, int key_count) {
+  const ChordCost cost(motion.channels, motion.rotation_columns());
+  return minimax_keys(channel_max_error(cost), motion.frame_count(),
+                      default_key_count(motion, settings, key_count))
+      .keys;
+}
+
+KeySet simplify_method(const MotionData& motion, const Settings& settings, int key_count) {
+  const ChordCost cost(motion.channels, motion.rotation_columns());
+  return simplify_keys(cost, {default_key_count(motion, settings, key_count), 0.0});
+}
+
+KeySet kmeans_method(const MotionData& motion, const Settings& settings, int key_count) {
+  const ChordCost cost(motion.channels, motion.rotation_columns());
+  return kmeans_keys(cost, {default_key_count(motion, settings, key_count), 50});
+}
+
+}  // namespace keyscope::extract

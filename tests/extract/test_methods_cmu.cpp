@@ -1,0 +1,106 @@
+// The methods beyond the paper on the real CMU clips: the fast optimum against the plain
+// programme, the optimum against Eq. 7 as the extract code computes it, every registered method
+// above the optimum's floor, and the error budget in degrees and in joint positions.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/error.hpp"
+#include "keyscope/extract/max_error.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/optimal.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
+
+namespace ke = keyscope::extract;
+namespace km = keyscope::motion;
+
+namespace {
+
+km::Clip load(const std::string& name) {
+  km::BvhReadResult result = km::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
+  if (!result.ok()) {
+    ADD_FAILURE() << result.error->to_string();
+    return {};
+  }
+  return std::move(*result.clip);
+}
+
+ke::MotionData prefix(const ke::MotionData& motion, int frames) {
+  ke::MotionData cut = motion;
+  cut.channels = motion.channels.topRows(frames);
+  return cut;
+}
+
+}  // namespace
+
+class MethodsOnCmu : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
+  const km::Clip clip = load(GetParam());
+  ASSERT_GT(clip.frame_count, 1200);
+  const ke::MotionData motion = prefix(km::to_motion_data(clip), 1200);
+  const ke::ChordCost cost(motion.channels, motion.rotation_columns());
+  for (int k : {2, 12, 50, 98}) {  // 50 = floor(1200/25) + 2
+    const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
+    const ke::OptimalResult fast = ke::optimal_keys(cost, k);
+    EXPECT_NEAR(fast.cost, plain.cost, 1e-9 * plain.cost) << GetParam() << " k " << k;
+    // The objective is Eq. 7's sum under the project's own linear reconstruction.
+    const ke::ChannelError eq7 =
+        ke::rotation_channel_error(motion, ke::reconstruct(motion, fast.keys, ke::Interpolation::Linear));
+    EXPECT_NEAR(eq7.sum_squared, fast.cost, 1e-9 * fast.cost);
+    EXPECT_NEAR(cost.key_set_direct(fast.keys), fast.cost, 1e-9 * fast.cost);
+  }
+}
+
+TEST_P(MethodsOnCmu, EveryRegisteredMethodSitsOnOrAboveTheOptimum) {
+  const km::Clip clip = load(GetParam());
+  const ke::MotionData motion = km::to_motion_data(clip);
+  const int n = motion.frame_count();
+  const ke::Settings settings;
+  const int count = n / 25 + 2;
+  const ke::KeySet optimum = ke::select_keys("optimal", motion, settings, count);
+  ASSERT_EQ(static_cast<int>(optimum.size()), count);
+  const double floor =
+      ke::rotation_channel_error(motion, ke::reconstruct(motion, optimum)).sum_squared;
+  for (const char* name : {"uniform", "saliency", "minimax", "simplify", "kmeans"}) {
+    const ke::KeySet keys = ke::select_keys(name, motion, settings, count);
+    ASSERT_EQ(static_cast<int>(keys.size()), count) << name;
+    EXPECT_EQ(keys.front(), 0) << name;
+    EXPECT_EQ(keys.back(), n - 1) << name;
+    EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()) &&
+                std::adjacent_find(keys.begin(), keys.end()) == keys.end()) << name;
+    const double sum = ke::rotation_channel_error(motion, ke::reconstruct(motion, keys)).sum_squared;
+    EXPECT_GE(sum, floor * (1 - 1e-9)) << name;
+  }
+}
+
+TEST_P(MethodsOnCmu, ErrorBudgetsHoldAndLoseTheirToleranceWithOneKeyFewer) {
+  const km::Clip clip = load(GetParam());
+  const ke::MotionData motion = km::to_motion_data(clip);
+  const int n = motion.frame_count();
+  const ke::ChordCost channels(motion.channels, motion.rotation_columns());
+  const ke::SegmentMaxError degrees = ke::channel_max_error(channels);
+  const km::PositionMatrix positions = km::world_positions_all_frames(clip);
+  const ke::ChordCost position_bounds(positions);
+  const ke::SegmentMaxError distance = ke::point_max_error(positions);
+  struct Budget {
+    const ke::SegmentMaxError& error;
+    const ke::ChordCost& bounds;
+    double tolerance;
+  };
+  for (const Budget& budget : {Budget{degrees, channels, 5.0}, Budget{degrees, channels, 10.0},
+                               Budget{distance, position_bounds, 0.5}, Budget{distance, position_bounds, 1.0}}) {
+    const ke::SegmentMaxError& error = budget.error;
+    const double tolerance = budget.tolerance;
+    const ke::KeySet keys = ke::budget_keys(error, budget.bounds, tolerance);
+    ASSERT_GT(keys.size(), 2u);
+    EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
+    EXPECT_GT(ke::minimax_keys(error, n, static_cast<int>(keys.size()) - 1).max_error, tolerance);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Clips, MethodsOnCmu,
+                         ::testing::Values("01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"));
