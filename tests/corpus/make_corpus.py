@@ -300,6 +300,10 @@ std_valid("long_name_200.bvh", base_skeleton("H" * 200), BASE_ROWS)
 # Lines after the Frames: rows are counted as extra rows and ignored, whatever they hold.
 add_valid("text_after_rows.bvh", BASE + "END OF FILE\n", 3, 2, 12, 3, 0.0083333,
           (2, 11, BASE_ROWS[2][11]), warnings=["extra_frames"])
+# No channels at all: the frame count comes from Frames: alone (rows of nothing).
+no_channels = Joint("Hips", (0, 0, 0), [], end_site=(0, 1, 0))
+add_valid("no_channels_many_frames.bvh", render([no_channels], [], frames=100000000), 1, 1, 0,
+          100000000, 0.0083333)
 # Several ROOTs are all read, with a warning (see README, "The motion model").
 std_valid("two_roots.bvh", [base_skeleton(), Joint("Prop", (50, 0, 0), POS, end_site=(0, 1, 0))],
           rows_for(15, 2), warnings=["multiple_roots"])

@@ -6,9 +6,11 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "keyscope/motion/bvh_limits.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/bvh_writer.hpp"
 
 namespace keyscope::motion {
 namespace {
@@ -178,6 +180,27 @@ TEST(Limits, MotionValuesAtTheLimitReadOnePastIsMotionTooLarge) {
   ASSERT_TRUE(header.error.has_value());
   EXPECT_EQ(header.error->code, BvhErrorCode::MotionTooLarge) << header.error->to_string();
   EXPECT_GE(header.error->column, 1);
+}
+
+// A clip without channels may have max_frames frames from a tiny file; writing it must stay
+// tiny too (rows of nothing are not written) and read back with the same frame count.
+TEST(Limits, ClipWithoutChannelsWritesNoRows) {
+  const BvhLimits defaults;
+  const std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nMOTION\nFrames: " +
+                           std::to_string(defaults.max_frames) + "\nFrame Time: 0.01\n";
+  const BvhReadResult read = read_bvh(text, "empty-rows");
+  ASSERT_TRUE(read.ok()) << read.error->to_string();
+  EXPECT_EQ(read.clip->frame_count, defaults.max_frames);
+  EXPECT_TRUE(read.clip->values.empty());
+  const std::string written = write_bvh(*read.clip);
+  EXPECT_LT(written.size(), 256u);
+  const BvhReadResult again = read_bvh(written, "written");
+  ASSERT_TRUE(again.ok()) << again.error->to_string();
+  EXPECT_EQ(again.clip->frame_count, defaults.max_frames);
+  const std::vector<int> frames = {0, 5, 5};
+  const BvhReadResult chosen = read_bvh(write_bvh(*read.clip, frames), "chosen");
+  ASSERT_TRUE(chosen.ok());
+  EXPECT_EQ(chosen.clip->frame_count, 3);
 }
 
 }  // namespace

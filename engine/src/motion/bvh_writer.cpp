@@ -93,7 +93,11 @@ std::string write(const Clip& clip, const std::vector<int>* frames) {
   out += "MOTION\nFrames: " + std::to_string(count) + "\nFrame Time: ";
   append_number(out, clip.frame_time);
   out += '\n';
-  for (int i = 0; i < count; ++i) append_row(out, clip, frames ? (*frames)[static_cast<std::size_t>(i)] : i);
+  // A clip without channels has rows of nothing; the reader takes their count from Frames:, so
+  // none are written (else a 90-byte file with "Frames: 100000000" would write 100 MB of blanks).
+  if (clip.channel_count > 0) {
+    for (int i = 0; i < count; ++i) append_row(out, clip, frames ? (*frames)[static_cast<std::size_t>(i)] : i);
+  }
   return out;
 }
 
