@@ -21,6 +21,10 @@ target_link_libraries(keyscope_viewer_ui PUBLIC keyscope_viewer_state PkgConfig:
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.
 add_executable(keyscope
   main.cpp
+  extract_support.cpp
+  cmd_extract.cpp
+  cmd_compare.cpp
+  cmd_table.cpp
 )
 target_link_libraries(keyscope PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract
   CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)

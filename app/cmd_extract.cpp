@@ -1,0 +1,77 @@
+// `keyscope extract FILE.bvh [--method isodata|uniform|saliency] [--keys N] [--weights ...]
+// [--interp linear|slerp] [...the pipeline's options] [--json PATH|-]`: key-frames of one clip
+// with a short summary (frames, key-frames, compression, T and D_T, clusters, E, position error,
+// time), or everything the viewer shows as JSON.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "extract_support.hpp"
+#include "keyscope/extract/methods.hpp"
+
+namespace keyscope::cli {
+namespace {
+
+struct ExtractCommand {
+  std::string path;
+  std::string method = "isodata";
+  int keys = 0;
+  std::string json;
+  ExtractOptions options;
+};
+
+void print_summary(const PreparedClip& prepared, const MethodRun& run) {
+  const int frames = prepared.motion.frame_count();
+  std::printf("%s: %d frames at %.1f Hz, method %s, %s reconstruction\n", prepared.clip->source_name.c_str(),
+              frames, prepared.motion.frame_time > 0 ? 1.0 / prepared.motion.frame_time : 0.0,
+              run.method.c_str(), std::string(extract::to_string(prepared.interpolation)).c_str());
+  std::printf("  key-frames   %zu (compression %.2f%%)\n", run.keys.size(),
+              frames > 0 ? 100.0 * static_cast<double>(run.keys.size()) / frames : 0.0);
+  if (run.isodata) {
+    const extract::ExtractionResult& r = *run.isodata;
+    std::printf("  threshold    T = %d, D_T = %.4f (Eq. 2, %s)%s\n", r.threshold.T, r.threshold.D_T,
+                std::string(extract::to_string(prepared.settings.dispersion)).c_str(),
+                prepared.settings.skip_leading_frames > 0 ? ", T-pose frame 0 skipped" : "");
+    std::printf("  clusters     %zu (initial %d, K = %d, %d iterations of I = %d)\n", r.clusters.size(),
+                r.initial_class_count, r.K, r.iterations_run, r.I);
+  }
+  std::printf("  E (Eq. 7)    %s over %zu rotation channels\n", format_eq7(run.eq7.eq7).c_str(), run.eq7.columns.size());
+  std::printf("  position     mean %.3f cm, max %.3f cm (unit %s = %.3f cm)\n", run.position.mean_cm(),
+              run.position.max_cm(), prepared.unit_name.c_str(), prepared.units_to_cm);
+  std::printf("  time         %.3f ms (extraction alone)\n", run.time_ms);
+}
+
+}  // namespace
+
+void register_extract(CLI::App& app) {
+  auto command = std::make_shared<ExtractCommand>();
+  CLI::App* sub = app.add_subcommand("extract", "Key-frames of a clip: the paper's ISODATA method or a baseline");
+  sub->add_option("FILE", command->path, "BVH file")->required();
+  std::vector<std::string> names;
+  for (const extract::KeyMethod& method : extract::key_methods()) names.emplace_back(method.name);
+  sub->add_option("--method", command->method, "key-frame method")->check(CLI::IsMember(names))->default_str("isodata");
+  sub->add_option("--keys", command->keys,
+                  "key count for the fixed-count methods (default: the count ISODATA finds)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--json", command->json, "write the full result as JSON to PATH, or - for stdout");
+  add_extract_options(*sub, command->options);
+  sub->callback([command] {
+    const motion::Clip clip = load_clip_or_exit(command->path);
+    const PreparedClip prepared = prepare_clip(clip, command->options);
+    int keys = command->keys;
+    const extract::KeyMethod* method = extract::find_key_method(command->method);
+    if (keys <= 0 && method != nullptr && method->honours_key_count && command->method != "isodata")
+      keys = static_cast<int>(run_method(prepared, "isodata", 0).keys.size());
+    const MethodRun run = run_method(prepared, command->method, keys);
+    if (command->json == "-") {
+      write_json("-", run_json(prepared, run));
+      return;
+    }
+    print_summary(prepared, run);
+    if (!command->json.empty()) write_json(command->json, run_json(prepared, run));
+  });
+}
+
+}  // namespace keyscope::cli

@@ -1,0 +1,295 @@
+#include "extract_support.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "commands.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/io/atomic_file.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
+
+namespace keyscope::cli {
+namespace {
+
+// Every option's allowed words, the first the default.
+const std::vector<std::string> kInterp{"linear", "slerp"};
+const std::vector<std::string> kAngles{"wrapped", "raw"};
+const std::vector<std::string> kDispersion{"within", "variance", "printed"};
+const std::vector<std::string> kInitial{"centre", "adjacent"};
+const std::vector<std::string> kClusters{"runs", "pose"};
+const std::vector<std::string> kRate{"per-second", "per-frame"};
+const std::vector<std::string> kThresholds{"static", "dynamic"};
+const std::vector<std::string> kTpose{"auto", "keep", "skip"};
+
+std::string trim(std::string_view text) {
+  const auto begin = text.find_first_not_of(" \t\r");
+  if (begin == std::string_view::npos) return {};
+  const auto end = text.find_last_not_of(" \t\r");
+  return std::string(text.substr(begin, end - begin + 1));
+}
+
+[[noreturn]] void bad_input(const std::string& message) {
+  std::cerr << "error: " << message << '\n';
+  throw Exit{2};
+}
+
+// A weights file: one "<joint name> <weight>" per line (the weight is the last word, so names
+// may hold spaces), '#' starts a comment, blank lines are skipped. Joints it does not name keep
+// weight 1; all weights are then normalised to sum 1.
+std::vector<std::pair<std::string, double>> read_weights_file(const std::string& path,
+                                                              const motion::Clip& clip) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_input(path + ": cannot open the weights file (expected hierarchy, equal or a file)");
+  std::vector<std::pair<std::string, double>> weights;
+  std::map<std::string, int> seen;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    std::string text = trim(line.substr(0, line.find('#')));
+    if (text.empty()) continue;
+    const auto space = text.find_last_of(" \t");
+    if (space == std::string::npos)
+      bad_input(where + "expected '<joint name> <weight>', found \"" + text + "\"");
+    const std::string name = trim(std::string_view(text).substr(0, space));
+    const std::string value = text.substr(space + 1);
+    double weight = 0.0;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), weight);
+    if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(weight) || weight < 0.0)
+      bad_input(where + "expected a weight >= 0 after the joint name, found \"" + value + "\"");
+    if (clip.find_joint(name) < 0)
+      bad_input(where + "the clip " + clip.source_name + " has no joint named \"" + name + "\"");
+    if (!seen.emplace(name, number).second)
+      bad_input(where + "joint \"" + name + "\" already weighted on line " + std::to_string(seen[name]));
+    weights.emplace_back(name, weight);
+  }
+  return weights;
+}
+
+template <typename Enum>
+Enum pick(const std::vector<std::string>& words, const std::string& word, std::initializer_list<Enum> values) {
+  for (std::size_t i = 0; i < words.size(); ++i)
+    if (words[i] == word) return *(values.begin() + i);
+  return *values.begin();
+}
+
+motion::PositionMatrix positions_of(const motion::Clip& clip, const extract::ChannelMatrix& channels) {
+  motion::Clip copy = clip;
+  copy.values.assign(channels.data(), channels.data() + channels.size());
+  return motion::world_positions_all_frames(copy);
+}
+
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+void add_extract_options(CLI::App& command, ExtractOptions& options) {
+  command.add_option("--weights", options.weights,
+                     "Eq. 1 joint weights: hierarchy (subtree size, parents weigh more), equal, or a "
+                     "FILE of '<joint name> <weight>' lines (unnamed joints weigh 1)")
+      ->default_str("hierarchy");
+  command.add_option("--interp", options.interp, "reconstruction: linear (the paper) or slerp (per-joint quaternions, linear root position)")
+      ->check(CLI::IsMember(kInterp))->default_str("linear");
+  command.add_option("--angles", options.angles, "Eq. 1 angle differences: wrapped to (-180,180] or raw")
+      ->check(CLI::IsMember(kAngles))->default_str("wrapped");
+  command.add_option("--dispersion", options.dispersion,
+                     "Eq. 2 class dispersion: within (sum of squared deviations, 2-means), variance, or printed (sqrt/size)")
+      ->check(CLI::IsMember(kDispersion))->default_str("within");
+  command.add_option("--initial", options.initial,
+                     "step 3 initial classes: centre (distance to the class mean >= D_T) or adjacent (D_i >= D_T)")
+      ->check(CLI::IsMember(kInitial))->default_str("centre");
+  command.add_option("--clusters", options.clusters, "ISODATA clusters: runs of consecutive frames or pose (nearest centre)")
+      ->check(CLI::IsMember(kClusters))->default_str("runs");
+  command.add_option("--rate-scaling", options.rate, "K and O_N at rates other than 120 Hz: per-second (same keys per second) or per-frame (N/25 as printed)")
+      ->check(CLI::IsMember(kRate))->default_str("per-second");
+  command.add_option("--thresholds", options.thresholds, "O_s and O_c: static (Eq. 4/5 once) or dynamic (re-derived after each split/merge)")
+      ->check(CLI::IsMember(kThresholds))->default_str("static");
+  command.add_option("--tpose", options.tpose, "frame 0 as the CMU T-pose: auto (detect), keep, or skip (it stays a key, out of the clustering)")
+      ->check(CLI::IsMember(kTpose))->default_str("auto");
+  command.add_option("--max-merges", options.max_merges, "L, merges per iteration (0: half the count)")
+      ->check(CLI::NonNegativeNumber)->default_str("0");
+  command.add_option("--iterations", options.iterations, "I, iterations (0: Eq. 6, floor(N/2K))")
+      ->check(CLI::NonNegativeNumber)->default_str("0");
+  command.add_flag("--no-band", options.no_band, "do not bring the final cluster count into [K/2, 2K]");
+}
+
+PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& options) {
+  PreparedClip prepared;
+  prepared.clip = &clip;
+  prepared.motion = motion::to_motion_data(clip);
+  extract::Settings& s = prepared.settings;
+  if (options.weights == "hierarchy") {
+    s.weights = extract::WeightScheme::Hierarchy;
+  } else if (options.weights == "equal") {
+    s.weights = extract::WeightScheme::Equal;
+  } else {
+    s.weights = extract::WeightScheme::Custom;
+    s.custom_weights = read_weights_file(options.weights, clip);
+  }
+  s.angle_difference = pick(kAngles, options.angles, {extract::AngleDifference::Wrapped, extract::AngleDifference::Raw});
+  s.dispersion = pick(kDispersion, options.dispersion,
+                      {extract::Dispersion::Within, extract::Dispersion::Variance, extract::Dispersion::Printed});
+  s.initial_classes = pick(kInitial, options.initial, {extract::InitialClasses::CentreScan, extract::InitialClasses::AdjacentCut});
+  s.cluster_space = pick(kClusters, options.clusters, {extract::ClusterSpace::Runs, extract::ClusterSpace::Pose});
+  s.rate_scaling = pick(kRate, options.rate, {extract::RateScaling::PerSecond, extract::RateScaling::PerFrame});
+  s.threshold_update = pick(kThresholds, options.thresholds, {extract::ThresholdUpdate::Static, extract::ThresholdUpdate::Dynamic});
+  s.max_merges_per_iteration = options.max_merges;
+  s.max_iterations = options.iterations;
+  s.enforce_count_band = !options.no_band;
+  if (options.tpose == "skip") s.skip_leading_frames = prepared.motion.frame_count() > 1 ? 1 : 0;
+  else if (options.tpose == "auto") s.skip_leading_frames = extract::leading_tpose_frames(prepared.motion, s);
+  extract::parse_interpolation(options.interp, prepared.interpolation);
+  const std::vector<std::string> problems = s.validate();
+  if (!problems.empty()) bad_input("invalid settings: " + problems.front());
+
+  prepared.positions = motion::world_positions_all_frames(clip);
+  const motion::UnitsGuess units = motion::guess_units(clip);
+  prepared.units_to_cm = motion::meters_per_unit(units.unit) * 100.0;
+  prepared.unit_name = std::string(motion::unit_name(units.unit));
+  return prepared;
+}
+
+MethodRun run_method(const PreparedClip& prepared, const std::string& method, int key_count) {
+  if (extract::find_key_method(method) == nullptr) {
+    std::string known;
+    for (const extract::KeyMethod& m : extract::key_methods()) known += (known.empty() ? "" : ", ") + std::string(m.name);
+    bad_input("unknown method \"" + method + "\" (known: " + known + ")");
+  }
+  MethodRun run;
+  run.method = method;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (method == "isodata") {
+      run.isodata = extract::extract_isodata(prepared.motion, prepared.settings);
+      run.keys = run.isodata->keys;
+    } else {
+      run.keys = extract::select_keys(method, prepared.motion, prepared.settings, key_count);
+    }
+  } catch (const std::invalid_argument& error) {
+    bad_input(prepared.clip->source_name + ": " + error.what());
+  }
+  run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (prepared.motion.frame_count() == 0) return run;
+  const extract::ChannelMatrix reconstruction =
+      extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
+  run.eq7 = extract::rotation_channel_error(prepared.motion, reconstruction);
+  run.position = extract::position_error(prepared.positions, positions_of(*prepared.clip, reconstruction),
+                                         prepared.units_to_cm);
+  return run;
+}
+
+nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
+  const extract::Settings& s = prepared.settings;
+  nlohmann::json json;
+  json["file"] = prepared.clip->source_name;
+  json["frames"] = prepared.motion.frame_count();
+  json["frame_time"] = prepared.motion.frame_time;
+  json["method"] = run.method;
+  json["interpolation"] = std::string(extract::to_string(prepared.interpolation));
+  json["keys"] = run.keys;
+  json["key_count"] = run.keys.size();
+  json["compression"] = prepared.motion.frame_count() > 0
+                            ? static_cast<double>(run.keys.size()) / prepared.motion.frame_count()
+                            : 0.0;
+  json["time_ms"] = run.time_ms;
+  json["error"] = {
+      {"eq7", finite_or_null(run.eq7.eq7)},
+      {"eq7_channels", "rotation channels (every joint's Euler angles, degrees; root translation excluded)"},
+      {"eq7_sum_squared", run.eq7.sum_squared},
+      {"position_mean", run.position.mean},
+      {"position_max", run.position.max},
+      {"position_mean_cm", run.position.mean_cm()},
+      {"position_max_cm", run.position.max_cm()},
+      {"unit", prepared.unit_name},
+      {"unit_cm", prepared.units_to_cm},
+      {"per_frame_eq7", run.eq7.per_frame},
+      {"per_frame_position_mean", run.position.per_frame_mean},
+  };
+  json["settings"] = {
+      {"weights", std::string(extract::to_string(s.weights))},
+      {"angles", std::string(extract::to_string(s.angle_difference))},
+      {"dispersion", std::string(extract::to_string(s.dispersion))},
+      {"initial", std::string(extract::to_string(s.initial_classes))},
+      {"clusters", std::string(extract::to_string(s.cluster_space))},
+      {"rate_scaling", std::string(extract::to_string(s.rate_scaling))},
+      {"thresholds", std::string(extract::to_string(s.threshold_update))},
+      {"skip_leading_frames", s.skip_leading_frames},
+      {"max_merges", s.max_merges_per_iteration},
+      {"iterations", s.max_iterations},
+      {"band", s.enforce_count_band},
+  };
+  if (!run.isodata) {
+    json["clusters"] = nullptr;  // no clusters: a fixed-count method
+    json["threshold"] = nullptr;
+    return json;
+  }
+  const extract::ExtractionResult& r = *run.isodata;
+  json["clusters"] = r.cluster;
+  json["threshold"] = {{"T", r.threshold.T},
+                       {"D_T", r.threshold.D_T},
+                       {"pair_frame", r.threshold.pair_frame},
+                       {"curve", r.threshold.curve}};
+  json["dif"] = r.dif;
+  json["parameters"] = {{"K", r.K}, {"O_N", r.O_N}, {"O_s", r.O_s}, {"O_c", r.O_c}, {"L", r.L}, {"I", r.I}};
+  json["joint_weights"] = r.joint_weights;
+  json["initial_classes"] = {{"count", r.initial_class_count}, {"of_frame", r.initial_class}};
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const extract::IterationRecord& it : r.iterations)
+    iterations.push_back({{"iteration", it.iteration}, {"phase", std::string(extract::to_string(it.phase))},
+                          {"count_before", it.count_before}, {"count_after", it.count_after},
+                          {"splits", it.splits}, {"merges", it.merges}, {"O_s", it.O_s}, {"O_c", it.O_c}});
+  json["iterations"] = iterations;
+  json["reached_expected_count"] = r.reached_expected_count;
+  nlohmann::json clusters = nlohmann::json::array();
+  for (const extract::ClusterSummary& c : r.clusters)
+    clusters.push_back({{"first", c.first_frame}, {"last", c.last_frame}, {"size", c.size},
+                        {"key_frame", c.key_frame}, {"dispersion", c.dispersion}});
+  json["cluster_summary"] = clusters;
+  return json;
+}
+
+motion::Clip load_clip_or_exit(const std::string& path) {
+  motion::BvhReadResult result = motion::read_bvh_file(path);
+  for (const motion::BvhWarning& warning : result.warnings) std::cerr << "warning: " << warning.to_string() << '\n';
+  if (!result.ok()) {
+    std::cerr << "error: " << result.error->to_string() << '\n';
+    throw Exit{2};
+  }
+  return std::move(*result.clip);
+}
+
+void write_file_or_exit(const std::string& path, std::string_view bytes) {
+  try {
+    io::write_file_atomic(path, bytes);
+  } catch (const io::FileWriteError& error) {
+    std::cerr << "error: " << error.what() << '\n';
+    throw Exit{1};
+  }
+}
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  const std::string text = json.dump(1) + "\n";
+  if (path == "-") {
+    std::cout << text;
+    return;
+  }
+  write_file_or_exit(path, text);
+}
+
+std::string format_eq7(double eq7) {
+  if (!std::isfinite(eq7)) return eq7 < 0 ? "-inf" : "nan";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4f", eq7);
+  return buffer;
+}
+
+}  // namespace keyscope::cli

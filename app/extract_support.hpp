@@ -1,0 +1,85 @@
+#pragma once
+// What `keyscope extract`, `compare` and `table` share: the extraction options (one flag per
+// setting of keyscope::extract::Settings), running a key-frame method on a clip and measuring
+// its reconstruction (Eq. 7 over the rotation channels, world joint position error by forward
+// kinematics), and the JSON of one run.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+#include "keyscope/extract/error.hpp"
+#include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "keyscope/extract/settings.hpp"
+#include "keyscope/motion/clip.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
+
+namespace keyscope::cli {
+
+struct ExtractOptions {
+  std::string weights = "hierarchy";   // hierarchy | equal | FILE
+  std::string interp = "linear";       // linear | slerp
+  std::string angles = "wrapped";      // wrapped | raw
+  std::string dispersion = "within";   // within | variance | printed
+  std::string initial = "centre";      // centre | adjacent
+  std::string clusters = "runs";       // runs | pose
+  std::string rate = "per-second";     // per-second | per-frame
+  std::string thresholds = "static";   // static | dynamic
+  std::string tpose = "auto";          // auto | keep | skip
+  int max_merges = 0;                  // L (0: half the count)
+  int iterations = 0;                  // I (0: Eq. 6)
+  bool no_band = false;
+};
+
+// Adds the options above to a command (all with --help text and checked values).
+void add_extract_options(CLI::App& command, ExtractOptions& options);
+
+// The clip prepared for extraction: its MotionData, settings from the options (weights file read
+// here: bad content is a clear message naming file and line, exit 2), the world positions of
+// every point for the position error, and the clip's length unit in cm.
+struct PreparedClip {
+  const motion::Clip* clip = nullptr;
+  extract::MotionData motion;
+  extract::Settings settings;
+  extract::Interpolation interpolation = extract::Interpolation::Linear;
+  motion::PositionMatrix positions;
+  double units_to_cm = 1.0;
+  std::string unit_name;
+};
+PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& options);
+
+// One method's run on a prepared clip.
+struct MethodRun {
+  std::string method;
+  extract::KeySet keys;
+  double time_ms = 0.0;                             // the key selection alone
+  std::optional<extract::ExtractionResult> isodata; // the pipeline's full result (isodata only)
+  extract::ChannelError eq7;
+  extract::PositionError position;
+};
+
+// key_count <= 0: the method's own count. Unknown method: message, exit 2.
+MethodRun run_method(const PreparedClip& prepared, const std::string& method, int key_count);
+
+// The JSON of one run: frames, frame_time, method, keys, clusters, threshold{T, D_T, curve},
+// error{eq7, position_mean, position_max, ...}, time_ms, and more (see README).
+nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run);
+
+// Reads the BVH file at `path`: warnings on stderr, an error on stderr (file:line:column: what
+// was expected) and Exit{2}.
+motion::Clip load_clip_or_exit(const std::string& path);
+
+// Writes `bytes` through keyscope::io::write_file_atomic (temporary file + rename); a failure on
+// stderr and Exit{1}.
+void write_file_or_exit(const std::string& path, std::string_view bytes);
+
+// Writes JSON to `path` atomically, or to stdout for "-".
+void write_json(const std::string& path, const nlohmann::json& json);
+
+// "3.4521", "-inf" for an exact reconstruction.
+std::string format_eq7(double eq7);
+
+}  // namespace keyscope::cli

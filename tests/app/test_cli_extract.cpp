@@ -1,0 +1,149 @@
+// `keyscope extract`, `compare` and `table` end to end: the built executable on the CMU clips,
+// exit codes, and the JSON fields issue 3 names.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+// Runs the keyscope binary with `args` (stderr to /dev/null unless asked), capturing stdout.
+CliRun keyscope(const std::string& args, bool merge_stderr = false) {
+  const std::string command = std::string(KEYSCOPE_BINARY_DIR) + "/app/keyscope " + args +
+                              (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string cmu(const char* name) { return std::string(KEYSCOPE_CMU_DIR) + "/" + name; }
+
+std::filesystem::path temp_file(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() / ("keyscope_cli_extract_" + name);
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+TEST(CliExtract, JsonHasEveryNamedField) {
+  const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " --json -");
+  ASSERT_EQ(run.code, 0);
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["frames"], 2752);
+  EXPECT_NEAR(json["frame_time"].get<double>(), 1.0 / 120.0, 1e-6);
+  EXPECT_EQ(json["method"], "isodata");
+  const auto keys = json["keys"].get<std::vector<int>>();
+  ASSERT_GE(keys.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+  EXPECT_EQ(keys.front(), 0);
+  EXPECT_EQ(keys.back(), 2751);
+  EXPECT_EQ(json["clusters"].size(), 2752u);
+  EXPECT_GT(json["threshold"]["T"].get<int>(), 1);
+  EXPECT_GT(json["threshold"]["D_T"].get<double>(), 0.0);
+  EXPECT_EQ(json["threshold"]["curve"].size(), 2749u);  // T-pose frame skipped: 2750 Dif values
+  EXPECT_TRUE(json["error"]["eq7"].is_number());
+  EXPECT_GT(json["error"]["position_max"].get<double>(), json["error"]["position_mean"].get<double>());
+  EXPECT_GE(json["time_ms"].get<double>(), 0.0);
+}
+
+TEST(CliExtract, BaselinesTakeIsodatasCountOrTheGivenOne) {
+  const auto isodata = nlohmann::json::parse(keyscope("extract " + cmu("Boxing_Toes.bvh") + " --json -").out);
+  const CliRun uniform = keyscope("extract " + cmu("Boxing_Toes.bvh") + " --method uniform --json -");
+  ASSERT_EQ(uniform.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(uniform.out)["keys"].size(), isodata["keys"].size());
+  const CliRun saliency = keyscope("extract " + cmu("Boxing_Toes.bvh") + " --method saliency --keys 40 --interp slerp --json -");
+  ASSERT_EQ(saliency.code, 0);
+  const auto json = nlohmann::json::parse(saliency.out);
+  EXPECT_EQ(json["keys"].size(), 40u);
+  EXPECT_TRUE(json["clusters"].is_null());
+  EXPECT_EQ(json["interpolation"], "slerp");
+}
+
+TEST(CliExtract, SummaryAndJsonFile) {
+  const auto path = std::filesystem::temp_directory_path() / "keyscope_cli_extract_out.json";
+  std::filesystem::remove(path);
+  const CliRun run = keyscope("extract " + cmu("01_03.bvh") + " --json " + path.string());
+  ASSERT_EQ(run.code, 0);
+  EXPECT_NE(run.out.find("key-frames"), std::string::npos);
+  EXPECT_NE(run.out.find("D_T"), std::string::npos);
+  EXPECT_NE(run.out.find("E (Eq. 7)"), std::string::npos);
+  std::ifstream in(path);
+  const auto json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["frames"], 4511);
+}
+
+TEST(CliExtract, BadInputAndBadOptionsExitTwo) {
+  EXPECT_EQ(keyscope("extract /nonexistent/clip.bvh").code, 2);
+  const auto broken = temp_file("broken.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n}\n");
+  const CliRun bad = keyscope("extract " + broken.string(), true);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find(broken.string() + ":4:"), std::string::npos) << bad.out;
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --method nope").code, 2);
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --keys -3").code, 2);
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --interp cubic").code, 2);
+  EXPECT_EQ(keyscope("extract").code, 2);
+  EXPECT_EQ(keyscope("compare " + cmu("01_01.bvh") + " --dispersion nope").code, 2);
+  EXPECT_EQ(keyscope("table").code, 2);
+}
+
+TEST(CliExtract, WeightsFile) {
+  const auto good = temp_file("good.weights", "# joint weight\nHips 4\nLeftUpLeg 0.5\n\n");
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + good.string()).code, 0);
+  const auto bad = temp_file("bad.weights", "Hips 1\nNoSuchJoint 2\n");
+  const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " --weights " + bad.string(), true);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.out.find(bad.string() + ":2:"), std::string::npos) << run.out;
+  const auto junk = temp_file("junk.weights", "Hips heavy\n");
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + junk.string()).code, 2);
+}
+
+TEST(CliCompare, EveryMethodAtTheSameCount) {
+  const CliRun run = keyscope("compare " + cmu("01_01.bvh") + " --json -");
+  ASSERT_EQ(run.code, 0);
+  const auto json = nlohmann::json::parse(run.out);
+  const int count = json["key_count"];
+  std::vector<std::string> names;
+  for (const auto& method : json["methods"]) {
+    names.push_back(method["method"]);
+    if (method["method"] != "isodata") {
+      EXPECT_EQ(method["keys"].size(), static_cast<std::size_t>(count));
+    }
+    EXPECT_TRUE(method["error"]["eq7"].is_number());
+    EXPECT_TRUE(method["error"]["position_mean"].is_number());
+  }
+  EXPECT_NE(std::find(names.begin(), names.end(), "isodata"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "uniform"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "saliency"), names.end());
+  const CliRun fixed = keyscope("compare " + cmu("01_01.bvh") + " --keys 30");
+  ASSERT_EQ(fixed.code, 0);
+  EXPECT_NE(fixed.out.find("saliency"), std::string::npos);
+}
+
+TEST(CliTable, OneRowPerFile) {
+  const CliRun run = keyscope("table " + cmu("01_01.bvh") + " " + cmu("01_03.bvh") + " " + cmu("Boxing_Toes.bvh"));
+  ASSERT_EQ(run.code, 0);
+  for (const char* frames : {" 2752 ", " 4511 ", " 3069 "}) EXPECT_NE(run.out.find(frames), std::string::npos) << frames;
+  EXPECT_NE(run.out.find("Compression"), std::string::npos);
+  const auto json = nlohmann::json::parse(keyscope("table " + cmu("01_01.bvh") + " --json -").out);
+  ASSERT_EQ(json.size(), 1u);
+  EXPECT_EQ(json[0]["frames"], 2752);
+}
+
+}  // namespace
