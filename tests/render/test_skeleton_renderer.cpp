@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <limits>
 #include <vector>
 
 #include "golden.hpp"
@@ -181,6 +182,32 @@ TEST_F(SkeletonRendererTest, RenderToTextureGivesTheSamePicture) {
   // The same up to rounding (a few pixels one level apart).
   const ImageComparison same = compare_images(from_texture, direct, {1, 0.0005});
   EXPECT_TRUE(same.passed) << same.summary;
+}
+
+TEST_F(SkeletonRendererTest, MalformedInputDrawsWhatIsValidAndNeverFails) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<glm::vec3> joints{{0, 90, 0}, {0, 140, 0}, {nan, 0, 0}, {20, 100, 0}, {1e30f, 0, 0}};
+  const std::vector<int> parents{-1, 0, 1, 99, 4};  // out of range, self-parent
+  const std::vector<glm::vec3> too_few_colours{{1, 0, 0}};
+  SkeletonDraw bad;
+  bad.joints = joints;
+  bad.parents = std::span<const int>(parents).first(4);  // fewer parents than joints
+  bad.bone_colors = too_few_colours;                    // ignored: fewer than the joints
+  bad.opacity = 7.0f;
+  SkeletonDraw empty;
+  SkeletonDraw negative = bad;
+  negative.thickness = -3.0f;  // clamped to a thin figure
+  negative.offset = {1e6f, 0, 0};
+  const std::array skeletons{bad, empty, negative};
+  OrbitCamera camera;
+  camera.target = {0, 1, 0};
+  const Image image = draw(camera, skeletons);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  // The one valid bone (joint 0 to 1) is drawn at the centre column.
+  const Image nothing = draw(camera, {});
+  int changed = 0;
+  for (int y = 0; y < kHeight; ++y) changed += std::abs(brightness(image, kWidth / 2, y) - brightness(nothing, kWidth / 2, y)) > 60;
+  EXPECT_GT(changed, 10);
 }
 
 TEST_F(SkeletonRendererTest, EmptySceneDrawsSkyAboveTheGround) {
