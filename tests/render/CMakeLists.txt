@@ -35,3 +35,14 @@ target_compile_definitions(test_render_window PRIVATE
 add_test(NAME ScreenshotWindow.UnderXvfb
   COMMAND ${KEYSCOPE_XVFB_RUN} -a -n 87 -s "-screen 0 1280x800x24" $<TARGET_FILE:test_render_window>)
 set_tests_properties(ScreenshotWindow.UnderXvfb PROPERTIES TIMEOUT 300)
+
+# The renderer's benchmark (Google Benchmark, not in ctest): the viewport on CMU 01_03 at
+# 1280x720 under OSMesa, against a clear + finish baseline of the same run.
+#   build/tests/render/keyscope_bench_render
+if(KEYSCOPE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(keyscope_bench_render ${CMAKE_CURRENT_SOURCE_DIR}/../bench/bench_render.cpp)
+  target_link_libraries(keyscope_bench_render PRIVATE keyscope_render benchmark::benchmark
+    benchmark::benchmark_main keyscope_warnings)
+  target_compile_definitions(keyscope_bench_render PRIVATE KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}")
+endif()
