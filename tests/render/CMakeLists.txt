@@ -23,17 +23,17 @@ keyscope_add_test(test_render_gl
     test_cmu_screenshots.cpp
   LIBS keyscope_render keyscope_test_golden)
 
-# The GLFW window path, under Xvfb (xvfb-run, scripts/packages.txt): one ctest entry running
-# the whole executable on a virtual display (numbers from 87 up, apart from the app tests' 99:
-# xvfb-run -a can race when two start at once on the same number).
-find_program(KEYSCOPE_XVFB_RUN xvfb-run REQUIRED)
+# The GLFW window path, under Xvfb (package xvfb, scripts/packages.txt): one ctest entry running
+# the whole executable on a virtual display of its own (with_xvfb.sh: Xvfb picks a free display
+# number, so parallel tests never race for one as xvfb-run -a can).
+find_program(KEYSCOPE_XVFB Xvfb REQUIRED)
 add_executable(test_render_window synthetic_figure.cpp test_window.cpp)
 target_link_libraries(test_render_window PRIVATE keyscope_render keyscope_test_golden GTest::gtest GTest::gtest_main
   keyscope_warnings)
 target_compile_definitions(test_render_window PRIVATE
   KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}" KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME ScreenshotWindow.UnderXvfb
-  COMMAND ${KEYSCOPE_XVFB_RUN} -a -n 87 -s "-screen 0 1280x800x24" $<TARGET_FILE:test_render_window>)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:test_render_window>)
 set_tests_properties(ScreenshotWindow.UnderXvfb PROPERTIES TIMEOUT 300)
 
 # The renderer's benchmark (Google Benchmark, not in ctest): the viewport on CMU 01_03 at
