@@ -98,8 +98,8 @@ class Isodata {
   // Sums, centre and per-feature spread of one cluster from its members (new clusters). The
   // features are time-unwrapped (FrameDistance), so plain means are right across +-180.
   void update(Cluster& cluster) const {
-    cluster.sum = Eigen::VectorXd::Zero(dims_);
-    cluster.sum2 = Eigen::VectorXd::Zero(dims_);
+    cluster.sum.setZero(dims_);
+    cluster.sum2.setZero(dims_);
     for (int f : cluster.frames) {
       const Eigen::Map<const Eigen::VectorXd> x(distance_.row(f), dims_);
       cluster.sum += x;
@@ -472,7 +472,11 @@ ExtractionResult extract_skipping(const MotionData& motion, const Settings& sett
   ExtractionResult result = extract_isodata(rest, inner);
 
   result.frame_count = motion.frame_count();
-  const FrameDistance distance(motion, result.joint_weights, settings.angle_difference);
+  MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
+  head.joints = motion.joints;
+  head.frame_time = motion.frame_time;
+  head.channels = motion.channels.topRows(skip + 1);
+  const FrameDistance distance(head, result.joint_weights, settings.angle_difference);
   std::vector<double> dif;
   for (int f = 0; f < skip; ++f) dif.push_back(distance(distance.row(f), distance.row(f + 1)));
   dif.insert(dif.end(), result.dif.begin(), result.dif.end());

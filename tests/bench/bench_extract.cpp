@@ -1,0 +1,66 @@
+// Extraction benchmarks (issue 3): the paper's pipeline on CMU 01_01 (2752 frames; target
+// <= 5 ms) and on synthetic 31-joint clips of 10k, 100k and 432k frames (an hour at 120 Hz;
+// target: time per frame within 1.5x from 10k to 432k). The "ns_per_frame" counter is what to
+// compare across sizes; the baselines run beside them at ISODATA's count.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "../extract/synthetic.hpp"
+#include "keyscope/extract/baselines.hpp"
+#include "keyscope/extract/isodata.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+
+namespace ke = keyscope::extract;
+
+namespace {
+
+const ke::MotionData& cmu_01_01() {
+  static const ke::MotionData motion = [] {
+    const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh");
+    if (!result.ok()) throw std::runtime_error("cannot read 01_01.bvh: " + result.error->to_string());
+    return keyscope::motion::to_motion_data(*result.clip);
+  }();
+  return motion;
+}
+
+const ke::MotionData& synthetic(int frames) {
+  static std::map<int, std::unique_ptr<ke::MotionData>> cache;
+  auto& slot = cache[frames];
+  if (!slot) slot = std::make_unique<ke::MotionData>(ke::synthetic::wavy_clip(frames, 31));
+  return *slot;
+}
+
+void run_isodata(benchmark::State& state, const ke::MotionData& motion) {
+  ke::Settings settings;
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion, settings);
+  std::size_t keys = 0;
+  for (auto _ : state) {
+    const ke::ExtractionResult result = ke::extract_isodata(motion, settings);
+    keys = result.keys.size();
+    benchmark::DoNotOptimize(keys);
+  }
+  state.counters["frames"] = motion.frame_count();
+  state.counters["keys"] = static_cast<double>(keys);
+  state.counters["ns_per_frame"] = benchmark::Counter(
+      static_cast<double>(motion.frame_count()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_Isodata_01_01(benchmark::State& state) { run_isodata(state, cmu_01_01()); }
+BENCHMARK(BM_Isodata_01_01)->Unit(benchmark::kMillisecond);
+
+void BM_Isodata_Synthetic(benchmark::State& state) {
+  run_isodata(state, synthetic(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_Isodata_Synthetic)->Arg(10000)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond);
+
+void BM_Saliency_01_01(benchmark::State& state) {
+  const ke::MotionData& motion = cmu_01_01();
+  for (auto _ : state) benchmark::DoNotOptimize(ke::saliency_keys(motion, {}, 113));
+}
+BENCHMARK(BM_Saliency_01_01)->Unit(benchmark::kMillisecond);
+
+}  // namespace
