@@ -20,6 +20,15 @@ KeySet kmeans_keys(const ChordCost& values, const KMeansOptions& options) {
   if (k == 0) return keys;
 
   const int d = values.column_count();
+  if (d == 0) {
+    // No feature columns (every channel constant, or none): all frames are one point and every
+    // key set costs the same, so the seeding's evenly spaced interior frames are the keys. (The
+    // general path would also take rows of an n x 0 matrix: offsets on a null pointer, UB.)
+    for (int c = 0; c < k; ++c)
+      keys.push_back(static_cast<int>(std::lround((c + 1.0) * (n - 1.0) / (k + 1.0))));
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  }
   Matrix points(n, d);
   for (int t = 0; t < n; ++t) points.row(t) = Eigen::Map<const Eigen::RowVectorXd>(values.row(t), d);
   const Eigen::VectorXd point_norms = points.rowwise().squaredNorm();

@@ -257,6 +257,7 @@ KeySet layered(const SegmentSet& set, int frames, int key_count) {
   KeySet keys(key_count);
   int j = n - 1;
   for (int k = key_count; k >= 1; --k) {
+    if (j < 0) return {};  // no path through the set (a pruned set can lose them all): caller decides
     keys[k - 1] = j;
     if (k > 1) j = parent[static_cast<size_t>(k - 1) * n + j];
   }
@@ -385,6 +386,13 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   }
   result.stats.layered_segments = kept->size();
   result.keys = layered(*kept, n, key_count);
+  if (result.keys.empty()) {
+    // Rounding in the pruning bound (values of large magnitude) removed every path, even the
+    // optimum's: the unpruned programme is exact (fuzz_extract found a key set with frame -1 here).
+    OptimalResult plain = optimal_keys_plain(cost, key_count);
+    plain.stats = result.stats;
+    return plain;
+  }
   result.cost = cost.key_set(result.keys);
   if (upper < result.cost) {  // never, by fact 1; kept as a guard against rounding
     result.keys = best;

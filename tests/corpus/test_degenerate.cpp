@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -190,6 +191,41 @@ TEST(Degenerate, EveryKeyMethodGivesValidKeysAtEveryCount) {
           EXPECT_EQ(static_cast<int>(keys.size()), expected);
         }
         expect_reconstruction_defined(c.motion, keys);
+      }
+    }
+  }
+}
+
+// k-means on a clip whose channels are all constant (no feature columns left): the asked count,
+// spread evenly (fuzz_extract found the featureless path offsetting a null pointer; its input is
+// tests/fuzz/seeds/extract/crash-kmeans-no-columns.bin, replayed in CI under UBSan).
+TEST(Degenerate, KMeansOnAFeaturelessClipSpreadsTheAskedCount) {
+  const KeyMethod* kmeans = find_key_method("kmeans");
+  ASSERT_NE(kmeans, nullptr);
+  const MotionData constant = filled(101, [](int, int c) { return 3.0 * c; });
+  EXPECT_EQ(kmeans->select(constant, Settings{}, 5), (KeySet{0, 25, 50, 75, 100}));
+  EXPECT_EQ(kmeans->select(constant, Settings{}, 101).size(), 101u);
+}
+
+// Every method at every count from 2 to N on rough motion of large magnitude (int16 noise times
+// 1e5, the kind of input on which fuzz_extract found the pruned optimum losing every path to
+// rounding and returning frame -1; that input, tests/fuzz/seeds/extract/crash-optimal-pruned-path.bin,
+// is replayed under ASan by scripts/fuzz.sh).
+TEST(Degenerate, EveryMethodAtEveryCountOnLargeRoughMotion) {
+  unsigned state = 12345;
+  auto noise = [&state](int, int) {
+    state = state * 1103515245u + 12345u;
+    return static_cast<double>(static_cast<std::int16_t>(state >> 16)) * 1e5;
+  };
+  const MotionData rough = filled(101, noise);
+  for (const KeyMethod& method : key_methods()) {
+    for (int count = 2; count <= rough.frame_count(); ++count) {
+      SCOPED_TRACE(std::string(method.name) + ", count " + std::to_string(count));
+      KeySet keys;
+      ASSERT_NO_THROW(keys = method.select(rough, Settings{}, count));
+      ASSERT_NO_THROW(check_key_set(keys, rough.frame_count()));
+      if (method.honours_key_count) {
+        ASSERT_EQ(static_cast<int>(keys.size()), count);
       }
     }
   }
