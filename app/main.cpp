@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   CLI::App app{"KeyScope: find, inspect and judge key-frames in motion-capture data"};
   app.set_version_flag("--version", keyscope::version());
   app.require_subcommand(0, 1);
+  // A bad option prints what was wrong followed by the usage of the command it was given to.
+  app.failure_message(CLI::FailureMessage::help);
   keyscope::cli::register_extract(app);
   keyscope::cli::register_compare(app);
   keyscope::cli::register_table(app);

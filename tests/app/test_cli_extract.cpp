@@ -103,6 +103,14 @@ TEST(CliExtract, BadInputAndBadOptionsExitTwo) {
   EXPECT_EQ(keyscope("table").code, 2);
 }
 
+TEST(CliExtract, BadOptionPrintsTheUsageAndExits2) {
+  const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " --no-such-flag", true);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.out.find("--no-such-flag"), std::string::npos) << run.out;  // what was wrong
+  EXPECT_NE(run.out.find("Usage:"), std::string::npos) << run.out;          // then the usage
+  EXPECT_NE(run.out.find("--method"), std::string::npos) << run.out;        // of that command
+}
+
 TEST(CliExtract, WeightsFile) {
   const auto good = temp_file("good.weights", "# joint weight\nHips 4\nLeftUpLeg 0.5\n\n");
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + good.string()).code, 0);
