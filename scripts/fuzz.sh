@@ -3,7 +3,8 @@
 #
 #   scripts/fuzz.sh HOURS        run every target for HOURS (fractions allowed: 0.5), all at once,
 #                                one process per target; keeps what they learn in build-fuzz/corpus/
-#   scripts/fuzz.sh --seconds N  run the targets one after another for N seconds each (CI: 25)
+#   scripts/fuzz.sh --seconds N  run the targets one after another for N seconds each, from a
+#                                fixed seed (KEYSCOPE_FUZZ_SEED, default 1; CI: 25 s)
 #   scripts/fuzz.sh --replay     only run every file of tests/corpus/ through every target once
 #
 # Seeds: tests/corpus/valid and tests/corpus/invalid (and, for the extraction target, its own
@@ -19,7 +20,7 @@ amount=${1:-1}
 case "${1:-}" in
   --seconds) mode=seconds; amount=${2:?"--seconds needs a number"} ;;
   --replay) mode=replay ;;
-  -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
 esac
 
 build_dir=${KEYSCOPE_FUZZ_BUILD_DIR:-build-fuzz}
@@ -64,7 +65,7 @@ run_target() {  # target seconds: fuzz it, print "target: N runs in S s", fail o
   local status=0
   "$build_dir/tests/fuzz/$t" "$work" $(seeds_for "$t") -dict=tests/fuzz/bvh.dict \
     -max_total_time="$s" -max_len=8192 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$crashes/" >"$build_dir/fuzz-$t.log" 2>&1 || status=$?
+    -artifact_prefix="$crashes/" $seed_option >"$build_dir/fuzz-$t.log" 2>&1 || status=$?
   local runs
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build_dir/fuzz-$t.log" | tail -1)
   echo "fuzz: $t: ${runs:-?} executions in $s s, corpus $(find "$work" -type f | wc -l) files"
@@ -74,6 +75,10 @@ run_target() {  # target seconds: fuzz it, print "target: N runs in S s", fail o
     return 1
   fi
 }
+
+# Short runs (CI) start from a fixed seed so that main stays reproducible; long runs explore.
+seed_option=
+[ "$mode" = seconds ] && seed_option="-seed=${KEYSCOPE_FUZZ_SEED:-1}"
 
 failed=0
 if [ "$mode" = seconds ]; then
