@@ -25,6 +25,9 @@ add_executable(keyscope
   cmd_extract.cpp
   cmd_compare.cpp
   cmd_table.cpp
+  methods_support.cpp
+  cmd_batch.cpp
+  cmd_reduce.cpp
 )
 target_link_libraries(keyscope PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract
   CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)

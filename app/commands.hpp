@@ -13,4 +13,6 @@ struct Exit {
 void register_extract(CLI::App& app);
 void register_compare(CLI::App& app);
 void register_table(CLI::App& app);
+void register_batch(CLI::App& app);
+void register_reduce(CLI::App& app);
 }  // namespace keyscope::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   keyscope::cli::register_extract(app);
   keyscope::cli::register_compare(app);
   keyscope::cli::register_table(app);
+  keyscope::cli::register_batch(app);
+  keyscope::cli::register_reduce(app);
 
   try {
     app.parse(argc, argv);

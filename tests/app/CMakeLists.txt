@@ -8,3 +8,9 @@ keyscope_add_test(test_cli_extract
   SOURCES test_cli_extract.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_extract keyscope)
+
+# batch and reduce end to end (runs the built keyscope executable).
+keyscope_add_test(test_cli_methods
+  SOURCES test_cli_methods.cpp
+  LIBS keyscope_motion nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_methods keyscope)

@@ -1,0 +1,222 @@
+// `keyscope batch DIR|FILES... [--method M] [--keys N | --max-error TOL] [--out DIR] [--force]
+// [--jobs N]`: key-frames of many clips on every core. One JSON per clip (what `extract --json`
+// writes) and summary.csv in the output folder; a progress bar on a terminal; clips whose JSON
+// exists already are skipped unless --force (so an interrupted batch resumes); a clip that
+// fails is reported and the rest carry on (exit code 1 at the end).
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "extract_support.hpp"
+#include "keyscope/io/atomic_file.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+#include "methods_support.hpp"
+
+namespace keyscope::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BatchCommand {
+  std::vector<std::string> inputs;
+  std::string out = "keyscope-batch";
+  bool force = false;
+  int jobs = 0;
+  KeyChoice choice;
+  ExtractOptions options;
+};
+
+struct Job {
+  fs::path input;
+  fs::path json;
+  // Filled by the worker:
+  std::string status;  // done | skipped | failed
+  std::string message;
+  nlohmann::json summary;  // frames, key_count, eq7, position_mean_cm, position_max_cm, time_ms
+};
+
+bool is_bvh(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".bvh";
+}
+
+// Every input file in a stable order: a folder gives its .bvh files (recursively, sorted by
+// path); a file is taken as given. Output names are the file stems, made unique with -2, -3...
+std::vector<Job> collect(const BatchCommand& command) {
+  std::vector<fs::path> files;
+  for (const std::string& input : command.inputs) {
+    std::error_code error;
+    if (fs::is_directory(input, error)) {
+      std::vector<fs::path> found;
+      for (const auto& entry : fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied, error))
+        if (entry.is_regular_file(error) && is_bvh(entry.path())) found.push_back(entry.path());
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::exists(input, error)) {
+      files.emplace_back(input);
+    } else {
+      std::cerr << "error: " << input << ": no such file or folder\n";
+      throw Exit{2};
+    }
+  }
+  std::map<std::string, int> used;
+  std::vector<Job> jobs;
+  for (const fs::path& file : files) {
+    std::string name = file.stem().string();
+    const int seen = ++used[name];
+    if (seen > 1) name += "-" + std::to_string(seen);
+    jobs.push_back({file, fs::path(command.out) / (name + ".json"), "", "", {}});
+  }
+  return jobs;
+}
+
+nlohmann::json summary_of(const nlohmann::json& run) {
+  const nlohmann::json& error = run.at("error");
+  return {{"frames", run.at("frames")},       {"key_count", run.at("key_count")},
+          {"eq7", error.at("eq7")},             {"position_mean_cm", error.at("position_mean_cm")},
+          {"position_max_cm", error.at("position_max_cm")}, {"time_ms", run.at("time_ms")},
+          {"method", run.at("method")}};
+}
+
+void run_job(const BatchCommand& command, Job& job) {
+  std::error_code exists_error;
+  if (!command.force && fs::exists(job.json, exists_error)) {
+    // Done by an earlier run: keep it, and take its figures for the summary.
+    try {
+      std::ifstream in(job.json);
+      job.summary = summary_of(nlohmann::json::parse(in));
+      job.status = "skipped";
+      return;
+    } catch (const std::exception&) {
+      // Unreadable (an older format, or damaged): do it again.
+    }
+  }
+  motion::BvhReadResult read = motion::read_bvh_file(job.input);
+  if (!read.ok()) {
+    job.status = "failed";
+    job.message = read.error->to_string();
+    return;
+  }
+  try {
+    const PreparedClip prepared = prepare_clip(*read.clip, command.options);
+    const MethodRun run = run_choice(prepared, command.choice);
+    nlohmann::json json = run_json(prepared, run);
+    if (!command.choice.max_error.empty()) json["max_error"] = command.choice.max_error;
+    io::write_file_atomic(job.json, json.dump(2) + "\n");
+    job.summary = summary_of(json);
+    job.status = "done";
+  } catch (const Exit&) {
+    job.status = "failed";
+    job.message = "bad input (reported above)";
+  } catch (const std::exception& error) {
+    job.status = "failed";
+    job.message = error.what();
+  }
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string csv_number(const nlohmann::json& value) {
+  if (value.is_null()) return "";
+  std::ostringstream out;
+  out << value.get<double>();
+  return out.str();
+}
+
+std::string summary_csv(const std::vector<Job>& jobs) {
+  std::string csv = "file,json,status,method,frames,keys,eq7,position_mean_cm,position_max_cm,time_ms,message\n";
+  for (const Job& job : jobs) {
+    const nlohmann::json& s = job.summary;
+    const bool has = !s.is_null();
+    csv += csv_field(job.input.string()) + "," + csv_field(job.json.filename().string()) + "," + job.status + "," +
+           (has ? csv_field(s.at("method").get<std::string>()) : "") + "," +
+           (has ? std::to_string(s.at("frames").get<int>()) : "") + "," +
+           (has ? std::to_string(s.at("key_count").get<int>()) : "") + "," + (has ? csv_number(s.at("eq7")) : "") + "," +
+           (has ? csv_number(s.at("position_mean_cm")) : "") + "," + (has ? csv_number(s.at("position_max_cm")) : "") +
+           "," + (has ? csv_number(s.at("time_ms")) : "") + "," + csv_field(job.message) + "\n";
+  }
+  return csv;
+}
+
+}  // namespace
+
+void register_batch(CLI::App& app) {
+  auto command = std::make_shared<BatchCommand>();
+  CLI::App* sub = app.add_subcommand(
+      "batch", "Key-frames of many clips on every core: one JSON each and summary.csv; done clips skipped");
+  sub->add_option("INPUTS", command->inputs, "BVH files, or folders searched for *.bvh")->required();
+  sub->add_option("--out", command->out, "output folder (created)")->default_str("keyscope-batch");
+  sub->add_flag("--force", command->force, "redo clips whose JSON exists already");
+  sub->add_option("--jobs", command->jobs, "worker threads (default: every core)")->check(CLI::PositiveNumber);
+  add_key_choice_options(*sub, command->choice);
+  add_extract_options(*sub, command->options);
+  sub->callback([command] {
+    std::vector<Job> jobs = collect(*command);
+    std::error_code error;
+    fs::create_directories(command->out, error);
+    if (error || !fs::is_directory(command->out)) {
+      std::cerr << "error: " << command->out << ": cannot create the output folder\n";
+      throw Exit{1};
+    }
+    const int workers = std::max(1, std::min<int>(command->jobs > 0 ? command->jobs
+                                                                    : static_cast<int>(std::thread::hardware_concurrency()),
+                                                  static_cast<int>(jobs.size())));
+    const bool terminal = isatty(fileno(stderr)) != 0;
+    std::atomic<size_t> next{0};
+    std::mutex report;
+    size_t finished = 0;
+    auto progress = [&](const Job& job) {
+      std::lock_guard<std::mutex> lock(report);
+      ++finished;
+      if (job.status == "failed") {
+        if (terminal) std::cerr << "\r\033[K";
+        std::cerr << "failed: " << job.input.string() << ": " << job.message << "\n";
+      }
+      if (terminal) {
+        constexpr int kWidth = 30;
+        const int filled = static_cast<int>(kWidth * finished / std::max<size_t>(1, jobs.size()));
+        std::cerr << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] " << finished << "/"
+                  << jobs.size() << " " << job.input.filename().string() << "\033[K" << std::flush;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        for (size_t index = next++; index < jobs.size(); index = next++) {
+          run_job(*command, jobs[index]);
+          progress(jobs[index]);
+        }
+      });
+    for (std::thread& thread : pool) thread.join();
+    if (terminal) std::cerr << "\r\033[K";
+
+    const fs::path summary = fs::path(command->out) / "summary.csv";
+    write_file_or_exit(summary.string(), summary_csv(jobs));
+    int done = 0, skipped = 0, failed = 0;
+    for (const Job& job : jobs) (job.status == "done" ? done : job.status == "skipped" ? skipped : failed)++;
+    std::cout << jobs.size() << " clips: " << done << " done, " << skipped << " skipped (already done), " << failed
+              << " failed; " << summary.string() << "\n";
+    if (failed > 0) throw Exit{1};
+  });
+}
+
+}  // namespace keyscope::cli

@@ -1,0 +1,142 @@
+// `keyscope batch` and `keyscope reduce` end to end: the built executable on the CMU clips.
+// Batch skips what is done, resumes after an interruption, survives a bad file; reduced and
+// resampled clips read back with the project's reader and hold the original frames at the keys.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "keyscope/motion/bvh_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+CliRun run_keyscope(const std::string& args) {
+  const std::string command = std::string(KEYSCOPE_BINARY_DIR) + "/app/keyscope " + args + " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string cmu(const char* name) { return std::string(KEYSCOPE_CMU_DIR) + "/" + name; }
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("keyscope_cli_methods_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(CliBatch, SkipsDoneFilesResumesAndSurvivesABadFile) {
+  const fs::path in = fresh_dir("batch_in");
+  const fs::path out = fresh_dir("batch_out");
+  fs::copy_file(cmu("01_01.bvh"), in / "walk.bvh");
+  fs::copy_file(cmu("Boxing_Toes.bvh"), in / "box.bvh");
+  std::ofstream(in / "broken.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 zero\n}\n";
+
+  CliRun first = run_keyscope("batch " + in.string() + " --out " + out.string() + " --method simplify --jobs 2");
+  EXPECT_EQ(first.code, 1) << first.out;  // one clip failed
+  EXPECT_NE(first.out.find("broken.bvh:4:"), std::string::npos) << first.out;  // file and line named
+  ASSERT_TRUE(fs::exists(out / "walk.json"));
+  ASSERT_TRUE(fs::exists(out / "box.json"));
+  EXPECT_FALSE(fs::exists(out / "broken.json"));
+  const nlohmann::json walk = read_json(out / "walk.json");
+  EXPECT_EQ(walk["method"], "simplify");
+  EXPECT_EQ(walk["frames"], 2752);
+  EXPECT_EQ(walk["key_count"], 2752 / 25 + 2);
+  EXPECT_EQ(walk["keys"].size(), walk["key_count"].get<size_t>());
+  const std::string summary = read_text(out / "summary.csv");
+  EXPECT_NE(summary.find("walk.json,done,simplify,2752,112,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("broken.json,failed,"), std::string::npos) << summary;
+
+  // Interrupted after one clip: its JSON is gone, the rest is kept and skipped.
+  fs::remove(out / "box.json");
+  const auto walk_time = fs::last_write_time(out / "walk.json");
+  CliRun second = run_keyscope("batch " + in.string() + " --out " + out.string() + " --method simplify");
+  EXPECT_EQ(second.code, 1);
+  EXPECT_NE(second.out.find("1 done, 1 skipped"), std::string::npos) << second.out;
+  EXPECT_TRUE(fs::exists(out / "box.json"));
+  EXPECT_EQ(fs::last_write_time(out / "walk.json"), walk_time);
+  EXPECT_NE(read_text(out / "summary.csv").find("walk.json,skipped,simplify,2752,112,"), std::string::npos);
+
+  // --force redoes them; the good files alone succeed.
+  fs::remove(in / "broken.bvh");
+  CliRun third = run_keyscope("batch " + in.string() + " --out " + out.string() + " --method uniform --keys 30 --force");
+  EXPECT_EQ(third.code, 0) << third.out;
+  EXPECT_NE(third.out.find("2 done, 0 skipped"), std::string::npos) << third.out;
+  EXPECT_EQ(read_json(out / "walk.json")["key_count"], 30);
+}
+
+TEST(CliBatch, BadOptionsAndMissingInputsExitTwo) {
+  EXPECT_EQ(run_keyscope("batch /no/such/folder --out /tmp/x").code, 2);
+  EXPECT_EQ(run_keyscope("batch " + cmu("01_01.bvh") + " --method nonsense").code, 2);
+  EXPECT_EQ(run_keyscope("batch " + cmu("01_01.bvh") + " --max-error 3parsecs").code, 2);
+}
+
+TEST(CliReduce, KeyFramesReadBackWithTheirFrameNumbers) {
+  const fs::path dir = fresh_dir("reduce");
+  const fs::path out = dir / "keys.bvh";
+  CliRun run = run_keyscope("reduce " + cmu("01_03.bvh") + " --method optimal --keys 40 --out " + out.string());
+  ASSERT_EQ(run.code, 0) << run.out;
+  const keyscope::motion::BvhReadResult original = keyscope::motion::read_bvh_file(cmu("01_03.bvh"));
+  const keyscope::motion::BvhReadResult reduced = keyscope::motion::read_bvh_file(out);
+  ASSERT_TRUE(original.ok() && reduced.ok());
+  ASSERT_EQ(reduced.clip->frame_count, 40);
+  const nlohmann::json keys = read_json(dir / "keys.keys.json");
+  ASSERT_EQ(keys["keys"].size(), 40u);
+  EXPECT_EQ(keys["keys"].front(), 0);
+  EXPECT_EQ(keys["keys"].back(), 4510);
+  for (int k = 0; k < 40; ++k) {
+    const int frame = keys["keys"][k].get<int>();
+    for (int c = 0; c < original.clip->channel_count; ++c)
+      EXPECT_NEAR(reduced.clip->value(k, c), original.clip->value(frame, c), 1e-4) << k << " " << c;
+  }
+}
+
+TEST(CliReduce, ResampledClipIsFullRateAndExactAtTheKeys) {
+  const fs::path dir = fresh_dir("resample");
+  const fs::path out = dir / "full.bvh";
+  CliRun run = run_keyscope("reduce " + cmu("01_01.bvh") + " --max-error 2cm --resample --out " + out.string());
+  ASSERT_EQ(run.code, 0) << run.out;
+  const keyscope::motion::BvhReadResult original = keyscope::motion::read_bvh_file(cmu("01_01.bvh"));
+  const keyscope::motion::BvhReadResult full = keyscope::motion::read_bvh_file(out);
+  ASSERT_TRUE(original.ok() && full.ok());
+  ASSERT_EQ(full.clip->frame_count, original.clip->frame_count);
+  EXPECT_EQ(full.clip->channel_count, original.clip->channel_count);
+  const nlohmann::json info = read_json(dir / "full.keys.json");
+  EXPECT_EQ(info["method"], "budget");
+  EXPECT_LE(info["error"]["position_max_cm"].get<double>(), 2.0);
+  for (const auto& key : info["keys"])
+    for (int c = 0; c < original.clip->channel_count; ++c)
+      EXPECT_NEAR(full.clip->value(key.get<int>(), c), original.clip->value(key.get<int>(), c), 1e-4);
+}
