@@ -5,6 +5,7 @@ add_library(keyscope_viewer_state STATIC
   viewer/viewer_state.cpp
   viewer/camera.cpp
   viewer/scene.cpp
+  viewer/library_bridge.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract
@@ -18,6 +19,17 @@ add_library(keyscope_viewer_ui STATIC
 target_link_libraries(keyscope_viewer_ui PUBLIC keyscope_viewer_state PkgConfig::IMGUI
   PRIVATE keyscope_warnings)
 
+set(keyscope_viewer_commands)
+if(TARGET keyscope_render)
+  # Whole UI frames into the current GL context (window or OSMesa): panels + viewport.
+  add_library(keyscope_viewer_gl STATIC
+    viewer/viewer_host.cpp
+  )
+  target_link_libraries(keyscope_viewer_gl PUBLIC keyscope_viewer_ui keyscope_render
+    PRIVATE nlohmann_json::nlohmann_json keyscope_warnings)
+  set(keyscope_viewer_commands cmd_view.cpp cmd_render.cpp)
+endif()
+
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.
 add_executable(keyscope
   main.cpp
@@ -28,7 +40,12 @@ add_executable(keyscope
   methods_support.cpp
   cmd_batch.cpp
   cmd_reduce.cpp
+  ${keyscope_viewer_commands}
 )
 target_link_libraries(keyscope PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract
   CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)
+if(TARGET keyscope_render)
+  target_link_libraries(keyscope PRIVATE keyscope_viewer_gl)
+  target_compile_definitions(keyscope PRIVATE KEYSCOPE_HAS_VIEWER=1)
+endif()
 install(TARGETS keyscope RUNTIME DESTINATION bin)

@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
   keyscope::cli::register_table(app);
   keyscope::cli::register_batch(app);
   keyscope::cli::register_reduce(app);
+#ifdef KEYSCOPE_HAS_VIEWER
+  keyscope::cli::register_view(app);
+  keyscope::cli::register_render(app);
+#endif
 
   try {
     app.parse(argc, argv);

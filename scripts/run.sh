@@ -10,3 +10,8 @@ if [ -n "${DISPLAY:-}" ] && build/app/keyscope view --help >/dev/null 2>&1; then
   exec build/app/keyscope view "$clip"
 fi
 build/app/keyscope info "$clip"
+# Headless: the viewer drawn offscreen (what the window would show) and the key-frame summary.
+picture="build/keyscope-$(basename "$clip" .bvh).png"
+build/app/keyscope render "$clip" --out "$picture"
+if build/app/keyscope extract --help >/dev/null 2>&1; then build/app/keyscope extract "$clip"; fi
+echo "run: the viewer's picture is $(realpath "$picture")"

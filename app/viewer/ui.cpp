@@ -30,10 +30,10 @@ constexpr ImU32 kTrack = IM_COL32(30, 32, 36, 255);
 constexpr ImU32 kGridLine = IM_COL32(70, 74, 82, 255);
 constexpr ImU32 kLabel = IM_COL32(170, 175, 185, 255);
 
-void begin_panel(const char* title, const PixelRect& r) {
+void begin_panel(const char* title, const PixelRect& r, ImGuiWindowFlags extra = 0) {
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
   ImGui::SetNextWindowSize(ImVec2(r.width, r.height));
-  ImGui::Begin(title, nullptr, kPanelFlags);
+  ImGui::Begin(title, nullptr, kPanelFlags | extra);
 }
 
 int frame_at(float x, float x0, float width, int frames) {
@@ -48,10 +48,10 @@ float x_of_frame(int frame, float x0, float width, int frames) {
 // --- toolbar ------------------------------------------------------------------------------------
 
 void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
-  begin_panel("##toolbar", r);
+  begin_panel("##toolbar", r, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   ImGui::TextColored(ImVec4(0.26f, 0.59f, 0.98f, 1.0f), "KeyScope");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(280.0f);
+  ImGui::SetNextItemWidth(230.0f);
   const bool enter = ImGui::InputTextWithHint("##path", "path to a .bvh file", &ui.path_field,
                                               ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
@@ -100,8 +100,6 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
 // --- joint weights --------------------------------------------------------------------------------
 
 void draw_weights(ViewerState& state, float height) {
-  ImGui::TextUnformatted("Joint weights (Eq. 1)");
-  ImGui::Separator();
   const WeightPreset preset = state.weight_preset();
   auto preset_button = [&](const char* label, WeightPreset which) {
     const bool active = preset == which;
@@ -146,9 +144,7 @@ void draw_weights(ViewerState& state, float height) {
 
 // --- method and settings ---------------------------------------------------------------------------
 
-void draw_method(ViewerState& state) {
-  ImGui::TextUnformatted("Method and settings");
-  ImGui::Separator();
+void draw_method(ViewerState& state, const UiState& ui) {
   const auto& methods = state.methods();
   const std::string current = state.request().method;
   ImGui::SetNextItemWidth(-1);
@@ -159,7 +155,7 @@ void draw_method(ViewerState& state) {
   }
   int keys = state.request().keys;
   ImGui::SetNextItemWidth(110);
-  if (ImGui::InputInt("key count (0 = ISODATA's)", &keys, 1, 10)) state.set_key_count(keys);
+  if (ImGui::InputInt("keys (0: as ISODATA)", &keys, 1, 10)) state.set_key_count(keys);
   bool wrap = state.request().wrap_angles;
   if (ImGui::Checkbox("wrap angle differences", &wrap)) state.set_wrap_angles(wrap);
   bool pose = state.request().pose_space_clusters;
@@ -182,11 +178,11 @@ void draw_method(ViewerState& state) {
     const int frames = state.clip() ? state.clip()->frame_count() : 0;
     row("key-frames", "%.0f", static_cast<double>(x.keys.size()));
     row("compression", "%.1f %%", frames > 0 ? 100.0 * static_cast<double>(x.keys.size()) / frames : 0.0);
-    row("E (Eq. 7, rotations)", "%.4f", x.eq7);
-    row("position error mean", "%.2f cm", x.position_mean_cm);
-    row("position error max", "%.2f cm", x.position_max_cm);
+    row("E (Eq. 7)", "%.4f", x.eq7);
+    row("pos. error mean", "%.2f cm", x.position_mean_cm);
+    row("pos. error max", "%.2f cm", x.position_max_cm);
     row("clusters", "%.0f", static_cast<double>(x.clusters.size()));
-    row("time", "%.2f ms", x.time_ms);
+    if (!ui.hide_timings) row("time", "%.2f ms", x.time_ms);
     ImGui::EndTable();
   }
 }
@@ -194,7 +190,6 @@ void draw_method(ViewerState& state) {
 // --- threshold curve --------------------------------------------------------------------------------
 
 void draw_threshold(const ViewerState& state, UiState& ui, float height) {
-  ImGui::TextUnformatted("Threshold curve (Eq. 2)");
   const ExtractionView& x = state.extraction();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -248,7 +243,6 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
 
 void draw_clusters(ViewerState& state, float height) {
   const ExtractionView& x = state.extraction();
-  ImGui::Text("Clusters (%d)", static_cast<int>(x.clusters.size()));
   constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
                                     ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
   if (!ImGui::BeginTable("##clusters", 6, flags, ImVec2(0, height))) return;
@@ -298,8 +292,6 @@ void draw_clusters(ViewerState& state, float height) {
 // --- reconstruction ---------------------------------------------------------------------------------
 
 void draw_reconstruction(ViewerState& state, UiState& ui) {
-  ImGui::TextUnformatted("Reconstruction");
-  ImGui::Separator();
   int view = static_cast<int>(ui.scene.reconstruction_view);
   ImGui::RadioButton("off", &view, static_cast<int>(ReconstructionView::Off));
   ImGui::SameLine();
@@ -486,7 +478,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
 // --- status bar ----------------------------------------------------------------------------------------
 
 void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
-  begin_panel("##status", r);
+  begin_panel("##status", r, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   const ViewerClip* clip = state.clip();
   if (clip) {
     ImGui::Text("%s   %d frames   %.0f fps   %d joints", clip->name.c_str(), clip->frame_count(),
@@ -579,6 +571,13 @@ Layout compute_layout(float display_width, float display_height) {
   l.viewport = {left_w, toolbar_h, w - left_w - right_w, middle_h};
   l.timeline = {0, toolbar_h + middle_h, w, timeline_h};
   l.status = {0, h - status_h, w, status_h};
+  const float method_h = std::min(258.0f, 0.6f * middle_h);
+  l.weights = {l.left.x, l.left.y, l.left.width, middle_h - method_h};
+  l.method = {l.left.x, l.left.y + middle_h - method_h, l.left.width, method_h};
+  const float threshold_h = std::min(130.0f, 0.3f * middle_h), reconstruction_h = std::min(142.0f, 0.32f * middle_h);
+  l.threshold = {l.right.x, l.right.y, l.right.width, threshold_h};
+  l.reconstruction = {l.right.x, l.right.y + middle_h - reconstruction_h, l.right.width, reconstruction_h};
+  l.clusters = {l.right.x, l.right.y + threshold_h, l.right.width, middle_h - threshold_h - reconstruction_h};
   return l;
 }
 
@@ -641,18 +640,23 @@ PixelRect draw_ui(ViewerState& state, UiState& ui) {
   handle_keys(state);
   draw_toolbar(state, ui, layout.toolbar);
 
-  begin_panel("Joint weights and method", layout.left);
-  const float method_h = 250.0f;
-  draw_weights(state, std::max(ImGui::GetContentRegionAvail().y - method_h, 60.0f));
-  ImGui::Spacing();
-  draw_method(state);
+  begin_panel("Joint weights (Eq. 1)", layout.weights);
+  draw_weights(state, std::max(ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing(), 40.0f));
+  ImGui::End();
+  begin_panel("Method and settings", layout.method);
+  draw_method(state, ui);
   ImGui::End();
 
-  begin_panel("Analysis", layout.right);
-  draw_threshold(state, ui, 110.0f);
-  ImGui::Spacing();
-  draw_clusters(state, std::max(ImGui::GetContentRegionAvail().y - 150.0f, 60.0f));
-  ImGui::Spacing();
+  begin_panel("Threshold curve (Eq. 2)", layout.threshold, ImGuiWindowFlags_NoScrollbar);
+  draw_threshold(state, ui, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
+  ImGui::End();
+  char clusters_title[48];
+  std::snprintf(clusters_title, sizeof clusters_title, "Clusters (%d)###clusters",
+                static_cast<int>(state.extraction().clusters.size()));
+  begin_panel(clusters_title, layout.clusters, ImGuiWindowFlags_NoScrollbar);
+  draw_clusters(state, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
+  ImGui::End();
+  begin_panel("Reconstruction", layout.reconstruction, ImGuiWindowFlags_NoScrollbar);
   draw_reconstruction(state, ui);
   ImGui::End();
 

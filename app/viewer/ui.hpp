@@ -23,6 +23,8 @@ struct PixelRect {
 // middle. Fixed (not user-dockable) so that a state always looks the same, on screen and in tests.
 struct Layout {
   PixelRect toolbar, left, right, timeline, viewport, status;
+  // The panels inside the two columns.
+  PixelRect weights, method, threshold, clusters, reconstruction;
 };
 Layout compute_layout(float display_width, float display_height);
 
@@ -34,6 +36,9 @@ struct UiState {
   SceneOptions scene;
   OrbitCamera camera;
   bool follow_root = true;
+  // Hides the extraction's wall time, the one value that differs between two runs of the same
+  // state (the screenshot tests compare pixels).
+  bool hide_timings = false;
   bool camera_framed = false;  // set once the camera has been framed on the clip
   std::string message;         // last result of an action (export, screenshot)
   bool message_is_error = false;

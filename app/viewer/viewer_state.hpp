@@ -86,6 +86,7 @@ struct ExtractionView {
   std::vector<double> frame_error_cm;  // mean joint position error per frame (the timeline curve)
   PositionMatrix reconstruction;      // FK of the reconstructed channels
   double time_ms = 0.0;               // the extraction alone
+  double follow_up_ms = 0.0;          // reconstruction, its FK and the error measures
   std::string error;                  // non-empty when the method refused the input
 };
 

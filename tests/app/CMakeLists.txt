@@ -14,3 +14,24 @@ keyscope_add_test(test_cli_methods
   SOURCES test_cli_methods.cpp
   LIBS keyscope_motion nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_methods keyscope)
+
+# The same state on the real reader and extraction library (CMU clips).
+keyscope_add_test(test_viewer_library
+  SOURCES test_viewer_library.cpp
+  LIBS keyscope_viewer_state)
+
+if(TARGET keyscope_viewer_gl)
+  # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
+  find_program(KEYSCOPE_XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME viewer_window_smoke
+    COMMAND ${KEYSCOPE_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+      $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh)
+  set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "ran 40 frames; clip [^\n]*01_03\\.bvh")
+  # A second file that does not read: the window keeps the first clip and still exits 0.
+  add_test(NAME viewer_window_bad_second_file
+    COMMAND ${KEYSCOPE_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+      $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 20 --then /no/such/file.bvh)
+  set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "ran 20 frames; clip [^\n]*01_01\\.bvh")
+endif()

@@ -1,0 +1,195 @@
+// `keyscope view FILE.bvh` (and `keyscope FILE.bvh`): the viewer window.
+// GL comes from keyscope::render's table only: GLFW must not pull in the system GL header.
+#include "keyscope/render/gl.hpp"
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "keyscope/render/window_context.hpp"
+#include "viewer/library_bridge.hpp"
+#include "viewer/viewer_host.hpp"
+#include "viewer/viewer_state.hpp"
+
+namespace keyscope::cli {
+
+namespace {
+
+struct ViewOptions {
+  std::string file;
+  int bench_frames = 0;
+  int frames = 0;
+  std::string then_open;
+  std::string screenshot;
+  int width = 1280;
+  int height = 720;
+};
+
+// Files dropped on the window, opened by the loop (GLFW calls back with C strings only).
+std::vector<std::string> g_dropped;
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int run_viewer(const ViewOptions& options) {
+  const bool bench = options.bench_frames > 0;
+  const int scripted_frames = bench ? options.bench_frames : options.frames;
+
+  viewer::ViewerState state(viewer::load_clip_file, viewer::library_extractor());
+  if (!options.file.empty() && !state.open(options.file)) {
+    // Scripted runs (tests, benchmarks) must not show a window over a clip that is not there.
+    if (scripted_frames > 0) {
+      std::cerr << state.load_error() << "\n";
+      return 2;
+    }
+    std::cerr << state.load_error() << "\n";  // the window shows it too, and stays open
+  }
+  viewer::UiState ui;
+  ui.path_field = options.file;
+
+  render::WindowOptions window_options;
+  window_options.width = options.width;
+  window_options.height = options.height;
+  window_options.title = "KeyScope";
+  window_options.vsync = !bench;
+  std::unique_ptr<render::WindowContext> window;
+  try {
+    window = std::make_unique<render::WindowContext>(window_options);
+  } catch (const std::exception& e) {
+    std::cerr << "keyscope view: cannot open a window: " << e.what()
+              << "\n(no display? `keyscope render` draws the same offscreen)\n";
+    return 1;
+  }
+  GLFWwindow* handle = window->handle();
+  viewer::ViewerHost host(state, ui);
+  ImGui_ImplGlfw_InitForOpenGL(handle, true);
+  host.set_platform_backend(true);
+  glfwSetDropCallback(handle, on_drop);
+
+  if (bench) state.playback().set_playing(true);
+  std::vector<double> frame_ms, panels_ms, viewport_ms, imgui_ms;
+  host.set_profile_gl(bench);
+  double weight_change_ms = -1.0;
+  int frame_index = 0;
+  auto last = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(handle)) {
+    const auto start = std::chrono::steady_clock::now();
+    glfwPollEvents();
+    for (const auto& path : g_dropped) {
+      ui.path_field = path;
+      if (state.open(path)) ui.camera_framed = false;
+    }
+    g_dropped.clear();
+    if (scripted_frames > 0 && !options.then_open.empty() && frame_index == scripted_frames / 2) {
+      if (state.open(options.then_open)) {
+        ui.camera_framed = false;
+        if (bench || options.frames > 0) state.playback().set_playing(true);
+      } else {
+        std::cerr << state.load_error() << "\n";
+      }
+      ui.path_field = options.then_open;
+    }
+    // The benchmark moves one weight slider half-way through: that frame re-runs the extraction,
+    // the reconstruction and the error curve, and is reported on its own.
+    const bool weight_frame = bench && frame_index == scripted_frames / 2 && state.has_clip() &&
+                              state.request().joint_weights.size() > 1;
+    if (weight_frame) state.set_joint_weight(1, state.request().joint_weights[1] * 0.5);
+    if (options.frames > 0 && frame_index == 0) state.playback().set_playing(true);
+    if (!options.screenshot.empty() && scripted_frames > 0 && frame_index == scripted_frames - 1) {
+      ui.screenshot_path = options.screenshot;
+      ui.want_screenshot = true;
+    }
+
+    ImGui_ImplGlfw_NewFrame();
+    const double dt = std::chrono::duration<double>(start - last).count();
+    last = start;
+    const int fb_w = window->framebuffer_width(), fb_h = window->framebuffer_height();
+    host.frame(fb_w, fb_h, frame_index == 0 ? 0.0 : dt);
+    host.handle_requests(fb_w, fb_h);
+    glfwSwapBuffers(handle);
+    if (bench) {
+      glFinish();
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (frame_index > 0) {  // frame 0 builds fonts and caches
+        frame_ms.push_back(ms);
+        panels_ms.push_back(host.last_frame_times().panels_ms);
+        viewport_ms.push_back(host.last_frame_times().viewport_ms);
+        imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
+      }
+      if (weight_frame) weight_change_ms = ms;
+    }
+    ++frame_index;
+    if (scripted_frames > 0 && frame_index >= scripted_frames) break;
+  }
+  if (!ui.message.empty() && scripted_frames > 0) std::cout << ui.message << "\n";
+  if (bench) {
+    const auto slowest = frame_ms.empty() ? 0.0 : *std::max_element(frame_ms.begin(), frame_ms.end());
+    std::cout << "clip " << (state.clip() ? state.clip()->name : "-") << ", " << window->framebuffer_width() << "x" << window->framebuffer_height()
+              << ", " << frame_ms.size() << " frames playing (renderer: " << render::gl_renderer_string() << ")\n";
+    std::cout << "median frame " << median(frame_ms) << " ms, slowest " << slowest << " ms";
+    if (weight_change_ms >= 0)
+      std::cout << ", weight-change frame " << weight_change_ms << " ms (extraction "
+                << state.extraction().time_ms << " ms, reconstruction + FK + errors "
+                << state.extraction().follow_up_ms << " ms)";
+    std::cout << "\n";
+    std::cout << "  medians: panels and state " << median(panels_ms) << " ms, 3D viewport " << median(viewport_ms)
+              << " ms, ImGui draw " << median(imgui_ms) << " ms\n";
+  } else if (scripted_frames > 0) {
+    std::cout << "ran " << frame_index << " frames; clip " << (state.clip() ? state.clip()->path : "-") << "\n";
+  }
+  ImGui_ImplGlfw_Shutdown();
+  return 0;
+}
+
+}  // namespace
+
+void register_view(CLI::App& app) {
+  auto options = std::make_shared<ViewOptions>();
+  CLI::App* view = app.add_subcommand("view", "Open the viewer window on a BVH clip");
+  view->add_option("file", options->file, "BVH file to open (another can be dropped on the window)");
+  view->add_option("--bench-frames", options->bench_frames,
+                   "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")
+      ->check(CLI::PositiveNumber);
+  view->add_option("--frames", options->frames, "Play N frames of the UI, then exit (scripted runs, smoke test)")
+      ->check(CLI::PositiveNumber);
+  view->add_option("--then", options->then_open,
+                   "With --frames/--bench-frames: open this second file half-way through");
+  view->add_option("--screenshot", options->screenshot,
+                   "With --frames/--bench-frames: save the last frame as this PNG");
+  view->add_option("--width", options->width, "Window width in pixels (default 1280)")->check(CLI::Range(320, 8192));
+  view->add_option("--height", options->height, "Window height in pixels (default 720)")->check(CLI::Range(240, 8192));
+  view->callback([options] { throw Exit{run_viewer(*options)}; });
+
+  // `keyscope FILE.bvh` is `keyscope view FILE.bvh`.
+  auto root_file = std::make_shared<std::string>();
+  app.add_option("file", *root_file, "A BVH file: opens the viewer on it (same as `keyscope view FILE`)");
+  app.callback([root_file, &app] {
+    if (root_file->empty() || !app.get_subcommands().empty()) return;
+    if (!std::filesystem::exists(*root_file)) {
+      std::cerr << "keyscope: \"" << *root_file << "\" is neither a command nor a file\n" << app.help();
+      throw Exit{2};
+    }
+    ViewOptions direct;
+    direct.file = *root_file;
+    throw Exit{run_viewer(direct)};
+  });
+}
+
+}  // namespace keyscope::cli

@@ -1,0 +1,168 @@
+#include "library_bridge.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "keyscope/extract/error.hpp"
+#include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/distance.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
+
+namespace keyscope::viewer {
+
+LoadResult load_clip_file(const std::string& path) {
+  motion::BvhReadResult read = motion::read_bvh_file(path);
+  if (!read.ok()) {
+    return {nullptr, read.error ? read.error->to_string() : path + ": could not be read"};
+  }
+  auto clip = std::make_shared<ViewerClip>();
+  clip->path = path;
+  clip->name = std::filesystem::path(path).filename().string();
+  for (const auto& warning : read.warnings) clip->warnings.push_back(warning.to_string());
+
+  // The skeleton alone (no frames), kept for the FK of reconstructions.
+  auto skeleton = std::make_shared<motion::Clip>(std::move(*read.clip));
+  clip->motion = motion::to_motion_data(*skeleton);
+  clip->positions = motion::world_positions_all_frames(*skeleton);
+  clip->units_to_cm = 100.0 * motion::meters_per_unit(motion::guess_units(*skeleton).unit);
+  int joint_index = 0;
+  for (const auto& joint : skeleton->joints) {
+    clip->point_names.push_back(joint.name.empty() ? "End Site" : joint.name);
+    clip->point_parents.push_back(joint.parent);
+    clip->point_joint.push_back(joint.is_end_site ? -1 : joint_index++);
+  }
+  skeleton->values.clear();
+  skeleton->values.shrink_to_fit();
+  skeleton->frame_count = 0;
+  clip->forward_kinematics = [skeleton](const extract::ChannelMatrix& channels) {
+    motion::Clip frames = *skeleton;
+    frames.frame_count = static_cast<int>(channels.rows());
+    frames.values.assign(channels.data(), channels.data() + channels.size());
+    return motion::world_positions_all_frames(frames);
+  };
+  return {std::move(clip), ""};
+}
+
+bool is_finger_or_thumb(const std::string& joint_name) {
+  std::string lower(joint_name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* part : {"finger", "thumb", "index", "middle", "ring", "pinky", "little"})
+    if (lower.find(part) != std::string::npos) return true;
+  return false;
+}
+
+namespace {
+
+// The UI's sliders run 0..1 with the heaviest joint at 1; the library normalises to sum 1.
+std::vector<double> scaled_to_max_one(std::vector<double> weights) {
+  const double top = weights.empty() ? 0.0 : *std::max_element(weights.begin(), weights.end());
+  if (top > 0.0)
+    for (double& w : weights) w /= top;
+  return weights;
+}
+
+std::vector<double> preset_weights(const ViewerClip& clip, WeightPreset preset) {
+  switch (preset) {
+    case WeightPreset::Equal:
+      return scaled_to_max_one(extract::equal_weights(clip.motion));
+    case WeightPreset::NoFingersAndThumbs: {
+      std::vector<double> weights = extract::hierarchy_weights(clip.motion);
+      for (std::size_t j = 0; j < weights.size(); ++j)
+        if (is_finger_or_thumb(clip.motion.joints[j].name)) weights[j] = 0.0;
+      return scaled_to_max_one(std::move(weights));
+    }
+    case WeightPreset::Hierarchy:
+    case WeightPreset::Custom:
+      break;
+  }
+  return scaled_to_max_one(extract::hierarchy_weights(clip.motion));
+}
+
+extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& request) {
+  extract::Settings settings;
+  settings.weights = extract::WeightScheme::Custom;
+  settings.unnamed_weight = 0.0;
+  for (std::size_t j = 0; j < clip.motion.joints.size() && j < request.joint_weights.size(); ++j)
+    settings.custom_weights.emplace_back(clip.motion.joints[j].name, request.joint_weights[j]);
+  settings.angle_difference =
+      request.wrap_angles ? extract::AngleDifference::Wrapped : extract::AngleDifference::Raw;
+  settings.cluster_space =
+      request.pose_space_clusters ? extract::ClusterSpace::Pose : extract::ClusterSpace::Runs;
+  return settings;
+}
+
+ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& request) {
+  ExtractionView view;
+  view.method = request.method;
+  try {
+    const extract::Settings settings = settings_for(clip, request);
+    auto start = std::chrono::steady_clock::now();
+    if (request.method == "isodata") {
+      extract::ExtractionResult result = extract::extract_isodata(clip.motion, settings);
+      view.keys = std::move(result.keys);
+      view.cluster_of_frame = std::move(result.cluster);
+      for (const auto& c : result.clusters)
+        view.clusters.push_back({c.first_frame, c.last_frame, c.size, c.key_frame, c.dispersion});
+      view.dispersion_curve = std::move(result.threshold.curve);
+      // curve[T - 1] holds T's value: the panel indexes the curve, so it gets T - 1.
+      view.threshold_T = result.threshold.T;
+      view.threshold_D_T = result.threshold.D_T;
+    } else {
+      // The fixed-count methods take the asked count, or the count ISODATA finds (issue 3).
+      int count = request.keys;
+      if (count <= 0) count = static_cast<int>(extract::extract_isodata(clip.motion, settings).keys.size());
+      start = std::chrono::steady_clock::now();  // the method alone
+      view.keys = extract::select_keys(request.method, clip.motion, settings, count);
+    }
+    view.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    const auto follow_up_start = std::chrono::steady_clock::now();
+    const auto interpolation = request.interpolation == Interpolation::Slerp
+                                   ? extract::Interpolation::Slerp
+                                   : extract::Interpolation::Linear;
+    const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation);
+    view.eq7 = extract::rotation_channel_error(clip.motion, rebuilt).eq7;
+    if (clip.forward_kinematics) {
+      view.reconstruction = clip.forward_kinematics(rebuilt);
+      const extract::PositionError error =
+          extract::position_error(clip.positions, view.reconstruction, clip.units_to_cm);
+      view.position_mean_cm = error.mean_cm();
+      view.position_max_cm = error.max_cm();
+      view.frame_error_cm = error.per_frame_mean;
+      for (double& e : view.frame_error_cm) e *= clip.units_to_cm;
+    }
+    view.follow_up_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                                  follow_up_start).count();
+  } catch (const std::exception& e) {
+    view = ExtractionView{};
+    view.method = request.method;
+    view.error = e.what();
+  }
+  return view;
+}
+
+}  // namespace
+
+Extractor library_extractor() {
+  Extractor extractor;
+  // The library's registry, in its order ("isodata" first: the paper's method is the default).
+  for (const extract::KeyMethod& method : extract::key_methods()) extractor.methods.emplace_back(method.name);
+  extractor.run = run_extraction;
+  extractor.preset_weights = preset_weights;
+  return extractor;
+}
+
+}  // namespace keyscope::viewer

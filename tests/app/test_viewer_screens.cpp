@@ -1,0 +1,107 @@
+// Screenshot tests of the viewer through OSMesa, against goldens in tests/golden/: the whole UI
+// on a CMU clip, each panel of it, the side-by-side and overlaid reconstruction, and the timeline
+// after a weight change (added and removed keys marked). Pictures go to <build>/screenshots/.
+// Refresh on purpose: KEYSCOPE_UPDATE_GOLDENS=1 ctest --test-dir build -R Screenshot
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <string>
+
+#include "golden.hpp"
+#include "keyscope/render/offscreen_context.hpp"
+#include "viewer/library_bridge.hpp"
+#include "viewer/ui.hpp"
+#include "viewer/viewer_host.hpp"
+#include "viewer/viewer_state.hpp"
+
+namespace kv = keyscope::viewer;
+using keyscope::render::Image;
+using keyscope::render::Tolerance;
+
+namespace {
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 720;
+// Text and lines are exact under llvmpipe; a little room for shading and rounding.
+const Tolerance kUiTolerance{24, 0.003};
+const Tolerance kViewportTolerance{32, 0.01};
+
+const std::string kClip0101 = std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh";
+
+struct Shot {
+  Image picture;
+  kv::Layout layout;
+};
+
+// Opens a clip at a frame, lets `adjust` change the state, and renders the whole UI (or the
+// viewport alone) as `keyscope render` does.
+Shot render_state(const std::string& path, int frame, bool full,
+                  const std::function<void(kv::ViewerState&, kv::UiState&)>& adjust = {}) {
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  EXPECT_TRUE(state.open(path)) << state.load_error();
+  state.playback().seek(frame);
+  kv::UiState ui;
+  ui.path_field = path.substr(path.rfind('/') + 1);
+  ui.hide_timings = true;
+  if (adjust) adjust(state, ui);
+  keyscope::render::OffscreenContext context(kWidth, kHeight);
+  kv::ViewerHost host(state, ui);
+  if (full) {
+    for (int i = 0; i < 3; ++i) host.frame(kWidth, kHeight, 0.0);
+  } else {
+    host.viewport_only(kWidth, kHeight);
+  }
+  return {context.read_pixels(), kv::compute_layout(kWidth, kHeight)};
+}
+
+Image crop(const Image& image, const kv::PixelRect& r) {
+  const int x0 = static_cast<int>(r.x), y0 = static_cast<int>(r.y);
+  const int w = std::min(static_cast<int>(r.width), image.width - x0);
+  const int h = std::min(static_cast<int>(r.height), image.height - y0);
+  Image out(w, h);
+  for (int y = 0; y < h; ++y)
+    std::memcpy(out.pixel(0, y), image.pixel(x0, y0 + y), static_cast<std::size_t>(w) * 4);
+  return out;
+}
+
+}  // namespace
+
+TEST(ScreenshotViewer, WholeUiAndEachPanel) {
+  const Shot shot = render_state(kClip0101, 400, true);
+  ASSERT_EQ(shot.picture.width, kWidth);
+  EXPECT_MATCHES_GOLDEN(shot.picture, "viewer_full_01_01_f400", kUiTolerance);
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.toolbar), "viewer_panel_toolbar", kUiTolerance);
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.left), "viewer_panel_weights_method", kUiTolerance);
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.right), "viewer_panel_threshold_clusters_reconstruction",
+                        kUiTolerance);
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.timeline), "viewer_panel_timeline", kUiTolerance);
+}
+
+TEST(ScreenshotViewer, SideBySideAndOverlaidReconstruction) {
+  const Shot side = render_state(kClip0101, 400, false, [](kv::ViewerState&, kv::UiState& ui) {
+    ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+  });
+  EXPECT_MATCHES_GOLDEN(side.picture, "viewer_side_by_side_01_01_f400", kViewportTolerance);
+  const Shot overlay = render_state(kClip0101, 400, false, [](kv::ViewerState&, kv::UiState& ui) {
+    ui.scene.reconstruction_view = kv::ReconstructionView::Overlay;
+  });
+  EXPECT_MATCHES_GOLDEN(overlay.picture, "viewer_overlay_01_01_f400", kViewportTolerance);
+}
+
+TEST(ScreenshotViewer, TimelineMarksKeysAddedAndRemovedByAWeightChange) {
+  const Shot shot = render_state(kClip0101, 1000, true, [](kv::ViewerState& state, kv::UiState&) {
+    state.apply_weight_preset(kv::WeightPreset::Equal);
+    state.select_cluster(3);
+    ASSERT_FALSE(state.added_keys().empty() && state.removed_keys().empty());
+  });
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.timeline), "viewer_timeline_weight_change", kUiTolerance);
+}
+
+TEST(ScreenshotViewer, ABadFileShowsItsErrorAndKeepsTheClip) {
+  const Shot shot = render_state(kClip0101, 0, true, [](kv::ViewerState& state, kv::UiState&) {
+    EXPECT_FALSE(state.open("/no/such/clip.bvh"));
+  });
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.status), "viewer_status_load_error", kUiTolerance);
+}
