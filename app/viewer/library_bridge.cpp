@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
@@ -103,7 +104,49 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
   return settings;
 }
 
-ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& request) {
+// FK of the reconstruction, computed only where it can differ from what is known already. A
+// reconstructed frame depends only on the two keys around it (linear and slerp alike), and at a
+// key it equals the original. So: key frames copy the clip's own positions, frames inside a
+// segment whose two keys were neighbours in the previous key set too (same interpolation) copy
+// the previous reconstruction, and only the rest go through forward kinematics. A weight change
+// that moves a few keys re-runs FK on a few segments, not on the whole clip.
+PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::ChannelMatrix& rebuilt,
+                                        const extract::KeySet& keys, Interpolation interpolation,
+                                        const ExtractionView* previous) {
+  const int frames = static_cast<int>(rebuilt.rows());
+  PositionMatrix out(frames, clip.positions.cols());
+  std::vector<char> known(static_cast<std::size_t>(frames), 0);
+  for (int key : keys) {
+    out.row(key) = clip.positions.row(key);
+    known[key] = 1;
+  }
+  const bool reuse = previous != nullptr && previous->interpolation == interpolation &&
+                     previous->reconstruction.rows() == frames &&
+                     previous->reconstruction.cols() == out.cols();
+  if (reuse) {
+    const extract::KeySet& old_keys = previous->keys;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+      const auto it = std::lower_bound(old_keys.begin(), old_keys.end(), keys[i]);
+      if (it == old_keys.end() || *it != keys[i] || it + 1 == old_keys.end() || *(it + 1) != keys[i + 1]) continue;
+      for (int f = keys[i] + 1; f < keys[i + 1]; ++f) {
+        out.row(f) = previous->reconstruction.row(f);
+        known[f] = 1;
+      }
+    }
+  }
+  std::vector<int> todo;
+  for (int f = 0; f < frames; ++f)
+    if (!known[f]) todo.push_back(f);
+  if (todo.empty()) return out;
+  extract::ChannelMatrix subset(static_cast<Eigen::Index>(todo.size()), rebuilt.cols());
+  for (std::size_t i = 0; i < todo.size(); ++i) subset.row(static_cast<Eigen::Index>(i)) = rebuilt.row(todo[i]);
+  const PositionMatrix computed = clip.forward_kinematics(subset);
+  for (std::size_t i = 0; i < todo.size(); ++i) out.row(todo[i]) = computed.row(static_cast<Eigen::Index>(i));
+  return out;
+}
+
+ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& request,
+                              const ExtractionView* previous) {
   ExtractionView view;
   view.method = request.method;
   try {
@@ -135,8 +178,9 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
                                    : extract::Interpolation::Linear;
     const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation);
     view.eq7 = extract::rotation_channel_error(clip.motion, rebuilt).eq7;
+    view.interpolation = request.interpolation;
     if (clip.forward_kinematics) {
-      view.reconstruction = clip.forward_kinematics(rebuilt);
+      view.reconstruction = reconstruction_positions(clip, rebuilt, view.keys, request.interpolation, previous);
       const extract::PositionError error =
           extract::position_error(clip.positions, view.reconstruction, clip.units_to_cm);
       view.position_mean_cm = error.mean_cm();

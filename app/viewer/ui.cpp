@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace keyscope::viewer {
 
@@ -223,9 +224,9 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   const float lo = *mn, hi = std::max(*mx, *mn + 1e-6f);
   const float top = p0.y + 18, bottom = p1.y - 6;
   auto y_of = [&](float v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
-  for (int c = 1; c < columns; ++c)
-    dl->AddLine(ImVec2(p0.x + static_cast<float>(c - 1), y_of(ui.curve_columns[c - 1])),
-                ImVec2(p0.x + static_cast<float>(c), y_of(ui.curve_columns[c])), kAccent, 1.5f);
+  std::vector<ImVec2> line(static_cast<std::size_t>(columns));
+  for (int c = 0; c < columns; ++c) line[c] = ImVec2(p0.x + static_cast<float>(c), y_of(ui.curve_columns[c]));
+  dl->AddPolyline(line.data(), columns, kAccent, 0, 1.5f);
   if (x.threshold_T >= 1) {
     // curve[T - 1] is the value at T (T is 1-based).
     const std::size_t ti = std::min<std::size_t>(static_cast<std::size_t>(x.threshold_T - 1), curve.size() - 1);
@@ -394,22 +395,26 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   const ExtractionView& x = state.extraction();
   const float peak = std::max(*std::max_element(ui.error_columns.begin(), ui.error_columns.end()), 1e-3f);
   const int columns = static_cast<int>(ui.error_columns.size());
-  for (int c = 1; c < columns; ++c) {
-    const float ya = y_keys - 2 - ui.error_columns[c - 1] / peak * (curve_h - 6);
-    const float yb = y_keys - 2 - ui.error_columns[c] / peak * (curve_h - 6);
-    dl->AddLine(ImVec2(x0 + static_cast<float>(c - 1), ya), ImVec2(x0 + static_cast<float>(c), yb), kErrorCurve, 1.0f);
-  }
+  std::vector<ImVec2> line(static_cast<std::size_t>(columns));
+  for (int c = 0; c < columns; ++c)
+    line[c] = ImVec2(x0 + static_cast<float>(c), y_keys - 2 - ui.error_columns[c] / peak * (curve_h - 6));
+  dl->AddPolyline(line.data(), columns, kErrorCurve, 0, 1.0f);
   char peak_label[32];
   std::snprintf(peak_label, sizeof peak_label, "%.1f", peak);
   dl->AddText(ImVec2(origin.x, y_curve + 16), kLabel, peak_label);
 
   // Cluster strip (dimmed outside the selected cluster).
   const int selected = state.selected_cluster();
-  for (int c = 0; c < columns; ++c) {
+  for (int c = 0; c < columns;) {
     const int k = ui.cluster_columns[c];
-    if (k < 0) continue;
-    const float alpha = selected < 0 || selected == k ? 1.0f : 0.25f;
-    dl->AddRectFilled(ImVec2(x0 + static_cast<float>(c), y_strip + 2), ImVec2(x0 + static_cast<float>(c + 1), y_end - 2), to_u32(cluster_colour(k), alpha));
+    int end = c + 1;  // one rectangle per run of columns of the same cluster
+    while (end < columns && ui.cluster_columns[end] == k) ++end;
+    if (k >= 0) {
+      const float alpha = selected < 0 || selected == k ? 1.0f : 0.25f;
+      dl->AddRectFilled(ImVec2(x0 + static_cast<float>(c), y_strip + 2),
+                        ImVec2(x0 + static_cast<float>(end), y_end - 2), to_u32(cluster_colour(k), alpha));
+    }
+    c = end;
   }
   if (selected >= 0 && selected < static_cast<int>(x.clusters.size())) {
     const ClusterRow& s = x.clusters[selected];

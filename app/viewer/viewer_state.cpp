@@ -127,7 +127,8 @@ void ViewerState::jump_to_adjacent_key(int direction) {
 
 void ViewerState::rerun_extraction() {
   if (!clip_ || !extractor_.run) return;
-  ExtractionView next = extractor_.run(*clip_, request_);
+  const bool have_previous = extraction_count_ > 0 && extraction_.reconstruction.rows() == clip_->frame_count();
+  ExtractionView next = extractor_.run(*clip_, request_, have_previous ? &extraction_ : nullptr);
   added_keys_ = key_difference(next.keys, extraction_.keys);
   removed_keys_ = key_difference(extraction_.keys, next.keys);
   extraction_ = std::move(next);

@@ -85,6 +85,7 @@ struct ExtractionView {
   double position_max_cm = 0.0;
   std::vector<double> frame_error_cm;  // mean joint position error per frame (the timeline curve)
   PositionMatrix reconstruction;      // FK of the reconstructed channels
+  Interpolation interpolation = Interpolation::Linear;  // how `reconstruction` was made
   double time_ms = 0.0;               // the extraction alone
   double follow_up_ms = 0.0;          // reconstruction, its FK and the error measures
   std::string error;                  // non-empty when the method refused the input
@@ -92,7 +93,9 @@ struct ExtractionView {
 
 struct Extractor {
   std::vector<std::string> methods;  // every method the library has, first is the default
-  std::function<ExtractionView(const ViewerClip&, const ExtractionRequest&)> run;
+  // `previous` is the result shown until now (nullptr for a new clip): what does not change
+  // between the two (the reconstruction of a segment whose two keys stay) may be reused.
+  std::function<ExtractionView(const ViewerClip&, const ExtractionRequest&, const ExtractionView* previous)> run;
   std::function<std::vector<double>(const ViewerClip&, WeightPreset)> preset_weights;
 };
 

@@ -30,7 +30,7 @@ kv::ViewerState make_state() {
   clip->units_to_cm = 1.0;
   kv::Extractor extractor;
   extractor.methods = {"isodata"};
-  extractor.run = [](const kv::ViewerClip& c, const kv::ExtractionRequest&) {
+  extractor.run = [](const kv::ViewerClip& c, const kv::ExtractionRequest&, const kv::ExtractionView*) {
     kv::ExtractionView view;
     view.keys = {0, 4};
     view.reconstruction = c.positions;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip.hpp"
 #include "viewer/library_bridge.hpp"
@@ -129,4 +130,22 @@ TEST(ViewerLibrary, FingerAndThumbNames) {
   EXPECT_TRUE(kv::is_finger_or_thumb("LeftHandIndex1"));
   EXPECT_FALSE(kv::is_finger_or_thumb("LeftHand"));
   EXPECT_FALSE(kv::is_finger_or_thumb("Spine1"));
+}
+
+TEST(ViewerLibrary, ReusedReconstructionEqualsAFreshOne) {
+  // After a change, the reconstruction's positions (partly reused from the previous result) are
+  // those of forward kinematics on the whole reconstruction.
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
+  state.set_joint_weight(3, 0.0);
+  state.set_joint_weight(5, 0.0);
+  state.set_interpolation(kv::Interpolation::Slerp);
+  state.set_joint_weight(7, 0.0);
+  const kv::ViewerClip& clip = *state.clip();
+  for (auto interpolation : {kx::Interpolation::Slerp}) {
+    const kx::ChannelMatrix rebuilt = kx::reconstruct(clip.motion, state.extraction().keys, interpolation);
+    const kv::PositionMatrix fresh = clip.forward_kinematics(rebuilt);
+    ASSERT_EQ(fresh.rows(), state.extraction().reconstruction.rows());
+    EXPECT_LT((fresh - state.extraction().reconstruction).cwiseAbs().maxCoeff(), 1e-9);
+  }
 }

@@ -51,7 +51,8 @@ struct RecordingExtractor {
     kv::Extractor extractor;
     extractor.methods = {"isodata", "uniform"};
     auto log = calls;
-    extractor.run = [log](const kv::ViewerClip& clip, const kv::ExtractionRequest& request) {
+    extractor.run = [log](const kv::ViewerClip& clip, const kv::ExtractionRequest& request,
+                          const kv::ExtractionView*) {
       log->push_back(request);
       kv::ExtractionView view;
       view.method = request.method;
