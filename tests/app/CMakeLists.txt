@@ -22,15 +22,16 @@ keyscope_add_test(test_viewer_library
 
 if(TARGET keyscope_viewer_gl)
   # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
-  find_program(KEYSCOPE_XVFB_RUN xvfb-run REQUIRED)
+  # On a display of its own (render's with_xvfb.sh: no race between parallel tests).
+  set(KEYSCOPE_WITH_XVFB ${KEYSCOPE_SOURCE_DIR}/tests/render/with_xvfb.sh)
   add_test(NAME viewer_window_smoke
-    COMMAND ${KEYSCOPE_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+    COMMAND ${KEYSCOPE_WITH_XVFB}
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh)
   set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "ran 40 frames; clip [^\n]*01_03\\.bvh")
   # A second file that does not read: the window keeps the first clip and still exits 0.
   add_test(NAME viewer_window_bad_second_file
-    COMMAND ${KEYSCOPE_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+    COMMAND ${KEYSCOPE_WITH_XVFB}
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 20 --then /no/such/file.bvh)
   set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "ran 20 frames; clip [^\n]*01_01\\.bvh")
