@@ -33,6 +33,8 @@ endif()
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.
 add_executable(keyscope
   main.cpp
+  cli_common.cpp
+  cmd_info.cpp
   extract_support.cpp
   cmd_extract.cpp
   cmd_compare.cpp

@@ -10,6 +10,7 @@ struct Exit {
 };
 
 // One line per command; main.cpp calls them in this order, which is also --help's order.
+void register_info(CLI::App& app);  // cmd_info.cpp: keyscope info FILE.bvh [--json]
 void register_extract(CLI::App& app);
 void register_compare(CLI::App& app);
 void register_table(CLI::App& app);

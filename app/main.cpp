@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   // A bad option prints what was wrong followed by the usage of the command it was given to.
   app.failure_message(CLI::FailureMessage::help);
+  keyscope::cli::register_info(app);
   keyscope::cli::register_extract(app);
   keyscope::cli::register_compare(app);
   keyscope::cli::register_table(app);

@@ -36,3 +36,9 @@ if(TARGET keyscope_viewer_gl)
   set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "ran 20 frames; clip [^\n]*01_01\\.bvh")
 endif()
+
+# `keyscope info` end to end: runs the built executable.
+keyscope_add_test(test_cmd_info
+  SOURCES test_cmd_info.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cmd_info keyscope)

@@ -86,6 +86,43 @@ std::optional<double> whole_token_number(std::string_view token) {
   return value;
 }
 
+// Clinger's fast path for the plain decimals motion rows are made of ("-17.3198", "0",
+// ".0083333"): with at most 15 significant digits the digits form an integer below 2^53 and
+// 10^fraction (fraction <= 22) is exact, so one IEEE division gives the correctly rounded value,
+// the same double fast_float returns (tests/motion compares the two on every value of the CMU
+// files). Returns the end of the number, or nullptr to leave the token to fast_float
+// (exponents, long mantissas, anything unusual).
+const char* parse_plain_decimal(const char* cursor, const char* end, double& value) {
+  static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const bool negative = cursor != end && *cursor == '-';
+  if (negative) ++cursor;
+  std::uint64_t digits_value = 0;  // unsigned: wraps harmlessly on absurdly long runs
+  int digit_count = 0;
+  int fraction_digits = 0;
+  while (cursor != end && static_cast<unsigned>(*cursor - '0') < 10) {
+    digits_value = digits_value * 10 + static_cast<unsigned>(*cursor - '0');
+    ++digit_count;
+    ++cursor;
+  }
+  if (cursor != end && *cursor == '.') {
+    ++cursor;
+    while (cursor != end && static_cast<unsigned>(*cursor - '0') < 10) {
+      digits_value = digits_value * 10 + static_cast<unsigned>(*cursor - '0');
+      ++digit_count;
+      ++fraction_digits;
+      ++cursor;
+    }
+  }
+  if (digit_count == 0 || digit_count > 15 || fraction_digits > 22) return nullptr;
+  if (cursor != end && (*cursor == 'e' || *cursor == 'E')) return nullptr;
+  double result = static_cast<double>(digits_value);
+  if (fraction_digits > 0) result /= kPowersOfTen[fraction_digits];
+  value = negative ? -result : result;
+  return cursor;
+}
+
 struct Token {
   std::string_view text;  // empty at end of input
   int line = 0;
@@ -513,17 +550,18 @@ class Reader {
                    std::to_string(column) + " of " + std::to_string(channels) + " values)",
                static_cast<int>(rows), clip().column_label(column));
         if (*cursor_ == '+' && cursor_ + 1 != end_ && cursor_[1] != '-' && cursor_[1] != '+') ++cursor_;
-        const auto parsed = fast_float::from_chars(cursor_, end_, out[column]);
-        if (parsed.ec != std::errc() || (parsed.ptr != end_ && !is_space(*parsed.ptr)))
-          fail_number(column, rows);
-        if (!std::isfinite(out[column])) {
-          const char* start = cursor_;
-          cursor_ = parsed.ptr;
-          fail(BvhErrorCode::NonFiniteNumber, line_, column_of(start),
-               "expected a finite number, found " + quote_token(std::string_view(start, static_cast<std::size_t>(parsed.ptr - start))),
-               static_cast<int>(rows), clip().column_label(column));
+        const char* number_end = parse_plain_decimal(cursor_, end_, out[column]);
+        if (number_end == nullptr) {  // the general case; a plain decimal is always finite
+          const auto parsed = fast_float::from_chars(cursor_, end_, out[column]);
+          if (parsed.ec != std::errc()) fail_number(column, rows);
+          number_end = parsed.ptr;
+          if (!std::isfinite(out[column]) && (number_end == end_ || is_space(*number_end)))
+            fail(BvhErrorCode::NonFiniteNumber, line_, column_of(cursor_),
+                 "expected a finite number, found " + quote_token(std::string_view(cursor_, static_cast<std::size_t>(number_end - cursor_))),
+                 static_cast<int>(rows), clip().column_label(column));
         }
-        cursor_ = parsed.ptr;
+        if (number_end != end_ && !is_space(*number_end)) fail_number(column, rows);
+        cursor_ = number_end;
       }
       while (cursor_ != end_ && is_blank(*cursor_)) ++cursor_;
       if (cursor_ != end_ && !is_line_end(*cursor_)) {

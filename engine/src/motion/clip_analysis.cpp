@@ -77,12 +77,14 @@ bool first_frame_is_tpose(const Clip& clip) {
   }
   if (2 * zeros < static_cast<int>(rotation_columns.size())) return false;
 
-  // And it does not belong to the motion: the step into frame 1 dwarfs every later step.
+  // And it does not belong to the motion: the step into frame 1 is more than twice any later
+  // step between neighbours. A step is the mean change over the rotation channels, each taken
+  // modulo 360 so that an Euler angle wrapping from 179 to -179 counts as 2 degrees.
   const auto step = [&](int from) {
-    double largest = 0;
+    double sum = 0;
     for (int column : rotation_columns)
-      largest = std::max(largest, std::abs(clip.value(from + 1, column) - clip.value(from, column)));
-    return largest;
+      sum += std::abs(std::remainder(clip.value(from + 1, column) - clip.value(from, column), 360.0));
+    return sum / static_cast<double>(rotation_columns.size());
   };
   double largest_later_step = 0;
   for (int frame = 1; frame + 1 < clip.frame_count; ++frame) largest_later_step = std::max(largest_later_step, step(frame));

@@ -54,13 +54,17 @@ std::string_view warning_code_name(BvhWarningCode code) {
   return "unknown";
 }
 
-std::string Diagnostic::to_string() const {
+std::string Diagnostic::to_string(std::string_view severity) const {
   std::string text = file;
   if (line > 0) {
     text += ':' + std::to_string(line);
     if (column > 0) text += ':' + std::to_string(column);
   }
   text += ": ";
+  if (!severity.empty()) {
+    text += severity;
+    text += ": ";
+  }
   if (frame >= 0) text += "frame " + std::to_string(frame) + ", ";
   if (!channel.empty()) text += channel + ": ";
   text += message;

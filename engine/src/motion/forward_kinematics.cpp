@@ -8,17 +8,20 @@ namespace {
 
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
-Eigen::Matrix3d axis_rotation(extract::Axis axis, double degrees) {
+// rotation = rotation * R(axis, degrees), done on the two columns R(axis) mixes: for axis k
+// with a = k+1, b = k+2 (mod 3), R has c at (a,a) and (b,b), -s at (a,b) and s at (b,a).
+void multiply_axis_rotation(Eigen::Matrix3d& rotation, extract::Axis axis, double degrees) {
+  // Many channels of real clips hold exactly 0 (CMU: fingers, the spine's unused axes).
+  if (degrees == 0.0) return;
   const double angle = degrees * kRadiansPerDegree;
   const double c = std::cos(angle);
   const double s = std::sin(angle);
-  Eigen::Matrix3d rotation;
-  switch (axis) {
-    case extract::Axis::X: rotation << 1, 0, 0, 0, c, -s, 0, s, c; break;
-    case extract::Axis::Y: rotation << c, 0, s, 0, 1, 0, -s, 0, c; break;
-    case extract::Axis::Z: rotation << c, -s, 0, s, c, 0, 0, 0, 1; break;
-  }
-  return rotation;
+  const int a = (static_cast<int>(axis) + 1) % 3;
+  const int b = (static_cast<int>(axis) + 2) % 3;
+  const Eigen::Vector3d column_a = rotation.col(a);
+  const Eigen::Vector3d column_b = rotation.col(b);
+  rotation.col(a) = c * column_a + s * column_b;
+  rotation.col(b) = c * column_b - s * column_a;
 }
 
 }  // namespace
@@ -28,7 +31,7 @@ Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const double> frame
   for (std::size_t c = 0; c < joint.channels.size(); ++c) {
     const ChannelType type = joint.channels[c];
     if (is_rotation(type))
-      rotation = rotation * axis_rotation(channel_axis(type), frame_values[joint.first_column + c]);
+      multiply_axis_rotation(rotation, channel_axis(type), frame_values[joint.first_column + c]);
   }
   return rotation;
 }

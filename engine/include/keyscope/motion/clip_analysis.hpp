@@ -34,9 +34,10 @@ struct UnitsGuess {
 UnitsGuess guess_units(const Clip& clip);
 
 // True when frame 0 looks like the cgspeed conversion's added T-pose: every rotation value of
-// frame 0 is a whole number of degrees, most of them zero, and the step from frame 0 to frame 1
-// is far larger than any later step between neighbouring frames. The frame is kept (the
-// paper's frame counts include it); callers may skip it.
+// frame 0 is a whole number of degrees, at least half of them zero, and the step from frame 0
+// to frame 1 (mean change over the rotation channels, modulo 360) is more than twice any later
+// step between neighbouring frames. The reader keeps the frame (the paper's frame counts
+// include it); callers may skip it. Needs at least 3 frames.
 bool first_frame_is_tpose(const Clip& clip);
 
 }  // namespace keyscope::motion

@@ -70,8 +70,10 @@ struct Diagnostic {
   std::string channel;
   std::string message;  // "expected a number, found \"0.0-7.5\""
 
-  // "01_03.bvh:1390:412: frame 1203, LeftForeArm.Zrotation: expected a number, found "0.0-7.5""
-  std::string to_string() const;
+  // "01_03.bvh:1390:412: frame 1203, LeftForeArm.Zrotation: expected a number, found "0.0-7.5"";
+  // with a severity ("error") it comes after the location, as compilers print it:
+  // "01_03.bvh:1390:412: error: frame 1203, ...".
+  std::string to_string(std::string_view severity = {}) const;
 };
 
 struct BvhError : Diagnostic {

@@ -1,0 +1,77 @@
+#pragma once
+// Small helpers for the motion tests: read inline BVH text, replace line endings.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <string>
+#include <string_view>
+
+#include "keyscope/motion/bvh_reader.hpp"
+
+namespace keyscope::motion::testing {
+
+// Reads `text`; fails the test (with the diagnostic) when it does not read.
+inline Clip read_ok(std::string_view text, std::size_t expected_warnings = 0) {
+  BvhReadResult result = read_bvh(text, "test.bvh");
+  if (!result.ok()) {
+    ADD_FAILURE() << result.error->to_string("error");
+    return {};
+  }
+  EXPECT_EQ(result.warnings.size(), expected_warnings);
+  for (const BvhWarning& warning : result.warnings) ::testing::Test::RecordProperty("warning", warning.to_string());
+  return std::move(*result.clip);
+}
+
+// Reads `text`, which must fail; returns the error.
+inline BvhError read_error(std::string_view text, const BvhLimits& limits = {}) {
+  BvhReadResult result = read_bvh(text, "bad.bvh", limits);
+  if (result.ok()) {
+    ADD_FAILURE() << "read without error:\n" << text;
+    return {};
+  }
+  EXPECT_FALSE(result.clip.has_value());
+  return *result.error;
+}
+
+// "Clip01_01", "Clip01_03", "BoxingToes": test names for the real clips' parameterised tests.
+inline std::string real_clip_test_name(const ::testing::TestParamInfo<const char*>& clip) {
+  std::string name;
+  for (const char* c = clip.param; *c != '\0' && *c != '.'; ++c)
+    if (std::isalnum(static_cast<unsigned char>(*c)) || *c == '_') name += *c;
+  return std::isdigit(static_cast<unsigned char>(name[0])) ? "Clip" + name : name;
+}
+
+inline std::string replace_all(std::string text, std::string_view from, std::string_view to) {
+  std::size_t at = 0;
+  while ((at = text.find(from, at)) != std::string::npos) {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return text;
+}
+
+// A root with 6 channels, one child with 3, an end site; two frames. Line numbers matter to the
+// error tests: MOTION is line 16, the rows are lines 19 and 20.
+inline constexpr std::string_view kSmallClip =
+    "HIERARCHY\n"                                                                  // 1
+    "ROOT Hips\n"                                                                  // 2
+    "{\n"                                                                          // 3
+    "\tOFFSET 0 0 0\n"                                                             // 4
+    "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"   // 5
+    "\tJOINT Chest\n"                                                              // 6
+    "\t{\n"                                                                        // 7
+    "\t\tOFFSET 0 10 0\n"                                                          // 8
+    "\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"                               // 9
+    "\t\tEnd Site\n"                                                               // 10
+    "\t\t{\n"                                                                      // 11
+    "\t\t\tOFFSET 0 5 0\n"                                                         // 12
+    "\t\t}\n"                                                                      // 13
+    "\t}\n"                                                                        // 14
+    "}\n"                                                                          // 15
+    "MOTION\n"                                                                     // 16
+    "Frames: 2\n"                                                                  // 17
+    "Frame Time: 0.04\n"                                                           // 18
+    "1 2 3 10 20 30 40 50 60\n"                                                    // 19
+    "4 5 6 0 0 0 0 0 0\n";                                                         // 20
+
+}  // namespace keyscope::motion::testing

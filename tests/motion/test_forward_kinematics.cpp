@@ -1,0 +1,153 @@
+// Forward kinematics: invariants on the real clips, known answers on hand-built ones.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "bvh_test_util.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
+
+namespace keyscope::motion {
+namespace {
+
+Clip read_cmu(const std::string& name) {
+  BvhReadResult result = read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
+  EXPECT_TRUE(result.ok()) << (result.error ? result.error->to_string() : "");
+  return result.ok() ? std::move(*result.clip) : Clip{};
+}
+
+class CmuForwardKinematics : public ::testing::TestWithParam<const char*> {};
+
+// Only roots carry position channels in these files, so every bone keeps its offset's length
+// in every frame: a wrong rotation order or a parent mix-up would not change that, but a
+// broken matrix (scaling, shear, wrong parent transform) would.
+TEST_P(CmuForwardKinematics, BoneLengthsStayConstantInEveryFrame) {
+  const Clip clip = read_cmu(GetParam());
+  ASSERT_GT(clip.frame_count, 0);
+  const PositionMatrix positions = world_positions_all_frames(clip);
+  ASSERT_EQ(positions.rows(), clip.frame_count);
+  ASSERT_EQ(positions.cols(), 3 * static_cast<Eigen::Index>(clip.joints.size()));
+  double largest_error = 0;
+  for (std::size_t point = 0; point < clip.joints.size(); ++point) {
+    const Joint& joint = clip.joints[point];
+    if (joint.parent < 0) continue;
+    const double length = joint.offset.norm();
+    for (int frame = 0; frame < clip.frame_count; ++frame) {
+      const Eigen::Vector3d here = positions.block<1, 3>(frame, 3 * static_cast<Eigen::Index>(point)).transpose();
+      const Eigen::Vector3d parent = positions.block<1, 3>(frame, 3 * joint.parent).transpose();
+      largest_error = std::max(largest_error, std::abs((here - parent).norm() - length));
+    }
+  }
+  EXPECT_LT(largest_error, 1e-9);
+}
+
+TEST_P(CmuForwardKinematics, AllFramesAgreesWithOneFrameAndTheRootFollowsItsChannels) {
+  const Clip clip = read_cmu(GetParam());
+  const PositionMatrix positions = world_positions_all_frames(clip);
+  for (int frame : {0, 1, clip.frame_count / 2, clip.frame_count - 1}) {
+    const std::vector<Eigen::Vector3d> one = world_positions(clip, frame);
+    for (std::size_t point = 0; point < one.size(); ++point)
+      EXPECT_EQ((positions.block<1, 3>(frame, 3 * static_cast<Eigen::Index>(point))), one[point].transpose());
+    // The root has Xposition Yposition Zposition first and a zero offset.
+    EXPECT_EQ(one[0], Eigen::Vector3d(clip.value(frame, 0), clip.value(frame, 1), clip.value(frame, 2)));
+    const std::vector<Eigen::Isometry3d> world = world_transforms(clip, frame);
+    EXPECT_TRUE(world[5].linear().isUnitary(1e-12));
+  }
+}
+
+TEST_P(CmuForwardKinematics, RestPoseIsTheSumOfOffsets) {
+  const Clip clip = read_cmu(GetParam());
+  const std::vector<Eigen::Vector3d> rest = rest_positions(clip);
+  ASSERT_EQ(rest.size(), clip.joints.size());
+  for (std::size_t point = 0; point < clip.joints.size(); ++point) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int joint = static_cast<int>(point); joint >= 0; joint = clip.joints[joint].parent) sum += clip.joints[joint].offset;
+    EXPECT_LT((rest[point] - sum).norm(), 1e-12) << clip.joints[point].name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RealClips, CmuForwardKinematics, ::testing::Values("01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"),
+                         testing::real_clip_test_name);
+
+// A root at (1, 2, 3) with three rotation channels in the given order, and a child whose
+// offset is (1, 2, 3); angles X = Y = Z = 90 degrees, so each of the six orders gives a
+// different, exactly known child position.
+Clip two_joint_clip(const std::string& order) {
+  std::string channels;
+  for (char axis : order) channels += std::string(" ") + axis + "rotation";
+  const std::string text = "HIERARCHY\nROOT root\n{\n  OFFSET 1 2 3\n  CHANNELS 3" + channels +
+                           "\n  JOINT child\n  {\n    OFFSET 1 2 3\n    CHANNELS 0\n  }\n}\n"
+                           "MOTION\nFrames: 1\nFrame Time: 0.1\n90 90 90\n";
+  return testing::read_ok(text);
+}
+
+struct OrderCase {
+  const char* order;
+  Eigen::Vector3d child;  // relative to the root, worked out by hand below
+};
+
+class RotationOrders : public ::testing::TestWithParam<OrderCase> {};
+
+TEST_P(RotationOrders, KnownChildPosition) {
+  const OrderCase& c = GetParam();
+  const Clip clip = two_joint_clip(c.order);
+  const std::vector<Eigen::Vector3d> positions = world_positions(clip, 0);
+  EXPECT_LT((positions[0] - Eigen::Vector3d(1, 2, 3)).norm(), 1e-12);
+  EXPECT_LT((positions[1] - (Eigen::Vector3d(1, 2, 3) + c.child)).norm(), 1e-12)
+      << c.order << ": got " << (positions[1] - Eigen::Vector3d(1, 2, 3)).transpose();
+}
+
+// R = R(order[0]) R(order[1]) R(order[2]), so the last listed axis acts first on (1, 2, 3).
+// At 90 degrees: Rx (x,y,z) -> (x,-z,y); Ry (x,y,z) -> (z,y,-x); Rz (x,y,z) -> (-y,x,z).
+INSTANTIATE_TEST_SUITE_P(AllSix, RotationOrders,
+                         ::testing::Values(OrderCase{"XYZ", {3, -2, 1}},    // Rz (-2,1,3)  Ry (3,1,2)   Rx (3,-2,1)
+                                           OrderCase{"XZY", {-2, 1, 3}},    // Ry (3,2,-1)  Rz (-2,3,-1) Rx (-2,1,3)
+                                           OrderCase{"YXZ", {1, -3, 2}},    // Rz (-2,1,3)  Rx (-2,-3,1) Ry (1,-3,2)
+                                           OrderCase{"YZX", {2, 1, -3}},    // Rx (1,-3,2)  Rz (3,1,2)   Ry (2,1,-3)
+                                           OrderCase{"ZXY", {-1, 3, 2}},    // Ry (3,2,-1)  Rx (3,1,2)   Rz (-1,3,2)
+                                           OrderCase{"ZYX", {3, 2, -1}}),   // Rx (1,-3,2)  Ry (2,-3,-1) Rz (3,2,-1)
+                         [](const ::testing::TestParamInfo<OrderCase>& order_case) { return std::string(order_case.param.order); });
+
+// Against Eigen's own angle-axis composition, at angles that are not multiples of 90.
+TEST(RotationOrdersGeneral, MatchEigenAngleAxisComposition) {
+  const std::array<std::string, 6> orders{"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
+  const Eigen::Vector3d degrees(30, -45, 110);  // X, Y, Z
+  for (const std::string& order : orders) {
+    std::string channels;
+    for (char axis : order) channels += std::string(" ") + axis + "rotation";
+    const std::string text = "HIERARCHY\nROOT root\n{\n  OFFSET 0 0 0\n  CHANNELS 3" + channels +
+                             "\n  End Site\n  {\n    OFFSET 1 2 3\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n" +
+                             [&] {
+                               std::string row;
+                               for (char axis : order) row += std::to_string(degrees[axis - 'X']) + " ";
+                               return row;
+                             }() + "\n";
+    const Clip clip = testing::read_ok(text);
+    Eigen::Matrix3d expected = Eigen::Matrix3d::Identity();
+    for (char axis : order)
+      expected = expected * Eigen::AngleAxisd(degrees[axis - 'X'] * std::numbers::pi / 180, Eigen::Vector3d::Unit(axis - 'X')).toRotationMatrix();
+    const std::vector<Eigen::Vector3d> positions = world_positions(clip, 0);
+    EXPECT_LT((positions[1] - expected * Eigen::Vector3d(1, 2, 3)).norm(), 1e-12) << order;
+    EXPECT_LT((local_rotation(clip.joints[0], clip.frame(0)) - expected).norm(), 1e-12) << order;
+  }
+}
+
+TEST(ForwardKinematics, PositionChannelsAddToTheOffsetOnAnyJoint) {
+  const Clip clip = testing::read_ok(
+      "HIERARCHY\nROOT root\n{\n  OFFSET 10 0 0\n  CHANNELS 1 Yposition\n"
+      "  JOINT slider\n  {\n    OFFSET 0 1 0\n    CHANNELS 2 Zposition Xrotation\n"
+      "    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.1\n5 3 90\n");
+  const std::vector<Eigen::Vector3d> positions = world_positions(clip, 0);
+  EXPECT_LT((positions[0] - Eigen::Vector3d(10, 5, 0)).norm(), 1e-12);
+  EXPECT_LT((positions[1] - Eigen::Vector3d(10, 6, 3)).norm(), 1e-12);
+  // Rx(90) turns the end site's (0, 1, 0) into (0, 0, 1).
+  EXPECT_LT((positions[2] - Eigen::Vector3d(10, 6, 4)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace keyscope::motion
