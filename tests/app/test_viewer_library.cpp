@@ -36,6 +36,7 @@ kx::Settings custom_settings(const kx::MotionData& motion, const std::vector<dou
   settings.unnamed_weight = 0.0;
   for (std::size_t j = 0; j < motion.joints.size(); ++j)
     settings.custom_weights.emplace_back(motion.joints[j].name, weights[j]);
+  settings.skip_leading_frames = kx::leading_tpose_frames(motion, settings);  // --tpose auto
   return settings;
 }
 
@@ -57,7 +58,14 @@ TEST(ViewerLibrary, OpenedClipShowsTheLibrarysHierarchyKeys) {
   ASSERT_TRUE(state.extraction().error.empty()) << state.extraction().error;
 
   // The default preset is the library's hierarchy weighting (Eq. 1, paper-notes.md section 1).
-  const kx::ExtractionResult expected = kx::extract_isodata(library_input(kClip0101), kx::Settings{});
+  // Like `keyscope extract`'s default (--tpose auto), the T-pose frame 0 stays out of the
+  // clustering, so the threshold is not the degenerate T = 1 its step to frame 1 would give.
+  const kx::MotionData motion = library_input(kClip0101);
+  kx::Settings defaults;
+  defaults.skip_leading_frames = kx::leading_tpose_frames(motion, defaults);
+  EXPECT_EQ(defaults.skip_leading_frames, 1);
+  const kx::ExtractionResult expected = kx::extract_isodata(motion, defaults);
+  EXPECT_GT(state.extraction().threshold_T, 1);
   EXPECT_EQ(state.extraction().keys, expected.keys);
   EXPECT_EQ(state.extraction().cluster_of_frame, expected.cluster);
   EXPECT_EQ(state.extraction().threshold_T, expected.threshold.T);
