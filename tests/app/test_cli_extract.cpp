@@ -12,29 +12,17 @@
 #include <fstream>
 #include <string>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
+using keyscope::test::cmu;
+using keyscope::test::CliRun;
 
-// Runs the keyscope binary with `args` (stderr to /dev/null unless asked), capturing stdout.
+// Runs the keyscope binary with `args` (stderr dropped unless asked), capturing stdout.
 CliRun keyscope(const std::string& args, bool merge_stderr = false) {
-  const std::string command = std::string(KEYSCOPE_BINARY_DIR) + "/app/keyscope " + args +
-                              (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return keyscope::test::run_keyscope(args, merge_stderr);
 }
-
-std::string cmu(const char* name) { return std::string(KEYSCOPE_CMU_DIR) + "/" + name; }
 
 std::filesystem::path temp_file(const std::string& name, const std::string& content) {
   const auto path = std::filesystem::temp_directory_path() / ("keyscope_cli_extract_" + name);

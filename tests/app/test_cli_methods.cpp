@@ -12,31 +12,17 @@
 #include <fstream>
 #include <string>
 
+#include "cli_run.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
+using keyscope::test::cmu;
+using keyscope::test::CliRun;
 
-CliRun run_keyscope(const std::string& args) {
-  const std::string command = std::string(KEYSCOPE_BINARY_DIR) + "/app/keyscope " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-std::string cmu(const char* name) { return std::string(KEYSCOPE_CMU_DIR) + "/" + name; }
+CliRun run_keyscope(const std::string& args) { return keyscope::test::run_keyscope(args, true); }
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("keyscope_cli_methods_" + name);
