@@ -19,27 +19,13 @@
 #include "keyscope/extract/motion_data.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
+#include "../extract/synthetic.hpp"
 
 namespace keyscope::extract {
 namespace {
 
 // A root with XYZ position and ZXY rotation, and two child joints with ZXY rotation: 12 columns.
-MotionData skeleton(int frames) {
-  MotionData motion;
-  motion.channels = ChannelMatrix::Zero(frames, 12);
-  for (int j = 0; j < 3; ++j) {
-    JointChannels joint;
-    joint.name = "joint" + std::to_string(j);
-    joint.parent = j - 1;
-    if (j == 0) joint.position_column = {0, 1, 2};
-    const int base = 3 + 3 * j;
-    joint.rotation_column = {base + 1, base + 2, base};
-    joint.rotation_order = {Axis::Z, Axis::X, Axis::Y};
-    joint.rotation_count = 3;
-    motion.joints.push_back(joint);
-  }
-  return motion;
-}
+MotionData skeleton(int frames) { return synthetic::chain_skeleton(3, frames); }
 
 MotionData filled(int frames, const std::function<double(int, int)>& value) {
   MotionData motion = skeleton(frames);
