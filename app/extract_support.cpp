@@ -80,12 +80,6 @@ Enum pick(const std::vector<std::string>& words, const std::string& word, std::i
   return *values.begin();
 }
 
-motion::PositionMatrix positions_of(const motion::Clip& clip, const extract::ChannelMatrix& channels) {
-  motion::Clip copy = clip;
-  copy.values.assign(channels.data(), channels.data() + channels.size());
-  return motion::world_positions_all_frames(copy);
-}
-
 nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
@@ -177,12 +171,29 @@ MethodRun run_method(const PreparedClip& prepared, const std::string& method, in
   } catch (const std::invalid_argument& error) {
     bad_input(prepared.clip->source_name + ": " + error.what());
   }
-  run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  MethodRun measured = measure_keys(prepared, method, std::move(run.keys), time_ms);
+  measured.isodata = std::move(run.isodata);
+  return measured;
+}
+
+motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels) {
+  motion::Clip copy = clip;
+  copy.values.assign(channels.data(), channels.data() + channels.size());
+  return motion::world_positions_all_frames(copy);
+}
+
+MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms) {
+  MethodRun run;
+  run.method = std::move(method);
+  run.keys = std::move(keys);
+  run.time_ms = time_ms;
   if (prepared.motion.frame_count() == 0) return run;
   const extract::ChannelMatrix reconstruction =
       extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
   run.eq7 = extract::rotation_channel_error(prepared.motion, reconstruction);
-  run.position = extract::position_error(prepared.positions, positions_of(*prepared.clip, reconstruction),
+  run.position = extract::position_error(prepared.positions, positions_for(*prepared.clip, reconstruction),
                                          prepared.units_to_cm);
   return run;
 }

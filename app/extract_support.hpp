@@ -64,6 +64,12 @@ struct MethodRun {
 // key_count <= 0: the method's own count. Unknown method: message, exit 2.
 MethodRun run_method(const PreparedClip& prepared, const std::string& method, int key_count);
 
+// The measurement of given keys (Eq. 7 and position error), of any key set (run_method ends with it).
+MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms);
+
+// The world positions of every point for a channel matrix of the clip's layout.
+motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels);
+
 // The JSON of one run: frames, frame_time, method, keys, clusters, threshold{T, D_T, curve},
 // error{eq7, position_mean, position_max, ...}, time_ms, and more (see README).
 nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run);

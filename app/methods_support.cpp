@@ -50,12 +50,6 @@ bool parse_tolerance(std::string_view text, Tolerance& out) {
   return true;
 }
 
-motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels) {
-  motion::Clip copy = clip;
-  copy.values.assign(channels.data(), channels.data() + channels.size());
-  return motion::world_positions_all_frames(copy);
-}
-
 namespace {
 
 // Per frame, the largest error of the clip's own reconstruction from `keys`, in the
@@ -115,20 +109,6 @@ extract::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& t
     std::sort(keys.begin(), keys.end());
   }
   return keys;
-}
-
-MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms) {
-  MethodRun run;
-  run.method = std::move(method);
-  run.keys = std::move(keys);
-  run.time_ms = time_ms;
-  if (prepared.motion.frame_count() == 0) return run;
-  const extract::ChannelMatrix reconstruction =
-      extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
-  run.eq7 = extract::rotation_channel_error(prepared.motion, reconstruction);
-  run.position = extract::position_error(prepared.positions, positions_for(*prepared.clip, reconstruction),
-                                         prepared.units_to_cm);
-  return run;
 }
 
 MethodRun run_choice(const PreparedClip& prepared, const KeyChoice& choice) {

@@ -42,10 +42,5 @@ extract::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& t
 // "budget" for --max-error. Unknown method or bad tolerance: message, Exit{2}.
 MethodRun run_choice(const PreparedClip& prepared, const KeyChoice& choice);
 
-// The measurement of given keys (Eq. 7 and position error), as run_method does.
-MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms);
-
-// The world positions of every point for a channel matrix of the clip's layout.
-motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels);
 
 }  // namespace keyscope::cli
