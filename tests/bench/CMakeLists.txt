@@ -1,11 +1,12 @@
 # keyscope_bench: Google Benchmark, outside ctest. Each area appends its bench_*.cpp to the list.
-# Run: build/tests/bench/keyscope_bench  (or --benchmark_filter=Isodata / Parse for one family)
+# Run: build/tests/bench/keyscope_bench  (or --benchmark_filter=Isodata / Parse / Optimal for one family)
 find_package(benchmark REQUIRED)
 find_package(assimp REQUIRED)  # the baseline of bench_motion.cpp: Assimp's BVH import
 
 add_executable(keyscope_bench
   bench_extract.cpp
   bench_motion.cpp
+  bench_methods.cpp
 )
 target_link_libraries(keyscope_bench PRIVATE keyscope_motion keyscope_extract assimp::assimp
   benchmark::benchmark benchmark::benchmark_main keyscope_warnings)

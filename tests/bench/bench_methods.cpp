@@ -1,0 +1,186 @@
+// The methods beyond the paper on CMU 01_03.bvh (4511 frames, 120 Hz), at the paper's count
+// floor(N/25) + 2 = 182 unless an argument says otherwise. Targets (issue 5): the exact optimum
+// <= 200 ms on the full clip, the greedy methods (uniform, saliency, simplify) <= 10 ms.
+//
+// Baseline for the optimum, measured in the same run: the plain O(K N^2 D) programme
+// (optimal_keys_plain), once on the full clip (several seconds: one iteration) and on the first
+// 1500 frames (62 keys) beside the fast solver on the same slice. Compare
+// BM_OptimalPlain_01_03 with BM_OptimalFast_01_03/0, and the two Prefix1500 lines.
+//
+// BM_Method/<name>: the registry entry as the CLI runs it (ChordCost built inside); the other
+// families time the solver alone on a prepared ChordCost / error measure.
+// Run: build/tests/bench/keyscope_bench --benchmark_filter='Method|Optimal|Budget|Minimax'
+#include <benchmark/benchmark.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "keyscope/extract/baselines.hpp"
+#include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/kmeans.hpp"
+#include "keyscope/extract/max_error.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/optimal.hpp"
+#include "keyscope/extract/simplify.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
+
+namespace {
+
+namespace ke = keyscope::extract;
+namespace km = keyscope::motion;
+
+const km::Clip& clip_01_03() {
+  static const km::Clip clip = [] {
+    km::BvhReadResult read = km::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/01_03.bvh");
+    if (!read.ok()) throw std::runtime_error(read.error->to_string());
+    return std::move(*read.clip);
+  }();
+  return clip;
+}
+
+const ke::MotionData& motion_01_03() {
+  static const ke::MotionData motion = km::to_motion_data(clip_01_03());
+  return motion;
+}
+
+// Eq. 7's columns: the rotation channels.
+const ke::ChordCost& cost_01_03() {
+  static const ke::ChordCost cost(motion_01_03().channels, motion_01_03().rotation_columns());
+  return cost;
+}
+
+const ke::ChordCost& cost_prefix() {
+  static const ke::ChannelMatrix prefix = motion_01_03().channels.topRows(1500);
+  static const ke::ChordCost cost(prefix, motion_01_03().rotation_columns());
+  return cost;
+}
+
+// World positions of every joint and end site (the "--max-error 1cm" measure), and 1 cm in the
+// clip's units.
+const km::PositionMatrix& positions_01_03() {
+  static const km::PositionMatrix positions = km::world_positions_all_frames(clip_01_03());
+  return positions;
+}
+double one_cm_in_units() {
+  return 0.01 / km::meters_per_unit(km::guess_units(clip_01_03()).unit);
+}
+
+int paper_count(int frames) { return frames / 25 + 2; }
+
+// --- the optimum ---------------------------------------------------------------------------
+
+void BM_OptimalFast_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  const int keys = state.range(0) > 0 ? static_cast<int>(state.range(0)) : paper_count(cost.frame_count());
+  for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost, keys));
+  state.counters["keys"] = keys;
+}
+// 0: the paper's count (182); 92 and 362 are 2% and 8% of the frames.
+BENCHMARK(BM_OptimalFast_01_03)->Arg(0)->Arg(92)->Arg(362)->Unit(benchmark::kMillisecond);
+
+void BM_OptimalFast_Prefix1500(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost_prefix(), paper_count(1500)));
+}
+BENCHMARK(BM_OptimalFast_Prefix1500)->Unit(benchmark::kMillisecond);
+
+void BM_OptimalPlain_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys_plain(cost, paper_count(cost.frame_count())));
+}
+BENCHMARK(BM_OptimalPlain_01_03)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_OptimalPlain_Prefix1500(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys_plain(cost_prefix(), paper_count(1500)));
+}
+BENCHMARK(BM_OptimalPlain_Prefix1500)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// --- solvers alone on a prepared cost ------------------------------------------------------
+
+void BM_Uniform_01_03(benchmark::State& state) {
+  const int frames = motion_01_03().frame_count();
+  for (auto _ : state) benchmark::DoNotOptimize(ke::uniform_keys(frames, paper_count(frames)));
+}
+BENCHMARK(BM_Uniform_01_03)->Unit(benchmark::kMillisecond);
+
+void BM_Saliency_01_03(benchmark::State& state) {
+  const ke::MotionData& motion = motion_01_03();
+  const ke::Settings settings;
+  for (auto _ : state) benchmark::DoNotOptimize(ke::saliency_keys(motion, settings, paper_count(motion.frame_count())));
+}
+BENCHMARK(BM_Saliency_01_03)->Unit(benchmark::kMillisecond);
+
+void BM_Simplify_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  for (auto _ : state) benchmark::DoNotOptimize(ke::simplify_keys(cost, {paper_count(cost.frame_count()), 0.0}));
+}
+BENCHMARK(BM_Simplify_01_03)->Unit(benchmark::kMillisecond);
+
+void BM_Minimax_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  const ke::SegmentMaxError error = ke::channel_max_error(cost);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ke::minimax_keys(error, cost.frame_count(), paper_count(cost.frame_count())));
+}
+BENCHMARK(BM_Minimax_01_03)->Unit(benchmark::kMillisecond);
+
+void BM_KMeans_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  for (auto _ : state) benchmark::DoNotOptimize(ke::kmeans_keys(cost, {paper_count(cost.frame_count()), 50}));
+}
+BENCHMARK(BM_KMeans_01_03)->Unit(benchmark::kMillisecond);
+
+// --- the error budget: exact (fewest keys) and the greedy beside it ------------------------
+
+// The argument: the tolerance in degrees (--max-error 2deg, 5deg, 10deg).
+void BM_BudgetExactDeg_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  const ke::SegmentMaxError error = ke::channel_max_error(cost);
+  const double degrees = static_cast<double>(state.range(0));
+  ke::KeySet keys;
+  for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys(error, cost, degrees));
+  state.counters["keys"] = static_cast<double>(keys.size());
+}
+BENCHMARK(BM_BudgetExactDeg_01_03)->Arg(2)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_BudgetGreedyDeg_01_03(benchmark::State& state) {
+  const ke::ChordCost& cost = cost_01_03();
+  const ke::SegmentMaxError error = ke::channel_max_error(cost);
+  const double degrees = static_cast<double>(state.range(0));
+  ke::KeySet keys;
+  for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys_greedy(error, cost.frame_count(), degrees));
+  state.counters["keys"] = static_cast<double>(keys.size());
+}
+BENCHMARK(BM_BudgetGreedyDeg_01_03)->Arg(2)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// The position budget on the chord of world positions (before the CLI's forward-kinematics
+// repair pass, which lives in app/).
+void BM_BudgetExact1cm_01_03(benchmark::State& state) {
+  const km::PositionMatrix& positions = positions_01_03();
+  const ke::ChordCost bounds(positions);
+  const ke::SegmentMaxError error = ke::point_max_error(positions);
+  const double limit = one_cm_in_units();
+  ke::KeySet keys;
+  for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys(error, bounds, limit));
+  state.counters["keys"] = static_cast<double>(keys.size());
+}
+BENCHMARK(BM_BudgetExact1cm_01_03)->Unit(benchmark::kMillisecond);
+
+// --- every registry method as the CLI runs it ----------------------------------------------
+
+void BM_Method(benchmark::State& state, const char* name) {
+  const ke::MotionData& motion = motion_01_03();
+  const ke::Settings settings;
+  const int keys = paper_count(motion.frame_count());
+  for (auto _ : state) benchmark::DoNotOptimize(ke::select_keys(name, motion, settings, keys));
+}
+BENCHMARK_CAPTURE(BM_Method, uniform, "uniform")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Method, saliency, "saliency")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Method, simplify, "simplify")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Method, kmeans, "kmeans")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Method, minimax, "minimax")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Method, optimal, "optimal")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Method, isodata, "isodata")->Unit(benchmark::kMillisecond);
+
+}  // namespace
