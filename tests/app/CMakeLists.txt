@@ -21,6 +21,12 @@ keyscope_add_test(test_viewer_library
   LIBS keyscope_viewer_state)
 
 if(TARGET keyscope_viewer_gl)
+  # Screenshot tests of the viewer's panels through OSMesa (suite ScreenshotViewer), against
+  # goldens in tests/golden/viewer_*.png; pictures in <build>/screenshots/.
+  keyscope_add_test(test_viewer_screens
+    SOURCES test_viewer_screens.cpp
+    LIBS keyscope_viewer_gl keyscope_test_golden)
+
   # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
   # On a display of its own (render's with_xvfb.sh: no race between parallel tests).
   set(KEYSCOPE_WITH_XVFB ${KEYSCOPE_SOURCE_DIR}/tests/render/with_xvfb.sh)

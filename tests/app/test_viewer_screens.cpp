@@ -24,8 +24,10 @@ namespace {
 
 constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
-// Text and lines are exact under llvmpipe; a little room for shading and rounding.
-const Tolerance kUiTolerance{24, 0.003};
+// Panels are text, lines and flat fills, exact under llvmpipe: the room left is a few pixels, so
+// one changed digit of a panel (a frame number, an error value) fails. The whole UI includes the
+// shaded viewport and gets the viewport's room.
+const Tolerance kUiTolerance{16, 0.0002};
 const Tolerance kViewportTolerance{32, 0.01};
 
 const std::string kClip0101 = std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh";
@@ -71,7 +73,7 @@ Image crop(const Image& image, const kv::PixelRect& r) {
 TEST(ScreenshotViewer, WholeUiAndEachPanel) {
   const Shot shot = render_state(kClip0101, 400, true);
   ASSERT_EQ(shot.picture.width, kWidth);
-  EXPECT_MATCHES_GOLDEN(shot.picture, "viewer_full_01_01_f400", kUiTolerance);
+  EXPECT_MATCHES_GOLDEN(shot.picture, "viewer_full_01_01_f400", kViewportTolerance);
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.toolbar), "viewer_panel_toolbar", kUiTolerance);
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.left), "viewer_panel_weights_method", kUiTolerance);
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.right), "viewer_panel_threshold_clusters_reconstruction",
