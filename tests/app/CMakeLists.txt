@@ -9,9 +9,9 @@ keyscope_add_test(test_cli_extract
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_extract keyscope)
 
-# batch and reduce end to end (runs the built keyscope executable).
+# batch, reduce and compare end to end (runs the built keyscope executable).
 keyscope_add_test(test_cli_methods
-  SOURCES test_cli_methods.cpp
+  SOURCES test_cli_methods.cpp test_cli_compare.cpp
   LIBS keyscope_motion nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_methods keyscope)
 

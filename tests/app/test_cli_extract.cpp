@@ -110,28 +110,6 @@ TEST(CliExtract, WeightsFile) {
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + junk.string()).code, 2);
 }
 
-TEST(CliCompare, EveryMethodAtTheSameCount) {
-  const CliRun run = keyscope("compare " + cmu("01_01.bvh") + " --json -");
-  ASSERT_EQ(run.code, 0);
-  const auto json = nlohmann::json::parse(run.out);
-  const int count = json["key_count"];
-  std::vector<std::string> names;
-  for (const auto& method : json["methods"]) {
-    names.push_back(method["method"]);
-    if (method["method"] != "isodata") {
-      EXPECT_EQ(method["keys"].size(), static_cast<std::size_t>(count));
-    }
-    EXPECT_TRUE(method["error"]["eq7"].is_number());
-    EXPECT_TRUE(method["error"]["position_mean"].is_number());
-  }
-  EXPECT_NE(std::find(names.begin(), names.end(), "isodata"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "uniform"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "saliency"), names.end());
-  const CliRun fixed = keyscope("compare " + cmu("01_01.bvh") + " --keys 30");
-  ASSERT_EQ(fixed.code, 0);
-  EXPECT_NE(fixed.out.find("saliency"), std::string::npos);
-}
-
 TEST(CliTable, OneRowPerFile) {
   const CliRun run = keyscope("table " + cmu("01_01.bvh") + " " + cmu("01_03.bvh") + " " + cmu("Boxing_Toes.bvh"));
   ASSERT_EQ(run.code, 0);
