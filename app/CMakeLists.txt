@@ -28,6 +28,17 @@ if(TARGET keyscope_render)
   target_link_libraries(keyscope_viewer_gl PUBLIC keyscope_viewer_ui keyscope_render
     PRIVATE nlohmann_json::nlohmann_json keyscope_warnings)
   set(keyscope_viewer_commands cmd_view.cpp cmd_render.cpp)
+
+  # Line charts drawn offscreen with ImGui's draw lists (`keyscope compare --plot`). Text in
+  # DejaVu Sans (fonts-dejavu-core) when found, else ImGui's built-in font.
+  add_library(keyscope_plot STATIC plot.cpp)
+  target_include_directories(keyscope_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(keyscope_plot PUBLIC keyscope_render PkgConfig::IMGUI PRIVATE keyscope_warnings)
+  find_file(KEYSCOPE_PLOT_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
+    DOC "TrueType font of keyscope compare --plot (fonts-dejavu-core)")
+  if(KEYSCOPE_PLOT_FONT)
+    target_compile_definitions(keyscope_plot PRIVATE KEYSCOPE_PLOT_FONT="${KEYSCOPE_PLOT_FONT}")
+  endif()
 endif()
 
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.
@@ -47,7 +58,7 @@ add_executable(keyscope
 target_link_libraries(keyscope PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract
   CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)
 if(TARGET keyscope_render)
-  target_link_libraries(keyscope PRIVATE keyscope_viewer_gl)
+  target_link_libraries(keyscope PRIVATE keyscope_viewer_gl keyscope_plot)
   target_compile_definitions(keyscope PRIVATE KEYSCOPE_HAS_VIEWER=1)
 endif()
 install(TARGETS keyscope RUNTIME DESTINATION bin)

@@ -3,17 +3,28 @@
 // the one count of --keys), with E (Eq. 7), the world joint position error (mean and max) and
 // each method's squared error (the sum inside Eq. 7's log) as a ratio to the exact optimum's at
 // that count; ISODATA, which finds its own count, beside the optimum at that count. The paper's
-// Figure 3, extended (issue 5).
+// Figure 3, extended (issue 5). `--plot PNG`: the error of every method against the key count
+// (2% to 10% of the frames), drawn offscreen.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
 #include "extract_support.hpp"
 #include "keyscope/extract/methods.hpp"
+#ifdef KEYSCOPE_HAS_VIEWER
+#include "keyscope/render/image.hpp"
+#include "plot.hpp"
+#endif
 
 namespace keyscope::cli {
 namespace {
@@ -22,6 +33,8 @@ struct CompareCommand {
   std::string path;
   int keys = 0;
   std::string json;
+  std::string plot;
+  std::string plot_size = "1500x520";
   ExtractOptions options;
 };
 
@@ -87,6 +100,99 @@ void print_header() {
               "pos max (cm)", "sq/optimal", "time (ms)");
 }
 
+// The key counts of the plot: 12 from 2% to 10% of the frames, and the table's counts.
+std::vector<int> sweep_counts(int frames, const std::vector<CountBlock>& blocks) {
+  std::vector<int> counts;
+  for (int i = 0; i < 12; ++i)
+    counts.push_back(clamp_count(static_cast<int>(std::lround(frames * (0.02 + 0.08 * i / 11.0))), frames));
+  for (const CountBlock& block : blocks) counts.push_back(block.key_count);
+  std::sort(counts.begin(), counts.end());
+  counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+  return counts;
+}
+
+// Every count-honouring method at each count not yet in `runs`, on every core (each (count,
+// method) pair is one job writing its own slot, so the result does not depend on the timing).
+void run_counts_parallel(const PreparedClip& prepared, const std::vector<int>& counts,
+                         std::map<int, std::vector<MethodRun>>& runs) {
+  std::vector<std::string> methods;
+  for (const extract::KeyMethod& method : extract::key_methods())
+    if (method.honours_key_count) methods.emplace_back(method.name);
+  struct Job {
+    int count;
+    std::size_t method;
+  };
+  std::vector<Job> jobs;
+  for (int count : counts)
+    if (runs.find(count) == runs.end()) {
+      runs[count].resize(methods.size());
+      for (std::size_t m = 0; m < methods.size(); ++m) jobs.push_back({count, m});
+    }
+  std::vector<std::exception_ptr> failures(jobs.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      try {
+        runs.at(jobs[j].count)[jobs[j].method] = run_method(prepared, methods[jobs[j].method], jobs[j].count);
+      } catch (...) {
+        failures[j] = std::current_exception();
+      }
+    }
+  };
+  const unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), static_cast<unsigned>(jobs.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+}
+
+#ifdef KEYSCOPE_HAS_VIEWER
+// Three charts against the key count: E (Eq. 7), the mean joint position error (cm, log), the
+// squared error over the optimum's (log). The optimum first (drawn darkest), ISODATA as a point.
+void write_plot(const PreparedClip& prepared, const std::map<int, std::vector<MethodRun>>& runs,
+                const MethodRun& isodata, double isodata_floor, const std::string& path, int width, int height) {
+  const std::vector<MethodRun>& any = runs.begin()->second;
+  std::vector<std::size_t> order;
+  for (std::size_t m = 0; m < any.size(); ++m)
+    if (any[m].method == "optimal") order.insert(order.begin(), m);
+    else order.push_back(m);
+  const std::string frames = std::to_string(prepared.motion.frame_count());
+  const std::string x_label = "key-frames (of " + frames + " frames)";
+  plot::Chart eq7{prepared.clip->source_name.empty() ? "E (Eq. 7)" : std::filesystem::path(prepared.clip->source_name).filename().string() + ": E (Eq. 7)",
+                  x_label, "log10 of the mean squared rotation error (deg^2)", false, true, {}};
+  plot::Chart position{"Mean joint position error", x_label, "cm, log scale", true, false, {}};
+  plot::Chart ratio{"Squared error over the optimum's", x_label, "ratio, log scale (optimal = 1)", true, false, {}};
+  for (std::size_t m : order) {
+    plot::Series e{any[m].method, {}, {}}, p = e, r = e;
+    for (const auto& [count, at] : runs) {
+      const MethodRun* optimal = nullptr;
+      for (const MethodRun& run : at)
+        if (run.method == "optimal") optimal = &run;
+      const MethodRun& run = at[m];
+      const double x = static_cast<double>(run.keys.size());
+      e.x.push_back(x), p.x.push_back(x), r.x.push_back(x);
+      e.y.push_back(run.eq7.eq7);
+      p.y.push_back(run.position.mean_cm());
+      r.y.push_back(optimal != nullptr && optimal->eq7.sum_squared > 0 ? run.eq7.sum_squared / optimal->eq7.sum_squared : 1.0);
+    }
+    eq7.series.push_back(e), position.series.push_back(p), ratio.series.push_back(r);
+  }
+  const double x = static_cast<double>(isodata.keys.size());
+  const std::string name = "isodata (its own count)";
+  eq7.series.push_back({name, {x}, {isodata.eq7.eq7}});
+  position.series.push_back({name, {x}, {isodata.position.mean_cm()}});
+  ratio.series.push_back({name, {x}, {isodata_floor > 0 ? isodata.eq7.sum_squared / isodata_floor : 1.0}});
+  try {
+    render::write_png(path, plot::draw_charts({eq7, position, ratio}, width, height));
+  } catch (const std::exception& error) {
+    std::cerr << "error: --plot " << path << ": " << error.what() << '\n';
+    throw Exit{1};
+  }
+}
+#endif
+
 }  // namespace
 
 void register_compare(CLI::App& app) {
@@ -103,8 +209,27 @@ void register_compare(CLI::App& app) {
                   "settings, counts: [{label, key_count, optimal_sum_squared, methods: [{method, keys, key_count, "
                   "compression, time_ms, error (as extract --json), ratio_to_optimal}]}], isodata: {the same fields, "
                   "optimal_sum_squared at its count}}");
+  sub->add_option("--plot", command->plot,
+                  "also draw PNG: E (Eq. 7), mean position error and squared error over the optimum's against the key "
+                  "count (12 counts from 2% to 10% of the frames and the table's), every method a curve, ISODATA a "
+                  "point; drawn offscreen (OSMesa), written atomically");
+  sub->add_option("--plot-size", command->plot_size, "WIDTHxHEIGHT of the --plot picture (each 200..8192)")
+      ->default_str("1500x520");
   add_extract_options(*sub, command->options);
   sub->callback([command] {
+    int plot_width = 0, plot_height = 0;
+    if (!command->plot.empty()) {
+#ifdef KEYSCOPE_HAS_VIEWER
+      if (!plot::parse_size(command->plot_size, plot_width, plot_height, 200)) {
+        std::cerr << "error: --plot-size: expected WIDTHxHEIGHT with each in 200..8192, found \"" << command->plot_size
+                  << "\"\n";
+        throw Exit{2};
+      }
+#else
+      std::cerr << "error: --plot: this keyscope was built without the renderer (KEYSCOPE_BUILD_VIEWER=OFF)\n";
+      throw Exit{2};
+#endif
+    }
     const motion::Clip clip = load_clip_or_exit(command->path);
     const PreparedClip prepared = prepare_clip(clip, command->options);
     const int frames = prepared.motion.frame_count();
@@ -139,6 +264,14 @@ void register_compare(CLI::App& app) {
     }
     json["isodata"] = method_json(prepared, isodata, isodata_floor);
     json["isodata"]["optimal_sum_squared"] = isodata_floor;
+#ifdef KEYSCOPE_HAS_VIEWER
+    if (!command->plot.empty()) {
+      std::map<int, std::vector<MethodRun>> runs;
+      for (const CountBlock& block : blocks) runs[block.key_count] = block.runs;
+      run_counts_parallel(prepared, sweep_counts(frames, blocks), runs);
+      write_plot(prepared, runs, isodata, isodata_floor, command->plot, plot_width, plot_height);
+    }
+#endif
     if (command->json == "-") {
       write_json("-", json);
       return;
@@ -159,6 +292,8 @@ void register_compare(CLI::App& app) {
                 "  every joint and end site by forward kinematics; sq/optimal: the squared error (the sum inside Eq. 7)\n"
                 "  over the exact optimum's at the same count; time: the key selection alone\n");
     if (!command->json.empty()) write_json(command->json, json);
+    if (!command->plot.empty())
+      std::printf("  plot: %s (%dx%d)\n", std::filesystem::absolute(command->plot).string().c_str(), plot_width, plot_height);
   });
 }
 

@@ -27,6 +27,13 @@ if(TARGET keyscope_viewer_gl)
     SOURCES test_viewer_screens.cpp
     LIBS keyscope_viewer_gl keyscope_test_golden)
 
+  # `keyscope compare --plot`: the charts on known data and on 01_01 (suite ScreenshotComparePlot),
+  # goldens tests/golden/compare_plot_*.png.
+  keyscope_add_test(test_compare_plot
+    SOURCES test_compare_plot.cpp
+    LIBS keyscope_plot keyscope_test_golden)
+  add_dependencies(test_compare_plot keyscope)
+
   # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
   # On a display of its own (render's with_xvfb.sh: no race between parallel tests).
   set(KEYSCOPE_WITH_XVFB ${KEYSCOPE_SOURCE_DIR}/tests/render/with_xvfb.sh)
