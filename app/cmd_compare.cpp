@@ -100,6 +100,7 @@ void print_header() {
               "pos max (cm)", "sq/optimal", "time (ms)");
 }
 
+#ifdef KEYSCOPE_HAS_VIEWER
 // The key counts of the plot: 12 from 2% to 10% of the frames, and the table's counts.
 std::vector<int> sweep_counts(int frames, const std::vector<CountBlock>& blocks) {
   std::vector<int> counts;
@@ -148,7 +149,6 @@ void run_counts_parallel(const PreparedClip& prepared, const std::vector<int>& c
     if (failure) std::rethrow_exception(failure);
 }
 
-#ifdef KEYSCOPE_HAS_VIEWER
 // Three charts against the key count: E (Eq. 7), the mean joint position error (cm, log), the
 // squared error over the optimum's (log). The optimum first (drawn darkest), ISODATA as a point.
 void write_plot(const PreparedClip& prepared, const std::map<int, std::vector<MethodRun>>& runs,
