@@ -104,7 +104,13 @@ FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weigh
       // the sort of Eq. 2 or the cluster statistics.
       const double value = motion.channels(f, columns_[c]);
       double feature = std::isfinite(value) ? value : 0.0;
-      feature = wrap_ ? std::fmod(feature, 360.0) : std::clamp(feature, -1e15, 1e15);
+      // (fmod returns a value within one turn unchanged; skipping the call for those is the
+      // same result at a fraction of the cost on long clips.)
+      if (wrap_) {
+        if (!(std::abs(feature) < 360.0)) feature = std::fmod(feature, 360.0);
+      } else {
+        feature = std::clamp(feature, -1e15, 1e15);
+      }
       features_(f, static_cast<Eigen::Index>(c)) = feature;
     }
   // With wrapped differences, unwrap every angle along time (each step taken as its wrapped

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
@@ -12,16 +13,39 @@
 namespace keyscope::extract {
 namespace {
 
+// One cluster. Its members are the run [first, last) of consecutive frames (always in
+// ClusterSpace::Runs, and in pose space until frames move) or, when `members` is not empty, that
+// sorted list (first = its front, last = its back + 1). A run costs no allocation: the synthetic
+// hour-long clip starts with about one class per frame, and a frame list per cluster made malloc
+// and page faults the bulk of the time there.
 struct Cluster {
-  std::vector<int> frames;  // sorted; a contiguous run in ClusterSpace::Runs
-  Eigen::VectorXd sum;      // per feature: sum and sum of squares over the members, so that a
-  Eigen::VectorXd sum2;     // merge updates centre and spread in O(R) without a pass over frames
-  Eigen::VectorXd centre;
-  double dispersion = 0.0;  // mean Eq. 1 distance of the members to the centre (lazy)
+  int first = 0;
+  int last = 0;
+  std::vector<int> members;  // empty for a run
+  int slot = -1;             // row of the statistics pool (Isodata::pool_); -1: none (one frame)
+  double dispersion = 0.0;   // mean Eq. 1 distance of the members to the centre (lazy)
   bool dispersion_valid = false;
-  double max_std = 0.0;     // largest per-feature standard deviation ("along each axis")
-  int widest = 0;           // the feature of max_std
-  bool stale = true;        // statistics to recompute (new or changed members)
+  double max_std = 0.0;      // largest per-feature standard deviation ("along each axis")
+  int widest = 0;            // the feature of max_std
+  bool stale = true;         // statistics to recompute (new or changed members)
+
+  bool is_run() const { return members.empty(); }
+  int size() const { return is_run() ? last - first : static_cast<int>(members.size()); }
+  // `frames` sorted; stored as a run when they are consecutive.
+  void assign(std::vector<int> frames) {
+    first = frames.empty() ? 0 : frames.front();
+    last = frames.empty() ? 0 : frames.back() + 1;
+    if (last - first == static_cast<int>(frames.size())) frames.clear();
+    members = std::move(frames);
+  }
+  template <typename Visit>
+  void for_each_frame(Visit&& visit) const {
+    if (is_run()) {
+      for (int f = first; f < last; ++f) visit(f);
+    } else {
+      for (int f : members) visit(f);
+    }
+  }
 };
 
 // Frame-rate factor of §4: this clip's frames expressed as frames at the reference rate.
@@ -40,9 +64,11 @@ class Isodata {
   void run(const std::vector<int>& initial_class) {
     // The initial classes are runs of frames in order (step 3).
     for (int f = 0; f < frames_; ++f) {
-      if (f == 0 || initial_class[static_cast<std::size_t>(f)] != initial_class[static_cast<std::size_t>(f - 1)])
+      if (f == 0 || initial_class[static_cast<std::size_t>(f)] != initial_class[static_cast<std::size_t>(f - 1)]) {
         clusters_.emplace_back();
-      clusters_.back().frames.push_back(f);
+        clusters_.back().first = f;
+      }
+      clusters_.back().last = f + 1;
     }
     update_all();
     O_s_ = result_.O_s;
@@ -95,28 +121,72 @@ class Isodata {
                                                   : std::max(1, count() / 2);
   }
 
-  // Sums, centre and per-feature spread of one cluster from its members (new clusters). The
-  // features are time-unwrapped (FrameDistance), so plain means are right across +-180.
-  void update(Cluster& cluster) const {
-    cluster.sum.setZero(dims_);
-    cluster.sum2.setZero(dims_);
-    for (int f : cluster.frames) {
-      const Eigen::Map<const Eigen::VectorXd> x(distance_.row(f), dims_);
-      cluster.sum += x;
-      cluster.sum2 += x.cwiseAbs2();
+  // The statistics of a cluster as one row [sum | sum2 | centre] of R values each: per feature
+  // the sum and the sum of squares over the members (so that a merge updates centre and spread in
+  // O(R) without a pass over the frames) and the centre. A single frame has no stored row: its
+  // row is the accumulation over its one frame, (0 + x) and (0 + x^2), bit for bit what a stored
+  // row would hold (fill_row). The others keep theirs in a pool that recycles the rows of merged
+  // and split clusters: every stored row belongs to a cluster of two or more frames (one more for
+  // a moment inside absorb), so N/2 + 1 rows suffice, one allocation whose pages are touched only
+  // as rows are used, instead of three vectors per cluster.
+  static constexpr int kImplicitFrames = 1;
+
+  int acquire_slot() {
+    if (!free_slots_.empty()) {
+      const int slot = free_slots_.back();
+      free_slots_.pop_back();
+      return slot;
     }
-    derive(cluster);
+    const auto stride = static_cast<std::size_t>(3 * dims_);
+    if (slot_count_ == slot_capacity_) {  // first use (or, defensively, more than the bound)
+      const std::size_t capacity = std::max(slot_capacity_ * 2, static_cast<std::size_t>(frames_ / (kImplicitFrames + 1) + 2));
+      auto grown = std::make_unique_for_overwrite<double[]>(capacity * stride);
+      if (slot_count_ > 0) std::copy_n(pool_.get(), slot_count_ * stride, grown.get());
+      pool_ = std::move(grown);
+      slot_capacity_ = capacity;
+    }
+    return static_cast<int>(slot_count_++);
+  }
+  void release_slot(Cluster& cluster) {
+    if (cluster.slot >= 0) free_slots_.push_back(cluster.slot);
+    cluster.slot = -1;
+  }
+  using Vector = Eigen::Map<Eigen::VectorXd>;
+  using ConstVector = Eigen::Map<const Eigen::VectorXd>;
+  double* slot_data(int slot) const {
+    return pool_.get() + static_cast<std::size_t>(slot) * static_cast<std::size_t>(3 * dims_);
   }
 
-  // Centre and spread from the sums: O(R).
-  void derive(Cluster& cluster) const {
-    const auto n = static_cast<double>(cluster.frames.size());
-    cluster.centre = cluster.sum / n;
+  // The statistics of `cluster` from its members, into `row` (3R values).
+  void fill_row(const Cluster& cluster, double* row) const {
+    Vector s(row, dims_), s2(row + dims_, dims_), mean(row + 2 * dims_, dims_);
+    s.setZero();
+    s2.setZero();
+    cluster.for_each_frame([&](int f) {
+      const ConstVector x(distance_.row(f), dims_);
+      s += x;
+      s2 += x.cwiseAbs2();
+    });
+    mean = s / static_cast<double>(cluster.size());
+  }
+  // The row of `cluster`: its pool row, or computed into `scratch` (3R values) when it has none.
+  const double* stats(const Cluster& cluster, double* scratch) const {
+    if (cluster.slot >= 0) return slot_data(cluster.slot);
+    fill_row(cluster, scratch);
+    return scratch;
+  }
+  const double* centre(const Cluster& cluster, double* scratch) const {
+    return stats(cluster, scratch) + 2 * dims_;
+  }
+
+  // Largest per-feature standard deviation and its feature, from a row.
+  void spread(Cluster& cluster, const double* row) const {
+    const auto n = static_cast<double>(cluster.size());
     cluster.max_std = 0.0;
     cluster.widest = 0;
     for (int k = 0; k < dims_; ++k) {
-      const double mean = cluster.centre[k];
-      const double sd = std::sqrt(std::max(0.0, cluster.sum2[k] / n - mean * mean));
+      const double mean = row[2 * dims_ + k];
+      const double sd = std::sqrt(std::max(0.0, row[dims_ + k] / n - mean * mean));
       if (sd > cluster.max_std) {
         cluster.max_std = sd;
         cluster.widest = k;
@@ -125,19 +195,37 @@ class Isodata {
     cluster.dispersion_valid = false;
   }
 
+  // Sums, centre and per-feature spread of one cluster from its members (new clusters). The
+  // features are time-unwrapped (FrameDistance), so plain means are right across +-180.
+  void update(Cluster& cluster) {
+    if (cluster.size() <= kImplicitFrames) {
+      release_slot(cluster);
+      fill_row(cluster, scratch_a_.data());
+      spread(cluster, scratch_a_.data());
+      return;
+    }
+    if (cluster.slot < 0) cluster.slot = acquire_slot();
+    fill_row(cluster, slot_data(cluster.slot));
+    spread(cluster, slot_data(cluster.slot));
+  }
+
   double dispersion(Cluster& cluster) const {
     if (!cluster.dispersion_valid) {
       double total = 0.0;
-      for (int f : cluster.frames) total += distance_(distance_.row(f), cluster.centre.data());
-      cluster.dispersion = total / static_cast<double>(cluster.frames.size());
+      const double* c = centre(cluster, scratch_a_.data());
+      cluster.for_each_frame([&](int f) { total += distance_(distance_.row(f), c); });
+      cluster.dispersion = total / static_cast<double>(cluster.size());
       cluster.dispersion_valid = true;
     }
     return cluster.dispersion;
   }
 
   void update_all() {
-    std::sort(clusters_.begin(), clusters_.end(),
-              [](const Cluster& a, const Cluster& b) { return a.frames.front() < b.frames.front(); });
+    // Clusters in order of their first frame. Runs stay in order through merges and splits (a
+    // split puts its halves where the cluster was); pose space can leave them out of order.
+    const auto by_first = [](const Cluster& a, const Cluster& b) { return a.first < b.first; };
+    if (!std::is_sorted(clusters_.begin(), clusters_.end(), by_first))
+      std::sort(clusters_.begin(), clusters_.end(), by_first);  // first frames are distinct
     // Only clusters whose members changed: an iteration costs O(frames moved), at most O(N R).
     for (Cluster& cluster : clusters_)
       if (cluster.stale) {
@@ -148,47 +236,62 @@ class Isodata {
 
   // Pose space (§6): every frame to its nearest centre (ties: the lower cluster), empty ones go.
   void reassign() {
-    std::vector<Cluster> next(clusters_.size());
+    ChannelMatrix centres(count(), dims_);
+    for (int c = 0; c < count(); ++c) {
+      const double* values = centre(clusters_[static_cast<std::size_t>(c)], scratch_a_.data());
+      for (int k = 0; k < dims_; ++k) centres(c, k) = values[k];
+    }
+    std::vector<std::vector<int>> members(clusters_.size());
     for (int f = 0; f < frames_; ++f) {
       std::size_t best = 0;
       double best_distance = std::numeric_limits<double>::infinity();
       for (std::size_t c = 0; c < clusters_.size(); ++c) {
-        const double d = distance_(distance_.row(f), clusters_[c].centre.data());
+        const double d = distance_(distance_.row(f), centres.row(static_cast<Eigen::Index>(c)).data());
         if (d < best_distance) {
           best_distance = d;
           best = c;
         }
       }
-      next[best].frames.push_back(f);
+      members[best].push_back(f);
     }
+    for (Cluster& cluster : clusters_) release_slot(cluster);
     clusters_.clear();
-    for (Cluster& cluster : next)
-      if (!cluster.frames.empty()) clusters_.push_back(std::move(cluster));
+    for (std::vector<int>& frames : members)
+      if (!frames.empty()) {
+        clusters_.emplace_back();
+        clusters_.back().assign(std::move(frames));
+      }
     update_all();
   }
 
   // Splits a cluster in two; false when it cannot be split.
-  bool split_cluster(const Cluster& cluster, Cluster& first, Cluster& second) const {
-    const std::size_t n = cluster.frames.size();
+  bool split_cluster(const Cluster& cluster, Cluster& first, Cluster& second) {
+    const auto n = static_cast<std::size_t>(cluster.size());
     if (n < 2) return false;
     if (settings_.cluster_space == ClusterSpace::Pose) {
       // Classic ISODATA: along the widest axis, members above the centre and the rest.
-      for (int f : cluster.frames) {
-        const double d = distance_.difference(distance_.row(f)[cluster.widest], cluster.centre[cluster.widest]);
-        (d > 0.0 ? second : first).frames.push_back(f);
-      }
-      return !first.frames.empty() && !second.frames.empty();
+      const double* c = centre(cluster, scratch_a_.data());
+      std::vector<int> below, above;
+      cluster.for_each_frame([&](int f) {
+        const double d = distance_.difference(distance_.row(f)[cluster.widest], c[cluster.widest]);
+        (d > 0.0 ? above : below).push_back(f);
+      });
+      if (below.empty() || above.empty()) return false;
+      first.assign(std::move(below));
+      second.assign(std::move(above));
+      return true;
     }
     // A run: the cut that leaves the least weighted sum of squared deviations in the two parts
     // (§5 leaves the how open). One pass of running sums: O(n * R).
     const std::vector<double>& w = distance_.feature_weights();
-    const Eigen::VectorXd& total = cluster.sum;
-    const Eigen::VectorXd& total2 = cluster.sum2;
+    const double* row = stats(cluster, scratch_a_.data());
+    const double* total = row;
+    const double* total2 = row + dims_;
     Eigen::VectorXd left = Eigen::VectorXd::Zero(dims_), left2 = Eigen::VectorXd::Zero(dims_);
     std::size_t best_cut = n / 2;
     double best_cost = std::numeric_limits<double>::infinity();
-    for (std::size_t cut = 1; cut < n; ++cut) {  // first part = frames[0, cut)
-      const double* x = distance_.row(cluster.frames[cut - 1]);
+    for (std::size_t cut = 1; cut < n; ++cut) {  // first part = the run's first `cut` frames
+      const double* x = distance_.row(cluster.first + static_cast<int>(cut) - 1);
       for (int k = 0; k < dims_; ++k) {
         left[k] += x[k];
         left2[k] += x[k] * x[k];
@@ -207,8 +310,9 @@ class Isodata {
         best_cut = cut;
       }
     }
-    first.frames.assign(cluster.frames.begin(), cluster.frames.begin() + static_cast<std::ptrdiff_t>(best_cut));
-    second.frames.assign(cluster.frames.begin() + static_cast<std::ptrdiff_t>(best_cut), cluster.frames.end());
+    first.first = cluster.first;
+    first.last = second.first = cluster.first + static_cast<int>(best_cut);
+    second.last = cluster.last;
     return true;
   }
 
@@ -220,18 +324,18 @@ class Isodata {
   int split_step(bool band, int target) {
     double weighted = 0.0;
     for (Cluster& cluster : clusters_)
-      weighted += dispersion(cluster) * static_cast<double>(cluster.frames.size());
+      weighted += dispersion(cluster) * static_cast<double>(cluster.size());
     const double mean_dispersion = weighted / static_cast<double>(frames_);
     const bool few = static_cast<double>(count()) <= result_.K / 2.0;
     std::vector<std::size_t> candidates;
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
       const Cluster& cluster = clusters_[c];
-      if (cluster.frames.size() < 2) continue;
+      if (cluster.size() < 2) continue;
       bool wanted;
       if (band) {
         wanted = cluster.max_std > 0.0;
       } else {
-        const bool large = static_cast<double>(cluster.frames.size()) > 2.0 * (result_.O_N + 1.0);
+        const bool large = static_cast<double>(cluster.size()) > 2.0 * (result_.O_N + 1.0);
         wanted = cluster.max_std > O_s_ && ((cluster.dispersion > mean_dispersion && large) || few);
       }
       if (wanted) candidates.push_back(c);
@@ -242,22 +346,30 @@ class Isodata {
     });
     const bool below = count() < target;
     int splits = 0;
-    std::vector<Cluster> added;
-    std::vector<bool> replaced(clusters_.size(), false);
+    // halves[c]: the two clusters replacing cluster c, in its place.
+    std::vector<std::pair<Cluster, Cluster>> halves;
+    std::vector<int> split_into(clusters_.size(), -1);
     for (std::size_t c : candidates) {
       if (below && count() + splits >= target) break;
       Cluster first, second;
       if (!split_cluster(clusters_[c], first, second)) continue;
-      replaced[c] = true;
-      added.push_back(std::move(first));
-      added.push_back(std::move(second));
+      split_into[c] = static_cast<int>(halves.size());
+      halves.emplace_back(std::move(first), std::move(second));
       ++splits;
     }
     if (splits == 0) return 0;
     std::vector<Cluster> next;
-    for (std::size_t c = 0; c < clusters_.size(); ++c)
-      if (!replaced[c]) next.push_back(std::move(clusters_[c]));
-    for (Cluster& cluster : added) next.push_back(std::move(cluster));
+    next.reserve(clusters_.size() + static_cast<std::size_t>(splits));
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      if (split_into[c] < 0) {
+        next.push_back(std::move(clusters_[c]));
+        continue;
+      }
+      release_slot(clusters_[c]);
+      auto& [first, second] = halves[static_cast<std::size_t>(split_into[c])];
+      next.push_back(std::move(first));
+      next.push_back(std::move(second));
+    }
     clusters_ = std::move(next);
     update_all();
     return splits;
@@ -269,12 +381,13 @@ class Isodata {
   std::vector<std::pair<int, int>> adjacent_pairs() const {
     std::vector<std::pair<int, int>> pairs;
     if (settings_.cluster_space == ClusterSpace::Runs) {
+      pairs.reserve(clusters_.size());
       for (int c = 0; c + 1 < count(); ++c) pairs.emplace_back(c, c + 1);
       return pairs;
     }
     std::vector<int> label(static_cast<std::size_t>(frames_), 0);
     for (int c = 0; c < count(); ++c)
-      for (int f : clusters_[static_cast<std::size_t>(c)].frames) label[static_cast<std::size_t>(f)] = c;
+      clusters_[static_cast<std::size_t>(c)].for_each_frame([&](int f) { label[static_cast<std::size_t>(f)] = c; });
     for (int f = 0; f + 1 < frames_; ++f) {
       const int a = label[static_cast<std::size_t>(f)];
       const int b = label[static_cast<std::size_t>(f + 1)];
@@ -283,6 +396,38 @@ class Isodata {
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     return pairs;
+  }
+
+  // Cluster `from` joins `into` (which comes first in frame order): members, sums, centre, spread.
+  void absorb(Cluster& into, Cluster& from) {
+    const int size = into.size() + from.size();
+    if (size > kImplicitFrames) {
+      if (into.slot < 0) {  // its row becomes a stored one
+        const int slot = acquire_slot();
+        fill_row(into, slot_data(slot));
+        into.slot = slot;
+      }
+      const double* from_row = stats(from, scratch_b_.data());
+      double* row = slot_data(into.slot);
+      Vector(row, dims_) += ConstVector(from_row, dims_);
+      Vector(row + dims_, dims_) += ConstVector(from_row + dims_, dims_);
+      Vector(row + 2 * dims_, dims_) = Vector(row, dims_) / static_cast<double>(size);
+    }
+    if (into.is_run() && from.is_run() && into.last == from.first) {
+      into.last = from.last;
+    } else {
+      std::vector<int> merged;
+      merged.reserve(static_cast<std::size_t>(size));
+      into.for_each_frame([&](int f) { merged.push_back(f); });
+      const std::size_t middle = merged.size();
+      from.for_each_frame([&](int f) { merged.push_back(f); });
+      std::inplace_merge(merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(middle), merged.end());
+      into.assign(std::move(merged));
+    }
+    spread(into, stats(into, scratch_a_.data()));
+    release_slot(from);
+    from.first = from.last = 0;  // empty: dropped by merge_step
+    from.members.clear();
   }
 
   // §5 rule (2): merge two adjacent clusters whose centres are closer than O_c, or of which one
@@ -297,9 +442,9 @@ class Isodata {
     for (const auto& [a, b] : adjacent_pairs()) {
       const Cluster& ca = clusters_[static_cast<std::size_t>(a)];
       const Cluster& cb = clusters_[static_cast<std::size_t>(b)];
-      const double d = distance_(ca.centre.data(), cb.centre.data());
-      const bool small = static_cast<double>(ca.frames.size()) < result_.O_N ||
-                         static_cast<double>(cb.frames.size()) < result_.O_N;
+      const double d = distance_(centre(ca, scratch_a_.data()), centre(cb, scratch_b_.data()));
+      const bool small = static_cast<double>(ca.size()) < result_.O_N ||
+                         static_cast<double>(cb.size()) < result_.O_N;
       if (d < O_c || small) candidates.push_back({d, a, b});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
@@ -320,21 +465,12 @@ class Isodata {
     if (merges == 0) return 0;
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
       const auto target_cluster = static_cast<std::size_t>(into[c]);
-      if (target_cluster == c) continue;
-      std::vector<int>& frames = clusters_[target_cluster].frames;
-      std::vector<int> merged;
-      merged.reserve(frames.size() + clusters_[c].frames.size());
-      std::merge(frames.begin(), frames.end(), clusters_[c].frames.begin(), clusters_[c].frames.end(),
-                 std::back_inserter(merged));
-      frames = std::move(merged);
-      clusters_[target_cluster].sum += clusters_[c].sum;
-      clusters_[target_cluster].sum2 += clusters_[c].sum2;
-      derive(clusters_[target_cluster]);
-      clusters_[c].frames.clear();
+      if (target_cluster != c) absorb(clusters_[target_cluster], clusters_[c]);
     }
     std::vector<Cluster> next;
+    next.reserve(clusters_.size() - static_cast<std::size_t>(merges));
     for (Cluster& cluster : clusters_)
-      if (!cluster.frames.empty()) next.push_back(std::move(cluster));
+      if (cluster.size() > 0) next.push_back(std::move(cluster));
     clusters_ = std::move(next);
     update_all();
     return merges;
@@ -347,11 +483,11 @@ class Isodata {
     if (settings_.threshold_update != ThresholdUpdate::Dynamic || count() < 3) return;
     std::vector<double> gaps(clusters_.size() - 1);
     for (std::size_t c = 0; c + 1 < clusters_.size(); ++c)
-      gaps[c] = distance_(clusters_[c].centre.data(), clusters_[c + 1].centre.data());
+      gaps[c] = distance_(centre(clusters_[c], scratch_a_.data()), centre(clusters_[c + 1], scratch_b_.data()));
     const Threshold threshold = adaptive_threshold(gaps, settings_.dispersion);
     const auto p = static_cast<std::size_t>(threshold.pair_frame);
     O_c_ = threshold.D_T;
-    O_s_ = distance_.unweighted(clusters_[p].centre.data(), clusters_[p + 1].centre.data());
+    O_s_ = distance_.unweighted(centre(clusters_[p], scratch_a_.data()), centre(clusters_[p + 1], scratch_b_.data()));
   }
 
   // After the loop: bring the count into [ceil(K/2), 2K] (Settings::enforce_count_band).
@@ -382,22 +518,24 @@ class Isodata {
     for (int c = 0; c < count(); ++c) {
       Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
       ClusterSummary summary;
-      summary.first_frame = cluster.frames.front();
-      summary.last_frame = cluster.frames.back();
-      summary.size = static_cast<int>(cluster.frames.size());
-      summary.dispersion = dispersion(clusters_[static_cast<std::size_t>(c)]);
+      summary.first_frame = cluster.first;
+      summary.last_frame = cluster.last - 1;
+      summary.size = cluster.size();
+      summary.dispersion = dispersion(cluster);  // (uses scratch_a_)
+      const double* centre_values = centre(cluster, scratch_b_.data());
       double best = std::numeric_limits<double>::infinity();
-      for (int f : cluster.frames) {
+      cluster.for_each_frame([&](int f) {
         result_.cluster[static_cast<std::size_t>(f)] = c;
-        const double d = distance_(distance_.row(f), cluster.centre.data());
+        const double d = distance_(distance_.row(f), centre_values);
         if (d < best) {
           best = d;
           summary.key_frame = f;
         }
-      }
-      if (!(best < std::numeric_limits<double>::infinity())) summary.key_frame = cluster.frames.front();
+      });
+      if (!(best < std::numeric_limits<double>::infinity())) summary.key_frame = cluster.first;
       keys.push_back(summary.key_frame);
-      if (dims_ > 0) result_.centres.row(c) = cluster.centre.transpose();
+      // A single frame's centre as its sum of one would give it (0 + x: never -0).
+      for (int k = 0; k < dims_; ++k) result_.centres(c, k) = centre_values[k];
       result_.clusters.push_back(summary);
     }
     std::sort(keys.begin(), keys.end());
@@ -411,6 +549,13 @@ class Isodata {
   const int dims_;
   const int frames_;
   std::vector<Cluster> clusters_;
+  std::unique_ptr<double[]> pool_;  // statistics rows, see acquire_slot
+  std::size_t slot_capacity_ = 0;
+  std::size_t slot_count_ = 0;      // rows handed out so far
+  std::vector<int> free_slots_;     // rows of merged or split clusters, for reuse
+  // Rows of single frames (two at a time: a pair's distance).
+  mutable std::vector<double> scratch_a_ = std::vector<double>(static_cast<std::size_t>(3 * dims_));
+  mutable std::vector<double> scratch_b_ = std::vector<double>(static_cast<std::size_t>(3 * dims_));
   double O_s_ = 0.0;
   double O_c_ = 0.0;
 };
