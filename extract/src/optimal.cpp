@@ -163,9 +163,14 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
 // Fact 4 (optimal.hpp): the priced values G of a programme run on segments no longer than `cap`
 // are the priced values over every segment when no longer segment (i, j) relaxes them,
 // G(i) + c(i, j) + price >= G(j): G then solves the Bellman equations of the whole graph, whose
-// solution on a DAG is unique. Scanning starts i downward from j - cap - 1, the interior line
-// fit LS(i, j) <= c(i, j) never decreases, so once M(i) + LS(i, j) + price >= G(j), with M(i)
-// the smallest G over starts <= i, no start at or below i relaxes j and the scan stops.
+// solution on a DAG is unique. The starts i <= j - cap - 1 of each end j are searched over a
+// tree of frame ranges: for every start i in a range [a, b], G(i) >= min G over [a, b] and
+// c(i, j) >= LS(i, j) >= LS(b, j) (the interior line fit, a lower bound of the chord cost that
+// never decreases as the segment grows, fact 2), so a range with min G + LS(b, j) + price >=
+// G(j) holds no relaxing start and is skipped after one O(D) line fit. Only ranges that fail it
+// are split, down to single starts, which are tested as before (line fit, then the full cost).
+// The segments found are exactly those of a scan over every start; the tree only skips starts
+// that the bound proves cannot relax.
 struct Segment {
   int start;
   int end;
@@ -176,19 +181,41 @@ std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Price
                                               double price, int cap, std::int64_t& checked) {
   const int n = cost.frame_count();
   std::vector<Segment> relaxing;
-  std::vector<double> prefix_min(priced.value.size());
-  for (size_t t = 0; t < prefix_min.size(); ++t)
-    prefix_min[t] = t == 0 ? priced.value[0] : std::min(prefix_min[t - 1], priced.value[t]);
+  // Range minima of G over aligned power-of-two ranges: node k covers [lo, hi] of its level.
+  int leaves = 1;
+  while (leaves < n) leaves *= 2;
+  std::vector<double> range_min(2 * static_cast<size_t>(leaves), kInfinity);
+  for (int t = 0; t < n; ++t) range_min[static_cast<size_t>(leaves + t)] = priced.value[t];
+  for (int k = leaves - 1; k >= 1; --k) range_min[k] = std::min(range_min[2 * k], range_min[2 * k + 1]);
+
+  struct Node {
+    int index, lo, hi;
+  };
+  std::vector<Node> stack;
   for (int j = cap + 1; j < n; ++j) {
     const double target = priced.value[j];
     const double tolerance = 1e-9 * std::max(1.0, std::abs(target));
-    for (int i = j - cap - 1; i >= 0; --i) {
-      const double fit = cost.interior_line_fit(i, j);
-      if (prefix_min[i] + fit + price >= target) break;
-      if (priced.value[i] + fit + price >= target) continue;
-      ++checked;
-      const double c = cost.segment(i, j);
-      if (priced.value[i] + c + price < target - tolerance) relaxing.push_back({i, j, c});
+    const int last_start = j - cap - 1;  // starts 0 .. last_start
+    stack.assign(1, Node{1, 0, leaves - 1});
+    while (!stack.empty()) {
+      const Node node = stack.back();
+      stack.pop_back();
+      if (node.lo > last_start) continue;
+      if (node.lo == node.hi) {  // one start: the test of a plain scan
+        const int i = node.lo;
+        const double fit = cost.interior_line_fit(i, j);
+        if (priced.value[i] + fit + price >= target) continue;
+        ++checked;
+        const double c = cost.segment(i, j);
+        if (priced.value[i] + c + price < target - tolerance) relaxing.push_back({i, j, c});
+        continue;
+      }
+      // A range wholly among the starts: skip it when the bound proves no start relaxes.
+      if (node.hi <= last_start && range_min[node.index] + cost.interior_line_fit(node.hi, j) + price >= target)
+        continue;
+      const int mid = (node.lo + node.hi) / 2;
+      stack.push_back({2 * node.index, node.lo, mid});
+      stack.push_back({2 * node.index + 1, mid + 1, node.hi});
     }
   }
   return relaxing;

@@ -23,11 +23,13 @@
 //   4. the fast path before all that: the priced programme on segments of at most a few times
 //      the mean key spacing. Its priced values G are those of the whole problem when no longer
 //      segment (i, j) relaxes them (G(i) + c(i,j) + lambda >= G(j)): they then solve the
-//      Bellman equations of the full graph, which have one solution. The check stops for each j
-//      as soon as the interior line fit (fact 2) rules out every start further back, so it
-//      costs about one line fit per frame. With fact 3 this certifies the capped answer. Any
-//      segment that does relax is added to the capped set and the priced programme re-run
-//      (column generation) until none does.
+//      Bellman equations of the full graph, which have one solution. The check searches each
+//      j's starts over a tree of frame ranges and skips a range [a, b] when min G over it plus
+//      the interior line fit of (b, j) (fact 2: no start in the range has a smaller one) already
+//      reaches G(j) (the old scan, which stopped only when the fit passed G(j) minus the
+//      smallest G of all, ran about 265 line fits per frame on 01_03). With fact 3 this
+//      certifies the capped answer. Any segment that does relax is added to the capped set and
+//      the priced programme re-run (column generation) until none does.
 
 #include <cstdint>
 
