@@ -140,7 +140,7 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
   s.max_iterations = options.iterations;
   s.enforce_count_band = !options.no_band;
   if (options.tpose == "skip") s.skip_leading_frames = prepared.motion.frame_count() > 1 ? 1 : 0;
-  else if (options.tpose == "auto") s.skip_leading_frames = extract::leading_tpose_frames(prepared.motion, s);
+  else if (options.tpose == "auto") s.skip_leading_frames = extract::leading_tpose_frames(prepared.motion);
   extract::parse_interpolation(options.interp, prepared.interpolation);
   const std::vector<std::string> problems = s.validate();
   if (!problems.empty()) bad_input("invalid settings: " + problems.front());

@@ -6,6 +6,7 @@ add_library(keyscope_extract
   src/distance.cpp
   src/threshold.cpp
   src/isodata.cpp
+  src/tpose.cpp
   src/reconstruct.cpp
   src/error.cpp
   src/baselines.cpp

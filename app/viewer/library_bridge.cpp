@@ -103,7 +103,7 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
       request.pose_space_clusters ? extract::ClusterSpace::Pose : extract::ClusterSpace::Runs;
   // As `keyscope extract --tpose auto` (its default): the CMU conversion's T-pose frame stays a
   // key but is left out of the clustering, or its step to frame 1 alone decides Eq. 2's threshold.
-  settings.skip_leading_frames = extract::leading_tpose_frames(clip.motion, settings);
+  settings.skip_leading_frames = extract::leading_tpose_frames(clip.motion);
   return settings;
 }
 

@@ -571,26 +571,6 @@ std::string_view to_string(Phase phase) {
   return "?";
 }
 
-int leading_tpose_frames(const MotionData& motion, const Settings& settings) {
-  const int n = motion.frame_count();
-  if (n < 3) return 0;
-  const std::vector<int> columns = motion.rotation_columns();
-  if (columns.empty()) return 0;
-  int zeros = 0;
-  for (int column : columns) {
-    const double value = motion.channels(0, column);
-    if (!std::isfinite(value) || std::abs(value - std::round(value)) > 1e-9) return 0;
-    zeros += value == 0.0 ? 1 : 0;
-  }
-  if (2 * zeros < static_cast<int>(columns.size())) return 0;
-  Settings plain = settings;
-  plain.skip_leading_frames = 0;
-  const FrameDistance distance(motion, joint_weights(motion, plain), settings.angle_difference);
-  const std::vector<double> dif = distance.adjacent_differences();
-  const double later = *std::max_element(dif.begin() + 1, dif.end());
-  return dif.front() > later ? 1 : 0;
-}
-
 int expected_cluster_count(int frames, double frame_time, const Settings& settings) {
   if (frames <= 0) return 0;
   const double scaled = static_cast<double>(frames) * rate_factor(frame_time, settings);

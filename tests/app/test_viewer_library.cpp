@@ -36,7 +36,7 @@ kx::Settings custom_settings(const kx::MotionData& motion, const std::vector<dou
   settings.unnamed_weight = 0.0;
   for (std::size_t j = 0; j < motion.joints.size(); ++j)
     settings.custom_weights.emplace_back(motion.joints[j].name, weights[j]);
-  settings.skip_leading_frames = kx::leading_tpose_frames(motion, settings);  // --tpose auto
+  settings.skip_leading_frames = kx::leading_tpose_frames(motion);  // --tpose auto
   return settings;
 }
 
@@ -62,7 +62,7 @@ TEST(ViewerLibrary, OpenedClipShowsTheLibrarysHierarchyKeys) {
   // clustering, so the threshold is not the degenerate T = 1 its step to frame 1 would give.
   const kx::MotionData motion = library_input(kClip0101);
   kx::Settings defaults;
-  defaults.skip_leading_frames = kx::leading_tpose_frames(motion, defaults);
+  defaults.skip_leading_frames = kx::leading_tpose_frames(motion);
   EXPECT_EQ(defaults.skip_leading_frames, 1);
   const kx::ExtractionResult expected = kx::extract_isodata(motion, defaults);
   EXPECT_GT(state.extraction().threshold_T, 1);

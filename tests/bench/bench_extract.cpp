@@ -54,7 +54,7 @@ const ke::MotionData& synthetic(int frames) {
 
 void run_isodata(benchmark::State& state, const ke::MotionData& motion) {
   ke::Settings settings;
-  settings.skip_leading_frames = ke::leading_tpose_frames(motion, settings);
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   benchmark::DoNotOptimize(ke::extract_isodata(motion, settings).keys.size());  // warm-up
   std::size_t keys = 0;
   for (auto _ : state) {

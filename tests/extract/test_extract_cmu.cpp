@@ -31,7 +31,7 @@ TEST_P(CmuClip, IsodataIsDeterministicInRangeAndExactAtKeys) {
   const ke::MotionData motion = load(GetParam());
   ASSERT_GT(motion.frame_count(), 1000);
   ke::Settings settings;
-  settings.skip_leading_frames = ke::leading_tpose_frames(motion, settings);
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   const ke::ExtractionResult first = ke::extract_isodata(motion, settings);
   const ke::ExtractionResult second = ke::extract_isodata(motion, settings);
   EXPECT_EQ(first.keys, second.keys);

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/threshold.hpp"
+#include "keyscope/extract/tpose.hpp"
 #include "synthetic.hpp"
 
 namespace ke = keyscope::extract;
@@ -140,8 +142,8 @@ TEST(Isodata, TPoseFrameIsSkippedAndKept) {
   clip.motion.channels.row(0).setZero();
   clip.motion.channels(0, 3) = 90.0;  // whole degrees, mostly 0, far from frame 1
   ke::Settings settings;
-  ASSERT_EQ(ke::leading_tpose_frames(clip.motion, settings), 1);
-  EXPECT_EQ(ke::leading_tpose_frames(ke::synthetic::pose_clip(4, 50, 20).motion, settings), 0);
+  ASSERT_EQ(ke::leading_tpose_frames(clip.motion), 1);
+  EXPECT_EQ(ke::leading_tpose_frames(ke::synthetic::pose_clip(4, 50, 20).motion), 0);
   settings.skip_leading_frames = 1;
   const ke::ExtractionResult result = ke::extract_isodata(clip.motion, settings);
   expect_well_formed(clip.motion, result);
@@ -337,4 +339,38 @@ TEST(Isodata, NonFiniteAndHugeValuesGiveADefinedResult) {
     EXPECT_EQ(result.keys.front(), 0);
     EXPECT_EQ(result.keys.back(), 119);
   }
+}
+
+// The one T-pose test (extract::first_frame_is_tpose, behind `--tpose auto` and `keyscope info`)
+// on hand-made matrices: each condition of its rule, failing alone.
+TEST(TPose, EveryConditionOfTheRule) {
+  ke::ChannelMatrix channels(4, 3);
+  channels << 0, 0, 90,   // whole degrees, two of three 0
+              30, 5, 10,  // step 0->1: (30 + 5 + 80) / 3 = 38.3
+              31, 6, 12,  // later steps: 1.3 and 2.3
+              32, 8, 13;
+  const std::vector<int> rotations{0, 1, 2};
+  EXPECT_TRUE(ke::first_frame_is_tpose(channels, rotations));
+  EXPECT_FALSE(ke::first_frame_is_tpose(channels.topRows(2), rotations));  // fewer than 3 frames
+  EXPECT_FALSE(ke::first_frame_is_tpose(channels, {}));
+  EXPECT_FALSE(ke::first_frame_is_tpose(channels, {7}));  // no such column
+  ke::ChannelMatrix fraction = channels;
+  fraction(0, 2) = 90.5;
+  EXPECT_FALSE(ke::first_frame_is_tpose(fraction, rotations));
+  ke::ChannelMatrix not_a_number = channels;
+  not_a_number(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(ke::first_frame_is_tpose(not_a_number, rotations));
+  ke::ChannelMatrix few_zeros = channels;
+  few_zeros(0, 1) = 1.0;  // one 0 of three
+  EXPECT_FALSE(ke::first_frame_is_tpose(few_zeros, rotations));
+  ke::ChannelMatrix large_later_step = channels;
+  large_later_step(3, 0) = 92.0;  // a later step of (60 + 2 + 1) / 3 = 21, more than half of 38.3
+  EXPECT_FALSE(ke::first_frame_is_tpose(large_later_step, rotations));
+  // A later angle wrapping from 179 to -179 is a 2-degree step, not 358.
+  ke::ChannelMatrix wrapping = channels;
+  wrapping.col(1) << 0, 179, 180, -179;
+  EXPECT_TRUE(ke::first_frame_is_tpose(wrapping, rotations));
+  // Only the rotation columns count: a position column (here column 1) is not looked at.
+  ke::ChannelMatrix position = few_zeros;
+  EXPECT_TRUE(ke::first_frame_is_tpose(position, {0, 2}));
 }

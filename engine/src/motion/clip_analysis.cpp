@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "keyscope/extract/tpose.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace keyscope::motion {
@@ -61,34 +62,11 @@ UnitsGuess guess_units(const Clip& clip) {
 }
 
 bool first_frame_is_tpose(const Clip& clip) {
-  if (clip.frame_count < 3) return false;
   std::vector<int> rotation_columns;
   for (const Joint& joint : clip.joints)
     for (std::size_t c = 0; c < joint.channels.size(); ++c)
       if (is_rotation(joint.channels[c])) rotation_columns.push_back(joint.first_column + static_cast<int>(c));
-  if (rotation_columns.empty()) return false;
-
-  // The added pose is written by hand: whole degrees, mostly zero.
-  int zeros = 0;
-  for (int column : rotation_columns) {
-    const double value = clip.value(0, column);
-    if (value != std::round(value)) return false;
-    zeros += value == 0.0 ? 1 : 0;
-  }
-  if (2 * zeros < static_cast<int>(rotation_columns.size())) return false;
-
-  // And it does not belong to the motion: the step into frame 1 is more than twice any later
-  // step between neighbours. A step is the mean change over the rotation channels, each taken
-  // modulo 360 so that an Euler angle wrapping from 179 to -179 counts as 2 degrees.
-  const auto step = [&](int from) {
-    double sum = 0;
-    for (int column : rotation_columns)
-      sum += std::abs(std::remainder(clip.value(from + 1, column) - clip.value(from, column), 360.0));
-    return sum / static_cast<double>(rotation_columns.size());
-  };
-  double largest_later_step = 0;
-  for (int frame = 1; frame + 1 < clip.frame_count; ++frame) largest_later_step = std::max(largest_later_step, step(frame));
-  return step(0) > 2.0 * largest_later_step;
+  return extract::first_frame_is_tpose(clip.motion(), rotation_columns);
 }
 
 }  // namespace keyscope::motion

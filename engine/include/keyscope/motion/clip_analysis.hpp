@@ -33,11 +33,9 @@ struct UnitsGuess {
 // The unit for which the skeleton's size is nearest (by ratio) to an adult's 1.7 m.
 UnitsGuess guess_units(const Clip& clip);
 
-// True when frame 0 looks like the cgspeed conversion's added T-pose: every rotation value of
-// frame 0 is a whole number of degrees, at least half of them zero, and the step from frame 0
-// to frame 1 (mean change over the rotation channels, modulo 360) is more than twice any later
-// step between neighbouring frames. The reader keeps the frame (the paper's frame counts
-// include it); callers may skip it. Needs at least 3 frames.
+// True when frame 0 looks like the cgspeed conversion's added T-pose: extract::first_frame_is_tpose
+// (the one implementation, also behind `--tpose auto`) on the clip's rotation channels. The
+// reader keeps the frame (the paper's frame counts include it); callers may skip it.
 bool first_frame_is_tpose(const Clip& clip);
 
 }  // namespace keyscope::motion

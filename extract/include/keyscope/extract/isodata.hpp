@@ -8,6 +8,7 @@
 #include "keyscope/extract/motion_data.hpp"
 #include "keyscope/extract/settings.hpp"
 #include "keyscope/extract/threshold.hpp"
+#include "keyscope/extract/tpose.hpp"  // leading_tpose_frames, for Settings::skip_leading_frames
 
 namespace keyscope::extract {
 
@@ -64,11 +65,6 @@ struct ExtractionResult {
 // lists every problem) or a custom weight names a joint the clip lacks. Deterministic; per
 // iteration O(N * R) for runs (R = rotation channels), O(N * R * clusters) in pose space.
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings);
-
-// 1 when frame 0 looks like the T-pose the cgspeed conversion of the CMU database puts first
-// (every rotation value a whole number of degrees, at least half of them 0, and its Eq. 1 step
-// to frame 1 larger than every later step), else 0: the value for Settings::skip_leading_frames.
-int leading_tpose_frames(const MotionData& motion, const Settings& settings);
 
 // K of Eq. 3 for a clip (>= 1 when frames > 0), with the rate scaling of the settings.
 int expected_cluster_count(int frames, double frame_time, const Settings& settings);

@@ -1,0 +1,27 @@
+#pragma once
+// The T-pose frame that the cgspeed conversion of the CMU database puts before the motion. One
+// implementation on plain matrices: the extraction (`--tpose auto`, Settings::skip_leading_frames)
+// and the motion layer's clip analysis (`keyscope info`) both ask it.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "keyscope/extract/motion_data.hpp"
+
+namespace keyscope::extract {
+
+// True when frame 0 of `channels` (frames x channels) looks like that hand-made T-pose: at least 3
+// frames; every rotation value of frame 0 finite and a whole number of degrees, at least half of
+// them 0; and the step from frame 0 to frame 1 more than twice any later step between
+// neighbouring frames, a step being the mean change over the rotation channels, each taken modulo
+// 360 (so that an Euler angle wrapping from 179 to -179 counts as 2 degrees). The test uses the
+// data alone, not Eq. 1's weights: whether frame 0 is a T-pose does not depend on them.
+// `rotation_columns`: the columns of the rotation channels (out-of-range ones are ignored).
+bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const std::vector<int>& rotation_columns);
+
+// 1 when first_frame_is_tpose holds for the clip's rotation channels, else 0: the value for
+// Settings::skip_leading_frames under `--tpose auto`.
+int leading_tpose_frames(const MotionData& motion);
+
+}  // namespace keyscope::extract
