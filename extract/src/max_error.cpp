@@ -8,14 +8,17 @@ namespace keyscope::extract {
 
 SegmentMaxError channel_max_error(const ChordCost& values) {
   return [&values](int i, int j, double stop_above) {
+    using Row = Eigen::Map<const Eigen::RowVectorXd>;
     const int d = values.column_count();
-    const double* a = values.row(i);
-    const double* b = values.row(j);
+    if (d == 0) return 0.0;
+    const Row a(values.row(i), d);
+    const Row b(values.row(j), d);
     double worst = 0.0;
     for (int u = i + 1; u < j; ++u) {
       const double s = static_cast<double>(u - i) / static_cast<double>(j - i);
-      const double* x = values.row(u);
-      for (int c = 0; c < d; ++c) worst = std::max(worst, std::abs(x[c] - (a[c] + s * (b[c] - a[c]))));
+      // The same operations per column as a scalar loop (so the same values), in vector
+      // registers: this is most of the error budget's and minimax's time.
+      worst = std::max(worst, (Row(values.row(u), d) - (a + s * (b - a))).cwiseAbs().maxCoeff());
       if (worst > stop_above) return worst;
     }
     return worst;
@@ -83,18 +86,23 @@ KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double
   std::vector<int> queue{0};
   reached[0] = 1;
   const double allowed = tolerance * tolerance;
+  // The stopping rule: a window of frames [e - length + 1, e] (length 4, 8, 16, ...) in which
+  // some column fits no line within the tolerance lies in the interior of no chord within it.
+  // It depends on the window's last frame e, not on the key the chord starts from, so each
+  // frame's shortest such window is found once: first_bad_window[e] (a length; n + 1: none).
+  std::vector<int> first_bad_window(static_cast<size_t>(n), n + 1);
+  for (int e = 0; e < n; ++e)
+    for (int length = 4; length <= e + 1; length *= 2)
+      if (bounds.largest_column_line_fit(e - length + 1, e) > length * allowed * (1 + 1e-9) + bounds.rounding()) {
+        first_bad_window[static_cast<size_t>(e)] = length;
+        break;
+      }
   for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
     const int i = queue[head];
     for (int j = i + 1; j < n; ++j) {
-      // Frame j - 1 just joined the interior: if a window of the interior ending there fits no
-      // line within the tolerance, no chord from i to j or beyond does either.
-      bool hopeless = false;
-      for (int length = 4; length <= j - 1 - i; length *= 2)
-        if (bounds.largest_column_line_fit(j - length, j - 1) > length * allowed * (1 + 1e-9) + bounds.rounding()) {
-          hopeless = true;
-          break;
-        }
-      if (hopeless) break;
+      // Frame j - 1 just joined the interior (frames i+1 .. j-1): if a window of the interior
+      // ending there fits no line within the tolerance, no chord from i to j or beyond does.
+      if (j >= i + 2 && first_bad_window[static_cast<size_t>(j - 1)] <= j - 1 - i) break;
       if (reached[j]) continue;
       if (j == i + 1 || error(i, j, tolerance) <= tolerance) {
         reached[j] = 1;
