@@ -83,6 +83,34 @@ TEST(CliBatch, SkipsDoneFilesResumesAndSurvivesABadFile) {
   EXPECT_EQ(read_json(out / "walk.json")["key_count"], 30);
 }
 
+// The progress bar is drawn only when stderr is a terminal: under `script` (util-linux, in
+// Debian's essential bsdutils) the batch runs on a pseudo-terminal.
+TEST(CliBatch, ProgressBarOnATerminalOnly) {
+  const fs::path in = fresh_dir("progress_in");
+  const fs::path out = fresh_dir("progress_out");
+  fs::copy_file(cmu("01_01.bvh"), in / "walk.bvh");
+  fs::copy_file(cmu("Boxing_Toes.bvh"), in / "box.bvh");
+  const std::string batch = std::string(KEYSCOPE_BINARY_DIR) + "/app/keyscope batch " + in.string() + " --out " +
+                            out.string() + " --method uniform --jobs 1";
+  std::string terminal;
+  {
+    FILE* pipe = popen(("script -qec '" + batch + "' /dev/null 2>&1").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::array<char, 4096> buffer{};
+    for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) terminal.append(buffer.data(), n);
+    EXPECT_EQ(pclose(pipe), 0) << terminal;
+  }
+  EXPECT_NE(terminal.find("\r[###############...............] 1/2 "), std::string::npos) << terminal;
+  EXPECT_NE(terminal.find("\r[" + std::string(30, '#') + "] 2/2 "), std::string::npos) << terminal;
+  EXPECT_NE(terminal.find("2 done, 0 skipped"), std::string::npos) << terminal;
+  // Not a terminal: no bar, the same summary line.
+  const CliRun piped = run_keyscope("batch " + in.string() + " --out " + out.string() + " --method uniform --force");
+  EXPECT_EQ(piped.code, 0) << piped.out;
+  EXPECT_EQ(piped.out.find("\r"), std::string::npos) << piped.out;
+  EXPECT_EQ(piped.out.find("] 1/2"), std::string::npos) << piped.out;
+  EXPECT_NE(piped.out.find("2 done, 0 skipped"), std::string::npos) << piped.out;
+}
+
 TEST(CliBatch, BadOptionsAndMissingInputsExitTwo) {
   EXPECT_EQ(run_keyscope("batch /no/such/folder --out /tmp/x").code, 2);
   EXPECT_EQ(run_keyscope("batch " + cmu("01_01.bvh") + " --method nonsense").code, 2);
