@@ -20,7 +20,9 @@
 
 #include "commands.hpp"
 #include "extract_support.hpp"
+#include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/optimal.hpp"
 #ifdef KEYSCOPE_HAS_VIEWER
 #include "keyscope/render/image.hpp"
 #include "plot.hpp"
@@ -44,17 +46,27 @@ struct CountBlock {
   int key_count = 0;
   std::vector<MethodRun> runs;  // registry order; "optimal" is one of them
   double optimal_sum_squared = 0.0;
+  // The second objective of the optimum (issue 5): linear interpolation of the world joint
+  // positions between the keys, its exact minimum at this count and the keys that reach it.
+  double optimal_position_sum_squared = 0.0;
+  extract::KeySet optimal_position_keys;
 };
 
 int clamp_count(int count, int frames) { return std::clamp(count, std::min(2, frames), frames); }
 
 // The counts of the table: --keys alone, or the paper's and 2%, 4%, 8% of the frames (rounded).
 std::vector<CountBlock> counts_for(int frames, int keys) {
-  if (keys > 0) return {{"--keys", clamp_count(keys, frames), {}, 0.0}};
-  std::vector<CountBlock> blocks{{"floor(N/25)+2", clamp_count(frames / 25 + 2, frames), {}, 0.0}};
+  const auto block = [](std::string label, int count) {
+    CountBlock b;
+    b.label = std::move(label);
+    b.key_count = count;
+    return b;
+  };
+  if (keys > 0) return {block("--keys", clamp_count(keys, frames))};
+  std::vector<CountBlock> blocks{block("floor(N/25)+2", clamp_count(frames / 25 + 2, frames))};
   for (int percent : {2, 4, 8})
-    blocks.push_back({std::to_string(percent) + "%",
-                      clamp_count(static_cast<int>(std::lround(frames * percent / 100.0)), frames), {}, 0.0});
+    blocks.push_back(block(std::to_string(percent) + "%",
+                           clamp_count(static_cast<int>(std::lround(frames * percent / 100.0)), frames)));
   return blocks;
 }
 
@@ -80,24 +92,30 @@ std::string ratio_text(const nlohmann::json& ratio) {
 }
 
 // One method's entry: `method`, `keys`, `key_count`, `compression`, `time_ms` and `error` exactly
-// as `keyscope extract --json` writes them (run_json), and `ratio_to_optimal`.
-nlohmann::json method_json(const PreparedClip& prepared, const MethodRun& run, double optimal_sum_squared) {
+// as `keyscope extract --json` writes them (run_json), `ratio_to_optimal`, and the world joint
+// positions' chord error of its keys with its ratio to the positions' optimum.
+nlohmann::json method_json(const PreparedClip& prepared, const MethodRun& run, double optimal_sum_squared,
+                           const extract::ChordCost& position_chord, double optimal_position_sum_squared) {
   const nlohmann::json full = run_json(prepared, run);
   nlohmann::json one;
   for (const char* field : {"method", "keys", "key_count", "compression", "time_ms", "error"}) one[field] = full[field];
   one["ratio_to_optimal"] = ratio_json(run.eq7.sum_squared, optimal_sum_squared);
+  const double position_sum = run.keys.empty() ? 0.0 : position_chord.key_set(run.keys);
+  one["position_chord_sum_squared"] = position_sum;
+  one["position_ratio_to_optimal"] = ratio_json(position_sum, optimal_position_sum_squared);
   return one;
 }
 
-void print_row(const MethodRun& run, const nlohmann::json& ratio) {
-  std::printf("  %-10s %6zu %10s %14.3f %13.3f %11s %10.1f\n", run.method.c_str(), run.keys.size(),
+void print_row(const MethodRun& run, const nlohmann::json& entry) {
+  std::printf("  %-10s %6zu %10s %14.3f %13.3f %11s %11s %10.1f\n", run.method.c_str(), run.keys.size(),
               format_eq7(run.eq7.eq7).c_str(), run.position.mean_cm(), run.position.max_cm(),
-              ratio_text(ratio).c_str(), run.time_ms);
+              ratio_text(entry["ratio_to_optimal"]).c_str(), ratio_text(entry["position_ratio_to_optimal"]).c_str(),
+              run.time_ms);
 }
 
 void print_header() {
-  std::printf("  %-10s %6s %10s %14s %13s %11s %10s\n", "method", "keys", "E (Eq. 7)", "pos mean (cm)",
-              "pos max (cm)", "sq/optimal", "time (ms)");
+  std::printf("  %-10s %6s %10s %14s %13s %11s %11s %10s\n", "method", "keys", "E (Eq. 7)", "pos mean (cm)",
+              "pos max (cm)", "sq/optimal", "pos sq/opt", "time (ms)");
 }
 
 #ifdef KEYSCOPE_HAS_VIEWER
@@ -207,8 +225,9 @@ void register_compare(CLI::App& app) {
   sub->add_option("--json", command->json,
                   "write the comparison as JSON to PATH, or - for stdout: {file, frames, frame_time, interpolation, "
                   "settings, counts: [{label, key_count, optimal_sum_squared, methods: [{method, keys, key_count, "
-                  "compression, time_ms, error (as extract --json), ratio_to_optimal}]}], isodata: {the same fields, "
-                  "optimal_sum_squared at its count}}");
+                  "compression, time_ms, error (as extract --json), ratio_to_optimal, position_chord_sum_squared, "
+                  "position_ratio_to_optimal}], optimal_position_sum_squared, optimal_position_keys}], isodata: {the same "
+                  "fields, optimal_sum_squared and optimal_position_sum_squared at its count}}");
   sub->add_option("--plot", command->plot,
                   "also draw PNG: E (Eq. 7), mean position error and squared error over the optimum's against the key "
                   "count (12 counts from 2% to 10% of the frames and the table's), every method a curve, ISODATA a "
@@ -234,20 +253,29 @@ void register_compare(CLI::App& app) {
     const PreparedClip prepared = prepare_clip(clip, command->options);
     const int frames = prepared.motion.frame_count();
 
+    const extract::ChordCost position_chord(prepared.positions);
     std::vector<CountBlock> blocks = counts_for(frames, command->keys);
     for (CountBlock& block : blocks) {
       for (const extract::KeyMethod& method : extract::key_methods())
         if (method.honours_key_count) block.runs.push_back(run_method(prepared, std::string(method.name), block.key_count));
       block.optimal_sum_squared = optimal_run(block).eq7.sum_squared;
+      const extract::OptimalResult positions = extract::optimal_keys(position_chord, block.key_count);
+      block.optimal_position_sum_squared = positions.cost;
+      block.optimal_position_keys = positions.keys;
     }
-    // ISODATA finds its own count; the optimum at that count is its floor.
+    // ISODATA finds its own count; the optima at that count are its floors.
     const MethodRun isodata = run_method(prepared, "isodata", 0);
     const int isodata_count = static_cast<int>(isodata.keys.size());
     double isodata_floor = 0.0;
-    for (const CountBlock& block : blocks)
-      if (block.key_count == isodata_count) isodata_floor = block.optimal_sum_squared;
-    if (std::none_of(blocks.begin(), blocks.end(), [&](const CountBlock& b) { return b.key_count == isodata_count; }))
+    double isodata_position_floor = 0.0;
+    const auto same_count = std::find_if(blocks.begin(), blocks.end(), [&](const CountBlock& b) { return b.key_count == isodata_count; });
+    if (same_count != blocks.end()) {
+      isodata_floor = same_count->optimal_sum_squared;
+      isodata_position_floor = same_count->optimal_position_sum_squared;
+    } else {
       isodata_floor = run_method(prepared, "optimal", isodata_count).eq7.sum_squared;
+      isodata_position_floor = extract::optimal_keys(position_chord, isodata_count).cost;
+    }
 
     nlohmann::json json;
     json["file"] = clip.source_name;
@@ -257,13 +285,20 @@ void register_compare(CLI::App& app) {
     json["settings"] = run_json(prepared, isodata)["settings"];
     json["counts"] = nlohmann::json::array();
     for (const CountBlock& block : blocks) {
-      nlohmann::json entry{{"label", block.label}, {"key_count", block.key_count},
-                           {"optimal_sum_squared", block.optimal_sum_squared}, {"methods", nlohmann::json::array()}};
-      for (const MethodRun& run : block.runs) entry["methods"].push_back(method_json(prepared, run, block.optimal_sum_squared));
+      nlohmann::json entry{{"label", block.label},
+                           {"key_count", block.key_count},
+                           {"optimal_sum_squared", block.optimal_sum_squared},
+                           {"optimal_position_sum_squared", block.optimal_position_sum_squared},
+                           {"optimal_position_keys", block.optimal_position_keys},
+                           {"methods", nlohmann::json::array()}};
+      for (const MethodRun& run : block.runs)
+        entry["methods"].push_back(method_json(prepared, run, block.optimal_sum_squared, position_chord,
+                                               block.optimal_position_sum_squared));
       json["counts"].push_back(entry);
     }
-    json["isodata"] = method_json(prepared, isodata, isodata_floor);
+    json["isodata"] = method_json(prepared, isodata, isodata_floor, position_chord, isodata_position_floor);
     json["isodata"]["optimal_sum_squared"] = isodata_floor;
+    json["isodata"]["optimal_position_sum_squared"] = isodata_position_floor;
 #ifdef KEYSCOPE_HAS_VIEWER
     if (!command->plot.empty()) {
       std::map<int, std::vector<MethodRun>> runs;
@@ -283,14 +318,16 @@ void register_compare(CLI::App& app) {
       const CountBlock& block = blocks[b];
       std::printf("\n%d key-frames (%s)\n", block.key_count, block.label.c_str());
       print_header();
-      for (std::size_t m = 0; m < block.runs.size(); ++m) print_row(block.runs[m], json["counts"][b]["methods"][m]["ratio_to_optimal"]);
+      for (std::size_t m = 0; m < block.runs.size(); ++m) print_row(block.runs[m], json["counts"][b]["methods"][m]);
     }
     std::printf("\n%d key-frames (the count ISODATA finds)\n", isodata_count);
     print_header();
-    print_row(isodata, json["isodata"]["ratio_to_optimal"]);
+    print_row(isodata, json["isodata"]);
     std::printf("\n  E: Eq. 7 over the rotation channels (log10 of the mean squared degrees per frame); position error of\n"
                 "  every joint and end site by forward kinematics; sq/optimal: the squared error (the sum inside Eq. 7)\n"
-                "  over the exact optimum's at the same count; time: the key selection alone\n");
+                "  over the exact optimum's at the same count; pos sq/opt: the squared error of the world joint positions\n"
+                "  interpolated linearly between the keys over its exact optimum's (the optimum's second objective);\n"
+                "  time: the key selection alone\n");
     if (!command->json.empty()) write_json(command->json, json);
     if (!command->plot.empty())
       std::printf("  plot: %s (%dx%d)\n", std::filesystem::absolute(command->plot).string().c_str(), plot_width, plot_height);

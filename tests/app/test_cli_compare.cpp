@@ -27,7 +27,7 @@ nlohmann::json compare_json(const std::string& args) {
 
 // A method entry's own claims hold: sorted unique keys with both ends, the asked count, Eq. 7 =
 // log10(sum / N), the ratio its sum over the optimum's.
-void check_entry(const nlohmann::json& entry, int frames, int count, double optimal_sum) {
+void check_entry(const nlohmann::json& entry, int frames, int count, double optimal_sum, double optimal_position_sum) {
   const std::string name = entry["method"];
   const auto keys = entry["keys"].get<std::vector<int>>();
   if (name != "isodata") {
@@ -51,6 +51,11 @@ void check_entry(const nlohmann::json& entry, int frames, int count, double opti
   }
   // The optimum is exact for linear reconstruction: nothing beats it (rounding aside).
   EXPECT_GE(ratio, 1.0 - 1e-9) << name << " at " << count;
+  // Nor the world positions' optimum on its own objective (positions interpolated linearly).
+  ASSERT_TRUE(entry["position_ratio_to_optimal"].is_number()) << name;
+  const double position_sum = entry["position_chord_sum_squared"];
+  EXPECT_NEAR(entry["position_ratio_to_optimal"].get<double>(), position_sum / optimal_position_sum, 1e-9 * position_sum / optimal_position_sum) << name;
+  EXPECT_GE(position_sum, optimal_position_sum * (1.0 - 1e-9)) << name << " at " << count;
 }
 
 TEST(CliCompare, EveryMethodAtThePapersCountAndTwoFourEightPercent) {
@@ -68,9 +73,12 @@ TEST(CliCompare, EveryMethodAtThePapersCountAndTwoFourEightPercent) {
     std::vector<std::string> names;
     for (const auto& entry : block["methods"]) {
       names.push_back(entry["method"]);
-      check_entry(entry, frames, block["key_count"], block["optimal_sum_squared"]);
+      check_entry(entry, frames, block["key_count"], block["optimal_sum_squared"], block["optimal_position_sum_squared"]);
     }
     EXPECT_EQ(names, kCountMethods);
+    const auto position_keys = block["optimal_position_keys"].get<std::vector<int>>();
+    EXPECT_EQ(static_cast<int>(position_keys.size()), expected[b].second);
+    EXPECT_TRUE(std::is_sorted(position_keys.begin(), position_keys.end()));
   }
   // More keys, a smaller optimum.
   EXPECT_GT(json["counts"][1]["optimal_sum_squared"].get<double>(), json["counts"][2]["optimal_sum_squared"].get<double>());
@@ -78,7 +86,7 @@ TEST(CliCompare, EveryMethodAtThePapersCountAndTwoFourEightPercent) {
   // ISODATA at the count it finds, against the optimum at that count.
   const auto& isodata = json["isodata"];
   EXPECT_EQ(isodata["method"], "isodata");
-  check_entry(isodata, frames, isodata["key_count"], isodata["optimal_sum_squared"]);
+  check_entry(isodata, frames, isodata["key_count"], isodata["optimal_sum_squared"], isodata["optimal_position_sum_squared"]);
 }
 
 TEST(CliCompare, ErrorIsWhatExtractWrites) {
@@ -87,7 +95,7 @@ TEST(CliCompare, ErrorIsWhatExtractWrites) {
   EXPECT_EQ(json["counts"][0]["label"], "--keys");
   EXPECT_EQ(json["counts"][0]["key_count"], 40);
   for (const auto& entry : json["counts"][0]["methods"]) {
-    check_entry(entry, 3069, 40, json["counts"][0]["optimal_sum_squared"]);
+    check_entry(entry, 3069, 40, json["counts"][0]["optimal_sum_squared"], json["counts"][0]["optimal_position_sum_squared"]);
     if (entry["method"] != "simplify" && entry["method"] != "optimal") continue;
     const CliRun run = run_keyscope("extract " + cmu("Boxing_Toes.bvh") + " --method " + entry["method"].get<std::string>() +
                                         " --keys 40 --json -", false);
@@ -102,7 +110,7 @@ TEST(CliCompare, HumanTableHasEveryCountAndMethod) {
   const CliRun run = run_keyscope("compare " + cmu("01_01.bvh"), false);
   ASSERT_EQ(run.code, 0);
   for (const char* heading : {"112 key-frames (floor(N/25)+2)", "55 key-frames (2%)", "110 key-frames (4%)",
-                              "220 key-frames (8%)", "the count ISODATA finds", "sq/optimal", "pos max (cm)"})
+                              "220 key-frames (8%)", "the count ISODATA finds", "sq/optimal", "pos sq/opt", "pos max (cm)"})
     EXPECT_NE(run.out.find(heading), std::string::npos) << heading << "\n" << run.out;
   for (const std::string& name : kCountMethods) {
     std::size_t rows = 0;
