@@ -11,6 +11,9 @@
 #include <filesystem>
 #include <memory>
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -48,7 +51,19 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// Every extraction makes and drops matrices of a few MB (the reconstruction, its forward
+// kinematics, the error curves). glibc hands blocks that big out as fresh mmaps and gives them
+// back on free, so each weight change paid page faults on all of them again (measured on 01_03:
+// reconstruction + FK 16-22 ms, 3.5-7 ms with the blocks kept). Keep them in the heap instead.
+void keep_big_blocks_in_the_heap() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);  // glibc's largest allowed threshold
+  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+#endif
+}
+
 int run_viewer(const ViewOptions& options) {
+  keep_big_blocks_in_the_heap();
   const bool bench = options.bench_frames > 0;
   const int scripted_frames = bench ? options.bench_frames : options.frames;
 
@@ -84,9 +99,10 @@ int run_viewer(const ViewOptions& options) {
   glfwSetDropCallback(handle, on_drop);
 
   if (bench) state.playback().set_playing(true);
-  std::vector<double> frame_ms, panels_ms, viewport_ms, imgui_ms;
+  std::vector<double> frame_ms, panels_ms, viewport_ms, imgui_ms, redrawn;
   host.set_profile_gl(bench);
   double weight_change_ms = -1.0;
+  double weight_update_ms = 0.0;  // the state's whole update: settings, extraction, reconstruction
   int frame_index = 0;
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(handle)) {
@@ -110,7 +126,12 @@ int run_viewer(const ViewOptions& options) {
     // the reconstruction and the error curve, and is reported on its own.
     const bool weight_frame = bench && frame_index == scripted_frames / 2 && state.has_clip() &&
                               state.request().joint_weights.size() > 1;
-    if (weight_frame) state.set_joint_weight(1, state.request().joint_weights[1] * 0.5);
+    if (weight_frame) {
+      const auto update_start = std::chrono::steady_clock::now();
+      state.set_joint_weight(1, state.request().joint_weights[1] * 0.5);
+      weight_update_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - update_start).count();
+    }
     if (options.frames > 0 && frame_index == 0) state.playback().set_playing(true);
     if (!options.screenshot.empty() && scripted_frames > 0 && frame_index == scripted_frames - 1) {
       ui.screenshot_path = options.screenshot;
@@ -132,6 +153,7 @@ int run_viewer(const ViewOptions& options) {
         panels_ms.push_back(host.last_frame_times().panels_ms);
         viewport_ms.push_back(host.last_frame_times().viewport_ms);
         imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
+        redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
       }
       if (weight_frame) weight_change_ms = ms;
     }
@@ -147,10 +169,11 @@ int run_viewer(const ViewOptions& options) {
     if (weight_change_ms >= 0)
       std::cout << ", weight-change frame " << weight_change_ms << " ms (extraction "
                 << state.extraction().time_ms << " ms, reconstruction + FK + errors "
-                << state.extraction().follow_up_ms << " ms)";
+                << state.extraction().follow_up_ms << " ms; whole state update " << weight_update_ms << " ms)";
     std::cout << "\n";
     std::cout << "  medians: panels and state " << median(panels_ms) << " ms, 3D viewport " << median(viewport_ms)
-              << " ms, ImGui draw " << median(imgui_ms) << " ms\n";
+              << " ms, ImGui draw " << median(imgui_ms) << " ms (panel pixels redrawn " << median(redrawn) << " of "
+              << window->framebuffer_width() * window->framebuffer_height() << ")\n";
   } else if (scripted_frames > 0) {
     std::cout << "ran " << frame_index << " frames; clip " << (state.clip() ? state.clip()->path : "-") << "\n";
   }

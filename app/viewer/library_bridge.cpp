@@ -19,6 +19,7 @@
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
+#include "scene.hpp"
 
 namespace keyscope::viewer {
 
@@ -37,6 +38,8 @@ LoadResult load_clip_file(const std::string& path) {
   clip->motion = motion::to_motion_data(*skeleton);
   clip->positions = motion::world_positions_all_frames(*skeleton);
   clip->units_to_cm = 100.0 * motion::meters_per_unit(motion::guess_units(*skeleton).unit);
+  measure_clip_bounds(*clip, clip->bounds_min, clip->bounds_max);
+  clip->bounds_known = true;
   int joint_index = 0;
   for (const auto& joint : skeleton->joints) {
     clip->point_names.push_back(joint.name.empty() ? "End Site" : joint.name);

@@ -29,6 +29,15 @@ Rgba cluster_colour(int cluster) {
 }
 
 void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
+  if (clip.bounds_known) {
+    box_min = clip.bounds_min;
+    box_max = clip.bounds_max;
+    return;
+  }
+  measure_clip_bounds(clip, box_min, box_max);
+}
+
+void measure_clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
   box_min.setConstant(0.0f);
   box_max.setConstant(0.0f);
   const auto& p = clip.positions;
@@ -48,8 +57,6 @@ void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector
 
 float side_by_side_spacing(const ViewerClip& clip) {
   // One skeleton height apart (at least 1 unit), so the two never overlap in a pose.
-  Eigen::Vector3f lo, hi;
-  clip_bounds(clip, lo, hi);
   if (clip.positions.rows() == 0) return 1.0f;
   // Height of frame 0 is steadier than the whole clip's box (a walk spans metres).
   float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();

@@ -47,7 +47,10 @@ float side_by_side_spacing(const ViewerClip& clip);
 
 Scene build_scene(const ViewerState& state, const OrbitCamera& camera, const SceneOptions& options);
 
-// The bounding box of the clip over all frames (for framing and the ground).
+// The bounding box of the clip over all frames (for framing and the ground): the loader's
+// measurement when it has one (ViewerClip::bounds_known), else measure_clip_bounds.
 void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
+// One pass over every point of every frame (the loader runs it once per clip).
+void measure_clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
 
 }  // namespace keyscope::viewer

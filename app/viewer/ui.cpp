@@ -442,10 +442,14 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
     dl->AddCircleFilled(ImVec2(kx, y_diff + diff_h * 0.5f), 3.0f, kAdded);
   }
 
-  // Cursor.
+  // Cursor: on a draw list of its own (the foreground's), so that while playing the timeline's
+  // list stays the same and the host redraws only the cursor's old and new column.
+  ImDrawList* cursor = ImGui::GetForegroundDrawList();
   const float cx = x_of_frame(state.frame(), x0, width, frames);
-  dl->AddLine(ImVec2(cx, y_axis), ImVec2(cx, y_end), kCursor, 1.5f);
-  dl->AddTriangleFilled(ImVec2(cx - 5, y_axis), ImVec2(cx + 5, y_axis), ImVec2(cx, y_axis + 7), kCursor);
+  cursor->PushClipRect(ImVec2(r.x, r.y), ImVec2(r.x + r.width, r.y + r.height));
+  cursor->AddLine(ImVec2(cx, y_axis), ImVec2(cx, y_end), kCursor, 1.5f);
+  cursor->AddTriangleFilled(ImVec2(cx - 5, y_axis), ImVec2(cx + 5, y_axis), ImVec2(cx, y_axis + 7), kCursor);
+  cursor->PopClipRect();
 
   // Input: a click on a key marker jumps to it (and holds there until release); any other click
   // or drag scrubs.

@@ -55,6 +55,9 @@ class ViewerHost {
 
  private:
   void draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale);
+  // Draws this frame's ImGui draw data: panels through the cached layer, the viewport's overlay
+  // directly (see UiLayer in viewer_host.cpp).
+  void draw_imgui(int width, int height, const PixelRect& viewport, float pixel_scale);
 
   ViewerState& state_;
   UiState& ui_;
@@ -63,6 +66,13 @@ class ViewerHost {
   bool platform_ = false;
   bool profile_gl_ = false;
   FrameTimes times_;
+  struct UiLayer;
+  std::unique_ptr<UiLayer> layer_;
+
+ public:
+  // How many pixels of the cached panel layer the last frame redrew (0: none changed; the whole
+  // framebuffer on the first frame). For tests and the benchmark's report.
+  long long last_redrawn_pixels() const;
 };
 
 // The default framebuffer of the current context, top row first.

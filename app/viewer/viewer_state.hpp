@@ -37,6 +37,11 @@ struct ViewerClip {
   std::vector<int> point_joint;         // index into motion.joints, -1 for an end site
   PositionMatrix positions;             // FK of motion.channels
   double units_to_cm = 1.0;             // from the reader's units guess
+  // The box of every point over every frame, when the loader has measured it (scene.hpp's
+  // clip_bounds uses it instead of a pass over all frames per UI frame).
+  bool bounds_known = false;
+  Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero();
+  Eigen::Vector3f bounds_max = Eigen::Vector3f::Zero();
   // FK of any channel matrix of this skeleton (the reconstruction's), same layout as positions.
   std::function<PositionMatrix(const extract::ChannelMatrix&)> forward_kinematics;
 

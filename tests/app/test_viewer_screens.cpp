@@ -107,3 +107,50 @@ TEST(ScreenshotViewer, ABadFileShowsItsErrorAndKeepsTheClip) {
   });
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.status), "viewer_status_load_error", kUiTolerance);
 }
+
+// The host redraws only the panels whose draw lists changed into a layer of its own and copies
+// it around the viewport. After a run of changes (another frame, a selected cluster, another
+// method, the overlaid view), the window must show exactly what a fresh host draws for the same
+// state in one go, and a frame with nothing changed must redraw nothing.
+TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
+  state.playback().seek(400);
+  kv::UiState ui;
+  ui.path_field = "01_01.bvh";
+  ui.hide_timings = true;
+  keyscope::render::OffscreenContext context(kWidth, kHeight);
+  // What a host of its own draws for the state now (it leaves the context's picture to us).
+  const auto fresh_picture = [&] {
+    kv::UiState same = ui;
+    kv::ViewerHost fresh(state, same);
+    for (int i = 0; i < 3; ++i) fresh.frame(kWidth, kHeight, 0.0);
+    return context.read_pixels();
+  };
+  const auto expect_same = [&](const Image& cached, const char* when) {
+    const Image fresh = fresh_picture();
+    const keyscope::render::ImageComparison same = keyscope::render::compare_images(cached, fresh, {0, 0.0});
+    EXPECT_TRUE(same.passed) << when << ": " << same.summary;
+    if (!same.passed) {
+      keyscope::render::write_png(keyscope::test::screenshot_dir() / (std::string("viewer_cached_") + when + ".png"), cached);
+      keyscope::render::write_png(keyscope::test::screenshot_dir() / (std::string("viewer_fresh_") + when + ".png"), fresh);
+    }
+  };
+  kv::ViewerHost host(state, ui);
+  for (int i = 0; i < 3; ++i) host.frame(kWidth, kHeight, 0.0);
+  host.frame(kWidth, kHeight, 0.0);
+  EXPECT_EQ(host.last_redrawn_pixels(), 0) << "a frame without any change redrew panels";
+  state.playback().seek(1700);
+  host.frame(kWidth, kHeight, 0.0);
+  EXPECT_GT(host.last_redrawn_pixels(), 0);
+  EXPECT_LT(host.last_redrawn_pixels(), kWidth * kHeight / 4) << "playing should redraw a few boxes only";
+  expect_same(context.read_pixels(), "seek");
+  host.frame(kWidth, kHeight, 0.0);  // the fresh host drew over the picture: draw it again
+  state.select_cluster(5);
+  host.frame(kWidth, kHeight, 0.0);
+  state.set_method("uniform");
+  ui.scene.reconstruction_view = kv::ReconstructionView::Overlay;
+  host.frame(kWidth, kHeight, 0.0);
+  host.frame(kWidth, kHeight, 0.0);
+  expect_same(context.read_pixels(), "changes");
+}
