@@ -1,4 +1,4 @@
-// `keyscope extract FILE.bvh [--method isodata|uniform|saliency] [--keys N] [--weights ...]
+// `keyscope extract FILE.bvh [--method NAME] [--keys N | --max-error 1cm|2deg] [--weights ...]
 // [--interp linear|slerp] [...the pipeline's options] [--json PATH|-]`: key-frames of one clip
 // with a short summary (frames, key-frames, compression, T and D_T, clusters, E, position error,
 // time), or everything the viewer shows as JSON.
@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "extract_support.hpp"
 #include "keyscope/extract/methods.hpp"
+#include "methods_support.hpp"
 
 namespace keyscope::cli {
 namespace {
@@ -18,6 +19,7 @@ struct ExtractCommand {
   std::string path;
   std::string method = "isodata";
   int keys = 0;
+  std::string max_error;  // an error budget instead of a method and count (methods_support.hpp)
   std::string json;
   ExtractOptions options;
 };
@@ -51,15 +53,38 @@ void register_extract(CLI::App& app) {
   sub->add_option("FILE", command->path, "BVH file")->required();
   std::vector<std::string> names;
   for (const extract::KeyMethod& method : extract::key_methods()) names.emplace_back(method.name);
-  sub->add_option("--method", command->method, "key-frame method")->check(CLI::IsMember(names))->default_str("isodata");
-  sub->add_option("--keys", command->keys,
-                  "key count for the fixed-count methods (default: the count ISODATA finds)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* method_option =
+      sub->add_option("--method", command->method, "key-frame method")->check(CLI::IsMember(names))->default_str("isodata");
+  CLI::Option* keys_option = sub->add_option("--keys", command->keys,
+                                             "key count for the fixed-count methods (default: the count ISODATA finds)")
+                                 ->check(CLI::PositiveNumber);
+  sub->add_option("--max-error", command->max_error,
+                  "error budget instead of a method and count: the fewest keys whose largest joint position error "
+                  "(1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it (method \"budget\" in the output)")
+      ->check([](const std::string& text) {
+        Tolerance t;
+        return parse_tolerance(text, t) ? std::string() : "expected a positive number and cm, mm, m or deg";
+      })
+      ->excludes(keys_option)
+      ->excludes(method_option);
   sub->add_option("--json", command->json, "write the full result as JSON to PATH, or - for stdout");
   add_extract_options(*sub, command->options);
   sub->callback([command] {
     const motion::Clip clip = load_clip_or_exit(command->path);
     const PreparedClip prepared = prepare_clip(clip, command->options);
+    if (!command->max_error.empty()) {
+      KeyChoice choice;
+      choice.max_error = command->max_error;
+      const MethodRun run = run_choice(prepared, choice);
+      if (command->json == "-") {
+        write_json("-", run_json(prepared, run));
+        return;
+      }
+      print_summary(prepared, run);
+      std::printf("  budget       --max-error %s (the fewest keys within it)\n", command->max_error.c_str());
+      if (!command->json.empty()) write_json(command->json, run_json(prepared, run));
+      return;
+    }
     int keys = command->keys;
     const extract::KeyMethod* method = extract::find_key_method(command->method);
     if (keys <= 0 && method != nullptr && method->honours_key_count && command->method != "isodata")

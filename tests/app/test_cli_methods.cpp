@@ -111,6 +111,33 @@ TEST(CliBatch, ProgressBarOnATerminalOnly) {
   EXPECT_NE(piped.out.find("2 done, 0 skipped"), std::string::npos) << piped.out;
 }
 
+TEST(CliExtract, ErrorBudgetMeetsItsTolerance) {
+  for (const char* tolerance : {"2cm", "15mm"}) {
+    const CliRun run = keyscope::test::run_keyscope("extract " + cmu("01_01.bvh") + " --max-error " + tolerance + " --json -", false);
+    ASSERT_EQ(run.code, 0) << run.out;
+    const nlohmann::json json = nlohmann::json::parse(run.out);
+    EXPECT_EQ(json["method"], "budget");
+    const auto keys = json["keys"].get<std::vector<int>>();
+    ASSERT_GE(keys.size(), 2u);
+    EXPECT_EQ(keys.front(), 0);
+    EXPECT_EQ(keys.back(), 2751);
+    EXPECT_LE(json["error"]["position_max_cm"].get<double>(), std::string(tolerance) == "2cm" ? 2.0 : 1.5) << tolerance;
+  }
+  const CliRun loose = keyscope::test::run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 4cm --json -", false);
+  const CliRun tight = keyscope::test::run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1cm --json -", false);
+  ASSERT_EQ(loose.code, 0);
+  ASSERT_EQ(tight.code, 0);
+  EXPECT_LT(nlohmann::json::parse(loose.out)["key_count"].get<int>(), nlohmann::json::parse(tight.out)["key_count"].get<int>());
+  const CliRun text = run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 3deg");
+  EXPECT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("method budget"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("--max-error 3deg"), std::string::npos) << text.out;
+  // A budget is instead of a method and count; a bad one is a usage error.
+  EXPECT_EQ(run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1cm --keys 30").code, 2);
+  EXPECT_EQ(run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1cm --method uniform").code, 2);
+  EXPECT_EQ(run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1parsec").code, 2);
+}
+
 TEST(CliBatch, BadOptionsAndMissingInputsExitTwo) {
   EXPECT_EQ(run_keyscope("batch /no/such/folder --out /tmp/x").code, 2);
   EXPECT_EQ(run_keyscope("batch " + cmu("01_01.bvh") + " --method nonsense").code, 2);
