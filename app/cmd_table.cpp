@@ -1,5 +1,7 @@
-// `keyscope table FILE.bvh...`: the paper's Table 1 columns for each file: frames, key-frames,
-// compression ratio, time, E (ISODATA with the default settings or the given options).
+// `keyscope table FILE.bvh... [--method NAME] [--keys N]`: the paper's Table 1 columns for each
+// file: frames, key-frames, compression ratio, time, E (ISODATA with the default settings or the
+// given options; or any method of the registry, at --keys or the count ISODATA finds, as
+// `keyscope extract` takes it).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,12 +11,15 @@
 
 #include "commands.hpp"
 #include "extract_support.hpp"
+#include "keyscope/extract/methods.hpp"
 
 namespace keyscope::cli {
 namespace {
 
 struct TableCommand {
   std::vector<std::string> paths;
+  std::string method = "isodata";
+  int keys = 0;
   std::string json;
   ExtractOptions options;
 };
@@ -25,6 +30,11 @@ void register_table(CLI::App& app) {
   auto command = std::make_shared<TableCommand>();
   CLI::App* sub = app.add_subcommand("table", "The paper's Table 1 for each file: frames, key-frames, compression, time, E");
   sub->add_option("FILES", command->paths, "BVH files")->required();
+  std::vector<std::string> names;
+  for (const extract::KeyMethod& method : extract::key_methods()) names.emplace_back(method.name);
+  sub->add_option("--method", command->method, "key-frame method")->check(CLI::IsMember(names))->default_str("isodata");
+  sub->add_option("--keys", command->keys, "key count for the fixed-count methods (default: the count ISODATA finds)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--json", command->json, "write the rows as JSON to PATH, or - for stdout");
   add_extract_options(*sub, command->options);
   sub->callback([command] {
@@ -33,7 +43,11 @@ void register_table(CLI::App& app) {
     for (const std::string& path : command->paths) {
       const motion::Clip clip = load_clip_or_exit(path);
       const PreparedClip prepared = prepare_clip(clip, command->options);
-      const MethodRun run = run_method(prepared, "isodata", 0);
+      const extract::KeyMethod* method = extract::find_key_method(command->method);
+      int keys = command->keys;
+      if (keys <= 0 && method != nullptr && method->honours_key_count)
+        keys = static_cast<int>(run_method(prepared, "isodata", 0).keys.size());
+      const MethodRun run = run_method(prepared, command->method, keys);
       const int frames = prepared.motion.frame_count();
       const double compression = frames > 0 ? static_cast<double>(run.keys.size()) / frames : 0.0;
       char line[512];
@@ -41,7 +55,7 @@ void register_table(CLI::App& app) {
                     std::filesystem::path(path).filename().string().c_str(), frames, run.keys.size(),
                     100.0 * compression, run.time_ms, format_eq7(run.eq7.eq7).c_str());
       lines.emplace_back(line);
-      rows.push_back({{"file", path}, {"frames", frames}, {"key_frames", run.keys.size()},
+      rows.push_back({{"file", path}, {"method", run.method}, {"frames", frames}, {"key_frames", run.keys.size()},
                       {"compression", compression}, {"time_ms", run.time_ms},
                       {"eq7", std::isfinite(run.eq7.eq7) ? nlohmann::json(run.eq7.eq7) : nlohmann::json(nullptr)}});
     }
@@ -51,7 +65,8 @@ void register_table(CLI::App& app) {
     }
     std::printf("%-20s %8s %10s %12s %10s %10s\n", "Motion", "Frames", "Key-frames", "Compression", "Time (ms)", "E (Eq. 7)");
     for (const std::string& line : lines) std::printf("%s\n", line.c_str());
-    std::printf("E over the rotation channels (degrees), linear reconstruction unless --interp slerp\n");
+    std::printf("Method %s; E over the rotation channels (degrees), linear reconstruction unless --interp slerp\n",
+                command->method.c_str());
     if (!command->json.empty()) write_json(command->json, rows);
   });
 }

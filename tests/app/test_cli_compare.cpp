@@ -1,5 +1,6 @@
 // `keyscope compare` end to end (issue 5): every method at the paper's count floor(N/25)+2 and at
-// 2%, 4% and 8% of the frames, E, position mean and max, the squared error over the optimum's.
+// 2%, 4% and 8% of the frames, E, position mean and max, the squared error over the optimum's;
+// and `keyscope table --method`.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -122,6 +123,34 @@ TEST(CliCompare, HumanTableHasEveryCountAndMethod) {
   for (std::size_t at = run.out.find("  optimal "); at != std::string::npos; at = run.out.find("  optimal ", at + 1))
     ones += run.out.substr(at, run.out.find('\n', at) - at).find(" 1.000 ") != std::string::npos;
   EXPECT_EQ(ones, 4u);
+}
+
+// `keyscope table --method`: any registered method where ISODATA is (issue 5); at ISODATA's own
+// count the optimum's E is never above ISODATA's.
+TEST(CliTable, MethodByName) {
+  const auto rows = [](const std::string& args) {
+    const CliRun run = run_keyscope("table " + cmu("01_01.bvh") + " " + cmu("Boxing_Toes.bvh") + " " + args + " --json -", false);
+    EXPECT_EQ(run.code, 0);
+    return nlohmann::json::parse(run.out);
+  };
+  const auto isodata = rows("");
+  const auto optimal = rows("--method optimal");
+  const auto fixed = rows("--method simplify --keys 40");
+  ASSERT_EQ(isodata.size(), 2u);
+  ASSERT_EQ(optimal.size(), 2u);
+  ASSERT_EQ(fixed.size(), 2u);
+  for (std::size_t r = 0; r < 2; ++r) {
+    EXPECT_EQ(isodata[r]["method"], "isodata");
+    EXPECT_EQ(optimal[r]["method"], "optimal");
+    EXPECT_EQ(optimal[r]["key_frames"], isodata[r]["key_frames"]);
+    EXPECT_LE(optimal[r]["eq7"].get<double>(), isodata[r]["eq7"].get<double>() + 1e-12);
+    EXPECT_EQ(fixed[r]["method"], "simplify");
+    EXPECT_EQ(fixed[r]["key_frames"], 40);
+  }
+  const CliRun text = run_keyscope("table " + cmu("01_01.bvh") + " --method uniform", false);
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("Method uniform"), std::string::npos) << text.out;
+  EXPECT_EQ(run_keyscope("table " + cmu("01_01.bvh") + " --method nonsense", false).code, 2);
 }
 
 TEST(CliCompare, BadInputExitsTwo) {
