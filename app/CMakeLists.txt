@@ -1,3 +1,15 @@
+# What the commands share (and the viewer uses, so that its export and error budget are the
+# commands' own): extraction options, running and measuring a method, the run JSON
+# (`keyscope extract --json`), error budgets, loading and writing files.
+add_library(keyscope_cli_support STATIC
+  cli_common.cpp
+  extract_support.cpp
+  methods_support.cpp
+)
+target_include_directories(keyscope_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keyscope_cli_support PUBLIC keyscope_motion keyscope_extract CLI11::CLI11
+  nlohmann_json::nlohmann_json PRIVATE keyscope_warnings)
+
 # The viewer's state model: pure logic (no GL, no ImGui), shared by the window, `keyscope render`
 # and the UI-state tests.
 add_library(keyscope_viewer_state STATIC
@@ -9,7 +21,7 @@ add_library(keyscope_viewer_state STATIC
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract
-  PRIVATE keyscope_warnings)
+  PRIVATE keyscope_cli_support keyscope_warnings)
 
 # Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -44,18 +56,15 @@ endif()
 # The keyscope executable: the CLI, the window, the panels. Links every layer below it.
 add_executable(keyscope
   main.cpp
-  cli_common.cpp
   cmd_info.cpp
-  extract_support.cpp
   cmd_extract.cpp
   cmd_compare.cpp
   cmd_table.cpp
-  methods_support.cpp
   cmd_batch.cpp
   cmd_reduce.cpp
   ${keyscope_viewer_commands}
 )
-target_link_libraries(keyscope PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract
+target_link_libraries(keyscope PRIVATE keyscope_cli_support keyscope_viewer_state keyscope_motion keyscope_extract
   CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)
 if(TARGET keyscope_render)
   target_link_libraries(keyscope PRIVATE keyscope_viewer_gl keyscope_plot)

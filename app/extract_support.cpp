@@ -287,8 +287,10 @@ void write_file_or_exit(const std::string& path, std::string_view bytes) {
   }
 }
 
+std::string json_text(const nlohmann::json& json) { return json.dump(1) + "\n"; }
+
 void write_json(const std::string& path, const nlohmann::json& json) {
-  const std::string text = json.dump(1) + "\n";
+  const std::string text = json_text(json);
   if (path == "-") {
     std::cout << text;
     return;

@@ -82,6 +82,10 @@ motion::Clip load_clip_or_exit(const std::string& path);
 // stderr and Exit{1}.
 void write_file_or_exit(const std::string& path, std::string_view bytes);
 
+// The text every JSON output of the commands is: json.dump(1) and a newline (the viewer's key
+// export writes the same).
+std::string json_text(const nlohmann::json& json);
+
 // Writes JSON to `path` atomically, or to stdout for "-".
 void write_json(const std::string& path, const nlohmann::json& json);
 

@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,9 +20,26 @@
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
+#include "commands.hpp"
+#include "extract_support.hpp"
+#include "methods_support.hpp"
 #include "scene.hpp"
 
 namespace keyscope::viewer {
+
+namespace {
+
+// What the bridge keeps of a clip (ViewerClip::library_clip): the whole clip as the reader gave
+// it and the commands' PreparedClip of it, so that the export, the error budget and the
+// comparison run the very code of `keyscope extract`, `batch --max-error` and `compare`. The
+// settings and interpolation in `prepared` are set from the request before each use (the viewer
+// runs these on its UI thread only).
+struct BridgeClip {
+  motion::Clip clip;
+  cli::PreparedClip prepared;
+};
+
+}  // namespace
 
 LoadResult load_clip_file(const std::string& path) {
   motion::BvhReadResult read = motion::read_bvh_file(path);
@@ -33,11 +51,20 @@ LoadResult load_clip_file(const std::string& path) {
   clip->name = std::filesystem::path(path).filename().string();
   for (const auto& warning : read.warnings) clip->warnings.push_back(warning.to_string());
 
+  auto bridge = std::make_shared<BridgeClip>();
+  bridge->clip = *read.clip;
   // The skeleton alone (no frames), kept for the FK of reconstructions.
   auto skeleton = std::make_shared<motion::Clip>(std::move(*read.clip));
   clip->motion = motion::to_motion_data(*skeleton);
   clip->positions = motion::world_positions_all_frames(*skeleton);
-  clip->units_to_cm = 100.0 * motion::meters_per_unit(motion::guess_units(*skeleton).unit);
+  const motion::UnitsGuess units = motion::guess_units(*skeleton);
+  clip->units_to_cm = 100.0 * motion::meters_per_unit(units.unit);
+  bridge->prepared.clip = &bridge->clip;
+  bridge->prepared.motion = clip->motion;
+  bridge->prepared.positions = clip->positions;
+  bridge->prepared.units_to_cm = clip->units_to_cm;
+  bridge->prepared.unit_name = std::string(motion::unit_name(units.unit));
+  clip->library_clip = bridge;
   measure_clip_bounds(*clip, clip->bounds_min, clip->bounds_max);
   clip->bounds_known = true;
   int joint_index = 0;
@@ -96,10 +123,18 @@ std::vector<double> preset_weights(const ViewerClip& clip, WeightPreset preset) 
 
 extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& request) {
   extract::Settings settings;
-  settings.weights = extract::WeightScheme::Custom;
-  settings.unnamed_weight = 0.0;
-  for (std::size_t j = 0; j < clip.motion.joints.size() && j < request.joint_weights.size(); ++j)
-    settings.custom_weights.emplace_back(clip.motion.joints[j].name, request.joint_weights[j]);
+  // A preset is asked of the library by name (the keys of `keyscope extract --weights
+  // hierarchy|equal`, bit for bit); anything else by the sliders' values.
+  if (request.weight_preset == WeightPreset::Hierarchy) {
+    settings.weights = extract::WeightScheme::Hierarchy;
+  } else if (request.weight_preset == WeightPreset::Equal) {
+    settings.weights = extract::WeightScheme::Equal;
+  } else {
+    settings.weights = extract::WeightScheme::Custom;
+    settings.unnamed_weight = 0.0;
+    for (std::size_t j = 0; j < clip.motion.joints.size() && j < request.joint_weights.size(); ++j)
+      settings.custom_weights.emplace_back(clip.motion.joints[j].name, request.joint_weights[j]);
+  }
   settings.angle_difference =
       request.wrap_angles ? extract::AngleDifference::Wrapped : extract::AngleDifference::Raw;
   settings.cluster_space =
@@ -151,15 +186,40 @@ PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::C
   return out;
 }
 
+extract::Interpolation library_interpolation(Interpolation interpolation) {
+  return interpolation == Interpolation::Slerp ? extract::Interpolation::Slerp : extract::Interpolation::Linear;
+}
+
+// The bridge's PreparedClip of a clip, set to the request's settings (null for clips the bridge
+// did not load).
+cli::PreparedClip* prepared_for(const ViewerClip& clip, const ExtractionRequest& request) {
+  auto* bridge = static_cast<BridgeClip*>(clip.library_clip.get());
+  if (bridge == nullptr) return nullptr;
+  bridge->prepared.settings = settings_for(clip, request);
+  bridge->prepared.interpolation = library_interpolation(request.interpolation);
+  return &bridge->prepared;
+}
+
 ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& request,
                               const ExtractionView* previous) {
   ExtractionView view;
   view.method = request.method;
+  auto record = std::make_shared<cli::MethodRun>();
   try {
     const extract::Settings settings = settings_for(clip, request);
     auto start = std::chrono::steady_clock::now();
-    if (request.method == "isodata") {
+    if (request.max_error > 0.0) {
+      // The error budget, as `keyscope batch/reduce --max-error` chooses it.
+      cli::PreparedClip* prepared = prepared_for(clip, request);
+      if (prepared == nullptr) throw std::invalid_argument("the error budget needs a clip read by the library");
+      cli::Tolerance tolerance;
+      tolerance.kind = request.max_error_degrees ? cli::Tolerance::Kind::Channel : cli::Tolerance::Kind::Position;
+      tolerance.value = request.max_error;
+      view.method = "budget";
+      view.keys = cli::budget_keys_for(*prepared, tolerance);
+    } else if (request.method == "isodata") {
       extract::ExtractionResult result = extract::extract_isodata(clip.motion, settings);
+      record->isodata = result;
       view.keys = std::move(result.keys);
       view.cluster_of_frame = std::move(result.cluster);
       for (const auto& c : result.clusters)
@@ -179,16 +239,15 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     const auto follow_up_start = std::chrono::steady_clock::now();
-    const auto interpolation = request.interpolation == Interpolation::Slerp
-                                   ? extract::Interpolation::Slerp
-                                   : extract::Interpolation::Linear;
+    const auto interpolation = library_interpolation(request.interpolation);
     const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation);
-    view.eq7 = extract::rotation_channel_error(clip.motion, rebuilt).eq7;
+    record->eq7 = extract::rotation_channel_error(clip.motion, rebuilt);
+    view.eq7 = record->eq7.eq7;
     view.interpolation = request.interpolation;
     if (clip.forward_kinematics) {
       view.reconstruction = reconstruction_positions(clip, rebuilt, view.keys, request.interpolation, previous);
-      const extract::PositionError error =
-          extract::position_error(clip.positions, view.reconstruction, clip.units_to_cm);
+      record->position = extract::position_error(clip.positions, view.reconstruction, clip.units_to_cm);
+      const extract::PositionError& error = record->position;
       view.position_mean_cm = error.mean_cm();
       view.position_max_cm = error.max_cm();
       view.frame_error_cm = error.per_frame_mean;
@@ -196,12 +255,58 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
     }
     view.follow_up_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
                                                                   follow_up_start).count();
+    record->method = view.method;
+    record->keys = view.keys;
+    record->time_ms = view.time_ms;
+    view.library_run = std::move(record);
+  } catch (const cli::Exit&) {
+    view = ExtractionView{};
+    view.method = request.method;
+    view.error = "the method refused this clip";
   } catch (const std::exception& e) {
     view = ExtractionView{};
     view.method = request.method;
     view.error = e.what();
   }
   return view;
+}
+
+std::string export_json(const ViewerClip& clip, const ExtractionRequest& request, const ExtractionView& view) {
+  const auto* run = static_cast<const cli::MethodRun*>(view.library_run.get());
+  cli::PreparedClip* prepared = prepared_for(clip, request);
+  if (run == nullptr || prepared == nullptr) return {};
+  return cli::json_text(cli::run_json(*prepared, *run));
+}
+
+// Every registry method at one count, measured as `keyscope extract` measures (run_method), and
+// each one's total squared error over the optimum's.
+std::vector<MethodComparison> compare_methods(const ViewerClip& clip, const ExtractionRequest& request, int key_count) {
+  std::vector<MethodComparison> rows;
+  cli::PreparedClip* prepared = prepared_for(clip, request);
+  if (prepared == nullptr) return rows;
+  double optimal = 0.0;
+  for (const extract::KeyMethod& method : extract::key_methods()) {
+    MethodComparison row;
+    row.method = std::string(method.name);
+    try {
+      const cli::MethodRun run = cli::run_method(*prepared, row.method, key_count);
+      row.keys = static_cast<int>(run.keys.size());
+      row.eq7 = run.eq7.eq7;
+      row.sum_squared = run.eq7.sum_squared;
+      row.position_mean_cm = run.position.mean_cm();
+      row.position_max_cm = run.position.max_cm();
+      row.time_ms = run.time_ms;
+      if (row.method == "optimal") optimal = row.sum_squared;
+    } catch (const cli::Exit&) {
+      row.error = "refused this clip";
+    } catch (const std::exception& e) {
+      row.error = e.what();
+    }
+    rows.push_back(std::move(row));
+  }
+  for (MethodComparison& row : rows)
+    if (row.error.empty()) row.ratio_to_optimal = optimal > 0.0 ? row.sum_squared / optimal : (row.sum_squared == 0.0 ? 1.0 : 0.0);
+  return rows;
 }
 
 }  // namespace
@@ -212,6 +317,8 @@ Extractor library_extractor() {
   for (const extract::KeyMethod& method : extract::key_methods()) extractor.methods.emplace_back(method.name);
   extractor.run = run_extraction;
   extractor.preset_weights = preset_weights;
+  extractor.compare = compare_methods;
+  extractor.export_json = export_json;
   return extractor;
 }
 

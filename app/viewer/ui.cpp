@@ -145,9 +145,11 @@ void draw_weights(ViewerState& state, float height) {
 
 // --- method and settings ---------------------------------------------------------------------------
 
-void draw_method(ViewerState& state, const UiState& ui) {
+void draw_method(ViewerState& state, UiState& ui) {
   const auto& methods = state.methods();
   const std::string current = state.request().method;
+  const bool budget = state.request().max_error > 0.0;
+  if (budget) ImGui::BeginDisabled();
   ImGui::SetNextItemWidth(-1);
   if (ImGui::BeginCombo("##method", current.c_str())) {
     for (const auto& m : methods)
@@ -157,6 +159,20 @@ void draw_method(ViewerState& state, const UiState& ui) {
   int keys = state.request().keys;
   ImGui::SetNextItemWidth(110);
   if (ImGui::InputInt("keys (0: as ISODATA)", &keys, 1, 10)) state.set_key_count(keys);
+  if (budget) ImGui::EndDisabled();
+  // Error budget (issue 5): the fewest keys whose largest error stays within the slider's value,
+  // instead of the method and its count (as `keyscope batch --max-error 2cm|2deg`).
+  bool use_budget = budget;
+  if (ImGui::Checkbox("max error", &use_budget))
+    state.set_error_budget(use_budget ? ui.budget_value : 0.0, ui.budget_degrees);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(92);
+  ImGui::SliderFloat("##budget", &ui.budget_value, 0.1f, 30.0f, ui.budget_degrees ? "%.1f deg" : "%.1f cm",
+                     ImGuiSliderFlags_Logarithmic);
+  if (ImGui::IsItemDeactivatedAfterEdit() && use_budget) state.set_error_budget(ui.budget_value, ui.budget_degrees);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("applied when the slider is let go");
+  ImGui::SameLine();
+  if (ImGui::Checkbox("deg", &ui.budget_degrees) && use_budget) state.set_error_budget(ui.budget_value, ui.budget_degrees);
   bool wrap = state.request().wrap_angles;
   if (ImGui::Checkbox("wrap angle differences", &wrap)) state.set_wrap_angles(wrap);
   bool pose = state.request().pose_space_clusters;
@@ -177,6 +193,13 @@ void draw_method(ViewerState& state, const UiState& ui) {
       ImGui::Text(fmt, value);
     };
     const int frames = state.clip() ? state.clip()->frame_count() : 0;
+    if (budget) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted("method");
+      ImGui::TableSetColumnIndex(1);
+      ImGui::Text("budget %.1f %s", state.request().max_error, state.request().max_error_degrees ? "deg" : "cm");
+    }
     row("key-frames", "%.0f", static_cast<double>(x.keys.size()));
     row("compression", "%.1f %%", frames > 0 ? 100.0 * static_cast<double>(x.keys.size()) / frames : 0.0);
     row("E (Eq. 7)", "%.4f", x.eq7);
@@ -286,6 +309,60 @@ void draw_clusters(ViewerState& state, float height) {
       ImGui::TableSetColumnIndex(5);
       ImGui::Text("%.3f", c.dispersion);
     }
+  }
+  ImGui::EndTable();
+}
+
+// --- comparison of every method ------------------------------------------------------------------
+
+void draw_comparison(ViewerState& state, const UiState& ui, float height) {
+  const int count = static_cast<int>(state.extraction().keys.size());
+  if (ImGui::Button("Compare methods")) state.compare_methods();
+  ImGui::SameLine();
+  ImGui::TextDisabled("each at %d keys; on demand", count);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Runs every method of the library once (the exact optimum alone takes about 0.2 s on 4511 frames)");
+  const auto& rows = state.comparison();
+  if (rows.empty()) {
+    ImGui::TextDisabled("not run for this clip yet");
+    return;
+  }
+  if (!state.comparison_current())
+    ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "made at %d keys, before the last change", state.comparison_key_count());
+  else if (!ui.hide_timings)
+    ImGui::TextDisabled("took %.0f ms", state.comparison_ms());
+  else
+    ImGui::TextDisabled("at %d keys", state.comparison_key_count());
+  constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
+                                    ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("##comparison", 6, flags, ImVec2(0, std::max(height - ImGui::GetCursorPosY(), 40.0f)))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("method");
+  ImGui::TableSetupColumn("keys");
+  ImGui::TableSetupColumn("E");
+  ImGui::TableSetupColumn("mean cm");
+  ImGui::TableSetupColumn("max cm");
+  ImGui::TableSetupColumn("SSE/opt");
+  ImGui::TableHeadersRow();
+  for (const MethodComparison& row : rows) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextUnformatted(row.method.c_str());
+    if (!row.error.empty()) {
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TextColored(ImVec4(1, 0.42f, 0.42f, 1), "%s", row.error.c_str());
+      continue;
+    }
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text("%d", row.keys);
+    ImGui::TableSetColumnIndex(2);
+    ImGui::Text("%.3f", row.eq7);
+    ImGui::TableSetColumnIndex(3);
+    ImGui::Text("%.2f", row.position_mean_cm);
+    ImGui::TableSetColumnIndex(4);
+    ImGui::Text("%.1f", row.position_max_cm);
+    ImGui::TableSetColumnIndex(5);
+    ImGui::Text("%.2f", row.ratio_to_optimal);
   }
   ImGui::EndTable();
 }
@@ -659,11 +736,29 @@ PixelRect draw_ui(ViewerState& state, UiState& ui) {
   begin_panel("Threshold curve (Eq. 2)", layout.threshold, ImGuiWindowFlags_NoScrollbar);
   draw_threshold(state, ui, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
   ImGui::End();
-  char clusters_title[48];
-  std::snprintf(clusters_title, sizeof clusters_title, "Clusters (%d)###clusters",
-                static_cast<int>(state.extraction().clusters.size()));
-  begin_panel(clusters_title, layout.clusters, ImGuiWindowFlags_NoScrollbar);
-  draw_clusters(state, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
+  // The clusters and the comparison of every method share the middle of the analysis column.
+  begin_panel("##analysis", layout.clusters, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoTitleBar);
+  if (ImGui::BeginTabBar("##analysis_tabs")) {
+    char clusters_title[48];
+    std::snprintf(clusters_title, sizeof clusters_title, "Clusters (%d)###clusters",
+                  static_cast<int>(state.extraction().clusters.size()));
+    const auto select = [&](int tab) {
+      return ui.select_analysis_tab == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    };
+    const int request = ui.select_analysis_tab;
+    if (ImGui::BeginTabItem(clusters_title, nullptr, select(0))) {
+      ui.analysis_tab = 0;
+      draw_clusters(state, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Compare methods###compare", nullptr, select(1))) {
+      ui.analysis_tab = 1;
+      draw_comparison(state, ui, ImGui::GetContentRegionAvail().y + ImGui::GetCursorPosY());
+      ImGui::EndTabItem();
+    }
+    if (request == ui.select_analysis_tab) ui.select_analysis_tab = -1;
+    ImGui::EndTabBar();
+  }
   ImGui::End();
   begin_panel("Reconstruction", layout.reconstruction, ImGuiWindowFlags_NoScrollbar);
   draw_reconstruction(state, ui);

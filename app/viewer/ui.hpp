@@ -36,6 +36,14 @@ struct UiState {
   SceneOptions scene;
   OrbitCamera camera;
   bool follow_root = true;
+  // The error budget's slider (applied when it is let go: the exact search takes longer than a
+  // frame) and its unit.
+  float budget_value = 2.0f;
+  bool budget_degrees = false;
+  // The analysis column's tabs: 0 clusters, 1 the comparison of every method. A request selects
+  // one on the next frame (tests, screenshots).
+  int analysis_tab = 0;
+  int select_analysis_tab = -1;
   // Hides the extraction's wall time, the one value that differs between two runs of the same
   // state (the screenshot tests compare pixels).
   bool hide_timings = false;

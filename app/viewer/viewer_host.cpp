@@ -3,7 +3,6 @@
 #include <imgui.h>
 
 #include <glm/glm.hpp>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -403,7 +402,9 @@ void ViewerHost::handle_requests(int width, int height) {
   if (ui_.want_export) {
     ui_.want_export = false;
     try {
-      io::write_file_atomic(ui_.export_path, key_frames_json(state_));
+      const std::string json = state_.export_json();
+      if (json.empty()) throw std::runtime_error("no key-frames to export");
+      io::write_file_atomic(ui_.export_path, json);
       ui_.message = std::to_string(state_.extraction().keys.size()) + " key-frames saved to " + ui_.export_path;
       ui_.message_is_error = false;
     } catch (const std::exception& e) {
@@ -424,22 +425,6 @@ render::Image read_framebuffer(int width, int height) {
                 bottom_up.data() + static_cast<std::size_t>(height - 1 - y) * row, row);
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // opaque
   return image;
-}
-
-std::string key_frames_json(const ViewerState& state) {
-  const ExtractionView& x = state.extraction();
-  const ViewerClip* clip = state.clip();
-  nlohmann::json j;
-  j["file"] = clip ? clip->path : "";
-  j["frames"] = clip ? clip->frame_count() : 0;
-  j["frame_time"] = clip ? clip->motion.frame_time : 0.0;
-  j["method"] = x.method;
-  j["keys"] = x.keys;
-  j["clusters"] = x.cluster_of_frame;
-  j["threshold"] = {{"T", x.threshold_T}, {"D_T", x.threshold_D_T}, {"curve", x.dispersion_curve}};
-  j["error"] = {{"eq7", x.eq7}, {"position_mean", x.position_mean_cm}, {"position_max", x.position_max_cm}};
-  j["time_ms"] = x.time_ms;
-  return j.dump(2) + "\n";
 }
 
 }  // namespace keyscope::viewer

@@ -78,7 +78,4 @@ class ViewerHost {
 // The default framebuffer of the current context, top row first.
 render::Image read_framebuffer(int width, int height);
 
-// The key-frames of the current extraction as `keyscope extract --json` writes them.
-std::string key_frames_json(const ViewerState& state);
-
 }  // namespace keyscope::viewer

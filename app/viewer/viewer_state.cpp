@@ -1,6 +1,8 @@
 #include "viewer_state.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <iterator>
 #include <utility>
 
@@ -35,9 +37,12 @@ void ViewerState::set_clip(std::shared_ptr<const ViewerClip> clip) {
   clip_ = std::move(clip);
   playback_.reset(clip_->frame_count(), clip_->motion.frame_time);
   selected_cluster_ = -1;
+  comparison_.clear();  // another clip's figures mean nothing here
+  comparison_extraction_ = -1;
   // Weights are per joint of this skeleton: a new clip starts from the current preset (a custom
   // set of another skeleton means nothing here, so it falls back to the hierarchy default).
   if (preset_ == WeightPreset::Custom) preset_ = WeightPreset::Hierarchy;
+  request_.weight_preset = preset_;
   request_.joint_weights = extractor_.preset_weights
                                ? extractor_.preset_weights(*clip_, preset_)
                                : std::vector<double>(clip_->motion.joints.size(), 1.0);
@@ -88,6 +93,7 @@ void ViewerState::set_joint_weight(int joint, double weight) {
   if (request_.joint_weights[joint] == weight) return;
   request_.joint_weights[joint] = weight;
   preset_ = WeightPreset::Custom;
+  request_.weight_preset = preset_;
   rerun_extraction();
 }
 
@@ -96,10 +102,35 @@ void ViewerState::apply_weight_preset(WeightPreset preset) {
   std::vector<double> weights = extractor_.preset_weights
                                     ? extractor_.preset_weights(*clip_, preset)
                                     : std::vector<double>(clip_->motion.joints.size(), 1.0);
+  const bool same = weights == request_.joint_weights && preset == request_.weight_preset;
   preset_ = preset;
-  if (weights == request_.joint_weights) return;
+  request_.weight_preset = preset;
+  if (same) return;
   request_.joint_weights = std::move(weights);
   rerun_extraction();
+}
+
+void ViewerState::set_error_budget(double value, bool degrees) {
+  value = std::isfinite(value) && value > 0.0 ? value : 0.0;
+  if (value == request_.max_error && (value == 0.0 || degrees == request_.max_error_degrees)) return;
+  request_.max_error = value;
+  request_.max_error_degrees = degrees;
+  rerun_extraction();
+}
+
+void ViewerState::compare_methods() {
+  if (!clip_ || !extractor_.compare) return;
+  const int count = static_cast<int>(extraction_.keys.size());
+  const auto start = std::chrono::steady_clock::now();
+  comparison_ = extractor_.compare(*clip_, request_, count);
+  comparison_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  comparison_keys_ = count;
+  comparison_extraction_ = extraction_count_;
+}
+
+std::string ViewerState::export_json() const {
+  if (!clip_ || !extractor_.export_json) return {};
+  return extractor_.export_json(*clip_, request_, extraction_);
 }
 
 void ViewerState::select_cluster(int cluster) {

@@ -44,6 +44,9 @@ struct ViewerClip {
   Eigen::Vector3f bounds_max = Eigen::Vector3f::Zero();
   // FK of any channel matrix of this skeleton (the reconstruction's), same layout as positions.
   std::function<PositionMatrix(const extract::ChannelMatrix&)> forward_kinematics;
+  // The extractor's own data of this clip (the library bridge keeps the commands' PreparedClip
+  // there, for the export, the error budget and the comparison); null for test doubles.
+  std::shared_ptr<void> library_clip;
 
   int frame_count() const { return motion.frame_count(); }
   int point_count() const { return static_cast<int>(point_names.size()); }
@@ -62,6 +65,14 @@ enum class WeightPreset { Hierarchy, Equal, NoFingersAndThumbs, Custom };
 struct ExtractionRequest {
   std::string method = "isodata";
   int keys = 0;  // key count for the fixed-count methods; 0 = the count ISODATA finds
+  // Error budget (issue 5): > 0 replaces method and count by the fewest keys whose largest joint
+  // position error (cm) or largest rotation channel error (degrees) stays within it, as
+  // `keyscope batch/reduce --max-error 1cm|2deg` chooses them.
+  double max_error = 0.0;
+  bool max_error_degrees = false;
+  // Which preset the weights come from (Custom: the values below are the user's). The library
+  // is asked for the preset itself, so a preset's keys are exactly `keyscope extract --weights`'s.
+  WeightPreset weight_preset = WeightPreset::Hierarchy;
   Interpolation interpolation = Interpolation::Linear;
   bool wrap_angles = true;
   bool pose_space_clusters = false;  // paper-notes.md section 6: runs (default) or pose space
@@ -94,6 +105,22 @@ struct ExtractionView {
   double time_ms = 0.0;               // the extraction alone
   double follow_up_ms = 0.0;          // reconstruction, its FK and the error measures
   std::string error;                  // non-empty when the method refused the input
+  // The extractor's own record of the run (the bridge: the commands' MethodRun, which the
+  // export writes); null for test doubles.
+  std::shared_ptr<const void> library_run;
+};
+
+// One row of the comparison panel: a method of the library at the current key count.
+struct MethodComparison {
+  std::string method;
+  int keys = 0;                   // ISODATA finds its own count; the others take the asked one
+  double eq7 = 0.0;               // Eq. 7 over the rotation channels
+  double sum_squared = 0.0;       // Eq. 7's total squared error (what the optimum minimises)
+  double position_mean_cm = 0.0;
+  double position_max_cm = 0.0;
+  double ratio_to_optimal = 0.0;  // sum_squared / the optimum's at the same count (0: unknown)
+  double time_ms = 0.0;
+  std::string error;              // the method refused the input
 };
 
 struct Extractor {
@@ -102,6 +129,10 @@ struct Extractor {
   // between the two (the reconstruction of a segment whose two keys stay) may be reused.
   std::function<ExtractionView(const ViewerClip&, const ExtractionRequest&, const ExtractionView* previous)> run;
   std::function<std::vector<double>(const ViewerClip&, WeightPreset)> preset_weights;
+  // Every method at `key_count` keys (with the request's settings), in the library's order.
+  std::function<std::vector<MethodComparison>(const ViewerClip&, const ExtractionRequest&, int key_count)> compare;
+  // The key-frames of a run as `keyscope extract --json` writes them.
+  std::function<std::string(const ViewerClip&, const ExtractionRequest&, const ExtractionView&)> export_json;
 };
 
 class ViewerState {
@@ -136,6 +167,21 @@ class ViewerState {
   void set_joint_weight(int joint, double weight);  // clamped to [0, 1]
   void apply_weight_preset(WeightPreset preset);
   WeightPreset weight_preset() const { return preset_; }
+  // The error budget: value > 0 (cm, or degrees) picks the fewest keys that meet it; 0 goes back
+  // to the method and its count.
+  void set_error_budget(double value, bool degrees);
+
+  // --- comparison of every method at the current key count (on demand: the optimum alone
+  // takes about 200 ms on 01_03, too long for a frame) ----------------------------------------
+  void compare_methods();
+  const std::vector<MethodComparison>& comparison() const { return comparison_; }
+  int comparison_key_count() const { return comparison_keys_; }
+  // Whether the comparison was made for the extraction shown now (same settings and count).
+  bool comparison_current() const { return comparison_extraction_ == extraction_count_ && !comparison_.empty(); }
+  double comparison_ms() const { return comparison_ms_; }
+
+  // The current key-frames as `keyscope extract --json` writes them ("" without a clip).
+  std::string export_json() const;
 
   // --- the extraction result ---------------------------------------------------------------
   const ExtractionView& extraction() const { return extraction_; }
@@ -168,6 +214,10 @@ class ViewerState {
   extract::KeySet removed_keys_;
   int extraction_count_ = 0;
   int selected_cluster_ = -1;
+  std::vector<MethodComparison> comparison_;
+  int comparison_keys_ = 0;
+  int comparison_extraction_ = -1;
+  double comparison_ms_ = 0.0;
 };
 
 // Sorted set differences (a \ b) of two sorted key sets.

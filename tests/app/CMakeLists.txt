@@ -18,7 +18,9 @@ add_dependencies(test_cli_methods keyscope)
 # The same state on the real reader and extraction library (CMU clips).
 keyscope_add_test(test_viewer_library
   SOURCES test_viewer_library.cpp
-  LIBS keyscope_viewer_state)
+  LIBS keyscope_viewer_state nlohmann_json::nlohmann_json)
+# The export and the error budget are checked against the built keyscope's extract and batch.
+add_dependencies(test_viewer_library keyscope)
 
 if(TARGET keyscope_viewer_gl)
   # Screenshot tests of the viewer's panels through OSMesa (suite ScreenshotViewer), against

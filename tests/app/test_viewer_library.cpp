@@ -2,6 +2,9 @@
 // the viewer shows is the one the library gives for the same settings, a weight change changes
 // it as the library says, and a file that does not read leaves the current clip in place.
 #include <gtest/gtest.h>
+#include "keyscope/extract/methods.hpp"
+#include "cli_run.hpp"
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -156,4 +159,118 @@ TEST(ViewerLibrary, ReusedReconstructionEqualsAFreshOne) {
     ASSERT_EQ(fresh.rows(), state.extraction().reconstruction.rows());
     EXPECT_LT((fresh - state.extraction().reconstruction).cwiseAbs().maxCoeff(), 1e-9);
   }
+}
+
+namespace {
+
+// Runs the built keyscope and reads the JSON it wrote.
+nlohmann::json extract_json(const std::string& args) {
+  const std::filesystem::path out = std::filesystem::path(KEYSCOPE_BINARY_DIR) / "viewer_export_check.json";
+  const keyscope::test::CliRun run = keyscope::test::run_keyscope("extract " + args + " --json " + out.string(), false);
+  EXPECT_EQ(run.code, 0) << args;
+  std::ifstream in(out);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+}  // namespace
+
+// "Export keys" writes what `keyscope extract --json` writes for the same clip and settings:
+// the same writer on the same measurements (everything but the wall time).
+TEST(ViewerLibrary, KeyExportIsExactlyWhatKeyscopeExtractWrites) {
+  const std::string path = keyscope::test::cmu("01_01.bvh");
+  for (const char* method : {"isodata", "uniform"}) {
+    kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+    ASSERT_TRUE(state.open(path));
+    state.set_method(method);
+    nlohmann::json exported = nlohmann::json::parse(state.export_json(), nullptr, false);
+    nlohmann::json written = extract_json(path + " --method " + method);
+    ASSERT_FALSE(exported.is_discarded());
+    ASSERT_FALSE(written.is_discarded());
+    EXPECT_EQ(exported["keys"], state.extraction().keys);
+    exported.erase("time_ms");
+    written.erase("time_ms");
+    for (const auto& [key, value] : written.items())
+      EXPECT_EQ(exported[key], value) << method << ": field " << key << " differs";
+    EXPECT_EQ(exported.size(), written.size()) << method;
+  }
+  // A preset other than the default: the same as --weights equal.
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(path));
+  state.apply_weight_preset(kv::WeightPreset::Equal);
+  nlohmann::json exported = nlohmann::json::parse(state.export_json());
+  nlohmann::json written = extract_json(path + " --weights equal");
+  exported.erase("time_ms");
+  written.erase("time_ms");
+  EXPECT_EQ(exported, written);
+}
+
+// The error budget's slider picks what `keyscope batch --max-error` picks, and meets it.
+TEST(ViewerLibrary, AnErrorBudgetGivesTheKeysOfBatchMaxError) {
+  const std::string path = keyscope::test::cmu("01_01.bvh");
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(path));
+  const std::size_t paper_keys = state.extraction().keys.size();
+  state.set_error_budget(3.0, false);
+  const kv::ExtractionView& x = state.extraction();
+  ASSERT_TRUE(x.error.empty()) << x.error;
+  EXPECT_EQ(x.method, "budget");
+  EXPECT_LE(x.position_max_cm, 3.0 + 1e-9);
+  EXPECT_NE(x.keys.size(), paper_keys);
+  const std::filesystem::path out = std::filesystem::path(KEYSCOPE_BINARY_DIR) / "viewer_budget_check";
+  std::filesystem::remove_all(out);
+  const keyscope::test::CliRun run =
+      keyscope::test::run_keyscope("batch " + path + " --max-error 3cm --force --out " + out.string(), false);
+  ASSERT_EQ(run.code, 0) << run.out;
+  std::ifstream in(out / "01_01.json");
+  const nlohmann::json batch = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(batch.is_discarded());
+  EXPECT_EQ(batch["keys"], x.keys);
+
+  // In degrees: no rotation channel of the reconstruction is off by more than the budget.
+  state.set_error_budget(4.0, true);
+  const kv::ExtractionView& d = state.extraction();
+  const keyscope::extract::MotionData& motion = state.clip()->motion;
+  const keyscope::extract::ChannelMatrix rebuilt =
+      keyscope::extract::reconstruct(motion, d.keys, keyscope::extract::Interpolation::Linear);
+  double worst = 0.0;
+  for (int column : motion.rotation_columns())
+    for (int f = 0; f < motion.frame_count(); ++f)
+      worst = std::max(worst, std::abs(motion.channels(f, column) - rebuilt(f, column)));
+  EXPECT_LE(worst, 4.0 + 1e-9);
+  EXPECT_GT(d.keys.size(), 2u);
+  state.set_error_budget(0.0, false);
+  EXPECT_EQ(state.extraction().keys.size(), paper_keys);
+}
+
+// The comparison panel: every method of the library at the shown count, each one's squared error
+// over the optimum's (1 for the optimum, at least 1 for the others at the same count).
+TEST(ViewerLibrary, TheComparisonHasEveryMethodWithTheOptimumAsItsFloor) {
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(keyscope::test::cmu("01_01.bvh")));
+  state.set_method("uniform");
+  const int count = static_cast<int>(state.extraction().keys.size());
+  state.compare_methods();
+  ASSERT_TRUE(state.comparison_current());
+  const auto& rows = state.comparison();
+  ASSERT_EQ(rows.size(), state.methods().size());
+  bool saw_optimal = false;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const kv::MethodComparison& row = rows[i];
+    EXPECT_EQ(row.method, state.methods()[i]);
+    ASSERT_TRUE(row.error.empty()) << row.method << ": " << row.error;
+    const keyscope::extract::KeyMethod* method = keyscope::extract::find_key_method(row.method);
+    ASSERT_NE(method, nullptr);
+    if (!method->honours_key_count) continue;
+    EXPECT_EQ(row.keys, count) << row.method;
+    EXPECT_GE(row.ratio_to_optimal, 1.0 - 1e-9) << row.method;
+    if (row.method == "optimal") {
+      saw_optimal = true;
+      EXPECT_NEAR(row.ratio_to_optimal, 1.0, 1e-12);
+    }
+    if (row.method == "uniform") {
+      EXPECT_NEAR(row.eq7, state.extraction().eq7, 1e-9);
+      EXPECT_NEAR(row.position_mean_cm, state.extraction().position_mean_cm, 1e-9);
+    }
+  }
+  EXPECT_TRUE(saw_optimal);
 }

@@ -154,3 +154,13 @@ TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
   host.frame(kWidth, kHeight, 0.0);
   expect_same(context.read_pixels(), "changes");
 }
+
+// The comparison panel (issue 5) after "Compare methods": every method at the shown count.
+TEST(ScreenshotViewer, ComparisonPanel) {
+  const Shot shot = render_state(kClip0101, 400, true, [](kv::ViewerState& state, kv::UiState& ui) {
+    state.compare_methods();
+    ASSERT_TRUE(state.comparison_current());
+    ui.select_analysis_tab = 1;
+  });
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.clusters), "viewer_panel_compare_methods", kUiTolerance);
+}

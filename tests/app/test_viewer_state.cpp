@@ -3,6 +3,7 @@
 // state on the real reader and extraction library.)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -201,4 +202,69 @@ TEST(ViewerState, ClusterSelectionAndKeyJumps) {
 TEST(KeyDifference, IsTheSortedSetDifference) {
   EXPECT_EQ(kv::key_difference({0, 3, 5, 9}, {0, 5, 7}), (keyscope::extract::KeySet{3, 9}));
   EXPECT_TRUE(kv::key_difference({}, {1, 2}).empty());
+}
+
+TEST(ViewerState, AnErrorBudgetReplacesMethodAndCountAndRunsOnce) {
+  RecordingExtractor recorder;
+  kv::ViewerState state(fake_load, recorder.make());
+  ASSERT_TRUE(state.open("a.bvh"));
+  const std::size_t before = recorder.calls->size();
+  state.set_error_budget(2.0, false);
+  ASSERT_EQ(recorder.calls->size(), before + 1);
+  EXPECT_DOUBLE_EQ(recorder.calls->back().max_error, 2.0);
+  EXPECT_FALSE(recorder.calls->back().max_error_degrees);
+  state.set_error_budget(2.0, false);  // the same budget: nothing to run
+  EXPECT_EQ(recorder.calls->size(), before + 1);
+  state.set_error_budget(2.0, true);  // the same number in degrees is another budget
+  ASSERT_EQ(recorder.calls->size(), before + 2);
+  EXPECT_TRUE(recorder.calls->back().max_error_degrees);
+  state.set_error_budget(0.0, true);  // off: the method and its count again
+  ASSERT_EQ(recorder.calls->size(), before + 3);
+  EXPECT_EQ(recorder.calls->back().max_error, 0.0);
+  state.set_error_budget(-1.0, false);  // not a budget: stays off, nothing runs
+  state.set_error_budget(std::nan(""), false);
+  EXPECT_EQ(recorder.calls->size(), before + 3);
+  EXPECT_EQ(state.request().max_error, 0.0);
+}
+
+TEST(ViewerState, TheComparisonRunsOnDemandAtTheShownCountAndThenGoesStale) {
+  RecordingExtractor recorder;
+  kv::Extractor extractor = recorder.make();
+  auto counts = std::make_shared<std::vector<int>>();
+  extractor.compare = [counts](const kv::ViewerClip&, const kv::ExtractionRequest&, int key_count) {
+    counts->push_back(key_count);
+    kv::MethodComparison row;
+    row.method = "uniform";
+    row.keys = key_count;
+    return std::vector<kv::MethodComparison>{row};
+  };
+  kv::ViewerState state(fake_load, extractor);
+  ASSERT_TRUE(state.open("a.bvh"));  // keys every 10 frames of 40: 0 10 20 30 39
+  EXPECT_TRUE(counts->empty()) << "the comparison must not run by itself (it is slow)";
+  EXPECT_FALSE(state.comparison_current());
+  state.compare_methods();
+  ASSERT_EQ(*counts, std::vector<int>{5});
+  EXPECT_TRUE(state.comparison_current());
+  EXPECT_EQ(state.comparison_key_count(), 5);
+  ASSERT_EQ(state.comparison().size(), 1u);
+  state.set_joint_weight(0, 0.1);  // keys every 15 frames now: 0 15 30 39
+  EXPECT_EQ(counts->size(), 1u) << "a weight change must not re-run the comparison";
+  EXPECT_FALSE(state.comparison_current());
+  EXPECT_EQ(state.comparison().size(), 1u);  // the old figures stay, marked out of date
+  state.compare_methods();
+  EXPECT_EQ(counts->back(), 4);
+  EXPECT_TRUE(state.comparison_current());
+  ASSERT_TRUE(state.open("b.bvh"));
+  EXPECT_TRUE(state.comparison().empty()) << "another clip's comparison was kept";
+}
+
+TEST(ViewerState, APresetIsPassedToTheExtractorByName) {
+  RecordingExtractor recorder;
+  kv::ViewerState state(fake_load, recorder.make());
+  ASSERT_TRUE(state.open("a.bvh"));
+  EXPECT_EQ(recorder.calls->back().weight_preset, kv::WeightPreset::Hierarchy);
+  state.apply_weight_preset(kv::WeightPreset::Equal);
+  EXPECT_EQ(recorder.calls->back().weight_preset, kv::WeightPreset::Equal);
+  state.set_joint_weight(1, 0.25);
+  EXPECT_EQ(recorder.calls->back().weight_preset, kv::WeightPreset::Custom);
 }
