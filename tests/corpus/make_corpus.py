@@ -300,10 +300,15 @@ std_valid("long_name_200.bvh", base_skeleton("H" * 200), BASE_ROWS)
 # Lines after the Frames: rows are counted as extra rows and ignored, whatever they hold.
 add_valid("text_after_rows.bvh", BASE + "END OF FILE\n", 3, 2, 12, 3, 0.0083333,
           (2, 11, BASE_ROWS[2][11]), warnings=["extra_frames"])
-# No channels at all: the frame count comes from Frames: alone (rows of nothing).
+# No channels at all: the frame count comes from Frames: alone (rows of nothing). A million frames
+# read, extract and view in bounded memory (the CLI test extracts it); one past max_frames
+# (10 million) is refused like any other frame count.
 no_channels = Joint("Hips", (0, 0, 0), [], end_site=(0, 1, 0))
-add_valid("no_channels_many_frames.bvh", render([no_channels], [], frames=100000000), 1, 1, 0,
-          100000000, 0.0083333)
+add_valid("no_channels_many_frames.bvh", render([no_channels], [], frames=1000000), 1, 1, 0,
+          1000000, 0.0083333)
+no_channels_past = render([no_channels], [], frames=10000001)
+add_invalid("no_channels_frames_above_limit.bvh", no_channels_past, "invalid_frame_count",
+            no_channels_past.split("\n").index("Frames: 10000001") + 1)
 # Several ROOTs are all read, with a warning (see README, "The motion model").
 std_valid("two_roots.bvh", [base_skeleton(), Joint("Prop", (50, 0, 0), POS, end_site=(0, 1, 0))],
           rows_for(15, 2), warnings=["multiple_roots"])
@@ -457,14 +462,14 @@ inv("frames_word.bvh", replace_once(B, "Frames: 3", "Frames: many"), "invalid_fr
     frames_line)
 inv("frames_absurd.bvh", replace_once(B, "Frames: 3", "Frames: 99999999999999999999999"),
     "invalid_frame_count", frames_line)
-inv("frames_above_limit.bvh", replace_once(B, "Frames: 3", "Frames: 100000001"),
+inv("frames_above_limit.bvh", replace_once(B, "Frames: 3", "Frames: 10000001"),
     "invalid_frame_count", frames_line)
 overflow = render([wide], rows_for(126, 1), frames=str(2 ** 62))
 inv("frames_times_channels_overflow.bvh", overflow, "invalid_frame_count",
     line_of(overflow, "Frames:"))
-too_large = render([wide], rows_for(126, 1), frames="100000000")
+too_large = render([wide], rows_for(126, 1), frames="10000000")
 inv("motion_too_large.bvh", too_large, "motion_too_large", line_of(too_large, "Frames:"))
-inv("frames_huge_few_rows.bvh", replace_once(B, "Frames: 3", "Frames: 20000000"),
+inv("frames_huge_few_rows.bvh", replace_once(B, "Frames: 3", "Frames: 5000000"),
     "too_few_frames", last + 1)
 inv("frame_time_missing.bvh", replace_once(B, "Frame Time: 0.0083333\n", ""), "missing_frame_time",
     time_line)

@@ -83,11 +83,6 @@ class ExtractOnValid : public testing::TestWithParam<std::string> {};
 
 TEST_P(ExtractOnValid, ExitsZero) {
   const fs::path path = corpus_dir() / "valid" / GetParam();
-  if (manifest()["valid"][GetParam()]["frames"].get<int>() > 100000) {
-    // no_channels_many_frames.bvh: 1e8 frames of nothing; extraction would size its per-frame
-    // arrays from them (gigabytes). Open: a frame limit for extraction.
-    GTEST_SKIP() << "too many frames to extract";
-  }
   const CliRun run = keyscope("extract " + quoted(path), "valid_" + tag_of(GetParam()));
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_FALSE(run.out.empty());

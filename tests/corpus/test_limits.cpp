@@ -172,8 +172,8 @@ TEST(Limits, MotionValuesAtTheLimitReadOnePastIsMotionTooLarge) {
   EXPECT_EQ(past.error->code, BvhErrorCode::MotionTooLarge) << past.error->to_string();
   // The default: 2^28 values; a header asking for more is refused before any row is read.
   const BvhLimits defaults;
-  std::string text = chain(3, 1);  // 9 channels
-  const std::int64_t frames = defaults.max_motion_values / 9 + 1;
+  std::string text = chain(10, 1);  // 30 channels: one value past the limit within max_frames
+  const std::int64_t frames = defaults.max_motion_values / 30 + 1;
   ASSERT_LE(frames, defaults.max_frames);
   text.replace(text.find("Frames: 1"), 9, "Frames: " + std::to_string(frames));
   const BvhReadResult header = read_bvh(text, "header");

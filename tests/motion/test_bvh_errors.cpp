@@ -239,11 +239,12 @@ TEST(BvhErrors, MotionTooLargeFromTheHeaderOrTheRows) {
 }
 
 TEST(BvhErrors, HugeFrameCountsAreRefusedOrNotBelieved) {
-  // 100 million frames x 9 channels is past the stated data limit: refused from the header.
-  expect_error(read_error(small_with("Frames: 2", "Frames: 100000000")), BvhErrorCode::MotionTooLarge, 17);
-  // 20 million x 9 is within it, but the file has 2 rows: memory is sized from what the bytes
-  // can hold, not from the header (which would ask for 1.4 GB), and the shortfall is an error.
-  expect_error(read_error(small_with("Frames: 2", "Frames: 20000000")), BvhErrorCode::TooFewFrames, 21, 1);
+  // 100 million frames is past the stated frame limit (BvhLimits::max_frames, 10 million):
+  // refused from the header (frames x channels past its limit: test_limits, motion_too_large.bvh).
+  expect_error(read_error(small_with("Frames: 2", "Frames: 100000000")), BvhErrorCode::InvalidFrameCount, 17);
+  // 9 million x 9 is within both limits, but the file has 2 rows: memory is sized from what the
+  // bytes can hold, not from the header (which would ask for 650 MB), and the shortfall is an error.
+  expect_error(read_error(small_with("Frames: 2", "Frames: 9000000")), BvhErrorCode::TooFewFrames, 21, 1);
 }
 
 TEST(BvhErrors, RowTooShort) {

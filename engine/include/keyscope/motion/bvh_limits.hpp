@@ -17,7 +17,10 @@ struct BvhLimits {
   int max_depth = 256;                                       // nested joints      -> NestingTooDeep
   int max_joints = 65536;                                    // joints + end sites -> TooManyJoints
   std::size_t max_name_length = 1024;                        // bytes per name     -> NameTooLong
-  std::int64_t max_frames = 100'000'000;                     // Frames: value      -> InvalidFrameCount
+  // Frames: value -> InvalidFrameCount. A frame costs its consumers memory even without channels
+  // (the extraction keeps about 150 bytes of per-frame arrays, the viewer its timeline): 10
+  // million frames (23 hours at 120 Hz) bound that at about 1.5 GB.
+  std::int64_t max_frames = 10'000'000;
   std::int64_t max_motion_values = std::int64_t{1} << 28;   // frames x channels  -> MotionTooLarge
 };
 
