@@ -1,11 +1,14 @@
 // Nothing lost: keyscope::io::write_file_atomic (every JSON, CSV, BVH and PNG output goes
 // through it) leaves the old file, or none, when a write fails, and never a temporary behind.
 // Failures are real ones: a missing folder, a folder that is a file, a target that is a folder,
-// a read-only folder (when not root), and a write cut short by RLIMIT_FSIZE (EFBIG, works as
-// root too), which is what a full disk looks like to the writer.
+// a read-only folder (as root: written from a child dropped to nobody), and a write cut short by
+// RLIMIT_FSIZE (EFBIG, works as root too), which is what a full disk looks like to the writer.
 
 #include <gtest/gtest.h>
+#include <grp.h>
+#include <pwd.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -116,14 +119,45 @@ TEST_F(NothingLost, TargetThatIsAFolderThrowsAndLeavesNoTemporary) {
   EXPECT_EQ(entries(), std::vector<std::string>{"taken"});
 }
 
+// Root writes into any folder, so as root the write runs in a forked child that has dropped to
+// `nobody`. Nobody owns the folder (read-only to it) and the old file (writable to it): an
+// implementation writing in place, or one that swallowed the error, would get through and fail.
 TEST_F(NothingLost, ReadOnlyFolderKeepsTheOldFile) {
-  if (geteuid() == 0) {
-    GTEST_SKIP() << "root writes into read-only folders; the RLIMIT_FSIZE tests cover failure";
-  }
   const auto target = folder_ / "out.csv";
   write_file_atomic(target, "old\n");
-  fs::permissions(folder_, fs::perms::owner_read | fs::perms::owner_exec);
-  EXPECT_THROW(write_file_atomic(target, "new\n"), FileWriteError);
+  if (geteuid() != 0) {
+    fs::permissions(folder_, fs::perms::owner_read | fs::perms::owner_exec);
+    EXPECT_THROW(write_file_atomic(target, "new\n"), FileWriteError);
+  } else {
+    const passwd* nobody = getpwnam("nobody");
+    const uid_t uid = nobody != nullptr ? nobody->pw_uid : 65534;
+    const gid_t gid = nobody != nullptr ? nobody->pw_gid : 65534;
+    ASSERT_EQ(chown(folder_.c_str(), uid, gid), 0);
+    ASSERT_EQ(chown(target.c_str(), uid, gid), 0);
+    fs::permissions(folder_, fs::perms::owner_read | fs::perms::owner_exec);
+    fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      int code = 3;  // could not drop privileges
+      if (setgroups(0, nullptr) == 0 && setgid(gid) == 0 && setuid(uid) == 0 && geteuid() == uid) {
+        try {
+          write_file_atomic(target, "new\n");
+          code = 1;  // wrote although the folder is read-only
+        } catch (const FileWriteError&) {
+          code = 0;
+        } catch (...) {
+          code = 2;  // failed, but not with FileWriteError
+        }
+      }
+      _exit(code);  // not exit(): no gtest or sanitizer teardown in the child
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0)
+        << "1: wrote into the read-only folder, 2: not a FileWriteError, 3: could not become nobody";
+  }
   fs::permissions(folder_, fs::perms::owner_all, fs::perm_options::add);
   EXPECT_EQ(corpus::read_bytes(target), "old\n");
   EXPECT_EQ(entries(), std::vector<std::string>{"out.csv"});
