@@ -20,7 +20,7 @@ keyscope_add_test(test_render_image
 # the screenshot tests (suites Screenshot*).
 keyscope_add_test(test_render_gl
   SOURCES synthetic_figure.cpp test_offscreen.cpp test_imgui_offscreen.cpp test_skeleton_renderer.cpp
-    test_cmu_screenshots.cpp
+    test_cmu_screenshots.cpp test_shader_program.cpp
   LIBS keyscope_render keyscope_test_golden)
 
 # The GLFW window path, under Xvfb (package xvfb, scripts/packages.txt): one ctest entry running

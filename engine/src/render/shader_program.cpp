@@ -1,8 +1,10 @@
 #include "shader_program.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace keyscope::render::detail {
@@ -16,6 +18,17 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
+// GL's log of a shader or of a program: the two have the same pair of queries.
+template <typename GetParameter, typename GetLog>
+std::string info_log(GLuint object, GetParameter get_parameter, GetLog get_log) {
+  GLint log_length = 0;
+  get_parameter(object, GL_INFO_LOG_LENGTH, &log_length);
+  std::vector<char> log(static_cast<std::size_t>(std::max(log_length, 1)), '\0');
+  get_log(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  return log.data();
+}
+
+// One stage (vertex or fragment) from its file, for every stage alike.
 GLuint compile(GLenum stage, const std::filesystem::path& file) {
   const std::string source = read_text(file);
   const GLuint shader = glCreateShader(stage);
@@ -26,45 +39,39 @@ GLuint compile(GLenum stage, const std::filesystem::path& file) {
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint log_length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &log_length);
-    std::vector<char> log(static_cast<std::size_t>(std::max(log_length, 1)), '\0');
-    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    const std::string log = info_log(shader, glGetShaderiv, glGetShaderInfoLog);
     glDeleteShader(shader);
-    throw std::runtime_error(file.string() + ": the shader does not compile:\n" + log.data());
+    throw std::runtime_error(file.string() + ": the shader does not compile:\n" + log);
   }
   return shader;
 }
 }  // namespace
 
 ShaderProgram::ShaderProgram(const std::filesystem::path& vertex_file, const std::filesystem::path& fragment_file) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_file);
-  GLuint fragment = 0;
+  const std::pair<GLenum, const std::filesystem::path*> stages[] = {{GL_VERTEX_SHADER, &vertex_file},
+                                                                     {GL_FRAGMENT_SHADER, &fragment_file}};
+  std::vector<GLuint> shaders;
   try {
-    fragment = compile(GL_FRAGMENT_SHADER, fragment_file);
+    for (const auto& [stage, file] : stages) shaders.push_back(compile(stage, *file));
   } catch (...) {
-    glDeleteShader(vertex);
+    for (GLuint shader : shaders) glDeleteShader(shader);
     throw;
   }
   program_ = glCreateProgram();
-  glAttachShader(program_, vertex);
-  glAttachShader(program_, fragment);
+  for (GLuint shader : shaders) glAttachShader(program_, shader);
   glLinkProgram(program_);
-  glDetachShader(program_, vertex);
-  glDetachShader(program_, fragment);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  for (GLuint shader : shaders) {
+    glDetachShader(program_, shader);
+    glDeleteShader(shader);
+  }
   GLint ok = GL_FALSE;
   glGetProgramiv(program_, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
-    GLint log_length = 0;
-    glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &log_length);
-    std::vector<char> log(static_cast<std::size_t>(std::max(log_length, 1)), '\0');
-    glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    const std::string log = info_log(program_, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(program_);
     program_ = 0;
     throw std::runtime_error(vertex_file.string() + " + " + fragment_file.filename().string() +
-                             ": the program does not link:\n" + log.data());
+                             ": the program does not link:\n" + log);
   }
 }
 
