@@ -125,6 +125,7 @@ KeySet trace(const std::vector<int>& parent, int last);
 
 struct PriceSearch {
   KeySet keys;
+  KeySet too_many;  // at the largest price tried whose best set had more than K keys (or empty)
   double best_price = 0.0;
   double price = 0.0;  // the price that gave `keys`
   int iterations = 0;
@@ -154,10 +155,32 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
       search.price = price;
       return search;
     }
+    if (count > segments && (search.too_many.empty() || price > low)) search.too_many = trace(priced.parent, frames - 1);
     if (iteration > 0 || hint >= 0.0) (count > segments ? low : high) = price;
     if (high - low <= 1e-12 * high) break;
   }
   return search;
+}
+
+// A feasible set of exactly `key_count` keys from a larger one: drop, one at a time, the interior
+// key whose removal adds the least cost (joining its two segments). Only an upper bound (fact 1):
+// when no price gives exactly K keys, the set just above K is close to the optimum, and a close
+// bound lets the Lagrangian filter below drop most segments.
+KeySet trimmed_to(const ChordCost& cost, KeySet keys, int key_count) {
+  while (static_cast<int>(keys.size()) > key_count && keys.size() > 2) {
+    size_t drop = 1;
+    double least = kInfinity;
+    for (size_t k = 1; k + 1 < keys.size(); ++k) {
+      const double added = cost.segment(keys[k - 1], keys[k + 1]) - cost.segment(keys[k - 1], keys[k]) -
+                           cost.segment(keys[k], keys[k + 1]);
+      if (added < least) {
+        least = added;
+        drop = k;
+      }
+    }
+    keys.erase(keys.begin() + static_cast<long>(drop));
+  }
+  return keys;
 }
 
 // Fact 4 (optimal.hpp): the priced values G of a programme run on segments no longer than `cap`
@@ -339,15 +362,31 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   // A closer bound from the same programme on short segments only (any key set it finds is
   // feasible for the whole problem): the full segment set below shrinks with the bound.
   // Fact 4 makes it the answer when no longer segment would improve it at the same price.
+  // The price of the best Lagrangian bound on the short segments when no price gave K keys there
+  // (-1: none). Any price gives a valid bound below, so the full graph reuses it rather than
+  // searching again for a price that, at a gap, does not exist either.
+  double gap_price = -1.0;
   if (options.lagrangian) {
     const int cap = std::max(8, 4 * (n - 1) / segments);
     SegmentSet graph = segments_within(cost, kInfinity, cap);
     double hint = -1.0;
+    gap_price = -1.0;
     for (int round = 0; round < 20; ++round) {
       const PriceSearch search = search_price(graph, n, segments, upper, hint);
       hint = search.price;
       result.stats.lagrangian_iterations += search.iterations;
-      if (search.keys.empty()) break;  // a duality gap at this count: the full programme decides
+      if (search.keys.empty()) {
+        // A duality gap at this count: the full programme decides, with the closest bound the
+        // priced sets give.
+        if (!search.too_many.empty())
+          if (const KeySet trimmed = trimmed_to(cost, search.too_many, key_count);
+              static_cast<int>(trimmed.size()) == key_count && cost.key_set(trimmed) < upper) {
+            upper = cost.key_set(trimmed);
+            best = trimmed;
+          }
+        gap_price = search.best_price;
+        break;
+      }
       if (const double c = cost.key_set(search.keys); c < upper) {
         upper = c;
         best = search.keys;
@@ -379,7 +418,12 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   SegmentSet filtered;
   const SegmentSet* kept = &candidates;
   if (options.lagrangian) {
-    PriceSearch search = search_price(candidates, n, segments, upper);
+    PriceSearch search;
+    if (gap_price >= 0.0) {
+      search.best_price = gap_price;
+    } else {
+      search = search_price(candidates, n, segments, upper);
+    }
     result.stats.lagrangian_iterations += search.iterations;
     if (!search.keys.empty()) {
       result.keys = std::move(search.keys);

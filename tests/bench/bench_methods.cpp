@@ -77,8 +77,9 @@ void BM_OptimalFast_01_03(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost, keys));
   state.counters["keys"] = keys;
 }
-// 0: the paper's count (182); 92 and 362 are 2% and 8% of the frames.
-BENCHMARK(BM_OptimalFast_01_03)->Arg(0)->Arg(92)->Arg(362)->Unit(benchmark::kMillisecond);
+// 0: the paper's count (182); 92 and 362 are 2% and 8% of the frames; 200 is a count no price
+// gives (a duality gap: the slower layered path of optimal.hpp's fact 3).
+BENCHMARK(BM_OptimalFast_01_03)->Arg(0)->Arg(92)->Arg(200)->Arg(362)->Unit(benchmark::kMillisecond);
 
 void BM_OptimalFast_Prefix1500(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost_prefix(), paper_count(1500)));

@@ -44,10 +44,13 @@ TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
   const ke::MotionData motion = prefix(km::to_motion_data(clip), 1200);
   const ke::ChordCost cost(motion.channels, motion.rotation_columns());
   int repaired = 0;  // answers for which fact 4 found long segments that relax, added them, re-ran
-  for (int k : {2, 12, 50, 98}) {  // 50 = floor(1200/25) + 2
+  int gaps = 0;      // counts no price gives (a duality gap): the layered programme decided
+  // 8 keys: a duality gap on the first 1200 frames of every one of the three clips.
+  for (int k : {2, 8, 12, 50, 98}) {  // 50 = floor(1200/25) + 2
     const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
     const ke::OptimalResult fast = ke::optimal_keys(cost, k);
     repaired += fast.stats.segment_cap > 0 && fast.stats.repair_rounds > 0;
+    gaps += !fast.stats.certified_by_lagrangian;
     EXPECT_NEAR(fast.cost, plain.cost, 1e-9 * plain.cost) << GetParam() << " k " << k;
     // The objective is Eq. 7's sum under the project's own linear reconstruction.
     const ke::ChannelError eq7 =
@@ -58,6 +61,7 @@ TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
   // The search for relaxing long segments (optimal.cpp, long_segments_that_relax) is exercised on
   // every clip and its answer checked against the plain programme above.
   EXPECT_GT(repaired, 0) << GetParam();
+  EXPECT_GT(gaps, 0) << GetParam();  // and so is the gap path (trimmed bound, Lagrangian filter)
 }
 
 TEST_P(MethodsOnCmu, EveryRegisteredMethodSitsOnOrAboveTheOptimum) {

@@ -17,7 +17,10 @@
 //   3. Lagrangian relaxation over the key count: for a price lambda per segment, the best key
 //      set of any size is found in one pass; if it has exactly K keys it is optimal for K (no
 //      K-key set can cost less, or it would beat it at the same price). When no price gives
-//      exactly K (the cost is not convex in K there), the per-segment Lagrangian bound
+//      exactly K (the cost is not convex in K there), the bound UB is first tightened with the
+//      priced set just above K trimmed to K keys (drop the cheapest keys to remove), and the
+//      best price found on the short segments is kept (any price gives a valid bound), then the
+//      per-segment Lagrangian bound
 //      G(i) + c(i,j) + lambda + H(j) - lambda (K-1) <= UB drops segments that cannot be in a
 //      set better than UB, and the plain layered programme runs over the rest.
 //   4. the fast path before all that: the priced programme on segments of at most a few times
