@@ -15,12 +15,11 @@ target_link_libraries(keyscope_cli_support PUBLIC keyscope_motion keyscope_extra
 add_library(keyscope_viewer_state STATIC
   viewer/playback.cpp
   viewer/viewer_state.cpp
-  viewer/camera.cpp
   viewer/scene.cpp
   viewer/library_bridge.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract
+target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract keyscope_render_scene
   PRIVATE keyscope_cli_support keyscope_warnings)
 
 # Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).

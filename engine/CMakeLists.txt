@@ -18,6 +18,17 @@ target_link_libraries(keyscope_motion PUBLIC keyscope_extract Eigen3::Eigen
 # keyscope_render (the GL renderer) is added here by the viewer work; it may link
 # keyscope_extract and keyscope_motion.
 
+# keyscope_render_scene: the renderer's part without GL (the orbit camera, bounds, the
+# side-by-side offset, the error colours), for code that decides what to draw without drawing:
+# the viewer's state, which builds and is tested without GL (e.g. the sanitizer build).
+find_package(glm REQUIRED CONFIG)
+add_library(keyscope_render_scene STATIC
+  src/render/camera.cpp
+  src/render/scene_math.cpp
+)
+target_include_directories(keyscope_render_scene PUBLIC include)
+target_link_libraries(keyscope_render_scene PUBLIC glm::glm PRIVATE keyscope_warnings)
+
 if(KEYSCOPE_BUILD_VIEWER)
   find_package(glm REQUIRED CONFIG)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -52,7 +63,6 @@ if(KEYSCOPE_BUILD_VIEWER)
     src/render/imgui_backend.cpp
     src/render/shaders.cpp
     src/render/shader_program.cpp
-    src/render/camera.cpp
     src/render/skeleton_renderer.cpp
     src/render/image.cpp
     src/render/image_compare.cpp
@@ -65,7 +75,7 @@ if(KEYSCOPE_BUILD_VIEWER)
   # No libGL and no direct gl* calls: GL comes only through the table (gl.hpp). libOSMesa is
   # linked for its OSMesa* functions; GLFW loads libGL itself for a window.
   target_link_libraries(keyscope_render
-    PUBLIC keyscope_motion keyscope_imgui_opengl3 PkgConfig::IMGUI PkgConfig::GLFW glm::glm
+    PUBLIC keyscope_motion keyscope_render_scene keyscope_imgui_opengl3 PkgConfig::IMGUI PkgConfig::GLFW glm::glm
     PRIVATE PkgConfig::OSMESA PkgConfig::STB ${CMAKE_DL_LIBS} keyscope_warnings)
   install(DIRECTORY ${KEYSCOPE_SOURCE_DIR}/shaders/ DESTINATION share/keyscope/shaders)
 endif()

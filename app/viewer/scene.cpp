@@ -1,5 +1,7 @@
 #include "scene.hpp"
 
+#include "keyscope/render/skeleton_renderer.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,10 +9,8 @@
 namespace keyscope::viewer {
 
 Rgba error_colour(float error_cm, float full_scale_cm) {
-  const float t = std::clamp(full_scale_cm > 0.0f ? error_cm / full_scale_cm : 1.0f, 0.0f, 1.0f);
-  // Green to yellow over the first half, yellow to red over the second.
-  if (t < 0.5f) return {0.20f + 1.5f * t, 0.80f, 0.25f, 1.0f};
-  return {0.95f, 0.80f - 1.3f * (t - 0.5f), 0.25f - 0.3f * (t - 0.5f), 1.0f};
+  const glm::vec3 c = render::error_color(full_scale_cm > 0.0f ? error_cm / full_scale_cm : 1.0f);
+  return {c.r, c.g, c.b, 1.0f};
 }
 
 Rgba original_colour() { return {0.72f, 0.76f, 0.82f, 1.0f}; }
@@ -56,15 +56,17 @@ void measure_clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen
 }
 
 float side_by_side_spacing(const ViewerClip& clip) {
-  // One skeleton height apart (at least 1 unit), so the two never overlap in a pose.
-  if (clip.positions.rows() == 0) return 1.0f;
-  // Height of frame 0 is steadier than the whole clip's box (a walk spans metres).
-  float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();
-  for (Eigen::Index c = 1; c < clip.positions.cols(); c += 3) {
-    low = std::min(low, static_cast<float>(clip.positions(0, c)));
-    high = std::max(high, static_cast<float>(clip.positions(0, c)));
+  if (clip.positions.rows() == 0 || clip.positions.cols() < 3) return 1.0f;
+  // Frame 0's skeleton is steadier than the whole clip's box (a walk spans metres).
+  const float metres = static_cast<float>(clip.units_to_cm / 100.0);
+  render::Bounds first;
+  for (Eigen::Index c = 0; c + 2 < clip.positions.cols(); c += 3) {
+    const glm::vec3 p(static_cast<float>(clip.positions(0, c)), static_cast<float>(clip.positions(0, c + 1)),
+                      static_cast<float>(clip.positions(0, c + 2)));
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) first.add(p * metres);
   }
-  return std::max(0.8f * (high - low), 1.0f);
+  const float gap = render::side_by_side_offset(first, metres).x;
+  return gap > 0.0f ? gap : 1.0f;
 }
 
 namespace {
@@ -85,7 +87,7 @@ SkeletonDraw skeleton_at(const ViewerClip& clip, const PositionMatrix& positions
 
 }  // namespace
 
-Scene build_scene(const ViewerState& state, const OrbitCamera& camera, const SceneOptions& options) {
+Scene build_scene(const ViewerState& state, const render::OrbitCamera& camera, const SceneOptions& options) {
   Scene scene;
   scene.camera = camera;
   const ViewerClip* clip = state.clip();

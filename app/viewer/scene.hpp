@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "camera.hpp"
+#include "keyscope/render/camera.hpp"
 #include "viewer_state.hpp"
 
 namespace keyscope::viewer {
@@ -25,7 +25,7 @@ struct SkeletonDraw {
 
 struct Scene {
   std::vector<SkeletonDraw> skeletons;
-  OrbitCamera camera;
+  render::OrbitCamera camera;  // the engine's (metres, radians)
   float ground_height = 0.0f;  // lowest point of the clip
   float units_to_cm = 1.0f;
 };
@@ -35,17 +35,19 @@ struct SceneOptions {
   float error_full_scale_cm = 10.0f;  // the position error that colours a bone fully red
 };
 
-// The colour of a position error on the ramp green (0) -> yellow -> red (full scale and above).
+// The colour of a position error: the renderer's ramp (render::error_color, green at 0, yellow,
+// red at full scale and above), opaque.
 Rgba error_colour(float error_cm, float full_scale_cm);
 
 // Original skeleton colour, and the palette the clusters use everywhere (timeline, strip, table).
 Rgba original_colour();
 Rgba cluster_colour(int cluster);
 
-// Distance between the two skeletons of the side-by-side view, in the clip's units.
+// Distance between the two skeletons of the side-by-side view, in the clip's units: the
+// renderer's side_by_side_offset for the first frame's skeleton.
 float side_by_side_spacing(const ViewerClip& clip);
 
-Scene build_scene(const ViewerState& state, const OrbitCamera& camera, const SceneOptions& options);
+Scene build_scene(const ViewerState& state, const render::OrbitCamera& camera, const SceneOptions& options);
 
 // The bounding box of the clip over all frames (for framing and the ground): the loader's
 // measurement when it has one (ViewerClip::bounds_known), else measure_clip_bounds.

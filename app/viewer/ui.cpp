@@ -623,7 +623,7 @@ void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRec
   if (ImGui::IsItemActive()) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) ui.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) {
-      ui.camera.pan(io.MouseDelta.x, io.MouseDelta.y, r.height);
+      ui.camera.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<int>(r.height));
       ui.follow_root = false;
     }
   }
@@ -690,34 +690,30 @@ void apply_theme() {
 }
 
 void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewport) {
-  (void)viewport;
   const ViewerClip* clip = state.clip();
   if (!clip || clip->frame_count() == 0 || clip->positions.cols() < 3) return;
+  // The engine's camera works in metres.
+  const float metres = static_cast<float>(clip->units_to_cm / 100.0);
+  const int f = state.frame();
+  const auto point = [&](Eigen::Index c) {
+    return glm::vec3(static_cast<float>(clip->positions(f, c)), static_cast<float>(clip->positions(f, c + 1)),
+                     static_cast<float>(clip->positions(f, c + 2))) * metres;
+  };
   if (!ui.camera_framed) {
-    // Frame the first frame's skeleton (the whole clip's box would be a walk's length).
-    const int f = state.frame();
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-    Eigen::Vector3f hi = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
-    for (Eigen::Index c = 0; c + 2 < clip->positions.cols(); c += 3) {
-      const Eigen::Vector3f q =
-          Eigen::Vector3d(clip->positions(f, c), clip->positions(f, c + 1), clip->positions(f, c + 2)).cast<float>();
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
+    // Frame this frame's skeleton (the whole clip's box would be a walk's length), and in the
+    // side-by-side view the reconstruction beside it as well.
+    render::Bounds box;
+    for (Eigen::Index c = 0; c + 2 < clip->positions.cols(); c += 3) box.add(point(c));
+    if (ui.scene.reconstruction_view == ReconstructionView::SideBySide && !box.empty()) {
+      const float half = 0.5f * side_by_side_spacing(*clip) * metres;
+      box.min.x -= half;
+      box.max.x += half;
     }
-    if (ui.scene.reconstruction_view == ReconstructionView::SideBySide) {
-      const float s = side_by_side_spacing(*clip);
-      lo.x() -= 0.5f * s;
-      hi.x() += 0.5f * s;
-    }
-    ui.camera.frame(lo, hi);
+    ui.camera.frame(box, viewport.height > 0 ? viewport.width / viewport.height : 16.0f / 9.0f);
     ui.camera_framed = true;
   }
-  if (ui.follow_root) {
-    const int f = state.frame();
-    // Follow the root across the floor; keep the height so the ground does not bob.
-    ui.camera.target.x() = static_cast<float>(clip->positions(f, 0));
-    ui.camera.target.z() = static_cast<float>(clip->positions(f, 2));
-  }
+  // Follow the root across the floor; the camera keeps its height so the ground does not bob.
+  if (ui.follow_root) ui.camera.follow(point(0));
 }
 
 PixelRect draw_ui(ViewerState& state, UiState& ui) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "camera.hpp"
+#include "keyscope/render/camera.hpp"
 #include "scene.hpp"
 #include "viewer_state.hpp"
 
@@ -34,7 +34,7 @@ struct UiState {
   std::string export_path = "keyframes.json";
   std::string screenshot_path = "keyscope-screenshot.png";
   SceneOptions scene;
-  OrbitCamera camera;
+  render::OrbitCamera camera;  // the engine's: metres, radians
   bool follow_root = true;
   // The error budget's slider (applied when it is let go: the exact search takes longer than a
   // frame) and its unit.

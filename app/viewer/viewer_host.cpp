@@ -28,18 +28,6 @@ namespace keyscope::viewer {
 
 namespace {
 
-// The viewer's camera works in the clip's units; the renderer's in metres.
-render::OrbitCamera to_render_camera(const OrbitCamera& camera, float metres_per_unit) {
-  render::OrbitCamera out;
-  out.target = glm::vec3(camera.target.x(), camera.target.y(), camera.target.z()) * metres_per_unit;
-  out.distance = camera.distance * metres_per_unit;
-  constexpr float kRadians = 3.14159265358979f / 180.0f;
-  out.yaw = camera.yaw_degrees * kRadians;
-  out.pitch = camera.pitch_degrees * kRadians;
-  out.fov_y = camera.fov_y_degrees * kRadians;
-  return out;
-}
-
 // An integer pixel box of the framebuffer, top-left origin, [x0, x1) x [y0, y1).
 struct Box {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -248,7 +236,7 @@ void ViewerHost::draw_scene(const PixelRect& rect, int framebuffer_height, float
   viewport.height = static_cast<int>(std::lround(rect.height * pixel_scale));
   viewport.y = framebuffer_height - static_cast<int>(std::lround(rect.y * pixel_scale)) - viewport.height;
   if (viewport.width <= 0 || viewport.height <= 0) return;
-  renderer_->render(viewport, to_render_camera(scene.camera, metres), options, draws);
+  renderer_->render(viewport, scene.camera, options, draws);
 }
 
 void ViewerHost::frame(int width, int height, double dt_seconds) {

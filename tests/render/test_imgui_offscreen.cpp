@@ -5,6 +5,7 @@
 #include <array>
 
 #include "golden.hpp"
+#include "imgui_test_context.hpp"
 #include "keyscope/render/gl.hpp"
 #include "keyscope/render/imgui_backend.hpp"
 #include "keyscope/render/offscreen_context.hpp"
@@ -13,27 +14,6 @@
 
 namespace keyscope::render {
 namespace {
-
-// One ImGui context with the OpenGL3 backend for a test, torn down after it.
-class ImGuiOffscreen {
- public:
-  ImGuiOffscreen(int width, int height) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // no imgui.ini written by tests
-    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
-    io.DeltaTime = 1.0f / 60.0f;
-    ImGui::StyleColorsDark();
-    init_imgui_renderer();
-  }
-  ~ImGuiOffscreen() {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext();
-  }
-  ImGuiOffscreen(const ImGuiOffscreen&) = delete;
-  ImGuiOffscreen& operator=(const ImGuiOffscreen&) = delete;
-};
 
 void draw_panel() {
   ImGui::SetNextWindowPos(ImVec2(20, 20));
@@ -50,14 +30,8 @@ TEST(ImGuiOffscreen, UsesKeyScopesBackendBuild) { EXPECT_TRUE(imgui_renderer_use
 
 TEST(ImGuiOffscreen, RendersAFrameUnderOSMesa) {
   OffscreenContext context(320, 200);
-  ImGuiOffscreen imgui(320, 200);
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  draw_panel();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  test::ImGuiTestContext imgui(320, 200);
+  imgui.frame(draw_panel, true);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   const Image image = context.read_pixels();
   // The title bar has the dark style's active-title colour, the window body its background
@@ -79,7 +53,7 @@ TEST(ImGuiOffscreen, RendersAFrameUnderOSMesa) {
 
 TEST(ScreenshotImGui, PanelOverTheSkeletonViewport) {
   OffscreenContext context(480, 270);
-  ImGuiOffscreen imgui(480, 270);
+  test::ImGuiTestContext imgui(480, 270);
   SkeletonRenderer renderer;
   const test::SyntheticFigure figure = test::synthetic_figure();
   const std::vector<glm::vec3> pose = test::synthetic_walk_pose(figure, 12);
@@ -92,11 +66,7 @@ TEST(ScreenshotImGui, PanelOverTheSkeletonViewport) {
   camera.frame(skeleton_bounds(skeleton, scene.metres_per_unit), 480.0f / 270.0f);
   const std::array skeletons{skeleton};
   renderer.render({0, 0, 480, 270}, camera, scene, skeletons);
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  draw_panel();
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  imgui.frame(draw_panel);
   EXPECT_MATCHES_GOLDEN(context.read_pixels(), "imgui_panel_over_viewport", (Tolerance{16, 0.002}));
 }
 

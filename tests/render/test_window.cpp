@@ -10,6 +10,7 @@
 #include <string>
 
 #include "golden.hpp"
+#include "imgui_test_context.hpp"
 #include "keyscope/render/gl.hpp"
 #include "keyscope/render/imgui_backend.hpp"
 #include "keyscope/render/offscreen_context.hpp"
@@ -84,26 +85,20 @@ TEST(ScreenshotWindow, ShowsExactlyWhatTheOffscreenContextRenders) {
 
 TEST(ImGuiWindow, GlfwPlatformAndKeyScopesOpenGL3BackendRenderAFrame) {
   WindowContext window(hidden_window());
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::StyleColorsDark();
+  test::ImGuiTestContext imgui(kWidth, kHeight);
   ASSERT_TRUE(ImGui_ImplGlfw_InitForOpenGL(window.handle(), true));
-  init_imgui_renderer();
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  imgui.platform_new_frame = ImGui_ImplGlfw_NewFrame;
+  imgui.platform_shutdown = ImGui_ImplGlfw_Shutdown;
   for (int frame = 0; frame < 2; ++frame) {  // the first frame builds the font texture
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(10, 10));
-    ImGui::SetNextWindowSize(ImVec2(200, 100));
-    ImGui::Begin("In a window");
-    ImGui::TextUnformatted("GLFW + OpenGL3");
-    ImGui::End();
-    ImGui::Render();
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    imgui.frame(
+        [] {
+          ImGui::SetNextWindowPos(ImVec2(10, 10));
+          ImGui::SetNextWindowSize(ImVec2(200, 100));
+          ImGui::Begin("In a window");
+          ImGui::TextUnformatted("GLFW + OpenGL3");
+          ImGui::End();
+        },
+        true);
   }
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   const Image image = read_framebuffer(window.framebuffer_width(), window.framebuffer_height(), true);
@@ -113,9 +108,6 @@ TEST(ImGuiWindow, GlfwPlatformAndKeyScopesOpenGL3BackendRenderAFrame) {
   EXPECT_NEAR(bar[0], title.x * 255, 3);
   EXPECT_NEAR(bar[1], title.y * 255, 3);
   EXPECT_NEAR(bar[2], title.z * 255, 3);
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
 }
 
 }  // namespace
