@@ -28,6 +28,7 @@ if(TARGET keyscope_viewer_gl)
   keyscope_add_test(test_viewer_screens
     SOURCES test_viewer_screens.cpp
     LIBS keyscope_viewer_gl keyscope_test_golden)
+  add_dependencies(test_viewer_screens keyscope)  # runs `keyscope render` too
 
   # `keyscope compare --plot`: the charts on known data and on 01_01 (suite ScreenshotComparePlot),
   # goldens tests/golden/compare_plot_*.png.
@@ -39,9 +40,11 @@ if(TARGET keyscope_viewer_gl)
   # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
   # On a display of its own (render's with_xvfb.sh: no race between parallel tests).
   set(KEYSCOPE_WITH_XVFB ${KEYSCOPE_SOURCE_DIR}/tests/render/with_xvfb.sh)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/screenshots)  # the smoke test's last frame goes there
   add_test(NAME viewer_window_smoke
     COMMAND ${KEYSCOPE_WITH_XVFB}
-      $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh)
+      $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh
+      --screenshot ${CMAKE_BINARY_DIR}/screenshots/viewer_window_xvfb_01_03.png)
   set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "ran 40 frames; clip [^\n]*01_03\\.bvh")
   # A second file that does not read: the window keeps the first clip and still exits 0.

@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cstring>
 #include <functional>
 #include <string>
 
+#include "cli_run.hpp"
 #include "golden.hpp"
 #include "keyscope/render/offscreen_context.hpp"
 #include "viewer/library_bridge.hpp"
@@ -163,4 +165,31 @@ TEST(ScreenshotViewer, ComparisonPanel) {
     ui.select_analysis_tab = 1;
   });
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.clusters), "viewer_panel_compare_methods", kUiTolerance);
+}
+
+// `keyscope render` end to end: the built command draws through OSMesa what the viewer draws for
+// that state (the viewport alone: exactly this suite's golden; the whole UI: the same timeline
+// and analysis column; the method panel's wall time and the path field differ by design).
+// Its pictures: <build>/screenshots/keyscope_render_01_01_f400_{viewport,full}.png.
+TEST(ScreenshotViewer, KeyscopeRenderDrawsWhatTheViewerDraws) {
+  const std::filesystem::path dir = keyscope::test::screenshot_dir();
+  std::filesystem::create_directories(dir);
+  for (const char* view : {"viewport", "full"}) {
+    const std::filesystem::path out = dir / (std::string("keyscope_render_01_01_f400_") + view + ".png");
+    std::filesystem::remove(out);
+    const keyscope::test::CliRun run = keyscope::test::run_keyscope(
+        "render " + kClip0101 + " --frame 400 --size 1280x720 --view " + view + " --out " + out.string(), true);
+    ASSERT_EQ(run.code, 0) << run.out;
+    EXPECT_NE(run.out.find(out.string()), std::string::npos) << "it should say where the picture is: " << run.out;
+    const Image picture = keyscope::render::read_png(out);
+    ASSERT_EQ(picture.width, kWidth);
+    ASSERT_EQ(picture.height, kHeight);
+    if (std::string(view) == "viewport") {
+      EXPECT_MATCHES_GOLDEN(picture, "viewer_side_by_side_01_01_f400", kViewportTolerance);
+    } else {
+      const kv::Layout layout = kv::compute_layout(kWidth, kHeight);
+      EXPECT_MATCHES_GOLDEN(crop(picture, layout.timeline), "viewer_panel_timeline", kUiTolerance);
+      EXPECT_MATCHES_GOLDEN(crop(picture, layout.right), "viewer_panel_threshold_clusters_reconstruction", kUiTolerance);
+    }
+  }
 }
