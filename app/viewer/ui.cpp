@@ -657,7 +657,7 @@ Layout compute_layout(float display_width, float display_height) {
   l.viewport = {left_w, toolbar_h, w - left_w - right_w, middle_h};
   l.timeline = {0, toolbar_h + middle_h, w, timeline_h};
   l.status = {0, h - status_h, w, status_h};
-  const float method_h = std::min(258.0f, 0.6f * middle_h);
+  const float method_h = std::min(284.0f, 0.6f * middle_h);  // room for the budget row and the time
   l.weights = {l.left.x, l.left.y, l.left.width, middle_h - method_h};
   l.method = {l.left.x, l.left.y + middle_h - method_h, l.left.width, method_h};
   const float threshold_h = std::min(130.0f, 0.3f * middle_h), reconstruction_h = std::min(142.0f, 0.32f * middle_h);
