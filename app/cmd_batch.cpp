@@ -35,6 +35,7 @@ struct BatchCommand {
   std::string out = "keyscope-batch";
   bool force = false;
   int jobs = 0;
+  std::string progress = "auto";  // auto: a bar when stderr is a terminal; always; never
   KeyChoice choice;
   ExtractOptions options;
 };
@@ -167,6 +168,10 @@ void register_batch(CLI::App& app) {
   sub->add_option("--out", command->out, "output folder (created)")->default_str("keyscope-batch");
   sub->add_flag("--force", command->force, "redo clips whose JSON exists already");
   sub->add_option("--jobs", command->jobs, "worker threads (default: every core)")->check(CLI::PositiveNumber);
+  sub->add_option("--progress", command->progress,
+                  "progress bar on stderr: auto (when stderr is a terminal), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->default_str("auto");
   add_key_choice_options(*sub, command->choice);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
@@ -180,7 +185,8 @@ void register_batch(CLI::App& app) {
     const int workers = std::max(1, std::min<int>(command->jobs > 0 ? command->jobs
                                                                     : static_cast<int>(std::thread::hardware_concurrency()),
                                                   static_cast<int>(jobs.size())));
-    const bool terminal = isatty(fileno(stderr)) != 0;
+    const bool terminal = command->progress == "always" ||
+                          (command->progress == "auto" && isatty(fileno(stderr)) != 0);
     std::atomic<size_t> next{0};
     std::mutex report;
     size_t finished = 0;

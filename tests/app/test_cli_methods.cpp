@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -83,32 +85,65 @@ TEST(CliBatch, SkipsDoneFilesResumesAndSurvivesABadFile) {
   EXPECT_EQ(read_json(out / "walk.json")["key_count"], 30);
 }
 
-// The progress bar is drawn only when stderr is a terminal: under `script` (util-linux, in
-// Debian's essential bsdutils) the batch runs on a pseudo-terminal.
-TEST(CliBatch, ProgressBarOnATerminalOnly) {
-  const fs::path in = fresh_dir("progress_in");
-  const fs::path out = fresh_dir("progress_out");
+// The progress bar: drawn with --progress always (here into a pipe), left out with never, and
+// with auto (the default) drawn only when stderr is a terminal.
+namespace {
+
+fs::path two_clip_folder(const std::string& name) {
+  const fs::path in = fresh_dir(name);
   fs::copy_file(cmu("01_01.bvh"), in / "walk.bvh");
   fs::copy_file(cmu("Boxing_Toes.bvh"), in / "box.bvh");
+  return in;
+}
+
+void expect_bar(const std::string& output) {
+  EXPECT_NE(output.find("\r[###############...............] 1/2 "), std::string::npos) << output;
+  EXPECT_NE(output.find("\r[" + std::string(30, '#') + "] 2/2 "), std::string::npos) << output;
+  EXPECT_NE(output.find("2 done, 0 skipped"), std::string::npos) << output;
+}
+
+void expect_no_bar(const std::string& output) {
+  EXPECT_EQ(output.find("\r"), std::string::npos) << output;
+  EXPECT_EQ(output.find("] 1/2"), std::string::npos) << output;
+  EXPECT_NE(output.find("2 done, 0 skipped"), std::string::npos) << output;
+}
+
+}  // namespace
+
+TEST(CliBatch, ProgressBarAlwaysNeverAndAutoWhenPiped) {
+  const fs::path in = two_clip_folder("progress_in");
+  const fs::path out = fresh_dir("progress_out");
+  const std::string batch = "batch " + in.string() + " --out " + out.string() + " --method uniform --jobs 1 --force";
+  const CliRun always = run_keyscope(batch + " --progress always");
+  EXPECT_EQ(always.code, 0) << always.out;
+  expect_bar(always.out);
+  const CliRun never = run_keyscope(batch + " --progress never");
+  EXPECT_EQ(never.code, 0) << never.out;
+  expect_no_bar(never.out);
+  const CliRun piped = run_keyscope(batch);  // auto, and stderr is a pipe
+  EXPECT_EQ(piped.code, 0) << piped.out;
+  expect_no_bar(piped.out);
+  EXPECT_EQ(run_keyscope(batch + " --progress sometimes").code, 2);
+}
+
+// auto on a real terminal: under `script` (util-linux, in Debian's essential bsdutils) the batch
+// runs on a pseudo-terminal. A machine without pseudo-terminals (no devpts mounted, as in a bare
+// chroot) cannot show this, and says so.
+TEST(CliBatch, ProgressBarAutoOnATerminal) {
+  const int master = posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0) GTEST_SKIP() << "no pseudo-terminal on this machine (posix_openpt failed)";
+  close(master);
+  const fs::path in = two_clip_folder("progress_tty_in");
+  const fs::path out = fresh_dir("progress_tty_out");
   const std::string batch = std::string(KEYSCOPE_BINARY_DIR) + "/app/keyscope batch " + in.string() + " --out " +
                             out.string() + " --method uniform --jobs 1";
   std::string terminal;
-  {
-    FILE* pipe = popen(("script -qec '" + batch + "' /dev/null 2>&1").c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::array<char, 4096> buffer{};
-    for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) terminal.append(buffer.data(), n);
-    EXPECT_EQ(pclose(pipe), 0) << terminal;
-  }
-  EXPECT_NE(terminal.find("\r[###############...............] 1/2 "), std::string::npos) << terminal;
-  EXPECT_NE(terminal.find("\r[" + std::string(30, '#') + "] 2/2 "), std::string::npos) << terminal;
-  EXPECT_NE(terminal.find("2 done, 0 skipped"), std::string::npos) << terminal;
-  // Not a terminal: no bar, the same summary line.
-  const CliRun piped = run_keyscope("batch " + in.string() + " --out " + out.string() + " --method uniform --force");
-  EXPECT_EQ(piped.code, 0) << piped.out;
-  EXPECT_EQ(piped.out.find("\r"), std::string::npos) << piped.out;
-  EXPECT_EQ(piped.out.find("] 1/2"), std::string::npos) << piped.out;
-  EXPECT_NE(piped.out.find("2 done, 0 skipped"), std::string::npos) << piped.out;
+  FILE* pipe = popen(("script -qec '" + batch + "' /dev/null 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<char, 4096> buffer{};
+  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) terminal.append(buffer.data(), n);
+  EXPECT_EQ(pclose(pipe), 0) << terminal;
+  expect_bar(terminal);
 }
 
 TEST(CliExtract, ErrorBudgetMeetsItsTolerance) {
