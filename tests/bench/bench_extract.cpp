@@ -36,14 +36,19 @@ namespace {
   return true;
 }();
 
-const ke::MotionData& cmu_01_01() {
-  static const ke::MotionData motion = [] {
-    const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh");
-    if (!result.ok()) throw std::runtime_error("cannot read 01_01.bvh: " + result.error->to_string());
-    return keyscope::motion::to_motion_data(*result.clip);
-  }();
-  return motion;
+// A CMU clip of Debian's assimp-testmodels as the extraction sees it (read once).
+const ke::MotionData& cmu_clip(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<ke::MotionData>> cache;
+  auto& slot = cache[name];
+  if (!slot) {
+    const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
+    if (!result.ok()) throw std::runtime_error("cannot read " + name + ": " + result.error->to_string());
+    slot = std::make_unique<ke::MotionData>(keyscope::motion::to_motion_data(*result.clip));
+  }
+  return *slot;
 }
+
+const ke::MotionData& cmu_01_01() { return cmu_clip("01_01.bvh"); }
 
 const ke::MotionData& synthetic(int frames) {
   static std::map<int, std::unique_ptr<ke::MotionData>> cache;
@@ -71,6 +76,10 @@ void run_isodata(benchmark::State& state, const ke::MotionData& motion) {
 
 void BM_Isodata_01_01(benchmark::State& state) { run_isodata(state, cmu_01_01()); }
 BENCHMARK(BM_Isodata_01_01)->Unit(benchmark::kMillisecond);
+
+// 01_03 (4511 frames) is the clip the viewer's frame budget is measured on.
+void BM_Isodata_01_03(benchmark::State& state) { run_isodata(state, cmu_clip("01_03.bvh")); }
+BENCHMARK(BM_Isodata_01_03)->Unit(benchmark::kMillisecond);
 
 void BM_Isodata_Synthetic(benchmark::State& state) {
   run_isodata(state, synthetic(static_cast<int>(state.range(0))));
