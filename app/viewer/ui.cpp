@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -263,21 +264,25 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   }
 }
 
+// --- tables ----------------------------------------------------------------------------------------
+
+// A scrolling table of `height` pixels with a frozen header row of `columns`; false when ImGui
+// skips it (then no EndTable).
+bool begin_table(const char* id, std::initializer_list<const char*> columns, float height) {
+  constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
+                                    ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable(id, static_cast<int>(columns.size()), flags, ImVec2(0, height))) return false;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  for (const char* column : columns) ImGui::TableSetupColumn(column);
+  ImGui::TableHeadersRow();
+  return true;
+}
+
 // --- clusters --------------------------------------------------------------------------------------
 
 void draw_clusters(ViewerState& state, float height) {
   const ExtractionView& x = state.extraction();
-  constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
-                                    ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
-  if (!ImGui::BeginTable("##clusters", 6, flags, ImVec2(0, height))) return;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("#");
-  ImGui::TableSetupColumn("first");
-  ImGui::TableSetupColumn("last");
-  ImGui::TableSetupColumn("size");
-  ImGui::TableSetupColumn("key");
-  ImGui::TableSetupColumn("dispersion");
-  ImGui::TableHeadersRow();
+  if (!begin_table("##clusters", {"#", "first", "last", "size", "key", "dispersion"}, height)) return;
   ImGuiListClipper clipper;
   clipper.Begin(static_cast<int>(x.clusters.size()));
   while (clipper.Step()) {
@@ -333,17 +338,9 @@ void draw_comparison(ViewerState& state, const UiState& ui, float height) {
     ImGui::TextDisabled("took %.0f ms", state.comparison_ms());
   else
     ImGui::TextDisabled("at %d keys", state.comparison_key_count());
-  constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
-                                    ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
-  if (!ImGui::BeginTable("##comparison", 6, flags, ImVec2(0, std::max(height - ImGui::GetCursorPosY(), 40.0f)))) return;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("method");
-  ImGui::TableSetupColumn("keys");
-  ImGui::TableSetupColumn("E");
-  ImGui::TableSetupColumn("mean cm");
-  ImGui::TableSetupColumn("max cm");
-  ImGui::TableSetupColumn("SSE/opt");
-  ImGui::TableHeadersRow();
+  if (!begin_table("##comparison", {"method", "keys", "E", "mean cm", "max cm", "SSE/opt"},
+                   std::max(height - ImGui::GetCursorPosY(), 40.0f)))
+    return;
   for (const MethodComparison& row : rows) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
