@@ -188,17 +188,17 @@ void draw_method(ViewerState& state, UiState& ui) {
   if (ImGui::BeginTable("##results", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
     auto row = [](const char* name, const char* fmt, double value) {
       ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
+      ImGui::TableNextColumn();
       ImGui::TextUnformatted(name);
-      ImGui::TableSetColumnIndex(1);
+      ImGui::TableNextColumn();
       ImGui::Text(fmt, value);
     };
     const int frames = state.clip() ? state.clip()->frame_count() : 0;
     if (budget) {
       ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
+      ImGui::TableNextColumn();
       ImGui::TextUnformatted("method");
-      ImGui::TableSetColumnIndex(1);
+      ImGui::TableNextColumn();
       ImGui::Text("budget %.1f %s", state.request().max_error, state.request().max_error_degrees ? "deg" : "cm");
     }
     row("key-frames", "%.0f", static_cast<double>(x.keys.size()));
@@ -289,7 +289,7 @@ void draw_clusters(ViewerState& state, float height) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
       const ClusterRow& c = x.clusters[i];
       ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
+      ImGui::TableNextColumn();
       ImGui::PushID(i);
       const ImVec2 chip = ImGui::GetCursorScreenPos();
       ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(chip.x, chip.y + 2),
@@ -303,15 +303,15 @@ void draw_clusters(ViewerState& state, float height) {
         if (state.selected_cluster() == i && c.key_frame >= 0) state.playback().seek(c.key_frame);
       }
       ImGui::PopID();
-      ImGui::TableSetColumnIndex(1);
+      ImGui::TableNextColumn();
       ImGui::Text("%d", c.first);
-      ImGui::TableSetColumnIndex(2);
+      ImGui::TableNextColumn();
       ImGui::Text("%d", c.last);
-      ImGui::TableSetColumnIndex(3);
+      ImGui::TableNextColumn();
       ImGui::Text("%d", c.size);
-      ImGui::TableSetColumnIndex(4);
+      ImGui::TableNextColumn();
       ImGui::Text("%d", c.key_frame);
-      ImGui::TableSetColumnIndex(5);
+      ImGui::TableNextColumn();
       ImGui::Text("%.3f", c.dispersion);
     }
   }
@@ -343,22 +343,22 @@ void draw_comparison(ViewerState& state, const UiState& ui, float height) {
     return;
   for (const MethodComparison& row : rows) {
     ImGui::TableNextRow();
-    ImGui::TableSetColumnIndex(0);
+    ImGui::TableNextColumn();
     ImGui::TextUnformatted(row.method.c_str());
     if (!row.error.empty()) {
-      ImGui::TableSetColumnIndex(1);
+      ImGui::TableNextColumn();
       ImGui::TextColored(ImVec4(1, 0.42f, 0.42f, 1), "%s", row.error.c_str());
       continue;
     }
-    ImGui::TableSetColumnIndex(1);
+    ImGui::TableNextColumn();
     ImGui::Text("%d", row.keys);
-    ImGui::TableSetColumnIndex(2);
+    ImGui::TableNextColumn();
     ImGui::Text("%.3f", row.eq7);
-    ImGui::TableSetColumnIndex(3);
+    ImGui::TableNextColumn();
     ImGui::Text("%.2f", row.position_mean_cm);
-    ImGui::TableSetColumnIndex(4);
+    ImGui::TableNextColumn();
     ImGui::Text("%.1f", row.position_max_cm);
-    ImGui::TableSetColumnIndex(5);
+    ImGui::TableNextColumn();
     ImGui::Text("%.2f", row.ratio_to_optimal);
   }
   ImGui::EndTable();

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../motion/bvh_test_util.hpp"
 #include "corpus.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
@@ -22,28 +23,11 @@ namespace {
 using motion::BvhErrorCode;
 using motion::BvhReadResult;
 using motion::Clip;
+using motion::testing::expect_same_clip;
 
 std::string describe(const BvhReadResult& result) {
   if (result.error) return result.error->to_string();
   return "read fine";
-}
-
-// Every field of the two clips, values bit for bit (the same text must give the same doubles).
-void expect_same_clip(const Clip& a, const Clip& b) {
-  ASSERT_EQ(a.joints.size(), b.joints.size());
-  for (std::size_t j = 0; j < a.joints.size(); ++j) {
-    SCOPED_TRACE("joint " + std::to_string(j));
-    EXPECT_EQ(a.joints[j].name, b.joints[j].name);
-    EXPECT_EQ(a.joints[j].parent, b.joints[j].parent);
-    EXPECT_EQ(a.joints[j].is_end_site, b.joints[j].is_end_site);
-    EXPECT_EQ(a.joints[j].offset, b.joints[j].offset);
-    EXPECT_EQ(a.joints[j].channels, b.joints[j].channels);
-    EXPECT_EQ(a.joints[j].first_column, b.joints[j].first_column);
-  }
-  EXPECT_EQ(a.frame_time, b.frame_time);
-  EXPECT_EQ(a.channel_count, b.channel_count);
-  EXPECT_EQ(a.frame_count, b.frame_count);
-  EXPECT_EQ(a.values, b.values);
 }
 
 // CRLF and lone CR turned into LF (the line count stays: each is one line end).

@@ -33,6 +33,30 @@ inline BvhError read_error(std::string_view text, const BvhLimits& limits = {}) 
   return *result.error;
 }
 
+// The same skeleton: every joint's name, parent, end-site flag, offset, channels and first column,
+// the channel count and the frame time (bit for bit: the same text must give the same doubles).
+inline void expect_same_skeleton(const Clip& a, const Clip& b) {
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  for (std::size_t j = 0; j < a.joints.size(); ++j) {
+    SCOPED_TRACE("joint " + std::to_string(j));
+    EXPECT_EQ(a.joints[j].name, b.joints[j].name);
+    EXPECT_EQ(a.joints[j].parent, b.joints[j].parent);
+    EXPECT_EQ(a.joints[j].is_end_site, b.joints[j].is_end_site);
+    EXPECT_EQ(a.joints[j].offset, b.joints[j].offset);
+    EXPECT_EQ(a.joints[j].channels, b.joints[j].channels);
+    EXPECT_EQ(a.joints[j].first_column, b.joints[j].first_column);
+  }
+  EXPECT_EQ(a.channel_count, b.channel_count);
+  EXPECT_EQ(a.frame_time, b.frame_time);
+}
+
+// Every field of the two clips: the skeleton and the motion values, bit for bit.
+inline void expect_same_clip(const Clip& a, const Clip& b) {
+  expect_same_skeleton(a, b);
+  EXPECT_EQ(a.frame_count, b.frame_count);
+  EXPECT_EQ(a.values, b.values);
+}
+
 // "Clip01_01", "Clip01_03", "BoxingToes": test names for the real clips' parameterised tests.
 inline std::string real_clip_test_name(const ::testing::TestParamInfo<const char*>& clip) {
   std::string name;

@@ -16,6 +16,8 @@
 namespace keyscope::motion {
 namespace {
 
+using testing::expect_same_skeleton;
+
 std::string cmu_path(const std::string& name) { return std::string(KEYSCOPE_CMU_DIR) + "/" + name; }
 
 std::string file_text(const std::filesystem::path& path) {
@@ -29,20 +31,6 @@ Clip read_cmu(const std::string& name) {
   BvhReadResult result = read_bvh_file(cmu_path(name));
   EXPECT_TRUE(result.ok()) << (result.error ? result.error->to_string() : "");
   return result.ok() ? std::move(*result.clip) : Clip{};
-}
-
-void expect_same_skeleton(const Clip& a, const Clip& b) {
-  ASSERT_EQ(a.joints.size(), b.joints.size());
-  for (std::size_t i = 0; i < a.joints.size(); ++i) {
-    EXPECT_EQ(a.joints[i].name, b.joints[i].name);
-    EXPECT_EQ(a.joints[i].parent, b.joints[i].parent);
-    EXPECT_EQ(a.joints[i].is_end_site, b.joints[i].is_end_site);
-    EXPECT_EQ(a.joints[i].offset, b.joints[i].offset);
-    EXPECT_EQ(a.joints[i].channels, b.joints[i].channels);
-    EXPECT_EQ(a.joints[i].first_column, b.joints[i].first_column);
-  }
-  EXPECT_EQ(a.channel_count, b.channel_count);
-  EXPECT_EQ(a.frame_time, b.frame_time);
 }
 
 class CmuRoundTrip : public ::testing::TestWithParam<const char*> {};
