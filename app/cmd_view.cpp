@@ -30,6 +30,7 @@ namespace {
 struct ViewOptions {
   std::string file;
   int bench_frames = 0;
+  int bench_weight_changes = 1;
   int frames = 0;
   std::string then_open;
   std::string screenshot;
@@ -101,8 +102,12 @@ int run_viewer(const ViewOptions& options) {
   if (bench) state.playback().set_playing(true);
   std::vector<double> frame_ms, panels_ms, viewport_ms, imgui_ms, redrawn;
   host.set_profile_gl(bench);
-  double weight_change_ms = -1.0;
-  double weight_update_ms = 0.0;  // the state's whole update: settings, extraction, reconstruction
+  // Weight-change frames, measured apart from the others: whole frame, the state's update
+  // (settings, extraction, reconstruction, errors), and the extraction's own time.
+  std::vector<double> weight_frame_ms, weight_update_ms, weight_extraction_ms, weight_follow_up_ms;
+  const int weight_changes = bench ? std::max(options.bench_weight_changes, 0) : 0;
+  const int weight_stride = weight_changes > 0 ? std::max(scripted_frames / (weight_changes + 1), 1) : 0;
+  int weight_changes_done = 0;
   int frame_index = 0;
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(handle)) {
@@ -122,15 +127,23 @@ int run_viewer(const ViewOptions& options) {
       }
       ui.path_field = options.then_open;
     }
-    // The benchmark moves one weight slider half-way through: that frame re-runs the extraction,
-    // the reconstruction and the error curve, and is reported on its own.
-    const bool weight_frame = bench && frame_index == scripted_frames / 2 && state.has_clip() &&
-                              state.request().joint_weights.size() > 1;
+    // The benchmark moves the slider of the first joint that turns every `weight_stride` frames (half-way when there is
+    // one change): that frame re-runs the extraction, the reconstruction and the error curve, and
+    // is reported on its own. The slider goes down and up again in turns, so every change moves
+    // keys.
+    const bool weight_due = weight_stride > 0 && frame_index > 0 && frame_index % weight_stride == 0 &&
+                            weight_changes_done < weight_changes && state.has_clip();
+    const int weight_joint = weight_due ? viewer::first_turning_joint(state.clip()->motion) : -1;
+    const bool weight_frame = weight_joint >= 0;
     if (weight_frame) {
+      const double weight = state.request().joint_weights[static_cast<std::size_t>(weight_joint)];
       const auto update_start = std::chrono::steady_clock::now();
-      state.set_joint_weight(1, state.request().joint_weights[1] * 0.5);
-      weight_update_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - update_start).count();
+      state.set_joint_weight(weight_joint, weight_changes_done % 2 == 0 ? weight * 0.5 : weight * 2.0);
+      weight_update_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - update_start).count());
+      weight_extraction_ms.push_back(state.extraction().time_ms);
+      weight_follow_up_ms.push_back(state.extraction().follow_up_ms);
+      ++weight_changes_done;
     }
     if (options.frames > 0 && frame_index == 0) state.playback().set_playing(true);
     if (!options.screenshot.empty() && scripted_frames > 0 && frame_index == scripted_frames - 1) {
@@ -148,14 +161,15 @@ int run_viewer(const ViewOptions& options) {
     if (bench) {
       glFinish();
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      if (frame_index > 0) {  // frame 0 builds fonts and caches
+      if (weight_frame) {
+        weight_frame_ms.push_back(ms);
+      } else if (frame_index > 0) {  // frame 0 builds fonts and caches
         frame_ms.push_back(ms);
         panels_ms.push_back(host.last_frame_times().panels_ms);
         viewport_ms.push_back(host.last_frame_times().viewport_ms);
         imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
         redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
       }
-      if (weight_frame) weight_change_ms = ms;
     }
     ++frame_index;
     if (scripted_frames > 0 && frame_index >= scripted_frames) break;
@@ -165,12 +179,13 @@ int run_viewer(const ViewOptions& options) {
     const auto slowest = frame_ms.empty() ? 0.0 : *std::max_element(frame_ms.begin(), frame_ms.end());
     std::cout << "clip " << (state.clip() ? state.clip()->name : "-") << ", " << window->framebuffer_width() << "x" << window->framebuffer_height()
               << ", " << frame_ms.size() << " frames playing (renderer: " << render::gl_renderer_string() << ")\n";
-    std::cout << "median frame " << median(frame_ms) << " ms, slowest " << slowest << " ms";
-    if (weight_change_ms >= 0)
-      std::cout << ", weight-change frame " << weight_change_ms << " ms (extraction "
-                << state.extraction().time_ms << " ms, reconstruction + FK + errors "
-                << state.extraction().follow_up_ms << " ms; whole state update " << weight_update_ms << " ms)";
-    std::cout << "\n";
+    std::cout << "median frame " << median(frame_ms) << " ms, slowest " << slowest << " ms\n";
+    if (!weight_frame_ms.empty())
+      std::cout << "weight-change frames (" << weight_frame_ms.size() << "): median " << median(weight_frame_ms)
+                << " ms, slowest " << *std::max_element(weight_frame_ms.begin(), weight_frame_ms.end())
+                << " ms; medians: extraction " << median(weight_extraction_ms)
+                << " ms, reconstruction + FK + errors " << median(weight_follow_up_ms)
+                << " ms, whole state update " << median(weight_update_ms) << " ms\n";
     std::cout << "  medians: panels and state " << median(panels_ms) << " ms, 3D viewport " << median(viewport_ms)
               << " ms, ImGui draw " << median(imgui_ms) << " ms (panel pixels redrawn " << median(redrawn) << " of "
               << window->framebuffer_width() * window->framebuffer_height() << ")\n";
@@ -190,6 +205,10 @@ void register_view(CLI::App& app) {
   view->add_option("--bench-frames", options->bench_frames,
                    "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")
       ->check(CLI::PositiveNumber);
+  view->add_option("--bench-weight-changes", options->bench_weight_changes,
+                   "With --bench-frames: move a joint-weight slider this many times, evenly spread (default 1); "
+                   "those frames are reported apart")
+      ->check(CLI::NonNegativeNumber);
   view->add_option("--frames", options->frames, "Play N frames of the UI, then exit (scripted runs, smoke test)")
       ->check(CLI::PositiveNumber);
   view->add_option("--then", options->then_open,

@@ -12,8 +12,9 @@ add_library(keyscope_motion
   src/io/atomic_file.cpp
 )
 target_include_directories(keyscope_motion PUBLIC include)
+find_package(Threads REQUIRED)
 target_link_libraries(keyscope_motion PUBLIC keyscope_extract Eigen3::Eigen
-  PRIVATE FastFloat::fast_float keyscope_warnings)
+  PRIVATE FastFloat::fast_float Threads::Threads keyscope_warnings)
 
 # keyscope_render (the GL renderer) is added here by the viewer work; it may link
 # keyscope_extract and keyscope_motion.

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,10 @@ namespace {
 struct BridgeClip {
   motion::Clip clip;
   cli::PreparedClip prepared;
+  // `--tpose auto`'s answer for this clip, found once at load: the test reads every rotation
+  // channel of every frame (6 ms on 01_03, as long as ISODATA itself), too slow to repeat at each
+  // weight change.
+  int leading_tpose_frames = 0;
 };
 
 }  // namespace
@@ -64,6 +69,7 @@ LoadResult load_clip_file(const std::string& path) {
   bridge->prepared.positions = clip->positions;
   bridge->prepared.units_to_cm = clip->units_to_cm;
   bridge->prepared.unit_name = std::string(motion::unit_name(units.unit));
+  bridge->leading_tpose_frames = extract::leading_tpose_frames(clip->motion);
   clip->library_clip = bridge;
   measure_clip_bounds(*clip, clip->bounds_min, clip->bounds_max);
   clip->bounds_known = true;
@@ -80,7 +86,8 @@ LoadResult load_clip_file(const std::string& path) {
     motion::Clip frames = *skeleton;
     frames.frame_count = static_cast<int>(channels.rows());
     frames.values.assign(channels.data(), channels.data() + channels.size());
-    return motion::world_positions_all_frames(frames);
+    // The user waits for this in the frame of a weight change: every core takes a share.
+    return motion::world_positions_all_frames(frames, static_cast<int>(std::thread::hardware_concurrency()));
   };
   return {std::move(clip), ""};
 }
@@ -141,7 +148,9 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
       request.pose_space_clusters ? extract::ClusterSpace::Pose : extract::ClusterSpace::Runs;
   // As `keyscope extract --tpose auto` (its default): the CMU conversion's T-pose frame stays a
   // key but is left out of the clustering, or its step to frame 1 alone decides Eq. 2's threshold.
-  settings.skip_leading_frames = extract::leading_tpose_frames(clip.motion);
+  const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get());
+  settings.skip_leading_frames =
+      bridge != nullptr ? bridge->leading_tpose_frames : extract::leading_tpose_frames(clip.motion);
   return settings;
 }
 

@@ -14,6 +14,15 @@ extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& 
   return out;
 }
 
+int first_turning_joint(const extract::MotionData& motion) {
+  for (std::size_t j = 0; j < motion.joints.size(); ++j)
+    for (int column : motion.joints[j].rotation_column)
+      if (column >= 0 && motion.frame_count() > 0 &&
+          (motion.channels.col(column).array() != motion.channels(0, column)).any())
+        return static_cast<int>(j);
+  return -1;
+}
+
 ViewerState::ViewerState(ClipLoader loader, Extractor extractor)
     : loader_(std::move(loader)), extractor_(std::move(extractor)) {
   if (!extractor_.methods.empty()) request_.method = extractor_.methods.front();

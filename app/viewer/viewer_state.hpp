@@ -223,4 +223,8 @@ class ViewerState {
 // Sorted set differences (a \ b) of two sorted key sets.
 extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b);
 
+// The first joint (file order) whose rotation changes during the clip, -1 if none: the slider
+// the benchmarks move (CMU's LHipJoint, joint 1, never turns, so its weight moves no key).
+int first_turning_joint(const extract::MotionData& motion);
+
 }  // namespace keyscope::viewer

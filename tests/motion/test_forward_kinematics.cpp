@@ -59,6 +59,26 @@ TEST_P(CmuForwardKinematics, AllFramesAgreesWithOneFrameAndTheRootFollowsItsChan
   }
 }
 
+// The all-frames path (a joint plan, no 4x4 transforms, frames split across threads) gives
+// bit for bit what the one-frame path gives, on every frame and for any split.
+TEST_P(CmuForwardKinematics, EveryFrameBitForBitAndTheSameOnAnyNumberOfThreads) {
+  const Clip clip = read_cmu(GetParam());
+  const PositionMatrix positions = world_positions_all_frames(clip);
+  int frames_differing = 0;
+  for (int frame = 0; frame < clip.frame_count; ++frame) {
+    const std::vector<Eigen::Vector3d> one = world_positions(clip, frame);
+    bool same = true;
+    for (std::size_t point = 0; point < one.size(); ++point)
+      same = same && positions.block<1, 3>(frame, 3 * static_cast<Eigen::Index>(point)) == one[point].transpose();
+    frames_differing += same ? 0 : 1;
+  }
+  EXPECT_EQ(frames_differing, 0);
+  for (int threads : {2, 3, 64}) {
+    const PositionMatrix split = world_positions_all_frames(clip, threads);
+    EXPECT_TRUE(split == positions) << threads << " threads";
+  }
+}
+
 TEST_P(CmuForwardKinematics, RestPoseIsTheSumOfOffsets) {
   const Clip clip = read_cmu(GetParam());
   const std::vector<Eigen::Vector3d> rest = rest_positions(clip);

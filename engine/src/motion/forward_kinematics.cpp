@@ -1,7 +1,11 @@
 #include "keyscope/motion/forward_kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <thread>
+#include <utility>
 
 namespace keyscope::motion {
 namespace {
@@ -86,15 +90,83 @@ std::vector<Eigen::Vector3d> rest_positions(const Clip& clip) {
   return positions;
 }
 
-PositionMatrix world_positions_all_frames(const Clip& clip) {
+namespace {
+
+// What world_positions_all_frames needs of a joint, looked up once instead of per frame.
+struct JointPlan {
+  int parent = -1;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  std::vector<std::pair<extract::Axis, int>> rotations;  // (axis, column), CHANNELS order
+  std::vector<std::pair<int, int>> positions;            // (axis index, column)
+  bool has_children = false;
+};
+
+std::vector<JointPlan> plan_joints(const Clip& clip) {
+  std::vector<JointPlan> plan(clip.joints.size());
+  for (std::size_t i = 0; i < clip.joints.size(); ++i) {
+    const Joint& joint = clip.joints[i];
+    JointPlan& p = plan[i];
+    p.parent = joint.parent;
+    p.offset = joint.offset;
+    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+      const ChannelType type = joint.channels[c];
+      const int column = joint.first_column + static_cast<int>(c);
+      if (is_rotation(type)) p.rotations.emplace_back(channel_axis(type), column);
+      if (is_position(type)) p.positions.emplace_back(static_cast<int>(channel_axis(type)), column);
+    }
+    if (joint.parent >= 0) plan[static_cast<std::size_t>(joint.parent)].has_children = true;
+  }
+  return plan;
+}
+
+// Rows [first, last) of `positions`: the same products as pose() (local rotation, then the
+// parent's rotation times the local translation plus the parent's translation), without the
+// 4x4 transforms, and a childless point's rotation is not formed (nothing uses it).
+void positions_of_frames(const Clip& clip, const std::vector<JointPlan>& plan, int first, int last,
+                         PositionMatrix& positions) {
+  const std::size_t points = plan.size();
+  std::vector<Eigen::Matrix3d> rotation(points);
+  std::vector<Eigen::Vector3d> translation(points);
+  for (int frame = first; frame < last; ++frame) {
+    const double* values = clip.frame(frame).data();
+    for (std::size_t i = 0; i < points; ++i) {
+      const JointPlan& joint = plan[i];
+      Eigen::Vector3d local = joint.offset;
+      for (const auto& [axis, column] : joint.positions) local[axis] += values[column];
+      if (joint.parent < 0) {
+        translation[i] = local;
+      } else {
+        const auto parent = static_cast<std::size_t>(joint.parent);
+        translation[i] = rotation[parent] * local + translation[parent];
+      }
+      if (joint.has_children) {
+        Eigen::Matrix3d local_rotation = Eigen::Matrix3d::Identity();
+        for (const auto& [axis, column] : joint.rotations) multiply_axis_rotation(local_rotation, axis, values[column]);
+        rotation[i] = joint.parent < 0 ? local_rotation
+                                       : Eigen::Matrix3d(rotation[static_cast<std::size_t>(joint.parent)] * local_rotation);
+      }
+      positions.block<1, 3>(frame, 3 * static_cast<Eigen::Index>(i)) = translation[i].transpose();
+    }
+  }
+}
+
+}  // namespace
+
+PositionMatrix world_positions_all_frames(const Clip& clip, int threads) {
   const auto points = static_cast<Eigen::Index>(clip.joints.size());
   PositionMatrix positions(clip.frame_count, 3 * points);
-  std::vector<Eigen::Isometry3d> world;
-  for (int frame = 0; frame < clip.frame_count; ++frame) {
-    pose(clip, clip.frame(frame), world);
-    for (Eigen::Index p = 0; p < points; ++p)
-      positions.block<1, 3>(frame, 3 * p) = world[static_cast<std::size_t>(p)].translation().transpose();
-  }
+  const std::vector<JointPlan> plan = plan_joints(clip);
+  // Frames are independent: contiguous blocks, one per thread, each writing its own rows. The
+  // numbers do not depend on the split.
+  const int blocks = std::clamp(threads, 1, std::max(clip.frame_count / 256, 1));
+  std::vector<std::thread> workers;
+  for (int b = 1; b < blocks; ++b)
+    workers.emplace_back(positions_of_frames, std::cref(clip), std::cref(plan),
+                         static_cast<int>(static_cast<long long>(clip.frame_count) * b / blocks),
+                         static_cast<int>(static_cast<long long>(clip.frame_count) * (b + 1) / blocks),
+                         std::ref(positions));
+  positions_of_frames(clip, plan, 0, static_cast<int>(clip.frame_count / blocks), positions);
+  for (std::thread& worker : workers) worker.join();
   return positions;
 }
 

@@ -32,7 +32,9 @@ std::vector<Eigen::Isometry3d> world_transforms(const Clip& clip, int frame);
 std::vector<Eigen::Vector3d> world_positions(const Clip& clip, int frame);
 // Every point with all channel values zero: each point is the sum of the offsets on its path.
 std::vector<Eigen::Vector3d> rest_positions(const Clip& clip);
-// World position of every point for every frame, frames x (3 * points).
-PositionMatrix world_positions_all_frames(const Clip& clip);
+// World position of every point for every frame, frames x (3 * points). `threads` > 1 splits
+// the frames into that many blocks, each on a thread of its own (the viewer's weight change;
+// the CLI's batch already keeps every core busy with one clip each): the same numbers.
+PositionMatrix world_positions_all_frames(const Clip& clip, int threads = 1);
 
 }  // namespace keyscope::motion
