@@ -19,6 +19,7 @@
 
 #include "commands.hpp"
 #include "keyscope/render/window_context.hpp"
+#include "viewer/dropped_files.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/viewer_host.hpp"
 #include "viewer/viewer_state.hpp"
@@ -39,11 +40,9 @@ struct ViewOptions {
 };
 
 // Files dropped on the window, opened by the loop (GLFW calls back with C strings only).
-std::vector<std::string> g_dropped;
+viewer::DroppedFiles g_dropped;
 
-void on_drop(GLFWwindow*, int count, const char** paths) {
-  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
-}
+void on_drop(GLFWwindow*, int count, const char** paths) { g_dropped.add(count, paths); }
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -113,11 +112,7 @@ int run_viewer(const ViewOptions& options) {
   while (!glfwWindowShouldClose(handle)) {
     const auto start = std::chrono::steady_clock::now();
     glfwPollEvents();
-    for (const auto& path : g_dropped) {
-      ui.path_field = path;
-      if (state.open(path)) ui.camera_framed = false;
-    }
-    g_dropped.clear();
+    g_dropped.open_pending(state, ui);
     if (scripted_frames > 0 && !options.then_open.empty() && frame_index == scripted_frames / 2) {
       if (state.open(options.then_open)) {
         ui.camera_framed = false;
@@ -201,7 +196,7 @@ int run_viewer(const ViewOptions& options) {
 void register_view(CLI::App& app) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* view = app.add_subcommand("view", "Open the viewer window on a BVH clip");
-  view->add_option("file", options->file, "BVH file to open (another can be dropped on the window)");
+  view->add_option("file", options->file, "BVH file to open (later: drop one on the window or type its path in the field; of several dropped at once, the first that loads opens)");
   view->add_option("--bench-frames", options->bench_frames,
                    "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")
       ->check(CLI::PositiveNumber);

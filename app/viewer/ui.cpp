@@ -38,15 +38,6 @@ void begin_panel(const char* title, const PixelRect& r, ImGuiWindowFlags extra =
   ImGui::Begin(title, nullptr, kPanelFlags | extra);
 }
 
-int frame_at(float x, float x0, float width, int frames) {
-  if (frames <= 0 || width <= 0) return 0;
-  return std::clamp(static_cast<int>((x - x0) / width * static_cast<float>(frames)), 0, frames - 1);
-}
-
-float x_of_frame(int frame, float x0, float width, int frames) {
-  return x0 + (static_cast<float>(frame) + 0.5f) * width / static_cast<float>(std::max(frames, 1));
-}
-
 // --- toolbar ------------------------------------------------------------------------------------
 
 void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
@@ -57,9 +48,7 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
   const bool enter = ImGui::InputTextWithHint("##path", "path to a .bvh file", &ui.path_field,
                                               ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !ui.path_field.empty()) {
-    if (state.open(ui.path_field)) ui.camera_framed = false;
-  }
+  if ((ImGui::Button("Open") || enter) && !ui.path_field.empty()) open_clip(state, ui, ui.path_field);
   ImGui::SameLine(0, 18.0f);
 
   Playback& playback = state.playback();
@@ -434,6 +423,8 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
               diff_h = 10, strip_h = 16;
   const float y_axis = origin.y, y_curve = y_axis + axis_h, y_keys = y_curve + curve_h,
               y_diff = y_keys + key_h, y_strip = y_diff + diff_h, y_end = y_strip + strip_h;
+  ui.timeline = {x0, width, y_axis, y_curve, y_keys, y_diff, y_strip, y_end, frames};
+  const TimelineGeometry& tl = ui.timeline;
 
   dl->AddText(ImVec2(origin.x, y_curve + 2), kLabel, "error cm");
   dl->AddText(ImVec2(origin.x, y_keys + 2), kLabel, "keys");
@@ -457,7 +448,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   for (int s : {1, 2, 5, 10, 20, 50, 100, 120, 200, 250, 500, 1000, 2000, 5000, 10000, 50000})
     if (s >= raw_step) { step = s; break; } else step = s;
   for (int f = 0; f < frames; f += step) {
-    const float x = x_of_frame(f, x0, width, frames);
+    const float x = tl.x_of_frame(f);
     dl->AddLine(ImVec2(x, y_axis + 10), ImVec2(x, y_curve), kGridLine);
     dl->AddLine(ImVec2(x, y_curve), ImVec2(x, y_keys), IM_COL32(50, 53, 60, 255));
     char t[16];
@@ -492,7 +483,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   }
   if (selected >= 0 && selected < static_cast<int>(x.clusters.size())) {
     const ClusterRow& s = x.clusters[selected];
-    const float a = x_of_frame(s.first, x0, width, frames) - 1, b = x_of_frame(s.last, x0, width, frames) + 1;
+    const float a = tl.x_of_frame(s.first) - 1, b = tl.x_of_frame(s.last) + 1;
     dl->AddRectFilled(ImVec2(a, y_curve), ImVec2(b, y_end), IM_COL32(255, 255, 255, 28));
     dl->AddRect(ImVec2(a, y_curve), ImVec2(b, y_end), IM_COL32(255, 255, 255, 160));
   }
@@ -502,24 +493,24 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
     return key < static_cast<int>(x.cluster_of_frame.size()) ? x.cluster_of_frame[key] : -1;
   };
   for (int key : state.removed_keys()) {
-    const float kx = x_of_frame(key, x0, width, frames);
+    const float kx = tl.x_of_frame(key);
     dl->AddLine(ImVec2(kx - 3, y_diff + 1), ImVec2(kx + 3, y_diff + diff_h - 1), kRemoved, 1.5f);
     dl->AddLine(ImVec2(kx + 3, y_diff + 1), ImVec2(kx - 3, y_diff + diff_h - 1), kRemoved, 1.5f);
   }
   for (int key : x.keys) {
-    const float kx = x_of_frame(key, x0, width, frames);
+    const float kx = tl.x_of_frame(key);
     const ImVec2 a(kx, y_keys + 2), b(kx - 4, y_keys + key_h - 3), c(kx + 4, y_keys + key_h - 3);
     dl->AddTriangleFilled(a, b, c, to_u32(cluster_colour(key_cluster(key))));
   }
   for (int key : state.added_keys()) {
-    const float kx = x_of_frame(key, x0, width, frames);
+    const float kx = tl.x_of_frame(key);
     dl->AddCircleFilled(ImVec2(kx, y_diff + diff_h * 0.5f), 3.0f, kAdded);
   }
 
   // Cursor: on a draw list of its own (the foreground's), so that while playing the timeline's
   // list stays the same and the host redraws only the cursor's old and new column.
   ImDrawList* cursor = ImGui::GetForegroundDrawList();
-  const float cx = x_of_frame(state.frame(), x0, width, frames);
+  const float cx = tl.x_of_frame(state.frame());
   cursor->PushClipRect(ImVec2(r.x, r.y), ImVec2(r.x + r.width, r.y + r.height));
   cursor->AddLine(ImVec2(cx, y_axis), ImVec2(cx, y_end), kCursor, 1.5f);
   cursor->AddTriangleFilled(ImVec2(cx - 5, y_axis), ImVec2(cx + 5, y_axis), ImVec2(cx, y_axis + 7), kCursor);
@@ -527,14 +518,16 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
 
   // Input: a click on a key marker jumps to it (and holds there until release); any other click
   // or drag scrubs.
-  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  // ImGui floors the mouse to its pixel's corner; the pixel's centre is where the user points
+  // (else a click lands half a pixel left: on the key left of the marker under it).
+  const ImVec2 mouse(ImGui::GetIO().MousePos.x + 0.5f, ImGui::GetIO().MousePos.y + 0.5f);
   if (clicked) {
     ui.timeline_key_grab = false;
     if (mouse.y >= y_keys && mouse.y < y_diff) {
       int best = -1;
       float best_d = 6.0f;
       for (std::size_t i = 0; i < x.keys.size(); ++i) {
-        const float d = std::fabs(x_of_frame(x.keys[i], x0, width, frames) - mouse.x);
+        const float d = std::fabs(tl.x_of_frame(x.keys[i]) - mouse.x);
         if (d <= best_d) {
           best_d = d;
           best = static_cast<int>(i);
@@ -546,10 +539,10 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
       }
     }
   }
-  if (active && !ui.timeline_key_grab) state.playback().seek(frame_at(mouse.x, x0, width, frames));
+  if (active && !ui.timeline_key_grab) state.playback().seek(tl.frame_at(mouse.x));
   if (!active) ui.timeline_key_grab = false;
   if (ImGui::IsItemHovered()) {
-    const int hover = frame_at(mouse.x, x0, width, frames);
+    const int hover = tl.frame_at(mouse.x);
     ImGui::SetTooltip("frame %d  (%.3f s)%s", hover, hover * clip->motion.frame_time,
                       hover < static_cast<int>(x.frame_error_cm.size())
                           ? (std::string("  error ") + std::to_string(x.frame_error_cm[hover]).substr(0, 5) + " cm").c_str()
@@ -613,6 +606,21 @@ void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRec
                kPanelFlags | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoTitleBar |
                    ImGuiWindowFlags_NoScrollbar);
   ImGui::PopStyleVar();
+  // The viewport's own controls first: ImGui gives the mouse to the first item submitted under
+  // it, so a click on them is theirs (submitted after the scene's button, they never got one).
+  ImGui::SetCursorPos(ImVec2(8, 8));
+  ImGui::Checkbox("follow root", &ui.follow_root);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("frame skeleton")) ui.camera_framed = false;
+  if (const ViewerClip* clip = state.clip()) {
+    ImGui::SetCursorPos(ImVec2(8, r.height - 24));
+    ImGui::TextDisabled("%s%s", clip->name.c_str(),
+                        ui.scene.reconstruction_view == ReconstructionView::SideBySide
+                            ? "   left: original   right: reconstruction"
+                            : (ui.scene.reconstruction_view == ReconstructionView::Overlay ? "   overlaid: reconstruction in colour" : ""));
+  }
+  // The scene under them: drags orbit and pan, the wheel zooms.
+  ImGui::SetCursorPos(ImVec2(0, 0));
   ImGui::InvisibleButton("##scene", ImVec2(r.width, r.height),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
@@ -625,22 +633,19 @@ void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRec
     }
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) ui.camera.zoom(io.MouseWheel);
-  // Overlay controls in the viewport's corner.
-  ImGui::SetCursorPos(ImVec2(8, 8));
-  ImGui::Checkbox("follow root", &ui.follow_root);
-  ImGui::SameLine();
-  if (ImGui::SmallButton("frame skeleton")) ui.camera_framed = false;
-  if (const ViewerClip* clip = state.clip()) {
-    ImGui::SetCursorPos(ImVec2(8, r.height - 24));
-    ImGui::TextDisabled("%s%s", clip->name.c_str(),
-                        ui.scene.reconstruction_view == ReconstructionView::SideBySide
-                            ? "   left: original   right: reconstruction"
-                            : (ui.scene.reconstruction_view == ReconstructionView::Overlay ? "   overlaid: reconstruction in colour" : ""));
-  }
   ImGui::End();
 }
 
 }  // namespace
+
+float TimelineGeometry::x_of_frame(int frame) const {
+  return x0 + (static_cast<float>(frame) + 0.5f) * width / static_cast<float>(std::max(frames, 1));
+}
+
+int TimelineGeometry::frame_at(float x) const {
+  if (frames <= 0 || width <= 0) return 0;
+  return std::clamp(static_cast<int>(std::floor((x - x0) / width * static_cast<float>(frames))), 0, frames - 1);
+}
 
 Layout compute_layout(float display_width, float display_height) {
   Layout l;
@@ -684,6 +689,13 @@ void apply_theme() {
   c[ImGuiCol_FrameBgHovered] = ImVec4(0.22f, 0.24f, 0.28f, 1.0f);
   c[ImGuiCol_Header] = ImVec4(0.26f, 0.59f, 0.98f, 0.35f);
   c[ImGuiCol_TableRowBgAlt] = ImVec4(1, 1, 1, 0.03f);
+}
+
+bool open_clip(ViewerState& state, UiState& ui, std::string path) {
+  ui.path_field = path;
+  if (!state.open(path)) return false;
+  ui.camera_framed = false;
+  return true;
 }
 
 void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewport) {

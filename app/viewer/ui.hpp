@@ -28,6 +28,17 @@ struct Layout {
 };
 Layout compute_layout(float display_width, float display_height);
 
+// Where the last frame drew the timeline's track, in pixels: its frame columns and its rows
+// (top to bottom: axis, error curve, key markers, added/removed keys, cluster strip). Drawing
+// and the mouse's hit tests both use it, so a click lands on the frame drawn under it.
+struct TimelineGeometry {
+  float x0 = 0, width = 0;  // frame f covers [x0 + f * width / frames, x0 + (f + 1) * width / frames)
+  float y_axis = 0, y_curve = 0, y_keys = 0, y_diff = 0, y_strip = 0, y_end = 0;
+  int frames = 0;
+  float x_of_frame(int frame) const;  // the centre of the frame's column
+  int frame_at(float x) const;        // the frame whose column holds x, clamped to the clip
+};
+
 // View state that is not the model's: what the user arranged, plus requests for the host.
 struct UiState {
   std::string path_field;
@@ -55,6 +66,7 @@ struct UiState {
   bool want_screenshot = false;
   bool want_export = false;
   bool timeline_key_grab = false;  // the press started on a key marker
+  TimelineGeometry timeline;       // as the last frame drew it
 
   // Caches of what does not change per frame (rebuilt when the extraction or the width changes).
   int cache_extraction = -1;
@@ -72,6 +84,11 @@ void apply_theme();
 
 // Draws every panel for this frame and handles their input; returns the viewport rectangle.
 PixelRect draw_ui(ViewerState& state, UiState& ui);
+
+// Opens a file from the UI (the path field, a file dropped on the window): the path field shows
+// it; on success the camera frames the new clip; on failure the current clip stays and the state
+// keeps the reader's error for the status line. Returns whether it opened.
+bool open_clip(ViewerState& state, UiState& ui, std::string path);
 
 // Keeps the camera on the clip: frames it on a new clip, follows the root while asked to.
 void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewport);

@@ -22,6 +22,12 @@ keyscope_add_test(test_viewer_library
 # The export and the error budget are checked against the built keyscope's extract and batch.
 add_dependencies(test_viewer_library keyscope)
 
+# The viewer's input: the real panels driven through ImGui's input (mouse, keys through the GLFW
+# backend's key map, typed text) and files dropped on the window; no GL, no window.
+keyscope_add_test(test_viewer_input
+  SOURCES test_viewer_input.cpp test_dropped_files.cpp
+  LIBS keyscope_viewer_ui)
+
 if(TARGET keyscope_viewer_gl)
   # Screenshot tests of the viewer's panels through OSMesa (suite ScreenshotViewer), against
   # goldens in tests/golden/viewer_*.png; pictures in <build>/screenshots/.

@@ -1,0 +1,479 @@
+// The viewer's input handling, driven through ImGui's input as a user drives it (ui_driver.hpp):
+// the playback keys, the toolbar's transport, speed and loop, clicks and drags on the timeline
+// and its key markers, the clusters table, the path field, and the mouse over the 3D viewport.
+// Each test asserts what the input changed in ViewerState, Playback or the camera. On CMU 01_01
+// with the real reader and extraction library. No pixels, no GL, no clock.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ui_driver.hpp"
+#include "viewer/library_bridge.hpp"
+
+namespace kv = keyscope::viewer;
+using keyscope::test::UiDriver;
+
+namespace {
+
+const std::string kClip0101 = std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh";
+const std::string kClip0103 = std::string(KEYSCOPE_CMU_DIR) + "/01_03.bvh";
+
+// 01_01 read once for the whole suite (each test gets a state of its own on it).
+std::shared_ptr<const kv::ViewerClip> clip_0101() {
+  static const std::shared_ptr<const kv::ViewerClip> clip = [] {
+    kv::LoadResult loaded = kv::load_clip_file(kClip0101);
+    EXPECT_TRUE(loaded.clip) << loaded.error;
+    return loaded.clip;
+  }();
+  return clip;
+}
+
+// A BVH file whose OFFSET on line 4 has two numbers: the reader stops on line 5.
+std::string write_broken_bvh() {  // one file per test: ctest runs tests in parallel
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+      (std::string("keyscope_input_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".bvh");
+  std::ofstream(path) << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n}\n";
+  return path.string();
+}
+
+class ViewerInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(clip_0101());
+    state.set_clip(clip_0101());
+    ui.path_field = kClip0101;
+    driver = std::make_unique<UiDriver>(state, ui);
+  }
+
+  kv::Playback& playback() { return state.playback(); }
+  const kv::Layout layout = kv::compute_layout(1280, 720);
+  // The middle of the timeline's row of key markers, and of its error curve.
+  float key_row_y() const { return 0.5f * (ui.timeline.y_keys + ui.timeline.y_diff); }
+  float curve_row_y() const { return 0.5f * (ui.timeline.y_curve + ui.timeline.y_keys); }
+  ImVec2 centre(const ImRect& r) const { return r.GetCenter(); }
+  // A toolbar widget by its label (found where ImGui answers the mouse for it).
+  ImRect toolbar_widget(const char* label) {
+    const auto found = driver->find(UiDriver::id_of("##toolbar", label), layout.toolbar);
+    EXPECT_TRUE(found) << "no toolbar widget " << label;
+    return found.value_or(ImRect());
+  }
+
+  kv::ViewerState state{kv::load_clip_file, kv::library_extractor()};
+  kv::UiState ui;
+  std::unique_ptr<UiDriver> driver;
+};
+
+// --- keys -----------------------------------------------------------------------------------
+
+TEST_F(ViewerInput, SpacePlaysAndPauses) {
+  ASSERT_FALSE(playback().playing());
+  driver->press_key(GLFW_KEY_SPACE);
+  EXPECT_TRUE(playback().playing());
+  driver->press_key(GLFW_KEY_SPACE);
+  EXPECT_FALSE(playback().playing());
+}
+
+TEST_F(ViewerInput, ArrowsStepAFrameHomeAndEndGoToTheEnds) {
+  playback().seek(100);
+  driver->press_key(GLFW_KEY_RIGHT);
+  EXPECT_EQ(state.frame(), 101);
+  driver->press_key(GLFW_KEY_RIGHT);
+  EXPECT_EQ(state.frame(), 102);
+  driver->press_key(GLFW_KEY_LEFT);
+  EXPECT_EQ(state.frame(), 101);
+  driver->press_key(GLFW_KEY_END);
+  EXPECT_EQ(state.frame(), clip_0101()->frame_count() - 1);
+  driver->press_key(GLFW_KEY_RIGHT);  // stays on the last frame
+  EXPECT_EQ(state.frame(), clip_0101()->frame_count() - 1);
+  driver->press_key(GLFW_KEY_HOME);
+  EXPECT_EQ(state.frame(), 0);
+  driver->press_key(GLFW_KEY_LEFT);
+  EXPECT_EQ(state.frame(), 0);
+}
+
+TEST_F(ViewerInput, PageDownAndPageUpJumpToTheNextAndPreviousKeyFrame) {
+  const auto& keys = state.extraction().keys;
+  ASSERT_GE(keys.size(), 4u);
+  const int between = (keys[1] + keys[2]) / 2;  // strictly between two keys
+  ASSERT_GT(between, keys[1]);
+  ASSERT_LT(between, keys[2]);
+  playback().seek(between);
+  driver->press_key(GLFW_KEY_PAGE_DOWN);
+  EXPECT_EQ(state.frame(), keys[2]);
+  driver->press_key(GLFW_KEY_PAGE_DOWN);
+  EXPECT_EQ(state.frame(), keys[3]);
+  driver->press_key(GLFW_KEY_PAGE_UP);
+  EXPECT_EQ(state.frame(), keys[2]);
+  driver->press_key(GLFW_KEY_PAGE_UP);
+  EXPECT_EQ(state.frame(), keys[1]);
+}
+
+TEST_F(ViewerInput, KeysTypedIntoThePathFieldEditTheTextNotThePlayback) {
+  playback().seek(50);
+  driver->click(centre(toolbar_widget("##path")));
+  ASSERT_TRUE(ImGui::GetIO().WantTextInput) << "the click did not focus the path field";
+  driver->press_key(GLFW_KEY_END);  // the text cursor to the end
+  driver->press_key(GLFW_KEY_SPACE);
+  driver->type(" ");
+  driver->press_key(GLFW_KEY_LEFT);
+  driver->press_key(GLFW_KEY_HOME);
+  EXPECT_FALSE(playback().playing());
+  EXPECT_EQ(state.frame(), 50);
+  EXPECT_EQ(ui.path_field, kClip0101 + " ");
+}
+
+// --- toolbar -----------------------------------------------------------------------------------
+
+TEST_F(ViewerInput, TransportButtons) {
+  const ImRect first = toolbar_widget("|<"), back = toolbar_widget("##back"), play = toolbar_widget("Play"),
+               forward = toolbar_widget("##fwd"), last = toolbar_widget(">|");
+  playback().seek(10);
+  driver->click(centre(forward));
+  EXPECT_EQ(state.frame(), 11);
+  driver->click(centre(back));
+  driver->click(centre(back));
+  EXPECT_EQ(state.frame(), 9);
+  driver->click(centre(last));
+  EXPECT_EQ(state.frame(), clip_0101()->frame_count() - 1);
+  driver->click(centre(first));
+  EXPECT_EQ(state.frame(), 0);
+  driver->click(centre(play));
+  EXPECT_TRUE(playback().playing());
+  // The same button, now labelled Pause (ImGui's id is the label's).
+  driver->click(centre(toolbar_widget("Pause")));
+  EXPECT_FALSE(playback().playing());
+}
+
+TEST_F(ViewerInput, TheSpeedSliderSpansPointOneToFourTimes) {
+  const ImRect slider = toolbar_widget("##speed");
+  ASSERT_DOUBLE_EQ(playback().speed(), 1.0);
+  driver->click(ImVec2(slider.Max.x, slider.GetCenter().y));
+  EXPECT_NEAR(playback().speed(), kv::Playback::kMaxSpeed, 1e-6);
+  driver->click(ImVec2(slider.Min.x, slider.GetCenter().y));
+  EXPECT_NEAR(playback().speed(), kv::Playback::kMinSpeed, 1e-6);
+  // A drag from the left end to the middle: a logarithmic slider's middle is the geometric mean
+  // of its ends, 0.63x (the value rounded to the label's one decimal).
+  driver->drag(ImVec2(slider.Min.x, slider.GetCenter().y), slider.GetCenter(), 4);
+  EXPECT_NEAR(playback().speed(), 0.6, 0.1 + 1e-6);
+}
+
+TEST_F(ViewerInput, TheLoopCheckboxTogglesLooping) {
+  const ImRect loop = toolbar_widget("Loop");
+  ASSERT_TRUE(playback().loop());
+  driver->click(centre(loop));
+  EXPECT_FALSE(playback().loop());
+  // Not looping: playing on from the last frame stops there.
+  playback().last();
+  playback().set_playing(true);
+  playback().seek(clip_0101()->frame_count() - 2);
+  playback().advance(1.0);
+  EXPECT_FALSE(playback().playing());
+  EXPECT_EQ(state.frame(), clip_0101()->frame_count() - 1);
+  driver->click(centre(loop));
+  EXPECT_TRUE(playback().loop());
+}
+
+// --- timeline ------------------------------------------------------------------------------------
+// ImGui floors the mouse to whole pixels: a click is on a pixel, and 01_01's 2752 frames share
+// about 1200 of them. "The frame under the mouse" is the frame whose column on the axis holds the
+// centre of the pixel clicked.
+
+// Whether the pixel at x lies in the frame's column of the timeline (its centre, that is).
+::testing::AssertionResult column_holds_pixel(const kv::TimelineGeometry& tl, int frame, float x) {
+  const float centre = std::floor(x) + 0.5f, half_column = 0.5f * tl.width / static_cast<float>(tl.frames);
+  if (std::fabs(tl.x_of_frame(frame) - centre) <= half_column + 1e-3f) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "frame " << frame << " is drawn at x " << tl.x_of_frame(frame)
+                                       << ", not under the pixel at " << std::floor(x);
+}
+
+// The geometry the timeline draws with is where ImGui sees its track.
+TEST_F(ViewerInput, TheTimelineTrackSpansTheClip) {
+  const auto track = driver->find(UiDriver::id_of("Timeline", "##timeline"), layout.timeline);
+  ASSERT_TRUE(track);
+  const kv::TimelineGeometry& tl = ui.timeline;
+  EXPECT_EQ(tl.frames, clip_0101()->frame_count());
+  EXPECT_NEAR(track->Min.x, tl.x0, 1.0f);
+  EXPECT_NEAR(track->Max.x + 1, tl.x0 + tl.width, 1.0f);  // Max: the last pixel that answers
+  EXPECT_NEAR(track->Min.y, tl.y_axis, 1.0f);
+  EXPECT_NEAR(track->Max.y + 1, tl.y_end, 1.0f);
+  // The first and the last pixel hold the frames drawn under them, the clip's first and last few.
+  driver->click(ImVec2(track->Min.x, curve_row_y()));
+  EXPECT_TRUE(column_holds_pixel(tl, state.frame(), track->Min.x));
+  EXPECT_LE(state.frame(), 2);
+  driver->click(ImVec2(track->Max.x, curve_row_y()));
+  EXPECT_TRUE(column_holds_pixel(tl, state.frame(), track->Max.x));
+  EXPECT_GE(state.frame(), clip_0101()->frame_count() - 3);
+}
+
+TEST_F(ViewerInput, AClickOnTheTimelineSeeksToTheFrameUnderIt) {
+  const kv::TimelineGeometry& tl = ui.timeline;
+  int previous = -1;
+  for (float fraction : {0.01f, 0.2f, 0.5f, 0.5f + 1.0f / tl.width, 0.77f, 0.99f}) {
+    const float x = std::floor(tl.x0 + fraction * tl.width);
+    driver->click(ImVec2(x, curve_row_y()));
+    EXPECT_TRUE(column_holds_pixel(tl, state.frame(), x));
+    EXPECT_GT(state.frame(), previous);
+    previous = state.frame();
+  }
+  // The cluster strip and the axis scrub too.
+  driver->click(ImVec2(tl.x_of_frame(500), 0.5f * (tl.y_strip + tl.y_end)));
+  EXPECT_TRUE(column_holds_pixel(tl, state.frame(), tl.x_of_frame(500)));
+  driver->click(ImVec2(tl.x_of_frame(1600), tl.y_axis + 2));
+  EXPECT_TRUE(column_holds_pixel(tl, state.frame(), tl.x_of_frame(1600)));
+}
+
+TEST_F(ViewerInput, ADragScrubsThroughTheFramesUnderTheMouse) {
+  const kv::TimelineGeometry& tl = ui.timeline;
+  const ImVec2 from(tl.x_of_frame(200), curve_row_y()), to(tl.x_of_frame(2400), curve_row_y());
+  int previous = -1, moves = 0;
+  driver->drag(from, to, 12, 0, [&] {
+    EXPECT_TRUE(column_holds_pixel(tl, state.frame(), ImGui::GetIO().MousePos.x));
+    EXPECT_GT(state.frame(), previous);
+    previous = state.frame();
+    ++moves;
+  });
+  EXPECT_EQ(moves, 12);
+  EXPECT_TRUE(column_holds_pixel(tl, state.frame(), to.x));
+  // Dragged past the track's end, it holds the last frame; back left of it, the first.
+  driver->drag(to, ImVec2(tl.x0 + tl.width + 200, curve_row_y()), 3);
+  EXPECT_EQ(state.frame(), clip_0101()->frame_count() - 1);
+  driver->drag(to, ImVec2(tl.x0 - 300, curve_row_y()), 3);
+  EXPECT_EQ(state.frame(), 0);
+}
+
+TEST_F(ViewerInput, AClickOnAKeyMarkerJumpsExactlyToThatKey) {
+  const kv::TimelineGeometry& tl = ui.timeline;
+  const auto& keys = state.extraction().keys;
+  ASSERT_GE(keys.size(), 5u);
+  // Markers less than a pixel apart share the pixel: a click there may take either key.
+  const auto marker_gap = [&](std::size_t i) {
+    float gap = 1e9f;
+    if (i > 0) gap = std::min(gap, tl.x_of_frame(keys[i]) - tl.x_of_frame(keys[i - 1]));
+    if (i + 1 < keys.size()) gap = std::min(gap, tl.x_of_frame(keys[i + 1]) - tl.x_of_frame(keys[i]));
+    return gap;
+  };
+  int exact = 0;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    playback().seek(keys[i] == 0 ? 1 : 0);
+    driver->click(ImVec2(tl.x_of_frame(keys[i]), key_row_y()));
+    if (marker_gap(i) > 1.0f) {
+      EXPECT_EQ(state.frame(), keys[i]);
+      ++exact;
+    } else {
+      EXPECT_TRUE(std::binary_search(keys.begin(), keys.end(), state.frame())) << state.frame();
+      EXPECT_LE(std::fabs(tl.x_of_frame(state.frame()) - tl.x_of_frame(keys[i])), 1.0f);
+    }
+  }
+  EXPECT_GE(exact, static_cast<int>(keys.size()) / 2);
+  // A click beside a marker (within its half width) still lands on the key, where the same x on
+  // the error curve seeks to the frame under the mouse.
+  int beside_tested = 0;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (marker_gap(i) < 12.0f) continue;  // a neighbour's marker is as near
+    const float beside = std::floor(tl.x_of_frame(keys[i]) + 3.0f);
+    driver->click(ImVec2(beside, key_row_y()));
+    EXPECT_EQ(state.frame(), keys[i]);
+    driver->click(ImVec2(beside, curve_row_y()));
+    EXPECT_NE(state.frame(), keys[i]);
+    EXPECT_TRUE(column_holds_pixel(tl, state.frame(), beside));
+    ++beside_tested;
+  }
+  EXPECT_GE(beside_tested, 3);
+  // Pressed on a marker, the frame holds the key while the mouse moves, until release.
+  const int key = keys[keys.size() / 2];
+  driver->drag(ImVec2(tl.x_of_frame(key), key_row_y()), ImVec2(tl.x_of_frame(key) + 150, key_row_y()), 5, 0,
+               [&] { EXPECT_EQ(state.frame(), key); });
+  EXPECT_EQ(state.frame(), key);
+}
+
+// --- clusters ------------------------------------------------------------------------------------
+
+// Vertices of the timeline's draw list in the selection's outline colour: x extent.
+std::pair<float, float> selection_outline_x() {
+  float lo = 1e9f, hi = -1e9f;
+  ImGuiWindow* timeline = ImGui::FindWindowByName("Timeline");
+  if (!timeline) return {lo, hi};
+  for (const ImDrawVert& v : timeline->DrawList->VtxBuffer)
+    if (v.col == IM_COL32(255, 255, 255, 160)) {
+      lo = std::min(lo, v.pos.x);
+      hi = std::max(hi, v.pos.x);
+    }
+  return {lo, hi};
+}
+
+TEST_F(ViewerInput, AClickInTheClustersTableSelectsThatClusterAndHighlightsItOnTheTimeline) {
+  const auto& clusters = state.extraction().clusters;
+  ASSERT_GE(clusters.size(), 4u);
+  // The rows under the mouse along a vertical line through the table's "#" column, top down:
+  // the tab, the header, then cluster 0, 1, 2...
+  struct Run {
+    ImGuiID id;
+    float top, bottom;
+  };
+  std::vector<Run> runs;
+  for (float y = layout.clusters.y; y < layout.clusters.y + layout.clusters.height; y += 1.0f) {
+    const ImGuiID id = driver->hovered_at(ImVec2(layout.clusters.x + 30, y));
+    if (id == 0) continue;
+    if (!runs.empty() && runs.back().id == id && runs.back().bottom >= y - 1.0f)
+      runs.back().bottom = y;
+    else
+      runs.push_back({id, y, y});
+  }
+  ASSERT_GE(runs.size(), 6u);
+  const auto row = [&](int cluster) { return runs[2 + static_cast<std::size_t>(cluster)]; };
+  EXPECT_EQ(state.selected_cluster(), -1);
+  EXPECT_GT(selection_outline_x().first, selection_outline_x().second) << "an outline before any selection";
+  for (int cluster : {2, 0, 3}) {
+    driver->click(ImVec2(layout.clusters.x + 30, 0.5f * (row(cluster).top + row(cluster).bottom)));
+    EXPECT_EQ(state.selected_cluster(), cluster);
+    EXPECT_EQ(state.frame(), clusters[cluster].key_frame) << "selecting a cluster shows its key-frame";
+    // The outline on the timeline spans the cluster's first to last frame.
+    const auto [lo, hi] = selection_outline_x();
+    EXPECT_NEAR(lo, ui.timeline.x_of_frame(clusters[cluster].first) - 1, 1.5f);
+    EXPECT_NEAR(hi, ui.timeline.x_of_frame(clusters[cluster].last) + 1, 1.5f);
+  }
+  // A second click on the selected row clears the selection and the outline.
+  driver->click(ImVec2(layout.clusters.x + 30, 0.5f * (row(3).top + row(3).bottom)));
+  EXPECT_EQ(state.selected_cluster(), -1);
+  driver->frame();
+  EXPECT_GT(selection_outline_x().first, selection_outline_x().second);
+}
+
+// --- files -----------------------------------------------------------------------------------------
+
+TEST_F(ViewerInput, APathTypedIntoTheFieldOpensOnEnter) {
+  driver->click(centre(toolbar_widget("##path")));
+  driver->press_key(GLFW_KEY_A, /*ctrl=*/true);  // select all, then type over it
+  driver->type(kClip0103);
+  EXPECT_EQ(state.clip()->path, kClip0101) << "opened before Enter";
+  driver->press_key(GLFW_KEY_ENTER);
+  ASSERT_TRUE(state.has_clip());
+  EXPECT_EQ(state.clip()->frame_count(), 4511);
+  EXPECT_EQ(ui.path_field, kClip0103);
+  EXPECT_TRUE(state.load_error().empty());
+  EXPECT_TRUE(ui.camera_framed) << "the camera frames the new clip";
+}
+
+TEST_F(ViewerInput, TheOpenButtonOpensThePathField) {
+  ui.path_field = kClip0103;
+  driver->click(centre(toolbar_widget("Open")));
+  EXPECT_EQ(state.clip()->frame_count(), 4511);
+}
+
+TEST_F(ViewerInput, ABadPathShowsTheReadersErrorAndTheClipStays) {
+  const std::string broken = write_broken_bvh();
+  playback().seek(321);
+  state.select_cluster(1);
+  const int extractions = state.extraction_count();
+  driver->click(centre(toolbar_widget("##path")));
+  driver->press_key(GLFW_KEY_A, /*ctrl=*/true);
+  driver->type(broken);
+  driver->press_key(GLFW_KEY_ENTER);
+  // The reader's message: file, line, what was expected.
+  EXPECT_EQ(state.load_error().rfind(broken + ":5:", 0), 0u) << state.load_error();
+  EXPECT_NE(state.load_error().find("expected"), std::string::npos) << state.load_error();
+  EXPECT_EQ(state.clip(), clip_0101().get());
+  EXPECT_EQ(state.frame(), 321);
+  EXPECT_EQ(state.selected_cluster(), 1);
+  EXPECT_EQ(state.extraction_count(), extractions);
+  EXPECT_EQ(ui.path_field, broken) << "the field keeps what was typed, to correct it";
+  // A path that is not there at all, by the Open button.
+  ui.path_field = "/no/such/clip.bvh";
+  driver->click(centre(toolbar_widget("Open")));
+  EXPECT_NE(state.load_error().find("/no/such/clip.bvh"), std::string::npos) << state.load_error();
+  EXPECT_EQ(state.clip(), clip_0101().get());
+}
+
+// --- the 3D viewport -------------------------------------------------------------------------------
+
+void expect_same_camera(const keyscope::render::OrbitCamera& a, const keyscope::render::OrbitCamera& b) {
+  EXPECT_FLOAT_EQ(a.yaw, b.yaw);
+  EXPECT_FLOAT_EQ(a.pitch, b.pitch);
+  EXPECT_FLOAT_EQ(a.distance, b.distance);
+  EXPECT_FLOAT_EQ(a.target.x, b.target.x);
+  EXPECT_FLOAT_EQ(a.target.y, b.target.y);
+  EXPECT_FLOAT_EQ(a.target.z, b.target.z);
+}
+
+TEST_F(ViewerInput, LeftDragOrbitsTheCamera) {
+  const kv::PixelRect v = driver->viewport();
+  const ImVec2 from(v.x + v.width * 0.5f, v.y + v.height * 0.6f);
+  keyscope::render::OrbitCamera expected = ui.camera;
+  expected.orbit(40, -25);
+  driver->drag(from, ImVec2(from.x + 40, from.y - 25), 1, 0);
+  expect_same_camera(ui.camera, expected);
+  EXPECT_TRUE(ui.follow_root) << "orbiting keeps following the root";
+}
+
+TEST_F(ViewerInput, RightOrMiddleDragPansTheCameraAndStopsFollowingTheRoot) {
+  const kv::PixelRect v = driver->viewport();
+  const ImVec2 from(v.x + v.width * 0.5f, v.y + v.height * 0.6f);
+  for (int button : {1, 2}) {
+    ui.follow_root = true;
+    driver->frame();
+    keyscope::render::OrbitCamera expected = ui.camera;
+    expected.pan(-30, 18, static_cast<int>(v.height));
+    driver->drag(from, ImVec2(from.x - 30, from.y + 18), 1, button);
+    expect_same_camera(ui.camera, expected);
+    EXPECT_FALSE(ui.follow_root) << "a pan moves off the root (button " << button << ")";
+  }
+}
+
+TEST_F(ViewerInput, TheWheelZoomsTheCamera) {
+  const kv::PixelRect v = driver->viewport();
+  keyscope::render::OrbitCamera expected = ui.camera;
+  expected.zoom(2);
+  driver->scroll(ImVec2(v.x + v.width * 0.5f, v.y + v.height * 0.5f), 2);
+  expect_same_camera(ui.camera, expected);
+  EXPECT_LT(ui.camera.distance, ui.camera.distance / 0.88f);
+  expected.zoom(-3);
+  driver->scroll(ImVec2(v.x + v.width * 0.3f, v.y + v.height * 0.7f), -3);
+  expect_same_camera(ui.camera, expected);
+}
+
+// Over a panel ImGui wants the mouse: drags and the wheel there leave the camera alone.
+TEST_F(ViewerInput, TheMouseOverAPanelLeavesTheCameraAlone) {
+  ui.follow_root = false;  // the drag on the timeline below moves the root
+  driver->frame();
+  const keyscope::render::OrbitCamera before = ui.camera;
+  const ImVec2 on_clusters(layout.clusters.x + 100, layout.clusters.y + 120);
+  driver->drag(on_clusters, ImVec2(on_clusters.x - 300, on_clusters.y), 4, 0);
+  driver->drag(on_clusters, ImVec2(on_clusters.x - 300, on_clusters.y + 50), 4, 1);
+  driver->scroll(ImVec2(layout.weights.x + 50, layout.weights.y + 50), 3);
+  // A drag that starts on the timeline and ends over the viewport scrubs, it does not orbit.
+  driver->drag(ImVec2(ui.timeline.x_of_frame(300), curve_row_y()), ImVec2(640, 300), 4, 0);
+  expect_same_camera(ui.camera, before);
+  EXPECT_FALSE(ui.follow_root) << "nothing panned";
+  EXPECT_NE(state.frame(), 0) << "the timeline drag scrubbed";
+}
+
+// The viewport's own controls sit over the scene: a click there is theirs, not an orbit's.
+TEST_F(ViewerInput, TheViewportControlsTakeTheirClicks) {
+  const kv::PixelRect v = driver->viewport();
+  const kv::PixelRect corner{v.x, v.y, 260, 40};
+  const auto follow = driver->find(UiDriver::id_of("##viewport", "follow root"), corner);
+  ASSERT_TRUE(follow) << "the follow-root checkbox does not answer the mouse";
+  const keyscope::render::OrbitCamera before = ui.camera;
+  driver->click(follow->GetCenter());
+  EXPECT_FALSE(ui.follow_root);
+  driver->click(follow->GetCenter());
+  EXPECT_TRUE(ui.follow_root);
+  expect_same_camera(ui.camera, before);
+
+  const auto frame_button = driver->find(UiDriver::id_of("##viewport", "frame skeleton"), corner);
+  ASSERT_TRUE(frame_button);
+  ui.camera.zoom(5);  // away from the framing
+  driver->move_to(frame_button->GetCenter());
+  driver->press(0);
+  driver->release(0);  // the button fires on release; the same frame frames the camera again
+  EXPECT_TRUE(ui.camera_framed);
+  EXPECT_FLOAT_EQ(ui.camera.distance, before.distance);
+}
+
+}  // namespace
