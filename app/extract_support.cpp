@@ -80,6 +80,12 @@ Enum pick(const std::vector<std::string>& words, const std::string& word, std::i
   return *values.begin();
 }
 
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
@@ -103,6 +109,10 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
       ->check(CLI::IsMember(kInitial))->default_str("centre");
   command.add_option("--clusters", options.clusters, "ISODATA clusters: runs of consecutive frames or pose (nearest centre)")
       ->check(CLI::IsMember(kClusters))->default_str("runs");
+  command.add_option("--pose-window", options.pose_window,
+                     "with --clusters pose: a frame may move only to a cluster with a member within this many "
+                     "SECONDS of it (> 0; inf: any cluster, classic ISODATA, N x clusters distances)")
+      ->type_name("SECONDS")->default_str(number_text(extract::Settings{}.pose_window_seconds));
   command.add_option("--rate-scaling", options.rate, "K and O_N at rates other than 120 Hz: per-second (same keys per second) or per-frame (N/25 as printed)")
       ->check(CLI::IsMember(kRate))->default_str("per-second");
   command.add_option("--thresholds", options.thresholds, "O_s and O_c: static (Eq. 4/5 once) or dynamic (re-derived after each split/merge)")
@@ -136,6 +146,7 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
   s.cluster_space = pick(kClusters, options.clusters, {extract::ClusterSpace::Runs, extract::ClusterSpace::Pose});
   s.rate_scaling = pick(kRate, options.rate, {extract::RateScaling::PerSecond, extract::RateScaling::PerFrame});
   s.threshold_update = pick(kThresholds, options.thresholds, {extract::ThresholdUpdate::Static, extract::ThresholdUpdate::Dynamic});
+  s.pose_window_seconds = options.pose_window;
   s.max_merges_per_iteration = options.max_merges;
   s.max_iterations = options.iterations;
   s.enforce_count_band = !options.no_band;
@@ -234,6 +245,7 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
       {"rate_scaling", std::string(extract::to_string(s.rate_scaling))},
       {"thresholds", std::string(extract::to_string(s.threshold_update))},
       {"skip_leading_frames", s.skip_leading_frames},
+      {"pose_window_seconds", finite_or_null(s.pose_window_seconds)},  // null: +inf, every cluster
       {"max_merges", s.max_merges_per_iteration},
       {"iterations", s.max_iterations},
       {"band", s.enforce_count_band},

@@ -29,6 +29,7 @@ struct ExtractOptions {
   std::string rate = "per-second";     // per-second | per-frame
   std::string thresholds = "static";   // static | dynamic
   std::string tpose = "auto";          // auto | keep | skip
+  double pose_window = extract::Settings{}.pose_window_seconds;  // seconds (--clusters pose only)
   int max_merges = 0;                  // L (0: half the count)
   int iterations = 0;                  // I (0: Eq. 6)
   bool no_band = false;

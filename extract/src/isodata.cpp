@@ -57,9 +57,11 @@ double rate_factor(double frame_time, const Settings& settings) {
 
 class Isodata {
  public:
-  Isodata(const FrameDistance& distance, const Settings& settings, ExtractionResult& result)
-      : distance_(distance), settings_(settings), result_(result),
-        dims_(distance.dimension()), frames_(result.frame_count) {}
+  Isodata(const FrameDistance& distance, const Settings& settings, ExtractionResult& result,
+          const PoseReassignment* reassignment)
+      : distance_(distance), settings_(settings), result_(result), reassignment_(reassignment),
+        dims_(distance.dimension()), frames_(result.frame_count),
+        window_frames_(pose_window_frames(result.frame_count, result.frame_time, settings)) {}
 
   void run(const std::vector<int>& initial_class) {
     // The initial classes are runs of frames in order (step 3).
@@ -81,8 +83,8 @@ class Isodata {
         result_.reached_expected_count = true;
         break;
       }
-      // Pose space (§6): reassignment costs N x count distances, so it starts once the merges
-      // of the runs have brought the count down to 2K (before that, clusters are still runs).
+      // Pose space (§6): reassignment starts once the merges of the runs have brought the
+      // count down to 2K (before that, clusters are still runs).
       if (settings_.cluster_space == ClusterSpace::Pose && count() <= 2 * K) reassign();
       IterationRecord record;
       record.iteration = iteration;
@@ -234,26 +236,22 @@ class Isodata {
       }
   }
 
-  // Pose space (§6): every frame to its nearest centre (ties: the lower cluster), empty ones go.
+  // Pose space (§6): every frame to its nearest centre among the clusters of its temporal
+  // window (nearest_centre_in_window), empty clusters go.
   void reassign() {
     ChannelMatrix centres(count(), dims_);
+    std::vector<int> label(static_cast<std::size_t>(frames_), 0);
     for (int c = 0; c < count(); ++c) {
-      const double* values = centre(clusters_[static_cast<std::size_t>(c)], scratch_a_.data());
+      const Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
+      const double* values = centre(cluster, scratch_a_.data());
       for (int k = 0; k < dims_; ++k) centres(c, k) = values[k];
+      cluster.for_each_frame([&](int f) { label[static_cast<std::size_t>(f)] = c; });
     }
+    const std::vector<int> next = reassignment_ != nullptr
+                                      ? (*reassignment_)(distance_, label, centres)
+                                      : nearest_centre_in_window(distance_, label, centres, window_frames_);
     std::vector<std::vector<int>> members(clusters_.size());
-    for (int f = 0; f < frames_; ++f) {
-      std::size_t best = 0;
-      double best_distance = std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < clusters_.size(); ++c) {
-        const double d = distance_(distance_.row(f), centres.row(static_cast<Eigen::Index>(c)).data());
-        if (d < best_distance) {
-          best_distance = d;
-          best = c;
-        }
-      }
-      members[best].push_back(f);
-    }
+    for (int f = 0; f < frames_; ++f) members[static_cast<std::size_t>(next[static_cast<std::size_t>(f)])].push_back(f);
     for (Cluster& cluster : clusters_) release_slot(cluster);
     clusters_.clear();
     for (std::vector<int>& frames : members)
@@ -546,8 +544,10 @@ class Isodata {
   const FrameDistance& distance_;
   const Settings& settings_;
   ExtractionResult& result_;
+  const PoseReassignment* reassignment_;  // null: nearest_centre_in_window
   const int dims_;
   const int frames_;
+  const int window_frames_;  // W of the pose-space window, frames
   std::vector<Cluster> clusters_;
   std::unique_ptr<double[]> pool_;  // statistics rows, see acquire_slot
   std::size_t slot_capacity_ = 0;
@@ -578,6 +578,70 @@ int expected_cluster_count(int frames, double frame_time, const Settings& settin
   return std::max(1, static_cast<int>(std::floor(scaled / settings.frames_per_cluster)));
 }
 
+int pose_window_frames(int frames, double frame_time, const Settings& settings) {
+  if (frames <= 0) return 1;
+  const double seconds_per_frame = (std::isfinite(frame_time) && frame_time > 0.0)
+                                       ? frame_time
+                                       : 1.0 / settings.reference_rate_hz;
+  const double window = std::round(settings.pose_window_seconds / seconds_per_frame);
+  if (!(window < static_cast<double>(frames))) return frames;  // also +inf (and NaN)
+  return std::max(1, static_cast<int>(window));
+}
+
+// §6 reading (paper-notes.md §6, docs/paper-readings.md §6): classic ISODATA gives every frame to
+// its nearest centre over all clusters, N x clusters distances per iteration, and the count
+// (~K = N/25) grows with N. Here frame f chooses only among the clusters that have a member in
+// frames f-W .. f+W (its own cluster is always one): at most 2W + 1 candidates, found by sliding
+// the window along the frames with a member count per cluster and the list of clusters whose
+// count is > 0. Ties: the lower cluster index, as in the exhaustive scan, so with W >= N - 1 the
+// result is exactly the exhaustive one. Poses repeated further apart than W stay in separate
+// clusters (the merge rule joins only clusters adjacent in frame order).
+std::vector<int> nearest_centre_in_window(const FrameDistance& distance, const std::vector<int>& cluster,
+                                          const ChannelMatrix& centres, int window_frames) {
+  const int n = static_cast<int>(cluster.size());
+  const int window = std::clamp(window_frames, 0, std::max(0, n));
+  const auto clusters = static_cast<std::size_t>(centres.rows());
+  std::vector<int> in_window(clusters, 0);  // members of each cluster among the window's frames
+  std::vector<int> position(clusters, -1);  // index in `active`, -1: no member in the window
+  std::vector<int> active;                  // clusters with in_window > 0 (unordered)
+  const auto enter = [&](int c) {
+    const auto i = static_cast<std::size_t>(c);
+    if (in_window[i]++ == 0) {
+      position[i] = static_cast<int>(active.size());
+      active.push_back(c);
+    }
+  };
+  const auto leave = [&](int c) {
+    const auto i = static_cast<std::size_t>(c);
+    if (--in_window[i] == 0) {
+      const int moved = active.back();
+      active[static_cast<std::size_t>(position[i])] = moved;
+      position[static_cast<std::size_t>(moved)] = position[i];
+      active.pop_back();
+      position[i] = -1;
+    }
+  };
+  std::vector<int> next(cluster.size());
+  int entered = 0;  // frames [0, entered) have entered the window
+  int left = 0;     // frames [0, left) have left it
+  for (int f = 0; f < n; ++f) {
+    while (entered < n && entered - f <= window) enter(cluster[static_cast<std::size_t>(entered++)]);
+    while (f - left > window) leave(cluster[static_cast<std::size_t>(left++)]);
+    int best = -1;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (const int c : active) {
+      const double d = distance(distance.row(f), centres.row(c).data());
+      if (d < best_distance || (d == best_distance && best >= 0 && c < best)) {
+        best_distance = d;
+        best = c;
+      }
+    }
+    // No finite distance at all (only for non-finite features): the frame stays where it is.
+    next[static_cast<std::size_t>(f)] = best >= 0 ? best : cluster[static_cast<std::size_t>(f)];
+  }
+  return next;
+}
+
 int paper_key_count(int frames, double frame_time, const Settings& settings) {
   if (frames <= 0) return 0;
   return std::min(frames, expected_cluster_count(frames, frame_time, settings) + 2);
@@ -587,14 +651,17 @@ namespace {
 
 // Settings::skip_leading_frames: the pipeline runs on frames [skip, N); the skipped frames are
 // keys, belong to no cluster (-1) and keep their Dif entries, which Eq. 2 does not see.
-ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip) {
+ExtractionResult extract(const MotionData& motion, const Settings& settings, const PoseReassignment* reassignment);
+
+ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip,
+                                  const PoseReassignment* reassignment) {
   MotionData rest;
   rest.joints = motion.joints;
   rest.frame_time = motion.frame_time;
   rest.channels = motion.channels.bottomRows(motion.frame_count() - skip);
   Settings inner = settings;
   inner.skip_leading_frames = 0;
-  ExtractionResult result = extract_isodata(rest, inner);
+  ExtractionResult result = extract(rest, inner, reassignment);
 
   result.frame_count = motion.frame_count();
   MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
@@ -622,9 +689,7 @@ ExtractionResult extract_skipping(const MotionData& motion, const Settings& sett
   return result;
 }
 
-}  // namespace
-
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
+ExtractionResult extract(const MotionData& motion, const Settings& settings, const PoseReassignment* reassignment) {
   const std::vector<std::string> problems = settings.validate();
   if (!problems.empty()) {
     std::string message = "invalid extraction settings:";
@@ -632,7 +697,7 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
     throw std::invalid_argument(message);
   }
   const int skip = std::min(settings.skip_leading_frames, std::max(0, motion.frame_count() - 1));
-  if (skip > 0) return extract_skipping(motion, settings, skip);
+  if (skip > 0) return extract_skipping(motion, settings, skip, reassignment);
 
   ExtractionResult result;
   result.frame_count = motion.frame_count();
@@ -694,9 +759,20 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
   }
   result.initial_class_count = label + 1;
 
-  Isodata isodata(distance, settings, result);
+  Isodata isodata(distance, settings, result, reassignment);
   isodata.run(result.initial_class);
   return result;
+}
+
+}  // namespace
+
+ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
+  return extract(motion, settings, nullptr);
+}
+
+ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
+                                 const PoseReassignment& reassignment) {
+  return extract(motion, settings, reassignment ? &reassignment : nullptr);
 }
 
 }  // namespace keyscope::extract

@@ -25,6 +25,9 @@ std::vector<std::string> Settings::validate() const {
   positive(reference_rate_hz, "reference_rate_hz", "the frame rate Eq. 3 is stated for, Hz");
   positive(frames_per_cluster, "frames_per_cluster", "N / K of Eq. 3, frames");
   positive(min_cluster_frames, "min_cluster_frames", "O_N, frames");
+  if (std::isnan(pose_window_seconds) || pose_window_seconds <= 0.0)
+    problems.push_back("pose_window_seconds must be a number > 0 (the pose-space candidate window, seconds; "
+                       "inf: every cluster), got " + number(pose_window_seconds));
   if (max_merges_per_iteration < 0)
     problems.push_back("max_merges_per_iteration (L) must be >= 0 (0: half the count), got " +
                        std::to_string(max_merges_per_iteration));

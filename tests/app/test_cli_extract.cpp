@@ -110,6 +110,42 @@ TEST(CliExtract, WeightsFile) {
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + junk.string()).code, 2);
 }
 
+TEST(CliExtract, PoseWindowOption) {
+  const auto run_json = [](const std::string& args) {
+    const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " " + args + " --json -");
+    EXPECT_EQ(run.code, 0) << args;
+    return run.code == 0 ? nlohmann::json::parse(run.out) : nlohmann::json{};
+  };
+  const auto pose_default = run_json("--clusters pose");
+  EXPECT_EQ(pose_default["settings"]["pose_window_seconds"], 0.5);
+  const auto pose_half = run_json("--clusters pose --pose-window 0.5");
+  EXPECT_EQ(pose_half["keys"], pose_default["keys"]);
+  // Every cluster a candidate (classic ISODATA): another clustering of 01_01 (E 2.853 against 2.719).
+  const auto pose_all = run_json("--clusters pose --pose-window inf");
+  EXPECT_TRUE(pose_all["settings"]["pose_window_seconds"].is_null());
+  EXPECT_NE(pose_all["clusters"], pose_default["clusters"]);
+  EXPECT_GT(pose_all["error"]["eq7"].get<double>(), pose_default["error"]["eq7"].get<double>());
+  // A window as long as the clip (2752 frames at 120 Hz = 22.93 s) is the same as inf.
+  EXPECT_EQ(run_json("--clusters pose --pose-window 23")["clusters"], pose_all["clusters"]);
+  // Runs of frames do not look at the window.
+  EXPECT_EQ(run_json("--pose-window 0.01")["clusters"], run_json("")["clusters"]);
+  // table shares the option.
+  const CliRun table = keyscope("table " + cmu("01_01.bvh") + " --clusters pose --pose-window inf --json -");
+  ASSERT_EQ(table.code, 0);
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(table.out)[0]["eq7"].get<double>(), pose_all["error"]["eq7"].get<double>());
+  // Bad windows: what is wrong, exit 2; not a number: the usage, exit 2.
+  for (const char* bad : {"0", "-1", "nan"}) {
+    const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " --clusters pose --pose-window " + bad, true);
+    EXPECT_EQ(run.code, 2) << bad;
+    EXPECT_NE(run.out.find("pose_window_seconds must be a number > 0"), std::string::npos) << run.out;
+  }
+  const CliRun junk = keyscope("extract " + cmu("01_01.bvh") + " --pose-window wide", true);
+  EXPECT_EQ(junk.code, 2);
+  EXPECT_NE(junk.out.find("--pose-window"), std::string::npos) << junk.out;
+  const CliRun help = keyscope("extract --help");
+  EXPECT_NE(help.out.find("--pose-window SECONDS"), std::string::npos) << help.out;
+}
+
 TEST(CliTable, OneRowPerFile) {
   const CliRun run = keyscope("table " + cmu("01_01.bvh") + " " + cmu("01_03.bvh") + " " + cmu("Boxing_Toes.bvh"));
   ASSERT_EQ(run.code, 0);

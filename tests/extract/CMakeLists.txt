@@ -15,3 +15,8 @@ keyscope_add_test(test_extract_cmu
 keyscope_add_test(test_methods_cmu
   SOURCES test_methods_cmu.cpp
   LIBS keyscope_extract keyscope_motion)
+
+# Pose-space ISODATA's temporal candidate window, against the exhaustive oracle (synthetic and CMU).
+keyscope_add_test(test_pose_window
+  SOURCES test_pose_window.cpp
+  LIBS keyscope_motion keyscope_extract)

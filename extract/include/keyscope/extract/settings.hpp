@@ -94,6 +94,13 @@ struct Settings {
   int max_merges_per_iteration = 0;
   int max_iterations = 0;                // I; 0 means Eq. 6: I = floor(N / (2K))
   ThresholdUpdate threshold_update = ThresholdUpdate::Static;
+  // ClusterSpace::Pose only (§6 reading, docs/paper-readings.md §6): the temporal candidate
+  // window W, seconds (frames: W / frame time, rounded, at least 1). A frame may move only to a
+  // cluster with a member among frames f-W .. f+W (its own cluster always is one), so the
+  // reassignment costs O(N W R) instead of O(N x clusters x R). +infinity (or any W as long as
+  // the clip) is the exhaustive reassignment of classic ISODATA. Default chosen by measurement
+  // on the three CMU clips (docs/paper-readings.md §6).
+  double pose_window_seconds = 0.5;
   // After the last iteration, merge (split) until the count lies in [K/2, 2K], the band the
   // split/merge rules aim at (§5); the paper's loop can end outside it after I iterations.
   bool enforce_count_band = true;
