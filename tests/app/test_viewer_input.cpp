@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -57,12 +60,17 @@ class ViewerInput : public ::testing::Test {
   float key_row_y() const { return 0.5f * (ui.timeline.y_keys + ui.timeline.y_diff); }
   float curve_row_y() const { return 0.5f * (ui.timeline.y_curve + ui.timeline.y_keys); }
   ImVec2 centre(const ImRect& r) const { return r.GetCenter(); }
-  // A toolbar widget by its label (found where ImGui answers the mouse for it).
-  ImRect toolbar_widget(const char* label) {
-    const auto found = driver->find(UiDriver::id_of("##toolbar", label), layout.toolbar);
-    EXPECT_TRUE(found) << "no toolbar widget " << label;
+  // A widget by its window and label (or the labels' path to it), found where ImGui answers the
+  // mouse for it.
+  ImRect widget(const char* window, std::initializer_list<const char*> path) {
+    const auto found = driver->find(UiDriver::id_of(window, path), UiDriver::rect_of(window));
+    EXPECT_TRUE(found) << "no widget " << *std::prev(path.end()) << " in " << window;
     return found.value_or(ImRect());
   }
+  ImVec2 widget_centre(const char* window, std::initializer_list<const char*> path) {
+    return widget(window, path).GetCenter();
+  }
+  ImRect toolbar_widget(const char* label) { return widget("##toolbar", {label}); }
 
   kv::ViewerState state{kv::load_clip_file, kv::library_extractor()};
   kv::UiState ui;
@@ -312,25 +320,13 @@ TEST_F(ViewerInput, AClickInTheClustersTableSelectsThatClusterAndHighlightsItOnT
   ASSERT_GE(clusters.size(), 4u);
   // The rows under the mouse along a vertical line through the table's "#" column, top down:
   // the tab, the header, then cluster 0, 1, 2...
-  struct Run {
-    ImGuiID id;
-    float top, bottom;
-  };
-  std::vector<Run> runs;
-  for (float y = layout.clusters.y; y < layout.clusters.y + layout.clusters.height; y += 1.0f) {
-    const ImGuiID id = driver->hovered_at(ImVec2(layout.clusters.x + 30, y));
-    if (id == 0) continue;
-    if (!runs.empty() && runs.back().id == id && runs.back().bottom >= y - 1.0f)
-      runs.back().bottom = y;
-    else
-      runs.push_back({id, y, y});
-  }
+  const auto runs = driver->runs_down(layout.clusters.x + 30, layout.clusters.y, layout.clusters.y + layout.clusters.height);
   ASSERT_GE(runs.size(), 6u);
   const auto row = [&](int cluster) { return runs[2 + static_cast<std::size_t>(cluster)]; };
   EXPECT_EQ(state.selected_cluster(), -1);
   EXPECT_GT(selection_outline_x().first, selection_outline_x().second) << "an outline before any selection";
   for (int cluster : {2, 0, 3}) {
-    driver->click(ImVec2(layout.clusters.x + 30, 0.5f * (row(cluster).top + row(cluster).bottom)));
+    driver->click(ImVec2(layout.clusters.x + 30, row(cluster).middle()));
     EXPECT_EQ(state.selected_cluster(), cluster);
     EXPECT_EQ(state.frame(), clusters[cluster].key_frame) << "selecting a cluster shows its key-frame";
     // The outline on the timeline spans the cluster's first to last frame.
@@ -339,7 +335,7 @@ TEST_F(ViewerInput, AClickInTheClustersTableSelectsThatClusterAndHighlightsItOnT
     EXPECT_NEAR(hi, ui.timeline.x_of_frame(clusters[cluster].last) + 1, 1.5f);
   }
   // A second click on the selected row clears the selection and the outline.
-  driver->click(ImVec2(layout.clusters.x + 30, 0.5f * (row(3).top + row(3).bottom)));
+  driver->click(ImVec2(layout.clusters.x + 30, row(3).middle()));
   EXPECT_EQ(state.selected_cluster(), -1);
   driver->frame();
   EXPECT_GT(selection_outline_x().first, selection_outline_x().second);
@@ -477,3 +473,154 @@ TEST_F(ViewerInput, TheViewportControlsTakeTheirClicks) {
 }
 
 }  // namespace
+
+// --- the panels' other widgets ----------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kWeightsPanel = "Joint weights (Eq. 1)";
+constexpr const char* kMethodPanel = "Method and settings";
+
+// The slider of a joint in the weights panel's scrolling child (PushID(joint), then "##w").
+ImGuiID weight_slider_id(int joint) {
+  char child_name[160];
+  std::snprintf(child_name, sizeof child_name, "%s/##weights_%08X", kWeightsPanel, UiDriver::id_of(kWeightsPanel, "##weights"));
+  ImGuiWindow* child = ImGui::FindWindowByName(child_name);
+  if (!child) return 0;
+  return ImHashStr("##w", 0, ImHashData(&joint, sizeof joint, child->IDStack.back()));
+}
+
+}  // namespace
+
+TEST_F(ViewerInput, AWeightSliderReRunsTheExtractionAtOnceAndMarksTheKeyChanges) {
+  const int joint = 2;
+  const auto slider = driver->find(weight_slider_id(joint), layout.weights);
+  ASSERT_TRUE(slider) << "no slider for joint " << joint;
+  ASSERT_GT(state.request().joint_weights[joint], 0.0);
+  const kv::ExtractionView before = state.extraction();
+  const int runs = state.extraction_count();
+  const std::vector<double> other_weights = state.request().joint_weights;
+  driver->click(ImVec2(slider->Min.x, slider->GetCenter().y));  // the slider's left end: 0
+  EXPECT_EQ(state.request().joint_weights[joint], 0.0);
+  for (std::size_t j = 0; j < other_weights.size(); ++j) {
+    if (static_cast<int>(j) == joint) continue;
+    EXPECT_EQ(state.request().joint_weights[j], other_weights[j]) << "joint " << j;
+  }
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Custom);
+  EXPECT_EQ(state.extraction_count(), runs + 1) << "one change, one extraction, in the same frame";
+  EXPECT_EQ(state.added_keys(), kv::key_difference(state.extraction().keys, before.keys));
+  EXPECT_EQ(state.removed_keys(), kv::key_difference(before.keys, state.extraction().keys));
+  // Dragged to the right end: the weight follows the mouse to 1.
+  driver->drag(ImVec2(slider->Min.x, slider->GetCenter().y), ImVec2(slider->Max.x + 40, slider->GetCenter().y), 4);
+  EXPECT_EQ(state.request().joint_weights[joint], 1.0);
+}
+
+TEST_F(ViewerInput, ThePresetButtonsSetEveryWeight) {
+  driver->click(widget_centre(kWeightsPanel, {"Equal"}));
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Equal);
+  const auto& equal = state.request().joint_weights;
+  EXPECT_TRUE(std::all_of(equal.begin(), equal.end(), [&](double w) { return w == equal.front() && w > 0; }));
+  driver->click(widget_centre(kWeightsPanel, {"No fingers/thumbs"}));
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::NoFingersAndThumbs);
+  const auto& joints = clip_0101()->motion.joints;
+  int fingers = 0;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (kv::is_finger_or_thumb(joints[j].name)) {
+      EXPECT_EQ(state.request().joint_weights[j], 0.0) << joints[j].name;
+      ++fingers;
+    }
+  EXPECT_GT(fingers, 0);
+  driver->click(widget_centre(kWeightsPanel, {"Hierarchy"}));
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Hierarchy);
+}
+
+TEST_F(ViewerInput, TheMethodComboAndTheKeyCount) {
+  driver->click(widget_centre(kMethodPanel, {"##method"}));
+  driver->frame();  // a popup measures itself on its first frame, hidden
+  const kv::PixelRect popup = UiDriver::rect_of("##Combo_00");
+  ASSERT_GT(popup.height, 0.0f) << "the combo did not open";
+  const auto uniform = driver->find(UiDriver::id_of("##Combo_00", "uniform"), popup);
+  ASSERT_TRUE(uniform);
+  driver->click(uniform->GetCenter());
+  EXPECT_EQ(state.request().method, "uniform");
+  EXPECT_EQ(state.extraction().method, "uniform");
+  // InputInt's + button, three times.
+  const ImRect plus = widget(kMethodPanel, {"keys (0: as ISODATA)", "+"});
+  for (int i = 0; i < 3; ++i) driver->click(plus.GetCenter());
+  EXPECT_EQ(state.request().keys, 3);
+  EXPECT_EQ(state.extraction().keys.size(), 3u);
+  driver->click(widget_centre(kMethodPanel, {"keys (0: as ISODATA)", "-"}));
+  EXPECT_EQ(state.request().keys, 2);
+}
+
+TEST_F(ViewerInput, TheErrorBudgetAppliesWhenItsSliderIsLetGo) {
+  driver->click(widget_centre(kMethodPanel, {"max error"}));
+  EXPECT_DOUBLE_EQ(state.request().max_error, static_cast<double>(ui.budget_value));
+  EXPECT_FALSE(state.request().max_error_degrees);
+  const ImRect slider = widget(kMethodPanel, {"##budget"});
+  const int runs = state.extraction_count();
+  const double before = state.request().max_error;
+  driver->drag(ImVec2(slider.Min.x + 2, slider.GetCenter().y), ImVec2(slider.Max.x - 10, slider.GetCenter().y), 4, 0, [&] {
+    EXPECT_EQ(state.request().max_error, before) << "applied while dragging";
+    EXPECT_EQ(state.extraction_count(), runs);
+  });
+  EXPECT_NE(static_cast<double>(ui.budget_value), before);
+  EXPECT_DOUBLE_EQ(state.request().max_error, static_cast<double>(ui.budget_value));
+  EXPECT_EQ(state.extraction_count(), runs + 1) << "applied once, on release";
+  driver->click(widget_centre(kMethodPanel, {"deg"}));
+  EXPECT_TRUE(state.request().max_error_degrees);
+  driver->click(widget_centre(kMethodPanel, {"max error"}));
+  EXPECT_EQ(state.request().max_error, 0.0);
+}
+
+TEST_F(ViewerInput, TheSettingsCheckboxes) {
+  const bool wrap = state.request().wrap_angles, pose = state.request().pose_space_clusters;
+  driver->click(widget_centre(kMethodPanel, {"wrap angle differences"}));
+  EXPECT_EQ(state.request().wrap_angles, !wrap);
+  driver->click(widget_centre(kMethodPanel, {"clusters in pose space"}));
+  EXPECT_EQ(state.request().pose_space_clusters, !pose);
+}
+
+TEST_F(ViewerInput, TheReconstructionViewAndInterpolation) {
+  driver->click(widget_centre("Reconstruction", {"overlaid"}));
+  EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::Overlay);
+  driver->click(widget_centre("Reconstruction", {"off"}));
+  EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::Off);
+  driver->click(widget_centre("Reconstruction", {"side by side"}));
+  EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::SideBySide);
+  driver->click(widget_centre("Reconstruction", {"slerp"}));
+  EXPECT_EQ(state.request().interpolation, kv::Interpolation::Slerp);
+  EXPECT_EQ(state.extraction().interpolation, kv::Interpolation::Slerp) << "the reconstruction was remade";
+  driver->click(widget_centre("Reconstruction", {"linear"}));
+  EXPECT_EQ(state.extraction().interpolation, kv::Interpolation::Linear);
+}
+
+TEST_F(ViewerInput, ExportAndScreenshotButtonsAskTheHost) {
+  driver->click(centre(toolbar_widget("Export keys")));
+  EXPECT_TRUE(ui.want_export);
+  driver->click(centre(toolbar_widget("Screenshot")));
+  EXPECT_TRUE(ui.want_screenshot);
+}
+
+TEST_F(ViewerInput, TheLoadErrorIsDismissedFromTheStatusLine) {
+  EXPECT_FALSE(state.open("/no/such/clip.bvh"));
+  driver->frame();
+  driver->click(widget_centre("##status", {"dismiss"}));
+  EXPECT_TRUE(state.load_error().empty());
+  EXPECT_EQ(state.clip(), clip_0101().get());
+}
+
+TEST_F(ViewerInput, TheCompareTabRunsEveryMethodOnItsButton) {
+  const auto tabs = driver->runs_across(layout.clusters.y + 12, layout.clusters.x, layout.clusters.x + layout.clusters.width);
+  ASSERT_GE(tabs.size(), 2u);
+  driver->click(ImVec2(tabs[1].middle(), layout.clusters.y + 12));
+  driver->frame();
+  EXPECT_EQ(ui.analysis_tab, 1);
+  EXPECT_FALSE(state.comparison_current());
+  driver->click(widget_centre("##analysis", {"##analysis_tabs", "Compare methods###compare", "Compare methods"}));
+  EXPECT_TRUE(state.comparison_current());
+  EXPECT_EQ(state.comparison().size(), state.methods().size());
+  driver->click(ImVec2(tabs[0].middle(), layout.clusters.y + 12));
+  driver->frame();
+  EXPECT_EQ(ui.analysis_tab, 0);
+}

@@ -10,8 +10,10 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "viewer/ui.hpp"
 #include "viewer/viewer_state.hpp"
@@ -131,10 +133,53 @@ class UiDriver {
   }
 
   // --- finding the panels' widgets ------------------------------------------------------------
-  // The id ImGui gives the widget `label` submitted directly in the window `window`.
-  static ImGuiID id_of(const char* window, const char* label) {
+  // The id ImGui gives the widget `label` submitted directly in the window `window`, or inside
+  // the labels of `path` there (a part of a compound widget: {"keys", "+"} for InputInt's +).
+  static ImGuiID id_of(const char* window, std::initializer_list<const char*> path) {
     ImGuiWindow* w = ImGui::FindWindowByName(window);
-    return w ? w->GetID(label) : 0;
+    if (!w || path.size() == 0) return 0;
+    ImGuiID id = w->IDStack.back();
+    for (const char* label : path) id = ImHashStr(label, 0, id);  // as PushID(label) / GetID(label)
+    return id;
+  }
+  static ImGuiID id_of(const char* window, const char* label) { return id_of(window, {label}); }
+
+  // The widgets the mouse meets along a vertical line at x from y0 to y1, top down, each with
+  // the span of y where it answers (rows of a table or a list, whose ids a test cannot name).
+  struct Run {
+    ImGuiID id;
+    float first, last;
+    float middle() const { return 0.5f * (first + last); }
+  };
+  std::vector<Run> runs_down(float x, float y0, float y1) {
+    std::vector<Run> runs;
+    for (float y = y0; y < y1; y += 1.0f) {
+      const ImGuiID id = hovered_at(ImVec2(x, y));
+      if (id == 0) continue;
+      if (!runs.empty() && runs.back().id == id && runs.back().last >= y - 1.0f)
+        runs.back().last = y;
+      else
+        runs.push_back({id, y, y});
+    }
+    return runs;
+  }
+  // The same along a horizontal line at y from x0 to x1, left to right.
+  std::vector<Run> runs_across(float y, float x0, float x1) {
+    std::vector<Run> runs;
+    for (float x = x0; x < x1; x += 1.0f) {
+      const ImGuiID id = hovered_at(ImVec2(x, y));
+      if (id == 0) continue;
+      if (!runs.empty() && runs.back().id == id && runs.back().last >= x - 1.0f)
+        runs.back().last = x;
+      else
+        runs.push_back({id, x, x});
+    }
+    return runs;
+  }
+  static viewer::PixelRect rect_of(const char* window) {
+    ImGuiWindow* w = ImGui::FindWindowByName(window);
+    if (!w) return {};
+    return {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
   }
   // The widget ImGui sees under the mouse at p (one frame, no button down).
   ImGuiID hovered_at(ImVec2 p) {
