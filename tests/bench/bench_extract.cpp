@@ -1,7 +1,8 @@
 // Extraction benchmarks (issue 3): the paper's pipeline on CMU 01_01 (2752 frames; target
 // <= 5 ms) and on synthetic 31-joint clips of 10k, 100k and 432k frames (an hour at 120 Hz;
 // target: time per frame within 1.5x from 10k to 432k). The "ns_per_frame" counter is what to
-// compare across sizes; the baselines run beside them at ISODATA's count.
+// compare across sizes; the baselines run beside them at ISODATA's count. IsodataPose: the same
+// in pose space (--clusters pose, default window), on 01_03 and the synthetic sizes.
 //
 // Every size is measured with warm pages (see keep_freed_memory): glibc recycles freed blocks
 // below its dynamic mmap threshold (at most 32 MiB) but maps larger ones afresh and faults them
@@ -57,8 +58,14 @@ const ke::MotionData& synthetic(int frames) {
   return *slot;
 }
 
-void run_isodata(benchmark::State& state, const ke::MotionData& motion) {
+ke::Settings pose_space(double window_seconds = ke::Settings{}.pose_window_seconds) {
   ke::Settings settings;
+  settings.cluster_space = ke::ClusterSpace::Pose;
+  settings.pose_window_seconds = window_seconds;
+  return settings;
+}
+
+void run_isodata(benchmark::State& state, const ke::MotionData& motion, ke::Settings settings = {}) {
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   benchmark::DoNotOptimize(ke::extract_isodata(motion, settings).keys.size());  // warm-up
   std::size_t keys = 0;
@@ -85,6 +92,26 @@ void BM_Isodata_Synthetic(benchmark::State& state) {
   run_isodata(state, synthetic(static_cast<int>(state.range(0))));
 }
 BENCHMARK(BM_Isodata_Synthetic)->Arg(10000)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond);
+
+// Pose space (--clusters pose) with the default temporal candidate window (0.5 s): the same
+// sizes, so its ns_per_frame from 10k to 432k shows the work per iteration is linear in N.
+void BM_IsodataPose_01_03(benchmark::State& state) {
+  run_isodata(state, cmu_clip("01_03.bvh"), pose_space());
+}
+BENCHMARK(BM_IsodataPose_01_03)->Unit(benchmark::kMillisecond);
+
+void BM_IsodataPose_Synthetic(benchmark::State& state) {
+  run_isodata(state, synthetic(static_cast<int>(state.range(0))), pose_space());
+}
+BENCHMARK(BM_IsodataPose_Synthetic)->Arg(10000)->Arg(100000)->Arg(432000)->Unit(benchmark::kMillisecond);
+
+// The baseline: every cluster a candidate (--pose-window inf, classic ISODATA, N x clusters
+// distances per iteration), only at 10k frames (it grows with N^2).
+void BM_IsodataPoseExhaustive_Synthetic(benchmark::State& state) {
+  run_isodata(state, synthetic(static_cast<int>(state.range(0))),
+              pose_space(std::numeric_limits<double>::infinity()));
+}
+BENCHMARK(BM_IsodataPoseExhaustive_Synthetic)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_Saliency_01_01(benchmark::State& state) {
   const ke::MotionData& motion = cmu_01_01();
