@@ -113,6 +113,22 @@ void BM_IsodataPoseExhaustive_Synthetic(benchmark::State& state) {
 }
 BENCHMARK(BM_IsodataPoseExhaustive_Synthetic)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// The window's cost on the three CMU clips, the time column of docs/paper-readings.md §6: the
+// argument is W in milliseconds, 0 for inf (every cluster a candidate), -1 for runs of frames
+// (the default cluster space, the baseline in the same run).
+void BM_IsodataPoseWindow(benchmark::State& state, const char* clip) {
+  if (state.range(0) < 0) return run_isodata(state, cmu_clip(clip));
+  const double window = state.range(0) > 0 ? static_cast<double>(state.range(0)) / 1000.0
+                                           : std::numeric_limits<double>::infinity();
+  run_isodata(state, cmu_clip(clip), pose_space(window));
+}
+BENCHMARK_CAPTURE(BM_IsodataPoseWindow, 01_01, "01_01.bvh")
+    ->Arg(-1)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(5000)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IsodataPoseWindow, 01_03, "01_03.bvh")
+    ->Arg(-1)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(5000)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_IsodataPoseWindow, Boxing_Toes, "Boxing_Toes.bvh")
+    ->Arg(-1)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(5000)->Arg(0)->Unit(benchmark::kMillisecond);
+
 void BM_Saliency_01_01(benchmark::State& state) {
   const ke::MotionData& motion = cmu_01_01();
   for (auto _ : state) benchmark::DoNotOptimize(ke::saliency_keys(motion, {}, 113));
