@@ -46,7 +46,8 @@ enum class InitialClasses {
 // What a cluster is (§6).
 enum class ClusterSpace {
   Runs,   // clusters stay runs of consecutive frames; split = a cut inside the run (default)
-  Pose,   // classic ISODATA: every frame goes to its nearest centre each iteration
+  Pose,   // ISODATA in pose space: every frame goes to its nearest centre each iteration, among
+          // the clusters of its temporal window (pose_window_seconds; inf: classic ISODATA)
 };
 
 // How K and O_N, given for 120 Hz (Eq. 3), follow other frame rates (§4).
