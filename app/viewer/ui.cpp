@@ -1,6 +1,7 @@
 #include "ui.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // GetActiveID, ClearActiveID: no public way to end an edit
 #include <imgui_stdlib.h>
 
 #include <algorithm>
@@ -44,6 +45,12 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
   begin_panel("##toolbar", r, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   ImGui::TextColored(ImVec4(0.26f, 0.59f, 0.98f, 1.0f), "KeyScope");
   ImGui::SameLine();
+  // A path set from outside the field (a file dropped while typing) replaces the typing: an
+  // active ImGui text field keeps its own copy of the text and would write that back.
+  if (ui.path_field_replaced) {
+    if (ImGui::GetActiveID() == ImGui::GetID("##path")) ImGui::ClearActiveID();
+    ui.path_field_replaced = false;
+  }
   ImGui::SetNextItemWidth(230.0f);
   const bool enter = ImGui::InputTextWithHint("##path", "path to a .bvh file", &ui.path_field,
                                               ImGuiInputTextFlags_EnterReturnsTrue);
@@ -693,6 +700,7 @@ void apply_theme() {
 
 bool open_clip(ViewerState& state, UiState& ui, std::string path) {
   ui.path_field = path;
+  ui.path_field_replaced = true;
   if (!state.open(path)) return false;
   ui.camera_framed = false;
   return true;

@@ -42,6 +42,7 @@ struct TimelineGeometry {
 // View state that is not the model's: what the user arranged, plus requests for the host.
 struct UiState {
   std::string path_field;
+  bool path_field_replaced = false;  // set by open_clip: the field drops what is being typed
   std::string export_path = "keyframes.json";
   std::string screenshot_path = "keyscope-screenshot.png";
   SceneOptions scene;

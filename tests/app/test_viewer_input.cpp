@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ui_driver.hpp"
+#include "viewer/dropped_files.hpp"
 #include "viewer/library_bridge.hpp"
 
 namespace kv = keyscope::viewer;
@@ -623,4 +624,48 @@ TEST_F(ViewerInput, TheCompareTabRunsEveryMethodOnItsButton) {
   driver->click(ImVec2(tabs[0].middle(), layout.clusters.y + 12));
   driver->frame();
   EXPECT_EQ(ui.analysis_tab, 0);
+}
+
+// --- held keys and a drop while typing ---------------------------------------------------------------
+
+// Held down, the arrows repeat (ImGui's repeat, counted in frames of 1/60 s: no clock), Space
+// and Home/End do not: a held Space must not flicker between play and pause.
+TEST_F(ViewerInput, HeldArrowsRepeatAndAHeldSpaceTogglesOnce) {
+  ImGuiIO& io = ImGui::GetIO();
+  playback().seek(100);
+  io.KeysDown[GLFW_KEY_RIGHT] = true;
+  for (int i = 0; i < 60; ++i) driver->frame();  // one second held
+  io.KeysDown[GLFW_KEY_RIGHT] = false;
+  driver->frame();
+  const int stepped = state.frame() - 100;
+  EXPECT_GT(stepped, 10) << "a held arrow steps on";
+  EXPECT_LT(stepped, 30);
+  io.KeysDown[GLFW_KEY_SPACE] = true;
+  for (int i = 0; i < 60; ++i) {
+    driver->frame();
+    EXPECT_TRUE(playback().playing()) << "after " << i + 1 << " frames held";
+  }
+  io.KeysDown[GLFW_KEY_SPACE] = false;
+  driver->frame();
+  EXPECT_TRUE(playback().playing());
+}
+
+// A file dropped while the path field is being edited: the field shows the dropped path (an
+// active ImGui text field keeps its own copy of the text, and Enter would open what was typed).
+TEST_F(ViewerInput, AFileDroppedWhileTypingInThePathFieldReplacesTheText) {
+  driver->click(centre(toolbar_widget("##path")));
+  driver->press_key(GLFW_KEY_A, /*ctrl=*/true);
+  driver->type("half typed");
+  ASSERT_EQ(ui.path_field, "half typed");
+  kv::DroppedFiles dropped;
+  const char* paths[] = {kClip0103.c_str()};
+  dropped.add(1, paths);
+  EXPECT_TRUE(dropped.open_pending(state, ui));
+  driver->frame();
+  driver->frame();
+  EXPECT_EQ(ui.path_field, kClip0103);
+  driver->press_key(GLFW_KEY_ENTER);
+  EXPECT_EQ(ui.path_field, kClip0103);
+  EXPECT_TRUE(state.load_error().empty()) << state.load_error();
+  EXPECT_EQ(state.clip()->path, kClip0103);
 }
