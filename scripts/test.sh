@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # The README's test command (and .ci/run): set everything up, then the whole suite through ctest;
-# then the hardening part: the suite again built with ASan + UBSan (build-sanitize/, without the
-# viewer and the benchmarks), and every fuzzer for a short fixed time plus a replay of the corpus
-# (build-fuzz/, clang). KEYSCOPE_QUICK=1 stops after the first ctest (for local runs).
+# then the hardening part:
+# - the whole suite again, every test, built with ASan + UBSan (build-sanitize/, g++ -O1, no
+#   NDEBUG; the renderer, the viewer and their OSMesa, Xvfb and golden-picture tests included;
+#   only keyscope_bench is left out: it is not part of ctest). UBSan is built with
+#   -fno-sanitize-recover, so any report ends its test with a failure; so does any leak.
+#   Leaks of foreign libraries: Mesa's OSMesa is suppressed by module (tests/sanitize/lsan.supp,
+#   given to every test in LSAN_OPTIONS by tests/CMakeLists.txt), and window tests keep Mesa's
+#   DRI driver loaded to the end (tests/sanitize/keep_gl_driver_loaded.sh). Nothing of our code
+#   is suppressed: tests/sanitize/ checks a deliberate leak of ours is still reported and fails.
+# - every fuzzer for a short fixed time plus a replay of the corpus (build-fuzz/, clang).
+# KEYSCOPE_QUICK=1 stops after the first ctest (for local runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 KEYSCOPE_CMAKE_ARGS="-DKEYSCOPE_WERROR=ON ${KEYSCOPE_CMAKE_ARGS:-}" scripts/setup.sh
@@ -12,7 +20,7 @@ ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 started=$SECONDS
 # -O1 keeps the sanitizer build and its run short; no NDEBUG, so assertions are on too.
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
-  -DKEYSCOPE_SANITIZE=ON -DKEYSCOPE_BUILD_VIEWER=OFF -DKEYSCOPE_BUILD_BENCH=OFF >/dev/null
+  -DKEYSCOPE_SANITIZE=ON -DKEYSCOPE_BUILD_VIEWER=ON -DKEYSCOPE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-sanitize --parallel "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)"

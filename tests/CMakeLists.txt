@@ -5,6 +5,26 @@ include(GoogleTest)
 # them fail, not skip, when they are missing: the set-up is broken then.
 set(KEYSCOPE_CMU_DIR "/usr/share/assimp/models/BVH" CACHE PATH "Folder of the assimp-testmodels BVH clips")
 
+# Sanitizer build (-DKEYSCOPE_SANITIZE=ON, scripts/test.sh): every test runs with LeakSanitizer's
+# suppressions of Mesa's own leaks (sanitize/lsan.supp; nothing of ours is suppressed, see
+# sanitize/CMakeLists.txt), and a test that opens a GLFW window runs with Mesa's DRI driver kept
+# loaded to the end (sanitize/keep_gl_driver_loaded.sh says why). Empty in a normal build.
+set(KEYSCOPE_TEST_ENVIRONMENT "")
+set(KEYSCOPE_WITH_XVFB ${CMAKE_CURRENT_SOURCE_DIR}/render/with_xvfb.sh)
+if(KEYSCOPE_SANITIZE)
+  set(KEYSCOPE_LSAN_SUPPRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/lsan.supp)
+  set(KEYSCOPE_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${KEYSCOPE_LSAN_SUPPRESSIONS}")
+  if(KEYSCOPE_BUILD_VIEWER)
+    find_file(KEYSCOPE_GL_DRIVER swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri
+      NO_DEFAULT_PATH DOC "Mesa's DRI driver a GLFW window loads (libgl1-mesa-dri)")
+    if(NOT KEYSCOPE_GL_DRIVER)
+      message(FATAL_ERROR "swrast_dri.so not found: install libgl1-mesa-dri or set KEYSCOPE_GL_DRIVER")
+    endif()
+    list(APPEND KEYSCOPE_WITH_XVFB ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/keep_gl_driver_loaded.sh
+      ${KEYSCOPE_GL_DRIVER})
+  endif()
+endif()
+
 # keyscope_add_test(NAME SOURCES... LIBS lib...) : one GoogleTest executable, discovered by ctest.
 function(keyscope_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -14,11 +34,12 @@ function(keyscope_add_test name)
     KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}"
     KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}"
     KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 endfunction()
 
 # One folder per layer; each adds its own tests.
-foreach(dir extract motion render app corpus)
+foreach(dir extract motion render app corpus sanitize)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

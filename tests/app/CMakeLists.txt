@@ -44,20 +44,20 @@ if(TARGET keyscope_viewer_gl)
   add_dependencies(test_compare_plot keyscope)
 
   # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
-  # On a display of its own (render's with_xvfb.sh: no race between parallel tests).
-  set(KEYSCOPE_WITH_XVFB ${KEYSCOPE_SOURCE_DIR}/tests/render/with_xvfb.sh)
+  # On a display of its own (render's with_xvfb.sh: no race between parallel tests; the prefix
+  # KEYSCOPE_WITH_XVFB comes from tests/CMakeLists.txt).
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/screenshots)  # the smoke test's last frame goes there
   add_test(NAME viewer_window_smoke
     COMMAND ${KEYSCOPE_WITH_XVFB}
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh
       --screenshot ${CMAKE_BINARY_DIR}/screenshots/viewer_window_xvfb_01_03.png)
-  set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300
+  set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "ran 40 frames; clip [^\n]*01_03\\.bvh")
   # A second file that does not read: the window keeps the first clip and still exits 0.
   add_test(NAME viewer_window_bad_second_file
     COMMAND ${KEYSCOPE_WITH_XVFB}
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 20 --then /no/such/file.bvh)
-  set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300
+  set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "ran 20 frames; clip [^\n]*01_01\\.bvh")
 endif()
 

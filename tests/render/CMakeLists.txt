@@ -33,8 +33,9 @@ target_link_libraries(test_render_window PRIVATE keyscope_render keyscope_test_g
 target_compile_definitions(test_render_window PRIVATE
   KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}" KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_test(NAME ScreenshotWindow.UnderXvfb
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:test_render_window>)
-set_tests_properties(ScreenshotWindow.UnderXvfb PROPERTIES TIMEOUT 300)
+  COMMAND ${KEYSCOPE_WITH_XVFB} $<TARGET_FILE:test_render_window>)
+set_tests_properties(ScreenshotWindow.UnderXvfb PROPERTIES TIMEOUT 300
+  ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 
 # The renderer's benchmark (Google Benchmark, not in ctest): the viewport on CMU 01_03 at
 # 1280x720 under OSMesa, against a clear + finish baseline of the same run.
