@@ -42,6 +42,9 @@ struct BridgeClip {
   // channel of every frame (6 ms on 01_03, as long as ISODATA itself), too slow to repeat at each
   // weight change.
   int leading_tpose_frames = 0;
+  // Eq. 1's weight-independent features of this clip (extract::isodata_features), kept from one
+  // weight change to the next; computed again when the angle-difference setting changes.
+  std::shared_ptr<const extract::FrameFeatures> features;
 };
 
 }  // namespace
@@ -209,6 +212,16 @@ cli::PreparedClip* prepared_for(const ViewerClip& clip, const ExtractionRequest&
   return &bridge->prepared;
 }
 
+// ISODATA on this clip, on the features the bridge keeps for it (test doubles: none kept).
+extract::ExtractionResult isodata_of(const ViewerClip& clip, const extract::Settings& settings) {
+  auto* bridge = static_cast<BridgeClip*>(clip.library_clip.get());
+  if (bridge == nullptr) return extract::extract_isodata(clip.motion, settings);
+  if (!bridge->features ||
+      !bridge->features->describes(clip.motion, settings.angle_difference, settings.skip_leading_frames))
+    bridge->features = extract::isodata_features(clip.motion, settings);
+  return extract::extract_isodata(clip.motion, settings, bridge->features);
+}
+
 ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& request,
                               const ExtractionView* previous) {
   ExtractionView view;
@@ -227,20 +240,20 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
       view.method = "budget";
       view.keys = cli::budget_keys_for(*prepared, tolerance);
     } else if (request.method == "isodata") {
-      extract::ExtractionResult result = extract::extract_isodata(clip.motion, settings);
-      record->isodata = result;
-      view.keys = std::move(result.keys);
-      view.cluster_of_frame = std::move(result.cluster);
+      record->isodata = isodata_of(clip, settings);
+      const extract::ExtractionResult& result = *record->isodata;
+      view.keys = result.keys;
+      view.cluster_of_frame = result.cluster;
       for (const auto& c : result.clusters)
         view.clusters.push_back({c.first_frame, c.last_frame, c.size, c.key_frame, c.dispersion});
-      view.dispersion_curve = std::move(result.threshold.curve);
+      view.dispersion_curve = result.threshold.curve;
       // curve[T - 1] holds T's value: the panel indexes the curve, so it gets T - 1.
       view.threshold_T = result.threshold.T;
       view.threshold_D_T = result.threshold.D_T;
     } else {
       // The fixed-count methods take the asked count, or the count ISODATA finds (issue 3).
       int count = request.keys;
-      if (count <= 0) count = static_cast<int>(extract::extract_isodata(clip.motion, settings).keys.size());
+      if (count <= 0) count = static_cast<int>(isodata_of(clip, settings).keys.size());
       start = std::chrono::steady_clock::now();  // the method alone
       view.keys = extract::select_keys(request.method, clip.motion, settings, count);
     }

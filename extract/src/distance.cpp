@@ -78,11 +78,12 @@ double wrap_degrees_slow(double difference) {
   return wrapped;
 }
 
-FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weights,
-                             AngleDifference difference)
-    : weights_(std::move(weights)), wrap_(difference == AngleDifference::Wrapped) {
-  if (weights_.size() != motion.joints.size())
-    throw std::invalid_argument("FrameDistance: one weight per joint expected");
+FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame)
+    : first_frame_(std::clamp(first_frame, 0, motion.frame_count())),
+      source_frames_(motion.frame_count()),
+      source_channels_(motion.channel_count()),
+      source_joints_(motion.joints.size()),
+      wrap_(difference == AngleDifference::Wrapped) {
   // Features grouped joint by joint (X, Y, Z columns of each joint in turn), so a joint's triple
   // is contiguous.
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
@@ -91,18 +92,18 @@ FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weigh
     for (int column : joint.rotation_column)
       if (column >= 0 && column < motion.channel_count()) columns_.push_back(column);
     const int count = static_cast<int>(columns_.size()) - offset;
-    if (count > 0) groups_.push_back({offset, count, weights_[j]});
-    for (int k = 0; k < count; ++k) feature_weights_.push_back(weights_[j]);
+    if (count > 0) groups_.push_back({static_cast<int>(j), offset, count});
   }
-  features_.resize(motion.channels.rows(), static_cast<Eigen::Index>(columns_.size()));
-  for (Eigen::Index f = 0; f < motion.channels.rows(); ++f)
+  const Eigen::Index frames = motion.channels.rows() - first_frame_;
+  values_.resize(frames, static_cast<Eigen::Index>(columns_.size()));
+  for (Eigen::Index f = 0; f < frames; ++f)
     for (std::size_t c = 0; c < columns_.size(); ++c)
     {
       // A non-finite channel value (which a reader should have refused) counts as 0, and huge
       // ones are brought into range (wrapped: the same angle within one turn, exactly, by fmod;
       // raw: clamped to +-1e15 degrees), so that no sum of squares overflows and no NaN reaches
       // the sort of Eq. 2 or the cluster statistics.
-      const double value = motion.channels(f, columns_[c]);
+      const double value = motion.channels(first_frame_ + f, columns_[c]);
       double feature = std::isfinite(value) ? value : 0.0;
       // (fmod returns a value within one turn unchanged; skipping the call for those is the
       // same result at a fraction of the cost on long clips.)
@@ -111,23 +112,62 @@ FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weigh
       } else {
         feature = std::clamp(feature, -1e15, 1e15);
       }
-      features_(f, static_cast<Eigen::Index>(c)) = feature;
+      values_(f, static_cast<Eigen::Index>(c)) = feature;
     }
   // With wrapped differences, unwrap every angle along time (each step taken as its wrapped
   // value). Every wrapped difference stays the same (the values change by whole turns only), and
   // the mean of a run of frames is then the mean of a continuous curve: cluster centres across a
   // +-180 crossing (CMU's Euler flips) come out between their frames.
   if (wrap_)
-    for (Eigen::Index f = 1; f < features_.rows(); ++f)
-      for (Eigen::Index c = 0; c < features_.cols(); ++c)
-        features_(f, c) = features_(f - 1, c) + wrap_degrees(features_(f, c) - features_(f - 1, c));
+    for (Eigen::Index f = 1; f < values_.rows(); ++f)
+      for (Eigen::Index c = 0; c < values_.cols(); ++c)
+        values_(f, c) = values_(f - 1, c) + wrap_degrees(values_(f, c) - values_(f - 1, c));
+
+  adjacent_norms_.resize(std::max<Eigen::Index>(frames - 1, 0), static_cast<Eigen::Index>(groups_.size()));
+  for (Eigen::Index f = 0; f + 1 < frames; ++f)
+    for (std::size_t g = 0; g < groups_.size(); ++g)
+      adjacent_norms_(f, static_cast<Eigen::Index>(g)) =
+          group_norm(groups_[g], values_.row(f).data(), values_.row(f + 1).data());
+}
+
+bool FrameFeatures::describes(const MotionData& motion, AngleDifference difference, int first_frame) const {
+  return difference == this->difference() && std::clamp(first_frame, 0, motion.frame_count()) == first_frame_ &&
+         motion.frame_count() == source_frames_ && motion.channel_count() == source_channels_ &&
+         motion.joints.size() == source_joints_;
+}
+
+FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference)
+    : features_(std::make_shared<const FrameFeatures>(motion, difference)), weights_(std::move(weights)) {
+  if (weights_.size() != motion.joints.size())
+    throw std::invalid_argument("FrameDistance: one weight per joint expected");
+  weigh();
+}
+
+FrameDistance::FrameDistance(std::shared_ptr<const FrameFeatures> features, std::vector<double> weights)
+    : features_(std::move(features)), weights_(std::move(weights)) {
+  if (!features_) throw std::invalid_argument("FrameDistance: no features");
+  if (weights_.size() != features_->joint_count())
+    throw std::invalid_argument("FrameDistance: one weight per joint expected");
+  weigh();
+}
+
+void FrameDistance::weigh() {
+  for (const FrameFeatures::Group& group : features_->groups()) {
+    const double weight = weights_[static_cast<std::size_t>(group.joint)];
+    group_weights_.push_back(weight);
+    for (int k = 0; k < group.count; ++k) feature_weights_.push_back(weight);
+  }
 }
 
 std::vector<double> FrameDistance::adjacent_differences() const {
-  const Eigen::Index frames = features_.rows();
-  std::vector<double> dif(frames > 1 ? static_cast<std::size_t>(frames - 1) : 0);
-  for (Eigen::Index f = 0; f + 1 < frames; ++f)
-    dif[static_cast<std::size_t>(f)] = (*this)(row(static_cast<int>(f)), row(static_cast<int>(f + 1)));
+  const ChannelMatrix& norms = features_->adjacent_norms();
+  std::vector<double> dif(static_cast<std::size_t>(norms.rows()));
+  for (Eigen::Index f = 0; f < norms.rows(); ++f) {
+    double total = 0.0;
+    for (std::size_t g = 0; g < group_weights_.size(); ++g)
+      if (group_weights_[g] != 0.0) total += group_weights_[g] * norms(f, static_cast<Eigen::Index>(g));
+    dif[static_cast<std::size_t>(f)] = total;
+  }
   return dif;
 }
 

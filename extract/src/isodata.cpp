@@ -649,63 +649,17 @@ int paper_key_count(int frames, double frame_time, const Settings& settings) {
 
 namespace {
 
-// Settings::skip_leading_frames: the pipeline runs on frames [skip, N); the skipped frames are
-// keys, belong to no cluster (-1) and keep their Dif entries, which Eq. 2 does not see.
-ExtractionResult extract(const MotionData& motion, const Settings& settings, const PoseReassignment* reassignment);
-
-ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip,
-                                  const PoseReassignment* reassignment) {
-  MotionData rest;
-  rest.joints = motion.joints;
-  rest.frame_time = motion.frame_time;
-  rest.channels = motion.channels.bottomRows(motion.frame_count() - skip);
-  Settings inner = settings;
-  inner.skip_leading_frames = 0;
-  ExtractionResult result = extract(rest, inner, reassignment);
-
-  result.frame_count = motion.frame_count();
-  MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
-  head.joints = motion.joints;
-  head.frame_time = motion.frame_time;
-  head.channels = motion.channels.topRows(skip + 1);
-  const FrameDistance distance(head, result.joint_weights, settings.angle_difference);
-  std::vector<double> dif;
-  for (int f = 0; f < skip; ++f) dif.push_back(distance(distance.row(f), distance.row(f + 1)));
-  dif.insert(dif.end(), result.dif.begin(), result.dif.end());
-  result.dif = std::move(dif);
-  for (int& index : result.threshold.order) index += skip;
-  if (result.threshold.pair_frame >= 0) result.threshold.pair_frame += skip;
-  result.initial_class.insert(result.initial_class.begin(), static_cast<std::size_t>(skip), -1);
-  result.cluster.insert(result.cluster.begin(), static_cast<std::size_t>(skip), -1);
-  for (ClusterSummary& cluster : result.clusters) {
-    cluster.first_frame += skip;
-    cluster.last_frame += skip;
-    cluster.key_frame += skip;
-  }
-  KeySet keys;
-  for (int f = 0; f < skip; ++f) keys.push_back(f);
-  for (int key : result.keys) keys.push_back(key + skip);
-  result.keys = std::move(keys);
-  return result;
-}
-
-ExtractionResult extract(const MotionData& motion, const Settings& settings, const PoseReassignment* reassignment) {
-  const std::vector<std::string> problems = settings.validate();
-  if (!problems.empty()) {
-    std::string message = "invalid extraction settings:";
-    for (const std::string& problem : problems) message += "\n  " + problem;
-    throw std::invalid_argument(message);
-  }
-  const int skip = std::min(settings.skip_leading_frames, std::max(0, motion.frame_count() - 1));
-  if (skip > 0) return extract_skipping(motion, settings, skip, reassignment);
-
+// The pipeline on the frames [features->first_frame(), N) of `motion`, with frame indices counted
+// from that frame.
+ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
+                            std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment) {
   ExtractionResult result;
-  result.frame_count = motion.frame_count();
+  result.frame_count = motion.frame_count() - features->first_frame();
   result.frame_time = motion.frame_time;
   result.joint_weights = joint_weights(motion, settings);
   if (result.frame_count == 0) return result;
 
-  const FrameDistance distance(motion, result.joint_weights, settings.angle_difference);
+  const FrameDistance distance(std::move(features), result.joint_weights);
   result.feature_columns = distance.columns();
   const int n = result.frame_count;
 
@@ -764,15 +718,74 @@ ExtractionResult extract(const MotionData& motion, const Settings& settings, con
   return result;
 }
 
+// Settings::skip_leading_frames: the pipeline runs on frames [skip, N) (the features start
+// there); the skipped frames are keys, belong to no cluster (-1) and keep their Dif entries,
+// which Eq. 2 does not see.
+ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip,
+                                  std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment) {
+  ExtractionResult result = extract_on(motion, settings, std::move(features), reassignment);
+
+  result.frame_count = motion.frame_count();
+  MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
+  head.joints = motion.joints;
+  head.frame_time = motion.frame_time;
+  head.channels = motion.channels.topRows(skip + 1);
+  const FrameDistance distance(head, result.joint_weights, settings.angle_difference);
+  std::vector<double> dif;
+  for (int f = 0; f < skip; ++f) dif.push_back(distance(distance.row(f), distance.row(f + 1)));
+  dif.insert(dif.end(), result.dif.begin(), result.dif.end());
+  result.dif = std::move(dif);
+  for (int& index : result.threshold.order) index += skip;
+  if (result.threshold.pair_frame >= 0) result.threshold.pair_frame += skip;
+  result.initial_class.insert(result.initial_class.begin(), static_cast<std::size_t>(skip), -1);
+  result.cluster.insert(result.cluster.begin(), static_cast<std::size_t>(skip), -1);
+  for (ClusterSummary& cluster : result.clusters) {
+    cluster.first_frame += skip;
+    cluster.last_frame += skip;
+    cluster.key_frame += skip;
+  }
+  KeySet keys;
+  for (int f = 0; f < skip; ++f) keys.push_back(f);
+  for (int key : result.keys) keys.push_back(key + skip);
+  result.keys = std::move(keys);
+  return result;
+}
+
+// Validation, the features (the caller's when they describe this run), the skipped frames.
+ExtractionResult extract(const MotionData& motion, const Settings& settings,
+                         std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment) {
+  const std::vector<std::string> problems = settings.validate();
+  if (!problems.empty()) {
+    std::string message = "invalid extraction settings:";
+    for (const std::string& problem : problems) message += "\n  " + problem;
+    throw std::invalid_argument(message);
+  }
+  const int skip = std::min(settings.skip_leading_frames, std::max(0, motion.frame_count() - 1));
+  if (!features || !features->describes(motion, settings.angle_difference, skip))
+    features = isodata_features(motion, settings);
+  if (skip > 0) return extract_skipping(motion, settings, skip, std::move(features), reassignment);
+  return extract_on(motion, settings, std::move(features), reassignment);
+}
+
 }  // namespace
 
+std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings) {
+  const int skip = std::clamp(settings.skip_leading_frames, 0, std::max(0, motion.frame_count() - 1));
+  return std::make_shared<const FrameFeatures>(motion, settings.angle_difference, skip);
+}
+
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
-  return extract(motion, settings, nullptr);
+  return extract(motion, settings, nullptr, nullptr);
 }
 
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
                                  const PoseReassignment& reassignment) {
-  return extract(motion, settings, reassignment ? &reassignment : nullptr);
+  return extract(motion, settings, nullptr, reassignment ? &reassignment : nullptr);
+}
+
+ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
+                                 std::shared_ptr<const FrameFeatures> features) {
+  return extract(motion, settings, std::move(features), nullptr);
 }
 
 }  // namespace keyscope::extract

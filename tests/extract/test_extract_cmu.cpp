@@ -54,6 +54,38 @@ TEST_P(CmuClip, IsodataIsDeterministicInRangeAndExactAtKeys) {
   }
 }
 
+// Features kept from one run to the next (the viewer's weight change) give the very result of a
+// fresh run, for other weights too; features of other settings are not used.
+TEST_P(CmuClip, KeptFeaturesGiveTheFreshResultAndOthersAreNotUsed) {
+  const ke::MotionData motion = load(GetParam());
+  ke::Settings settings;
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion);
+  const std::shared_ptr<const ke::FrameFeatures> kept = ke::isodata_features(motion, settings);
+  ASSERT_TRUE(kept->describes(motion, settings.angle_difference, settings.skip_leading_frames));
+  const auto same = [](const ke::ExtractionResult& a, const ke::ExtractionResult& b) {
+    EXPECT_EQ(a.keys, b.keys);
+    EXPECT_EQ(a.cluster, b.cluster);
+    EXPECT_EQ(a.dif, b.dif);  // bit for bit: the kept norms are weighed in the same order
+    EXPECT_EQ(a.threshold.T, b.threshold.T);
+    EXPECT_EQ(a.O_s, b.O_s);
+  };
+  same(ke::extract_isodata(motion, settings, kept), ke::extract_isodata(motion, settings));
+  ke::Settings reweighted = settings;
+  reweighted.weights = ke::WeightScheme::Equal;
+  const ke::ExtractionResult equal = ke::extract_isodata(motion, reweighted, kept);
+  same(equal, ke::extract_isodata(motion, reweighted));
+  EXPECT_NE(equal.dif, ke::extract_isodata(motion, settings).dif);
+  // Raw differences, or no T-pose skipped: the kept (wrapped, skipping) features do not describe
+  // that run, so they are computed afresh.
+  ke::Settings raw = settings;
+  raw.angle_difference = ke::AngleDifference::Raw;
+  EXPECT_FALSE(kept->describes(motion, raw.angle_difference, raw.skip_leading_frames));
+  same(ke::extract_isodata(motion, raw, kept), ke::extract_isodata(motion, raw));
+  ke::Settings keep_tpose = settings;
+  keep_tpose.skip_leading_frames = 0;
+  same(ke::extract_isodata(motion, keep_tpose, kept), ke::extract_isodata(motion, keep_tpose));
+}
+
 TEST_P(CmuClip, BaselinesGiveExactlyTheAskedCount) {
   const ke::MotionData motion = load(GetParam());
   const int n = motion.frame_count();

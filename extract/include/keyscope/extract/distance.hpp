@@ -2,6 +2,8 @@
 // Eq. 1, the weighted frame distance, and the per-joint weights it uses.
 
 #include <cmath>
+#include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "keyscope/extract/motion_data.hpp"
@@ -27,16 +29,69 @@ inline double wrap_degrees(double difference) {
   return (difference > -180.0 && difference <= 180.0) ? difference : wrap_degrees_slow(difference);
 }
 
-// The rotation channels of a clip as one compact matrix (frames x R, R = rotation channel count,
-// grouped joint by joint; with wrapped differences unwrapped along time, see the constructor), and Eq. 1 on rows of it. Every distance of the
+// The part of Eq. 1 that does not depend on the weights, for the frames [first_frame, N) of a
+// clip: the features (each joint's rotation channels as one compact frames x R matrix, grouped
+// joint by joint; with wrapped differences unwrapped along time, see the constructor) and, for
+// every pair of adjacent frames, each joint's norm ||F_i,t - F_i+1,t||. Eq. 1 only weighs those
+// norms, so a weight change (the viewer's sliders) re-weights them instead of computing them
+// again: build this once per clip and difference setting and share it between FrameDistances.
+class FrameFeatures {
+ public:
+  struct Group {
+    int joint;   // index into MotionData::joints
+    int offset;  // first feature of the joint
+    int count;   // its rotation channels (1..3)
+  };
+
+  FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame = 0);
+
+  const ChannelMatrix& values() const { return values_; }      // frames x R
+  const std::vector<int>& columns() const { return columns_; }  // channel column of each feature
+  const std::vector<Group>& groups() const { return groups_; }  // joints with rotation channels
+  // (frames - 1) x groups: row i holds every joint's norm between frames i and i + 1.
+  const ChannelMatrix& adjacent_norms() const { return adjacent_norms_; }
+  AngleDifference difference() const { return wrap_ ? AngleDifference::Wrapped : AngleDifference::Raw; }
+  int first_frame() const { return first_frame_; }
+  std::size_t joint_count() const { return source_joints_; }
+  // Whether these are the features of `motion` from `first_frame` under `difference` (same
+  // shape; the values are the caller's to keep in step).
+  bool describes(const MotionData& motion, AngleDifference difference, int first_frame) const;
+
+  // One feature difference a - b, wrapped or raw.
+  double difference(double a, double b) const { return wrap_ ? wrap_degrees(a - b) : a - b; }
+  // || a_t - b_t || of one joint's features.
+  double group_norm(const Group& group, const double* a, const double* b) const {
+    double squared = 0.0;
+    for (int k = group.offset; k < group.offset + group.count; ++k) {
+      const double d = difference(a[k], b[k]);
+      squared += d * d;
+    }
+    return std::sqrt(squared);
+  }
+
+ private:
+  ChannelMatrix values_;
+  std::vector<int> columns_;
+  std::vector<Group> groups_;
+  ChannelMatrix adjacent_norms_;
+  int first_frame_ = 0;
+  int source_frames_ = 0;
+  int source_channels_ = 0;
+  std::size_t source_joints_ = 0;
+  bool wrap_ = true;
+};
+
+// Eq. 1 on rows of a clip's FrameFeatures, with one weight per joint. Every distance of the
 // pipeline (Dif, distances to class centres, Eq. 4 and Eq. 5) goes through this one class.
 class FrameDistance {
  public:
   FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference);
+  // On features computed before (weights.size() must be the clip's joint count).
+  FrameDistance(std::shared_ptr<const FrameFeatures> features, std::vector<double> weights);
 
-  const ChannelMatrix& features() const { return features_; }
-  const std::vector<int>& columns() const { return columns_; }  // channel column of each feature
-  int dimension() const { return static_cast<int>(columns_.size()); }
+  const ChannelMatrix& features() const { return features_->values(); }
+  const std::vector<int>& columns() const { return features_->columns(); }  // channel column of each feature
+  int dimension() const { return static_cast<int>(features_->columns().size()); }
   const std::vector<double>& weights() const { return weights_; }
 
   // Eq. 1: sum over joints t of w_t * || F_a,t - F_b,t || (Euclidean norm of the joint's Euler
@@ -46,42 +101,31 @@ class FrameDistance {
   // various joints between the two frames", no weights in the formula).
   double unweighted(const double* a, const double* b) const { return sum(a, b, false); }
   // One feature difference a - b, wrapped or raw per the setting.
-  double difference(double a, double b) const {
-    return wrap_ ? wrap_degrees(a - b) : a - b;
-  }
-  const double* row(int frame) const { return features_.row(frame).data(); }
+  double difference(double a, double b) const { return features_->difference(a, b); }
+  const double* row(int frame) const { return features_->values().row(frame).data(); }
   // w_t of the joint each feature belongs to (for weighted sums of squares, e.g. the run split).
   const std::vector<double>& feature_weights() const { return feature_weights_; }
 
   // Dif = {D_1 .. D_N-1}, D_i = sim(F_i, F_i+1) (step 1), 0-based: dif[i] = sim(frame i, frame i+1).
+  // From the features' adjacent norms: the same sums, in the same order, as operator().
   std::vector<double> adjacent_differences() const;
 
  private:
-  struct Group {
-    int offset;       // first feature of the joint
-    int count;        // its rotation channels (1..3)
-    double weight;    // w_t
-  };
+  void weigh();
   double sum(const double* a, const double* b, bool weighted) const {
     double total = 0.0;
-    for (const Group& group : groups_) {
-      if (weighted && group.weight == 0.0) continue;
-      double squared = 0.0;
-      for (int k = group.offset; k < group.offset + group.count; ++k) {
-        const double d = difference(a[k], b[k]);
-        squared += d * d;
-      }
-      total += (weighted ? group.weight : 1.0) * std::sqrt(squared);
+    const std::vector<FrameFeatures::Group>& groups = features_->groups();
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (weighted && group_weights_[g] == 0.0) continue;
+      total += (weighted ? group_weights_[g] : 1.0) * features_->group_norm(groups[g], a, b);
     }
     return total;
   }
 
-  ChannelMatrix features_;
-  std::vector<int> columns_;
-  std::vector<Group> groups_;
-  std::vector<double> weights_;  // per joint, as given
+  std::shared_ptr<const FrameFeatures> features_;
+  std::vector<double> weights_;        // per joint, as given
+  std::vector<double> group_weights_;  // w_t of each group of the features
   std::vector<double> feature_weights_;
-  bool wrap_ = true;
 };
 
 }  // namespace keyscope::extract

@@ -3,6 +3,7 @@
 // parameters of Eq. 3-6 and the split/merge rules, key-frames nearest the final centres.
 
 #include <functional>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -68,6 +69,13 @@ struct ExtractionResult {
 // iteration O(N * R) for runs (R = rotation channels), O(N * R * W) in pose space (W the
 // candidate window in frames, Settings::pose_window_seconds).
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings);
+// The same on Eq. 1 features computed before (isodata_features of this clip and these settings;
+// others, or null, are computed afresh): a weight change then costs no pass over the channels.
+ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
+                                 std::shared_ptr<const FrameFeatures> features);
+// The features extract_isodata uses for a clip under these settings: its angle differences,
+// from the first frame after Settings::skip_leading_frames. They do not depend on the weights.
+std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings);
 
 // Pose space, one reassignment: from the cluster of every frame (0 .. centres.rows() - 1, every
 // cluster non-empty) and the centres, the new cluster of every frame.
