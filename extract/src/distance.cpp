@@ -152,9 +152,10 @@ FrameDistance::FrameDistance(std::shared_ptr<const FrameFeatures> features, std:
 }
 
 void FrameDistance::weigh() {
+  wrap_ = features_->difference() == AngleDifference::Wrapped;
   for (const FrameFeatures::Group& group : features_->groups()) {
     const double weight = weights_[static_cast<std::size_t>(group.joint)];
-    group_weights_.push_back(weight);
+    weighted_groups_.push_back({group.offset, group.count, weight});
     for (int k = 0; k < group.count; ++k) feature_weights_.push_back(weight);
   }
 }
@@ -164,8 +165,8 @@ std::vector<double> FrameDistance::adjacent_differences() const {
   std::vector<double> dif(static_cast<std::size_t>(norms.rows()));
   for (Eigen::Index f = 0; f < norms.rows(); ++f) {
     double total = 0.0;
-    for (std::size_t g = 0; g < group_weights_.size(); ++g)
-      if (group_weights_[g] != 0.0) total += group_weights_[g] * norms(f, static_cast<Eigen::Index>(g));
+    for (std::size_t g = 0; g < weighted_groups_.size(); ++g)
+      if (weighted_groups_[g].weight != 0.0) total += weighted_groups_[g].weight * norms(f, static_cast<Eigen::Index>(g));
     dif[static_cast<std::size_t>(f)] = total;
   }
   return dif;

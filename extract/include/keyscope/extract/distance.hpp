@@ -101,7 +101,7 @@ class FrameDistance {
   // various joints between the two frames", no weights in the formula).
   double unweighted(const double* a, const double* b) const { return sum(a, b, false); }
   // One feature difference a - b, wrapped or raw per the setting.
-  double difference(double a, double b) const { return features_->difference(a, b); }
+  double difference(double a, double b) const { return wrap_ ? wrap_degrees(a - b) : a - b; }
   const double* row(int frame) const { return features_->values().row(frame).data(); }
   // w_t of the joint each feature belongs to (for weighted sums of squares, e.g. the run split).
   const std::vector<double>& feature_weights() const { return feature_weights_; }
@@ -111,21 +111,43 @@ class FrameDistance {
   std::vector<double> adjacent_differences() const;
 
  private:
+  // A joint's features and its weight side by side: Eq. 1 is most of ISODATA's time, and this
+  // loop is its inner one.
+  struct WeightedGroup {
+    int offset;
+    int count;
+    double weight;
+  };
   void weigh();
   double sum(const double* a, const double* b, bool weighted) const {
     double total = 0.0;
-    const std::vector<FrameFeatures::Group>& groups = features_->groups();
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      if (weighted && group_weights_[g] == 0.0) continue;
-      total += (weighted ? group_weights_[g] : 1.0) * features_->group_norm(groups[g], a, b);
+    for (const WeightedGroup& group : weighted_groups_) {
+      if (weighted && group.weight == 0.0) continue;
+      const double* x = a + group.offset;
+      const double* y = b + group.offset;
+      double squared;
+      if (group.count == 3) {  // the usual Euler triple, unrolled: the same sum, in the same order
+        const double d0 = difference(x[0], y[0]);
+        const double d1 = difference(x[1], y[1]);
+        const double d2 = difference(x[2], y[2]);
+        squared = d0 * d0 + d1 * d1 + d2 * d2;
+      } else {
+        squared = 0.0;
+        for (int k = 0; k < group.count; ++k) {
+          const double d = difference(x[k], y[k]);
+          squared += d * d;
+        }
+      }
+      total += (weighted ? group.weight : 1.0) * std::sqrt(squared);
     }
     return total;
   }
 
   std::shared_ptr<const FrameFeatures> features_;
   std::vector<double> weights_;        // per joint, as given
-  std::vector<double> group_weights_;  // w_t of each group of the features
+  std::vector<WeightedGroup> weighted_groups_;  // the features' groups with their w_t
   std::vector<double> feature_weights_;
+  bool wrap_ = true;
 };
 
 }  // namespace keyscope::extract
