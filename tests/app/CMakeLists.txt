@@ -53,6 +53,16 @@ if(TARGET keyscope_viewer_gl)
       --screenshot ${CMAKE_BINARY_DIR}/screenshots/viewer_window_xvfb_01_03.png)
   set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "ran 40 frames; clip [^\n]*01_03\\.bvh")
+  # The viewer's keys through the real GLFW platform backend in a hidden window (suite
+  # ViewerWindowInput): the input tests' key map is the backend's.
+  add_executable(test_viewer_window_input test_viewer_window_input.cpp)
+  target_link_libraries(test_viewer_window_input PRIVATE keyscope_viewer_ui keyscope_render
+    GTest::gtest GTest::gtest_main keyscope_warnings)
+  target_compile_definitions(test_viewer_window_input PRIVATE KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}")
+  add_test(NAME ViewerWindowInput.UnderXvfb
+    COMMAND ${KEYSCOPE_WITH_XVFB} $<TARGET_FILE:test_viewer_window_input>)
+  set_tests_properties(ViewerWindowInput.UnderXvfb PROPERTIES TIMEOUT 300)
+
   # A second file that does not read: the window keeps the first clip and still exits 0.
   add_test(NAME viewer_window_bad_second_file
     COMMAND ${KEYSCOPE_WITH_XVFB}

@@ -34,7 +34,17 @@ class UiDriver {
     unsigned char* pixels = nullptr;
     int atlas_w = 0, atlas_h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &atlas_w, &atlas_h);  // what a renderer backend does
-    // The key map imgui_impl_glfw.cpp (1.86) installs: KeysDown[] is indexed by GLFW key codes.
+    install_glfw_key_map(io);
+    viewer::apply_theme();
+    frame();  // the first frame lays the windows out; input starts on the second
+  }
+  ~UiDriver() { ImGui::DestroyContext(context_); }
+  UiDriver(const UiDriver&) = delete;
+  UiDriver& operator=(const UiDriver&) = delete;
+
+  // The key map imgui_impl_glfw.cpp (1.86) installs: KeysDown[] is indexed by GLFW key codes
+  // (test_viewer_window_input.cpp checks it against the backend's own under Xvfb).
+  static void install_glfw_key_map(ImGuiIO& io) {
     io.KeyMap[ImGuiKey_Tab] = GLFW_KEY_TAB;
     io.KeyMap[ImGuiKey_LeftArrow] = GLFW_KEY_LEFT;
     io.KeyMap[ImGuiKey_RightArrow] = GLFW_KEY_RIGHT;
@@ -57,12 +67,7 @@ class UiDriver {
     io.KeyMap[ImGuiKey_X] = GLFW_KEY_X;
     io.KeyMap[ImGuiKey_Y] = GLFW_KEY_Y;
     io.KeyMap[ImGuiKey_Z] = GLFW_KEY_Z;
-    viewer::apply_theme();
-    frame();  // the first frame lays the windows out; input starts on the second
   }
-  ~UiDriver() { ImGui::DestroyContext(context_); }
-  UiDriver(const UiDriver&) = delete;
-  UiDriver& operator=(const UiDriver&) = delete;
 
   // One UI frame as the host runs it (viewer_host.cpp), without playback's clock and GL.
   viewer::PixelRect frame() {
