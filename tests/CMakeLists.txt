@@ -9,6 +9,9 @@ set(KEYSCOPE_CMU_DIR "/usr/share/assimp/models/BVH" CACHE PATH "Folder of the as
 # suppressions of Mesa's own leaks (sanitize/lsan.supp; nothing of ours is suppressed, see
 # sanitize/CMakeLists.txt), and a test that opens a GLFW window runs with Mesa's DRI driver kept
 # loaded to the end (sanitize/keep_gl_driver_loaded.sh says why). Empty in a normal build.
+# keyscope_add_test passes KEYSCOPE_TEST_ENVIRONMENT on; a test made with add_test must set it
+# itself (PROPERTIES ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}"), and a window test runs through
+# ${KEYSCOPE_WITH_XVFB}.
 set(KEYSCOPE_TEST_ENVIRONMENT "")
 set(KEYSCOPE_WITH_XVFB ${CMAKE_CURRENT_SOURCE_DIR}/render/with_xvfb.sh)
 if(KEYSCOPE_SANITIZE)

@@ -61,7 +61,8 @@ if(TARGET keyscope_viewer_gl)
   target_compile_definitions(test_viewer_window_input PRIVATE KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}")
   add_test(NAME ViewerWindowInput.UnderXvfb
     COMMAND ${KEYSCOPE_WITH_XVFB} $<TARGET_FILE:test_viewer_window_input>)
-  set_tests_properties(ViewerWindowInput.UnderXvfb PROPERTIES TIMEOUT 300)
+  set_tests_properties(ViewerWindowInput.UnderXvfb PROPERTIES TIMEOUT 300
+    ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 
   # A second file that does not read: the window keeps the first clip and still exits 0.
   add_test(NAME viewer_window_bad_second_file
