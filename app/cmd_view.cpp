@@ -104,6 +104,7 @@ int run_viewer(const ViewOptions& options) {
   // Weight-change frames, measured apart from the others: whole frame, the state's update
   // (settings, extraction, reconstruction, errors), and the extraction's own time.
   std::vector<double> weight_frame_ms, weight_update_ms, weight_extraction_ms, weight_follow_up_ms;
+  std::vector<double> weight_viewport_ms, weight_imgui_ms, weight_redrawn;
   const int weight_changes = bench ? std::max(options.bench_weight_changes, 0) : 0;
   const int weight_stride = weight_changes > 0 ? std::max(scripted_frames / (weight_changes + 1), 1) : 0;
   int weight_changes_done = 0;
@@ -158,6 +159,9 @@ int run_viewer(const ViewOptions& options) {
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       if (weight_frame) {
         weight_frame_ms.push_back(ms);
+        weight_viewport_ms.push_back(host.last_frame_times().viewport_ms);
+        weight_imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
+        weight_redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
       } else if (frame_index > 0) {  // frame 0 builds fonts and caches
         frame_ms.push_back(ms);
         panels_ms.push_back(host.last_frame_times().panels_ms);
@@ -180,7 +184,9 @@ int run_viewer(const ViewOptions& options) {
                 << " ms, slowest " << *std::max_element(weight_frame_ms.begin(), weight_frame_ms.end())
                 << " ms; medians: extraction " << median(weight_extraction_ms)
                 << " ms, reconstruction + FK + errors " << median(weight_follow_up_ms)
-                << " ms, whole state update " << median(weight_update_ms) << " ms\n";
+                << " ms, whole state update " << median(weight_update_ms) << " ms, 3D viewport "
+                << median(weight_viewport_ms) << " ms, ImGui draw " << median(weight_imgui_ms)
+                << " ms (panel pixels redrawn " << median(weight_redrawn) << ")\n";
     std::cout << "  medians: panels and state " << median(panels_ms) << " ms, 3D viewport " << median(viewport_ms)
               << " ms, ImGui draw " << median(imgui_ms) << " ms (panel pixels redrawn " << median(redrawn) << " of "
               << window->framebuffer_width() * window->framebuffer_height() << ")\n";
