@@ -127,11 +127,12 @@ FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference differenc
   for (Eigen::Index f = 0; f + 1 < frames; ++f)
     for (std::size_t g = 0; g < groups_.size(); ++g)
       adjacent_norms_(f, static_cast<Eigen::Index>(g)) =
-          group_norm(groups_[g], values_.row(f).data(), values_.row(f + 1).data());
+          joint_norm(values_.row(f).data() + groups_[g].offset, values_.row(f + 1).data() + groups_[g].offset,
+                     groups_[g].count, wrap_);
 }
 
 bool FrameFeatures::describes(const MotionData& motion, AngleDifference difference, int first_frame) const {
-  return difference == this->difference() && std::clamp(first_frame, 0, motion.frame_count()) == first_frame_ &&
+  return difference == angle_difference() && std::clamp(first_frame, 0, motion.frame_count()) == first_frame_ &&
          motion.frame_count() == source_frames_ && motion.channel_count() == source_channels_ &&
          motion.joints.size() == source_joints_;
 }
@@ -152,7 +153,7 @@ FrameDistance::FrameDistance(std::shared_ptr<const FrameFeatures> features, std:
 }
 
 void FrameDistance::weigh() {
-  wrap_ = features_->difference() == AngleDifference::Wrapped;
+  wrap_ = features_->angle_difference() == AngleDifference::Wrapped;
   for (const FrameFeatures::Group& group : features_->groups()) {
     const double weight = weights_[static_cast<std::size_t>(group.joint)];
     weighted_groups_.push_back({group.offset, group.count, weight});

@@ -157,27 +157,23 @@ class UiDriver {
     float middle() const { return 0.5f * (first + last); }
   };
   std::vector<Run> runs_down(float x, float y0, float y1) {
-    std::vector<Run> runs;
-    for (float y = y0; y < y1; y += 1.0f) {
-      const ImGuiID id = hovered_at(ImVec2(x, y));
-      if (id == 0) continue;
-      if (!runs.empty() && runs.back().id == id && runs.back().last >= y - 1.0f)
-        runs.back().last = y;
-      else
-        runs.push_back({id, y, y});
-    }
-    return runs;
+    return runs_along(y0, y1, [&](float y) { return ImVec2(x, y); });
   }
   // The same along a horizontal line at y from x0 to x1, left to right.
   std::vector<Run> runs_across(float y, float x0, float x1) {
+    return runs_along(x0, x1, [&](float x) { return ImVec2(x, y); });
+  }
+  // Pixel by pixel from `from` to `to`; `point_at` gives the mouse position of each step.
+  template <typename PointAt>
+  std::vector<Run> runs_along(float from, float to, PointAt point_at) {
     std::vector<Run> runs;
-    for (float x = x0; x < x1; x += 1.0f) {
-      const ImGuiID id = hovered_at(ImVec2(x, y));
+    for (float t = from; t < to; t += 1.0f) {
+      const ImGuiID id = hovered_at(point_at(t));
       if (id == 0) continue;
-      if (!runs.empty() && runs.back().id == id && runs.back().last >= x - 1.0f)
-        runs.back().last = x;
+      if (!runs.empty() && runs.back().id == id && runs.back().last >= t - 1.0f)
+        runs.back().last = t;
       else
-        runs.push_back({id, x, x});
+        runs.push_back({id, t, t});
     }
     return runs;
   }

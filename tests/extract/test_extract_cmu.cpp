@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "cmu_motion.hpp"
 #include "keyscope/extract/baselines.hpp"
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
@@ -16,14 +17,7 @@ namespace ke = keyscope::extract;
 
 namespace {
 
-ke::MotionData load(const std::string& name) {
-  const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
-  if (!result.ok()) {
-    ADD_FAILURE() << name << ": " << result.error->to_string();
-    return {};
-  }
-  return keyscope::motion::to_motion_data(*result.clip);
-}
+ke::MotionData load(const std::string& name) { return keyscope::testing::load_cmu_motion(name); }
 
 class CmuClip : public ::testing::TestWithParam<const char*> {};
 

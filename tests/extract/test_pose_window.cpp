@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "cmu_motion.hpp"
 #include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
@@ -113,14 +114,7 @@ ke::MotionData sequence_clip(const std::vector<int>& poses, int hold, int transi
   return motion;
 }
 
-ke::MotionData load_cmu(const std::string& name) {
-  const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
-  if (!result.ok()) {
-    ADD_FAILURE() << name << ": " << result.error->to_string();
-    return {};
-  }
-  return keyscope::motion::to_motion_data(*result.clip);
-}
+ke::MotionData load_cmu(const std::string& name) { return keyscope::testing::load_cmu_motion(name); }
 
 TEST(PoseWindow, SlidingWindowEqualsBruteForceOnRandomLabels) {
   const ke::MotionData motion = ke::synthetic::wavy_clip(400, 5);

@@ -29,6 +29,27 @@ inline double wrap_degrees(double difference) {
   return (difference > -180.0 && difference <= 180.0) ? difference : wrap_degrees_slow(difference);
 }
 
+// || a_t - b_t || of one joint's `count` features (1..3), differences wrapped or raw: the one
+// norm of Eq. 1, for the kept adjacent norms and for every distance alike. The Euler triple is
+// unrolled (the same sum, in the same order, as the loop): this is ISODATA's inner loop.
+inline double joint_norm(const double* a, const double* b, int count, bool wrap) {
+  const auto difference = [wrap](double x, double y) { return wrap ? wrap_degrees(x - y) : x - y; };
+  double squared;
+  if (count == 3) {
+    const double d0 = difference(a[0], b[0]);
+    const double d1 = difference(a[1], b[1]);
+    const double d2 = difference(a[2], b[2]);
+    squared = d0 * d0 + d1 * d1 + d2 * d2;
+  } else {
+    squared = 0.0;
+    for (int k = 0; k < count; ++k) {
+      const double d = difference(a[k], b[k]);
+      squared += d * d;
+    }
+  }
+  return std::sqrt(squared);
+}
+
 // The part of Eq. 1 that does not depend on the weights, for the frames [first_frame, N) of a
 // clip: the features (each joint's rotation channels as one compact frames x R matrix, grouped
 // joint by joint; with wrapped differences unwrapped along time, see the constructor) and, for
@@ -50,24 +71,12 @@ class FrameFeatures {
   const std::vector<Group>& groups() const { return groups_; }  // joints with rotation channels
   // (frames - 1) x groups: row i holds every joint's norm between frames i and i + 1.
   const ChannelMatrix& adjacent_norms() const { return adjacent_norms_; }
-  AngleDifference difference() const { return wrap_ ? AngleDifference::Wrapped : AngleDifference::Raw; }
+  AngleDifference angle_difference() const { return wrap_ ? AngleDifference::Wrapped : AngleDifference::Raw; }
   int first_frame() const { return first_frame_; }
   std::size_t joint_count() const { return source_joints_; }
   // Whether these are the features of `motion` from `first_frame` under `difference` (same
   // shape; the values are the caller's to keep in step).
   bool describes(const MotionData& motion, AngleDifference difference, int first_frame) const;
-
-  // One feature difference a - b, wrapped or raw.
-  double difference(double a, double b) const { return wrap_ ? wrap_degrees(a - b) : a - b; }
-  // || a_t - b_t || of one joint's features.
-  double group_norm(const Group& group, const double* a, const double* b) const {
-    double squared = 0.0;
-    for (int k = group.offset; k < group.offset + group.count; ++k) {
-      const double d = difference(a[k], b[k]);
-      squared += d * d;
-    }
-    return std::sqrt(squared);
-  }
 
  private:
   ChannelMatrix values_;
@@ -123,22 +132,7 @@ class FrameDistance {
     double total = 0.0;
     for (const WeightedGroup& group : weighted_groups_) {
       if (weighted && group.weight == 0.0) continue;
-      const double* x = a + group.offset;
-      const double* y = b + group.offset;
-      double squared;
-      if (group.count == 3) {  // the usual Euler triple, unrolled: the same sum, in the same order
-        const double d0 = difference(x[0], y[0]);
-        const double d1 = difference(x[1], y[1]);
-        const double d2 = difference(x[2], y[2]);
-        squared = d0 * d0 + d1 * d1 + d2 * d2;
-      } else {
-        squared = 0.0;
-        for (int k = 0; k < group.count; ++k) {
-          const double d = difference(x[k], y[k]);
-          squared += d * d;
-        }
-      }
-      total += (weighted ? group.weight : 1.0) * std::sqrt(squared);
+      total += (weighted ? group.weight : 1.0) * joint_norm(a + group.offset, b + group.offset, group.count, wrap_);
     }
     return total;
   }
@@ -147,7 +141,7 @@ class FrameDistance {
   std::vector<double> weights_;        // per joint, as given
   std::vector<WeightedGroup> weighted_groups_;  // the features' groups with their w_t
   std::vector<double> feature_weights_;
-  bool wrap_ = true;
+  bool wrap_ = true;  // the features' setting, kept here: the hot loop reads no pointer for it
 };
 
 }  // namespace keyscope::extract
