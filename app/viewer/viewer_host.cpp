@@ -26,23 +26,31 @@
 
 namespace keyscope::viewer {
 
+PixelBox PixelBox::intersect(const PixelBox& o) const {
+  return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
+}
+
+PixelBox PixelBox::unite(const PixelBox& o) const {
+  if (empty()) return o;
+  if (o.empty()) return *this;
+  return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+}
+
 namespace {
 
-// An integer pixel box of the framebuffer, top-left origin, [x0, x1) x [y0, y1).
-struct Box {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
-  Box intersect(const Box& o) const {
-    return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
-  }
-  Box unite(const Box& o) const {
-    if (empty()) return o;
-    if (o.empty()) return *this;
-    return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
-  }
-  bool operator==(const Box&) const = default;
-};
+using Box = PixelBox;
+
+// Two boxes are joined when their union is at most this many pixels more than both together: a
+// box of its own costs a clear and a draw call per command it reaches, which under llvmpipe is
+// about what drawing a few thousand more pixels of panel costs.
+constexpr long long kNearSlack = 4096;
+// At most this many damage boxes are drawn (more are joined, cheapest first).
+constexpr std::size_t kMaxDamageBoxes = 24;
+// Above this many boxes, joining runs in their order first (pairwise joining is quadratic).
+constexpr std::size_t kPairwiseLimit = 256;
+// A command's copy for a box draws the runs of its triangles that reach the box; runs closer
+// than this many triangles are drawn as one (a draw call costs more than a few clipped triangles).
+constexpr unsigned kRunGap = 128;
 
 // The pixels ImGui's OpenGL3 backend lets a command touch: it truncates the clip rectangle's
 // corner and size to integers (in framebuffer pixels, GL's y from the bottom). Reproduced here so
@@ -65,27 +73,376 @@ std::size_t hash_bytes(const void* data, std::size_t size, std::size_t seed) {
   return seed ^ (h + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2));
 }
 
+// A whole list's vertices, indices and commands: equal hashes, nothing of the list changed.
+std::size_t hash_list(const ImDrawList& list) {
+  std::size_t h = hash_bytes(list.VtxBuffer.Data, static_cast<std::size_t>(list.VtxBuffer.Size) * sizeof(ImDrawVert), 1);
+  h = hash_bytes(list.IdxBuffer.Data, static_cast<std::size_t>(list.IdxBuffer.Size) * sizeof(ImDrawIdx), h);
+  for (const ImDrawCmd& cmd : list.CmdBuffer) {
+    const std::size_t fields[] = {
+        static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(cmd.TextureId)), cmd.VtxOffset, cmd.IdxOffset,
+        cmd.ElemCount, static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(cmd.UserCallback))};
+    h = hash_bytes(fields, sizeof fields, h);
+    h = hash_bytes(&cmd.ClipRect, sizeof cmd.ClipRect, h);
+  }
+  return h;
+}
+
+// The three vertices of the triangle of `cmd` whose first index is `i`; false when an index is
+// out of range (then the triangle is left out: the backend would not draw it sensibly either).
+bool triangle_vertices(const ImDrawList& list, const ImDrawCmd& cmd, unsigned i, const ImDrawVert* (&v)[3]) {
+  if (i + 2 >= static_cast<unsigned>(list.IdxBuffer.Size)) return false;
+  for (unsigned k = 0; k < 3; ++k) {
+    const unsigned at = cmd.VtxOffset + list.IdxBuffer[static_cast<int>(i + k)];
+    if (at >= static_cast<unsigned>(list.VtxBuffer.Size)) return false;
+    v[k] = &list.VtxBuffer[static_cast<int>(at)];
+  }
+  return true;
+}
+
+// The pixels a triangle can touch: its vertices' box with a pixel of room on each side, cut to
+// what the backend's scissor lets through.
+Box triangle_box(const ImDrawVert* const (&v)[3], const Box& scissor, float scale) {
+  const float min_x = std::min({v[0]->pos.x, v[1]->pos.x, v[2]->pos.x});
+  const float min_y = std::min({v[0]->pos.y, v[1]->pos.y, v[2]->pos.y});
+  const float max_x = std::max({v[0]->pos.x, v[1]->pos.x, v[2]->pos.x});
+  const float max_y = std::max({v[0]->pos.y, v[1]->pos.y, v[2]->pos.y});
+  const Box vertices{static_cast<int>(std::floor(min_x * scale)) - 1, static_cast<int>(std::floor(min_y * scale)) - 1,
+                     static_cast<int>(std::ceil(max_x * scale)) + 1, static_cast<int>(std::ceil(max_y * scale)) + 1};
+  return vertices.intersect(scissor);
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t word) {
+  h ^= word;
+  h *= 0x9e3779b97f4a7c15ULL;
+  return h ^ (h >> 29);
+}
+
+// What decides a triangle's pixels besides its vertices: its command's texture and clip rectangle.
+std::uint64_t command_seed(const ImDrawCmd& cmd) {
+  std::uint32_t clip[4];
+  static_assert(sizeof clip == sizeof cmd.ClipRect);
+  std::memcpy(clip, &cmd.ClipRect, sizeof clip);
+  std::uint64_t h = mix(0x243f6a8885a308d3ULL, static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(cmd.TextureId)));
+  h = mix(h, (static_cast<std::uint64_t>(clip[0]) << 32) | clip[1]);
+  return mix(h, (static_cast<std::uint64_t>(clip[2]) << 32) | clip[3]);
+}
+
+// A triangle's identity: its three vertices (position, uv, colour, in order) and its command's.
+std::uint64_t triangle_hash(const ImDrawVert* const (&v)[3], std::uint64_t seed) {
+  static_assert(sizeof(ImDrawVert) == 20, "ImDrawVert is pos, uv, col");
+  std::uint64_t h = seed;
+  for (const ImDrawVert* vertex : v) {
+    std::uint32_t w[5];
+    std::memcpy(w, vertex, sizeof w);
+    h = mix(h, (static_cast<std::uint64_t>(w[0]) << 32) | w[1]);
+    h = mix(h, (static_cast<std::uint64_t>(w[2]) << 32) | w[3]);
+    h = mix(h, w[4]);
+  }
+  h ^= h >> 31;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  return h ^ (h >> 27);
+}
+
+// The triangles of one draw list that touch any pixel, in draw order.
+struct ListTriangles {
+  std::vector<Box> boxes;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted;  // (hash, index into boxes), sorted
+  Box extent;                                                   // all of them
+  bool has_callback = false;                                    // a user callback: pixels unknown
+};
+
+ListTriangles collect_triangles(const ImDrawList& list, float scale, const Box& screen) {
+  ListTriangles out;
+  for (const ImDrawCmd& cmd : list.CmdBuffer) {
+    if (cmd.UserCallback != nullptr) {
+      out.has_callback = true;
+      continue;
+    }
+    const Box scissor = backend_scissor(cmd.ClipRect, scale, screen.y1).intersect(screen);
+    if (scissor.empty()) continue;
+    const std::uint64_t seed = command_seed(cmd);
+    for (unsigned i = cmd.IdxOffset; i + 3 <= cmd.IdxOffset + cmd.ElemCount; i += 3) {
+      const ImDrawVert* v[3];
+      if (!triangle_vertices(list, cmd, i, v)) continue;
+      const Box box = triangle_box(v, scissor, scale);
+      if (box.empty()) continue;
+      out.sorted.emplace_back(triangle_hash(v, seed), static_cast<std::uint32_t>(out.boxes.size()));
+      out.boxes.push_back(box);
+      out.extent = out.extent.unite(box);
+    }
+  }
+  std::sort(out.sorted.begin(), out.sorted.end());
+  if (out.has_callback) out.extent = screen;
+  return out;
+}
+
+// Joins boxes that come one after the other (neighbouring triangles: a line of text, a curve)
+// while their union wastes little; the rest goes to `out`.
+struct RunJoiner {
+  std::vector<Box>& out;
+  long long slack;
+  Box run;
+  void add(const Box& box) {
+    if (box.empty()) return;
+    const Box both = run.unite(box);
+    if (run.empty() || both.area() <= run.area() + box.area() + slack) {
+      run = both;
+    } else {
+      out.push_back(run);
+      run = box;
+    }
+  }
+  void flush() {
+    if (!run.empty()) out.push_back(run);
+    run = {};
+  }
+};
+
+// Joins every two boxes that overlap or whose union costs at most `slack` more pixels, until no
+// two are left that do.
+void join_pairs(std::vector<Box>& boxes, long long slack) {
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      for (std::size_t j = i + 1; j < boxes.size();) {
+        const Box both = boxes[i].unite(boxes[j]);
+        if (boxes[i].overlaps(boxes[j]) || both.area() - boxes[i].area() - boxes[j].area() <= slack) {
+          boxes[i] = both;
+          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+          joined = true;
+          j = i + 1;  // the grown box may reach ones it did not
+        } else {
+          ++j;
+        }
+      }
+  }
+}
+
 }  // namespace
+
+std::vector<PixelBox> merge_damage_boxes(std::vector<PixelBox> boxes, std::size_t max_boxes) {
+  max_boxes = std::max<std::size_t>(max_boxes, 1);
+  boxes.erase(std::remove_if(boxes.begin(), boxes.end(), [](const Box& b) { return b.empty(); }), boxes.end());
+  long long slack = kNearSlack;
+  while (boxes.size() > kPairwiseLimit) {
+    std::vector<Box> joined;
+    RunJoiner runs{joined, slack, {}};
+    for (const Box& box : boxes) runs.add(box);
+    runs.flush();
+    boxes = std::move(joined);
+    slack *= 4;
+  }
+  for (;;) {
+    join_pairs(boxes, slack);
+    if (boxes.size() <= max_boxes) return boxes;
+    slack *= 4;  // too many: join the cheapest ones next
+  }
+}
+
+// Triangle-level damage. A list whose hash did not change is left alone. For one that changed,
+// its triangles are compared with last frame's as multisets (sorted hashes, walked together): a
+// triangle found in both draws the same pixels, and the damage is the boxes of the triangles that
+// appeared or went. A list that appeared or went, and one whose place among the lists moved (a
+// window raised over another), damages its whole extent, old and new.
+//
+// The one assumption: within a list, two unchanged triangles that overlap never swap their order
+// unless some triangle changes too (then the pixels they share would blend in another order with
+// nothing damaged there). It holds for ImGui because a window's list is rebuilt every frame by
+// running the same widget code in the same order: a triangle's place follows from the code path
+// that emits it, and the only way two of them trade places is another path (another branch,
+// another table channel order, a child window submitted elsewhere), which changes the commands
+// the triangles are in (clip rectangle, texture) or the widgets' colours and positions, so
+// triangles appear and go where the swap is. Besides, two different triangles could hash alike
+// (64 bits: about 1e-10 per frame at 1e5 triangles); the cached picture would then keep a stale
+// triangle until its box is redrawn.
+struct DrawDamageTracker::State {
+  struct List {
+    std::size_t hash = 0;
+    ListTriangles triangles;
+  };
+  std::unordered_map<const ImDrawList*, List> lists;  // lookups only: order never matters
+  std::vector<const ImDrawList*> order;               // last frame's lists, in draw order
+  int width = 0, height = 0;
+  float scale = 0.0f;
+  bool valid = false;
+};
+
+DrawDamageTracker::DrawDamageTracker() : state_(std::make_unique<State>()) {}
+DrawDamageTracker::~DrawDamageTracker() = default;
+
+void DrawDamageTracker::forget() { *state_ = State{}; }
+
+std::vector<PixelBox> DrawDamageTracker::damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height) {
+  State& st = *state_;
+  const Box screen{0, 0, fb_width, fb_height};
+  const bool whole = !st.valid || st.width != fb_width || st.height != fb_height || st.scale != scale;
+  std::vector<const ImDrawList*> order;
+  order.reserve(static_cast<std::size_t>(std::max(data.CmdListsCount, 0)));
+  for (int n = 0; n < data.CmdListsCount; ++n) order.push_back(data.CmdLists[n]);
+
+  std::vector<Box> damage;
+  std::unordered_map<const ImDrawList*, State::List> now;
+  now.reserve(order.size());
+  std::vector<const ImDrawList*> moved;  // kept lists whose place among the kept ones changed
+  if (!whole) {
+    // Lists that went, and lists whose place among the ones kept moved (their old extents now,
+    // their new ones below).
+    std::vector<const ImDrawList*> kept_before, kept_now;
+    for (const ImDrawList* l : st.order) {
+      if (std::find(order.begin(), order.end(), l) != order.end()) {
+        kept_before.push_back(l);
+      } else {
+        damage.push_back(st.lists.at(l).triangles.extent);
+      }
+    }
+    for (const ImDrawList* l : order)
+      if (st.lists.count(l) != 0) kept_now.push_back(l);
+    for (std::size_t i = 0; i < kept_now.size() && i < kept_before.size(); ++i)
+      if (kept_now[i] != kept_before[i]) {
+        moved.push_back(kept_now[i]);
+        damage.push_back(st.lists.at(kept_now[i]).triangles.extent);
+      }
+  }
+  for (const ImDrawList* list : order) {
+    if (list == nullptr || now.count(list) != 0) continue;
+    const std::size_t hash = hash_list(*list);
+    const auto before = whole ? st.lists.end() : st.lists.find(list);
+    if (before != st.lists.end() && before->second.hash == hash) {
+      now.emplace(list, std::move(before->second));
+      continue;
+    }
+    State::List fresh{hash, collect_triangles(*list, scale, screen)};
+    if (!whole) {
+      if (before == st.lists.end()) {
+        damage.push_back(fresh.triangles.extent);
+      } else if (fresh.triangles.has_callback || before->second.triangles.has_callback) {
+        damage.push_back(before->second.triangles.extent);
+        damage.push_back(fresh.triangles.extent);
+      } else {
+        // The multiset difference of the two frames' triangles, in draw order for RunJoiner.
+        const ListTriangles& old_tris = before->second.triangles;
+        const ListTriangles& new_tris = fresh.triangles;
+        std::vector<char> old_gone(old_tris.boxes.size(), 1), new_appeared(new_tris.boxes.size(), 1);
+        for (std::size_t a = 0, b = 0; a < old_tris.sorted.size() && b < new_tris.sorted.size();) {
+          if (old_tris.sorted[a].first < new_tris.sorted[b].first) {
+            ++a;
+          } else if (new_tris.sorted[b].first < old_tris.sorted[a].first) {
+            ++b;
+          } else {
+            old_gone[old_tris.sorted[a++].second] = 0;
+            new_appeared[new_tris.sorted[b++].second] = 0;
+          }
+        }
+        RunJoiner runs{damage, kNearSlack, {}};
+        for (std::size_t t = 0; t < old_tris.boxes.size(); ++t)
+          if (old_gone[t] != 0) runs.add(old_tris.boxes[t]);
+        runs.flush();
+        for (std::size_t t = 0; t < new_tris.boxes.size(); ++t)
+          if (new_appeared[t] != 0) runs.add(new_tris.boxes[t]);
+        runs.flush();
+      }
+    }
+    now.emplace(list, std::move(fresh));
+  }
+  for (const ImDrawList* l : moved) damage.push_back(now.at(l).triangles.extent);
+  st.lists = std::move(now);
+  st.order = std::move(order);
+  st.width = fb_width;
+  st.height = fb_height;
+  st.scale = scale;
+  st.valid = true;
+  if (whole) return screen.empty() ? std::vector<Box>{} : std::vector<Box>{screen};
+  for (Box& box : damage) box = box.intersect(screen);
+  return merge_damage_boxes(std::move(damage), kMaxDamageBoxes);
+}
+
+void draw_imgui_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height) {
+  if (boxes.empty() || data.CmdListsCount <= 0) return;
+  struct Run {
+    unsigned first = 0, end = 0;  // triangles of the command, [first, end)
+  };
+  std::vector<std::vector<Run>> runs(boxes.size());
+  std::vector<std::size_t> reached;
+  std::vector<Box> cuts(boxes.size());
+  std::vector<ImDrawList*> touched;
+  std::vector<ImVector<ImDrawCmd>> cut_commands(static_cast<std::size_t>(data.CmdListsCount));
+  for (int n = 0; n < data.CmdListsCount; ++n) {
+    ImDrawList* list = data.CmdLists[n];
+    ImVector<ImDrawCmd>& commands = cut_commands[static_cast<std::size_t>(n)];
+    bool draws = false;
+    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+      if (cmd.UserCallback != nullptr) {
+        commands.push_back(cmd);  // state changes (ImDrawCallback_ResetRenderState) keep their place
+        continue;
+      }
+      const Box scissor = backend_scissor(cmd.ClipRect, scale, fb_height);
+      reached.clear();
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        cuts[k] = scissor.intersect(boxes[k]);
+        if (!cuts[k].empty()) {
+          reached.push_back(k);
+          runs[k].clear();
+        }
+      }
+      if (reached.empty()) continue;
+      // Only the triangles that reach a box are drawn for it (a command none of whose triangles
+      // does is left out), so the software renderer does not transform the rest once per box.
+      for (unsigned t = 0; cmd.IdxOffset + 3 * t + 3 <= cmd.IdxOffset + cmd.ElemCount; ++t) {
+        const ImDrawVert* v[3];
+        if (!triangle_vertices(*list, cmd, cmd.IdxOffset + 3 * t, v)) continue;
+        const Box box = triangle_box(v, scissor, scale);
+        for (const std::size_t k : reached) {
+          if (!box.overlaps(cuts[k])) continue;
+          std::vector<Run>& r = runs[k];
+          if (!r.empty() && t - r.back().end <= kRunGap) {
+            r.back().end = t + 1;
+          } else {
+            r.push_back({t, t + 1});
+          }
+        }
+      }
+      for (const std::size_t k : reached)
+        for (const Run& run : runs[k]) {
+          ImDrawCmd copy = cmd;
+          copy.IdxOffset = cmd.IdxOffset + 3 * run.first;
+          copy.ElemCount = 3 * (run.end - run.first);
+          copy.ClipRect = clip_of_box(cuts[k], scale);
+          commands.push_back(copy);
+          draws = true;
+        }
+    }
+    if (draws) touched.push_back(list);
+  }
+  if (touched.empty()) return;
+  // The lists hold the cut commands while the backend draws them, then their own again.
+  std::vector<std::size_t> swapped;
+  for (int n = 0; n < data.CmdListsCount; ++n)
+    if (std::find(touched.begin(), touched.end(), data.CmdLists[n]) != touched.end()) {
+      data.CmdLists[n]->CmdBuffer.swap(cut_commands[static_cast<std::size_t>(n)]);
+      swapped.push_back(static_cast<std::size_t>(n));
+    }
+  ImDrawData cut = data;
+  cut.CmdLists = touched.data();
+  cut.CmdListsCount = static_cast<int>(touched.size());
+  ImGui_ImplOpenGL3_RenderDrawData(&cut);
+  for (const std::size_t n : swapped) data.CmdLists[n]->CmdBuffer.swap(cut_commands[n]);
+}
 
 // The panels change little from one frame to the next (while playing: the frame number, the
 // timeline's cursor, one line of the reconstruction panel), but under Mesa's software renderer
 // drawing all of them, blended and textured over 1280x720, is the most expensive part of a frame.
 // So ImGui draws into a texture of the host's own, and each frame redraws there only the boxes
-// whose draw lists changed (a list's old and new extent when its vertices, indices or commands
-// differ, appeared or went), cut to those boxes. The framebuffer then gets that layer copied
-// around the 3D viewport, and inside the viewport the lists drawn directly over the scene (the
-// viewport's own controls, tooltips, the timeline cursor's part there). The result is the
-// pixels a full redraw gives: each command touches exactly the pixels it did, in the same order.
+// whose triangles changed (DrawDamageTracker), in one draw of the lists cut to those boxes
+// (draw_imgui_cut). The framebuffer then gets that layer copied around the 3D viewport, and
+// inside the viewport the lists drawn directly over the scene (the viewport's own controls,
+// tooltips, the timeline cursor's part there). The result is the pixels a full redraw gives:
+// each command touches exactly the pixels it did, in the same order.
 struct ViewerHost::UiLayer {
   GLuint framebuffer = 0;
   GLuint colour = 0;
   int width = 0;
   int height = 0;
-  struct ListState {
-    std::size_t hash = 0;
-    Box extent;
-  };
-  std::unordered_map<const ImDrawList*, ListState> lists;  // lookups only: order never matters
+  DrawDamageTracker damage;
   long long redrawn_pixels = 0;
 
   ~UiLayer() {
@@ -113,73 +470,18 @@ struct ViewerHost::UiLayer {
     if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("viewer: the panel layer's framebuffer is incomplete");
     width = w;
     height = h;
-    lists.clear();
+    damage.forget();
     return true;
   }
-
-  // The pixels a command can touch: its scissor box cut to the box of the vertices it draws
-  // (a window's background is drawn under a clip rectangle of the whole screen).
-  static Box command_extent(const ImDrawList& list, const ImDrawCmd& cmd, float scale, int fb_height) {
-    if (cmd.UserCallback != nullptr) return {0, 0, 1 << 20, 1 << 20};
-    if (cmd.ElemCount == 0) return {};
-    float min_x = 1e30f, min_y = 1e30f, max_x = -1e30f, max_y = -1e30f;
-    for (unsigned i = cmd.IdxOffset; i < cmd.IdxOffset + cmd.ElemCount && i < static_cast<unsigned>(list.IdxBuffer.Size); ++i) {
-      const unsigned v = cmd.VtxOffset + list.IdxBuffer[static_cast<int>(i)];
-      if (v >= static_cast<unsigned>(list.VtxBuffer.Size)) continue;
-      const ImVec2 p = list.VtxBuffer[static_cast<int>(v)].pos;
-      min_x = std::min(min_x, p.x);
-      min_y = std::min(min_y, p.y);
-      max_x = std::max(max_x, p.x);
-      max_y = std::max(max_y, p.y);
-    }
-    if (max_x < min_x) return {};
-    const Box vertices{static_cast<int>(std::floor(min_x * scale)) - 1, static_cast<int>(std::floor(min_y * scale)) - 1,
-                       static_cast<int>(std::ceil(max_x * scale)) + 1, static_cast<int>(std::ceil(max_y * scale)) + 1};
-    return backend_scissor(cmd.ClipRect, scale, fb_height).intersect(vertices);
-  }
-
-  static std::size_t hash_list(const ImDrawList& list) {
-    std::size_t h = hash_bytes(list.VtxBuffer.Data, static_cast<std::size_t>(list.VtxBuffer.Size) * sizeof(ImDrawVert), 1);
-    h = hash_bytes(list.IdxBuffer.Data, static_cast<std::size_t>(list.IdxBuffer.Size) * sizeof(ImDrawIdx), h);
-    for (const ImDrawCmd& cmd : list.CmdBuffer) {
-      const std::size_t fields[] = {
-          static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(cmd.TextureId)), cmd.VtxOffset, cmd.IdxOffset,
-          cmd.ElemCount, static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(cmd.UserCallback))};
-      h = hash_bytes(fields, sizeof fields, h);
-      h = hash_bytes(&cmd.ClipRect, sizeof cmd.ClipRect, h);
-    }
-    return h;
-  }
-
-  // Draws the lists of `data` into the bound framebuffer, every command cut to `box`.
-  static void draw_cut(ImDrawData* data, const Box& box, float scale, int fb_height) {
-    std::vector<ImDrawList*> touched;
-    std::vector<ImVec4> saved;  // every list's clip rectangles, in order, put back below
-    for (int n = 0; n < data->CmdListsCount; ++n) {
-      ImDrawList* list = data->CmdLists[n];
-      bool any = false;
-      for (ImDrawCmd& cmd : list->CmdBuffer) {
-        saved.push_back(cmd.ClipRect);
-        // A command none of whose pixels is in the box is left out (the backend skips an empty
-        // clip rectangle), so the software renderer does not even transform its vertices.
-        const bool reaches = !command_extent(*list, cmd, scale, fb_height).intersect(box).empty();
-        const Box cut = backend_scissor(cmd.ClipRect, scale, fb_height).intersect(box);
-        cmd.ClipRect = reaches && !cut.empty() ? clip_of_box(cut, scale) : ImVec4(0, 0, 0, 0);
-        any = any || (reaches && !cut.empty());
-      }
-      if (any) touched.push_back(list);
-    }
-    if (!touched.empty()) {
-      ImDrawData cut = *data;
-      cut.CmdLists = touched.data();
-      cut.CmdListsCount = static_cast<int>(touched.size());
-      ImGui_ImplOpenGL3_RenderDrawData(&cut);
-    }
-    std::size_t at = 0;
-    for (int n = 0; n < data->CmdListsCount; ++n)
-      for (ImDrawCmd& cmd : data->CmdLists[n]->CmdBuffer) cmd.ClipRect = saved[at++];
-  }
 };
+
+namespace {
+// The framebuffer pixels of the viewport rectangle (ImGui units), as draw_scene rounds them.
+Box viewport_box(const PixelRect& rect, float scale) {
+  const int x = static_cast<int>(std::lround(rect.x * scale)), y = static_cast<int>(std::lround(rect.y * scale));
+  return {x, y, x + static_cast<int>(std::lround(rect.width * scale)), y + static_cast<int>(std::lround(rect.height * scale))};
+}
+}  // namespace
 
 ViewerHost::ViewerHost(ViewerState& state, UiState& ui) : state_(state), ui_(ui) {
   IMGUI_CHECKVERSION();
@@ -206,7 +508,7 @@ ViewerHost::~ViewerHost() {
   ImGui::DestroyContext(imgui_);
 }
 
-void ViewerHost::draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale) {
+bool ViewerHost::draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale) {
   const Scene scene = build_scene(state_, ui_.camera, ui_.scene);
   const float metres = state_.clip() ? static_cast<float>(state_.clip()->units_to_cm / 100.0) : 0.01f;
   // Spans into these vectors stay valid while render() runs.
@@ -235,8 +537,9 @@ void ViewerHost::draw_scene(const PixelRect& rect, int framebuffer_height, float
   viewport.width = static_cast<int>(std::lround(rect.width * pixel_scale));
   viewport.height = static_cast<int>(std::lround(rect.height * pixel_scale));
   viewport.y = framebuffer_height - static_cast<int>(std::lround(rect.y * pixel_scale)) - viewport.height;
-  if (viewport.width <= 0 || viewport.height <= 0) return;
-  renderer_->render(viewport, scene.camera, options, draws);
+  if (viewport.width <= 0 || viewport.height <= 0) return false;
+  renderer_->render(viewport, scene.camera, options, draws);  // every pixel of it: sky, ground, skeletons
+  return true;
 }
 
 void ViewerHost::frame(int width, int height, double dt_seconds) {
@@ -260,10 +563,20 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
 
   t = Clock::now();
   glViewport(0, 0, width, height);
-  glClearColor(0.08f, 0.085f, 0.095f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const float scale = io.DisplaySize.x > 0 ? static_cast<float>(width) / io.DisplaySize.x : 1.0f;
-  draw_scene(viewport, height, scale);
+  // No clear of the whole window: draw_imgui copies the panel layer over everything outside the
+  // viewport, and the renderer draws every pixel of the viewport (and clears its depth there).
+  // Only a viewport the renderer did not draw is cleared here.
+  if (!draw_scene(viewport, height, scale)) {
+    const Box hole = viewport_box(viewport, scale).intersect(Box{0, 0, width, height});
+    if (!hole.empty()) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(hole.x0, height - hole.y1, hole.x1 - hole.x0, hole.y1 - hole.y0);
+      glClearColor(0.08f, 0.085f, 0.095f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glDisable(GL_SCISSOR_TEST);
+    }
+  }
   if (profile_gl_) glFinish();
   times_.viewport_ms = ms_since(t);
 
@@ -281,49 +594,10 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
   if (!layer_) layer_ = std::make_unique<UiLayer>();
   UiLayer& layer = *layer_;
   const Box screen{0, 0, width, height};
-  std::vector<Box> dirty;
-  if (layer.ensure(width, height)) dirty.push_back(screen);
+  layer.ensure(width, height);
+  const std::vector<Box> boxes = layer.damage.damage_boxes(*data, scale, width, height);
 
-  // Which boxes changed since the last frame.
-  std::unordered_map<const ImDrawList*, UiLayer::ListState> now;
-  now.reserve(static_cast<std::size_t>(data->CmdListsCount));
-  for (int n = 0; n < data->CmdListsCount; ++n) {
-    const ImDrawList* list = data->CmdLists[n];
-    UiLayer::ListState state;
-    state.hash = UiLayer::hash_list(*list);
-    for (const ImDrawCmd& cmd : list->CmdBuffer) state.extent = state.extent.unite(UiLayer::command_extent(*list, cmd, scale, height));
-    state.extent = state.extent.intersect(screen);
-    const auto before = layer.lists.find(list);
-    if (before == layer.lists.end()) {
-      dirty.push_back(state.extent);
-    } else if (before->second.hash != state.hash || !(before->second.extent == state.extent)) {
-      dirty.push_back(before->second.extent);
-      dirty.push_back(state.extent);
-    }
-    now.emplace(list, state);
-  }
-  for (const auto& [list, state] : layer.lists)
-    if (now.find(list) == now.end()) dirty.push_back(state.extent);
-  layer.lists = std::move(now);
-  // Boxes that overlap are redrawn as one; a handful stay separate (the toolbar's frame number
-  // and the timeline's cursor are far apart, and their union would be the whole window).
-  std::vector<Box> boxes;
-  for (Box box : dirty) {
-    if (box.empty()) continue;
-    for (bool merged = true; merged;) {
-      merged = false;
-      for (std::size_t i = 0; i < boxes.size(); ++i)
-        if (!boxes[i].intersect(box).empty()) {
-          box = box.unite(boxes[i]);
-          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(i));
-          merged = true;
-          break;
-        }
-    }
-    boxes.push_back(box);
-  }
-
-  // Redraw the changed boxes of the layer.
+  // Redraw the changed boxes of the layer: cleared, then the lists cut to them in one draw.
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   layer.redrawn_pixels = 0;
@@ -335,21 +609,17 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
     for (const Box& box : boxes) {
       glScissor(box.x0, height - box.y1, box.x1 - box.x0, box.y1 - box.y0);
       glClear(GL_COLOR_BUFFER_BIT);
-      UiLayer::draw_cut(data, box, scale, height);
-      glEnable(GL_SCISSOR_TEST);
       layer.redrawn_pixels += box.area();
     }
+    glDisable(GL_SCISSOR_TEST);
+    draw_imgui_cut(*data, boxes, scale, height);
     glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   }
 
   // The layer around the viewport (a copy, no blending), then every list cut to the viewport
   // over the scene. The viewport's box is the one draw_scene uses.
-  const int vx = static_cast<int>(std::lround(viewport.x * scale));
-  const int vw = static_cast<int>(std::lround(viewport.width * scale));
-  const int vh = static_cast<int>(std::lround(viewport.height * scale));
-  const int vy = static_cast<int>(std::lround(viewport.y * scale));
-  const Box hole = Box{vx, vy, vx + vw, vy + vh}.intersect(screen);
+  const Box hole = viewport_box(viewport, scale).intersect(screen);
   const Box around[] = {{0, 0, width, hole.y0},
                         {0, hole.y1, width, height},
                         {0, hole.y0, hole.x0, hole.y1},
@@ -363,7 +633,7 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
     glBlitFramebuffer(b.x0, y0, b.x1, y1, b.x0, y0, b.x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-  if (!hole.empty()) UiLayer::draw_cut(data, hole, scale, height);
+  if (!hole.empty()) draw_imgui_cut(*data, {hole}, scale, height);
 }
 
 void ViewerHost::viewport_only(int width, int height) {

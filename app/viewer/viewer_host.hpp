@@ -4,21 +4,67 @@
 // keyscope::render's GL table. The window (GLFW) and `keyscope render` (OSMesa) both use it, so
 // a state looks the same in both.
 
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "keyscope/render/image.hpp"
 #include "ui.hpp"
 #include "viewer_state.hpp"
 
 struct ImGuiContext;
+struct ImDrawData;
 
 namespace keyscope::render {
 class SkeletonRenderer;
 }
 
 namespace keyscope::viewer {
+
+// An integer pixel box of the framebuffer, top-left origin, [x0, x1) x [y0, y1).
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
+  PixelBox intersect(const PixelBox& o) const;
+  PixelBox unite(const PixelBox& o) const;  // the bounding box of both (an empty one is ignored)
+  bool overlaps(const PixelBox& o) const { return !intersect(o).empty(); }
+  bool operator==(const PixelBox&) const = default;
+};
+
+// Few boxes for many small damaged ones: every pixel of `boxes` is in one of the result, no two
+// of the result overlap (so a pixel is never drawn twice), boxes whose union costs little more
+// area than both are joined, and there are at most max(max_boxes, 1) of them. Deterministic.
+std::vector<PixelBox> merge_damage_boxes(std::vector<PixelBox> boxes, std::size_t max_boxes);
+
+// Which pixels of ImGui's picture change from one frame's draw data to the next, at triangle
+// granularity (see viewer_host.cpp). Keeps the last frame's triangles per draw list.
+class DrawDamageTracker {
+ public:
+  DrawDamageTracker();
+  ~DrawDamageTracker();
+  DrawDamageTracker(const DrawDamageTracker&) = delete;
+  DrawDamageTracker& operator=(const DrawDamageTracker&) = delete;
+
+  // The boxes (merged, not overlapping, inside the framebuffer) whose pixels differ between
+  // the draw data of the last call and `data`, and remembers `data` for the next call. The
+  // first call, and the first after forget() or another size or scale, gives the whole
+  // framebuffer. scale: framebuffer pixels per ImGui unit.
+  std::vector<PixelBox> damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height);
+  void forget();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Draws the lists of `data` into the bound framebuffer cut to `boxes` (which must not overlap),
+// in one call of ImGui's OpenGL3 backend: each command once per box it reaches, its clip
+// rectangle cut to that box. Inside the boxes the pixels are exactly a full draw's. `data` is
+// given back unchanged.
+void draw_imgui_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height);
 
 class ViewerHost {
  public:
@@ -54,7 +100,8 @@ class ViewerHost {
   void set_profile_gl(bool profile) { profile_gl_ = profile; }
 
  private:
-  void draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale);
+  // Draws the viewport's every pixel; false when it is empty (nothing drawn).
+  bool draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale);
   // Draws this frame's ImGui draw data: panels through the cached layer, the viewport's overlay
   // directly (see UiLayer in viewer_host.cpp).
   void draw_imgui(int width, int height, const PixelRect& viewport, float pixel_scale);

@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <cstring>
 #include <functional>
+#include <iostream>
+#include <random>
+#include <vector>
 #include <string>
 
 #include "cli_run.hpp"
@@ -155,6 +158,71 @@ TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
   host.frame(kWidth, kHeight, 0.0);
   host.frame(kWidth, kHeight, 0.0);
   expect_same(context.read_pixels(), "changes");
+
+  // A weight change under the paper's method: every panel changes a little (one slider, numbers,
+  // the timeline's markers and error curve, the threshold curve, the cluster table), and the
+  // host redraws only the boxes of the triangles that changed. Measured here (01_01): 201,866 of
+  // 921,600 pixels (whole draw lists' boxes covered 889,600 on 01_03, 230,000 now); the bound
+  // leaves half as much again.
+  state.set_method("isodata");
+  ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+  for (int i = 0; i < 2; ++i) host.frame(kWidth, kHeight, 0.0);
+  const int joint = kv::first_turning_joint(state.clip()->motion);
+  ASSERT_GE(joint, 0);
+  state.set_joint_weight(joint, state.request().joint_weights[static_cast<std::size_t>(joint)] * 0.5);
+  ASSERT_FALSE(state.added_keys().empty() && state.removed_keys().empty()) << "the weight change moved no key";
+  host.frame(kWidth, kHeight, 0.0);
+  const long long weight_pixels = host.last_redrawn_pixels();
+  std::cout << "weight change: " << weight_pixels << " of " << kWidth * kHeight << " panel pixels redrawn\n";
+  EXPECT_GT(weight_pixels, 0);
+  EXPECT_LT(weight_pixels, kWidth * kHeight / 3) << "a weight change should redraw what changed, not whole panels";
+  expect_same(context.read_pixels(), "weight");
+  host.frame(kWidth, kHeight, 0.0);
+  state.apply_weight_preset(kv::WeightPreset::NoFingersAndThumbs);
+  host.frame(kWidth, kHeight, 0.0);
+  expect_same(context.read_pixels(), "preset");
+}
+
+// The damage boxes' merging on many small boxes (glyph-sized, in rows, some overlapping, some far
+// apart): every pixel of them is covered, no two results overlap, the count stays capped, and
+// boxes in reach of each other become one.
+TEST(DamageBoxes, MergedBoxesCoverEveryDamagedPixelWithoutOverlap) {
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> x(0, kWidth - 40), y(0, kHeight - 40), size(1, 40);
+  for (const std::size_t cap : {std::size_t{1}, std::size_t{5}, std::size_t{24}}) {
+    for (const int count : {1, 7, 60, 400, 3000}) {
+      std::vector<kv::PixelBox> damaged;
+      for (int i = 0; i < count; ++i) {
+        const int x0 = x(random), y0 = y(random);
+        damaged.push_back({x0, y0, x0 + size(random), y0 + size(random)});
+      }
+      damaged.push_back({});  // an empty box is ignored
+      const std::vector<kv::PixelBox> merged = kv::merge_damage_boxes(damaged, cap);
+      ASSERT_LE(merged.size(), cap);
+      ASSERT_FALSE(merged.empty());
+      for (std::size_t i = 0; i < merged.size(); ++i) {
+        EXPECT_FALSE(merged[i].empty());
+        for (std::size_t j = i + 1; j < merged.size(); ++j)
+          EXPECT_FALSE(merged[i].overlaps(merged[j])) << "boxes " << i << " and " << j << " overlap";
+      }
+      // The results do not overlap, so a box is covered when its parts in them add up to it.
+      for (const kv::PixelBox& box : damaged) {
+        long long covered = 0;
+        for (const kv::PixelBox& m : merged) covered += box.intersect(m).area();
+        EXPECT_EQ(covered, box.area()) << "a damaged box is not covered (cap " << cap << ", " << count << " boxes)";
+      }
+    }
+  }
+  // Two glyphs side by side become one box; a box across the window stays apart.
+  const std::vector<kv::PixelBox> near_far =
+      kv::merge_damage_boxes({{100, 100, 110, 116}, {111, 100, 121, 116}, {1000, 600, 1010, 616}}, 24);
+  ASSERT_EQ(near_far.size(), 2u);
+  EXPECT_EQ(near_far[0], (kv::PixelBox{100, 100, 121, 116}));
+  EXPECT_EQ(near_far[1], (kv::PixelBox{1000, 600, 1010, 616}));
+  // Overlapping boxes always become one, however little they overlap.
+  const std::vector<kv::PixelBox> crossing = kv::merge_damage_boxes({{0, 500, 1280, 502}, {600, 0, 602, 720}}, 24);
+  ASSERT_EQ(crossing.size(), 1u);
+  EXPECT_EQ(crossing[0], (kv::PixelBox{0, 0, 1280, 720}));
 }
 
 // The comparison panel (issue 5) after "Compare methods": every method at the shown count.
