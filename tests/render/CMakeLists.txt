@@ -11,9 +11,10 @@ target_compile_definitions(keyscope_test_golden PRIVATE
   KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}"
   KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-# Pictures without GL: PNG reading and writing, the image comparison, the golden helper.
+# Without GL: PNG reading and writing, the image comparison, the golden helper, the camera,
+# the renderer's instanced meshes.
 keyscope_add_test(test_render_image
-  SOURCES test_image.cpp test_image_compare.cpp test_golden.cpp test_camera.cpp
+  SOURCES test_image.cpp test_image_compare.cpp test_golden.cpp test_camera.cpp test_instance_meshes.cpp
   LIBS keyscope_render keyscope_test_golden)
 
 # Through OSMesa: the loader, the offscreen context, ImGui's backend, the skeleton renderer and

@@ -139,6 +139,53 @@ TEST_F(SkeletonRendererTest, BoneColoursReachTheBones) {
   EXPECT_GT(reddish, 1500);
 }
 
+// Joint spheres are solid balls seen from outside: over a straight chain of bones, each joint
+// shows the joint's colour around its centre, not the bones running through it (with the
+// meshes' front faces culled instead, the far inner halves showed and the bones crossed the
+// joints), and the open bone tubes' ends stay hidden inside the spheres.
+TEST_F(SkeletonRendererTest, JointSpheresHideTheBonesThroughThem) {
+  // Bones of 6 cm radius tapering to 3.7; spheres of 7.8 cm on the inner joints, 4.8 at the end.
+  const std::vector<glm::vec3> joints{{-90, 100, 0}, {-30, 100, 0}, {30, 100, 0}, {90, 100, 0}};
+  const std::vector<int> parents{-1, 0, 1, 2};
+  SkeletonDraw chain;
+  chain.joints = joints;
+  chain.parents = parents;
+  chain.bone_color = glm::vec3(0.9f, 0.1f, 0.1f);
+  chain.joint_color = glm::vec3(0.1f, 0.2f, 0.95f);
+  const std::array skeletons{chain};
+  const std::vector<glm::vec3> around{{0, 0, 0}, {2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+  const std::vector<glm::vec3> across{{0, 0, 0}, {0, 1.5f, 0}, {0, -1.5f, 0}, {0, 0, 1.5f}, {0, 0, -1.5f}};
+  struct View {
+    float yaw;
+    float pitch;
+    std::vector<std::size_t> joints;  // the joints to look at: those no bone passes in front of
+    const std::vector<glm::vec3>* steps;  // points near their centres, in cm
+  };
+  // Across the chain from the side and from above; along it from beyond its last joint, whose
+  // sphere hides the open end of the tube behind it.
+  const std::vector<View> views{{0.0f, 0.1f, {1, 2}, &around}, {0.0f, 1.0f, {1, 2}, &around},
+                                {1.5707963f, 0.1f, {3}, &across}};
+  for (const View& view : views) {
+    OrbitCamera camera = framed(skeletons);
+    camera.yaw = view.yaw;
+    camera.pitch = view.pitch;
+    const Image image = draw(camera, skeletons);
+    const glm::mat4 to_clip = camera.projection(static_cast<float>(kWidth) / kHeight) * camera.view();
+    for (const std::size_t j : view.joints) {
+      for (const glm::vec3& step : *view.steps) {
+        const glm::vec4 clip = to_clip * glm::vec4((joints[j] + step) * kCentimetres, 1.0f);
+        const int x = static_cast<int>((clip.x / clip.w * 0.5f + 0.5f) * kWidth);
+        const int y = static_cast<int>((0.5f - clip.y / clip.w * 0.5f) * kHeight);  // top row first
+        ASSERT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight) << x << "," << y;
+        const std::uint8_t* p = image.pixel(x, y);
+        EXPECT_GT(p[2], p[0] + 40) << "yaw " << view.yaw << " pitch " << view.pitch << " joint " << j << " step "
+                                   << step.x << "," << step.y << "," << step.z << " at " << x << "," << y << ": "
+                                   << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
+      }
+    }
+  }
+}
+
 TEST_F(SkeletonRendererTest, DrawsIntoTheViewportOnlyAndRestoresState) {
   const Walk walk(0);
   const std::array skeletons{walk.draw()};

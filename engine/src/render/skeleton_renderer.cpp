@@ -18,7 +18,7 @@ namespace keyscope::render {
 
 namespace {
 
-// One bone or joint for the instanced capsule mesh (matches skeleton.vert's i_* attributes).
+// One bone (tube mesh) or joint (sphere mesh, start == end), matching skeleton.vert's i_* attributes.
 struct Instance {
   glm::vec4 start;  // centre in metres, radius
   glm::vec4 end;
@@ -26,8 +26,12 @@ struct Instance {
 };
 static_assert(sizeof(Instance) == 48);
 
-constexpr int kAzimuthSegments = 14;
-constexpr int kRingsPerCap = 3;
+// The bone tube's sides (its silhouette is exact for any count; this is for the shading).
+constexpr int kTubeSegments = 14;
+// The joint sphere: a UV sphere of kSphereSegments x kSphereBands (12 x 6: 120 triangles; its
+// outline is a 12-gon, within 0.35 px of a circle for the ~10 px radius of a joint at 1280x720).
+constexpr int kSphereSegments = 12;
+constexpr int kSphereBands = 6;
 // Shadows fall along this direction (towards the light), fixed in the world.
 const glm::vec3 kShadowLight = glm::normalize(glm::vec3(0.22f, 1.0f, 0.14f));
 
@@ -38,40 +42,70 @@ glm::vec3 srgb_to_linear(const glm::vec3& c) {
   return clamped * clamped;
 }
 
-// Two caps of a unit sphere, rings from the start cap's pole (latitude -1) to its equator, then
-// from the end cap's equator to its pole. Consecutive rings are joined, so the last start ring
-// and the first end ring form the cone between the two spheres.
-struct CapsuleMesh {
-  std::vector<glm::vec4> vertices;
-  std::vector<unsigned short> indices;
-};
+}  // namespace
 
-CapsuleMesh make_capsule_mesh() {
-  CapsuleMesh mesh;
-  const int rings = 2 * (kRingsPerCap + 1);
-  for (int ring = 0; ring < rings; ++ring) {
-    const bool end_cap = ring > kRingsPerCap;
-    const int i = end_cap ? ring - (kRingsPerCap + 1) : ring;
-    const float angle = static_cast<float>(std::numbers::pi / 2.0) * static_cast<float>(i) / kRingsPerCap;
-    const float latitude = end_cap ? std::sin(angle) : -std::cos(angle);
-    for (int segment = 0; segment <= kAzimuthSegments; ++segment) {
-      const float azimuth = 2.0f * static_cast<float>(std::numbers::pi) * static_cast<float>(segment) / kAzimuthSegments;
-      mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), latitude, end_cap ? 1.0f : 0.0f);
+namespace detail {
+
+// Both in skeleton.vert's vertex format. Triangles are counter-clockwise seen from outside in
+// the vertex shader's right-handed frame (u, v, w): culling GL_BACK drops the far halves.
+InstanceMesh bone_tube_mesh() {
+  InstanceMesh mesh;
+  for (const float cap : {0.0f, 1.0f}) {
+    for (int segment = 0; segment < kTubeSegments; ++segment) {
+      const float azimuth = 2.0f * std::numbers::pi_v<float> * static_cast<float>(segment) / kTubeSegments;
+      mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), 0.0f, cap);
     }
   }
-  const int row = kAzimuthSegments + 1;
-  for (int ring = 0; ring + 1 < rings; ++ring) {
-    for (int segment = 0; segment < kAzimuthSegments; ++segment) {
-      const auto a = static_cast<unsigned short>(ring * row + segment);
-      const auto b = static_cast<unsigned short>(a + 1);
-      const auto c = static_cast<unsigned short>(a + row);
-      const auto d = static_cast<unsigned short>(c + 1);
-      // Counter-clockwise seen from outside (the normal points away from the axis).
-      mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
-    }
+  for (int segment = 0; segment < kTubeSegments; ++segment) {
+    const auto a = static_cast<unsigned short>(segment);  // start rim
+    const auto b = static_cast<unsigned short>((segment + 1) % kTubeSegments);
+    const auto c = static_cast<unsigned short>(a + kTubeSegments);  // end rim
+    const auto d = static_cast<unsigned short>(b + kTubeSegments);
+    mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
   }
   return mesh;
 }
+
+InstanceMesh joint_sphere_mesh() {
+  InstanceMesh mesh;
+  // A single vertex at each pole (its azimuth does not matter there), rings in between.
+  mesh.vertices.emplace_back(1.0f, 0.0f, -1.0f, 0.0f);
+  for (int band = 1; band < kSphereBands; ++band) {
+    const float latitude = -std::cos(std::numbers::pi_v<float> * static_cast<float>(band) / kSphereBands);
+    for (int segment = 0; segment < kSphereSegments; ++segment) {
+      const float azimuth = 2.0f * std::numbers::pi_v<float> * static_cast<float>(segment) / kSphereSegments;
+      mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), latitude, 0.0f);
+    }
+  }
+  mesh.vertices.emplace_back(1.0f, 0.0f, 1.0f, 0.0f);
+  const auto south = static_cast<unsigned short>(0);
+  const auto north = static_cast<unsigned short>(mesh.vertices.size() - 1);
+  const auto at = [](int ring, int segment) {  // ring 0 is band 1's lower circle
+    return static_cast<unsigned short>(1 + ring * kSphereSegments + segment % kSphereSegments);
+  };
+  const int last_ring = kSphereBands - 2;
+  for (int segment = 0; segment < kSphereSegments; ++segment) {
+    mesh.indices.insert(mesh.indices.end(), {south, at(0, segment + 1), at(0, segment)});
+    for (int ring = 0; ring < last_ring; ++ring) {
+      const auto a = at(ring, segment);
+      const auto b = at(ring, segment + 1);
+      const auto c = at(ring + 1, segment);
+      const auto d = at(ring + 1, segment + 1);
+      mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
+    }
+    mesh.indices.insert(mesh.indices.end(), {at(last_ring, segment), at(last_ring, segment + 1), north});
+  }
+  return mesh;
+}
+
+glm::vec3 unit_position(const glm::vec4& vertex) {
+  const float radial = std::sqrt(std::max(0.0f, 1.0f - vertex.z * vertex.z));
+  return {vertex.x * radial, vertex.y * radial, vertex.z};
+}
+
+}  // namespace detail
+
+namespace {
 
 void set_instance_attributes(GLuint buffer, std::size_t first_instance, bool with_mesh_vertex) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
@@ -110,7 +144,10 @@ struct SkeletonRenderer::Impl {
   GLuint mesh_vao = 0;
   GLuint mesh_vertices = 0;
   GLuint mesh_indices = 0;
-  GLsizei mesh_index_count = 0;
+  // One vertex and index buffer: the bone tube's, then the joint sphere's (indices absolute).
+  GLsizei tube_index_count = 0;
+  GLsizei sphere_index_count = 0;
+  std::size_t sphere_index_offset = 0;  // bytes
   GLuint instance_buffer = 0;
   std::size_t instance_capacity = 0;
   GLuint shadow_vao = 0;
@@ -134,8 +171,16 @@ struct SkeletonRenderer::Impl {
   GLuint color_depth = 0;
 
   // Reused every frame: no allocation once the skeletons have been seen.
-  std::vector<Instance> opaque;
-  std::vector<Instance> ghosts;
+  // Bones (tubes) and joints (spheres), opaque ones and ghosts; in the instance buffer in the
+  // order opaque bones, opaque joints, ghost bones, ghost joints.
+  struct Group {
+    std::vector<Instance> bones;
+    std::vector<Instance> joints;
+    std::size_t size() const { return bones.size() + joints.size(); }
+    bool empty() const { return size() == 0; }
+  };
+  Group opaque;
+  Group ghosts;
   std::vector<Instance> casters;
   std::vector<Instance> all;
   std::vector<glm::vec3> scaled;
@@ -149,7 +194,8 @@ struct SkeletonRenderer::Impl {
   void draw(GLuint target, const Viewport& viewport, const OrbitCamera& camera, const SceneOptions& scene,
             std::span<const SkeletonDraw> skeletons);
   void draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect);
-  void draw_capsules(std::size_t first, std::size_t count);
+  void draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset, std::size_t count);
+  void draw_group(std::size_t first, const Group& group);
 };
 
 SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOptions& opts) : options(opts) {
@@ -164,8 +210,14 @@ SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOpt
 
   glGenVertexArrays(1, &empty_vao);
 
-  const CapsuleMesh mesh = make_capsule_mesh();
-  mesh_index_count = static_cast<GLsizei>(mesh.indices.size());
+  detail::InstanceMesh mesh = detail::bone_tube_mesh();
+  const detail::InstanceMesh sphere = detail::joint_sphere_mesh();
+  tube_index_count = static_cast<GLsizei>(mesh.indices.size());
+  sphere_index_count = static_cast<GLsizei>(sphere.indices.size());
+  sphere_index_offset = mesh.indices.size() * sizeof(unsigned short);
+  const auto sphere_base = static_cast<unsigned short>(mesh.vertices.size());
+  mesh.vertices.insert(mesh.vertices.end(), sphere.vertices.begin(), sphere.vertices.end());
+  for (const unsigned short index : sphere.indices) mesh.indices.push_back(static_cast<unsigned short>(sphere_base + index));
   glGenVertexArrays(1, &mesh_vao);
   glBindVertexArray(mesh_vao);
   glGenBuffers(1, &mesh_vertices);
@@ -295,13 +347,13 @@ void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres
   constexpr float kTaper = 0.62f;
 
   const float opacity = std::clamp(draw.opacity, 0.0f, 1.0f);
-  std::vector<Instance>& out = opacity < 0.999f ? ghosts : opaque;
+  Group& out = opacity < 0.999f ? ghosts : opaque;
   const bool has_colors = draw.bone_colors.size() >= count;
   const glm::vec4 default_bone(srgb_to_linear(draw.bone_color), opacity);
   const glm::vec4 default_joint(srgb_to_linear(draw.joint_color), opacity);
 
   joint_radius.assign(count, 0.0f);
-  const std::size_t first = out.size();
+  const std::size_t first = out.bones.size();
   for (std::size_t j = 0; j < count; ++j) {
     const int parent = draw.parents[j];
     if (parent < 0 || static_cast<std::size_t>(parent) >= count) continue;
@@ -313,23 +365,30 @@ void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres
     joint_radius[p] = std::max(joint_radius[p], start_radius);
     joint_radius[j] = std::max(joint_radius[j], end_radius);
     const glm::vec4 color = has_colors ? glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity) : default_bone;
-    out.push_back({glm::vec4(scaled[p], start_radius), glm::vec4(scaled[j], end_radius), color});
+    out.bones.push_back({glm::vec4(scaled[p], start_radius), glm::vec4(scaled[j], end_radius), color});
   }
   // Bones cast the shadow; the joints' spheres hardly add to it and would double its cost.
-  if (draw.cast_shadow) casters.insert(casters.end(), out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  if (draw.cast_shadow) casters.insert(casters.end(), out.bones.begin() + static_cast<std::ptrdiff_t>(first), out.bones.end());
   for (std::size_t j = 0; j < count; ++j) {
     const float radius = std::max(joint_radius[j] * 1.3f, base * 0.45f);
     glm::vec4 color = default_joint;
     if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
-    out.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
+    out.joints.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
   }
 }
 
-void SkeletonRenderer::Impl::draw_capsules(std::size_t first, std::size_t count) {
+void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset,
+                                            std::size_t count) {
   if (count == 0) return;
-  glBindVertexArray(mesh_vao);
   set_instance_attributes(instance_buffer, first, true);
-  glDrawElementsInstanced(GL_TRIANGLES, mesh_index_count, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(count));
+  glDrawElementsInstanced(GL_TRIANGLES, index_count, GL_UNSIGNED_SHORT, reinterpret_cast<const void*>(index_offset),
+                          static_cast<GLsizei>(count));
+}
+
+void SkeletonRenderer::Impl::draw_group(std::size_t first, const Group& group) {
+  glBindVertexArray(mesh_vao);
+  draw_instances(first, tube_index_count, 0, group.bones.size());
+  draw_instances(first + group.bones.size(), sphere_index_count, sphere_index_offset, group.joints.size());
 }
 
 void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect) {
@@ -375,14 +434,18 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
                                   const SceneOptions& scene, std::span<const SkeletonDraw> skeletons) {
   const int width = viewport.width;
   const int height = viewport.height;
-  opaque.clear();
-  ghosts.clear();
+  for (Group* group : {&opaque, &ghosts}) {
+    group->bones.clear();
+    group->joints.clear();
+  }
   casters.clear();
   const float metres_per_unit = scene.metres_per_unit > 0.0f ? scene.metres_per_unit : 1.0f;
   for (const SkeletonDraw& draw : skeletons) add_skeleton(draw, metres_per_unit);
   all.clear();
-  all.insert(all.end(), opaque.begin(), opaque.end());
-  all.insert(all.end(), ghosts.begin(), ghosts.end());
+  for (const Group* group : {&opaque, &ghosts}) {
+    all.insert(all.end(), group->bones.begin(), group->bones.end());
+    all.insert(all.end(), group->joints.begin(), group->joints.end());
+  }
 
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
@@ -476,18 +539,18 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    draw_capsules(0, opaque.size());
+    draw_group(0, opaque);
     if (!ghosts.empty()) {
       // See-through ghosts: a depth-only pass first, so each ghost shows its nearest surface
       // once instead of its overlapping bones adding up.
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      draw_capsules(opaque.size(), ghosts.size());
+      draw_group(opaque.size(), ghosts);
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glDepthFunc(GL_LEQUAL);
       glDepthMask(GL_FALSE);
       glEnable(GL_BLEND);
       glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      draw_capsules(opaque.size(), ghosts.size());
+      draw_group(opaque.size(), ghosts);
       glDisable(GL_BLEND);
       glDepthMask(GL_TRUE);
       glDepthFunc(GL_LESS);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -97,5 +98,23 @@ class SkeletonRenderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+namespace detail {
+// The renderer's instanced meshes, exposed for their tests. Vertex format of skeleton.vert:
+// (cos azimuth, sin azimuth, latitude in [-1, 1], cap: 0 start sphere, 1 end sphere); the
+// vertex shader puts a vertex at unit_position() on its cap's sphere (for a tube with the
+// latitude remapped to where the tapered cone touches the spheres).
+struct InstanceMesh {
+  std::vector<glm::vec4> vertices;
+  std::vector<unsigned short> indices;  // triangles, counter-clockwise seen from outside
+};
+// A bone: the open side of the tapered cone between its two end spheres. Its ends lie inside
+// the joint spheres (at least 1.3 times the bone's radius there), which close it.
+InstanceMesh bone_tube_mesh();
+// A joint: a closed low-poly sphere.
+InstanceMesh joint_sphere_mesh();
+// Where skeleton.vert puts a vertex on a unit sphere (cap and taper aside).
+glm::vec3 unit_position(const glm::vec4& vertex);
+}  // namespace detail
 
 }  // namespace keyscope::render
