@@ -15,6 +15,7 @@
 #include <malloc.h>
 #endif
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -37,12 +38,33 @@ struct ViewOptions {
   std::string screenshot;
   int width = 1280;
   int height = 720;
+  std::string present = "auto";
 };
 
 // Files dropped on the window, opened by the loop (GLFW calls back with C strings only).
 viewer::DroppedFiles g_dropped;
 
 void on_drop(GLFWwindow*, int count, const char** paths) { g_dropped.add(count, paths); }
+
+// Set when the window system lost what the window showed (uncovered, resized): the next frame
+// presents the whole back buffer, which still holds the last frame.
+bool g_present_everything = false;
+
+void on_refresh(GLFWwindow*) { g_present_everything = true; }
+
+// --present: regions when asked, or by default where they pay (a software renderer, which pays
+// for every pixel it copies) and GLX has them.
+render::PresentMode choose_present_mode(const std::string& asked, const render::WindowContext& window) {
+  if (asked == "swap") return render::PresentMode::Swap;
+  if (asked == "regions") {
+    if (!window.can_present_regions())
+      std::cerr << "keyscope view: --present regions needs GLX_MESA_copy_sub_buffer, which this display lacks; "
+                   "swapping instead\n";
+    return window.can_present_regions() ? render::PresentMode::Regions : render::PresentMode::Swap;
+  }
+  return window.can_present_regions() && window.software_renderer() ? render::PresentMode::Regions
+                                                                     : render::PresentMode::Swap;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -97,6 +119,15 @@ int run_viewer(const ViewOptions& options) {
   ImGui_ImplGlfw_InitForOpenGL(handle, true);
   host.set_platform_backend(true);
   glfwSetDropCallback(handle, on_drop);
+  glfwSetWindowRefreshCallback(handle, on_refresh);
+  const render::PresentMode present = choose_present_mode(options.present, *window);
+  // Presenting regions never swaps, so the back buffer keeps the last frame and the host draws
+  // only what changed into it (no panel layer to copy); a swap leaves it undefined.
+  host.set_persistent_framebuffer(present == render::PresentMode::Regions);
+  // Regions have no vsync: the loop keeps the display's pace itself (scripted runs go flat out).
+  const GLFWvidmode* mode = glfwGetVideoMode(glfwGetPrimaryMonitor());
+  const double frame_period_s = 1.0 / (mode != nullptr && mode->refreshRate > 0 ? mode->refreshRate : 60);
+  const bool pace = present == render::PresentMode::Regions && !bench && options.frames == 0;
 
   if (bench) state.playback().set_playing(true);
   std::vector<double> frame_ms, panels_ms, viewport_ms, imgui_ms, redrawn;
@@ -153,7 +184,16 @@ int run_viewer(const ViewOptions& options) {
     const int fb_w = window->framebuffer_width(), fb_h = window->framebuffer_height();
     host.frame(fb_w, fb_h, frame_index == 0 ? 0.0 : dt);
     host.handle_requests(fb_w, fb_h);
-    glfwSwapBuffers(handle);
+    if (present == render::PresentMode::Regions) {
+      std::vector<render::FramebufferBox> changed;
+      for (const viewer::PixelBox& box : host.changed_boxes()) changed.push_back({box.x0, box.y0, box.x1, box.y1});
+      if (g_present_everything) changed.assign(1, render::FramebufferBox{0, 0, fb_w, fb_h});
+      g_present_everything = false;
+      window->present(present, changed);
+    } else {
+      window->present(present);
+    }
+    if (pace) std::this_thread::sleep_until(start + std::chrono::duration<double>(frame_period_s));
     if (bench) {
       glFinish();
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -177,7 +217,8 @@ int run_viewer(const ViewOptions& options) {
   if (bench) {
     const auto slowest = frame_ms.empty() ? 0.0 : *std::max_element(frame_ms.begin(), frame_ms.end());
     std::cout << "clip " << (state.clip() ? state.clip()->name : "-") << ", " << window->framebuffer_width() << "x" << window->framebuffer_height()
-              << ", " << frame_ms.size() << " frames playing (renderer: " << render::gl_renderer_string() << ")\n";
+              << ", " << frame_ms.size() << " frames playing (renderer: " << render::gl_renderer_string()
+              << "; present: " << (present == render::PresentMode::Regions ? "regions" : "swap") << ")\n";
     std::cout << "median frame " << median(frame_ms) << " ms, slowest " << slowest << " ms\n";
     if (!weight_frame_ms.empty())
       std::cout << "weight-change frames (" << weight_frame_ms.size() << "): median " << median(weight_frame_ms)
@@ -218,6 +259,11 @@ void register_view(CLI::App& app) {
                    "With --frames/--bench-frames: save the last frame as this PNG");
   view->add_option("--width", options->width, "Window width in pixels (default 1280)")->check(CLI::Range(320, 8192));
   view->add_option("--height", options->height, "Window height in pixels (default 720)")->check(CLI::Range(240, 8192));
+  view->add_option("--present", options->present,
+                   "How frames reach the window: regions (copy only the changed boxes; the back buffer keeps the "
+                   "last frame, GLX_MESA_copy_sub_buffer), swap (swap buffers, redraw from a cached panel layer), "
+                   "auto (default: regions on a software renderer that has them, else swap)")
+      ->check(CLI::IsMember({"auto", "swap", "regions"}));
   view->callback([options] { throw Exit{run_viewer(*options)}; });
 
   // `keyscope FILE.bvh` is `keyscope view FILE.bvh`.

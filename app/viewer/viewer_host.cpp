@@ -586,14 +586,80 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   times_.imgui_draw_ms = ms_since(t);
 }
 
-long long ViewerHost::last_redrawn_pixels() const { return layer_ ? layer_->redrawn_pixels : 0; }
+long long ViewerHost::last_redrawn_pixels() const {
+  if (persistent_) return persistent_redrawn_;
+  return layer_ ? layer_->redrawn_pixels : 0;
+}
+
+void ViewerHost::set_persistent_framebuffer(bool persistent) {
+  if (persistent == persistent_) return;
+  persistent_ = persistent;
+  layer_.reset();  // a layer is only kept without a persistent framebuffer
+  invalidate_framebuffer();
+}
+
+void ViewerHost::invalidate_framebuffer() {
+  panel_damage_.forget();
+  if (layer_) layer_->damage.forget();  // the layer's own content is still right; cheap to redo
+}
+
+namespace {
+// `box` without `hole`: at most four boxes (above, below, left, right of it), not overlapping.
+void subtract(const PixelBox& box, const PixelBox& hole, std::vector<PixelBox>& out) {
+  const PixelBox cut = box.intersect(hole);
+  if (cut.empty()) {
+    if (!box.empty()) out.push_back(box);
+    return;
+  }
+  const PixelBox pieces[] = {{box.x0, box.y0, box.x1, cut.y0},
+                             {box.x0, cut.y1, box.x1, box.y1},
+                             {box.x0, cut.y0, cut.x0, cut.y1},
+                             {cut.x1, cut.y0, box.x1, cut.y1}};
+  for (const PixelBox& piece : pieces)
+    if (!piece.empty()) out.push_back(piece);
+}
+}  // namespace
+
+// With a persistent framebuffer the panels outside the viewport are the last frame's but for
+// the damaged boxes: those are cleared and redrawn in place (cut around the viewport, which
+// draw_scene has just drawn whole), then every list is drawn cut to the viewport over the scene,
+// as the layer path does. No texture, no copy of the panels: the same pixels.
+void ViewerHost::draw_imgui_in_place(ImDrawData& data, int width, int height, const PixelBox& hole, float scale) {
+  // A viewport that moved leaves panels to draw where it was: the whole picture again (only a
+  // new size or layout moves it).
+  if (!(hole == last_hole_)) panel_damage_.forget();
+  last_hole_ = hole;
+  std::vector<PixelBox> pieces;
+  for (const PixelBox& box : panel_damage_.damage_boxes(data, scale, width, height)) subtract(box, hole, pieces);
+  persistent_redrawn_ = 0;
+  if (!pieces.empty()) {
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.08f, 0.085f, 0.095f, 1.0f);
+    for (const PixelBox& piece : pieces) {
+      glScissor(piece.x0, height - piece.y1, piece.x1 - piece.x0, piece.y1 - piece.y0);
+      glClear(GL_COLOR_BUFFER_BIT);
+      persistent_redrawn_ += piece.area();
+    }
+    glDisable(GL_SCISSOR_TEST);
+    draw_imgui_cut(data, pieces, scale, height);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  if (!hole.empty()) draw_imgui_cut(data, {hole}, scale, height);
+  changed_ = std::move(pieces);
+  if (!hole.empty()) changed_.push_back(hole);
+}
 
 void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, float scale) {
   ImDrawData* data = ImGui::GetDrawData();
   if (data == nullptr || width <= 0 || height <= 0) return;
+  const Box screen{0, 0, width, height};
+  if (persistent_) {
+    draw_imgui_in_place(*data, width, height, viewport_box(viewport, scale).intersect(screen), scale);
+    return;
+  }
+  changed_.assign(1, screen);
   if (!layer_) layer_ = std::make_unique<UiLayer>();
   UiLayer& layer = *layer_;
-  const Box screen{0, 0, width, height};
   layer.ensure(width, height);
   const std::vector<Box> boxes = layer.damage.damage_boxes(*data, scale, width, height);
 
@@ -637,6 +703,7 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
 }
 
 void ViewerHost::viewport_only(int width, int height) {
+  invalidate_framebuffer();  // the panels' pixels are gone from the framebuffer
   const PixelRect rect{0, 0, static_cast<float>(width), static_cast<float>(height)};
   update_camera(state_, ui_, rect);
   glViewport(0, 0, width, height);

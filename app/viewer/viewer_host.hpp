@@ -99,12 +99,27 @@ class ViewerHost {
   // Waits for the GL work of each part before timing the next (benchmarks only: it stalls).
   void set_profile_gl(bool profile) { profile_gl_ = profile; }
 
+  // Whether the default framebuffer keeps its pixels from one frame to the next (a window that
+  // presents regions and never swaps, see render::PresentMode; an OSMesa buffer). Then the host
+  // draws only what changed straight into it: the viewport, and the panels' damaged boxes
+  // around it. Otherwise (a swap leaves the back buffer undefined) it keeps the panels in a
+  // layer of its own and copies that around the viewport every frame. Off by default.
+  void set_persistent_framebuffer(bool persistent);
+  // Something else drew into the framebuffer: the next frame draws all of it again.
+  void invalidate_framebuffer();
+  // The boxes of the default framebuffer the last frame drew (top-left origin): with a persistent
+  // framebuffer the viewport and the panels' damaged boxes, which are all a window needs to
+  // present; otherwise the whole framebuffer.
+  const std::vector<PixelBox>& changed_boxes() const { return changed_; }
+
  private:
   // Draws the viewport's every pixel; false when it is empty (nothing drawn).
   bool draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale);
   // Draws this frame's ImGui draw data: panels through the cached layer, the viewport's overlay
   // directly (see UiLayer in viewer_host.cpp).
   void draw_imgui(int width, int height, const PixelRect& viewport, float pixel_scale);
+  // draw_imgui with a persistent framebuffer: the damaged panel boxes in place, then the overlay.
+  void draw_imgui_in_place(ImDrawData& data, int width, int height, const PixelBox& hole, float pixel_scale);
 
   ViewerState& state_;
   UiState& ui_;
@@ -115,10 +130,16 @@ class ViewerHost {
   FrameTimes times_;
   struct UiLayer;
   std::unique_ptr<UiLayer> layer_;
+  bool persistent_ = false;
+  DrawDamageTracker panel_damage_;  // persistent framebuffer: what changed since the last frame
+  PixelBox last_hole_;              // persistent framebuffer: the viewport last drawn
+  long long persistent_redrawn_ = 0;
+  std::vector<PixelBox> changed_;
 
  public:
-  // How many pixels of the cached panel layer the last frame redrew (0: none changed; the whole
-  // framebuffer on the first frame). For tests and the benchmark's report.
+  // How many pixels of panels the last frame redrew, in the cached layer or (persistent
+  // framebuffer) in the framebuffer around the viewport (0: none changed; the whole framebuffer
+  // on the first frame). For tests and the benchmark's report.
   long long last_redrawn_pixels() const;
 };
 

@@ -36,6 +36,12 @@ if(TARGET keyscope_viewer_gl)
     LIBS keyscope_viewer_gl keyscope_test_golden)
   add_dependencies(test_viewer_screens keyscope)  # runs `keyscope render` too
 
+  # The host drawing in place into a framebuffer that keeps its pixels (the window's --present
+  # regions path), through OSMesa: the picture a fresh host draws, nothing outside its boxes.
+  keyscope_add_test(test_viewer_persistent
+    SOURCES test_viewer_persistent.cpp
+    LIBS keyscope_viewer_gl)
+
   # `keyscope compare --plot`: the charts on known data and on 01_01 (suite ScreenshotComparePlot),
   # goldens tests/golden/compare_plot_*.png.
   keyscope_add_test(test_compare_plot
@@ -62,6 +68,18 @@ if(TARGET keyscope_viewer_gl)
   add_test(NAME ViewerWindowInput.UnderXvfb
     COMMAND ${KEYSCOPE_WITH_XVFB} $<TARGET_FILE:test_viewer_window_input>)
   set_tests_properties(ViewerWindowInput.UnderXvfb PROPERTIES TIMEOUT 300
+    ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
+
+  # The window presenting regions (suite WindowPresentRegions), read back from the X server with
+  # Xlib: every frame shows whole from its changed boxes.
+  pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
+  add_executable(test_viewer_window_present test_viewer_window_present.cpp)
+  target_link_libraries(test_viewer_window_present PRIVATE keyscope_viewer_gl keyscope_render PkgConfig::X11
+    GTest::gtest GTest::gtest_main keyscope_warnings)
+  target_compile_definitions(test_viewer_window_present PRIVATE KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}")
+  add_test(NAME WindowPresentRegions.UnderXvfb
+    COMMAND ${KEYSCOPE_WITH_XVFB} $<TARGET_FILE:test_viewer_window_present>)
+  set_tests_properties(WindowPresentRegions.UnderXvfb PROPERTIES TIMEOUT 300
     ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 
   # A second file that does not read: the window keeps the first clip and still exits 0.

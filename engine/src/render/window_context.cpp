@@ -5,6 +5,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,14 @@ WindowContext::WindowContext(const WindowOptions& options) {
     throw;
   }
   glfwSwapInterval(options.vsync ? 1 : 0);
+  // GLX's own functions come through the same get-proc-address as GL's (no GLX header, whose
+  // gl.h would clash with the GL table). glfwExtensionSupported also asks GLX's extension string.
+  if (glfwExtensionSupported("GLX_MESA_copy_sub_buffer") == GLFW_TRUE) {
+    copy_sub_buffer_ = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
+    current_display_ = reinterpret_cast<void* (*)()>(glfwGetProcAddress("glXGetCurrentDisplay"));
+    current_drawable_ = reinterpret_cast<unsigned long (*)()>(glfwGetProcAddress("glXGetCurrentDrawable"));
+    if (current_display_ == nullptr || current_drawable_ == nullptr) copy_sub_buffer_ = nullptr;
+  }
 }
 
 WindowContext::~WindowContext() {
@@ -85,6 +94,32 @@ int WindowContext::framebuffer_height() const {
   int height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   return height;
+}
+
+bool WindowContext::software_renderer() const {
+  const std::string renderer = gl_renderer_string();
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
+    if (renderer.find(name) != std::string::npos) return true;
+  return false;
+}
+
+void WindowContext::present(PresentMode mode, std::span<const FramebufferBox> changed) {
+  if (mode == PresentMode::Swap || copy_sub_buffer_ == nullptr) {
+    if (mode != PresentMode::Swap) throw std::logic_error("WindowContext::present: no GLX_MESA_copy_sub_buffer here");
+    glfwSwapBuffers(window_);
+    return;
+  }
+  const int width = framebuffer_width();
+  const int height = framebuffer_height();
+  void* display = current_display_();
+  const unsigned long drawable = current_drawable_();
+  for (const FramebufferBox& box : changed) {
+    const int x0 = std::clamp(box.x0, 0, width), x1 = std::clamp(box.x1, 0, width);
+    const int y0 = std::clamp(box.y0, 0, height), y1 = std::clamp(box.y1, 0, height);
+    if (x1 <= x0 || y1 <= y0) continue;
+    // GLX counts rows from the bottom. The copy flushes the context first (the extension says so).
+    copy_sub_buffer_(display, drawable, x0, height - y1, x1 - x0, y1 - y0);
+  }
 }
 
 }  // namespace keyscope::render

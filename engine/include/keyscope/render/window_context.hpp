@@ -3,11 +3,24 @@
 // keyscope::render's GL table loaded through glfwGetProcAddress. The window loop, input and
 // ImGui's GLFW backend are the app's; this only makes the window and its context right.
 #include <memory>
+#include <span>
 #include <string>
 
 struct GLFWwindow;
 
 namespace keyscope::render {
+
+// A box of the framebuffer in pixels, top-left origin, [x0, x1) x [y0, y1).
+struct FramebufferBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// How a frame reaches the screen.
+enum class PresentMode {
+  Swap,     // swap the buffers: the back buffer's content is undefined afterwards
+  Regions,  // copy boxes of the back buffer to the window (GLX_MESA_copy_sub_buffer); the back
+            // buffer is never swapped, so it keeps its content from one frame to the next
+};
 
 struct WindowOptions {
   int width = 1280;
@@ -33,8 +46,23 @@ class WindowContext {
   int framebuffer_width() const;
   int framebuffer_height() const;
 
+  // Whether present_regions() works here: the context's GLX has GLX_MESA_copy_sub_buffer
+  // (Mesa's GLX: every Mesa driver, software or not).
+  bool can_present_regions() const { return copy_sub_buffer_ != nullptr; }
+  // Whether the context draws in software (llvmpipe, softpipe, swrast): there a full swap and a
+  // redraw of what did not change cost real time, so regions are worth presenting.
+  bool software_renderer() const;
+  // Shows a frame: PresentMode::Swap swaps the buffers (vsync as the options said);
+  // PresentMode::Regions copies only `changed` (clipped to the framebuffer) to the window, and
+  // needs can_present_regions(). Regions give no vsync: the caller paces its frames.
+  void present(PresentMode mode, std::span<const FramebufferBox> changed = {});
+
  private:
   GLFWwindow* window_ = nullptr;
+  using CopySubBuffer = void (*)(void* display, unsigned long drawable, int x, int y, int width, int height);
+  CopySubBuffer copy_sub_buffer_ = nullptr;
+  void* (*current_display_)() = nullptr;
+  unsigned long (*current_drawable_)() = nullptr;
 };
 
 }  // namespace keyscope::render
