@@ -1,5 +1,7 @@
 // The viewport's cost under llvmpipe (OSMesa) at 1280x720 on CMU 01_03 (4511 frames), playing:
-// every iteration draws the next frame and waits for GL to finish.
+// every iteration draws the next frame and waits for GL to finish. BM_RenderViewerViewport01_03
+// is the viewer's case: its 665x490 viewport inside the 1280x720 window, original and
+// reconstruction side by side.
 //
 // Time is the process's CPU time per frame (UseManualTime): llvmpipe renders on worker
 // threads, and on a shared machine wall time mostly measures the other processes; CPU time is
@@ -130,5 +132,38 @@ void BM_RenderViewport01_03(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_RenderViewport01_03)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->UseManualTime();
+
+// The viewer's viewport (the hole its panels leave in a 1280x720 window) with the original and
+// a stand-in reconstruction (30 frames on, error-coloured) side by side, framed once like the
+// viewer's frame-the-skeleton, then following the root.
+void BM_RenderViewerViewport01_03(benchmark::State& state) {
+  Playing& p = playing();
+  const render::Viewport viewport{283, 200, 665, 490};
+  const auto pair = [&p] {
+    p.original.set_from_positions(p.clip, p.positions, p.frame);
+    p.second.set_from_positions(p.clip, p.positions, (p.frame + 30) % p.clip.frame_count);
+    std::array<render::SkeletonDraw, 2> draws{p.original.draw(), p.second.draw()};
+    draws[1].bone_colors = p.colours;
+    draws[1].joints_follow_bone_colors = true;
+    draws[1].offset = render::side_by_side_offset(render::skeleton_bounds(draws[0], p.scene.metres_per_unit),
+                                                  p.scene.metres_per_unit);
+    return draws;
+  };
+  render::OrbitCamera camera;
+  {
+    const auto draws = pair();
+    render::Bounds box = render::skeleton_bounds(draws[0], p.scene.metres_per_unit);
+    box.add(render::skeleton_bounds(draws[1], p.scene.metres_per_unit));
+    camera.frame(box, viewport.aspect());
+  }
+  measure(state, p, [&] {
+    p.frame = (p.frame + 1) % p.clip.frame_count;
+    const auto draws = pair();
+    camera.follow(draws[0].joints[0] * p.scene.metres_per_unit);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    p.renderer->render(viewport, camera, p.scene, draws);
+  });
+}
+BENCHMARK(BM_RenderViewerViewport01_03)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 }  // namespace

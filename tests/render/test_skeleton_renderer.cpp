@@ -186,6 +186,31 @@ TEST_F(SkeletonRendererTest, JointSpheresHideTheBonesThroughThem) {
   }
 }
 
+// Every frame starts from a cleared depth inside the viewport (the sky pass writes it): a figure
+// behind where the last frame's figure stood is not hidden by that figure's depth.
+TEST_F(SkeletonRendererTest, EachFrameStartsFromAClearedDepth) {
+  const std::vector<int> parents{-1, 0, 1};
+  const std::vector<glm::vec3> near_chain{{-40, 100, 60}, {0, 100, 60}, {40, 100, 60}};
+  const std::vector<glm::vec3> far_chain{{-40, 100, -60}, {0, 100, -60}, {40, 100, -60}};
+  SkeletonDraw chain;
+  chain.parents = parents;
+  chain.joint_color = glm::vec3(0.1f, 0.2f, 0.95f);
+  OrbitCamera camera;
+  camera.yaw = 0.0f;  // the eye on +Z: the near chain is in front of the far one, both on the axis
+  camera.pitch = 0.0f;
+  camera.target = glm::vec3(0.0f, 1.0f, 0.0f);
+  camera.distance = 3.0f;
+  chain.joints = near_chain;
+  draw(camera, std::array{chain});
+  chain.joints = far_chain;
+  chain.joint_color = glm::vec3(0.95f, 0.2f, 0.1f);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  renderer.render({0, 0, kWidth, kHeight}, camera, scene, std::array{chain});  // no glClear between
+  const Image image = context.read_pixels();
+  const std::uint8_t* centre = image.pixel(kWidth / 2, kHeight / 2);  // the far chain's middle joint
+  EXPECT_GT(centre[0], centre[2] + 40) << int(centre[0]) << "," << int(centre[1]) << "," << int(centre[2]);
+}
+
 TEST_F(SkeletonRendererTest, DrawsIntoTheViewportOnlyAndRestoresState) {
   const Walk walk(0);
   const std::array skeletons{walk.draw()};

@@ -406,9 +406,12 @@ void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::ve
   }
   // Room for the widest soft edge (shadow.vert's softness at the highest point, times 1.5).
   const float margin = 0.08f + 0.35f * highest;
+  // A rectangle, not a square: two figures side by side are wide and shallow, and the mask's
+  // area is what shadow_apply blends over on screen (the mask's texels only get finer).
   const glm::vec3 centre = footprint.center();
-  const float side = std::max(footprint.size().x, footprint.size().z) + 2.0f * margin;
-  rect = glm::vec4(centre.x - side * 0.5f, centre.z - side * 0.5f, 1.0f / side, 1.0f / side);
+  const float width = footprint.size().x + 2.0f * margin;
+  const float depth = footprint.size().z + 2.0f * margin;
+  rect = glm::vec4(centre.x - width * 0.5f, centre.z - depth * 0.5f, 1.0f / width, 1.0f / depth);
 
   upload(shadow_buffer, shadow_capacity, casters.data(), casters.size() * sizeof(Instance));
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
@@ -466,18 +469,19 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   glViewport(x, y, width, height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, width, height);
-  glDepthMask(GL_TRUE);
-  glClearDepth(1.0);
-  glClear(GL_DEPTH_BUFFER_BIT);
 
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
   const glm::vec3 eye = camera.eye();
 
-  // Background, ground with grid, shadow: no depth (the skeletons are drawn over them).
-  glDisable(GL_DEPTH_TEST);
+  // Background, ground with grid, shadow: no depth test (the skeletons are drawn over them).
+  // The sky covers the viewport and writes the far depth (1) as it goes: that is the depth
+  // clear, without a scissored glClear (which Mesa draws as a quad of its own).
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDepthMask(GL_TRUE);
   glBindVertexArray(empty_vao);
   sky.use();
   const glm::mat4 inverse_view_proj = glm::inverse(view_proj);
@@ -486,6 +490,8 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   glUniform3fv(sky.uniform("u_zenith"), 1, glm::value_ptr(scene.sky_zenith));
   glUniform3fv(sky.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
 
   if (eye.y > scene.ground_height) {
     // The ground square reaches to where it has faded into the horizon colour; past it the
