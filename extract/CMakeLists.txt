@@ -17,6 +17,8 @@ add_library(keyscope_extract
   src/max_error.cpp
   src/kmeans.cpp
   src/beyond.cpp
+  src/parallel.cpp
 )
 target_include_directories(keyscope_extract PUBLIC include)
-target_link_libraries(keyscope_extract PUBLIC Eigen3::Eigen PRIVATE keyscope_warnings)
+find_package(Threads REQUIRED)  # std::thread for WorkerPool (parallel.hpp)
+target_link_libraries(keyscope_extract PUBLIC Eigen3::Eigen Threads::Threads PRIVATE keyscope_warnings)

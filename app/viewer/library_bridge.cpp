@@ -16,6 +16,7 @@
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/parallel.hpp"
 #include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
@@ -45,6 +46,10 @@ struct BridgeClip {
   // Eq. 1's weight-independent features of this clip (extract::isodata_features), kept from one
   // weight change to the next; computed again when the angle-difference setting changes.
   std::shared_ptr<const extract::FrameFeatures> features;
+  // Threads for the weight change the user waits for (every core; the GL threads idle then):
+  // ISODATA's per-cluster pieces, the same keys as on one thread (extract/parallel.hpp).
+  std::shared_ptr<extract::WorkerPool> workers =
+      std::make_shared<extract::WorkerPool>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 };
 
 }  // namespace
@@ -219,7 +224,7 @@ extract::ExtractionResult isodata_of(const ViewerClip& clip, const extract::Sett
   if (!bridge->features ||
       !bridge->features->describes(clip.motion, settings.angle_difference, settings.skip_leading_frames))
     bridge->features = extract::isodata_features(clip.motion, settings);
-  return extract::extract_isodata(clip.motion, settings, bridge->features);
+  return extract::extract_isodata(clip.motion, settings, bridge->features, bridge->workers.get());
 }
 
 ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& request,

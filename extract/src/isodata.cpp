@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "keyscope/extract/distance.hpp"
+#include "keyscope/extract/parallel.hpp"
 
 namespace keyscope::extract {
 namespace {
@@ -58,8 +59,8 @@ double rate_factor(double frame_time, const Settings& settings) {
 class Isodata {
  public:
   Isodata(const FrameDistance& distance, const Settings& settings, ExtractionResult& result,
-          const PoseReassignment* reassignment)
-      : distance_(distance), settings_(settings), result_(result), reassignment_(reassignment),
+          const PoseReassignment* reassignment, WorkerPool* workers)
+      : distance_(distance), settings_(settings), result_(result), reassignment_(reassignment), workers_(workers),
         dims_(distance.dimension()), frames_(result.frame_count),
         window_frames_(pose_window_frames(result.frame_count, result.frame_time, settings)) {}
 
@@ -197,29 +198,14 @@ class Isodata {
     cluster.dispersion_valid = false;
   }
 
-  // Sums, centre and per-feature spread of one cluster from its members (new clusters). The
-  // features are time-unwrapped (FrameDistance), so plain means are right across +-180.
-  void update(Cluster& cluster) {
-    if (cluster.size() <= kImplicitFrames) {
-      release_slot(cluster);
-      fill_row(cluster, scratch_a_.data());
-      spread(cluster, scratch_a_.data());
-      return;
-    }
-    if (cluster.slot < 0) cluster.slot = acquire_slot();
-    fill_row(cluster, slot_data(cluster.slot));
-    spread(cluster, slot_data(cluster.slot));
-  }
-
-  double dispersion(Cluster& cluster) const {
-    if (!cluster.dispersion_valid) {
-      double total = 0.0;
-      const double* c = centre(cluster, scratch_a_.data());
-      cluster.for_each_frame([&](int f) { total += distance_(distance_.row(f), c); });
-      cluster.dispersion = total / static_cast<double>(cluster.size());
-      cluster.dispersion_valid = true;
-    }
-    return cluster.dispersion;
+  // The mean Eq. 1 distance of the members to the centre; `scratch` (3R values) for a cluster
+  // without a stored row. The features are time-unwrapped (FrameDistance), so plain means (the
+  // centres, update_all) are right across +-180.
+  double mean_distance(const Cluster& cluster, double* scratch) const {
+    double total = 0.0;
+    const double* c = centre(cluster, scratch);
+    cluster.for_each_frame([&](int f) { total += distance_(distance_.row(f), c); });
+    return total / static_cast<double>(cluster.size());
   }
 
   void update_all() {
@@ -229,11 +215,39 @@ class Isodata {
     if (!std::is_sorted(clusters_.begin(), clusters_.end(), by_first))
       std::sort(clusters_.begin(), clusters_.end(), by_first);  // first frames are distinct
     // Only clusters whose members changed: an iteration costs O(frames moved), at most O(N R).
+    // Their rows are handed out here, in cluster order; the statistics of each cluster are then
+    // its own (any thread, see parallel.hpp).
+    std::vector<Cluster*> stale;
     for (Cluster& cluster : clusters_)
       if (cluster.stale) {
-        update(cluster);
+        if (cluster.size() <= kImplicitFrames) release_slot(cluster);
+        else if (cluster.slot < 0) cluster.slot = acquire_slot();
+        stale.push_back(&cluster);
         cluster.stale = false;
       }
+    for_each_block(workers_, stale.size(), 8, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
+      for (std::size_t i = begin; i < end; ++i) {
+        Cluster& cluster = *stale[i];
+        double* row = cluster.slot >= 0 ? slot_data(cluster.slot) : scratch.data();
+        fill_row(cluster, row);
+        spread(cluster, row);
+      }
+    });
+  }
+
+  // The dispersion of every cluster that has none (mean_distance), one cluster at a time.
+  void compute_dispersions() {
+    std::vector<Cluster*> todo;
+    for (Cluster& cluster : clusters_)
+      if (!cluster.dispersion_valid) todo.push_back(&cluster);
+    for_each_block(workers_, todo.size(), 8, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
+      for (std::size_t i = begin; i < end; ++i) {
+        todo[i]->dispersion = mean_distance(*todo[i], scratch.data());
+        todo[i]->dispersion_valid = true;
+      }
+    });
   }
 
   // Pose space (§6): every frame to its nearest centre among the clusters of its temporal
@@ -320,21 +334,27 @@ class Isodata {
   // relaxes this to "any spread at all" for the final band step. Splits stop when the count
   // reaches `target` from below.
   int split_step(bool band, int target) {
-    double weighted = 0.0;
-    for (Cluster& cluster : clusters_)
-      weighted += dispersion(cluster) * static_cast<double>(cluster.size());
+    // Every rule asks first for a spread (above O_s, or above 0 in the band): when no cluster
+    // of two or more frames has one, nothing splits whatever the dispersions are, and the
+    // N distances of the mean dispersion are not needed (finish computes them, the same).
+    const auto spread_enough = [&](const Cluster& cluster) {
+      return cluster.size() >= 2 && cluster.max_std > (band ? 0.0 : O_s_);
+    };
+    if (std::none_of(clusters_.begin(), clusters_.end(), spread_enough)) return 0;
+    compute_dispersions();
+    double weighted = 0.0;  // in cluster order
+    for (const Cluster& cluster : clusters_)
+      weighted += cluster.dispersion * static_cast<double>(cluster.size());
     const double mean_dispersion = weighted / static_cast<double>(frames_);
     const bool few = static_cast<double>(count()) <= result_.K / 2.0;
     std::vector<std::size_t> candidates;
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
       const Cluster& cluster = clusters_[c];
-      if (cluster.size() < 2) continue;
-      bool wanted;
-      if (band) {
-        wanted = cluster.max_std > 0.0;
-      } else {
+      if (!spread_enough(cluster)) continue;
+      bool wanted = true;
+      if (!band) {
         const bool large = static_cast<double>(cluster.size()) > 2.0 * (result_.O_N + 1.0);
-        wanted = cluster.max_std > O_s_ && ((cluster.dispersion > mean_dispersion && large) || few);
+        wanted = (cluster.dispersion > mean_dispersion && large) || few;
       }
       if (wanted) candidates.push_back(c);
     }
@@ -436,14 +456,22 @@ class Isodata {
       double distance;
       int a, b;
     };
+    const std::vector<std::pair<int, int>> pairs = adjacent_pairs();
+    std::vector<double> gaps(pairs.size());  // each pair's distance, computed on any thread
+    for_each_block(workers_, pairs.size(), 16, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch(static_cast<std::size_t>(6 * dims_));
+      for (std::size_t i = begin; i < end; ++i)
+        gaps[i] = distance_(centre(clusters_[static_cast<std::size_t>(pairs[i].first)], scratch.data()),
+                            centre(clusters_[static_cast<std::size_t>(pairs[i].second)], scratch.data() + 3 * dims_));
+    });
     std::vector<Candidate> candidates;
-    for (const auto& [a, b] : adjacent_pairs()) {
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const auto [a, b] = pairs[i];
       const Cluster& ca = clusters_[static_cast<std::size_t>(a)];
       const Cluster& cb = clusters_[static_cast<std::size_t>(b)];
-      const double d = distance_(centre(ca, scratch_a_.data()), centre(cb, scratch_b_.data()));
       const bool small = static_cast<double>(ca.size()) < result_.O_N ||
                          static_cast<double>(cb.size()) < result_.O_N;
-      if (d < O_c || small) candidates.push_back({d, a, b});
+      if (gaps[i] < O_c || small) candidates.push_back({gaps[i], a, b});
     }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
       return std::tie(x.distance, x.a, x.b) < std::tie(y.distance, y.a, y.b);
@@ -509,42 +537,59 @@ class Isodata {
   }
 
   // Key-frames (§7): the member nearest each centre (ties: earliest), plus first and last frame.
+  // Each cluster's summary, centre and frames' labels are its own: any thread.
   void finish() {
     result_.cluster.assign(static_cast<std::size_t>(frames_), 0);
     result_.centres.resize(count(), dims_);
+    result_.clusters.assign(clusters_.size(), ClusterSummary{});
+    for_each_block(workers_, clusters_.size(), 8, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
+      for (std::size_t c = begin; c < end; ++c) summarise(static_cast<int>(c), scratch.data());
+    });
     KeySet keys{0, frames_ - 1};
-    for (int c = 0; c < count(); ++c) {
+    for (const ClusterSummary& summary : result_.clusters) keys.push_back(summary.key_frame);
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    result_.keys = std::move(keys);
+  }
+
+  void summarise(int c, double* scratch) {
+    {
       Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
-      ClusterSummary summary;
+      ClusterSummary& summary = result_.clusters[static_cast<std::size_t>(c)];
       summary.first_frame = cluster.first;
       summary.last_frame = cluster.last - 1;
       summary.size = cluster.size();
-      summary.dispersion = dispersion(cluster);  // (uses scratch_a_)
-      const double* centre_values = centre(cluster, scratch_b_.data());
+      const double* centre_values = centre(cluster, scratch);
+      // One pass of member-to-centre distances gives both the key and, unless a split step
+      // computed it already from the same centre, the dispersion (the same sum, same order).
       double best = std::numeric_limits<double>::infinity();
+      double total = 0.0;
       cluster.for_each_frame([&](int f) {
         result_.cluster[static_cast<std::size_t>(f)] = c;
         const double d = distance_(distance_.row(f), centre_values);
+        total += d;
         if (d < best) {
           best = d;
           summary.key_frame = f;
         }
       });
+      if (!cluster.dispersion_valid) {
+        cluster.dispersion = total / static_cast<double>(cluster.size());
+        cluster.dispersion_valid = true;
+      }
+      summary.dispersion = cluster.dispersion;
       if (!(best < std::numeric_limits<double>::infinity())) summary.key_frame = cluster.first;
-      keys.push_back(summary.key_frame);
       // A single frame's centre as its sum of one would give it (0 + x: never -0).
       for (int k = 0; k < dims_; ++k) result_.centres(c, k) = centre_values[k];
-      result_.clusters.push_back(summary);
     }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    result_.keys = std::move(keys);
   }
 
   const FrameDistance& distance_;
   const Settings& settings_;
   ExtractionResult& result_;
   const PoseReassignment* reassignment_;  // null: nearest_centre_in_window
+  WorkerPool* workers_;                   // null: the calling thread alone
   const int dims_;
   const int frames_;
   const int window_frames_;  // W of the pose-space window, frames
@@ -652,7 +697,8 @@ namespace {
 // The pipeline on the frames [features->first_frame(), N) of `motion`, with frame indices counted
 // from that frame.
 ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
-                            std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment) {
+                            std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment,
+                            WorkerPool* workers) {
   ExtractionResult result;
   result.frame_count = motion.frame_count() - features->first_frame();
   result.frame_time = motion.frame_time;
@@ -713,7 +759,7 @@ ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
   }
   result.initial_class_count = label + 1;
 
-  Isodata isodata(distance, settings, result, reassignment);
+  Isodata isodata(distance, settings, result, reassignment, workers);
   isodata.run(result.initial_class);
   return result;
 }
@@ -722,8 +768,9 @@ ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
 // there); the skipped frames are keys, belong to no cluster (-1) and keep their Dif entries,
 // which Eq. 2 does not see.
 ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip,
-                                  std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment) {
-  ExtractionResult result = extract_on(motion, settings, std::move(features), reassignment);
+                                  std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment,
+                                  WorkerPool* workers) {
+  ExtractionResult result = extract_on(motion, settings, std::move(features), reassignment, workers);
 
   result.frame_count = motion.frame_count();
   MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
@@ -753,7 +800,8 @@ ExtractionResult extract_skipping(const MotionData& motion, const Settings& sett
 
 // Validation, the features (the caller's when they describe this run), the skipped frames.
 ExtractionResult extract(const MotionData& motion, const Settings& settings,
-                         std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment) {
+                         std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment,
+                         WorkerPool* workers) {
   const std::vector<std::string> problems = settings.validate();
   if (!problems.empty()) {
     std::string message = "invalid extraction settings:";
@@ -763,8 +811,8 @@ ExtractionResult extract(const MotionData& motion, const Settings& settings,
   const int skip = std::min(settings.skip_leading_frames, std::max(0, motion.frame_count() - 1));
   if (!features || !features->describes(motion, settings.angle_difference, skip))
     features = isodata_features(motion, settings);
-  if (skip > 0) return extract_skipping(motion, settings, skip, std::move(features), reassignment);
-  return extract_on(motion, settings, std::move(features), reassignment);
+  if (skip > 0) return extract_skipping(motion, settings, skip, std::move(features), reassignment, workers);
+  return extract_on(motion, settings, std::move(features), reassignment, workers);
 }
 
 }  // namespace
@@ -775,17 +823,17 @@ std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, 
 }
 
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
-  return extract(motion, settings, nullptr, nullptr);
+  return extract(motion, settings, nullptr, nullptr, nullptr);
 }
 
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
                                  const PoseReassignment& reassignment) {
-  return extract(motion, settings, nullptr, reassignment ? &reassignment : nullptr);
+  return extract(motion, settings, nullptr, reassignment ? &reassignment : nullptr, nullptr);
 }
 
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
-                                 std::shared_ptr<const FrameFeatures> features) {
-  return extract(motion, settings, std::move(features), nullptr);
+                                 std::shared_ptr<const FrameFeatures> features, WorkerPool* workers) {
+  return extract(motion, settings, std::move(features), nullptr, workers);
 }
 
 }  // namespace keyscope::extract

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
+#include <utility>
 
 namespace keyscope::extract {
 namespace {
@@ -16,11 +16,16 @@ double sort_key(double value) { return std::isnan(value) ? -std::numeric_limits<
 Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersion) {
   Threshold result;
   const std::size_t m = dif.size();
+  // Descending, ties by the lower index: a strict total order on (key, index), so an unstable
+  // sort of the pairs gives exactly the stable sort's order, without its buffer and with the
+  // keys next to their indices.
+  std::vector<std::pair<double, int>> keyed(m);
+  for (std::size_t i = 0; i < m; ++i) keyed[i] = {sort_key(dif[i]), static_cast<int>(i)};
+  std::sort(keyed.begin(), keyed.end(), [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  });
   result.order.resize(m);
-  std::iota(result.order.begin(), result.order.end(), 0);
-  std::stable_sort(result.order.begin(), result.order.end(),
-                   [&](int a, int b) { return sort_key(dif[static_cast<std::size_t>(a)]) >
-                                              sort_key(dif[static_cast<std::size_t>(b)]); });
+  for (std::size_t i = 0; i < m; ++i) result.order[i] = keyed[i].second;
   if (m == 0) return result;
   if (m == 1) {
     result.T = 1;

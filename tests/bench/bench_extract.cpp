@@ -22,6 +22,7 @@
 #include "../extract/synthetic.hpp"
 #include "keyscope/extract/baselines.hpp"
 #include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/parallel.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
 namespace ke = keyscope::extract;
@@ -87,6 +88,23 @@ BENCHMARK(BM_Isodata_01_01)->Unit(benchmark::kMillisecond);
 // 01_03 (4511 frames) is the clip the viewer's frame budget is measured on.
 void BM_Isodata_01_03(benchmark::State& state) { run_isodata(state, cmu_clip("01_03.bvh")); }
 BENCHMARK(BM_Isodata_01_03)->Unit(benchmark::kMillisecond);
+
+// The viewer's weight change on 01_03 (features kept, extract_isodata with a WorkerPool of
+// Arg threads): Arg 1 is the one-thread baseline of the same run, the ratio what the pool buys.
+// Wall time (UseRealTime): the other threads' work is not in the caller's CPU time.
+void BM_IsodataWeightChange_01_03(benchmark::State& state) {
+  const ke::MotionData& motion = cmu_clip("01_03.bvh");
+  ke::Settings settings;
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion);
+  const auto features = ke::isodata_features(motion, settings);
+  ke::WorkerPool workers(static_cast<int>(state.range(0)));
+  benchmark::DoNotOptimize(ke::extract_isodata(motion, settings, features, &workers).keys.size());
+  for (auto _ : state) {
+    const ke::ExtractionResult result = ke::extract_isodata(motion, settings, features, &workers);
+    benchmark::DoNotOptimize(result.keys.data());
+  }
+}
+BENCHMARK(BM_IsodataWeightChange_01_03)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_Isodata_Synthetic(benchmark::State& state) {
   run_isodata(state, synthetic(static_cast<int>(state.range(0))));

@@ -20,3 +20,8 @@ keyscope_add_test(test_methods_cmu
 keyscope_add_test(test_pose_window
   SOURCES test_pose_window.cpp
   LIBS keyscope_motion keyscope_extract)
+
+# WorkerPool and ISODATA on it: N threads bit for bit one thread, on the CMU clips.
+keyscope_add_test(test_parallel
+  SOURCES test_parallel.cpp
+  LIBS keyscope_motion keyscope_extract)

@@ -9,6 +9,7 @@
 
 #include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/parallel.hpp"
 #include "keyscope/extract/settings.hpp"
 #include "keyscope/extract/threshold.hpp"
 #include "keyscope/extract/tpose.hpp"  // leading_tpose_frames, for Settings::skip_leading_frames
@@ -71,8 +72,10 @@ struct ExtractionResult {
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings);
 // The same on Eq. 1 features computed before (isodata_features of this clip and these settings;
 // others, or null, are computed afresh): a weight change then costs no pass over the channels.
+// With `workers`, the per-cluster and per-pair pieces (statistics, dispersions, merge distances,
+// key search) are shared among its threads: the same result, bit for bit (parallel.hpp).
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
-                                 std::shared_ptr<const FrameFeatures> features);
+                                 std::shared_ptr<const FrameFeatures> features, WorkerPool* workers = nullptr);
 // The features extract_isodata uses for a clip under these settings: its angle differences,
 // from the first frame after Settings::skip_leading_frames. They do not depend on the weights.
 std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings);

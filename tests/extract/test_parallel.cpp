@@ -1,0 +1,127 @@
+// WorkerPool (extract/parallel.hpp) and ISODATA on it: every index once, failures passed on,
+// and the pipeline's whole result on N threads bit for bit the one-thread result on the real
+// CMU clips, in both cluster spaces and with the dynamic thresholds.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cmu_motion.hpp"
+#include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/parallel.hpp"
+
+namespace ke = keyscope::extract;
+
+namespace {
+
+TEST(WorkerPool, VisitsEveryIndexOnceForAnySizeAndThreadCount) {
+  for (int threads : {1, 2, 3, 5}) {
+    ke::WorkerPool pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    for (std::size_t n : {0u, 1u, 7u, 64u, 1000u, 4511u}) {
+      for (std::size_t min_chunk : {1u, 16u}) {
+        std::vector<std::atomic<int>> visits(n);
+        pool.for_each(n, min_chunk, [&](std::size_t begin, std::size_t end) {
+          ASSERT_LE(begin, end);
+          ASSERT_LE(end, n);
+          for (std::size_t i = begin; i < end; ++i) visits[i].fetch_add(1);
+        });
+        for (std::size_t i = 0; i < n; ++i)
+          ASSERT_EQ(visits[i].load(), 1) << "index " << i << " of " << n << ", " << threads << " threads";
+      }
+    }
+  }
+}
+
+TEST(WorkerPool, PassesOnTheFirstFailureAndStaysUsable) {
+  ke::WorkerPool pool(2);
+  EXPECT_THROW(pool.for_each(1000, 1,
+                             [](std::size_t begin, std::size_t end) {
+                               if (begin <= 500 && 500 < end) throw std::runtime_error("chunk of 500");
+                             }),
+               std::runtime_error);
+  std::atomic<std::size_t> total{0};
+  pool.for_each(1000, 1, [&](std::size_t begin, std::size_t end) { total += end - begin; });
+  EXPECT_EQ(total.load(), 1000u);
+}
+
+TEST(WorkerPool, WithoutAPoolTheCallerRunsTheWholeRange) {
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  ke::for_each_block(nullptr, 10, 1, [&](std::size_t begin, std::size_t end) { calls.emplace_back(begin, end); });
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_EQ(calls[0], std::make_pair(std::size_t{0}, std::size_t{10}));
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+void expect_identical(const ke::ExtractionResult& a, const ke::ExtractionResult& b, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(a.keys, b.keys);
+  EXPECT_EQ(a.cluster, b.cluster);
+  EXPECT_EQ(a.initial_class, b.initial_class);
+  EXPECT_TRUE(same_bits(a.dif, b.dif));
+  EXPECT_TRUE(same_bits(a.threshold.curve, b.threshold.curve));
+  EXPECT_EQ(a.threshold.order, b.threshold.order);
+  EXPECT_TRUE(same_bits(a.threshold.D_T, b.threshold.D_T));
+  EXPECT_TRUE(same_bits(a.O_s, b.O_s));
+  ASSERT_EQ(a.iterations.size(), b.iterations.size());
+  for (std::size_t i = 0; i < a.iterations.size(); ++i) {
+    EXPECT_EQ(a.iterations[i].count_after, b.iterations[i].count_after) << "iteration " << i;
+    EXPECT_EQ(a.iterations[i].merges, b.iterations[i].merges) << "iteration " << i;
+    EXPECT_EQ(a.iterations[i].splits, b.iterations[i].splits) << "iteration " << i;
+    EXPECT_TRUE(same_bits(a.iterations[i].O_s, b.iterations[i].O_s)) << "iteration " << i;
+    EXPECT_TRUE(same_bits(a.iterations[i].O_c, b.iterations[i].O_c)) << "iteration " << i;
+  }
+  ASSERT_EQ(a.clusters.size(), b.clusters.size());
+  for (std::size_t c = 0; c < a.clusters.size(); ++c) {
+    EXPECT_EQ(a.clusters[c].key_frame, b.clusters[c].key_frame) << "cluster " << c;
+    EXPECT_EQ(a.clusters[c].first_frame, b.clusters[c].first_frame) << "cluster " << c;
+    EXPECT_EQ(a.clusters[c].size, b.clusters[c].size) << "cluster " << c;
+    EXPECT_TRUE(same_bits(a.clusters[c].dispersion, b.clusters[c].dispersion)) << "cluster " << c;
+  }
+  ASSERT_EQ(a.centres.rows(), b.centres.rows());
+  ASSERT_EQ(a.centres.cols(), b.centres.cols());
+  EXPECT_EQ(std::memcmp(a.centres.data(), b.centres.data(), static_cast<std::size_t>(a.centres.size()) * sizeof(double)), 0);
+}
+
+TEST(IsodataOnWorkers, EveryThreadCountGivesTheOneThreadResultOnCmuClips) {
+  std::vector<std::pair<std::string, ke::Settings>> settings;
+  settings.emplace_back("default", ke::Settings{});
+  ke::Settings pose;
+  pose.cluster_space = ke::ClusterSpace::Pose;
+  settings.emplace_back("pose", pose);
+  ke::Settings dynamic;
+  dynamic.threshold_update = ke::ThresholdUpdate::Dynamic;
+  dynamic.weights = ke::WeightScheme::Equal;
+  settings.emplace_back("dynamic, equal weights", dynamic);
+  ke::Settings band;  // many iterations and the band's splits
+  band.max_merges_per_iteration = 3;
+  band.max_iterations = 40;
+  settings.emplace_back("L = 3, I = 40", band);
+  ke::WorkerPool one(1), two(2), three(3);
+  for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
+    const ke::MotionData motion = keyscope::testing::load_cmu_motion(name);
+    ASSERT_GT(motion.frame_count(), 1000) << name;
+    for (auto [label, s] : settings) {
+      s.skip_leading_frames = ke::leading_tpose_frames(motion);
+      const ke::ExtractionResult alone = ke::extract_isodata(motion, s);
+      ASSERT_GT(alone.keys.size(), 10u) << name << " " << label;
+      const auto features = ke::isodata_features(motion, s);
+      for (ke::WorkerPool* pool : {&one, &two, &three}) {
+        // Twice on the same pool: a pool reused from one weight change to the next.
+        for (int run = 0; run < 2; ++run)
+          expect_identical(alone, ke::extract_isodata(motion, s, features, pool),
+                           std::string(name) + " " + label + ", " + std::to_string(pool->threads()) + " threads");
+      }
+    }
+  }
+}
+
+}  // namespace
