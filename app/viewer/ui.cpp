@@ -246,7 +246,9 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   auto y_of = [&](float v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
   std::vector<ImVec2> line(static_cast<std::size_t>(columns));
   for (int c = 0; c < columns; ++c) line[c] = ImVec2(p0.x + static_cast<float>(c), y_of(ui.curve_columns[c]));
-  dl->AddPolyline(line.data(), columns, kAccent, 0, 1.5f);
+  // A whole-pixel width: ImGui then draws each segment as two triangles from the font atlas's
+  // baked lines (1.5 px took six, and a weight change redraws the curve).
+  dl->AddPolyline(line.data(), columns, kAccent, 0, 2.0f);
   if (x.threshold_T >= 1) {
     // curve[T - 1] is the value at T (T is 1-based).
     const std::size_t ti = std::min<std::size_t>(static_cast<std::size_t>(x.threshold_T - 1), curve.size() - 1);
@@ -499,10 +501,14 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   auto key_cluster = [&](int key) {
     return key < static_cast<int>(x.cluster_of_frame.size()) ? x.cluster_of_frame[key] : -1;
   };
+  // A weight change adds and removes a hundred keys or more, and under llvmpipe a frame's cost
+  // follows its triangles: so markers of few triangles. An anti-aliased line of whole-pixel
+  // width is two (drawn from the font atlas's baked lines; 1.5 px took six), the added key's dot
+  // a 5x5 square of two (a filled circle of 3 px took about thirty).
   for (int key : state.removed_keys()) {
     const float kx = tl.x_of_frame(key);
-    dl->AddLine(ImVec2(kx - 3, y_diff + 1), ImVec2(kx + 3, y_diff + diff_h - 1), kRemoved, 1.5f);
-    dl->AddLine(ImVec2(kx + 3, y_diff + 1), ImVec2(kx - 3, y_diff + diff_h - 1), kRemoved, 1.5f);
+    dl->AddLine(ImVec2(kx - 3, y_diff + 1), ImVec2(kx + 3, y_diff + diff_h - 1), kRemoved, 1.0f);
+    dl->AddLine(ImVec2(kx + 3, y_diff + 1), ImVec2(kx - 3, y_diff + diff_h - 1), kRemoved, 1.0f);
   }
   for (int key : x.keys) {
     const float kx = tl.x_of_frame(key);
@@ -511,7 +517,8 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   }
   for (int key : state.added_keys()) {
     const float kx = tl.x_of_frame(key);
-    dl->AddCircleFilled(ImVec2(kx, y_diff + diff_h * 0.5f), 3.0f, kAdded);
+    const float cy = std::floor(y_diff + diff_h * 0.5f);
+    dl->AddRectFilled(ImVec2(std::floor(kx) - 2.0f, cy - 2.0f), ImVec2(std::floor(kx) + 3.0f, cy + 3.0f), kAdded);
   }
 
   // Cursor: on a draw list of its own (the foreground's), so that while playing the timeline's
