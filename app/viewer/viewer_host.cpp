@@ -42,12 +42,18 @@ using Box = PixelBox;
 
 // Two boxes are joined when their union is at most this many pixels more than both together: a
 // box of its own costs a clear and a draw call per command it reaches, which under llvmpipe is
-// about what drawing a few thousand more pixels of panel costs.
-constexpr long long kNearSlack = 4096;
+// about what drawing some hundreds more pixels of panel costs.
+constexpr long long kNearSlack = 512;
+// Neighbouring triangles (in draw order) that appeared or went are first taken as one box while
+// that wastes at most this many pixels: a glyph's two triangles, a line of text, a curve's steps.
+constexpr long long kRunSlack = 64;
 // At most this many damage boxes are drawn (more are joined, cheapest first).
-constexpr std::size_t kMaxDamageBoxes = 24;
+constexpr std::size_t kMaxDamageBoxes = 32;
 // Above this many boxes, joining runs in their order first (pairwise joining is quadratic).
 constexpr std::size_t kPairwiseLimit = 256;
+// The strips strip_cover cuts the damage into: the narrowest first, then twice as wide.
+constexpr int kFirstStrip = 32;
+constexpr int kLastStrip = 512;
 // A command's copy for a box draws the runs of its triangles that reach the box; runs closer
 // than this many triangles are drawn as one (a draw call costs more than a few clipped triangles).
 constexpr unsigned kRunGap = 128;
@@ -218,6 +224,56 @@ void join_pairs(std::vector<Box>& boxes, long long slack) {
   }
 }
 
+// Disjoint boxes that cover `boxes`: the bounding box of everything cut into vertical strips
+// `strip` pixels wide, and in each strip the runs of rows the boxes reach there (runs less than
+// slack / strip rows apart joined), each as wide as what reaches it. Unlike joining overlapping
+// boxes into their union, a long thin damage (a curve, a row of markers) stays thin.
+std::vector<Box> strip_cover(const std::vector<Box>& boxes, int strip, long long slack) {
+  Box bound;
+  for (const Box& b : boxes) bound = bound.unite(b);
+  const long long gap = slack / strip;
+  std::vector<Box> out, pieces;
+  for (int sx = bound.x0; sx < bound.x1; sx += strip) {
+    const Box column{sx, bound.y0, std::min(sx + strip, bound.x1), bound.y1};
+    pieces.clear();
+    for (const Box& b : boxes)
+      if (const Box piece = b.intersect(column); !piece.empty()) pieces.push_back(piece);
+    std::sort(pieces.begin(), pieces.end(), [](const Box& a, const Box& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); });
+    Box run;
+    for (const Box& piece : pieces) {
+      if (!run.empty() && piece.y0 > run.y1 + gap) {
+        out.push_back(run);
+        run = {};
+      }
+      run = run.unite(piece);
+    }
+    if (!run.empty()) out.push_back(run);
+  }
+  return out;
+}
+
+// Joins two disjoint boxes whose union costs at most `slack` more pixels and overlaps no third
+// box, until none are left that could: the boxes stay disjoint.
+void join_disjoint(std::vector<Box>& boxes, long long slack) {
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      for (std::size_t j = i + 1; j < boxes.size();) {
+        const Box both = boxes[i].unite(boxes[j]);
+        bool free = both.area() - boxes[i].area() - boxes[j].area() <= slack;
+        for (std::size_t k = 0; free && k < boxes.size(); ++k) free = k == i || k == j || !both.overlaps(boxes[k]);
+        if (free) {
+          boxes[i] = both;
+          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+          joined = true;
+          j = i + 1;
+        } else {
+          ++j;
+        }
+      }
+  }
+}
+
 }  // namespace
 
 std::vector<PixelBox> merge_damage_boxes(std::vector<PixelBox> boxes, std::size_t max_boxes) {
@@ -230,12 +286,20 @@ std::vector<PixelBox> merge_damage_boxes(std::vector<PixelBox> boxes, std::size_
     for (const Box& box : boxes) runs.add(box);
     runs.flush();
     boxes = std::move(joined);
-    slack *= 4;
+    slack = std::max<long long>(slack * 4, 256);
   }
+  // Thin strips first, wider ones while that gives too many boxes.
+  for (int strip = kFirstStrip; strip <= kLastStrip; strip *= 2) {
+    std::vector<Box> cover = strip_cover(boxes, strip, kNearSlack);
+    if (cover.size() > kPairwiseLimit) continue;  // join_disjoint is cubic: wider strips first
+    join_disjoint(cover, kNearSlack);
+    if (cover.size() <= max_boxes) return cover;
+  }
+  // Still too many: overlapping boxes joined into their union, the cheapest joins first.
   for (;;) {
     join_pairs(boxes, slack);
     if (boxes.size() <= max_boxes) return boxes;
-    slack *= 4;  // too many: join the cheapest ones next
+    slack = std::max<long long>(slack * 4, 256);  // too many: join the cheapest ones next
   }
 }
 
@@ -333,7 +397,7 @@ std::vector<PixelBox> DrawDamageTracker::damage_boxes(const ImDrawData& data, fl
             new_appeared[new_tris.sorted[b++].second] = 0;
           }
         }
-        RunJoiner runs{damage, kNearSlack, {}};
+        RunJoiner runs{damage, kRunSlack, {}};
         for (std::size_t t = 0; t < old_tris.boxes.size(); ++t)
           if (old_gone[t] != 0) runs.add(old_tris.boxes[t]);
         runs.flush();

@@ -161,9 +161,9 @@ TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
 
   // A weight change under the paper's method: every panel changes a little (one slider, numbers,
   // the timeline's markers and error curve, the threshold curve, the cluster table), and the
-  // host redraws only the boxes of the triangles that changed. Measured here (01_01): 201,866 of
-  // 921,600 pixels (whole draw lists' boxes covered 889,600 on 01_03, 230,000 now); the bound
-  // leaves half as much again.
+  // host redraws only the boxes of the triangles that changed. Measured here (01_01): 159,596 of
+  // 921,600 pixels (whole draw lists' boxes covered 889,600 on 01_03, about 165,000 now); the
+  // bound leaves twice as much.
   state.set_method("isodata");
   ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
   for (int i = 0; i < 2; ++i) host.frame(kWidth, kHeight, 0.0);
@@ -219,10 +219,19 @@ TEST(DamageBoxes, MergedBoxesCoverEveryDamagedPixelWithoutOverlap) {
   ASSERT_EQ(near_far.size(), 2u);
   EXPECT_EQ(near_far[0], (kv::PixelBox{100, 100, 121, 116}));
   EXPECT_EQ(near_far[1], (kv::PixelBox{1000, 600, 1010, 616}));
-  // Overlapping boxes always become one, however little they overlap.
+  // Two thin lines that cross are covered without overlap and without the window they span.
   const std::vector<kv::PixelBox> crossing = kv::merge_damage_boxes({{0, 500, 1280, 502}, {600, 0, 602, 720}}, 24);
-  ASSERT_EQ(crossing.size(), 1u);
-  EXPECT_EQ(crossing[0], (kv::PixelBox{0, 0, 1280, 720}));
+  long long crossing_area = 0;
+  for (std::size_t i = 0; i < crossing.size(); ++i) {
+    crossing_area += crossing[i].area();
+    for (std::size_t j = i + 1; j < crossing.size(); ++j) EXPECT_FALSE(crossing[i].overlaps(crossing[j]));
+  }
+  EXPECT_LT(crossing_area, kWidth * kHeight / 10);
+  for (const kv::PixelBox& line : {kv::PixelBox{0, 500, 1280, 502}, kv::PixelBox{600, 0, 602, 720}}) {
+    long long covered = 0;
+    for (const kv::PixelBox& m : crossing) covered += line.intersect(m).area();
+    EXPECT_EQ(covered, line.area());
+  }
 }
 
 // The comparison panel (issue 5) after "Compare methods": every method at the shown count.
