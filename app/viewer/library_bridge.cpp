@@ -196,11 +196,23 @@ PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::C
   for (int f = 0; f < frames; ++f)
     if (!known[f]) todo.push_back(f);
   if (todo.empty()) return out;
+  if (const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get())) {
+    // Straight into the rows of `out` (no copies of the channels or the positions), the frames
+    // shared among the bridge's threads: the numbers of clip.forward_kinematics.
+    motion::world_positions_of_frames(bridge->clip, rebuilt, todo, out, bridge->workers.get());
+    return out;
+  }
   extract::ChannelMatrix subset(static_cast<Eigen::Index>(todo.size()), rebuilt.cols());
   for (std::size_t i = 0; i < todo.size(); ++i) subset.row(static_cast<Eigen::Index>(i)) = rebuilt.row(todo[i]);
   const PositionMatrix computed = clip.forward_kinematics(subset);
   for (std::size_t i = 0; i < todo.size(); ++i) out.row(todo[i]) = computed.row(static_cast<Eigen::Index>(i));
   return out;
+}
+
+// The bridge's threads for this clip (null for test doubles: the calling thread alone).
+extract::WorkerPool* workers_of(const ViewerClip& clip) {
+  const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get());
+  return bridge != nullptr ? bridge->workers.get() : nullptr;
 }
 
 extract::Interpolation library_interpolation(Interpolation interpolation) {
@@ -268,12 +280,13 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
     const auto follow_up_start = std::chrono::steady_clock::now();
     const auto interpolation = library_interpolation(request.interpolation);
     const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation);
-    record->eq7 = extract::rotation_channel_error(clip.motion, rebuilt);
+    record->eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers_of(clip));
     view.eq7 = record->eq7.eq7;
     view.interpolation = request.interpolation;
     if (clip.forward_kinematics) {
       view.reconstruction = reconstruction_positions(clip, rebuilt, view.keys, request.interpolation, previous);
-      record->position = extract::position_error(clip.positions, view.reconstruction, clip.units_to_cm);
+      record->position =
+          extract::position_error(clip.positions, view.reconstruction, clip.units_to_cm, workers_of(clip));
       const extract::PositionError& error = record->position;
       view.position_mean_cm = error.mean_cm();
       view.position_max_cm = error.max_cm();

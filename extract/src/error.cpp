@@ -9,7 +9,7 @@
 namespace keyscope::extract {
 
 ChannelError channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
-                           const std::vector<int>& columns) {
+                           const std::vector<int>& columns, WorkerPool* workers) {
   if (reconstructed.rows() != original.channels.rows() ||
       reconstructed.cols() != original.channels.cols())
     throw std::invalid_argument("reconstruction has " + std::to_string(reconstructed.rows()) + "x" +
@@ -24,14 +24,17 @@ ChannelError channel_error(const MotionData& original, const ChannelMatrix& reco
   error.columns = columns;
   const int frames = original.frame_count();
   error.per_frame.assign(static_cast<std::size_t>(frames), 0.0);
-  for (int f = 0; f < frames; ++f) {
-    const double* q = original.channels.row(f).data();
-    const double* r = reconstructed.row(f).data();
-    double sum = 0.0;
-    for (int column : columns) sum += (q[column] - r[column]) * (q[column] - r[column]);
-    error.per_frame[static_cast<std::size_t>(f)] = sum;
-    error.sum_squared += sum;
-  }
+  // Each frame's sum on any thread, then the total in frame order.
+  for_each_block(workers, static_cast<std::size_t>(frames), 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const double* q = original.channels.row(static_cast<Eigen::Index>(f)).data();
+      const double* r = reconstructed.row(static_cast<Eigen::Index>(f)).data();
+      double sum = 0.0;
+      for (int column : columns) sum += (q[column] - r[column]) * (q[column] - r[column]);
+      error.per_frame[f] = sum;
+    }
+  });
+  for (const double sum : error.per_frame) error.sum_squared += sum;
   // Eq. 7. An exact reconstruction (or an empty clip) has no finite logarithm: -infinity.
   error.eq7 = (frames > 0 && error.sum_squared > 0.0)
                   ? std::log10(error.sum_squared / static_cast<double>(frames))
@@ -39,12 +42,13 @@ ChannelError channel_error(const MotionData& original, const ChannelMatrix& reco
   return error;
 }
 
-ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed) {
-  return channel_error(original, reconstructed, original.rotation_columns());
+ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
+                                    WorkerPool* workers) {
+  return channel_error(original, reconstructed, original.rotation_columns(), workers);
 }
 
 PositionError position_error(const ChannelMatrix& original_positions,
-                             const ChannelMatrix& reconstructed_positions, double units_to_cm) {
+                             const ChannelMatrix& reconstructed_positions, double units_to_cm, WorkerPool* workers) {
   if (original_positions.rows() != reconstructed_positions.rows() ||
       original_positions.cols() != reconstructed_positions.cols())
     throw std::invalid_argument("position matrices differ in shape");
@@ -61,26 +65,40 @@ PositionError position_error(const ChannelMatrix& original_positions,
   error.per_joint_max.assign(points, 0.0);
   if (frames == 0 || points == 0) return error;
 
+  // Every distance and each frame's sum and maximum on any thread (rows of `distances` and
+  // `frame_sums` are the frame's own); then the sums over frames, in frame order.
+  ChannelMatrix distances(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(points));
+  std::vector<double> frame_sums(frames, 0.0);
+  for_each_block(workers, frames, 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const double* a = original_positions.row(static_cast<Eigen::Index>(f)).data();
+      const double* b = reconstructed_positions.row(static_cast<Eigen::Index>(f)).data();
+      double* row = distances.row(static_cast<Eigen::Index>(f)).data();
+      double frame_sum = 0.0;
+      double frame_max = 0.0;
+      for (std::size_t p = 0; p < points; ++p) {
+        const double dx = a[3 * p] - b[3 * p];
+        const double dy = a[3 * p + 1] - b[3 * p + 1];
+        const double dz = a[3 * p + 2] - b[3 * p + 2];
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        row[p] = d;
+        frame_sum += d;
+        frame_max = std::max(frame_max, d);
+      }
+      frame_sums[f] = frame_sum;
+      error.per_frame_mean[f] = frame_sum / static_cast<double>(points);
+      error.per_frame_max[f] = frame_max;
+    }
+  });
   double total = 0.0;
   for (std::size_t f = 0; f < frames; ++f) {
-    const double* a = original_positions.row(static_cast<Eigen::Index>(f)).data();
-    const double* b = reconstructed_positions.row(static_cast<Eigen::Index>(f)).data();
-    double frame_sum = 0.0;
-    double frame_max = 0.0;
+    const double* row = distances.row(static_cast<Eigen::Index>(f)).data();
     for (std::size_t p = 0; p < points; ++p) {
-      const double dx = a[3 * p] - b[3 * p];
-      const double dy = a[3 * p + 1] - b[3 * p + 1];
-      const double dz = a[3 * p + 2] - b[3 * p + 2];
-      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-      frame_sum += d;
-      frame_max = std::max(frame_max, d);
-      error.per_joint_mean[p] += d;
-      error.per_joint_max[p] = std::max(error.per_joint_max[p], d);
+      error.per_joint_mean[p] += row[p];
+      error.per_joint_max[p] = std::max(error.per_joint_max[p], row[p]);
     }
-    error.per_frame_mean[f] = frame_sum / static_cast<double>(points);
-    error.per_frame_max[f] = frame_max;
-    error.max = std::max(error.max, frame_max);
-    total += frame_sum;
+    error.max = std::max(error.max, error.per_frame_max[f]);
+    total += frame_sums[f];
   }
   for (double& m : error.per_joint_mean) m /= static_cast<double>(frames);
   error.mean = total / static_cast<double>(frames * points);

@@ -10,7 +10,11 @@
 #include <vector>
 
 #include "cmu_motion.hpp"
+#include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
 #include "keyscope/extract/parallel.hpp"
 
 namespace ke = keyscope::extract;
@@ -120,6 +124,44 @@ TEST(IsodataOnWorkers, EveryThreadCountGivesTheOneThreadResultOnCmuClips) {
           expect_identical(alone, ke::extract_isodata(motion, s, features, pool),
                            std::string(name) + " " + label + ", " + std::to_string(pool->threads()) + " threads");
       }
+    }
+  }
+}
+
+// Eq. 7 and the position error with the frames on a pool: the one-thread numbers, bit for bit
+// (every per-frame and per-joint entry and the totals), for a reconstruction of a CMU clip.
+TEST(ErrorsOnWorkers, EveryThreadCountGivesTheOneThreadErrorsOnCmuClips) {
+  for (const char* name : {"01_03.bvh", "Boxing_Toes.bvh"}) {
+    const auto read = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
+    ASSERT_TRUE(read.ok()) << name;
+    const ke::MotionData motion = keyscope::motion::to_motion_data(*read.clip);
+    ke::Settings s;
+    s.skip_leading_frames = ke::leading_tpose_frames(motion);
+    const ke::KeySet keys = ke::extract_isodata(motion, s).keys;
+    const ke::ChannelMatrix rebuilt = ke::reconstruct(motion, keys, ke::Interpolation::Linear);
+    keyscope::motion::Clip rebuilt_clip = *read.clip;
+    rebuilt_clip.values.assign(rebuilt.data(), rebuilt.data() + rebuilt.size());
+    const keyscope::motion::PositionMatrix original = keyscope::motion::world_positions_all_frames(*read.clip);
+    const keyscope::motion::PositionMatrix positions = keyscope::motion::world_positions_all_frames(rebuilt_clip);
+    const ke::ChannelError eq7 = ke::rotation_channel_error(motion, rebuilt);
+    const ke::PositionError position = ke::position_error(original, positions, 2.5);
+    ASSERT_GT(eq7.sum_squared, 0.0);
+    ASSERT_GT(position.mean, 0.0);
+    ke::WorkerPool one(1), two(2), three(3);
+    for (ke::WorkerPool* pool : {&one, &two, &three}) {
+      SCOPED_TRACE(std::string(name) + ", " + std::to_string(pool->threads()) + " threads");
+      const ke::ChannelError eq7_on_pool = ke::rotation_channel_error(motion, rebuilt, pool);
+      EXPECT_TRUE(same_bits(eq7.eq7, eq7_on_pool.eq7));
+      EXPECT_TRUE(same_bits(eq7.sum_squared, eq7_on_pool.sum_squared));
+      EXPECT_TRUE(same_bits(eq7.per_frame, eq7_on_pool.per_frame));
+      EXPECT_EQ(eq7.columns, eq7_on_pool.columns);
+      const ke::PositionError on_pool = ke::position_error(original, positions, 2.5, pool);
+      EXPECT_TRUE(same_bits(position.mean, on_pool.mean));
+      EXPECT_TRUE(same_bits(position.max, on_pool.max));
+      EXPECT_TRUE(same_bits(position.per_frame_mean, on_pool.per_frame_mean));
+      EXPECT_TRUE(same_bits(position.per_frame_max, on_pool.per_frame_max));
+      EXPECT_TRUE(same_bits(position.per_joint_mean, on_pool.per_joint_mean));
+      EXPECT_TRUE(same_bits(position.per_joint_max, on_pool.per_joint_max));
     }
   }
 }

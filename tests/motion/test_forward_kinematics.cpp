@@ -3,7 +3,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -77,6 +81,48 @@ TEST_P(CmuForwardKinematics, EveryFrameBitForBitAndTheSameOnAnyNumberOfThreads) 
     const PositionMatrix split = world_positions_all_frames(clip, threads);
     EXPECT_TRUE(split == positions) << threads << " threads";
   }
+}
+
+// The chosen frames of another channel matrix of the skeleton (here every other row of the
+// clip's own, reversed in time, so no row is the clip's row at that index), on no pool and on
+// pools of 1-3 threads: exactly world_positions_all_frames of that matrix in those rows, bit for
+// bit; the other rows are left as they were.
+TEST_P(CmuForwardKinematics, ChosenFramesOfAnyChannelMatrixBitForBitOnAnyPool) {
+  const Clip clip = read_cmu(GetParam());
+  ASSERT_GT(clip.frame_count, 100);
+  Clip reversed = clip;
+  for (int frame = 0; frame < clip.frame_count; ++frame) {
+    const auto from = clip.frame(clip.frame_count - 1 - frame);
+    std::copy(from.begin(), from.end(), reversed.frame(frame).begin());
+  }
+  const PositionMatrix expected = world_positions_all_frames(reversed);
+  const extract::ChannelMatrix values =
+      Eigen::Map<const extract::ChannelMatrix>(reversed.values.data(), clip.frame_count, clip.channel_count);
+  std::vector<int> chosen;
+  for (int frame = 1; frame < clip.frame_count; frame += 2) chosen.push_back(frame);
+  extract::WorkerPool one(1), two(2), three(3);
+  for (extract::WorkerPool* pool : {static_cast<extract::WorkerPool*>(nullptr), &one, &two, &three}) {
+    PositionMatrix positions = PositionMatrix::Constant(expected.rows(), expected.cols(), -7.0);
+    world_positions_of_frames(clip, values, chosen, positions, pool);
+    int wrong = 0;
+    for (int frame = 0; frame < clip.frame_count; ++frame) {
+      const bool is_chosen = frame % 2 == 1;
+      const auto bytes = static_cast<std::size_t>(expected.cols()) * sizeof(double);
+      if (is_chosen) {
+        wrong += std::memcmp(positions.row(frame).data(), expected.row(frame).data(), bytes) != 0;
+      } else {
+        wrong += (positions.row(frame).array() != -7.0).any() ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(wrong, 0) << (pool != nullptr ? pool->threads() : 0) << " threads";
+  }
+  PositionMatrix too_small(clip.frame_count - 1, expected.cols());
+  EXPECT_THROW(world_positions_of_frames(clip, values, chosen, too_small), std::invalid_argument);
+  PositionMatrix positions(expected.rows(), expected.cols());
+  const std::vector<int> outside{clip.frame_count};
+  EXPECT_THROW(world_positions_of_frames(clip, values, outside, positions), std::invalid_argument);
+  const extract::ChannelMatrix narrow = values.leftCols(clip.channel_count - 1);
+  EXPECT_THROW(world_positions_of_frames(clip, narrow, chosen, positions), std::invalid_argument);
 }
 
 TEST_P(CmuForwardKinematics, RestPoseIsTheSumOfOffsets) {

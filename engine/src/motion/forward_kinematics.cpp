@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -119,16 +121,19 @@ std::vector<JointPlan> plan_joints(const Clip& clip) {
   return plan;
 }
 
-// Rows [first, last) of `positions`: the same products as pose() (local rotation, then the
-// parent's rotation times the local translation plus the parent's translation), without the
-// 4x4 transforms, and a childless point's rotation is not formed (nothing uses it).
-void positions_of_frames(const Clip& clip, const std::vector<JointPlan>& plan, int first, int last,
-                         PositionMatrix& positions) {
+// Frames rows[begin .. end) (or frames begin .. end when rows is null) of `all_values` (frames
+// of `stride` channels each, row-major) into the same rows of `positions`: the same products as
+// pose() (local rotation, then the parent's rotation times the local translation plus the
+// parent's translation), without the 4x4 transforms, and a childless point's rotation is not
+// formed (nothing uses it).
+void positions_of_rows(const std::vector<JointPlan>& plan, const double* all_values, std::size_t stride,
+                       const int* rows, std::size_t begin, std::size_t end, PositionMatrix& positions) {
   const std::size_t points = plan.size();
   std::vector<Eigen::Matrix3d> rotation(points);
   std::vector<Eigen::Vector3d> translation(points);
-  for (int frame = first; frame < last; ++frame) {
-    const double* values = clip.frame(frame).data();
+  for (std::size_t r = begin; r < end; ++r) {
+    const Eigen::Index frame = rows != nullptr ? rows[r] : static_cast<Eigen::Index>(r);
+    const double* values = all_values + static_cast<std::size_t>(frame) * stride;
     for (std::size_t i = 0; i < points; ++i) {
       const JointPlan& joint = plan[i];
       Eigen::Vector3d local = joint.offset;
@@ -150,6 +155,12 @@ void positions_of_frames(const Clip& clip, const std::vector<JointPlan>& plan, i
   }
 }
 
+void positions_of_frames(const Clip& clip, const std::vector<JointPlan>& plan, int first, int last,
+                         PositionMatrix& positions) {
+  positions_of_rows(plan, clip.values.data(), static_cast<std::size_t>(clip.channel_count), nullptr,
+                    static_cast<std::size_t>(first), static_cast<std::size_t>(last), positions);
+}
+
 }  // namespace
 
 PositionMatrix world_positions_all_frames(const Clip& clip, int threads) {
@@ -168,6 +179,25 @@ PositionMatrix world_positions_all_frames(const Clip& clip, int threads) {
   positions_of_frames(clip, plan, 0, static_cast<int>(clip.frame_count / blocks), positions);
   for (std::thread& worker : workers) worker.join();
   return positions;
+}
+
+void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatrix& values, std::span<const int> frames,
+                               PositionMatrix& positions, extract::WorkerPool* workers) {
+  const auto points = static_cast<Eigen::Index>(skeleton.joints.size());
+  if (values.cols() != skeleton.channel_count)
+    throw std::invalid_argument("world_positions_of_frames: " + std::to_string(values.cols()) +
+                                " channel columns for a skeleton of " + std::to_string(skeleton.channel_count));
+  if (positions.rows() != values.rows() || positions.cols() != 3 * points)
+    throw std::invalid_argument("world_positions_of_frames: the positions matrix is not frames x (3 * points)");
+  for (const int frame : frames)
+    if (frame < 0 || frame >= values.rows())
+      throw std::invalid_argument("world_positions_of_frames: frame " + std::to_string(frame) + " out of range");
+  const std::vector<JointPlan> plan = plan_joints(skeleton);
+  // Each frame's row is its own: chunks of frames on any thread give the same numbers.
+  extract::for_each_block(workers, frames.size(), 64, [&](std::size_t begin, std::size_t end) {
+    positions_of_rows(plan, values.data(), static_cast<std::size_t>(values.cols()), frames.data(), begin, end,
+                      positions);
+  });
 }
 
 }  // namespace keyscope::motion

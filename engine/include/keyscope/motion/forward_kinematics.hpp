@@ -14,6 +14,8 @@
 #include <span>
 #include <vector>
 
+#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/parallel.hpp"
 #include "keyscope/motion/clip.hpp"
 
 namespace keyscope::motion {
@@ -36,5 +38,12 @@ std::vector<Eigen::Vector3d> rest_positions(const Clip& clip);
 // the frames into that many blocks, each on a thread of its own (the viewer's weight change;
 // the CLI's batch already keeps every core busy with one clip each): the same numbers.
 PositionMatrix world_positions_all_frames(const Clip& clip, int threads = 1);
+// World positions of the given frames of `values` (any frames x channel_count channel matrix of
+// this skeleton, e.g. a reconstruction; the skeleton's own values are not read) into the same
+// rows of `positions` (already values.rows() x 3 * points; other rows are left as they are),
+// with the numbers of world_positions_all_frames, the frames shared among `workers` when given.
+// Throws std::invalid_argument on a shape or frame out of range.
+void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatrix& values, std::span<const int> frames,
+                               PositionMatrix& positions, extract::WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::motion

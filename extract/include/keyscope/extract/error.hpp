@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/parallel.hpp"
 
 namespace keyscope::extract {
 
@@ -20,11 +21,14 @@ struct ChannelError {
 // Eq. 7 over the rotation channels (MotionData::rotation_columns(): every joint's Euler angle
 // channels in degrees; root translation excluded), which is how Table 1's 2.8-3.8 range comes
 // out (paper-notes.md section 8). The difference is the raw channel difference, as printed.
-ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed);
+// With `workers`, the frames are shared among its threads and the sums taken in frame order
+// after: the same numbers bit for bit (parallel.hpp); likewise for the other two.
+ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
+                                    WorkerPool* workers = nullptr);
 
 // Eq. 7 over any chosen columns (sorted, in range).
 ChannelError channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
-                           const std::vector<int>& columns);
+                           const std::vector<int>& columns, WorkerPool* workers = nullptr);
 
 struct PositionError {
   // Euclidean distance between original and reconstructed world position of each point, in the
@@ -44,6 +48,7 @@ struct PositionError {
 // turn), as forward kinematics gives them; extract/ does no kinematics itself. Throws
 // std::invalid_argument when the shapes differ or the column count is not a multiple of 3.
 PositionError position_error(const ChannelMatrix& original_positions,
-                             const ChannelMatrix& reconstructed_positions, double units_to_cm = 1.0);
+                             const ChannelMatrix& reconstructed_positions, double units_to_cm = 1.0,
+                             WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::extract
