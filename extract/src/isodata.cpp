@@ -694,6 +694,85 @@ int paper_key_count(int frames, double frame_time, const Settings& settings) {
 
 namespace {
 
+// Step 3's centre scan (§3): a frame starts a class when its distance to the running mean of the
+// current class (time-unwrapped features, see FrameDistance, so a class across a +-180 crossing
+// keeps its centre between its frames) is >= D_T and > 0.
+struct ScanState {
+  Eigen::VectorXd sum;
+  Eigen::VectorXd centre;
+  int members = 0;
+};
+
+// A class starting at `frame`: sum x, one member, centre x / 1 (= x, bit for bit).
+ScanState class_at(const FrameDistance& distance, int frame) {
+  ScanState state;
+  state.sum = Eigen::Map<const Eigen::VectorXd>(distance.row(frame), distance.dimension());
+  state.members = 1;
+  state.centre = state.sum / static_cast<double>(state.members);
+  return state;
+}
+
+// The scan over frames [begin, end) from `state`, each frame's start (1) or not (0) written to
+// `starts`. With `stop_on_agreement`, `starts` holds on entry a scan of these frames from a
+// guessed state, and the scan stops at the first frame where both start a class: the state after
+// a start is the same whatever came before, so from there on the guess is the scan. Returns that
+// frame, or `end`.
+int centre_scan(const FrameDistance& distance, double D_T, int begin, int end, ScanState& state,
+                std::vector<char>& starts, bool stop_on_agreement) {
+  const int dims = distance.dimension();
+  for (int f = begin; f < end; ++f) {
+    const Eigen::Map<const Eigen::VectorXd> x(distance.row(f), dims);
+    const double d = dims > 0 ? distance(x.data(), state.centre.data()) : 0.0;
+    const bool start = d >= D_T && d > 0.0;
+    if (start) {
+      state.sum = x;
+      state.members = 1;
+    } else {
+      state.sum += x;
+      ++state.members;
+    }
+    state.centre = state.sum / static_cast<double>(state.members);
+    const bool guessed = starts[static_cast<std::size_t>(f)] != 0;
+    starts[static_cast<std::size_t>(f)] = start ? 1 : 0;
+    if (stop_on_agreement && start && guessed) return f;
+  }
+  return end;
+}
+
+// Which frames start a class (frame 0 always). The scan is sequential, but a class start resets
+// it: with workers, the frames are cut into one block per thread and each block after the first
+// is scanned at once from the guess "a class starts at its first frame". The true scan then
+// runs on from each block's start only until it and the guess start a class at the same frame
+// (usually within a class or two); the guess is the true scan from there. On one thread: the
+// plain scan. The same starts either way, bit for bit the same arithmetic.
+std::vector<char> centre_scan_starts(const FrameDistance& distance, double D_T, WorkerPool* workers) {
+  const int n = static_cast<int>(distance.features().rows());
+  std::vector<char> starts(static_cast<std::size_t>(n), 0);
+  if (n == 0) return starts;
+  const int threads = workers != nullptr ? workers->threads() : 1;
+  const int blocks = std::clamp(n / 1024, 1, threads);  // short clips: not worth a hand-over
+  std::vector<int> block_first(static_cast<std::size_t>(blocks) + 1);
+  for (int b = 0; b <= blocks; ++b)
+    block_first[static_cast<std::size_t>(b)] = static_cast<int>(static_cast<long long>(n) * b / blocks);
+  std::vector<ScanState> block_end(static_cast<std::size_t>(blocks));
+  for_each_block(workers, static_cast<std::size_t>(blocks), 1, [&](std::size_t first, std::size_t last) {
+    for (std::size_t b = first; b < last; ++b) {
+      const int begin = block_first[b];
+      ScanState state = class_at(distance, begin);
+      starts[static_cast<std::size_t>(begin)] = 1;
+      centre_scan(distance, D_T, begin + 1, block_first[b + 1], state, starts, false);
+      block_end[b] = std::move(state);
+    }
+  });
+  ScanState state = std::move(block_end[0]);  // block 0 started from the true state
+  for (int b = 1; b < blocks; ++b) {
+    const int end = block_first[static_cast<std::size_t>(b) + 1];
+    if (centre_scan(distance, D_T, block_first[static_cast<std::size_t>(b)], end, state, starts, true) < end)
+      state = std::move(block_end[static_cast<std::size_t>(b)]);  // agreed: the guess's end is the truth
+  }
+  return starts;
+}
+
 // The pipeline on the frames [features->first_frame(), N) of `motion`, with frame indices counted
 // from that frame.
 ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
@@ -736,24 +815,9 @@ ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
       result.initial_class[static_cast<std::size_t>(f)] = label;
     }
   } else {
-    // The class centre is the running mean of its frames (time-unwrapped features, see
-    // FrameDistance, so a class across a +-180 crossing keeps its centre between its frames).
-    const int dims = distance.dimension();
-    Eigen::VectorXd sum = Eigen::Map<const Eigen::VectorXd>(distance.row(0), dims);
-    Eigen::VectorXd centre = sum;
-    int members = 1;
+    const std::vector<char> starts = centre_scan_starts(distance, D_T, workers);
     for (int f = 1; f < n; ++f) {
-      const Eigen::Map<const Eigen::VectorXd> x(distance.row(f), dims);
-      const double d = dims > 0 ? distance(x.data(), centre.data()) : 0.0;
-      if (d >= D_T && d > 0.0) {
-        ++label;
-        sum = x;
-        members = 1;
-      } else {
-        sum += x;
-        ++members;
-      }
-      centre = sum / static_cast<double>(members);
+      if (starts[static_cast<std::size_t>(f)] != 0) ++label;
       result.initial_class[static_cast<std::size_t>(f)] = label;
     }
   }
