@@ -1,10 +1,10 @@
 #version 330 core
-// The instanced bones and joints: a bone is the side of the tapered cone from i_start
-// (radius i_start.w) to i_end (radius i_end.w) where it touches the two spheres (the tube mesh;
-// its open ends lie inside the joint spheres); a joint is a sphere, start == end (the sphere
-// mesh). Each vertex is placed on its cap's unit sphere with the latitude remapped so the tube
-// meets each sphere on the circle where the cone touches it, which makes the normals exact for
-// any taper. Meshes are counter-clockwise from outside in the right-handed frame (u, v, w).
+// The instanced bones: the side of the tapered cone from i_start (radius i_start.w) to i_end
+// (radius i_end.w) where it touches the two spheres (the tube mesh; its open ends lie inside
+// the joint spheres, which joint.vert draws). Each vertex is placed on its cap's unit sphere
+// with the latitude remapped so the tube meets each sphere on the circle where the cone
+// touches it, which makes the normals exact for any taper. The mesh is counter-clockwise from
+// outside in the right-handed frame (u, v, w).
 layout(location = 0) in vec4 a_vertex;   // cos(azimuth), sin(azimuth), latitude in [-1, 1], cap (0 start, 1 end)
 layout(location = 1) in vec4 i_start;    // centre (metres), radius
 layout(location = 2) in vec4 i_end;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <vector>
@@ -184,6 +185,52 @@ TEST_F(SkeletonRendererTest, JointSpheresHideTheBonesThroughThem) {
       }
     }
   }
+}
+
+// A joint is drawn as an exact sphere (joint.vert's impostor square covers its whole outline):
+// seen head-on it is a disc of the radius the projection gives, as wide as high, centred on the
+// joint, its area pi r^2.
+TEST_F(SkeletonRendererTest, JointSphereOutlineIsTheProjectedCircle) {
+  // One bone of 100 cm: radius 10 cm at its start, so the start joint's sphere is 13 cm; seen
+  // from beyond that joint, along the bone, it hides the tube and the smaller far joint.
+  const std::vector<glm::vec3> joints{{0, 100, 0}, {100, 100, 0}};
+  const std::vector<int> parents{-1, 0};
+  SkeletonDraw bone;
+  bone.joints = joints;
+  bone.parents = parents;
+  bone.joint_color = glm::vec3(0.1f, 0.2f, 0.95f);
+  bone.bone_color = glm::vec3(0.9f, 0.1f, 0.1f);
+  scene.shadows = false;
+  OrbitCamera camera;
+  camera.yaw = -1.5707963f;  // the eye on -X
+  camera.pitch = 0.0f;
+  camera.target = glm::vec3(0.0f, 1.0f, 0.0f);
+  camera.distance = 1.2f;
+  const Image image = draw(camera, std::array{bone});
+  int count = 0;
+  int x0 = kWidth, x1 = -1, y0 = kHeight, y1 = -1;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (p[2] <= p[0] + 30) continue;  // the sky and ground are grey, the sphere blue
+      ++count;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  const float radius = 0.13f;
+  const float focal_px = camera.projection(static_cast<float>(kWidth) / kHeight)[1][1] * 0.5f * kHeight;
+  const float expected = radius / std::sqrt(camera.distance * camera.distance - radius * radius) * focal_px;
+  ASSERT_GT(count, 0);
+  const auto half = [](int a, int b) { return static_cast<float>(a + b + 1) * 0.5f; };
+  EXPECT_NEAR(half(x1, -x0), expected, 1.5f);
+  EXPECT_NEAR(half(y1, -y0), expected, 1.5f);
+  EXPECT_NEAR(half(x0, x1), kWidth * 0.5f, 1.5f);
+  EXPECT_NEAR(half(y0, y1), kHeight * 0.5f, 1.5f);
+  const float area = 3.14159265f * expected * expected;
+  EXPECT_NEAR(static_cast<float>(count), area, 0.03f * area);
 }
 
 // Every frame starts from a cleared depth inside the viewport (the sky pass writes it): a figure

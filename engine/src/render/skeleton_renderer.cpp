@@ -18,7 +18,8 @@ namespace keyscope::render {
 
 namespace {
 
-// One bone (tube mesh) or joint (sphere mesh, start == end), matching skeleton.vert's i_* attributes.
+// One bone (tube mesh) or joint (sphere impostor, start == end), matching skeleton.vert's and
+// joint.vert's i_* attributes.
 struct Instance {
   glm::vec4 start;  // centre in metres, radius
   glm::vec4 end;
@@ -26,12 +27,9 @@ struct Instance {
 };
 static_assert(sizeof(Instance) == 48);
 
-// The bone tube's sides (its silhouette is exact for any count; this is for the shading).
-constexpr int kTubeSegments = 14;
-// The joint sphere: a UV sphere of kSphereSegments x kSphereBands (12 x 6: 120 triangles; its
-// outline is a 12-gon, within 0.35 px of a circle for the ~10 px radius of a joint at 1280x720).
-constexpr int kSphereSegments = 12;
-constexpr int kSphereBands = 6;
+// Bones whose projected radius is below this many pixels get the coarse tube (8 sides, not
+// 14): on a tube that thin the shading of the two looks the same.
+constexpr float kCoarseBelowPixels = 5.0f;
 // Shadows fall along this direction (towards the light), fixed in the world.
 const glm::vec3 kShadowLight = glm::normalize(glm::vec3(0.22f, 1.0f, 0.14f));
 
@@ -46,54 +44,23 @@ glm::vec3 srgb_to_linear(const glm::vec3& c) {
 
 namespace detail {
 
-// Both in skeleton.vert's vertex format. Triangles are counter-clockwise seen from outside in
-// the vertex shader's right-handed frame (u, v, w): culling GL_BACK drops the far halves.
-InstanceMesh bone_tube_mesh() {
+// In skeleton.vert's vertex format. Triangles are counter-clockwise seen from outside in the
+// vertex shader's right-handed frame (u, v, w): culling GL_BACK drops the far half.
+InstanceMesh bone_tube_mesh(int segments) {
   InstanceMesh mesh;
+  const int sides = std::clamp(segments, 3, 64);
   for (const float cap : {0.0f, 1.0f}) {
-    for (int segment = 0; segment < kTubeSegments; ++segment) {
-      const float azimuth = 2.0f * std::numbers::pi_v<float> * static_cast<float>(segment) / kTubeSegments;
+    for (int segment = 0; segment < sides; ++segment) {
+      const float azimuth = 2.0f * std::numbers::pi_v<float> * static_cast<float>(segment) / static_cast<float>(sides);
       mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), 0.0f, cap);
     }
   }
-  for (int segment = 0; segment < kTubeSegments; ++segment) {
+  for (int segment = 0; segment < sides; ++segment) {
     const auto a = static_cast<unsigned short>(segment);  // start rim
-    const auto b = static_cast<unsigned short>((segment + 1) % kTubeSegments);
-    const auto c = static_cast<unsigned short>(a + kTubeSegments);  // end rim
-    const auto d = static_cast<unsigned short>(b + kTubeSegments);
+    const auto b = static_cast<unsigned short>((segment + 1) % sides);
+    const auto c = static_cast<unsigned short>(a + sides);  // end rim
+    const auto d = static_cast<unsigned short>(b + sides);
     mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
-  }
-  return mesh;
-}
-
-InstanceMesh joint_sphere_mesh() {
-  InstanceMesh mesh;
-  // A single vertex at each pole (its azimuth does not matter there), rings in between.
-  mesh.vertices.emplace_back(1.0f, 0.0f, -1.0f, 0.0f);
-  for (int band = 1; band < kSphereBands; ++band) {
-    const float latitude = -std::cos(std::numbers::pi_v<float> * static_cast<float>(band) / kSphereBands);
-    for (int segment = 0; segment < kSphereSegments; ++segment) {
-      const float azimuth = 2.0f * std::numbers::pi_v<float> * static_cast<float>(segment) / kSphereSegments;
-      mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), latitude, 0.0f);
-    }
-  }
-  mesh.vertices.emplace_back(1.0f, 0.0f, 1.0f, 0.0f);
-  const auto south = static_cast<unsigned short>(0);
-  const auto north = static_cast<unsigned short>(mesh.vertices.size() - 1);
-  const auto at = [](int ring, int segment) {  // ring 0 is band 1's lower circle
-    return static_cast<unsigned short>(1 + ring * kSphereSegments + segment % kSphereSegments);
-  };
-  const int last_ring = kSphereBands - 2;
-  for (int segment = 0; segment < kSphereSegments; ++segment) {
-    mesh.indices.insert(mesh.indices.end(), {south, at(0, segment + 1), at(0, segment)});
-    for (int ring = 0; ring < last_ring; ++ring) {
-      const auto a = at(ring, segment);
-      const auto b = at(ring, segment + 1);
-      const auto c = at(ring + 1, segment);
-      const auto d = at(ring + 1, segment + 1);
-      mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
-    }
-    mesh.indices.insert(mesh.indices.end(), {at(last_ring, segment), at(last_ring, segment + 1), north});
   }
   return mesh;
 }
@@ -137,6 +104,7 @@ struct SkeletonRenderer::Impl {
   detail::ShaderProgram sky;
   detail::ShaderProgram ground;
   detail::ShaderProgram skeleton;
+  detail::ShaderProgram joint;         // the joints' sphere impostors
   detail::ShaderProgram shadow;        // bones into the shadow mask
   detail::ShaderProgram shadow_apply;  // the mask onto the ground
 
@@ -144,10 +112,13 @@ struct SkeletonRenderer::Impl {
   GLuint mesh_vao = 0;
   GLuint mesh_vertices = 0;
   GLuint mesh_indices = 0;
-  // One vertex and index buffer: the bone tube's, then the joint sphere's (indices absolute).
-  GLsizei tube_index_count = 0;
-  GLsizei sphere_index_count = 0;
-  std::size_t sphere_index_offset = 0;  // bytes
+  // One vertex and index buffer holding the fine and the coarse bone tube (indices absolute).
+  struct Piece {
+    GLsizei index_count = 0;
+    std::size_t index_offset = 0;  // bytes
+  };
+  Piece fine_tube, coarse_tube;
+  GLuint joint_vao = 0;  // the joints' impostors: instance attributes only
   GLuint instance_buffer = 0;
   std::size_t instance_capacity = 0;
   GLuint shadow_vao = 0;
@@ -171,11 +142,12 @@ struct SkeletonRenderer::Impl {
   GLuint color_depth = 0;
 
   // Reused every frame: no allocation once the skeletons have been seen.
-  // Bones (tubes) and joints (spheres), opaque ones and ghosts; in the instance buffer in the
+  // Bones (tubes) and joints (sphere impostors), opaque ones and ghosts; in the instance buffer in the
   // order opaque bones, opaque joints, ghost bones, ghost joints.
   struct Group {
-    std::vector<Instance> bones;
+    std::vector<Instance> bones;  // after split_by_size: the fine_bones large ones first
     std::vector<Instance> joints;
+    std::size_t fine_bones = 0;
     std::size_t size() const { return bones.size() + joints.size(); }
     bool empty() const { return size() == 0; }
   };
@@ -196,6 +168,7 @@ struct SkeletonRenderer::Impl {
   void draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect);
   void draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset, std::size_t count);
   void draw_group(std::size_t first, const Group& group);
+  void split_by_size(const glm::mat4& view, float pixels_per_unit_at_depth_1);
 };
 
 SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOptions& opts) : options(opts) {
@@ -206,18 +179,21 @@ SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOpt
   ground = detail::ShaderProgram(dir / "ground.vert", dir / "ground.frag");
   shadow_apply = detail::ShaderProgram(dir / "shadow_apply.vert", dir / "shadow_apply.frag");
   skeleton = detail::ShaderProgram(dir / "skeleton.vert", dir / "skeleton.frag");
+  joint = detail::ShaderProgram(dir / "joint.vert", dir / "joint.frag");
   shadow = detail::ShaderProgram(dir / "shadow.vert", dir / "shadow.frag");
 
   glGenVertexArrays(1, &empty_vao);
 
-  detail::InstanceMesh mesh = detail::bone_tube_mesh();
-  const detail::InstanceMesh sphere = detail::joint_sphere_mesh();
-  tube_index_count = static_cast<GLsizei>(mesh.indices.size());
-  sphere_index_count = static_cast<GLsizei>(sphere.indices.size());
-  sphere_index_offset = mesh.indices.size() * sizeof(unsigned short);
-  const auto sphere_base = static_cast<unsigned short>(mesh.vertices.size());
-  mesh.vertices.insert(mesh.vertices.end(), sphere.vertices.begin(), sphere.vertices.end());
-  for (const unsigned short index : sphere.indices) mesh.indices.push_back(static_cast<unsigned short>(sphere_base + index));
+  detail::InstanceMesh mesh;
+  const auto append = [&mesh](const detail::InstanceMesh& part, Piece& piece) {
+    piece.index_count = static_cast<GLsizei>(part.indices.size());
+    piece.index_offset = mesh.indices.size() * sizeof(unsigned short);
+    const auto base = static_cast<unsigned short>(mesh.vertices.size());
+    mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (const unsigned short index : part.indices) mesh.indices.push_back(static_cast<unsigned short>(base + index));
+  };
+  append(detail::bone_tube_mesh(detail::kFineTubeSegments), fine_tube);
+  append(detail::bone_tube_mesh(detail::kCoarseTubeSegments), coarse_tube);
   glGenVertexArrays(1, &mesh_vao);
   glBindVertexArray(mesh_vao);
   glGenBuffers(1, &mesh_vertices);
@@ -243,6 +219,9 @@ SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOpt
   glBindBuffer(GL_ARRAY_BUFFER, shadow_buffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadow_capacity), nullptr, GL_DYNAMIC_DRAW);
   set_instance_attributes(shadow_buffer, 0, false);
+  glGenVertexArrays(1, &joint_vao);
+  glBindVertexArray(joint_vao);
+  set_instance_attributes(instance_buffer, 0, false);
   glBindVertexArray(0);
 
   glGenTextures(1, &shadow_texture);
@@ -265,8 +244,8 @@ SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOpt
 }
 
 SkeletonRenderer::Impl::~Impl() {
-  const GLuint vaos[] = {empty_vao, mesh_vao, shadow_vao};
-  glDeleteVertexArrays(3, vaos);
+  const GLuint vaos[] = {empty_vao, mesh_vao, shadow_vao, joint_vao};
+  glDeleteVertexArrays(4, vaos);
   const GLuint buffers[] = {mesh_vertices, mesh_indices, instance_buffer, shadow_buffer};
   glDeleteBuffers(4, buffers);
   const GLuint framebuffers[] = {shadow_fbo, msaa_fbo, color_fbo};
@@ -385,10 +364,39 @@ void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_cou
                           static_cast<GLsizei>(count));
 }
 
+// Bones with skeleton's program and the tube meshes, then joints with joint's impostors; both
+// programs' uniforms are set for the frame.
 void SkeletonRenderer::Impl::draw_group(std::size_t first, const Group& group) {
-  glBindVertexArray(mesh_vao);
-  draw_instances(first, tube_index_count, 0, group.bones.size());
-  draw_instances(first + group.bones.size(), sphere_index_count, sphere_index_offset, group.joints.size());
+  if (!group.bones.empty()) {
+    skeleton.use();
+    glBindVertexArray(mesh_vao);
+    draw_instances(first, fine_tube.index_count, fine_tube.index_offset, group.fine_bones);
+    draw_instances(first + group.fine_bones, coarse_tube.index_count, coarse_tube.index_offset,
+                   group.bones.size() - group.fine_bones);
+  }
+  if (!group.joints.empty()) {
+    joint.use();
+    glBindVertexArray(joint_vao);
+    set_instance_attributes(instance_buffer, first + group.bones.size(), false);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(group.joints.size()));
+  }
+}
+
+// Puts the bones that are thick on screen first (std::partition: no allocation, the same
+// order for the same input).
+void SkeletonRenderer::Impl::split_by_size(const glm::mat4& view, float pixels_per_unit_at_depth_1) {
+  const auto depth = [&view](const glm::vec4& point) {
+    return -(view * glm::vec4(glm::vec3(point), 1.0f)).z;  // along the view direction
+  };
+  const auto thick = [&](const Instance& bone) {
+    const float nearest = std::min(depth(bone.start), depth(bone.end));
+    if (nearest <= 1e-3f) return true;
+    return std::max(bone.start.w, bone.end.w) * pixels_per_unit_at_depth_1 / nearest >= kCoarseBelowPixels;
+  };
+  for (Group* group : {&opaque, &ghosts}) {
+    const auto thick_end = std::partition(group->bones.begin(), group->bones.end(), thick);
+    group->fine_bones = static_cast<std::size_t>(thick_end - group->bones.begin());
+  }
 }
 
 void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect) {
@@ -444,6 +452,14 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   casters.clear();
   const float metres_per_unit = scene.metres_per_unit > 0.0f ? scene.metres_per_unit : 1.0f;
   for (const SkeletonDraw& draw : skeletons) add_skeleton(draw, metres_per_unit);
+
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const glm::mat4 projection = camera.projection(aspect);
+  const glm::mat4 view = camera.view();
+  const glm::mat4 view_proj = projection * view;
+  const glm::vec3 eye = camera.eye();
+  // A radius r at depth d covers r * projection[1][1] * height / 2 / d pixels.
+  split_by_size(view, projection[1][1] * 0.5f * static_cast<float>(height));
   all.clear();
   for (const Group* group : {&opaque, &ghosts}) {
     all.insert(all.end(), group->bones.begin(), group->bones.end());
@@ -470,9 +486,6 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, width, height);
 
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
-  const glm::vec3 eye = camera.eye();
 
   // Background, ground with grid, shadow: no depth test (the skeletons are drawn over them).
   // The sky covers the viewport and writes the far depth (1) as it goes: that is the depth
@@ -536,12 +549,14 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
     const glm::vec3 key = glm::normalize(-0.55f * right + glm::vec3(0.0f, 0.95f, 0.0f) - 0.65f * forward);
     const glm::vec3 fill = glm::normalize(0.85f * right + glm::vec3(0.0f, 0.15f, 0.0f) - 0.35f * forward);
-    skeleton.use();
-    glUniformMatrix4fv(skeleton.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-    glUniform3fv(skeleton.uniform("u_eye"), 1, glm::value_ptr(eye));
-    glUniform3fv(skeleton.uniform("u_key_direction"), 1, glm::value_ptr(key));
-    glUniform3fv(skeleton.uniform("u_fill_direction"), 1, glm::value_ptr(fill));
-    glUniform1f(skeleton.uniform("u_ground_height"), scene.ground_height);
+    for (detail::ShaderProgram* program : {&skeleton, &joint}) {
+      program->use();
+      glUniformMatrix4fv(program->uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+      glUniform3fv(program->uniform("u_eye"), 1, glm::value_ptr(eye));
+      glUniform3fv(program->uniform("u_key_direction"), 1, glm::value_ptr(key));
+      glUniform3fv(program->uniform("u_fill_direction"), 1, glm::value_ptr(fill));
+      glUniform1f(program->uniform("u_ground_height"), scene.ground_height);
+    }
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);

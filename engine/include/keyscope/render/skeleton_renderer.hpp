@@ -100,19 +100,23 @@ class SkeletonRenderer {
 };
 
 namespace detail {
-// The renderer's instanced meshes, exposed for their tests. Vertex format of skeleton.vert:
-// (cos azimuth, sin azimuth, latitude in [-1, 1], cap: 0 start sphere, 1 end sphere); the
-// vertex shader puts a vertex at unit_position() on its cap's sphere (for a tube with the
-// latitude remapped to where the tapered cone touches the spheres).
+// The bones' instanced mesh, exposed for its tests (the joints are sphere impostors, drawn by
+// shaders/joint.*: two triangles each). Vertex format of skeleton.vert: (cos azimuth,
+// sin azimuth, latitude in [-1, 1], cap: 0 start sphere, 1 end sphere); the vertex shader puts
+// a vertex at unit_position() on its cap's sphere, the latitude remapped to where the tapered
+// cone touches that sphere.
 struct InstanceMesh {
   std::vector<glm::vec4> vertices;
   std::vector<unsigned short> indices;  // triangles, counter-clockwise seen from outside
 };
-// A bone: the open side of the tapered cone between its two end spheres. Its ends lie inside
-// the joint spheres (at least 1.3 times the bone's radius there), which close it.
-InstanceMesh bone_tube_mesh();
-// A joint: a closed low-poly sphere.
-InstanceMesh joint_sphere_mesh();
+// A bone: the open side of the tapered cone between its two end spheres, `segments` sides.
+// Its ends lie inside the joint spheres (at least 1.3 times the bone's radius there), which
+// close it.
+InstanceMesh bone_tube_mesh(int segments);
+// The renderer's two levels of detail: 14 sides (28 triangles) for bones of 5 px radius or
+// more on screen, 8 (16 triangles) for thinner ones.
+inline constexpr int kFineTubeSegments = 14;
+inline constexpr int kCoarseTubeSegments = 8;
 // Where skeleton.vert puts a vertex on a unit sphere (cap and taper aside).
 glm::vec3 unit_position(const glm::vec4& vertex);
 }  // namespace detail
