@@ -152,14 +152,30 @@ std::uint64_t triangle_hash(const ImDrawVert* const (&v)[3], std::uint64_t seed)
 // The triangles of one draw list that touch any pixel, in draw order.
 struct ListTriangles {
   std::vector<Box> boxes;
+  std::vector<std::uint32_t> first_index;                       // per box: its triangle's first index
   std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted;  // (hash, index into boxes), sorted
-  Box extent;                                                   // all of them
-  bool has_callback = false;                                    // a user callback: pixels unknown
+  // Per command of the list (in CmdBuffer's order): its triangles' range of `boxes` and their
+  // extent, so that drawing cut to boxes skips what reaches none without looking at vertices.
+  struct Command {
+    std::uint32_t begin = 0, end = 0;
+    Box extent;
+  };
+  std::vector<Command> commands;
+  Box extent;                  // all of them
+  bool has_callback = false;   // a user callback: pixels unknown
 };
 
 ListTriangles collect_triangles(const ImDrawList& list, float scale, const Box& screen) {
   ListTriangles out;
+  std::size_t elements = 0;
+  for (const ImDrawCmd& cmd : list.CmdBuffer) elements += cmd.ElemCount;
+  out.boxes.reserve(elements / 3);
+  out.first_index.reserve(elements / 3);
+  out.sorted.reserve(elements / 3);
+  out.commands.reserve(static_cast<std::size_t>(list.CmdBuffer.Size));
   for (const ImDrawCmd& cmd : list.CmdBuffer) {
+    ListTriangles::Command& range = out.commands.emplace_back();
+    range.begin = range.end = static_cast<std::uint32_t>(out.boxes.size());
     if (cmd.UserCallback != nullptr) {
       out.has_callback = true;
       continue;
@@ -174,13 +190,30 @@ ListTriangles collect_triangles(const ImDrawList& list, float scale, const Box& 
       if (box.empty()) continue;
       out.sorted.emplace_back(triangle_hash(v, seed), static_cast<std::uint32_t>(out.boxes.size()));
       out.boxes.push_back(box);
-      out.extent = out.extent.unite(box);
+      out.first_index.push_back(i);
+      range.extent = range.extent.unite(box);
     }
+    range.end = static_cast<std::uint32_t>(out.boxes.size());
+    out.extent = out.extent.unite(range.extent);
   }
   std::sort(out.sorted.begin(), out.sorted.end());
   if (out.has_callback) out.extent = screen;
   return out;
 }
+
+// The vectors cut_draw works in, kept from one frame to the next so that it allocates nothing
+// once they have grown (ImVector's resize(0) keeps its memory, clear() would not).
+struct CutScratch {
+  struct Run {
+    unsigned first = 0, end = 0;  // the command's indices [first, end), whole triangles
+  };
+  std::vector<std::vector<Run>> runs;  // per box
+  std::vector<std::size_t> reached;
+  std::vector<Box> cuts;
+  std::vector<ImDrawList*> touched;
+  std::vector<ImVector<ImDrawCmd>> cut_commands;  // per list
+  std::vector<std::size_t> swapped;
+};
 
 // Joins boxes that come one after the other (neighbouring triangles: a line of text, a curve)
 // while their union wastes little; the rest goes to `out`.
@@ -329,6 +362,7 @@ struct DrawDamageTracker::State {
   int width = 0, height = 0;
   float scale = 0.0f;
   bool valid = false;
+  CutScratch scratch;  // draw_cut's, kept between frames
 };
 
 DrawDamageTracker::DrawDamageTracker() : state_(std::make_unique<State>()) {}
@@ -420,76 +454,118 @@ std::vector<PixelBox> DrawDamageTracker::damage_boxes(const ImDrawData& data, fl
   return merge_damage_boxes(std::move(damage), kMaxDamageBoxes);
 }
 
-void draw_imgui_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height) {
+namespace {
+
+// Adds the triangle whose first index is `i` to the runs of a box (neighbours kRunGap apart joined).
+void add_to_runs(std::vector<CutScratch::Run>& runs, unsigned i) {
+  if (!runs.empty() && i - runs.back().end <= 3 * kRunGap) {
+    runs.back().end = i + 3;
+  } else {
+    runs.push_back({i, i + 3});
+  }
+}
+
+// draw_imgui_cut's work. kept(n): the triangles of data.CmdLists[n] collect_triangles found for
+// this scale and height (then no vertex is looked at: a command whose extent reaches no box is
+// skipped whole, and only its triangles' boxes are compared), or null (each triangle's box is
+// computed here). Either way a box's copy of a command draws every triangle that can touch a
+// pixel of the box, in order, so the pixels inside the box are the same.
+template <typename Kept>
+void cut_draw(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height, Kept&& kept, CutScratch& s) {
   if (boxes.empty() || data.CmdListsCount <= 0) return;
-  struct Run {
-    unsigned first = 0, end = 0;  // triangles of the command, [first, end)
-  };
-  std::vector<std::vector<Run>> runs(boxes.size());
-  std::vector<std::size_t> reached;
-  std::vector<Box> cuts(boxes.size());
-  std::vector<ImDrawList*> touched;
-  std::vector<ImVector<ImDrawCmd>> cut_commands(static_cast<std::size_t>(data.CmdListsCount));
+  s.runs.resize(boxes.size());
+  s.cuts.resize(boxes.size());
+  s.touched.clear();
+  s.swapped.clear();
+  if (s.cut_commands.size() < static_cast<std::size_t>(data.CmdListsCount)) s.cut_commands.resize(static_cast<std::size_t>(data.CmdListsCount));
   for (int n = 0; n < data.CmdListsCount; ++n) {
     ImDrawList* list = data.CmdLists[n];
-    ImVector<ImDrawCmd>& commands = cut_commands[static_cast<std::size_t>(n)];
+    ImVector<ImDrawCmd>& commands = s.cut_commands[static_cast<std::size_t>(n)];
+    commands.resize(0);
+    const ListTriangles* triangles = kept(n);
+    if (triangles != nullptr && triangles->commands.size() != static_cast<std::size_t>(list->CmdBuffer.Size)) triangles = nullptr;
+    if (triangles != nullptr && !triangles->has_callback) {
+      bool reaches = false;  // a list whose triangles reach no box is left out at once
+      for (const Box& box : boxes) reaches = reaches || triangles->extent.overlaps(box);
+      if (!reaches) continue;
+    }
     bool draws = false;
-    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+    for (int c = 0; c < list->CmdBuffer.Size; ++c) {
+      const ImDrawCmd& cmd = list->CmdBuffer[c];
       if (cmd.UserCallback != nullptr) {
         commands.push_back(cmd);  // state changes (ImDrawCallback_ResetRenderState) keep their place
         continue;
       }
+      const ListTriangles::Command* range = triangles != nullptr ? &triangles->commands[static_cast<std::size_t>(c)] : nullptr;
       const Box scissor = backend_scissor(cmd.ClipRect, scale, fb_height);
-      reached.clear();
+      s.reached.clear();
       for (std::size_t k = 0; k < boxes.size(); ++k) {
-        cuts[k] = scissor.intersect(boxes[k]);
-        if (!cuts[k].empty()) {
-          reached.push_back(k);
-          runs[k].clear();
+        s.cuts[k] = scissor.intersect(boxes[k]);
+        if (!s.cuts[k].empty() && (range == nullptr || range->extent.overlaps(s.cuts[k]))) {
+          s.reached.push_back(k);
+          s.runs[k].clear();
         }
       }
-      if (reached.empty()) continue;
+      if (s.reached.empty()) continue;
       // Only the triangles that reach a box are drawn for it (a command none of whose triangles
       // does is left out), so the software renderer does not transform the rest once per box.
-      for (unsigned t = 0; cmd.IdxOffset + 3 * t + 3 <= cmd.IdxOffset + cmd.ElemCount; ++t) {
-        const ImDrawVert* v[3];
-        if (!triangle_vertices(*list, cmd, cmd.IdxOffset + 3 * t, v)) continue;
-        const Box box = triangle_box(v, scissor, scale);
-        for (const std::size_t k : reached) {
-          if (!box.overlaps(cuts[k])) continue;
-          std::vector<Run>& r = runs[k];
-          if (!r.empty() && t - r.back().end <= kRunGap) {
-            r.back().end = t + 1;
-          } else {
-            r.push_back({t, t + 1});
-          }
+      if (range != nullptr) {
+        for (std::uint32_t j = range->begin; j < range->end; ++j) {
+          const Box& box = triangles->boxes[j];
+          for (const std::size_t k : s.reached)
+            if (box.overlaps(s.cuts[k])) add_to_runs(s.runs[k], triangles->first_index[j]);
+        }
+      } else {
+        for (unsigned i = cmd.IdxOffset; i + 3 <= cmd.IdxOffset + cmd.ElemCount; i += 3) {
+          const ImDrawVert* v[3];
+          if (!triangle_vertices(*list, cmd, i, v)) continue;
+          const Box box = triangle_box(v, scissor, scale);
+          for (const std::size_t k : s.reached)
+            if (box.overlaps(s.cuts[k])) add_to_runs(s.runs[k], i);
         }
       }
-      for (const std::size_t k : reached)
-        for (const Run& run : runs[k]) {
+      for (const std::size_t k : s.reached)
+        for (const CutScratch::Run& run : s.runs[k]) {
           ImDrawCmd copy = cmd;
-          copy.IdxOffset = cmd.IdxOffset + 3 * run.first;
-          copy.ElemCount = 3 * (run.end - run.first);
-          copy.ClipRect = clip_of_box(cuts[k], scale);
+          copy.IdxOffset = run.first;
+          copy.ElemCount = run.end - run.first;
+          copy.ClipRect = clip_of_box(s.cuts[k], scale);
           commands.push_back(copy);
           draws = true;
         }
     }
-    if (draws) touched.push_back(list);
+    if (draws) s.touched.push_back(list);
   }
-  if (touched.empty()) return;
+  if (s.touched.empty()) return;
   // The lists hold the cut commands while the backend draws them, then their own again.
-  std::vector<std::size_t> swapped;
   for (int n = 0; n < data.CmdListsCount; ++n)
-    if (std::find(touched.begin(), touched.end(), data.CmdLists[n]) != touched.end()) {
-      data.CmdLists[n]->CmdBuffer.swap(cut_commands[static_cast<std::size_t>(n)]);
-      swapped.push_back(static_cast<std::size_t>(n));
+    if (std::find(s.touched.begin(), s.touched.end(), data.CmdLists[n]) != s.touched.end()) {
+      data.CmdLists[n]->CmdBuffer.swap(s.cut_commands[static_cast<std::size_t>(n)]);
+      s.swapped.push_back(static_cast<std::size_t>(n));
     }
   ImDrawData cut = data;
-  cut.CmdLists = touched.data();
-  cut.CmdListsCount = static_cast<int>(touched.size());
+  cut.CmdLists = s.touched.data();
+  cut.CmdListsCount = static_cast<int>(s.touched.size());
   ImGui_ImplOpenGL3_RenderDrawData(&cut);
-  for (const std::size_t n : swapped) data.CmdLists[n]->CmdBuffer.swap(cut_commands[n]);
+  for (const std::size_t n : s.swapped) data.CmdLists[n]->CmdBuffer.swap(s.cut_commands[n]);
+}
+
+}  // namespace
+
+void draw_imgui_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height) {
+  CutScratch scratch;
+  cut_draw(data, boxes, scale, fb_height, [](int) -> const ListTriangles* { return nullptr; }, scratch);
+}
+
+void DrawDamageTracker::draw_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height) {
+  State& st = *state_;
+  const bool current = st.valid && st.scale == scale && st.height == fb_height;
+  const auto kept = [&](int n) -> const ListTriangles* {
+    if (!current) return nullptr;
+    const auto found = st.lists.find(data.CmdLists[n]);
+    return found == st.lists.end() ? nullptr : &found->second.triangles;
+  };
+  cut_draw(data, boxes, scale, fb_height, kept, st.scratch);
 }
 
 // The panels change little from one frame to the next (while playing: the frame number, the
@@ -705,10 +781,10 @@ void ViewerHost::draw_imgui_in_place(ImDrawData& data, int width, int height, co
       persistent_redrawn_ += piece.area();
     }
     glDisable(GL_SCISSOR_TEST);
-    draw_imgui_cut(data, pieces, scale, height);
+    panel_damage_.draw_cut(data, pieces, scale, height);
     glDisable(GL_SCISSOR_TEST);
   }
-  if (!hole.empty()) draw_imgui_cut(data, {hole}, scale, height);
+  if (!hole.empty()) panel_damage_.draw_cut(data, {hole}, scale, height);
   changed_ = std::move(pieces);
   if (!hole.empty()) changed_.push_back(hole);
 }
@@ -742,7 +818,7 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
       layer.redrawn_pixels += box.area();
     }
     glDisable(GL_SCISSOR_TEST);
-    draw_imgui_cut(*data, boxes, scale, height);
+    layer.damage.draw_cut(*data, boxes, scale, height);
     glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   }
@@ -763,7 +839,7 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
     glBlitFramebuffer(b.x0, y0, b.x1, y1, b.x0, y0, b.x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-  if (!hole.empty()) draw_imgui_cut(*data, {hole}, scale, height);
+  if (!hole.empty()) layer.damage.draw_cut(*data, {hole}, scale, height);
 }
 
 void ViewerHost::viewport_only(int width, int height) {

@@ -54,6 +54,10 @@ class DrawDamageTracker {
   // framebuffer. scale: framebuffer pixels per ImGui unit.
   std::vector<PixelBox> damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height);
   void forget();
+  // draw_imgui_cut of `data`, which must be what the last damage_boxes call was given and not
+  // changed since: it reuses the triangles' boxes that call found (lists and commands that reach
+  // no box are skipped whole), so it looks at no vertex. The same pixels as draw_imgui_cut.
+  void draw_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height);
 
  private:
   struct State;
