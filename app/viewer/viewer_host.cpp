@@ -237,16 +237,15 @@ struct RunJoiner {
   }
 };
 
-// Joins every two boxes that overlap or whose union costs at most `slack` more pixels, until no
-// two are left that do.
-void join_pairs(std::vector<Box>& boxes, long long slack) {
+// Joins two boxes into their union while `may_join(boxes, i, j)` allows some pair, until none does.
+template <typename MayJoin>
+void join_while(std::vector<Box>& boxes, MayJoin may_join) {
   for (bool joined = true; joined;) {
     joined = false;
     for (std::size_t i = 0; i < boxes.size(); ++i)
       for (std::size_t j = i + 1; j < boxes.size();) {
-        const Box both = boxes[i].unite(boxes[j]);
-        if (boxes[i].overlaps(boxes[j]) || both.area() - boxes[i].area() - boxes[j].area() <= slack) {
-          boxes[i] = both;
+        if (may_join(boxes, i, j)) {
+          boxes[i] = boxes[i].unite(boxes[j]);
           boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
           joined = true;
           j = i + 1;  // the grown box may reach ones it did not
@@ -255,6 +254,13 @@ void join_pairs(std::vector<Box>& boxes, long long slack) {
         }
       }
   }
+}
+
+// Joins every two boxes that overlap or whose union costs at most `slack` more pixels.
+void join_pairs(std::vector<Box>& boxes, long long slack) {
+  join_while(boxes, [slack](const std::vector<Box>& b, std::size_t i, std::size_t j) {
+    return b[i].overlaps(b[j]) || b[i].unite(b[j]).area() - b[i].area() - b[j].area() <= slack;
+  });
 }
 
 // Disjoint boxes that cover `boxes`: the bounding box of everything cut into vertical strips
@@ -288,23 +294,13 @@ std::vector<Box> strip_cover(const std::vector<Box>& boxes, int strip, long long
 // Joins two disjoint boxes whose union costs at most `slack` more pixels and overlaps no third
 // box, until none are left that could: the boxes stay disjoint.
 void join_disjoint(std::vector<Box>& boxes, long long slack) {
-  for (bool joined = true; joined;) {
-    joined = false;
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      for (std::size_t j = i + 1; j < boxes.size();) {
-        const Box both = boxes[i].unite(boxes[j]);
-        bool free = both.area() - boxes[i].area() - boxes[j].area() <= slack;
-        for (std::size_t k = 0; free && k < boxes.size(); ++k) free = k == i || k == j || !both.overlaps(boxes[k]);
-        if (free) {
-          boxes[i] = both;
-          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
-          joined = true;
-          j = i + 1;
-        } else {
-          ++j;
-        }
-      }
-  }
+  join_while(boxes, [slack](const std::vector<Box>& b, std::size_t i, std::size_t j) {
+    const Box both = b[i].unite(b[j]);
+    if (both.area() - b[i].area() - b[j].area() > slack) return false;
+    for (std::size_t k = 0; k < b.size(); ++k)
+      if (k != i && k != j && both.overlaps(b[k])) return false;
+    return true;
+  });
 }
 
 }  // namespace
@@ -826,14 +822,12 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
   // The layer around the viewport (a copy, no blending), then every list cut to the viewport
   // over the scene. The viewport's box is the one draw_scene uses.
   const Box hole = viewport_box(viewport, scale).intersect(screen);
-  const Box around[] = {{0, 0, width, hole.y0},
-                        {0, hole.y1, width, height},
-                        {0, hole.y0, hole.x0, hole.y1},
-                        {hole.x1, hole.y0, width, hole.y1}};
+  std::vector<Box> around;
+  subtract(screen, hole, around);  // the whole screen when there is no viewport
   glDisable(GL_SCISSOR_TEST);  // the scissor would cut the copy too
   glBindFramebuffer(GL_READ_FRAMEBUFFER, layer.framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previous));
-  for (const Box& b : hole.empty() ? std::vector<Box>{screen} : std::vector<Box>(std::begin(around), std::end(around))) {
+  for (const Box& b : around) {
     if (b.empty()) continue;
     const int y0 = height - b.y1, y1 = height - b.y0;  // GL rows from the bottom
     glBlitFramebuffer(b.x0, y0, b.x1, y1, b.x0, y0, b.x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
