@@ -135,7 +135,8 @@ int run_viewer(const ViewOptions& options) {
   // Weight-change frames, measured apart from the others: whole frame, the state's update
   // (settings, extraction, reconstruction, errors), and the extraction's own time.
   std::vector<double> weight_frame_ms, weight_update_ms, weight_extraction_ms, weight_follow_up_ms;
-  std::vector<double> weight_viewport_ms, weight_imgui_ms, weight_redrawn;
+  std::vector<double> weight_viewport_ms, weight_imgui_ms, weight_redrawn, weight_panels_ms, weight_present_ms;
+  std::vector<double> present_ms;
   const int weight_changes = bench ? std::max(options.bench_weight_changes, 0) : 0;
   const int weight_stride = weight_changes > 0 ? std::max(scripted_frames / (weight_changes + 1), 1) : 0;
   int weight_changes_done = 0;
@@ -184,6 +185,7 @@ int run_viewer(const ViewOptions& options) {
     const int fb_w = window->framebuffer_width(), fb_h = window->framebuffer_height();
     host.frame(fb_w, fb_h, frame_index == 0 ? 0.0 : dt);
     host.handle_requests(fb_w, fb_h);
+    const auto present_start = std::chrono::steady_clock::now();
     if (present == render::PresentMode::Regions) {
       std::vector<render::FramebufferBox> changed;
       for (const viewer::PixelBox& box : host.changed_boxes()) changed.push_back({box.x0, box.y0, box.x1, box.y1});
@@ -193,6 +195,9 @@ int run_viewer(const ViewOptions& options) {
     } else {
       window->present(present);
     }
+    if (bench) glFinish();  // the present's copy is part of the frame; measured apart
+    const double present_time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - present_start).count();
     if (pace) std::this_thread::sleep_until(start + std::chrono::duration<double>(frame_period_s));
     if (bench) {
       glFinish();
@@ -202,12 +207,15 @@ int run_viewer(const ViewOptions& options) {
         weight_viewport_ms.push_back(host.last_frame_times().viewport_ms);
         weight_imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
         weight_redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
+        weight_panels_ms.push_back(host.last_frame_times().panels_ms);
+        weight_present_ms.push_back(present_time_ms);
       } else if (frame_index > 0) {  // frame 0 builds fonts and caches
         frame_ms.push_back(ms);
         panels_ms.push_back(host.last_frame_times().panels_ms);
         viewport_ms.push_back(host.last_frame_times().viewport_ms);
         imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
         redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
+        present_ms.push_back(present_time_ms);
       }
     }
     ++frame_index;
@@ -225,11 +233,13 @@ int run_viewer(const ViewOptions& options) {
                 << " ms, slowest " << *std::max_element(weight_frame_ms.begin(), weight_frame_ms.end())
                 << " ms; medians: extraction " << median(weight_extraction_ms)
                 << " ms, reconstruction + FK + errors " << median(weight_follow_up_ms)
-                << " ms, whole state update " << median(weight_update_ms) << " ms, 3D viewport "
-                << median(weight_viewport_ms) << " ms, ImGui draw " << median(weight_imgui_ms)
+                << " ms, whole state update " << median(weight_update_ms) << " ms, panels "
+                << median(weight_panels_ms) << " ms, 3D viewport " << median(weight_viewport_ms)
+                << " ms, ImGui draw " << median(weight_imgui_ms) << " ms, present " << median(weight_present_ms)
                 << " ms (panel pixels redrawn " << median(weight_redrawn) << ")\n";
     std::cout << "  medians: panels and state " << median(panels_ms) << " ms, 3D viewport " << median(viewport_ms)
-              << " ms, ImGui draw " << median(imgui_ms) << " ms (panel pixels redrawn " << median(redrawn) << " of "
+              << " ms, ImGui draw " << median(imgui_ms) << " ms, present " << median(present_ms)
+              << " ms (panel pixels redrawn " << median(redrawn) << " of "
               << window->framebuffer_width() * window->framebuffer_height() << ")\n";
   } else if (scripted_frames > 0) {
     std::cout << "ran " << frame_index << " frames; clip " << (state.clip() ? state.clip()->path : "-") << "\n";
