@@ -109,17 +109,25 @@ void WindowContext::present(PresentMode mode, std::span<const FramebufferBox> ch
     glfwSwapBuffers(window_);
     return;
   }
-  const int width = framebuffer_width();
   const int height = framebuffer_height();
-  void* display = current_display_();
-  const unsigned long drawable = current_drawable_();
+  const FramebufferBox box = present_box(changed, framebuffer_width(), height);
+  if (box.empty()) return;
+  // GLX counts rows from the bottom. The copy flushes the context first (the extension says so).
+  copy_sub_buffer_(current_display_(), current_drawable_(), box.x0, height - box.y1, box.x1 - box.x0,
+                   box.y1 - box.y0);
+}
+
+FramebufferBox present_box(std::span<const FramebufferBox> changed, int width, int height) {
+  FramebufferBox bound;
   for (const FramebufferBox& box : changed) {
-    const int x0 = std::clamp(box.x0, 0, width), x1 = std::clamp(box.x1, 0, width);
-    const int y0 = std::clamp(box.y0, 0, height), y1 = std::clamp(box.y1, 0, height);
-    if (x1 <= x0 || y1 <= y0) continue;
-    // GLX counts rows from the bottom. The copy flushes the context first (the extension says so).
-    copy_sub_buffer_(display, drawable, x0, height - y1, x1 - x0, y1 - y0);
+    const FramebufferBox clipped{std::clamp(box.x0, 0, width), std::clamp(box.y0, 0, height),
+                                 std::clamp(box.x1, 0, width), std::clamp(box.y1, 0, height)};
+    if (clipped.empty()) continue;
+    bound = bound.empty() ? clipped
+                          : FramebufferBox{std::min(bound.x0, clipped.x0), std::min(bound.y0, clipped.y0),
+                                           std::max(bound.x1, clipped.x1), std::max(bound.y1, clipped.y1)};
   }
+  return bound;
 }
 
 }  // namespace keyscope::render

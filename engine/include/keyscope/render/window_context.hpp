@@ -13,7 +13,15 @@ namespace keyscope::render {
 // A box of the framebuffer in pixels, top-left origin, [x0, x1) x [y0, y1).
 struct FramebufferBox {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  bool operator==(const FramebufferBox&) const = default;
 };
+
+// The one box PresentMode::Regions copies for `changed`: their bounding box, clipped to the
+// framebuffer (empty when nothing is left). One copy, not one per box: each copy is a round
+// trip to the X server (~40 us under Xvfb, measured) while its pixels cost ~0.15 ns each, so
+// one copy of the whole window (0.15 ms) beats even four small ones.
+FramebufferBox present_box(std::span<const FramebufferBox> changed, int width, int height);
 
 // How a frame reaches the screen.
 enum class PresentMode {
@@ -53,8 +61,8 @@ class WindowContext {
   // redraw of what did not change cost real time, so regions are worth presenting.
   bool software_renderer() const;
   // Shows a frame: PresentMode::Swap swaps the buffers (vsync as the options said);
-  // PresentMode::Regions copies only `changed` (clipped to the framebuffer) to the window, and
-  // needs can_present_regions(). Regions give no vsync: the caller paces its frames.
+  // PresentMode::Regions copies present_box(changed) - at least every changed pixel - to the
+  // window, and needs can_present_regions(). Regions give no vsync: the caller paces its frames.
   void present(PresentMode mode, std::span<const FramebufferBox> changed = {});
 
  private:
