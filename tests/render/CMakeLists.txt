@@ -12,10 +12,10 @@ target_compile_definitions(keyscope_test_golden PRIVATE
   KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # Without GL: PNG reading and writing, the image comparison, the golden helper, the camera,
-# the renderer's instanced meshes, the present's box.
+# the renderer's instanced meshes, the present's box, the sky/ground split.
 keyscope_add_test(test_render_image
   SOURCES test_image.cpp test_image_compare.cpp test_golden.cpp test_camera.cpp test_instance_meshes.cpp
-    test_present_box.cpp
+    test_present_box.cpp test_sky_ground_split.cpp
   LIBS keyscope_render keyscope_test_golden)
 
 # Through OSMesa: the loader, the offscreen context, ImGui's backend, the skeleton renderer and

@@ -337,6 +337,58 @@ TEST_F(SkeletonRendererTest, EmptySceneDrawsSkyAboveTheGround) {
   EXPECT_GT(brightness(image, kWidth / 2, 1), brightness(image, kWidth / 2, kHeight - 2) + 20);
 }
 
+// The sky and the ground each draw only their part of the viewport (split_sky_ground); between
+// them every pixel is drawn and its depth cleared, at any pitch, and each shows its own colour:
+// the sky above the horizon line, the ground below it.
+TEST_F(SkeletonRendererTest, SkyAndGroundTogetherDrawEveryPixelAndClearItsDepth) {
+  for (const float pitch : {-1.2f, -0.3f, 0.0f, 0.08f, 0.25f, 0.8f, 1.45f}) {
+    SCOPED_TRACE(pitch);
+    OrbitCamera camera;
+    camera.pitch = pitch;
+    camera.target = {0.0f, pitch < 0.0f ? 3.0f : 1.0f, 0.0f};
+    // Last frame's depth everywhere at 0: only what this frame writes clears it.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glClearDepth(0.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glClearDepth(1.0);
+    const Image image = draw(camera, {});
+    std::vector<float> depth(static_cast<std::size_t>(kWidth) * kHeight, -1.0f);
+    glReadPixels(0, 0, kWidth, kHeight, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    long magenta = 0;
+    long not_cleared = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const std::uint8_t* p = image.pixel(x, y);
+        magenta += (p[0] > 240 && p[1] < 20 && p[2] > 240) ? 1 : 0;
+        not_cleared += depth[static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)] < 1.0f ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(magenta, 0);
+    EXPECT_EQ(not_cleared, 0);
+  }
+  // Level with the eye (pitch 0, the horizon across the middle row), no grid: the top row is
+  // the sky's gradient (darker than the horizon), the rows just above the middle the horizon
+  // colour, the bottom row the plain ground colour (near the eye: no fade yet).
+  OrbitCamera level;
+  level.pitch = 0.0f;
+  level.target = {0.0f, 1.0f, 0.0f};
+  scene.grid = false;
+  const Image image = draw(level, {});
+  const auto near_colour = [](const std::uint8_t* p, const glm::vec3& colour, int slack) {
+    for (int c = 0; c < 3; ++c) {
+      if (std::abs(p[c] - static_cast<int>(std::lround(colour[c] * 255.0f))) > slack) return false;
+    }
+    return true;
+  };
+  for (const int x : {2, kWidth / 2, kWidth - 3}) {
+    SCOPED_TRACE(x);
+    EXPECT_LT(brightness(image, x, 1), brightness(image, x, kHeight / 2 - 3) - 30);
+    EXPECT_TRUE(near_colour(image.pixel(x, kHeight / 2 - 3), scene.sky_horizon, 3));
+    EXPECT_TRUE(near_colour(image.pixel(x, kHeight - 2), scene.ground_color, 2));
+  }
+}
+
 TEST(ScreenshotSkeleton, SyntheticWalkAtFixedFrames) {
   OffscreenContext context(640, 360);
   SkeletonRenderer renderer;

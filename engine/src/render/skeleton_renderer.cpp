@@ -488,34 +488,40 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
 
 
   // Background, ground with grid, shadow: no depth test (the skeletons are drawn over them).
-  // The sky covers the viewport and writes the far depth (1) as it goes: that is the depth
-  // clear, without a scissored glClear (which Mesa draws as a quad of its own).
+  // The sky and the ground each cover only their own part of the viewport (split_sky_ground)
+  // and write the far depth (1) as they go: together that is the depth clear, without a
+  // scissored glClear (which Mesa draws as a quad of its own) and with every pixel shaded once.
+  // Past split_depth the ground has faded into the horizon colour, which the sky shows there.
+  const float fade_start = std::max(5.0f, camera.distance * 1.6f);
+  const float fade_end = std::max(14.0f, camera.distance * 4.5f);
+  const float eye_height = eye.y - scene.ground_height;
+  const float split_depth = 1.01f * std::sqrt(fade_end * fade_end + eye_height * eye_height) + 0.01f;
+  const glm::mat4 inverse_view_proj = glm::inverse(view_proj);
+  const glm::vec3 forward = glm::normalize(camera.target - eye);
+  const float two_pixels = 4.0f / static_cast<float>(std::max(1, std::min(width, height)));
+  const detail::SkyGroundSplit split =
+      detail::split_sky_ground(inverse_view_proj, eye, forward, scene.ground_height, split_depth, two_pixels);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);
   glDepthMask(GL_TRUE);
   glBindVertexArray(empty_vao);
-  sky.use();
-  const glm::mat4 inverse_view_proj = glm::inverse(view_proj);
-  glUniformMatrix4fv(sky.uniform("u_inverse_view_proj"), 1, GL_FALSE, glm::value_ptr(inverse_view_proj));
-  glUniform3fv(sky.uniform("u_eye"), 1, glm::value_ptr(eye));
-  glUniform3fv(sky.uniform("u_zenith"), 1, glm::value_ptr(scene.sky_zenith));
-  glUniform3fv(sky.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  glDisable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-
-  if (eye.y > scene.ground_height) {
-    // The ground square reaches to where it has faded into the horizon colour; past it the
-    // sky's horizon colour continues seamlessly.
-    const float fade_start = std::max(5.0f, camera.distance * 1.6f);
-    const float fade_end = std::max(14.0f, camera.distance * 4.5f);
-    const glm::vec3 centre(eye.x, scene.ground_height, eye.z);
+  if (split.sky.count > 0) {
+    sky.use();
+    glUniform2fv(sky.uniform("u_corners"), split.sky.count, glm::value_ptr(split.sky.corners[0]));
+    glUniformMatrix4fv(sky.uniform("u_inverse_view_proj"), 1, GL_FALSE, glm::value_ptr(inverse_view_proj));
+    glUniform3fv(sky.uniform("u_eye"), 1, glm::value_ptr(eye));
+    glUniform3fv(sky.uniform("u_zenith"), 1, glm::value_ptr(scene.sky_zenith));
+    glUniform3fv(sky.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
+    glDrawArrays(GL_TRIANGLE_FAN, 0, split.sky.count);
+  }
+  if (split.ground.count > 0) {
     ground.use();
+    glUniform2fv(ground.uniform("u_corners"), split.ground.count, glm::value_ptr(split.ground.corners[0]));
+    glUniformMatrix4fv(ground.uniform("u_inverse_view_proj"), 1, GL_FALSE, glm::value_ptr(inverse_view_proj));
     glUniformMatrix4fv(ground.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-    glUniform3fv(ground.uniform("u_center"), 1, glm::value_ptr(centre));
-    glUniform1f(ground.uniform("u_radius"), fade_end);
+    glUniform1f(ground.uniform("u_ground_height"), scene.ground_height);
     glUniform3fv(ground.uniform("u_eye"), 1, glm::value_ptr(eye));
     glUniform3fv(ground.uniform("u_ground_color"), 1, glm::value_ptr(scene.ground_color));
     glUniform3fv(ground.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
@@ -523,29 +529,31 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     glUniform1f(ground.uniform("u_grid"), scene.grid ? 1.0f : 0.0f);
     const glm::vec2 fade(1.0f / (fade_end - fade_start), -fade_start / (fade_end - fade_start));
     glUniform2fv(ground.uniform("u_fade"), 1, glm::value_ptr(fade));
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, split.ground.count);
+  }
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
 
-    if (shadows) {
-      shadow_apply.use();
-      glUniformMatrix4fv(shadow_apply.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-      glUniform4fv(shadow_apply.uniform("u_mask_rect"), 1, glm::value_ptr(shadow_rect));
-      glUniform1f(shadow_apply.uniform("u_ground_height"), scene.ground_height);
-      glUniform1i(shadow_apply.uniform("u_shadow_mask"), 0);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, shadow_texture);
-      glEnable(GL_BLEND);
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-      glDisable(GL_BLEND);
-      glBindTexture(GL_TEXTURE_2D, 0);
-    }
+  // The shadow over its footprint on the ground.
+  if (shadows && split.ground.count > 0) {
+    shadow_apply.use();
+    glUniformMatrix4fv(shadow_apply.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+    glUniform4fv(shadow_apply.uniform("u_mask_rect"), 1, glm::value_ptr(shadow_rect));
+    glUniform1f(shadow_apply.uniform("u_ground_height"), scene.ground_height);
+    glUniform1i(shadow_apply.uniform("u_shadow_mask"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, shadow_texture);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisable(GL_BLEND);
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
 
   // Bones and joints, lit by lights that follow the camera.
   if (!all.empty()) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    const glm::vec3 forward = glm::normalize(camera.target - eye);
     const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
     const glm::vec3 key = glm::normalize(-0.55f * right + glm::vec3(0.0f, 0.95f, 0.0f) - 0.65f * forward);
     const glm::vec3 fill = glm::normalize(0.85f * right + glm::vec3(0.0f, 0.15f, 0.0f) - 0.35f * forward);

@@ -6,6 +6,7 @@
 // the renderer needs no motion model. Needs a current GL 3.3 core context with the GL table
 // loaded (OffscreenContext or WindowContext). All buffers are made once and grown only when a
 // skeleton gets bigger; shaders compile once, in the constructor.
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -119,6 +120,31 @@ inline constexpr int kFineTubeSegments = 14;
 inline constexpr int kCoarseTubeSegments = 8;
 // Where skeleton.vert puts a vertex on a unit sphere (cap and taper aside).
 glm::vec3 unit_position(const glm::vec4& vertex);
+
+// A convex polygon in normalised device coordinates, counter-clockwise: the part of the
+// viewport square the sky or the ground pass draws (a triangle fan of `count` corners).
+struct ScreenPolygon {
+  std::array<glm::vec2, 5> corners{};
+  int count = 0;  // 0 (nothing to draw) or 3..5
+  float area() const;
+};
+// The viewport square [-1, 1]^2 where an affine function of the screen is <= 0, given by its
+// values at the corners (-1, -1), (1, -1), (1, 1), (-1, 1).
+ScreenPolygon clip_square(const std::array<float, 4>& values_at_corners);
+// The sky and the ground each draw only their own part of the viewport (under llvmpipe every
+// pixel a pass covers costs, and the two passes used to overlap over the whole ground). The
+// line between them is the image of the ground points at view depth `split_depth` along
+// `forward`: below it the pixel's ray meets the ground nearer than that, above it the ray
+// meets the ground farther (where it has faded into the horizon colour, as the sky is there)
+// or not at all. The sky reaches `sky_overlap_ndc` below the line so that no pixel on it is
+// left to neither pass by rounding (both give the horizon colour there). Eye at or below the
+// ground: sky only.
+struct SkyGroundSplit {
+  ScreenPolygon sky;
+  ScreenPolygon ground;
+};
+SkyGroundSplit split_sky_ground(const glm::mat4& inverse_view_proj, const glm::vec3& eye, const glm::vec3& forward,
+                                float ground_height, float split_depth, float sky_overlap_ndc);
 }  // namespace detail
 
 }  // namespace keyscope::render
