@@ -14,5 +14,5 @@ void main() {
   vec4 far_point = u_inverse_view_proj * vec4(ndc, 1.0, 1.0);
   vec3 ray = normalize(far_point.xyz / far_point.w - u_eye);
   v_gradient = ray.y / 0.55;
-  gl_Position = vec4(ndc, 1.0, 1.0);  // depth 1: with the ground's, the renderer's depth clear (test ALWAYS)
+  gl_Position = vec4(ndc, 1.0, 1.0);  // drawn without depth test or write
 }

@@ -258,6 +258,43 @@ TEST_F(SkeletonRendererTest, EachFrameStartsFromAClearedDepth) {
   EXPECT_GT(centre[0], centre[2] + 40) << int(centre[0]) << "," << int(centre[1]) << "," << int(centre[2]);
 }
 
+// The depth is cleared only where the skeletons can draw (their bounds on screen), which must
+// be enough: whatever depth the framebuffer held before (here: 0, nearer than anything) the
+// picture is the one drawn from a cleared depth, for a figure in the middle, one at the edge
+// and two side by side, overlaid as a ghost too.
+TEST_F(SkeletonRendererTest, StaleDepthAnywhereDoesNotChangeThePicture) {
+  const Walk walk(20);
+  SkeletonDraw beside = walk.draw();
+  beside.offset = side_by_side_offset(skeleton_bounds(beside, scene.metres_per_unit), scene.metres_per_unit);
+  SkeletonDraw ghost = walk.draw();
+  ghost.opacity = 0.45f;
+  ghost.offset = glm::vec3(8.0f, 0.0f, 5.0f);
+  const std::array one{walk.draw()};
+  const std::array pair{walk.draw(), beside};
+  const std::array overlay{walk.draw(), ghost};
+  OrbitCamera off_centre = framed(one);
+  off_centre.target.x += 0.9f;  // the figure at the picture's left edge, partly out of it
+  const auto render_after_depth = [&](double depth, const OrbitCamera& camera, std::span<const SkeletonDraw> skeletons) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glClearDepth(depth);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glClearDepth(1.0);
+    return draw(camera, skeletons);
+  };
+  const std::array<std::pair<OrbitCamera, std::span<const SkeletonDraw>>, 4> cases{
+      std::pair{framed(one), std::span<const SkeletonDraw>(one)}, std::pair{off_centre, std::span<const SkeletonDraw>(one)},
+      std::pair{framed(pair), std::span<const SkeletonDraw>(pair)},
+      std::pair{framed(overlay), std::span<const SkeletonDraw>(overlay)}};
+  for (const auto& [camera, skeletons] : cases) {
+    const Image stale = render_after_depth(0.0, camera, skeletons);
+    const Image clean = render_after_depth(1.0, camera, skeletons);
+    const ImageComparison same = compare_images(stale, clean, {0, 0.0});
+    EXPECT_TRUE(same.passed) << same.summary;
+    const Image empty = draw(camera, {});
+    EXPECT_FALSE(compare_images(clean, empty, {0, 0.0}).passed);  // the figures are there
+  }
+}
+
 TEST_F(SkeletonRendererTest, DrawsIntoTheViewportOnlyAndRestoresState) {
   const Walk walk(0);
   const std::array skeletons{walk.draw()};
@@ -338,34 +375,23 @@ TEST_F(SkeletonRendererTest, EmptySceneDrawsSkyAboveTheGround) {
 }
 
 // The sky and the ground each draw only their part of the viewport (split_sky_ground); between
-// them every pixel is drawn and its depth cleared, at any pitch, and each shows its own colour:
-// the sky above the horizon line, the ground below it.
-TEST_F(SkeletonRendererTest, SkyAndGroundTogetherDrawEveryPixelAndClearItsDepth) {
+// them every pixel is drawn, at any pitch, and each shows its own colour: the sky above the
+// horizon line, the ground below it.
+TEST_F(SkeletonRendererTest, SkyAndGroundTogetherDrawEveryPixel) {
   for (const float pitch : {-1.2f, -0.3f, 0.0f, 0.08f, 0.25f, 0.8f, 1.45f}) {
     SCOPED_TRACE(pitch);
     OrbitCamera camera;
     camera.pitch = pitch;
     camera.target = {0.0f, pitch < 0.0f ? 3.0f : 1.0f, 0.0f};
-    // Last frame's depth everywhere at 0: only what this frame writes clears it.
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glClearDepth(0.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glClearDepth(1.0);
     const Image image = draw(camera, {});
-    std::vector<float> depth(static_cast<std::size_t>(kWidth) * kHeight, -1.0f);
-    glReadPixels(0, 0, kWidth, kHeight, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     long magenta = 0;
-    long not_cleared = 0;
     for (int y = 0; y < kHeight; ++y) {
       for (int x = 0; x < kWidth; ++x) {
         const std::uint8_t* p = image.pixel(x, y);
         magenta += (p[0] > 240 && p[1] < 20 && p[2] > 240) ? 1 : 0;
-        not_cleared += depth[static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)] < 1.0f ? 1 : 0;
       }
     }
     EXPECT_EQ(magenta, 0);
-    EXPECT_EQ(not_cleared, 0);
   }
   // Level with the eye (pitch 0, the horizon across the middle row), no grid: the top row is
   // the sky's gradient (darker than the horizon), the rows just above the middle the horizon

@@ -1,4 +1,5 @@
-// The split of the viewport between the sky pass and the ground pass (no GL): together they
+// The split of the viewport between the sky pass and the ground pass (no GL), and the screen
+// rectangle where the skeletons' depth is cleared. The split: together they
 // cover the whole viewport, overlapping only in a thin band; every ground corner's ray meets
 // the ground nearer than the split depth, and every sky pixel's ray meets it farther or never
 // (the ground has faded into the horizon colour there, as the sky shows it).
@@ -116,6 +117,45 @@ TEST(SkyGroundSplit, CoversTheViewportOnceButForAThinBandAtAnyPitch) {
     EXPECT_EQ(split.sky.count > 0, sky_expected);
     EXPECT_EQ(split.ground.count > 0, !sky_expected);
   }
+}
+
+// Where the skeletons' depth is cleared: the screen rectangle of their bounds holds every
+// point of the box that projects into the viewport; a box reaching behind the eye gets the
+// whole viewport, an empty box nothing.
+TEST(ScreenRectOfBox, HoldsTheBoxsProjectionAndFallsBackToTheViewport) {
+  constexpr int kWidth = 665;
+  constexpr int kHeight = 490;
+  OrbitCamera camera;
+  camera.target = {0.2f, 0.9f, 0.1f};
+  const glm::mat4 view_proj = camera.projection(static_cast<float>(kWidth) / kHeight) * camera.view();
+  Bounds box;
+  box.add(glm::vec3(-0.3f, 0.0f, -0.2f));
+  box.add(glm::vec3(0.5f, 1.8f, 0.4f));
+  const glm::ivec4 rect = detail::screen_rect_of_box(view_proj, box, kWidth, kHeight, 2);
+  EXPECT_LT(rect.x, rect.z);
+  EXPECT_LT(rect.y, rect.w);
+  EXPECT_LT((rect.z - rect.x) * (rect.w - rect.y), kWidth * kHeight / 2);  // much less than the viewport
+  for (int i = 0; i <= 10; ++i) {
+    for (int j = 0; j <= 10; ++j) {
+      for (int k = 0; k <= 10; ++k) {
+        const glm::vec3 point = box.min + box.size() * glm::vec3(i, j, k) * 0.1f;
+        const glm::vec4 clip = view_proj * glm::vec4(point, 1.0f);
+        const glm::vec2 pixel = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(kWidth, kHeight);
+        EXPECT_GE(pixel.x, static_cast<float>(rect.x) + 2.0f);
+        EXPECT_LE(pixel.x, static_cast<float>(rect.z) - 2.0f);
+        EXPECT_GE(pixel.y, static_cast<float>(rect.y) + 2.0f);
+        EXPECT_LE(pixel.y, static_cast<float>(rect.w) - 2.0f);
+      }
+    }
+  }
+  Bounds around_eye = box;
+  around_eye.add(camera.eye() + glm::vec3(0.0f, 0.0f, 0.5f));
+  EXPECT_EQ(detail::screen_rect_of_box(view_proj, around_eye, kWidth, kHeight, 2), glm::ivec4(0, 0, kWidth, kHeight));
+  Bounds infinite = box;
+  infinite.add(glm::vec3(INFINITY, 0.0f, 0.0f));
+  EXPECT_EQ(detail::screen_rect_of_box(view_proj, infinite, kWidth, kHeight, 2), glm::ivec4(0, 0, kWidth, kHeight));
+  const glm::ivec4 none = detail::screen_rect_of_box(view_proj, Bounds{}, kWidth, kHeight, 2);
+  EXPECT_GE(none.x, none.z);
 }
 
 }  // namespace

@@ -94,6 +94,28 @@ SkyGroundSplit split_sky_ground(const glm::mat4& inverse_view_proj, const glm::v
   return split;
 }
 
+glm::ivec4 screen_rect_of_box(const glm::mat4& view_proj, const Bounds& box, int width, int height, int margin) {
+  const glm::ivec4 whole(0, 0, std::max(width, 0), std::max(height, 0));
+  if (box.empty()) return glm::ivec4(0);
+  glm::vec2 low(INFINITY);
+  glm::vec2 high(-INFINITY);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 point((corner & 1) != 0 ? box.max.x : box.min.x, (corner & 2) != 0 ? box.max.y : box.min.y,
+                          (corner & 4) != 0 ? box.max.z : box.min.z);
+    const glm::vec4 clip = view_proj * glm::vec4(point, 1.0f);
+    // Behind or too close to the eye the projection is unbounded: draw-anywhere.
+    if (!(clip.w > 1e-4f) || !std::isfinite(clip.x) || !std::isfinite(clip.y)) return whole;
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    low = glm::min(low, ndc);
+    high = glm::max(high, ndc);
+  }
+  const glm::vec2 size(static_cast<float>(width), static_cast<float>(height));
+  const glm::vec2 from = glm::clamp((low * 0.5f + 0.5f) * size - static_cast<float>(margin), glm::vec2(0.0f), size);
+  const glm::vec2 to = glm::clamp((high * 0.5f + 0.5f) * size + static_cast<float>(margin), glm::vec2(0.0f), size);
+  return glm::ivec4(static_cast<int>(std::floor(from.x)), static_cast<int>(std::floor(from.y)),
+                    static_cast<int>(std::ceil(to.x)), static_cast<int>(std::ceil(to.y)));
+}
+
 }  // namespace detail
 
 }  // namespace keyscope::render

@@ -154,6 +154,8 @@ struct SkeletonRenderer::Impl {
   Group opaque;
   Group ghosts;
   std::vector<Instance> casters;
+  std::vector<std::size_t> caster_ends;  // casters of each skeleton: [previous end, end)
+  std::vector<glm::vec4> shadow_areas;   // footprints on the ground (xz min, xz max) shadow_apply covers
   std::vector<Instance> all;
   std::vector<glm::vec3> scaled;
   std::vector<float> joint_radius;
@@ -169,6 +171,7 @@ struct SkeletonRenderer::Impl {
   void draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset, std::size_t count);
   void draw_group(std::size_t first, const Group& group);
   void split_by_size(const glm::mat4& view, float pixels_per_unit_at_depth_1);
+  Bounds instance_bounds() const;  // every bone's and joint's spheres
 };
 
 SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOptions& opts) : options(opts) {
@@ -347,13 +350,27 @@ void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres
     out.bones.push_back({glm::vec4(scaled[p], start_radius), glm::vec4(scaled[j], end_radius), color});
   }
   // Bones cast the shadow; the joints' spheres hardly add to it and would double its cost.
-  if (draw.cast_shadow) casters.insert(casters.end(), out.bones.begin() + static_cast<std::ptrdiff_t>(first), out.bones.end());
+  if (draw.cast_shadow && out.bones.size() > first) {
+    casters.insert(casters.end(), out.bones.begin() + static_cast<std::ptrdiff_t>(first), out.bones.end());
+    caster_ends.push_back(casters.size());
+  }
   for (std::size_t j = 0; j < count; ++j) {
     const float radius = std::max(joint_radius[j] * 1.3f, base * 0.45f);
     glm::vec4 color = default_joint;
     if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
     out.joints.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
   }
+}
+
+Bounds SkeletonRenderer::Impl::instance_bounds() const {
+  Bounds bounds;
+  for (const Instance& instance : all) {
+    for (const glm::vec4& sphere : {instance.start, instance.end}) {
+      bounds.add(glm::vec3(sphere) - sphere.w);
+      bounds.add(glm::vec3(sphere) + sphere.w);
+    }
+  }
+  return bounds;
 }
 
 void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset,
@@ -400,26 +417,49 @@ void SkeletonRenderer::Impl::split_by_size(const glm::mat4& view, float pixels_p
 }
 
 void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect) {
-  // The mask covers the casters' projected footprint with a margin for the soft edges.
-  Bounds footprint;
-  float highest = 0.0f;
-  for (const Instance& instance : casters) {
-    for (const glm::vec4& point : {instance.start, instance.end}) {
-      const float height = std::max(point.y - scene.ground_height, 0.0f);
-      const glm::vec2 on_ground =
-          glm::vec2(point.x, point.z) - glm::vec2(kShadowLight.x, kShadowLight.z) * (height / kShadowLight.y);
-      footprint.add(glm::vec3(on_ground.x, 0.0f, on_ground.y));
-      highest = std::max(highest, height);
+  // Each skeleton's projected footprint with a margin for the soft edges; the mask covers them all.
+  shadow_areas.clear();
+  Bounds all_footprints;
+  std::size_t begin = 0;
+  for (const std::size_t end : caster_ends) {
+    Bounds footprint;
+    float highest = 0.0f;
+    for (std::size_t i = begin; i < end; ++i) {
+      for (const glm::vec4& point : {casters[i].start, casters[i].end}) {
+        const float height = std::max(point.y - scene.ground_height, 0.0f);
+        const glm::vec2 on_ground =
+            glm::vec2(point.x, point.z) - glm::vec2(kShadowLight.x, kShadowLight.z) * (height / kShadowLight.y);
+        footprint.add(glm::vec3(on_ground.x, 0.0f, on_ground.y));
+        highest = std::max(highest, height);
+      }
     }
+    begin = end;
+    // Room for the widest soft edge (shadow.vert's softness at the highest point, times 1.5).
+    const float margin = 0.08f + 0.35f * highest;
+    glm::vec4 area(footprint.min.x - margin, footprint.min.z - margin, footprint.max.x + margin,
+                   footprint.max.z + margin);
+    all_footprints.add(glm::vec3(area.x, 0.0f, area.y));
+    all_footprints.add(glm::vec3(area.z, 0.0f, area.w));
+    // Overlapping footprints (an overlay) become one: the mask must be blended once per pixel.
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (auto it = shadow_areas.begin(); it != shadow_areas.end(); ++it) {
+        if (it->x <= area.z && area.x <= it->z && it->y <= area.w && area.y <= it->w) {
+          area = glm::vec4(glm::min(glm::vec2(area.x, area.y), glm::vec2(it->x, it->y)),
+                           glm::max(glm::vec2(area.z, area.w), glm::vec2(it->z, it->w)));
+          shadow_areas.erase(it);
+          merged = true;
+          break;
+        }
+      }
+    }
+    shadow_areas.push_back(area);
   }
-  // Room for the widest soft edge (shadow.vert's softness at the highest point, times 1.5).
-  const float margin = 0.08f + 0.35f * highest;
-  // A rectangle, not a square: two figures side by side are wide and shallow, and the mask's
-  // area is what shadow_apply blends over on screen (the mask's texels only get finer).
-  const glm::vec3 centre = footprint.center();
-  const float width = footprint.size().x + 2.0f * margin;
-  const float depth = footprint.size().z + 2.0f * margin;
-  rect = glm::vec4(centre.x - width * 0.5f, centre.z - depth * 0.5f, 1.0f / width, 1.0f / depth);
+  // A rectangle, not a square: two figures side by side are wide and shallow (the mask's
+  // texels only get finer).
+  const glm::vec3 size = all_footprints.size();
+  rect = glm::vec4(all_footprints.min.x, all_footprints.min.z, 1.0f / std::max(size.x, 1e-3f),
+                   1.0f / std::max(size.z, 1e-3f));
 
   upload(shadow_buffer, shadow_capacity, casters.data(), casters.size() * sizeof(Instance));
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
@@ -450,6 +490,7 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     group->joints.clear();
   }
   casters.clear();
+  caster_ends.clear();
   const float metres_per_unit = scene.metres_per_unit > 0.0f ? scene.metres_per_unit : 1.0f;
   for (const SkeletonDraw& draw : skeletons) add_skeleton(draw, metres_per_unit);
 
@@ -471,7 +512,7 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   glm::vec4 shadow_rect(0.0f);
-  const bool shadows = scene.shadows && !casters.empty();
+  const bool shadows = scene.shadows && !caster_ends.empty();
   if (shadows) draw_shadow_mask(scene, shadow_rect);
 
   upload(instance_buffer, instance_capacity, all.data(), all.size() * sizeof(Instance));
@@ -488,10 +529,9 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
 
 
   // Background, ground with grid, shadow: no depth test (the skeletons are drawn over them).
-  // The sky and the ground each cover only their own part of the viewport (split_sky_ground)
-  // and write the far depth (1) as they go: together that is the depth clear, without a
-  // scissored glClear (which Mesa draws as a quad of its own) and with every pixel shaded once.
-  // Past split_depth the ground has faded into the horizon colour, which the sky shows there.
+  // The sky and the ground each cover only their own part of the viewport (split_sky_ground),
+  // so every pixel is shaded once; past split_depth the ground has faded into the horizon
+  // colour, which the sky shows there.
   const float fade_start = std::max(5.0f, camera.distance * 1.6f);
   const float fade_end = std::max(14.0f, camera.distance * 4.5f);
   const float eye_height = eye.y - scene.ground_height;
@@ -503,9 +543,7 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
       detail::split_sky_ground(inverse_view_proj, eye, forward, scene.ground_height, split_depth, two_pixels);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);
-  glDepthMask(GL_TRUE);
+  glDisable(GL_DEPTH_TEST);
   glBindVertexArray(empty_vao);
   if (split.sky.count > 0) {
     sky.use();
@@ -527,12 +565,11 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     glUniform3fv(ground.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
     glUniform1f(ground.uniform("u_inverse_cell"), 1.0f / (scene.grid_cell > 0.0f ? scene.grid_cell : 0.5f));
     glUniform1f(ground.uniform("u_grid"), scene.grid ? 1.0f : 0.0f);
-    const glm::vec2 fade(1.0f / (fade_end - fade_start), -fade_start / (fade_end - fade_start));
-    glUniform2fv(ground.uniform("u_fade"), 1, glm::value_ptr(fade));
+    // fade = horizontal metres from the eye * scale + bias, 0 at fade_start, 1 at fade_end.
+    glUniform1f(ground.uniform("u_fade_scale"), 1.0f / (fade_end - fade_start));
+    glUniform1f(ground.uniform("u_fade_bias"), -fade_start / (fade_end - fade_start));
     glDrawArrays(GL_TRIANGLE_FAN, 0, split.ground.count);
   }
-  glDisable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
 
   // The shadow over its footprint on the ground.
   if (shadows && split.ground.count > 0) {
@@ -545,13 +582,25 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     glBindTexture(GL_TEXTURE_2D, shadow_texture);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    const GLint area_location = shadow_apply.uniform("u_area");
+    for (const glm::vec4& area : shadow_areas) {
+      glUniform4fv(area_location, 1, glm::value_ptr(area));
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
     glDisable(GL_BLEND);
     glBindTexture(GL_TEXTURE_2D, 0);
   }
 
-  // Bones and joints, lit by lights that follow the camera.
-  if (!all.empty()) {
+  // Bones and joints, lit by lights that follow the camera. Their depth is cleared only where
+  // they can draw (the screen rectangle of their bounds): under llvmpipe a depth buffer
+  // written over the whole viewport costs about as much as shading it.
+  const glm::ivec4 depth_rect = detail::screen_rect_of_box(view_proj, instance_bounds(), width, height, 2);
+  if (!all.empty() && depth_rect.x < depth_rect.z && depth_rect.y < depth_rect.w) {
+    glScissor(x + depth_rect.x, y + depth_rect.y, depth_rect.z - depth_rect.x, depth_rect.w - depth_rect.y);
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glScissor(x, y, width, height);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));

@@ -143,6 +143,12 @@ struct SkyGroundSplit {
   ScreenPolygon sky;
   ScreenPolygon ground;
 };
+// The pixels (x0, y0, x1, y1: from, to exclusive; origin at the viewport's bottom left) that a
+// world box can cover in a width x height viewport, grown by `margin` pixels and clipped to
+// the viewport: where the skeletons can draw, so where their depth needs clearing. The whole
+// viewport when the box reaches behind the eye (or is not finite); empty (x0 >= x1) when it
+// is empty.
+glm::ivec4 screen_rect_of_box(const glm::mat4& view_proj, const Bounds& box, int width, int height, int margin);
 SkyGroundSplit split_sky_ground(const glm::mat4& inverse_view_proj, const glm::vec3& eye, const glm::vec3& forward,
                                 float ground_height, float split_depth, float sky_overlap_ndc);
 }  // namespace detail
