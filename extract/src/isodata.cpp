@@ -341,21 +341,28 @@ class Isodata {
       return cluster.size() >= 2 && cluster.max_std > (band ? 0.0 : O_s_);
     };
     if (std::none_of(clusters_.begin(), clusters_.end(), spread_enough)) return 0;
+    const bool few = static_cast<double>(count()) <= result_.K / 2.0;
+    // Above K/2 (and outside the band) rule (1) also asks for a large cluster: when no cluster
+    // with the spread is large, none is wanted whatever the dispersions are, and their N
+    // distances are skipped as well (finish computes them, the same sums in the same order).
+    const auto large = [&](const Cluster& cluster) {
+      return static_cast<double>(cluster.size()) > 2.0 * (result_.O_N + 1.0);
+    };
+    if (!band && !few &&
+        std::none_of(clusters_.begin(), clusters_.end(),
+                     [&](const Cluster& cluster) { return spread_enough(cluster) && large(cluster); }))
+      return 0;
     compute_dispersions();
     double weighted = 0.0;  // in cluster order
     for (const Cluster& cluster : clusters_)
       weighted += cluster.dispersion * static_cast<double>(cluster.size());
     const double mean_dispersion = weighted / static_cast<double>(frames_);
-    const bool few = static_cast<double>(count()) <= result_.K / 2.0;
     std::vector<std::size_t> candidates;
     for (std::size_t c = 0; c < clusters_.size(); ++c) {
       const Cluster& cluster = clusters_[c];
       if (!spread_enough(cluster)) continue;
       bool wanted = true;
-      if (!band) {
-        const bool large = static_cast<double>(cluster.size()) > 2.0 * (result_.O_N + 1.0);
-        wanted = (cluster.dispersion > mean_dispersion && large) || few;
-      }
+      if (!band) wanted = (cluster.dispersion > mean_dispersion && large(cluster)) || few;
       if (wanted) candidates.push_back(c);
     }
     // Most dispersed first (ties: earlier cluster).
