@@ -1,9 +1,31 @@
 #include "keyscope/extract/parallel.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 
 namespace keyscope::extract {
+namespace {
+
+// How long an idle worker, and the caller waiting for the last chunks, poll before they sleep
+// on the condition variable. A weight change of the viewer is some fifteen for_each calls a few
+// hundred microseconds apart; a worker that went to sleep after each one was woken (futex, then
+// the scheduler) tens of microseconds late every time, by when the caller had claimed most of
+// the chunks itself (2 threads gave 1.2x). Polling with yield gives the core away whenever
+// anything else wants it, and stops after this long.
+constexpr std::chrono::microseconds kSpin{300};
+
+template <typename Ready>
+bool poll_for(Ready&& ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int round = 0;; ++round) {
+    if (ready()) return true;
+    if ((round & 15) == 15 && std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
@@ -21,6 +43,7 @@ WorkerPool::~WorkerPool() {
 void WorkerPool::work() {
   unsigned long seen = 0;
   for (;;) {
+    poll_for([&] { return stopping_.load() || generation_.load() != seen; });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
@@ -78,6 +101,7 @@ void WorkerPool::for_each(std::size_t n, std::size_t min_chunk,
   }
   wake_.notify_all();
   run_chunks();
+  poll_for([&] { return running_.load() == 0; });  // every chunk is claimed: the last ones finish
   std::exception_ptr failure;
   {
     std::unique_lock<std::mutex> lock(mutex_);

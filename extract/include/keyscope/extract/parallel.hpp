@@ -8,6 +8,7 @@
 // whatever thread runs it; sums over indices are taken by the caller afterwards, in index order.
 // So the answer is bit for bit the single-thread answer for any thread count and any timing.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -47,10 +48,12 @@ class WorkerPool {
   std::size_t n_ = 0;
   std::size_t chunk_ = 1;
   std::size_t next_ = 0;      // first index not yet claimed
-  std::size_t running_ = 0;   // chunks claimed and not finished
-  unsigned long generation_ = 0;
+  // Chunks claimed and not finished, and the job count: changed under mutex_ only, atomic so
+  // that the caller and idle workers can poll them without it (see kSpin in parallel.cpp).
+  std::atomic<std::size_t> running_{0};
+  std::atomic<unsigned long> generation_{0};
   std::exception_ptr failure_;  // the first exception a chunk threw, rethrown by for_each
-  bool stopping_ = false;
+  std::atomic<bool> stopping_{false};
 };
 
 // for_each on `pool`, or on the calling thread when there is none (or it has one thread).
