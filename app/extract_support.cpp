@@ -195,6 +195,25 @@ motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::Ch
   return motion::world_positions_all_frames(copy);
 }
 
+motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const extract::KeySet& keys,
+                                                const extract::ChannelMatrix& reconstruction,
+                                                extract::WorkerPool* workers) {
+  if (prepared.interpolation != extract::Interpolation::Linear || keys.empty())
+    return positions_for(*prepared.clip, reconstruction);
+  const motion::PositionMatrix& original = prepared.positions;
+  const auto frames = static_cast<int>(original.rows());
+  motion::PositionMatrix out(original.rows(), original.cols());
+  // At a key, and before the first or after the last one, the reconstruction is a key's row.
+  for (int f = 0; f <= keys.front(); ++f) out.row(f) = original.row(keys.front());
+  for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
+  for (const int key : keys) out.row(key) = original.row(key);
+  std::vector<int> segments;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+    if (keys[i + 1] - keys[i] > 1) segments.push_back(static_cast<int>(i));
+  motion::linear_reconstruction_positions(*prepared.clip, prepared.motion.channels, keys, segments, out, workers);
+  return out;
+}
+
 MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms) {
   MethodRun run;
   run.method = std::move(method);
@@ -204,7 +223,7 @@ MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract
   const extract::ChannelMatrix reconstruction =
       extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
   run.eq7 = extract::rotation_channel_error(prepared.motion, reconstruction);
-  run.position = extract::position_error(prepared.positions, positions_for(*prepared.clip, reconstruction),
+  run.position = extract::position_error(prepared.positions, reconstruction_positions(prepared, run.keys, reconstruction),
                                          prepared.units_to_cm);
   return run;
 }

@@ -71,6 +71,15 @@ MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract
 // The world positions of every point for a channel matrix of the clip's layout.
 motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels);
 
+// The world positions of the reconstruction `reconstruction` of the prepared clip from `keys`
+// (extract::reconstruct with prepared.interpolation): linear, the keys' rows and those outside
+// the keys copied from prepared.positions and every segment by
+// motion::linear_reconstruction_positions (no sincos per frame); slerp, positions_for. What
+// measure_keys and the viewer measure (the viewer's rows bit for bit these).
+motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const extract::KeySet& keys,
+                                                const extract::ChannelMatrix& reconstruction,
+                                                extract::WorkerPool* workers = nullptr);
+
 // The JSON of one run: frames, frame_time, method, keys, clusters, threshold{T, D_T, curve},
 // error{eq7, position_mean, position_max, ...}, time_ms, and more (see README).
 nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run);

@@ -192,11 +192,26 @@ PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::C
       }
     }
   }
+  const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get());
+  if (bridge != nullptr && interpolation == Interpolation::Linear && !keys.empty()) {
+    // Linear: before the first key and after the last the reconstruction is that key's row (the
+    // clip's positions there); inside the segments still unknown, the positions of `keyscope
+    // extract` (cli::reconstruction_positions), segment by segment.
+    for (int f = 0; f < keys.front(); ++f) out.row(f) = clip.positions.row(keys.front());
+    for (int f = keys.back() + 1; f < frames; ++f) out.row(f) = clip.positions.row(keys.back());
+    std::vector<int> segments;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+      if (keys[i + 1] - keys[i] > 1 && !known[static_cast<std::size_t>(keys[i] + 1)])
+        segments.push_back(static_cast<int>(i));
+    motion::linear_reconstruction_positions(bridge->clip, clip.motion.channels, keys, segments, out,
+                                            bridge->workers.get());
+    return out;
+  }
   std::vector<int> todo;
   for (int f = 0; f < frames; ++f)
     if (!known[f]) todo.push_back(f);
   if (todo.empty()) return out;
-  if (const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get())) {
+  if (bridge != nullptr) {
     // Straight into the rows of `out` (no copies of the channels or the positions), the frames
     // shared among the bridge's threads: the numbers of clip.forward_kinematics.
     motion::world_positions_of_frames(bridge->clip, rebuilt, todo, out, bridge->workers.get());

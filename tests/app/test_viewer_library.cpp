@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip.hpp"
+#include "extract_support.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/viewer_state.hpp"
 
@@ -159,6 +161,36 @@ TEST(ViewerLibrary, ReusedReconstructionEqualsAFreshOne) {
     ASSERT_EQ(fresh.rows(), state.extraction().reconstruction.rows());
     EXPECT_LT((fresh - state.extraction().reconstruction).cwiseAbs().maxCoeff(), 1e-9);
   }
+}
+
+TEST(ViewerLibrary, LinearReconstructionIsTheLibrarysBitForBitAfterReuse) {
+  // Linear: the viewer's positions (reused segments, recomputed segments, copied key rows) are
+  // those `keyscope extract` measures (cli::reconstruction_positions of the whole key set), bit
+  // for bit, and so are its error figures.
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
+  state.set_joint_weight(3, 0.0);
+  state.set_joint_weight(5, 0.5);
+  state.set_joint_weight(7, 0.0);
+  ASSERT_GT(state.added_keys().size() + state.removed_keys().size(), 0u);
+  const kv::ViewerClip& clip = *state.clip();
+  const auto read = keyscope::motion::read_bvh_file(kClip0101);
+  ASSERT_TRUE(read.ok());
+  keyscope::cli::PreparedClip prepared;
+  prepared.clip = &*read.clip;
+  prepared.motion = clip.motion;
+  prepared.positions = clip.positions;
+  prepared.units_to_cm = clip.units_to_cm;
+  const kx::KeySet& keys = state.extraction().keys;
+  const kv::PositionMatrix library =
+      keyscope::cli::reconstruction_positions(prepared, keys, kx::reconstruct(clip.motion, keys));
+  const kv::PositionMatrix& viewer = state.extraction().reconstruction;
+  ASSERT_EQ(library.rows(), viewer.rows());
+  ASSERT_EQ(library.cols(), viewer.cols());
+  EXPECT_EQ(std::memcmp(library.data(), viewer.data(), static_cast<std::size_t>(library.size()) * sizeof(double)), 0);
+  const keyscope::cli::MethodRun run = keyscope::cli::measure_keys(prepared, "isodata", keys, 0.0);
+  EXPECT_EQ(run.position.mean_cm(), state.extraction().position_mean_cm);
+  EXPECT_EQ(run.position.max_cm(), state.extraction().position_max_cm);
 }
 
 namespace {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bvh_test_util.hpp"
+#include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace keyscope::motion {
@@ -123,6 +124,78 @@ TEST_P(CmuForwardKinematics, ChosenFramesOfAnyChannelMatrixBitForBitOnAnyPool) {
   EXPECT_THROW(world_positions_of_frames(clip, values, outside, positions), std::invalid_argument);
   const extract::ChannelMatrix narrow = values.leftCols(clip.channel_count - 1);
   EXPECT_THROW(world_positions_of_frames(clip, narrow, chosen, positions), std::invalid_argument);
+}
+
+// The linear reconstruction's positions by the angle-addition recurrence: within relative 1e-9
+// (of the clip's extent) of forward kinematics on the reconstructed channel matrix, for key sets
+// with short and long segments (up to the whole clip between two keys, where the recurrence runs
+// longest); bit for bit the same on no pool and on pools of 1-3 threads; rows outside the given
+// segments untouched; bad shapes, keys and segments refused.
+TEST_P(CmuForwardKinematics, LinearReconstructionByRecurrenceWithinRoundingOfTheDirectPath) {
+  const Clip clip = read_cmu(GetParam());
+  ASSERT_GT(clip.frame_count, 1000);
+  const extract::ChannelMatrix original = clip.motion();
+  const PositionMatrix clip_positions = world_positions_all_frames(clip);
+  const double extent = clip_positions.cwiseAbs().maxCoeff();
+  ASSERT_GT(extent, 0.0);
+  const int n = clip.frame_count;
+  std::vector<extract::KeySet> key_sets{{0, n - 1}, {3, n / 2, n - 5}};
+  extract::KeySet every_25, irregular;
+  for (int f = 0; f < n; f += 25) every_25.push_back(f);
+  for (int f = 1, step = 1; f < n; f += step, step = step % 97 + 1) irregular.push_back(f);
+  key_sets.push_back(every_25);
+  key_sets.push_back(irregular);
+  extract::WorkerPool one(1), two(2), three(3);
+  for (const extract::KeySet& keys : key_sets) {
+    SCOPED_TRACE(std::to_string(keys.size()) + " keys");
+    const extract::ChannelMatrix rebuilt = extract::reconstruct(extract::MotionData{original, {}, 0.0}, keys);
+    std::vector<int> inside, segments;
+    for (std::size_t s = 0; s + 1 < keys.size(); ++s) {
+      segments.push_back(static_cast<int>(s));
+      for (int f = keys[s] + 1; f < keys[s + 1]; ++f) inside.push_back(f);
+    }
+    PositionMatrix direct = PositionMatrix::Zero(n, clip_positions.cols());
+    world_positions_of_frames(clip, rebuilt, inside, direct);
+    PositionMatrix alone = PositionMatrix::Constant(n, clip_positions.cols(), -7.0);
+    linear_reconstruction_positions(clip, original, keys, segments, alone);
+    double largest = 0.0;
+    for (const int f : inside) largest = std::max(largest, (alone.row(f) - direct.row(f)).cwiseAbs().maxCoeff());
+    EXPECT_LE(largest / extent, 1e-12);  // measured: 1.3e-15 .. 3e-15
+    EXPECT_GT(largest, 0.0) << "no deviation at all: is the recurrence in use?";
+    RecordProperty("largest_relative_deviation", std::to_string(largest / extent));
+    int untouched = 0;
+    for (const int key : keys) untouched += (alone.row(key).array() == -7.0).all() ? 1 : 0;
+    EXPECT_EQ(untouched, static_cast<int>(keys.size()));
+    for (extract::WorkerPool* pool : {&one, &two, &three}) {
+      PositionMatrix on_pool = PositionMatrix::Constant(n, clip_positions.cols(), -7.0);
+      linear_reconstruction_positions(clip, original, keys, segments, on_pool, pool);
+      EXPECT_EQ(std::memcmp(on_pool.data(), alone.data(), static_cast<std::size_t>(alone.size()) * sizeof(double)), 0)
+          << pool->threads() << " threads";
+    }
+    // Only the segments asked for.
+    PositionMatrix some = PositionMatrix::Constant(n, clip_positions.cols(), -7.0);
+    const std::vector<int> second{1};
+    if (keys.size() > 2) {
+      linear_reconstruction_positions(clip, original, keys, second, some);
+      for (int f = 0; f < n; ++f) {
+        const bool in_second = f > keys[1] && f < keys[2];
+        ASSERT_EQ(in_second ? 0 : 1, (some.row(f).array() == -7.0).all() ? 1 : 0) << "frame " << f;
+        if (in_second) {
+          ASSERT_EQ(std::memcmp(some.row(f).data(), alone.row(f).data(), static_cast<std::size_t>(some.cols()) * sizeof(double)), 0);
+        }
+      }
+    }
+  }
+  PositionMatrix positions(n, clip_positions.cols());
+  const extract::KeySet keys{0, n - 1};
+  const std::vector<int> first{0}, beyond{1};
+  EXPECT_THROW(linear_reconstruction_positions(clip, original, keys, beyond, positions), std::invalid_argument);
+  EXPECT_THROW(linear_reconstruction_positions(clip, original, {n - 1, 0}, first, positions), std::invalid_argument);
+  EXPECT_THROW(linear_reconstruction_positions(clip, original, {0, n}, first, positions), std::invalid_argument);
+  PositionMatrix too_small(n - 1, clip_positions.cols());
+  EXPECT_THROW(linear_reconstruction_positions(clip, original, keys, first, too_small), std::invalid_argument);
+  const extract::ChannelMatrix narrow = original.leftCols(clip.channel_count - 1);
+  EXPECT_THROW(linear_reconstruction_positions(clip, narrow, keys, first, positions), std::invalid_argument);
 }
 
 TEST_P(CmuForwardKinematics, RestPoseIsTheSumOfOffsets) {

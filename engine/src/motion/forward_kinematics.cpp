@@ -16,6 +16,16 @@ constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
 // rotation = rotation * R(axis, degrees), done on the two columns R(axis) mixes: for axis k
 // with a = k+1, b = k+2 (mod 3), R has c at (a,a) and (b,b), -s at (a,b) and s at (b,a).
+// The same with the angle's cosine and sine given.
+void multiply_axis_rotation(Eigen::Matrix3d& rotation, extract::Axis axis, double c, double s) {
+  const int a = (static_cast<int>(axis) + 1) % 3;
+  const int b = (static_cast<int>(axis) + 2) % 3;
+  const Eigen::Vector3d column_a = rotation.col(a);
+  const Eigen::Vector3d column_b = rotation.col(b);
+  rotation.col(a) = c * column_a + s * column_b;
+  rotation.col(b) = c * column_b - s * column_a;
+}
+
 void multiply_axis_rotation(Eigen::Matrix3d& rotation, extract::Axis axis, double degrees) {
   // Many channels of real clips hold exactly 0 (CMU: fingers, the spine's unused axes).
   if (degrees == 0.0) return;
@@ -197,6 +207,117 @@ void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatri
   extract::for_each_block(workers, frames.size(), 64, [&](std::size_t begin, std::size_t end) {
     positions_of_rows(plan, values.data(), static_cast<std::size_t>(values.cols()), frames.data(), begin, end,
                       positions);
+  });
+}
+
+namespace {
+
+// One rotation channel inside a segment: the cosine and sine at the current frame and of the
+// step from frame to frame (angle-addition recurrence), or `zero` when the channel is 0 at both
+// keys (0 all along: no rotation, as multiply_axis_rotation skips exact zeros).
+struct ChannelTrig {
+  double c = 1.0, s = 0.0;
+  double step_c = 1.0, step_s = 0.0;
+  bool zero = false;
+};
+
+// Frames a + 1 .. b - 1 of the linear reconstruction between keys a and b, the products of
+// positions_of_rows with each rotation channel's cosine and sine from the recurrence.
+// `trig` and `rotation`, `translation`: scratch of the caller.
+void positions_of_segment(const std::vector<JointPlan>& plan, const extract::ChannelMatrix& original, int a, int b,
+                          std::vector<ChannelTrig>& trig, std::vector<Eigen::Matrix3d>& rotation,
+                          std::vector<Eigen::Vector3d>& translation, PositionMatrix& positions) {
+  const double* first = original.row(a).data();
+  const double* last = original.row(b).data();
+  const auto length = static_cast<double>(b - a);
+  // The reconstruction's value of a column at frame f, as extract::reconstruct computes it.
+  const auto value_at = [&](int column, int f) {
+    const double t = static_cast<double>(f - a) / length;
+    return first[column] + t * (last[column] - first[column]);
+  };
+  // Each channel's cosine and sine at frame f straight from its value (the direct path's
+  // numbers), and the step of its angle per frame.
+  const auto seed = [&](int f) {
+    std::size_t k = 0;
+    for (const JointPlan& joint : plan) {
+      if (!joint.has_children) continue;
+      for (const auto& [axis, column] : joint.rotations) {
+        ChannelTrig& channel = trig[k++];
+        channel.zero = first[column] == 0.0 && last[column] == 0.0;
+        if (channel.zero) continue;
+        const double angle = value_at(column, f) * kRadiansPerDegree;
+        channel.c = std::cos(angle);
+        channel.s = std::sin(angle);
+        const double step = (last[column] - first[column]) / length * kRadiansPerDegree;
+        channel.step_c = std::cos(step);
+        channel.step_s = std::sin(step);
+      }
+    }
+  };
+  const std::size_t points = plan.size();
+  for (int f = a + 1; f < b; ++f) {
+    if ((f - a - 1) % kTrigReseed == 0) seed(f);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < points; ++i) {
+      const JointPlan& joint = plan[i];
+      Eigen::Vector3d local = joint.offset;
+      for (const auto& [axis, column] : joint.positions) local[axis] += value_at(column, f);
+      if (joint.parent < 0) {
+        translation[i] = local;
+      } else {
+        const auto parent = static_cast<std::size_t>(joint.parent);
+        translation[i] = rotation[parent] * local + translation[parent];
+      }
+      if (joint.has_children) {
+        Eigen::Matrix3d local_rotation = Eigen::Matrix3d::Identity();
+        for (const auto& rotation_channel : joint.rotations) {
+          ChannelTrig& channel = trig[k++];
+          if (channel.zero) continue;
+          multiply_axis_rotation(local_rotation, rotation_channel.first, channel.c, channel.s);
+          // cos/sin of (angle + step), for the next frame.
+          const double c = channel.c * channel.step_c - channel.s * channel.step_s;
+          channel.s = channel.s * channel.step_c + channel.c * channel.step_s;
+          channel.c = c;
+        }
+        rotation[i] = joint.parent < 0 ? local_rotation
+                                       : Eigen::Matrix3d(rotation[static_cast<std::size_t>(joint.parent)] * local_rotation);
+      }
+      positions.block<1, 3>(f, 3 * static_cast<Eigen::Index>(i)) = translation[i].transpose();
+    }
+  }
+}
+
+}  // namespace
+
+void linear_reconstruction_positions(const Clip& skeleton, const extract::ChannelMatrix& original,
+                                     const extract::KeySet& keys, std::span<const int> segments,
+                                     PositionMatrix& positions, extract::WorkerPool* workers) {
+  const auto points = static_cast<Eigen::Index>(skeleton.joints.size());
+  if (original.cols() != skeleton.channel_count)
+    throw std::invalid_argument("linear_reconstruction_positions: " + std::to_string(original.cols()) +
+                                " channel columns for a skeleton of " + std::to_string(skeleton.channel_count));
+  if (positions.rows() != original.rows() || positions.cols() != 3 * points)
+    throw std::invalid_argument("linear_reconstruction_positions: the positions matrix is not frames x (3 * points)");
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] < 0 || keys[i] >= original.rows() || (i > 0 && keys[i] <= keys[i - 1]))
+      throw std::invalid_argument("linear_reconstruction_positions: keys not sorted, unique and within the frames");
+  for (const int segment : segments)
+    if (segment < 0 || static_cast<std::size_t>(segment) + 1 >= keys.size())
+      throw std::invalid_argument("linear_reconstruction_positions: segment " + std::to_string(segment) +
+                                  " out of range");
+  const std::vector<JointPlan> plan = plan_joints(skeleton);
+  std::size_t channels = 0;
+  for (const JointPlan& joint : plan)
+    if (joint.has_children) channels += joint.rotations.size();
+  // Each segment's rows are its own: segments on any thread give the same numbers.
+  extract::for_each_block(workers, segments.size(), 4, [&](std::size_t begin, std::size_t end) {
+    std::vector<ChannelTrig> trig(channels);
+    std::vector<Eigen::Matrix3d> rotation(plan.size());
+    std::vector<Eigen::Vector3d> translation(plan.size());
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto s = static_cast<std::size_t>(segments[i]);
+      positions_of_segment(plan, original, keys[s], keys[s + 1], trig, rotation, translation, positions);
+    }
   });
 }
 

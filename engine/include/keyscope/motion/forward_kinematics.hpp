@@ -46,4 +46,24 @@ PositionMatrix world_positions_all_frames(const Clip& clip, int threads = 1);
 void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatrix& values, std::span<const int> frames,
                                PositionMatrix& positions, extract::WorkerPool* workers = nullptr);
 
+// World positions of the linear reconstruction (extract::reconstruct, Interpolation::Linear) of
+// `original` (the clip's own channels, frames x channel_count) from `keys`, at the frames strictly
+// inside the segments keys[s] .. keys[s + 1] for each s in `segments`, into those rows of
+// `positions` (already original.rows() x 3 * points; every other row is left as it is: at a key,
+// and before the first or after the last one, the reconstruction is the key's own row, so its
+// positions are the clip's, copied by the caller).
+//
+// Inside a segment every channel is linear in the frame index, so the angle of a rotation
+// channel advances by the same step from frame to frame: its cosine and sine follow from the
+// previous frame's by the angle-addition rule (a 2x2 rotation, no sincos), the sincos taken
+// afresh every kTrigReseed frames so that the rounding of the recurrence never piles up. The
+// positions differ from world_positions_of_frames on the reconstructed matrix only in the last
+// bits (tests/motion: relative 1e-12 on the CMU clips); translations are the reconstruction's
+// values bit for bit. `keyscope extract` and the viewer both measure with this function.
+// Throws std::invalid_argument on a shape, key set or segment out of range.
+inline constexpr int kTrigReseed = 32;
+void linear_reconstruction_positions(const Clip& skeleton, const extract::ChannelMatrix& original,
+                                     const extract::KeySet& keys, std::span<const int> segments,
+                                     PositionMatrix& positions, extract::WorkerPool* workers = nullptr);
+
 }  // namespace keyscope::motion
