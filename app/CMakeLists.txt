@@ -26,6 +26,7 @@ target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extr
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(keyscope_viewer_ui STATIC
   viewer/ui.cpp
+  viewer/panel_pictures.cpp
   viewer/dropped_files.cpp
 )
 target_link_libraries(keyscope_viewer_ui PUBLIC keyscope_viewer_state PkgConfig::IMGUI

@@ -5,6 +5,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <initializer_list>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,37 @@ constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFl
 
 ImU32 to_u32(const Rgba& c, float alpha_scale = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3] * alpha_scale));
+}
+
+// ImGui's packed colour (IM_COL32: red in the low byte) as the timeline picture's bytes.
+Rgba8 rgba8(ImU32 c) {
+  return {static_cast<std::uint8_t>(c & 0xFF), static_cast<std::uint8_t>((c >> 8) & 0xFF),
+          static_cast<std::uint8_t>((c >> 16) & 0xFF), static_cast<std::uint8_t>((c >> 24) & 0xFF)};
+}
+
+// Framebuffer pixels per ImGui unit (HiDPI); the panels' pictures are drawn in whole pixels.
+float framebuffer_scale() {
+  const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+  return scale > 0 ? scale : 1.0f;
+}
+
+// The first pixel whose centre lies at or after `units` (ImGui's fills take the pixels whose
+// centres they cover, so a picture from here to pixel_edge(end) covers what a fill covered).
+int pixel_edge(float units, float scale) { return static_cast<int>(std::ceil(units * scale - 0.5f)); }
+
+// A panel's picture with its top left corner at framebuffer pixel (left, top): one quad per tile,
+// each from the copy of the host's texture that tile is shown from (see TiledPicture).
+void add_picture(ImDrawList* dl, const TiledPicture& tiles, unsigned texture, int left, int top, float scale) {
+  const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture));
+  const float w = static_cast<float>(std::max(tiles.picture.width, 1));
+  const float y0 = static_cast<float>(top) / scale, y1 = static_cast<float>(top + tiles.picture.height) / scale;
+  for (int tile = 0; tile < tiles.tile_count(); ++tile) {
+    const int a = tile * TiledPicture::kTileWidth;
+    const int b = std::min(a + TiledPicture::kTileWidth, tiles.picture.width);
+    const float v0 = 0.5f * static_cast<float>(tiles.tile_copy(tile));
+    dl->AddImage(id, ImVec2(static_cast<float>(left + a) / scale, y0), ImVec2(static_cast<float>(left + b) / scale, y1),
+                 ImVec2(static_cast<float>(a) / w, v0), ImVec2(static_cast<float>(b) / w, v0 + 0.5f));
+  }
 }
 
 constexpr ImU32 kAccent = IM_COL32(66, 150, 250, 255);
@@ -216,10 +248,10 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x;
   const ImVec2 p1(p0.x + w, p0.y + height);
-  dl->AddRectFilled(p0, p1, kTrack, 3.0f);
   ImGui::Dummy(ImVec2(w, height));
   const auto& curve = x.dispersion_curve;
   if (curve.size() < 2) {
+    dl->AddRectFilled(p0, p1, kTrack, 3.0f);
     dl->AddText(ImVec2(p0.x + 8, p0.y + 8), kLabel, "no threshold for this method");
     return;
   }
@@ -244,18 +276,41 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   const float lo = *mn, hi = std::max(*mx, *mn + 1e-6f);
   const float top = p0.y + 18, bottom = p1.y - 6;
   auto y_of = [&](float v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
-  std::vector<ImVec2> line(static_cast<std::size_t>(columns));
-  for (int c = 0; c < columns; ++c) line[c] = ImVec2(p0.x + static_cast<float>(c), y_of(ui.curve_columns[c]));
-  // A whole-pixel width: ImGui then draws each segment as two triangles from the font atlas's
-  // baked lines (1.5 px took six, and a weight change redraws the curve).
-  dl->AddPolyline(line.data(), columns, kAccent, 0, 2.0f);
+  // The track, the curve and the minimum's marker as a picture (panel_pictures.hpp) in whole
+  // framebuffer pixels; the label stays text.
+  const float scale = framebuffer_scale();
+  const int left = pixel_edge(p0.x, scale), right = pixel_edge(p1.x, scale);
+  const int picture_top = pixel_edge(p0.y, scale), picture_bottom = pixel_edge(p1.y, scale);
+  const auto px = [&](float units) { return units * scale - static_cast<float>(left); };
+  const auto py = [&](float units) { return units * scale - static_cast<float>(picture_top); };
+  ThresholdPictureInput in;
+  in.width = std::max(right - left, 0);
+  in.height = std::max(picture_bottom - picture_top, 0);
+  in.scale = scale;
+  in.panel_background = rgba8(ImGui::GetColorU32(ImGuiCol_WindowBg));
+  in.track_colour = rgba8(kTrack);
+  in.track_rounding = 3.0f * scale;
+  in.curve_y.resize(static_cast<std::size_t>(columns));
+  for (int c = 0; c < columns; ++c) in.curve_y[c] = py(y_of(ui.curve_columns[c]));
+  in.curve_x0 = px(p0.x);
+  in.curve_step = scale;
+  in.curve_colour = rgba8(kAccent);
+  in.minimum_colour = rgba8(kErrorCurve);
   if (x.threshold_T >= 1) {
     // curve[T - 1] is the value at T (T is 1-based).
     const std::size_t ti = std::min<std::size_t>(static_cast<std::size_t>(x.threshold_T - 1), curve.size() - 1);
     const float tx = p0.x + (static_cast<float>(ti) + 0.5f) * w / static_cast<float>(curve.size());
-    dl->AddLine(ImVec2(tx, top - 4), ImVec2(tx, bottom), kErrorCurve, 1.0f);
-    const float ty = y_of(static_cast<float>(std::log10(std::max(curve[ti], 1e-12))));
-    dl->AddCircleFilled(ImVec2(tx, ty), 4.0f, kErrorCurve);
+    in.has_minimum = true;
+    in.minimum_x = px(tx);
+    // ImGui's AddLine strokes through pixel centres (it adds half a unit); the picture does the same.
+    in.minimum_line_x = px(tx + 0.5f);
+    in.minimum_line_y0 = py(top - 4 + 0.5f);
+    in.minimum_line_y1 = py(bottom + 0.5f);
+    in.minimum_y = py(y_of(static_cast<float>(std::log10(std::max(curve[ti], 1e-12)))));
+  }
+  update_picture(ui.threshold_picture, in);
+  add_picture(dl, ui.threshold_picture.tiles, ui.threshold_texture, left, picture_top, scale);
+  if (x.threshold_T >= 1) {
     char label[96];
     std::snprintf(label, sizeof label, "min at T = %d   D_T = %.3f", x.threshold_T, x.threshold_D_T);
     dl->AddText(ImVec2(p0.x + 6, p0.y + 3), kLabel, label);
@@ -419,7 +474,22 @@ void rebuild_timeline_cache(const ViewerState& state, UiState& ui, float width) 
 }
 
 void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
-  begin_panel("Timeline", r);
+  // The panel's background is drawn around its picture, under the window (the background list):
+  // redrawing the picture's pixels then draws nothing under them (under llvmpipe every full
+  // layer over the ~170,000 pixels a weight change redraws costs about a millisecond).
+  begin_panel("Timeline", r, ImGuiWindowFlags_NoBackground);
+  const ImVec2 window_min(ImGui::GetWindowPos().x, ImGui::GetWindowPos().y + ImGui::GetFrameHeight());
+  const ImVec2 window_max(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                          ImGui::GetWindowPos().y + ImGui::GetWindowSize().y);
+  ImDrawList* under = ImGui::GetBackgroundDrawList();
+  const ImU32 window_bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
+  // ImGui leaves out the border of a window without background: drawn here as ImGui does (it
+  // draws it unclipped by the window's inner rectangle).
+  ImDrawList* border = ImGui::GetWindowDrawList();
+  border->PushClipRectFullScreen();
+  border->AddRect(ImGui::GetWindowPos(), window_max, ImGui::GetColorU32(ImGuiCol_Border), 0.0f, 0,
+                  ImGui::GetStyle().WindowBorderSize);
+  border->PopClipRect();
   const ViewerClip* clip = state.clip();
   const int frames = clip ? clip->frame_count() : 0;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -438,13 +508,14 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   dl->AddText(ImVec2(origin.x, y_curve + 2), kLabel, "error cm");
   dl->AddText(ImVec2(origin.x, y_keys + 2), kLabel, "keys");
   dl->AddText(ImVec2(origin.x, y_strip + 1), kLabel, "clusters");
-  dl->AddRectFilled(ImVec2(x0, y_curve), ImVec2(x0 + width, y_end), kTrack);
 
   ImGui::SetCursorScreenPos(ImVec2(x0, y_axis));
   ImGui::InvisibleButton("##timeline", ImVec2(width, y_end - y_axis));
   const bool active = ImGui::IsItemActive();
   const bool clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
   if (frames == 0) {
+    under->AddRectFilled(window_min, window_max, window_bg);
+    dl->AddRectFilled(ImVec2(x0, y_curve), ImVec2(x0 + width, y_end), kTrack);
     ImGui::End();
     return;
   }
@@ -459,66 +530,85 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   for (int f = 0; f < frames; f += step) {
     const float x = tl.x_of_frame(f);
     dl->AddLine(ImVec2(x, y_axis + 10), ImVec2(x, y_curve), kGridLine);
-    dl->AddLine(ImVec2(x, y_curve), ImVec2(x, y_keys), IM_COL32(50, 53, 60, 255));
     char t[16];
     std::snprintf(t, sizeof t, "%d", f);
     dl->AddText(ImVec2(x + 2, y_axis - 2), kLabel, t);
   }
-
-  // Error curve (max per column), scaled to the clip's worst frame.
   const ExtractionView& x = state.extraction();
   const float peak = std::max(*std::max_element(ui.error_columns.begin(), ui.error_columns.end()), 1e-3f);
-  const int columns = static_cast<int>(ui.error_columns.size());
-  std::vector<ImVec2> line(static_cast<std::size_t>(columns));
-  for (int c = 0; c < columns; ++c)
-    line[c] = ImVec2(x0 + static_cast<float>(c), y_keys - 2 - ui.error_columns[c] / peak * (curve_h - 6));
-  dl->AddPolyline(line.data(), columns, kErrorCurve, 0, 1.0f);
   char peak_label[32];
   std::snprintf(peak_label, sizeof peak_label, "%.1f", peak);
   dl->AddText(ImVec2(origin.x, y_curve + 16), kLabel, peak_label);
 
-  // Cluster strip (dimmed outside the selected cluster).
+  // The data layer, from the grid under the curve down to the cluster strip, as a picture
+  // (panel_pictures.hpp) in whole framebuffer pixels: those whose centres the track covers.
+  const float scale = framebuffer_scale();
+  const int left = pixel_edge(x0, scale), right = pixel_edge(x0 + width, scale);
+  const int top = pixel_edge(y_curve, scale), bottom = pixel_edge(y_end, scale);
+  const auto px = [&](float units) { return units * scale - static_cast<float>(left); };
+  const auto py = [&](float units) { return units * scale - static_cast<float>(top); };
+  TimelinePictureInput in;
+  in.width = std::max(right - left, 0);
+  in.height = std::max(bottom - top, 0);
+  in.scale = scale;
+  in.background = rgba8(kTrack);
+  // ImGui's AddLine strokes through pixel centres (it adds half a unit); the picture does the same.
+  for (int f = 0; f < frames; f += step) in.grid_x.push_back(px(tl.x_of_frame(f) + 0.5f));
+  in.grid_y0 = py(y_curve + 0.5f);
+  in.grid_y1 = py(y_keys + 0.5f);
+  in.grid_colour = rgba8(IM_COL32(50, 53, 60, 255));
+  // Error curve (max per column), scaled to the clip's worst frame.
+  const int columns = static_cast<int>(ui.error_columns.size());
+  in.curve_y.resize(static_cast<std::size_t>(columns));
+  for (int c = 0; c < columns; ++c) in.curve_y[c] = py(y_keys - 2 - ui.error_columns[c] / peak * (curve_h - 6));
+  in.curve_x0 = px(x0);
+  in.curve_step = scale;
+  in.curve_colour = rgba8(kErrorCurve);
+  // Cluster strip (dimmed outside the selected cluster): one run per stretch of columns of one cluster.
   const int selected = state.selected_cluster();
   for (int c = 0; c < columns;) {
     const int k = ui.cluster_columns[c];
-    int end = c + 1;  // one rectangle per run of columns of the same cluster
+    int end = c + 1;
     while (end < columns && ui.cluster_columns[end] == k) ++end;
     if (k >= 0) {
       const float alpha = selected < 0 || selected == k ? 1.0f : 0.25f;
-      dl->AddRectFilled(ImVec2(x0 + static_cast<float>(c), y_strip + 2),
-                        ImVec2(x0 + static_cast<float>(end), y_end - 2), to_u32(cluster_colour(k), alpha));
+      in.strip.push_back({px(x0 + static_cast<float>(c)), px(x0 + static_cast<float>(end)),
+                          rgba8(to_u32(cluster_colour(k), alpha))});
     }
     c = end;
   }
+  in.strip_y0 = py(y_strip + 2);
+  in.strip_y1 = py(y_end - 2);
+  // Key markers coloured by their cluster; added keys as green squares, removed keys as red crosses.
+  auto key_cluster = [&](int key) {
+    return key < static_cast<int>(x.cluster_of_frame.size()) ? x.cluster_of_frame[key] : -1;
+  };
+  for (int key : x.keys) in.keys.push_back({px(tl.x_of_frame(key)), rgba8(to_u32(cluster_colour(key_cluster(key))))});
+  in.key_top = py(y_keys + 2);
+  in.key_bottom = py(y_keys + key_h - 3);
+  for (int key : state.removed_keys()) in.removed_x.push_back(px(tl.x_of_frame(key) + 0.5f));
+  in.diff_y0 = py(y_diff + 0.5f);
+  in.diff_y1 = py(y_diff + diff_h + 0.5f);
+  for (int key : state.added_keys()) in.added_left.push_back(px(std::floor(tl.x_of_frame(key)) - 2.0f));
+  in.added_top = py(std::floor(y_diff + diff_h * 0.5f) - 2.0f);
+  in.removed_colour = rgba8(kRemoved);
+  in.added_colour = rgba8(kAdded);
+  update_picture(ui.timeline_picture, in);
+  // The background around the picture (above, below, left, right: edges on whole pixels, so
+  // they and the picture take every pixel once), then the picture.
+  const ImVec2 picture_min(static_cast<float>(left) / scale, static_cast<float>(top) / scale);
+  const ImVec2 picture_max(static_cast<float>(right) / scale, static_cast<float>(bottom) / scale);
+  under->AddRectFilled(window_min, ImVec2(window_max.x, picture_min.y), window_bg);
+  under->AddRectFilled(ImVec2(window_min.x, picture_max.y), window_max, window_bg);
+  under->AddRectFilled(ImVec2(window_min.x, picture_min.y), ImVec2(picture_min.x, picture_max.y), window_bg);
+  under->AddRectFilled(ImVec2(picture_max.x, picture_min.y), ImVec2(window_max.x, picture_max.y), window_bg);
+  add_picture(under, ui.timeline_picture.tiles, ui.timeline_texture, left, top, scale);
+
   if (selected >= 0 && selected < static_cast<int>(x.clusters.size())) {
     const ClusterRow& s = x.clusters[selected];
     const float a = tl.x_of_frame(s.first) - 1, b = tl.x_of_frame(s.last) + 1;
     dl->AddRectFilled(ImVec2(a, y_curve), ImVec2(b, y_end), IM_COL32(255, 255, 255, 28));
     dl->AddRect(ImVec2(a, y_curve), ImVec2(b, y_end), IM_COL32(255, 255, 255, 160));
-  }
-
-  // Key markers coloured by their cluster; added keys ringed green, removed keys as red ghosts.
-  auto key_cluster = [&](int key) {
-    return key < static_cast<int>(x.cluster_of_frame.size()) ? x.cluster_of_frame[key] : -1;
-  };
-  // A weight change adds and removes a hundred keys or more, and under llvmpipe a frame's cost
-  // follows its triangles: so markers of few triangles. An anti-aliased line of whole-pixel
-  // width is two (drawn from the font atlas's baked lines; 1.5 px took six), the added key's dot
-  // a 5x5 square of two (a filled circle of 3 px took about thirty).
-  for (int key : state.removed_keys()) {
-    const float kx = tl.x_of_frame(key);
-    dl->AddLine(ImVec2(kx - 3, y_diff + 1), ImVec2(kx + 3, y_diff + diff_h - 1), kRemoved, 1.0f);
-    dl->AddLine(ImVec2(kx + 3, y_diff + 1), ImVec2(kx - 3, y_diff + diff_h - 1), kRemoved, 1.0f);
-  }
-  for (int key : x.keys) {
-    const float kx = tl.x_of_frame(key);
-    const ImVec2 a(kx, y_keys + 2), b(kx - 4, y_keys + key_h - 3), c(kx + 4, y_keys + key_h - 3);
-    dl->AddTriangleFilled(a, b, c, to_u32(cluster_colour(key_cluster(key))));
-  }
-  for (int key : state.added_keys()) {
-    const float kx = tl.x_of_frame(key);
-    const float cy = std::floor(y_diff + diff_h * 0.5f);
-    dl->AddRectFilled(ImVec2(std::floor(kx) - 2.0f, cy - 2.0f), ImVec2(std::floor(kx) + 3.0f, cy + 3.0f), kAdded);
   }
 
   // Cursor: on a draw list of its own (the foreground's), so that while playing the timeline's

@@ -9,6 +9,7 @@
 
 #include "keyscope/render/camera.hpp"
 #include "scene.hpp"
+#include "panel_pictures.hpp"
 #include "viewer_state.hpp"
 
 namespace keyscope::viewer {
@@ -75,6 +76,12 @@ struct UiState {
   float cache_width = -1.0f;
   std::vector<float> error_columns;    // timeline error curve, one value per pixel column
   std::vector<int> cluster_columns;    // cluster strip, one cluster per pixel column
+  // The timeline's data layer and the threshold panel's plot as pictures, and the GL texture
+  // names the host shows them from (set by the host before each frame; 0 without one).
+  TimelinePicture timeline_picture;
+  ThresholdPicture threshold_picture;
+  unsigned timeline_texture = 0;
+  unsigned threshold_texture = 0;
   std::vector<float> curve_columns;    // threshold panel: dispersion curve, one per column
   float cache_curve_width = -1.0f;
   int cache_curve_extraction = -1;

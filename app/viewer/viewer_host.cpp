@@ -611,6 +611,55 @@ struct ViewerHost::UiLayer {
   }
 };
 
+// A panel's picture (TiledPicture): a texture holding the picture twice, one copy
+// above the other, each tile shown from the copy its revision names. Each frame uploads the
+// tiles whose revision the texture does not hold yet (all of them after a new size), into the
+// copy they are shown from: a changed tile's new pixels never overwrite the ones still shown.
+struct ViewerHost::PictureTexture {
+  GLuint name = 0;
+  int width = 0, height = 0;               // the picture's (the texture is twice as high)
+  std::vector<std::int64_t> uploaded;      // per tile: the revision the texture holds, -1 none
+
+  PictureTexture() {
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    // Whole pixels onto whole texels: nearest, and never a neighbour tile's texel.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  ~PictureTexture() { glDeleteTextures(1, &name); }
+  PictureTexture(const PictureTexture&) = delete;
+  PictureTexture& operator=(const PictureTexture&) = delete;
+
+  void upload(const TiledPicture& cache) {
+    const RgbaPicture& picture = cache.picture;
+    if (picture.width <= 0 || picture.height <= 0) return;
+    glBindTexture(GL_TEXTURE_2D, name);
+    if (picture.width != width || picture.height != height) {
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width, 2 * picture.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      width = picture.width;
+      height = picture.height;
+      uploaded.assign(static_cast<std::size_t>(cache.tile_count()), -1);
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, picture.width);
+    for (int tile = 0; tile < cache.tile_count(); ++tile) {
+      const auto revision = static_cast<std::int64_t>(cache.tile_revision[static_cast<std::size_t>(tile)]);
+      if (uploaded[static_cast<std::size_t>(tile)] == revision) continue;
+      const int x0 = tile * TiledPicture::kTileWidth;
+      const int w = std::min(TiledPicture::kTileWidth, picture.width - x0);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, x0, cache.tile_copy(tile) * picture.height, w, picture.height, GL_RGBA,
+                      GL_UNSIGNED_BYTE, picture.rgba.data() + static_cast<std::size_t>(x0) * 4);
+      uploaded[static_cast<std::size_t>(tile)] = revision;
+    }
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+};
+
 namespace {
 // The framebuffer pixels of the viewport rectangle (ImGui units), as draw_scene rounds them.
 Box viewport_box(const PixelRect& rect, float scale) {
@@ -638,6 +687,8 @@ ViewerHost::ViewerHost(ViewerState& state, UiState& ui) : state_(state), ui_(ui)
 
 ViewerHost::~ViewerHost() {
   layer_.reset();
+  timeline_texture_.reset();
+  threshold_texture_.reset();
   renderer_.reset();
   ImGui::SetCurrentContext(imgui_);
   ImGui_ImplOpenGL3_Shutdown();
@@ -690,6 +741,10 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   const auto ms_since = [](Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
   };
+  if (!timeline_texture_) timeline_texture_ = std::make_unique<PictureTexture>();
+  if (!threshold_texture_) threshold_texture_ = std::make_unique<PictureTexture>();
+  ui_.timeline_texture = timeline_texture_->name;
+  ui_.threshold_texture = threshold_texture_->name;
   auto t = Clock::now();
   ImGui::NewFrame();
   state_.playback().advance(dt_seconds);
@@ -788,6 +843,8 @@ void ViewerHost::draw_imgui_in_place(ImDrawData& data, int width, int height, co
 void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, float scale) {
   ImDrawData* data = ImGui::GetDrawData();
   if (data == nullptr || width <= 0 || height <= 0) return;
+  timeline_texture_->upload(ui_.timeline_picture.tiles);
+  threshold_texture_->upload(ui_.threshold_picture.tiles);
   const Box screen{0, 0, width, height};
   if (persistent_) {
     draw_imgui_in_place(*data, width, height, viewport_box(viewport, scale).intersect(screen), scale);

@@ -134,6 +134,8 @@ class ViewerHost {
   FrameTimes times_;
   struct UiLayer;
   std::unique_ptr<UiLayer> layer_;
+  struct PictureTexture;  // a panel's picture (panel_pictures.hpp), uploaded as it changes
+  std::unique_ptr<PictureTexture> timeline_texture_, threshold_texture_;
   bool persistent_ = false;
   DrawDamageTracker panel_damage_;  // persistent framebuffer: what changed since the last frame
   PixelBox last_hole_;              // persistent framebuffer: the viewport last drawn

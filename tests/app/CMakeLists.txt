@@ -28,6 +28,12 @@ keyscope_add_test(test_viewer_input
   SOURCES test_viewer_input.cpp test_dropped_files.cpp
   LIBS keyscope_viewer_ui)
 
+# The panels' pictures (timeline data layer, threshold curve) rasterized on the CPU, and the
+# real timeline's picture through the real panels; no GL.
+keyscope_add_test(test_panel_pictures
+  SOURCES test_panel_pictures.cpp
+  LIBS keyscope_viewer_ui)
+
 if(TARGET keyscope_viewer_gl)
   # Screenshot tests of the viewer's panels through OSMesa (suite ScreenshotViewer), against
   # goldens in tests/golden/viewer_*.png; pictures in <build>/screenshots/.
