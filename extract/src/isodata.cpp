@@ -187,9 +187,17 @@ class Isodata {
     const auto n = static_cast<double>(cluster.size());
     cluster.max_std = 0.0;
     cluster.widest = 0;
+    // The square root only where the variance grows past the largest seen so far: sqrt is
+    // correctly rounded, so monotonic, and a variance no larger than that one cannot have a
+    // larger root. The same max_std and widest (first feature of the largest root) as taking
+    // every root, with a few roots per cluster instead of R (this runs at every merge).
+    double largest_variance = 0.0;
     for (int k = 0; k < dims_; ++k) {
       const double mean = row[2 * dims_ + k];
-      const double sd = std::sqrt(std::max(0.0, row[dims_ + k] / n - mean * mean));
+      const double variance = std::max(0.0, row[dims_ + k] / n - mean * mean);
+      if (!(variance > largest_variance)) continue;
+      largest_variance = variance;
+      const double sd = std::sqrt(variance);
       if (sd > cluster.max_std) {
         cluster.max_std = sd;
         cluster.widest = k;
