@@ -9,9 +9,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/bvh_writer.hpp"
+#include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace {
@@ -69,6 +71,36 @@ void BM_ForwardKinematicsAllFrames01_03(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * clip.frame_count);
 }
 BENCHMARK(BM_ForwardKinematicsAllFrames01_03)->Unit(benchmark::kMillisecond);
+
+// The linear reconstruction's positions on one thread, keys every 25 frames (about ISODATA's
+// count on 01_03): Arg 0 is the direct path (FK of every frame of the reconstructed channel
+// matrix, a sincos per channel per frame), the baseline of the same run; Arg 1 the recurrence
+// of motion::linear_reconstruction_positions (what keyscope extract and the viewer use).
+void BM_LinearReconstructionPositions01_03(benchmark::State& state) {
+  const keyscope::motion::Clip& clip = clip_01_03();
+  const keyscope::extract::ChannelMatrix original = clip.motion();
+  keyscope::extract::KeySet keys;
+  for (int f = 0; f < clip.frame_count; f += 25) keys.push_back(f);
+  if (keys.back() != clip.frame_count - 1) keys.push_back(clip.frame_count - 1);
+  std::vector<int> segments, inside;
+  for (std::size_t s = 0; s + 1 < keys.size(); ++s) {
+    segments.push_back(static_cast<int>(s));
+    for (int f = keys[s] + 1; f < keys[s + 1]; ++f) inside.push_back(f);
+  }
+  const keyscope::extract::ChannelMatrix rebuilt =
+      keyscope::extract::reconstruct(keyscope::extract::MotionData{original, {}, clip.frame_time}, keys);
+  keyscope::motion::PositionMatrix positions(clip.frame_count, 3 * static_cast<Eigen::Index>(clip.joints.size()));
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      keyscope::motion::world_positions_of_frames(clip, rebuilt, inside, positions);
+    } else {
+      keyscope::motion::linear_reconstruction_positions(clip, original, keys, segments, positions);
+    }
+    benchmark::DoNotOptimize(positions.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(inside.size()));
+}
+BENCHMARK(BM_LinearReconstructionPositions01_03)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Write01_03(benchmark::State& state) {
   const keyscope::motion::Clip& clip = clip_01_03();

@@ -160,7 +160,7 @@ TEST_P(CmuForwardKinematics, LinearReconstructionByRecurrenceWithinRoundingOfThe
     linear_reconstruction_positions(clip, original, keys, segments, alone);
     double largest = 0.0;
     for (const int f : inside) largest = std::max(largest, (alone.row(f) - direct.row(f)).cwiseAbs().maxCoeff());
-    EXPECT_LE(largest / extent, 1e-12);  // measured: 1.3e-15 .. 3e-15
+    EXPECT_LE(largest / extent, 1e-12);  // measured: 1.3e-15 .. 4e-15
     EXPECT_GT(largest, 0.0) << "no deviation at all: is the recurrence in use?";
     RecordProperty("largest_relative_deviation", std::to_string(largest / extent));
     int untouched = 0;

@@ -1,6 +1,7 @@
 #include "keyscope/motion/forward_kinematics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -16,16 +17,6 @@ constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
 // rotation = rotation * R(axis, degrees), done on the two columns R(axis) mixes: for axis k
 // with a = k+1, b = k+2 (mod 3), R has c at (a,a) and (b,b), -s at (a,b) and s at (b,a).
-// The same with the angle's cosine and sine given.
-void multiply_axis_rotation(Eigen::Matrix3d& rotation, extract::Axis axis, double c, double s) {
-  const int a = (static_cast<int>(axis) + 1) % 3;
-  const int b = (static_cast<int>(axis) + 2) % 3;
-  const Eigen::Vector3d column_a = rotation.col(a);
-  const Eigen::Vector3d column_b = rotation.col(b);
-  rotation.col(a) = c * column_a + s * column_b;
-  rotation.col(b) = c * column_b - s * column_a;
-}
-
 void multiply_axis_rotation(Eigen::Matrix3d& rotation, extract::Axis axis, double degrees) {
   // Many channels of real clips hold exactly 0 (CMU: fingers, the spine's unused axes).
   if (degrees == 0.0) return;
@@ -212,77 +203,152 @@ void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatri
 
 namespace {
 
-// One rotation channel inside a segment: the cosine and sine at the current frame and of the
-// step from frame to frame (angle-addition recurrence), or `zero` when the channel is 0 at both
-// keys (0 all along: no rotation, as multiply_axis_rotation skips exact zeros).
+// What linear_reconstruction_positions needs of the skeleton, flat: per point its parent, offset
+// and ranges into the rotation and position channel lists; per rotation channel its column and
+// the two columns of the rotation matrix it mixes (for axis k: k + 1 and k + 2, mod 3).
+struct SegmentPlan {
+  struct Point {
+    int parent = -1;
+    std::array<double, 3> offset{};
+    int rotations_begin = 0, rotations_end = 0;
+    int positions_begin = 0, positions_end = 0;
+    bool has_children = false;
+  };
+  struct Rotation {
+    int column, a, b;
+  };
+  struct Position {
+    int axis, column;
+  };
+  std::vector<Point> points;
+  std::vector<Rotation> rotations;  // only those of points with children (the others' are unused)
+  std::vector<Position> positions;
+};
+
+SegmentPlan plan_segments(const std::vector<JointPlan>& plan) {
+  SegmentPlan flat;
+  for (const JointPlan& joint : plan) {
+    SegmentPlan::Point point;
+    point.parent = joint.parent;
+    point.offset = {joint.offset.x(), joint.offset.y(), joint.offset.z()};
+    point.has_children = joint.has_children;
+    point.rotations_begin = static_cast<int>(flat.rotations.size());
+    if (joint.has_children)
+      for (const auto& [axis, column] : joint.rotations)
+        flat.rotations.push_back({column, (static_cast<int>(axis) + 1) % 3, (static_cast<int>(axis) + 2) % 3});
+    point.rotations_end = static_cast<int>(flat.rotations.size());
+    point.positions_begin = static_cast<int>(flat.positions.size());
+    for (const auto& [axis, column] : joint.positions) flat.positions.push_back({axis, column});
+    point.positions_end = static_cast<int>(flat.positions.size());
+    flat.points.push_back(point);
+  }
+  return flat;
+}
+
+// Frames are taken two at a time, one in each lane of a vector of two doubles (GCC/Clang vector
+// extension; SSE2 on x86-64, which every x86-64 has): every product below is the same for each
+// frame, so a pair costs the instructions of one. Each lane's arithmetic is the scalar IEEE one.
+constexpr int kLanes = 2;
+static_assert(kTrigReseed % kLanes == 0, "a reseed falls on the first lane of a block");
+using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+
+Lanes broadcast(double value) { return Lanes{value, value}; }
+
+// One rotation channel inside a segment: the cosine and sine at each lane's frame and of the step
+// of kLanes frames (angle-addition recurrence), or `zero` when the channel is 0 at both keys (0
+// all along: no rotation, as multiply_axis_rotation skips exact zeros).
 struct ChannelTrig {
-  double c = 1.0, s = 0.0;
+  Lanes c{}, s{};
   double step_c = 1.0, step_s = 0.0;
   bool zero = false;
 };
 
-// Frames a + 1 .. b - 1 of the linear reconstruction between keys a and b, the products of
-// positions_of_rows with each rotation channel's cosine and sine from the recurrence.
-// `trig` and `rotation`, `translation`: scratch of the caller.
-void positions_of_segment(const std::vector<JointPlan>& plan, const extract::ChannelMatrix& original, int a, int b,
-                          std::vector<ChannelTrig>& trig, std::vector<Eigen::Matrix3d>& rotation,
-                          std::vector<Eigen::Vector3d>& translation, PositionMatrix& positions) {
+// Frames a + 1 .. b - 1 of the linear reconstruction between keys a and b: the kinematics of
+// positions_of_rows (each point's translation = parent rotation * local translation + parent
+// translation), with each rotation channel's cosine and sine from the recurrence, and each
+// point's rotation formed by turning its parent's by its channels in turn (R_parent * R0 * R1 * R2
+// in that association, one column pair per channel, no 3x3 product). `trig`, `rotation` (9 per
+// point, column-major) and `translation` (3 per point): scratch of the caller.
+void positions_of_segment(const SegmentPlan& plan, const extract::ChannelMatrix& original, int a, int b,
+                          std::vector<ChannelTrig>& trig, std::vector<Lanes>& rotation,
+                          std::vector<Lanes>& translation, PositionMatrix& positions) {
   const double* first = original.row(a).data();
   const double* last = original.row(b).data();
   const auto length = static_cast<double>(b - a);
-  // The reconstruction's value of a column at frame f, as extract::reconstruct computes it.
-  const auto value_at = [&](int column, int f) {
-    const double t = static_cast<double>(f - a) / length;
-    return first[column] + t * (last[column] - first[column]);
-  };
-  // Each channel's cosine and sine at frame f straight from its value (the direct path's
-  // numbers), and the step of its angle per frame.
+  // At frame f (the first lane of a block): each channel's cosine and sine straight from its
+  // value there (the reconstruction's value, as extract::reconstruct computes it: the direct
+  // path's numbers), the second lane one step of the angle further, and the step of two frames
+  // (the one-frame step doubled).
   const auto seed = [&](int f) {
-    std::size_t k = 0;
-    for (const JointPlan& joint : plan) {
-      if (!joint.has_children) continue;
-      for (const auto& [axis, column] : joint.rotations) {
-        ChannelTrig& channel = trig[k++];
-        channel.zero = first[column] == 0.0 && last[column] == 0.0;
-        if (channel.zero) continue;
-        const double angle = value_at(column, f) * kRadiansPerDegree;
-        channel.c = std::cos(angle);
-        channel.s = std::sin(angle);
-        const double step = (last[column] - first[column]) / length * kRadiansPerDegree;
-        channel.step_c = std::cos(step);
-        channel.step_s = std::sin(step);
-      }
+    const double t = static_cast<double>(f - a) / length;
+    for (std::size_t k = 0; k < plan.rotations.size(); ++k) {
+      const int column = plan.rotations[k].column;
+      ChannelTrig& channel = trig[k];
+      channel.zero = first[column] == 0.0 && last[column] == 0.0;
+      if (channel.zero) continue;
+      const double angle = (first[column] + t * (last[column] - first[column])) * kRadiansPerDegree;
+      const double step = (last[column] - first[column]) / length * kRadiansPerDegree;
+      const double step_c = std::cos(step);
+      const double step_s = std::sin(step);
+      const double c = std::cos(angle);
+      const double s = std::sin(angle);
+      channel.c = Lanes{c, c * step_c - s * step_s};
+      channel.s = Lanes{s, s * step_c + c * step_s};
+      channel.step_c = step_c * step_c - step_s * step_s;
+      channel.step_s = 2.0 * step_s * step_c;
     }
   };
-  const std::size_t points = plan.size();
-  for (int f = a + 1; f < b; ++f) {
-    if ((f - a - 1) % kTrigReseed == 0) seed(f);
-    std::size_t k = 0;
+  const std::size_t points = plan.points.size();
+  for (int f0 = a + 1; f0 < b; f0 += kLanes) {
+    if ((f0 - a - 1) % kTrigReseed == 0) seed(f0);
+    const Lanes t{static_cast<double>(f0 - a) / length, static_cast<double>(f0 + 1 - a) / length};
     for (std::size_t i = 0; i < points; ++i) {
-      const JointPlan& joint = plan[i];
-      Eigen::Vector3d local = joint.offset;
-      for (const auto& [axis, column] : joint.positions) local[axis] += value_at(column, f);
-      if (joint.parent < 0) {
-        translation[i] = local;
+      const SegmentPlan::Point& point = plan.points[i];
+      Lanes local[3] = {broadcast(point.offset[0]), broadcast(point.offset[1]), broadcast(point.offset[2])};
+      for (int k = point.positions_begin; k < point.positions_end; ++k) {
+        const SegmentPlan::Position& channel = plan.positions[static_cast<std::size_t>(k)];
+        const double from = first[channel.column];
+        const double to = last[channel.column];
+        // The reconstruction's value (extract::reconstruct's expression), bit for bit.
+        local[channel.axis] += from + t * (to - from);
+      }
+      Lanes* T = translation.data() + 3 * i;
+      Lanes* R = rotation.data() + 9 * i;  // this point's rotation; a parent comes before it
+      if (point.parent < 0) {
+        for (int r = 0; r < 3; ++r) T[r] = local[r];
+        if (point.has_children)
+          for (int e = 0; e < 9; ++e) R[e] = broadcast((e % 4 == 0) ? 1.0 : 0.0);
       } else {
-        const auto parent = static_cast<std::size_t>(joint.parent);
-        translation[i] = rotation[parent] * local + translation[parent];
+        const Lanes* P = rotation.data() + 9 * static_cast<std::size_t>(point.parent);
+        const Lanes* PT = translation.data() + 3 * static_cast<std::size_t>(point.parent);
+        for (int r = 0; r < 3; ++r) T[r] = P[r] * local[0] + P[3 + r] * local[1] + P[6 + r] * local[2] + PT[r];
+        if (point.has_children)
+          for (int e = 0; e < 9; ++e) R[e] = P[e];
       }
-      if (joint.has_children) {
-        Eigen::Matrix3d local_rotation = Eigen::Matrix3d::Identity();
-        for (const auto& rotation_channel : joint.rotations) {
-          ChannelTrig& channel = trig[k++];
-          if (channel.zero) continue;
-          multiply_axis_rotation(local_rotation, rotation_channel.first, channel.c, channel.s);
-          // cos/sin of (angle + step), for the next frame.
-          const double c = channel.c * channel.step_c - channel.s * channel.step_s;
-          channel.s = channel.s * channel.step_c + channel.c * channel.step_s;
-          channel.c = c;
+      if (!point.has_children) continue;
+      for (int k = point.rotations_begin; k < point.rotations_end; ++k) {
+        ChannelTrig& channel = trig[static_cast<std::size_t>(k)];
+        if (channel.zero) continue;
+        const SegmentPlan::Rotation& axes = plan.rotations[static_cast<std::size_t>(k)];
+        const Lanes c = channel.c;
+        const Lanes s = channel.s;
+        for (int r = 0; r < 3; ++r) {
+          const Lanes x = R[3 * axes.a + r];
+          const Lanes y = R[3 * axes.b + r];
+          R[3 * axes.a + r] = c * x + s * y;
+          R[3 * axes.b + r] = c * y - s * x;
         }
-        rotation[i] = joint.parent < 0 ? local_rotation
-                                       : Eigen::Matrix3d(rotation[static_cast<std::size_t>(joint.parent)] * local_rotation);
+        // cos/sin of (angle + kLanes steps), for the next block.
+        channel.c = c * channel.step_c - s * channel.step_s;
+        channel.s = s * channel.step_c + c * channel.step_s;
       }
-      positions.block<1, 3>(f, 3 * static_cast<Eigen::Index>(i)) = translation[i].transpose();
+    }
+    // A lane past the segment's end is computed and dropped.
+    const int lanes = std::min(kLanes, b - f0);
+    for (int p = 0; p < lanes; ++p) {
+      double* out = positions.row(f0 + p).data();
+      for (std::size_t i = 0; i < points; ++i)
+        for (int r = 0; r < 3; ++r) out[3 * i + static_cast<std::size_t>(r)] = translation[3 * i + static_cast<std::size_t>(r)][p];
     }
   }
 }
@@ -305,15 +371,12 @@ void linear_reconstruction_positions(const Clip& skeleton, const extract::Channe
     if (segment < 0 || static_cast<std::size_t>(segment) + 1 >= keys.size())
       throw std::invalid_argument("linear_reconstruction_positions: segment " + std::to_string(segment) +
                                   " out of range");
-  const std::vector<JointPlan> plan = plan_joints(skeleton);
-  std::size_t channels = 0;
-  for (const JointPlan& joint : plan)
-    if (joint.has_children) channels += joint.rotations.size();
+  const SegmentPlan plan = plan_segments(plan_joints(skeleton));
   // Each segment's rows are its own: segments on any thread give the same numbers.
   extract::for_each_block(workers, segments.size(), 4, [&](std::size_t begin, std::size_t end) {
-    std::vector<ChannelTrig> trig(channels);
-    std::vector<Eigen::Matrix3d> rotation(plan.size());
-    std::vector<Eigen::Vector3d> translation(plan.size());
+    std::vector<ChannelTrig> trig(plan.rotations.size());
+    std::vector<Lanes> rotation(9 * plan.points.size());
+    std::vector<Lanes> translation(3 * plan.points.size());
     for (std::size_t i = begin; i < end; ++i) {
       const auto s = static_cast<std::size_t>(segments[i]);
       positions_of_segment(plan, original, keys[s], keys[s + 1], trig, rotation, translation, positions);
