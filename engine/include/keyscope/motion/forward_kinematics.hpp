@@ -58,8 +58,8 @@ void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatri
 // previous frame's by the angle-addition rule (a 2x2 rotation, no sincos), the sincos taken
 // afresh every kTrigReseed frames so that the rounding of the recurrence never piles up. The
 // positions differ from world_positions_of_frames on the reconstructed matrix only in the last
-// bits (tests/motion: within 1e-12 of the clip's extent on the CMU clips, measured 4e-15); translations are the reconstruction's
-// values bit for bit. `keyscope extract` and the viewer both measure with this function.
+// bits (tests/motion: within 1e-12 of the clip's extent on the CMU clips, measured 4e-15);
+// translations are the reconstruction's values bit for bit. `keyscope extract` and the viewer both measure with this function.
 // Throws std::invalid_argument on a shape, key set or segment out of range.
 inline constexpr int kTrigReseed = 32;
 void linear_reconstruction_positions(const Clip& skeleton, const extract::ChannelMatrix& original,
