@@ -6,7 +6,7 @@ layout(location = 2) in vec4 i_end;
 layout(location = 3) in vec4 i_color;   // .a scales the shadow (ghosts cast lighter ones)
 uniform vec3 u_light;         // towards the light, y > 0
 uniform float u_ground_height;
-uniform vec4 u_mask_rect;     // xz of the mask's corner, 1 / its side
+uniform vec4 u_mask_rect;     // xz of the drawn part's corner, 1 / its sides (metres)
 out vec2 v_ground;            // this fragment's ground point (metres)
 flat out vec4 v_start;        // projected start xz, radius, height above ground
 flat out vec4 v_end;
@@ -31,7 +31,8 @@ void main() {
   float len = length(along);
   vec2 d = len > 1e-6 ? along / len : vec2(1.0, 0.0);
   vec2 side = vec2(-d.y, d.x);
-  float reach = max(i_start.w, i_end.w) + softness(max(ha, hb)) * 1.5;
+  // shadow.frag's amount is 0 from radius + softness on: the quad reaches no further.
+  float reach = max(i_start.w, i_end.w) + softness(max(ha, hb));
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
   v_ground = mix(a - d * reach, b + d * reach, corner.x) + side * reach * (corner.y * 2.0 - 1.0);
   vec2 uv = (v_ground - u_mask_rect.xy) * u_mask_rect.zw;

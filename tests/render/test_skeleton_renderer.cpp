@@ -125,6 +125,39 @@ TEST_F(SkeletonRendererTest, ShadowDarkensTheGroundUnderTheFigure) {
   EXPECT_EQ(darker(kWidth * 3 / 4, kWidth), 0);
 }
 
+// Side by side each figure casts its own shadow (the mask is drawn over the footprints of both,
+// applied over each footprint, or over their union where they overlap): darker ground around
+// each figure, none in the picture's outer columns, and the shadow only ever darkens.
+TEST_F(SkeletonRendererTest, EachFigureSideBySideCastsItsOwnShadow) {
+  const Walk walk(0);
+  SkeletonDraw beside = walk.draw();
+  beside.offset = side_by_side_offset(skeleton_bounds(beside, scene.metres_per_unit), scene.metres_per_unit);
+  const std::array skeletons{walk.draw(), beside};
+  OrbitCamera camera = framed(skeletons);
+  camera.pitch = 1.45f;  // from above
+  camera.target.y = 0.0f;
+  camera.distance = 4.0f;
+  const Image with_shadow = draw(camera, skeletons);
+  scene.shadows = false;
+  const Image without_shadow = draw(camera, skeletons);
+  const auto darker = [&](int x0, int x1) {
+    long count = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = x0; x < x1; ++x) count += with_shadow.pixel(x, y)[1] + 8 < without_shadow.pixel(x, y)[1] ? 1 : 0;
+    }
+    return count;
+  };
+  long lighter = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) lighter += with_shadow.pixel(x, y)[1] > without_shadow.pixel(x, y)[1] + 1 ? 1 : 0;
+  }
+  EXPECT_EQ(lighter, 0);
+  EXPECT_GT(darker(kWidth / 8, kWidth / 2), 500);
+  EXPECT_GT(darker(kWidth / 2, kWidth * 7 / 8), 500);
+  EXPECT_EQ(darker(0, kWidth / 16), 0);
+  EXPECT_EQ(darker(kWidth * 15 / 16, kWidth), 0);
+}
+
 TEST_F(SkeletonRendererTest, BoneColoursReachTheBones) {
   const Walk walk(10);
   std::vector<glm::vec3> red(walk.pose.size(), glm::vec3(0.9f, 0.1f, 0.1f));

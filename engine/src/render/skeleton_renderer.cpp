@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -381,21 +382,23 @@ void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_cou
                           static_cast<GLsizei>(count));
 }
 
-// Bones with skeleton's program and the tube meshes, then joints with joint's impostors; both
-// programs' uniforms are set for the frame.
+// Joints with joint's impostors, then bones with skeleton's program and the tube meshes; both
+// programs' uniforms are set for the frame. Joints first: they write their depth from the
+// fragment shader, so nothing drawn before them is hidden early; the bones can be, and their
+// ends inside the joint spheres are rejected by the early depth test instead of shaded.
 void SkeletonRenderer::Impl::draw_group(std::size_t first, const Group& group) {
+  if (!group.joints.empty()) {
+    joint.use();
+    glBindVertexArray(joint_vao);
+    set_instance_attributes(instance_buffer, first + group.bones.size(), false);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(group.joints.size()));
+  }
   if (!group.bones.empty()) {
     skeleton.use();
     glBindVertexArray(mesh_vao);
     draw_instances(first, fine_tube.index_count, fine_tube.index_offset, group.fine_bones);
     draw_instances(first + group.fine_bones, coarse_tube.index_count, coarse_tube.index_offset,
                    group.bones.size() - group.fine_bones);
-  }
-  if (!group.joints.empty()) {
-    joint.use();
-    glBindVertexArray(joint_vao);
-    set_instance_attributes(instance_buffer, first + group.bones.size(), false);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(group.joints.size()));
   }
 }
 
@@ -417,27 +420,28 @@ void SkeletonRenderer::Impl::split_by_size(const glm::mat4& view, float pixels_p
 }
 
 void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect) {
-  // Each skeleton's projected footprint with a margin for the soft edges; the mask covers them all.
+  // Each skeleton's footprint: the union of its bones' quads in the mask (shadow.vert: the
+  // projected bone, reaching radius + softness further, past which shadow.frag's amount is 0),
+  // and a texel more for the filtering. The mask covers them all.
   shadow_areas.clear();
   Bounds all_footprints;
   std::size_t begin = 0;
   for (const std::size_t end : caster_ends) {
     Bounds footprint;
-    float highest = 0.0f;
     for (std::size_t i = begin; i < end; ++i) {
-      for (const glm::vec4& point : {casters[i].start, casters[i].end}) {
-        const float height = std::max(point.y - scene.ground_height, 0.0f);
+      const Instance& bone = casters[i];
+      const float start_height = std::max(bone.start.y - scene.ground_height, 0.0f);
+      const float end_height = std::max(bone.end.y - scene.ground_height, 0.0f);
+      const float reach = std::max(bone.start.w, bone.end.w) + 0.02f + 0.22f * std::max(start_height, end_height) + 0.03f;
+      for (const auto& [point, height] : {std::pair{bone.start, start_height}, std::pair{bone.end, end_height}}) {
         const glm::vec2 on_ground =
             glm::vec2(point.x, point.z) - glm::vec2(kShadowLight.x, kShadowLight.z) * (height / kShadowLight.y);
-        footprint.add(glm::vec3(on_ground.x, 0.0f, on_ground.y));
-        highest = std::max(highest, height);
+        footprint.add(glm::vec3(on_ground.x - reach, 0.0f, on_ground.y - reach));
+        footprint.add(glm::vec3(on_ground.x + reach, 0.0f, on_ground.y + reach));
       }
     }
     begin = end;
-    // Room for the widest soft edge (shadow.vert's softness at the highest point, times 1.5).
-    const float margin = 0.08f + 0.35f * highest;
-    glm::vec4 area(footprint.min.x - margin, footprint.min.z - margin, footprint.max.x + margin,
-                   footprint.max.z + margin);
+    glm::vec4 area(footprint.min.x, footprint.min.z, footprint.max.x, footprint.max.z);
     all_footprints.add(glm::vec3(area.x, 0.0f, area.y));
     all_footprints.add(glm::vec3(area.z, 0.0f, area.w));
     // Overlapping footprints (an overlay) become one: the mask must be blended once per pixel.
@@ -455,15 +459,25 @@ void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::ve
     }
     shadow_areas.push_back(area);
   }
-  // A rectangle, not a square: two figures side by side are wide and shallow (the mask's
-  // texels only get finer).
+  // Square texels over the footprints' rectangle, its longer side across the whole mask: two
+  // figures side by side are wide and shallow, and drawing only the part of the mask they need
+  // (a viewport of mask_width x mask_height texels) keeps the mask pass's cost down. The rest
+  // of the mask is cleared, so filtering across the part's edge meets no shadow, as past the
+  // texture's border.
+  const int mask_size = options.shadow_map_size;
   const glm::vec3 size = all_footprints.size();
-  rect = glm::vec4(all_footprints.min.x, all_footprints.min.z, 1.0f / std::max(size.x, 1e-3f),
-                   1.0f / std::max(size.z, 1e-3f));
+  const float texel = std::max({size.x, size.z, 1e-3f}) / static_cast<float>(mask_size);
+  const int mask_width = std::clamp(static_cast<int>(std::ceil(size.x / texel)), 1, mask_size);
+  const int mask_height = std::clamp(static_cast<int>(std::ceil(size.z / texel)), 1, mask_size);
+  // shadow.vert maps the drawn part to its viewport; shadow_apply samples it within the texture.
+  const glm::vec4 drawn(all_footprints.min.x, all_footprints.min.z, 1.0f / (texel * static_cast<float>(mask_width)),
+                        1.0f / (texel * static_cast<float>(mask_height)));
+  rect = glm::vec4(drawn.x, drawn.y, 1.0f / (texel * static_cast<float>(mask_size)),
+                   1.0f / (texel * static_cast<float>(mask_size)));
 
   upload(shadow_buffer, shadow_capacity, casters.data(), casters.size() * sizeof(Instance));
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-  glViewport(0, 0, options.shadow_map_size, options.shadow_map_size);
+  glViewport(0, 0, mask_width, mask_height);
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
@@ -474,7 +488,7 @@ void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::ve
   shadow.use();
   glUniform3fv(shadow.uniform("u_light"), 1, glm::value_ptr(kShadowLight));
   glUniform1f(shadow.uniform("u_ground_height"), scene.ground_height);
-  glUniform4fv(shadow.uniform("u_mask_rect"), 1, glm::value_ptr(rect));
+  glUniform4fv(shadow.uniform("u_mask_rect"), 1, glm::value_ptr(drawn));
   glBindVertexArray(shadow_vao);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(casters.size()));
   glBlendEquation(GL_FUNC_ADD);
