@@ -11,18 +11,26 @@ Rgba8 RgbaPicture::pixel(int x, int y) const {
   return {rgba[at], rgba[at + 1], rgba[at + 2], rgba[at + 3]};
 }
 
-PictureCanvas::PictureCanvas(int width, int height, Rgba8 background)
-    : width_(std::max(width, 0)), height_(std::max(height, 0)) {
-  rgb_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
-  for (std::size_t i = 0; i < rgb_.size(); i += 3)
-    for (std::size_t c = 0; c < 3; ++c) rgb_[i + c] = background[c];
+PictureCanvas::PictureCanvas(int width, int height, Rgba8 background) {
+  picture_.width = std::max(width, 0);
+  picture_.height = std::max(height, 0);
+  picture_.rgba.resize(static_cast<std::size_t>(picture_.width) * static_cast<std::size_t>(picture_.height) * 4);
+  for (std::size_t i = 0; i < picture_.rgba.size(); i += 4) {
+    for (std::size_t c = 0; c < 3; ++c) picture_.rgba[i + c] = background[c];
+    picture_.rgba[i + 3] = 255;  // opaque: the shapes blend over it, the picture replaces what is under it
+  }
 }
 
 void PictureCanvas::blend(int x, int y, float coverage, Rgba8 colour) {
   const float a = coverage * static_cast<float>(colour[3]) / 255.0f;
   if (a <= 0.0f) return;
-  float* p = &rgb_[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 3];
-  for (int c = 0; c < 3; ++c) p[c] += (static_cast<float>(colour[static_cast<std::size_t>(c)]) - p[c]) * a;
+  std::uint8_t* p = &picture_.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(picture_.width) +
+                                    static_cast<std::size_t>(x)) * 4];
+  // A convex mix of two bytes stays in 0..255: rounded, no clamp needed.
+  for (std::size_t c = 0; c < 3; ++c) {
+    const float was = static_cast<float>(p[c]);
+    p[c] = static_cast<std::uint8_t>(was + (static_cast<float>(colour[c]) - was) * a + 0.5f);
+  }
 }
 
 namespace {
@@ -59,16 +67,16 @@ float line_coverage(float distance, float thickness) {
 }  // namespace
 
 void PictureCanvas::fill_rect(float x0, float y0, float x1, float y1, Rgba8 colour) {
-  const auto [xa, xb] = centre_span(x0, x1, width_);
-  const auto [ya, yb] = centre_span(y0, y1, height_);
+  const auto [xa, xb] = centre_span(x0, x1, picture_.width);
+  const auto [ya, yb] = centre_span(y0, y1, picture_.height);
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) blend(x, y, 1.0f, colour);
 }
 
 void PictureCanvas::fill_rounded_rect(float x0, float y0, float x1, float y1, float radius, Rgba8 colour) {
   const float r = std::clamp(radius, 0.0f, 0.5f * std::min(x1 - x0, y1 - y0));
-  const auto [xa, xb] = touched_span(x0, x1, width_);
-  const auto [ya, yb] = touched_span(y0, y1, height_);
+  const auto [xa, xb] = touched_span(x0, x1, picture_.width);
+  const auto [ya, yb] = touched_span(y0, y1, picture_.height);
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) {
       const float sx = static_cast<float>(x) + 0.5f, sy = static_cast<float>(y) + 0.5f;
@@ -86,8 +94,8 @@ void PictureCanvas::fill_rounded_rect(float x0, float y0, float x1, float y1, fl
 }
 
 void PictureCanvas::disc(float cx, float cy, float radius, Rgba8 colour) {
-  const auto [xa, xb] = touched_span(cx - radius, cx + radius, width_);
-  const auto [ya, yb] = touched_span(cy - radius, cy + radius, height_);
+  const auto [xa, xb] = touched_span(cx - radius, cx + radius, picture_.width);
+  const auto [ya, yb] = touched_span(cy - radius, cy + radius, picture_.height);
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) {
       const float dx = static_cast<float>(x) + 0.5f - cx, dy = static_cast<float>(y) + 0.5f - cy;
@@ -97,8 +105,8 @@ void PictureCanvas::disc(float cx, float cy, float radius, Rgba8 colour) {
 
 void PictureCanvas::line(float x0, float y0, float x1, float y1, float thickness, Rgba8 colour) {
   const float reach = 0.5f * thickness;
-  const auto [xa, xb] = touched_span(std::min(x0, x1) - reach, std::max(x0, x1) + reach, width_);
-  const auto [ya, yb] = touched_span(std::min(y0, y1) - reach, std::max(y0, y1) + reach, height_);
+  const auto [xa, xb] = touched_span(std::min(x0, x1) - reach, std::max(x0, x1) + reach, picture_.width);
+  const auto [ya, yb] = touched_span(std::min(y0, y1) - reach, std::max(y0, y1) + reach, picture_.height);
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) {
       const float d = distance_to_segment(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, x0, y0, x1, y1);
@@ -123,8 +131,8 @@ void PictureCanvas::triangle(float ax, float ay, float bx, float by, float cx, f
     ny[e] = -orientation * ex / length;
     offset[e] = nx[e] * px[e] + ny[e] * py[e];
   }
-  const auto [xa, xb] = touched_span(std::min({ax, bx, cx}), std::max({ax, bx, cx}), width_);
-  const auto [ya, yb] = touched_span(std::min({ay, by, cy}), std::max({ay, by, cy}), height_);
+  const auto [xa, xb] = touched_span(std::min({ax, bx, cx}), std::max({ax, bx, cx}), picture_.width);
+  const auto [ya, yb] = touched_span(std::min({ay, by, cy}), std::max({ay, by, cy}), picture_.height);
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x) {
       const float sx = static_cast<float>(x) + 0.5f, sy = static_cast<float>(y) + 0.5f;
@@ -137,41 +145,30 @@ void PictureCanvas::triangle(float ax, float ay, float bx, float by, float cx, f
 void PictureCanvas::polyline(const std::vector<float>& xs, const std::vector<float>& ys, float thickness, Rgba8 colour) {
   const std::size_t n = std::min(xs.size(), ys.size());
   if (n == 0) return;
-  coverage_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), 0.0f);
+  const auto width = static_cast<std::size_t>(picture_.width);
+  coverage_.resize(width * static_cast<std::size_t>(picture_.height), 0.0f);
+  touched_.clear();
   const float reach = 0.5f * thickness;
-  int min_x = width_, min_y = height_, max_x = 0, max_y = 0;
   for (std::size_t i = 0; i + 1 < std::max<std::size_t>(n, 2); ++i) {
     const std::size_t j = std::min(i + 1, n - 1);
     const float x0 = xs[i], y0 = ys[i], x1 = xs[j], y1 = ys[j];
-    const auto [xa, xb] = touched_span(std::min(x0, x1) - reach, std::max(x0, x1) + reach, width_);
-    const auto [ya, yb] = touched_span(std::min(y0, y1) - reach, std::max(y0, y1) + reach, height_);
+    const auto [xa, xb] = touched_span(std::min(x0, x1) - reach, std::max(x0, x1) + reach, picture_.width);
+    const auto [ya, yb] = touched_span(std::min(y0, y1) - reach, std::max(y0, y1) + reach, picture_.height);
     for (int y = ya; y < yb; ++y)
       for (int x = xa; x < xb; ++x) {
         const float d = distance_to_segment(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, x0, y0, x1, y1);
-        float& c = coverage_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
-        c = std::max(c, line_coverage(d, thickness));
+        const float covered = line_coverage(d, thickness);
+        if (covered <= 0.0f) continue;
+        const std::size_t at = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
+        if (coverage_[at] == 0.0f) touched_.push_back(static_cast<std::uint32_t>(at));
+        coverage_[at] = std::max(coverage_[at], covered);
       }
-    min_x = std::min(min_x, xa);
-    max_x = std::max(max_x, xb);
-    min_y = std::min(min_y, ya);
-    max_y = std::max(max_y, yb);
   }
-  for (int y = min_y; y < max_y; ++y)
-    for (int x = min_x; x < max_x; ++x)
-      blend(x, y, coverage_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)], colour);
-}
-
-RgbaPicture PictureCanvas::picture() const {
-  RgbaPicture out;
-  out.width = width_;
-  out.height = height_;
-  out.rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
-  for (std::size_t i = 0, o = 0; i < rgb_.size(); i += 3, o += 4) {
-    for (std::size_t c = 0; c < 3; ++c)
-      out.rgba[o + c] = static_cast<std::uint8_t>(std::clamp(std::lround(rgb_[i + c]), 0L, 255L));
-    out.rgba[o + 3] = 255;
+  // Blended once each, and the scratch left all zero for the next polyline.
+  for (const std::uint32_t at : touched_) {
+    blend(static_cast<int>(at % width), static_cast<int>(at / width), coverage_[at], colour);
+    coverage_[at] = 0.0f;
   }
-  return out;
 }
 
 RgbaPicture rasterize_timeline(const TimelinePictureInput& in) {
@@ -192,7 +189,7 @@ RgbaPicture rasterize_timeline(const TimelinePictureInput& in) {
     canvas.triangle(key.x, in.key_top, key.x - 4 * s, in.key_bottom, key.x + 4 * s, in.key_bottom, key.colour);
   for (float left : in.added_left)
     canvas.fill_rect(left, in.added_top, left + 5 * s, in.added_top + 5 * s, in.added_colour);
-  return canvas.picture();
+  return canvas.take_picture();
 }
 
 RgbaPicture rasterize_threshold(const ThresholdPictureInput& in) {
@@ -207,7 +204,7 @@ RgbaPicture rasterize_threshold(const ThresholdPictureInput& in) {
     canvas.line(in.minimum_line_x, in.minimum_line_y0, in.minimum_line_x, in.minimum_line_y1, s, in.minimum_colour);
     canvas.disc(in.minimum_x, in.minimum_y, 4 * s, in.minimum_colour);
   }
-  return canvas.picture();
+  return canvas.take_picture();
 }
 
 bool replace_picture(TiledPicture& tiles, RgbaPicture next) {

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace keyscope::viewer {
@@ -45,13 +46,16 @@ class PictureCanvas {
   // segment, so the joints do not darken): points[i] = (xs[i], ys[i]).
   void polyline(const std::vector<float>& xs, const std::vector<float>& ys, float thickness, Rgba8 colour);
 
-  RgbaPicture picture() const;
+  const RgbaPicture& picture() const { return picture_; }
+  RgbaPicture take_picture() { return std::move(picture_); }  // leaves the canvas empty
 
  private:
   void blend(int x, int y, float coverage, Rgba8 colour);
-  int width_, height_;
-  std::vector<float> rgb_;       // width * height * 3, 0..255
-  std::vector<float> coverage_;  // polyline's scratch: the largest coverage so far per pixel
+  RgbaPicture picture_;
+  // polyline's scratch: the largest coverage so far per pixel (zero but where it is drawing),
+  // and the pixels it touched.
+  std::vector<float> coverage_;
+  std::vector<std::uint32_t> touched_;
 };
 
 // What the timeline's data layer shows, in the picture's pixels (x from its left edge, y from its

@@ -8,8 +8,9 @@ add_executable(keyscope_bench
   bench_motion.cpp
   bench_methods.cpp
   bench_viewer.cpp
+  bench_panel_pictures.cpp
 )
-target_link_libraries(keyscope_bench PRIVATE keyscope_viewer_state keyscope_motion keyscope_extract assimp::assimp
+target_link_libraries(keyscope_bench PRIVATE keyscope_viewer_state keyscope_viewer_ui keyscope_motion keyscope_extract assimp::assimp
   benchmark::benchmark benchmark::benchmark_main keyscope_warnings)
 target_compile_definitions(keyscope_bench PRIVATE
   KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}" KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}")
