@@ -3,9 +3,9 @@
 // the timeline's data layer (grid, per-frame error curve, cluster strip, key markers, added and
 // removed keys) and the threshold panel's dispersion curve. Under llvmpipe a frame's ImGui cost
 // follows its triangles, and a weight change redrew some 6000 of them here (two or more per
-// pixel column of a curve, seven per anti-aliased marker); as pictures they are one textured
-// quad per tile. Pure code: no ImGui, no GL; the panels fill the inputs, the host uploads the
-// pixels into textures (viewer_host.cpp) and ImGui shows them.
+// pixel column of a curve, seven per anti-aliased marker); as pictures they are copied into the
+// framebuffer, only the tiles that changed. Pure code: no ImGui, no GL; the panels fill the
+// inputs and place the pictures, the host uploads and copies them (viewer_host.cpp).
 
 #include <array>
 #include <cstddef>
@@ -125,30 +125,31 @@ struct ThresholdPictureInput {
 // Draws the panel: track, curve (two units thick), the minimum's line and dot of 4 units.
 RgbaPicture rasterize_threshold(const ThresholdPictureInput& input);
 
-// A picture as a panel keeps it between frames, cut into vertical tiles of kTileWidth pixels.
-// Each tile is shown from one of two copies in the host's texture (the picture's rows, then the
-// same again below): a tile whose pixels change is written to its other copy and shown from
-// there, so the quad of a changed tile changes (its texture rows) and the damage tracker redraws
-// just that tile, while the tiles that did not change keep their quads and their pixels.
+// A picture as a panel keeps it between frames, cut into vertical tiles of kTileWidth pixels,
+// each with a revision that counts how often its pixels changed: the host uploads and redraws
+// only the tiles whose revision it has not drawn yet.
 struct TiledPicture {
   static constexpr int kTileWidth = 32;
   RgbaPicture picture;
   std::vector<std::uint32_t> tile_revision;  // per tile: how often its pixels changed
   int tile_count() const { return (picture.width + kTileWidth - 1) / kTileWidth; }
-  // Which of the two copies a tile is shown from (0: the texture's top half).
-  int tile_copy(int tile) const { return static_cast<int>(tile_revision[static_cast<std::size_t>(tile)] % 2); }
 };
 
 // Makes `tiles` show `next`: a new revision for exactly the tiles whose pixels differ (all of
 // them restart at revision 0 on a new size). Returns whether any pixel changed.
 bool replace_picture(TiledPicture& tiles, RgbaPicture next);
 
-// A panel's picture with the input it was rasterized from: rasterized again only for another input.
+// A panel's picture with the input it was rasterized from (rasterized again only for another
+// input), and where the last frame placed it. The panel leaves that rectangle to the picture
+// (nothing of ImGui under it); the host copies the picture there before drawing ImGui's lists
+// over it (the cursor, a selection's outline, tooltips).
 template <typename Input>
 struct CachedPicture {
   bool rasterized = false;
   Input input;
   TiledPicture tiles;
+  bool shown = false;    // placed by the last frame
+  int left = 0, top = 0;  // its top left corner, framebuffer pixels
 };
 using TimelinePicture = CachedPicture<TimelinePictureInput>;
 using ThresholdPicture = CachedPicture<ThresholdPictureInput>;

@@ -41,19 +41,46 @@ float framebuffer_scale() {
 // centres they cover, so a picture from here to pixel_edge(end) covers what a fill covered).
 int pixel_edge(float units, float scale) { return static_cast<int>(std::ceil(units * scale - 0.5f)); }
 
-// A panel's picture with its top left corner at framebuffer pixel (left, top): one quad per tile,
-// each from the copy of the host's texture that tile is shown from (see TiledPicture).
-void add_picture(ImDrawList* dl, const TiledPicture& tiles, unsigned texture, int left, int top, float scale) {
-  const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture));
-  const float w = static_cast<float>(std::max(tiles.picture.width, 1));
-  const float y0 = static_cast<float>(top) / scale, y1 = static_cast<float>(top + tiles.picture.height) / scale;
-  for (int tile = 0; tile < tiles.tile_count(); ++tile) {
-    const int a = tile * TiledPicture::kTileWidth;
-    const int b = std::min(a + TiledPicture::kTileWidth, tiles.picture.width);
-    const float v0 = 0.5f * static_cast<float>(tiles.tile_copy(tile));
-    dl->AddImage(id, ImVec2(static_cast<float>(left + a) / scale, y0), ImVec2(static_cast<float>(left + b) / scale, y1),
-                 ImVec2(static_cast<float>(a) / w, v0), ImVec2(static_cast<float>(b) / w, v0 + 0.5f));
+// Places a panel's picture for this frame with its top left corner at framebuffer pixel (left, top).
+template <typename Picture>
+void place_picture(Picture& picture, int left, int top) {
+  picture.shown = true;
+  picture.left = left;
+  picture.top = top;
+}
+
+// The panels with a picture draw their window's background themselves, around the picture, in
+// the background list (under every window): under llvmpipe each full layer over the ~170,000
+// pixels a weight change redraws costs about a millisecond, and the host copies the picture
+// into its rectangle before ImGui's lists are drawn, so nothing of ImGui may lie under it.
+constexpr ImGuiWindowFlags kPictureWindowFlags = ImGuiWindowFlags_NoBackground;
+
+// The current window's background (below its title bar) but for the rectangle [hole_min,
+// hole_max), whose edges lie on whole pixels: four rectangles around it that take each pixel once.
+void add_background_around(const ImVec2& hole_min, const ImVec2& hole_max) {
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  const ImVec2 lo(pos.x, pos.y + ImGui::GetFrameHeight()), hi(pos.x + size.x, pos.y + size.y);
+  ImDrawList* under = ImGui::GetBackgroundDrawList();
+  const ImU32 bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
+  if (hole_max.x <= hole_min.x || hole_max.y <= hole_min.y) {
+    under->AddRectFilled(lo, hi, bg);
+    return;
   }
+  under->AddRectFilled(lo, ImVec2(hi.x, hole_min.y), bg);
+  under->AddRectFilled(ImVec2(lo.x, hole_max.y), hi, bg);
+  under->AddRectFilled(ImVec2(lo.x, hole_min.y), ImVec2(hole_min.x, hole_max.y), bg);
+  under->AddRectFilled(ImVec2(hole_max.x, hole_min.y), ImVec2(hi.x, hole_max.y), bg);
+}
+
+// ImGui leaves out the border of a window without background: drawn as ImGui does (unclipped by
+// the window's inner rectangle).
+void draw_window_border() {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  dl->PushClipRectFullScreen();
+  dl->AddRect(pos, ImVec2(pos.x + size.x, pos.y + size.y), ImGui::GetColorU32(ImGuiCol_Border), 0.0f, 0,
+              ImGui::GetStyle().WindowBorderSize);
+  dl->PopClipRect();
 }
 
 constexpr ImU32 kAccent = IM_COL32(66, 150, 250, 255);
@@ -250,7 +277,9 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   const ImVec2 p1(p0.x + w, p0.y + height);
   ImGui::Dummy(ImVec2(w, height));
   const auto& curve = x.dispersion_curve;
+  ui.threshold_picture.shown = false;
   if (curve.size() < 2) {
+    add_background_around(p0, p0);
     dl->AddRectFilled(p0, p1, kTrack, 3.0f);
     dl->AddText(ImVec2(p0.x + 8, p0.y + 8), kLabel, "no threshold for this method");
     return;
@@ -309,7 +338,11 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
     in.minimum_y = py(y_of(static_cast<float>(std::log10(std::max(curve[ti], 1e-12)))));
   }
   update_picture(ui.threshold_picture, in);
-  add_picture(dl, ui.threshold_picture.tiles, ui.threshold_texture, left, picture_top, scale);
+  place_picture(ui.threshold_picture, left, picture_top);
+  // The panel's background around the picture (the window draws none: see draw_timeline).
+  const ImVec2 picture_min(static_cast<float>(left) / scale, static_cast<float>(picture_top) / scale);
+  const ImVec2 picture_max(static_cast<float>(right) / scale, static_cast<float>(picture_bottom) / scale);
+  add_background_around(picture_min, picture_max);
   if (x.threshold_T >= 1) {
     char label[96];
     std::snprintf(label, sizeof label, "min at T = %d   D_T = %.3f", x.threshold_T, x.threshold_D_T);
@@ -474,22 +507,9 @@ void rebuild_timeline_cache(const ViewerState& state, UiState& ui, float width) 
 }
 
 void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
-  // The panel's background is drawn around its picture, under the window (the background list):
-  // redrawing the picture's pixels then draws nothing under them (under llvmpipe every full
-  // layer over the ~170,000 pixels a weight change redraws costs about a millisecond).
-  begin_panel("Timeline", r, ImGuiWindowFlags_NoBackground);
-  const ImVec2 window_min(ImGui::GetWindowPos().x, ImGui::GetWindowPos().y + ImGui::GetFrameHeight());
-  const ImVec2 window_max(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
-                          ImGui::GetWindowPos().y + ImGui::GetWindowSize().y);
-  ImDrawList* under = ImGui::GetBackgroundDrawList();
-  const ImU32 window_bg = ImGui::GetColorU32(ImGuiCol_WindowBg);
-  // ImGui leaves out the border of a window without background: drawn here as ImGui does (it
-  // draws it unclipped by the window's inner rectangle).
-  ImDrawList* border = ImGui::GetWindowDrawList();
-  border->PushClipRectFullScreen();
-  border->AddRect(ImGui::GetWindowPos(), window_max, ImGui::GetColorU32(ImGuiCol_Border), 0.0f, 0,
-                  ImGui::GetStyle().WindowBorderSize);
-  border->PopClipRect();
+  begin_panel("Timeline", r, kPictureWindowFlags);
+  ui.timeline_picture.shown = false;
+  draw_window_border();
   const ViewerClip* clip = state.clip();
   const int frames = clip ? clip->frame_count() : 0;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -514,7 +534,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   const bool active = ImGui::IsItemActive();
   const bool clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
   if (frames == 0) {
-    under->AddRectFilled(window_min, window_max, window_bg);
+    add_background_around(ImVec2(x0, y_curve), ImVec2(x0, y_curve));
     dl->AddRectFilled(ImVec2(x0, y_curve), ImVec2(x0 + width, y_end), kTrack);
     ImGui::End();
     return;
@@ -594,15 +614,9 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   in.removed_colour = rgba8(kRemoved);
   in.added_colour = rgba8(kAdded);
   update_picture(ui.timeline_picture, in);
-  // The background around the picture (above, below, left, right: edges on whole pixels, so
-  // they and the picture take every pixel once), then the picture.
-  const ImVec2 picture_min(static_cast<float>(left) / scale, static_cast<float>(top) / scale);
-  const ImVec2 picture_max(static_cast<float>(right) / scale, static_cast<float>(bottom) / scale);
-  under->AddRectFilled(window_min, ImVec2(window_max.x, picture_min.y), window_bg);
-  under->AddRectFilled(ImVec2(window_min.x, picture_max.y), window_max, window_bg);
-  under->AddRectFilled(ImVec2(window_min.x, picture_min.y), ImVec2(picture_min.x, picture_max.y), window_bg);
-  under->AddRectFilled(ImVec2(picture_max.x, picture_min.y), ImVec2(window_max.x, picture_max.y), window_bg);
-  add_picture(under, ui.timeline_picture.tiles, ui.timeline_texture, left, top, scale);
+  place_picture(ui.timeline_picture, left, top);
+  add_background_around(ImVec2(static_cast<float>(left) / scale, static_cast<float>(top) / scale),
+                        ImVec2(static_cast<float>(right) / scale, static_cast<float>(bottom) / scale));
 
   if (selected >= 0 && selected < static_cast<int>(x.clusters.size())) {
     const ClusterRow& s = x.clusters[selected];
@@ -843,7 +857,8 @@ PixelRect draw_ui(ViewerState& state, UiState& ui) {
   draw_method(state, ui);
   ImGui::End();
 
-  begin_panel("Threshold curve (Eq. 2)", layout.threshold, ImGuiWindowFlags_NoScrollbar);
+  begin_panel("Threshold curve (Eq. 2)", layout.threshold, ImGuiWindowFlags_NoScrollbar | kPictureWindowFlags);
+  draw_window_border();
   draw_threshold(state, ui, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
   ImGui::End();
   // The clusters and the comparison of every method share the middle of the analysis column.

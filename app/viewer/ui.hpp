@@ -76,12 +76,10 @@ struct UiState {
   float cache_width = -1.0f;
   std::vector<float> error_columns;    // timeline error curve, one value per pixel column
   std::vector<int> cluster_columns;    // cluster strip, one cluster per pixel column
-  // The timeline's data layer and the threshold panel's plot as pictures, and the GL texture
-  // names the host shows them from (set by the host before each frame; 0 without one).
+  // The timeline's data layer and the threshold panel's plot as pictures (the host draws them
+  // where the panels placed them).
   TimelinePicture timeline_picture;
   ThresholdPicture threshold_picture;
-  unsigned timeline_texture = 0;
-  unsigned threshold_texture = 0;
   std::vector<float> curve_columns;    // threshold panel: dispersion curve, one per column
   float cache_curve_width = -1.0f;
   int cache_curve_extraction = -1;

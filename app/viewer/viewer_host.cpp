@@ -366,7 +366,8 @@ DrawDamageTracker::~DrawDamageTracker() = default;
 
 void DrawDamageTracker::forget() { *state_ = State{}; }
 
-std::vector<PixelBox> DrawDamageTracker::damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height) {
+std::vector<PixelBox> DrawDamageTracker::damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height,
+                                                      const std::vector<PixelBox>& more_damage) {
   State& st = *state_;
   const Box screen{0, 0, fb_width, fb_height};
   const bool whole = !st.valid || st.width != fb_width || st.height != fb_height || st.scale != scale;
@@ -446,6 +447,7 @@ std::vector<PixelBox> DrawDamageTracker::damage_boxes(const ImDrawData& data, fl
   st.scale = scale;
   st.valid = true;
   if (whole) return screen.empty() ? std::vector<Box>{} : std::vector<Box>{screen};
+  damage.insert(damage.end(), more_damage.begin(), more_damage.end());
   for (Box& box : damage) box = box.intersect(screen);
   return merge_damage_boxes(std::move(damage), kMaxDamageBoxes);
 }
@@ -611,54 +613,115 @@ struct ViewerHost::UiLayer {
   }
 };
 
-// A panel's picture (TiledPicture): a texture holding the picture twice, one copy
-// above the other, each tile shown from the copy its revision names. Each frame uploads the
-// tiles whose revision the texture does not hold yet (all of them after a new size), into the
-// copy they are shown from: a changed tile's new pixels never overwrite the ones still shown.
+// A panel's picture (panel_pictures.hpp) in a texture of its own, which each frame gets the tiles
+// whose revision it does not hold yet (all of them after a new size). The picture is opaque and
+// the panel leaves its rectangle to it (ImGui draws nothing under it), so the host copies it
+// into the framebuffer (a blit: no blending, no shading per pixel, under llvmpipe several times
+// cheaper than a textured quad) before ImGui's lists are drawn over it, and keeps what the
+// framebuffer shows of it: the next frame's damage is the tiles whose pixels changed since.
 struct ViewerHost::PictureTexture {
   GLuint name = 0;
-  int width = 0, height = 0;               // the picture's (the texture is twice as high)
-  std::vector<std::int64_t> uploaded;      // per tile: the revision the texture holds, -1 none
+  GLuint framebuffer = 0;  // the texture as a framebuffer to copy from
+  int width = 0, height = 0;
+  std::vector<std::int64_t> uploaded;  // per tile: the revision the texture holds, -1 none
+  // What the framebuffer shows of the picture: where, and each tile's revision.
+  bool drawn = false;
+  Box drawn_box;
+  std::vector<std::int64_t> drawn_revision;
 
   PictureTexture() {
     glGenTextures(1, &name);
     glBindTexture(GL_TEXTURE_2D, name);
-    // Whole pixels onto whole texels: nearest, and never a neighbour tile's texel.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &framebuffer);
   }
-  ~PictureTexture() { glDeleteTextures(1, &name); }
+  ~PictureTexture() {
+    glDeleteFramebuffers(1, &framebuffer);
+    glDeleteTextures(1, &name);
+  }
   PictureTexture(const PictureTexture&) = delete;
   PictureTexture& operator=(const PictureTexture&) = delete;
 
-  void upload(const TiledPicture& cache) {
-    const RgbaPicture& picture = cache.picture;
+  void upload(const TiledPicture& tiles) {
+    const RgbaPicture& picture = tiles.picture;
     if (picture.width <= 0 || picture.height <= 0) return;
     glBindTexture(GL_TEXTURE_2D, name);
     if (picture.width != width || picture.height != height) {
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width, 2 * picture.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, picture.width, picture.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
       width = picture.width;
       height = picture.height;
-      uploaded.assign(static_cast<std::size_t>(cache.tile_count()), -1);
+      uploaded.assign(static_cast<std::size_t>(tiles.tile_count()), -1);
+      GLint previous = 0;
+      glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+      glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, name, 0);
+      const GLenum status = glCheckFramebufferStatus(GL_READ_FRAMEBUFFER);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+      if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("viewer: a panel picture's framebuffer is incomplete");
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, picture.width);
-    for (int tile = 0; tile < cache.tile_count(); ++tile) {
-      const auto revision = static_cast<std::int64_t>(cache.tile_revision[static_cast<std::size_t>(tile)]);
+    for (int tile = 0; tile < tiles.tile_count(); ++tile) {
+      const auto revision = static_cast<std::int64_t>(tiles.tile_revision[static_cast<std::size_t>(tile)]);
       if (uploaded[static_cast<std::size_t>(tile)] == revision) continue;
       const int x0 = tile * TiledPicture::kTileWidth;
       const int w = std::min(TiledPicture::kTileWidth, picture.width - x0);
-      glTexSubImage2D(GL_TEXTURE_2D, 0, x0, cache.tile_copy(tile) * picture.height, w, picture.height, GL_RGBA,
-                      GL_UNSIGNED_BYTE, picture.rgba.data() + static_cast<std::size_t>(x0) * 4);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, x0, 0, w, picture.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                      picture.rgba.data() + static_cast<std::size_t>(x0) * 4);
       uploaded[static_cast<std::size_t>(tile)] = revision;
     }
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glBindTexture(GL_TEXTURE_2D, 0);
   }
+
+  // The boxes where the picture differs from what the framebuffer shows of it: its changed
+  // tiles, or all of it and where it was when it moved, appeared or went.
+  void damage(bool shown, const Box& box, const TiledPicture& tiles, std::vector<Box>& out) const {
+    if (!shown || drawn_revision.size() != tiles.tile_revision.size() || !(box == drawn_box) || !drawn) {
+      if (drawn) out.push_back(drawn_box);
+      if (shown) out.push_back(box);
+      return;
+    }
+    for (int tile = 0; tile < tiles.tile_count(); ++tile)
+      if (drawn_revision[static_cast<std::size_t>(tile)] != tiles.tile_revision[static_cast<std::size_t>(tile)])
+        out.push_back({box.x0 + tile * TiledPicture::kTileWidth, box.y0,
+                       std::min(box.x0 + (tile + 1) * TiledPicture::kTileWidth, box.x1), box.y1});
+  }
+
+  void mark_drawn(bool shown, const Box& box, const TiledPicture& tiles) {
+    drawn = shown;
+    drawn_box = box;
+    drawn_revision.assign(tiles.tile_revision.begin(), tiles.tile_revision.end());
+  }
+
+  // Copies the picture's pixels inside `boxes` into the bound draw framebuffer, the picture at `box`.
+  void copy_into(const Box& box, const std::vector<Box>& boxes, int fb_height) const {
+    if (width != box.x1 - box.x0 || height != box.y1 - box.y0) return;
+    GLint previous = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    for (const Box& b : boxes) {
+      const Box cut = b.intersect(box);
+      if (cut.empty()) continue;
+      // The texture's rows are the picture's top first; the framebuffer's from the bottom: flipped.
+      glBlitFramebuffer(cut.x0 - box.x0, cut.y0 - box.y0, cut.x1 - box.x0, cut.y1 - box.y0, cut.x0, fb_height - cut.y0,
+                        cut.x1, fb_height - cut.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+  }
 };
+
+template <typename Picture>
+PixelBox picture_box(const Picture& p) {
+  return {p.left, p.top, p.left + p.tiles.picture.width, p.top + p.tiles.picture.height};
+}
+
+template <typename Picture>
+bool picture_shown(const Picture& p) {
+  return p.shown && !p.tiles.picture.rgba.empty();
+}
 
 namespace {
 // The framebuffer pixels of the viewport rectangle (ImGui units), as draw_scene rounds them.
@@ -743,8 +806,6 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   };
   if (!timeline_texture_) timeline_texture_ = std::make_unique<PictureTexture>();
   if (!threshold_texture_) threshold_texture_ = std::make_unique<PictureTexture>();
-  ui_.timeline_texture = timeline_texture_->name;
-  ui_.threshold_texture = threshold_texture_->name;
   auto t = Clock::now();
   ImGui::NewFrame();
   state_.playback().advance(dt_seconds);
@@ -821,7 +882,8 @@ void ViewerHost::draw_imgui_in_place(ImDrawData& data, int width, int height, co
   if (!(hole == last_hole_)) panel_damage_.forget();
   last_hole_ = hole;
   std::vector<PixelBox> pieces;
-  for (const PixelBox& box : panel_damage_.damage_boxes(data, scale, width, height)) subtract(box, hole, pieces);
+  for (const PixelBox& box : panel_damage_.damage_boxes(data, scale, width, height, picture_damage()))
+    subtract(box, hole, pieces);
   persistent_redrawn_ = 0;
   if (!pieces.empty()) {
     glEnable(GL_SCISSOR_TEST);
@@ -832,12 +894,34 @@ void ViewerHost::draw_imgui_in_place(ImDrawData& data, int width, int height, co
       persistent_redrawn_ += piece.area();
     }
     glDisable(GL_SCISSOR_TEST);
+    copy_pictures(pieces, height);
     panel_damage_.draw_cut(data, pieces, scale, height);
     glDisable(GL_SCISSOR_TEST);
   }
   if (!hole.empty()) panel_damage_.draw_cut(data, {hole}, scale, height);
   changed_ = std::move(pieces);
   if (!hole.empty()) changed_.push_back(hole);
+}
+
+std::vector<PixelBox> ViewerHost::picture_damage() const {
+  std::vector<PixelBox> out;
+  timeline_texture_->damage(picture_shown(ui_.timeline_picture), picture_box(ui_.timeline_picture),
+                            ui_.timeline_picture.tiles, out);
+  threshold_texture_->damage(picture_shown(ui_.threshold_picture), picture_box(ui_.threshold_picture),
+                             ui_.threshold_picture.tiles, out);
+  return out;
+}
+
+// Copies the panels' pictures inside `boxes` into the bound framebuffer (every pixel of them
+// that a box holds: the boxes include every change of the pictures), before ImGui's lists.
+void ViewerHost::copy_pictures(const std::vector<PixelBox>& boxes, int height) {
+  const auto copy = [&](PictureTexture& texture, const auto& picture) {
+    const bool shown = picture_shown(picture);
+    if (shown) texture.copy_into(picture_box(picture), boxes, height);
+    texture.mark_drawn(shown, picture_box(picture), picture.tiles);
+  };
+  copy(*timeline_texture_, ui_.timeline_picture);
+  copy(*threshold_texture_, ui_.threshold_picture);
 }
 
 void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, float scale) {
@@ -854,7 +938,7 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
   if (!layer_) layer_ = std::make_unique<UiLayer>();
   UiLayer& layer = *layer_;
   layer.ensure(width, height);
-  const std::vector<Box> boxes = layer.damage.damage_boxes(*data, scale, width, height);
+  const std::vector<Box> boxes = layer.damage.damage_boxes(*data, scale, width, height, picture_damage());
 
   // Redraw the changed boxes of the layer: cleared, then the lists cut to them in one draw.
   GLint previous = 0;
@@ -871,6 +955,7 @@ void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, fl
       layer.redrawn_pixels += box.area();
     }
     glDisable(GL_SCISSOR_TEST);
+    copy_pictures(boxes, height);
     layer.damage.draw_cut(*data, boxes, scale, height);
     glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));

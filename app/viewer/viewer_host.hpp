@@ -49,10 +49,12 @@ class DrawDamageTracker {
   DrawDamageTracker& operator=(const DrawDamageTracker&) = delete;
 
   // The boxes (merged, not overlapping, inside the framebuffer) whose pixels differ between
-  // the draw data of the last call and `data`, and remembers `data` for the next call. The
-  // first call, and the first after forget() or another size or scale, gives the whole
-  // framebuffer. scale: framebuffer pixels per ImGui unit.
-  std::vector<PixelBox> damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height);
+  // the draw data of the last call and `data`, joined with `more_damage` (pixels that changed
+  // by other means: the panels' pictures), and remembers `data` for the next call. The first
+  // call, and the first after forget() or another size or scale, gives the whole framebuffer.
+  // scale: framebuffer pixels per ImGui unit.
+  std::vector<PixelBox> damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height,
+                                     const std::vector<PixelBox>& more_damage = {});
   void forget();
   // draw_imgui_cut of `data`, which must be what the last damage_boxes call was given and not
   // changed since: it reuses the triangles' boxes that call found (lists and commands that reach
@@ -134,8 +136,12 @@ class ViewerHost {
   FrameTimes times_;
   struct UiLayer;
   std::unique_ptr<UiLayer> layer_;
-  struct PictureTexture;  // a panel's picture (panel_pictures.hpp), uploaded as it changes
+  // The panels' pictures (panel_pictures.hpp): uploaded as they change, copied into the
+  // framebuffer under ImGui's lists, their changed tiles part of the frame's damage.
+  struct PictureTexture;
   std::unique_ptr<PictureTexture> timeline_texture_, threshold_texture_;
+  std::vector<PixelBox> picture_damage() const;
+  void copy_pictures(const std::vector<PixelBox>& boxes, int height);
   bool persistent_ = false;
   DrawDamageTracker panel_damage_;  // persistent framebuffer: what changed since the last frame
   PixelBox last_hole_;              // persistent framebuffer: the viewport last drawn

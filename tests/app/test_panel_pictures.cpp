@@ -235,7 +235,6 @@ TEST(TiledPicture, AChangeCountsARevisionForExactlyTheTilesWhosePixelsChanged) {
   in.keys[1].x = 170.5f;
   EXPECT_TRUE(kv::update_picture(cache, in));
   EXPECT_EQ(cache.tiles.tile_revision, (std::vector<std::uint32_t>{0, 0, 0, 0, 1, 1, 0}));
-  EXPECT_EQ(cache.tiles.tile_copy(4), 1) << "shown from the texture's second copy";
   EXPECT_EQ(cache.tiles.picture, kv::rasterize_timeline(in)) << "the cache shows the input";
 
   // An input that differs but draws the same pixels (the colour of a grid it has no line of) is
@@ -312,6 +311,10 @@ TEST_F(TimelinePanelPicture, ThePictureCoversTheTrackInFramebufferPixelsAtAnyWid
     const int key = state.extraction().keys.at(1);
     const int left = static_cast<int>(std::ceil(tl.x0 * scale - 0.5f));
     const int top = static_cast<int>(std::ceil(tl.y_curve * scale - 0.5f));
+    // Placed where the track's fill took its first pixel (the host copies it there).
+    EXPECT_TRUE(ui.timeline_picture.shown);
+    EXPECT_EQ(ui.timeline_picture.left, left);
+    EXPECT_EQ(ui.timeline_picture.top, top);
     const int x = static_cast<int>(std::floor(tl.x_of_frame(key) * scale)) - left;
     const int y = static_cast<int>(std::floor((tl.y_keys + 11.0f) * scale)) - top;
     EXPECT_NE(picture.pixel(x, y), ui.timeline_picture.input.background) << width << " at " << scale;
@@ -339,6 +342,15 @@ TEST_F(TimelinePanelPicture, ThePictureChangesExactlyWhenWhatItShowsChanges) {
   driver.frame();
   EXPECT_NE(revisions(), selected) << "a weight change";
   EXPECT_EQ(ui.timeline_picture.tiles.picture, kv::rasterize_timeline(ui.timeline_picture.input));
+}
+
+TEST_F(TimelinePanelPicture, WithoutAClipNoPictureIsShown) {
+  kv::ViewerState empty{kv::load_clip_file, kv::library_extractor()};
+  kv::UiState fresh;
+  keyscope::test::UiDriver driver(empty, fresh);
+  driver.frame();
+  EXPECT_FALSE(fresh.timeline_picture.shown);
+  EXPECT_FALSE(fresh.threshold_picture.shown) << "no dispersion curve without a clip";
 }
 
 }  // namespace
