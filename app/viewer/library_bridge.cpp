@@ -294,7 +294,7 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
 
     const auto follow_up_start = std::chrono::steady_clock::now();
     const auto interpolation = library_interpolation(request.interpolation);
-    const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation);
+    const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation, workers_of(clip));
     record->eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers_of(clip));
     view.eq7 = record->eq7.eq7;
     view.interpolation = request.interpolation;

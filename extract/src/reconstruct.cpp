@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace keyscope::extract {
 namespace {
@@ -111,6 +112,11 @@ void check_key_set(const KeySet& keys, int frame_count) {
 }
 
 ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation) {
+  return reconstruct(motion, keys, interpolation, nullptr);
+}
+
+ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation,
+                          WorkerPool* workers) {
   const int frames = motion.frame_count();
   check_key_set(keys, frames);
   const ChannelMatrix& original = motion.channels;
@@ -121,39 +127,43 @@ ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpol
   // the joints it handles and uses the linear values as the reference for the Euler branch.
   for (int f = 0; f < keys.front(); ++f) out.row(f) = original.row(keys.front());
   for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
-  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
-    const int a = keys[k];
-    const int b = keys[k + 1];
-    out.row(a) = original.row(a);
-    for (int f = a + 1; f < b; ++f) {
-      const double t = static_cast<double>(f - a) / static_cast<double>(b - a);
-      out.row(f) = original.row(a) + t * (original.row(b) - original.row(a));  // exact on constant channels
+  std::vector<std::array<int, 3>> slerp_joints;  // the columns of each joint slerp handles, in its rotation order
+  if (interpolation == Interpolation::Slerp)
+    for (const JointChannels& joint : motion.joints) {
+      if (!slerp_capable(joint)) continue;
+      std::array<int, 3> columns{};
+      for (std::size_t i = 0; i < 3; ++i)
+        columns[i] = joint.rotation_column[static_cast<std::size_t>(axis_index(joint.rotation_order[i]))];
+      slerp_joints.push_back(columns);
     }
-  }
-  if (interpolation == Interpolation::Linear) return out;
-
-  for (const JointChannels& joint : motion.joints) {
-    if (!slerp_capable(joint)) continue;
-    std::array<int, 3> columns{};  // in the joint's rotation order
-    for (std::size_t i = 0; i < 3; ++i)
-      columns[i] = joint.rotation_column[static_cast<std::size_t>(axis_index(joint.rotation_order[i]))];
-    for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+  // Segment k (keys k and k + 1) writes rows keys[k] .. keys[k + 1] - 1 only: any thread.
+  for_each_block(workers, keys.size() - 1, 8, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
       const int a = keys[k];
       const int b = keys[k + 1];
-      if (b - a < 2) continue;
-      const Eigen::Quaterniond qa = joint_rotation(joint, original.row(a).data());
-      const Eigen::Quaterniond qb = joint_rotation(joint, original.row(b).data());
+      out.row(a) = original.row(a);
       for (int f = a + 1; f < b; ++f) {
         const double t = static_cast<double>(f - a) / static_cast<double>(b - a);
-        // Eigen's slerp takes the shorter arc, so Euler flips in the file do not matter.
-        const Eigen::Quaterniond q = qa.slerp(t, qb);
-        const std::array<double, 3> reference{out(f, columns[0]), out(f, columns[1]),
-                                              out(f, columns[2])};
-        const std::array<double, 3> angles = euler_nearest(q, joint, reference);
-        for (std::size_t i = 0; i < 3; ++i) out(f, columns[i]) = angles[i];
+        out.row(f) = original.row(a) + t * (original.row(b) - original.row(a));  // exact on constant channels
+      }
+      if (b - a < 2 || slerp_joints.empty()) continue;
+      std::size_t j = 0;
+      for (const JointChannels& joint : motion.joints) {
+        if (!slerp_capable(joint)) continue;
+        const std::array<int, 3>& columns = slerp_joints[j++];
+        const Eigen::Quaterniond qa = joint_rotation(joint, original.row(a).data());
+        const Eigen::Quaterniond qb = joint_rotation(joint, original.row(b).data());
+        for (int f = a + 1; f < b; ++f) {
+          const double t = static_cast<double>(f - a) / static_cast<double>(b - a);
+          // Eigen's slerp takes the shorter arc, so Euler flips in the file do not matter.
+          const Eigen::Quaterniond q = qa.slerp(t, qb);
+          const std::array<double, 3> reference{out(f, columns[0]), out(f, columns[1]), out(f, columns[2])};
+          const std::array<double, 3> angles = euler_nearest(q, joint, reference);
+          for (std::size_t i = 0; i < 3; ++i) out(f, columns[i]) = angles[i];
+        }
       }
     }
-  }
+  });
   return out;
 }
 

@@ -166,4 +166,30 @@ TEST(ErrorsOnWorkers, EveryThreadCountGivesTheOneThreadErrorsOnCmuClips) {
   }
 }
 
+// The reconstruction with its segments on a pool: the one-thread matrix bit for bit, linear and
+// slerp, for ISODATA's keys and for keys with long segments.
+TEST(ReconstructOnWorkers, EveryThreadCountGivesTheOneThreadMatrixOnCmuClips) {
+  ke::WorkerPool one(1), two(2), three(3);
+  for (const char* name : {"01_01.bvh", "Boxing_Toes.bvh"}) {
+    const ke::MotionData motion = keyscope::testing::load_cmu_motion(name);
+    ke::Settings s;
+    s.skip_leading_frames = ke::leading_tpose_frames(motion);
+    ke::KeySet sparse;
+    for (int f = 5; f < motion.frame_count(); f += 301) sparse.push_back(f);
+    for (const ke::KeySet& keys : {ke::extract_isodata(motion, s).keys, sparse}) {
+      for (const auto interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
+        const ke::ChannelMatrix alone = ke::reconstruct(motion, keys, interpolation);
+        for (ke::WorkerPool* pool : {static_cast<ke::WorkerPool*>(nullptr), &one, &two, &three}) {
+          const ke::ChannelMatrix on_pool = ke::reconstruct(motion, keys, interpolation, pool);
+          ASSERT_EQ(on_pool.rows(), alone.rows());
+          ASSERT_EQ(on_pool.cols(), alone.cols());
+          EXPECT_EQ(std::memcmp(on_pool.data(), alone.data(), static_cast<std::size_t>(alone.size()) * sizeof(double)), 0)
+              << name << ", " << keys.size() << " keys, " << ke::to_string(interpolation) << ", "
+              << (pool != nullptr ? pool->threads() : 0) << " threads";
+        }
+      }
+    }
+  }
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/parallel.hpp"
 
 namespace keyscope::extract {
 
@@ -34,5 +35,9 @@ void check_key_set(const KeySet& keys, int frame_count);
 // that key's values. An empty clip gives an empty matrix.
 ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys,
                           Interpolation interpolation = Interpolation::Linear);
+// The same with the segments between keys shared among `workers` (each segment's rows are its
+// own): the same matrix bit for bit (the viewer's weight change).
+ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation,
+                          WorkerPool* workers);
 
 }  // namespace keyscope::extract
