@@ -74,16 +74,21 @@ PositionError position_error(const ChannelMatrix& original_positions,
       const double* a = original_positions.row(static_cast<Eigen::Index>(f)).data();
       const double* b = reconstructed_positions.row(static_cast<Eigen::Index>(f)).data();
       double* row = distances.row(static_cast<Eigen::Index>(f)).data();
-      double frame_sum = 0.0;
-      double frame_max = 0.0;
       for (std::size_t p = 0; p < points; ++p) {
         const double dx = a[3 * p] - b[3 * p];
         const double dy = a[3 * p + 1] - b[3 * p + 1];
         const double dz = a[3 * p + 2] - b[3 * p + 2];
-        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-        row[p] = d;
-        frame_sum += d;
-        frame_max = std::max(frame_max, d);
+        row[p] = dx * dx + dy * dy + dz * dz;
+      }
+      // The roots of the whole row at once (Eigen: two per instruction; sqrt is correctly
+      // rounded either way, so the same distances as one std::sqrt each).
+      Eigen::Map<Eigen::ArrayXd> distance(row, static_cast<Eigen::Index>(points));
+      distance = distance.sqrt();
+      double frame_sum = 0.0;
+      double frame_max = 0.0;
+      for (std::size_t p = 0; p < points; ++p) {
+        frame_sum += row[p];
+        frame_max = std::max(frame_max, row[p]);
       }
       frame_sums[f] = frame_sum;
       error.per_frame_mean[f] = frame_sum / static_cast<double>(points);
