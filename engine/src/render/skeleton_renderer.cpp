@@ -155,6 +155,7 @@ struct SkeletonRenderer::Impl {
   Group opaque;
   Group ghosts;
   std::vector<Instance> casters;
+  std::vector<Bounds> figure_bounds;     // each skeleton's, in metres: where it can draw
   std::vector<std::size_t> caster_ends;  // casters of each skeleton: [previous end, end)
   std::vector<glm::vec4> shadow_areas;   // footprints on the ground (xz min, xz max) shadow_apply covers
   std::vector<Instance> all;
@@ -172,7 +173,6 @@ struct SkeletonRenderer::Impl {
   void draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset, std::size_t count);
   void draw_group(std::size_t first, const Group& group);
   void split_by_size(const glm::mat4& view, float pixels_per_unit_at_depth_1);
-  Bounds instance_bounds() const;  // every bone's and joint's spheres
 };
 
 SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOptions& opts) : options(opts) {
@@ -355,23 +355,18 @@ void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres
     casters.insert(casters.end(), out.bones.begin() + static_cast<std::ptrdiff_t>(first), out.bones.end());
     caster_ends.push_back(casters.size());
   }
+  // The figure's bounds: its joint spheres, which hold every bone's end spheres (1.3 times their
+  // radius at least), so the tapered cones between them too.
+  Bounds bounds;
   for (std::size_t j = 0; j < count; ++j) {
     const float radius = std::max(joint_radius[j] * 1.3f, base * 0.45f);
     glm::vec4 color = default_joint;
     if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
     out.joints.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
+    bounds.add(scaled[j] - radius);
+    bounds.add(scaled[j] + radius);
   }
-}
-
-Bounds SkeletonRenderer::Impl::instance_bounds() const {
-  Bounds bounds;
-  for (const Instance& instance : all) {
-    for (const glm::vec4& sphere : {instance.start, instance.end}) {
-      bounds.add(glm::vec3(sphere) - sphere.w);
-      bounds.add(glm::vec3(sphere) + sphere.w);
-    }
-  }
-  return bounds;
+  figure_bounds.push_back(bounds);
 }
 
 void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset,
@@ -505,6 +500,7 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   }
   casters.clear();
   caster_ends.clear();
+  figure_bounds.clear();
   const float metres_per_unit = scene.metres_per_unit > 0.0f ? scene.metres_per_unit : 1.0f;
   for (const SkeletonDraw& draw : skeletons) add_skeleton(draw, metres_per_unit);
 
@@ -578,7 +574,13 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     glUniform3fv(ground.uniform("u_ground_color"), 1, glm::value_ptr(scene.ground_color));
     glUniform3fv(ground.uniform("u_horizon"), 1, glm::value_ptr(scene.sky_horizon));
     glUniform1f(ground.uniform("u_inverse_cell"), 1.0f / (scene.grid_cell > 0.0f ? scene.grid_cell : 0.5f));
-    glUniform1f(ground.uniform("u_grid"), scene.grid ? 1.0f : 0.0f);
+    // The lines' tints and the axes' strength (ground.frag), all 0 without the grid.
+    const float grid = scene.grid ? 1.0f : 0.0f;
+    const glm::vec3 minor_tint = grid * (scene.ground_color * 0.25f + 0.02f);
+    const glm::vec3 major_tint = grid * (scene.ground_color * 0.45f + 0.04f);
+    glUniform3fv(ground.uniform("u_minor_tint"), 1, glm::value_ptr(minor_tint));
+    glUniform3fv(ground.uniform("u_major_tint"), 1, glm::value_ptr(major_tint));
+    glUniform1f(ground.uniform("u_axis_strength"), 0.6f * grid);
     // fade = horizontal metres from the eye * scale + bias, 0 at fade_start, 1 at fade_end.
     glUniform1f(ground.uniform("u_fade_scale"), 1.0f / (fade_end - fade_start));
     glUniform1f(ground.uniform("u_fade_bias"), -fade_start / (fade_end - fade_start));
@@ -606,14 +608,18 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   }
 
   // Bones and joints, lit by lights that follow the camera. Their depth is cleared only where
-  // they can draw (the screen rectangle of their bounds): under llvmpipe a depth buffer
-  // written over the whole viewport costs about as much as shading it.
-  const glm::ivec4 depth_rect = detail::screen_rect_of_box(view_proj, instance_bounds(), width, height, 2);
-  if (!all.empty() && depth_rect.x < depth_rect.z && depth_rect.y < depth_rect.w) {
-    glScissor(x + depth_rect.x, y + depth_rect.y, depth_rect.z - depth_rect.x, depth_rect.w - depth_rect.y);
+  // they can draw (the screen rectangle of each figure's bounds: two side by side leave the
+  // ground between and above them alone): under llvmpipe a depth buffer written over the
+  // whole viewport costs about as much as shading it.
+  if (!all.empty()) {
     glDepthMask(GL_TRUE);
     glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    for (const Bounds& bounds : figure_bounds) {
+      const glm::ivec4 rect = detail::screen_rect_of_box(view_proj, bounds, width, height, 2);
+      if (rect.x >= rect.z || rect.y >= rect.w) continue;
+      glScissor(x + rect.x, y + rect.y, rect.z - rect.x, rect.w - rect.y);
+      glClear(GL_DEPTH_BUFFER_BIT);
+    }
     glScissor(x, y, width, height);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
