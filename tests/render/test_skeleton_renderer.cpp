@@ -62,6 +62,16 @@ class SkeletonRendererTest : public ::testing::Test {
     renderer.render({0, 0, kWidth, kHeight}, camera, scene, skeletons);
     return context.read_pixels();
   }
+
+  // Pixels of columns [x0, x1) whose green is darker in `with` than in `without` by more than 8
+  // (the shadow tests: the same scene with and without shadows).
+  static long darker_pixels(const Image& with, const Image& without, int x0, int x1) {
+    long count = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = x0; x < x1; ++x) count += with.pixel(x, y)[1] + 8 < without.pixel(x, y)[1] ? 1 : 0;
+    }
+    return count;
+  }
 };
 
 int brightness(const Image& image, int x, int y) {
@@ -113,13 +123,7 @@ TEST_F(SkeletonRendererTest, ShadowDarkensTheGroundUnderTheFigure) {
   const Image without_shadow = draw(camera, skeletons);
   // Darker ground around the figure (seen from above it hides part of its shadow), none far
   // from it: the left and right quarters of the picture keep their ground.
-  const auto darker = [&](int x0, int x1) {
-    long count = 0;
-    for (int y = 0; y < kHeight; ++y) {
-      for (int x = x0; x < x1; ++x) count += with_shadow.pixel(x, y)[1] + 8 < without_shadow.pixel(x, y)[1] ? 1 : 0;
-    }
-    return count;
-  };
+  const auto darker = [&](int x0, int x1) { return darker_pixels(with_shadow, without_shadow, x0, x1); };
   EXPECT_GT(darker(kWidth / 4, kWidth * 3 / 4), 1000);
   EXPECT_EQ(darker(0, kWidth / 4), 0);
   EXPECT_EQ(darker(kWidth * 3 / 4, kWidth), 0);
@@ -140,13 +144,7 @@ TEST_F(SkeletonRendererTest, EachFigureSideBySideCastsItsOwnShadow) {
   const Image with_shadow = draw(camera, skeletons);
   scene.shadows = false;
   const Image without_shadow = draw(camera, skeletons);
-  const auto darker = [&](int x0, int x1) {
-    long count = 0;
-    for (int y = 0; y < kHeight; ++y) {
-      for (int x = x0; x < x1; ++x) count += with_shadow.pixel(x, y)[1] + 8 < without_shadow.pixel(x, y)[1] ? 1 : 0;
-    }
-    return count;
-  };
+  const auto darker = [&](int x0, int x1) { return darker_pixels(with_shadow, without_shadow, x0, x1); };
   long lighter = 0;
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) lighter += with_shadow.pixel(x, y)[1] > without_shadow.pixel(x, y)[1] + 1 ? 1 : 0;
