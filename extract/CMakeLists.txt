@@ -7,6 +7,7 @@ add_library(keyscope_extract
   src/threshold.cpp
   src/isodata.cpp
   src/tpose.cpp
+  src/rotation.cpp
   src/reconstruct.cpp
   src/error.cpp
   src/baselines.cpp
