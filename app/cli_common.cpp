@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
 
 namespace keyscope::cli {
 
@@ -15,6 +16,8 @@ motion::Clip load_clip_or_exit(const std::filesystem::path& path) {
     std::cerr << result.error->to_string("error") << '\n';
     throw Exit{2};
   }
+  // Continuous angles before anything interpolates or differences them (clip_analysis.hpp).
+  motion::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
 }
 

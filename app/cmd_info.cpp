@@ -45,7 +45,27 @@ std::string display_name(const motion::Joint& joint) {
   return joint.name.empty() ? std::string("End Site") : "End Site " + joint.name;
 }
 
-nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings) {
+// What KeyScope's analysis sees of the clip beyond its header: the Euler filter's report (the
+// clip is filtered, as every command reads it) and the marker glitches.
+struct Analysis {
+  extract::AngleContinuity continuity;
+  std::vector<extract::Glitch> glitches;
+};
+
+Analysis analyse(motion::Clip& clip) {
+  Analysis analysis;
+  analysis.continuity = motion::make_angles_continuous(clip);
+  analysis.glitches = motion::find_glitches(clip);
+  return analysis;
+}
+
+std::string glitch_joint_name(const motion::Clip& clip, const extract::Glitch& glitch) {
+  const int index = motion::joint_index_of_motion_joint(clip, glitch.joint);
+  return index >= 0 ? clip.joints[static_cast<std::size_t>(index)].name : std::string();
+}
+
+nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings,
+                         const Analysis& analysis) {
   const motion::UnitsGuess units = motion::guess_units(clip);
   nlohmann::json joints = nlohmann::json::array();
   for (std::size_t i = 0; i < clip.joints.size(); ++i) {
@@ -69,6 +89,12 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
                             {"message", warning.message},
                             {"text", warning.to_string("warning")}});
   const bool tpose = motion::first_frame_is_tpose(clip);
+  nlohmann::json glitches = nlohmann::json::array();
+  for (const extract::Glitch& g : analysis.glitches)
+    glitches.push_back({{"frame", g.first_frame},
+                        {"frames", g.frames},
+                        {"joint", glitch_joint_name(clip, g)},
+                        {"size_degrees", g.size_degrees}});
   return {{"file", clip.source_name},
           {"frames", clip.frame_count},
           {"frame_time", clip.frame_time},
@@ -82,11 +108,16 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
           {"units", std::string(motion::unit_name(units.unit))},
           {"height_m", units.height_in_meters},
           {"tpose_frame", tpose ? nlohmann::json(0) : nlohmann::json(nullptr)},
+          {"continuous_angles",
+           {{"wraps_removed", analysis.continuity.wraps},
+            {"flips_removed", analysis.continuity.flips},
+            {"values_changed", analysis.continuity.changed_values}}},
+          {"glitches", glitches},
           {"warnings", warning_list},
           {"joints", joints}};
 }
 
-void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings) {
+void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings, const Analysis& analysis) {
   const motion::UnitsGuess units = motion::guess_units(clip);
   std::cout << clip.source_name << '\n'
             << "  frames:      " << clip.frame_count << '\n'
@@ -99,7 +130,14 @@ void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>&
             << motion::unit_name(units.unit) << " (" << fixed(units.height_in_meters, 2) << " m)\n"
             << "  T-pose frame: "
             << (motion::first_frame_is_tpose(clip) ? "0 (the cgspeed conversion's extra pose; kept)" : "none") << '\n'
-            << "  warnings:    " << warnings.size() << '\n';
+            << "  angles:      " << analysis.continuity.wraps << " wraps and " << analysis.continuity.flips
+            << " flips removed (the Euler filter: continuous in time, the same poses)\n"
+            << "  glitches:    " << analysis.glitches.size()
+            << (analysis.glitches.empty() ? "" : " (joint jumps away and back within 3 frames; left out of Eq. 2)") << '\n';
+  for (const extract::Glitch& g : analysis.glitches)
+    std::cout << "    frame " << g.first_frame << (g.frames > 1 ? "-" + std::to_string(g.first_frame + g.frames - 1) : "")
+              << "  " << glitch_joint_name(clip, g) << "  " << fixed(g.size_degrees, 1) << " deg\n";
+  std::cout << "  warnings:    " << warnings.size() << '\n';
   for (const motion::BvhWarning& warning : warnings) std::cout << "    " << warning.to_string("warning") << '\n';
   std::cout << "joint tree (channels, rotation order):\n";
   for (std::size_t i = 0; i < clip.joints.size(); ++i) {
@@ -123,24 +161,27 @@ void register_info(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "info",
       "Describe a BVH clip: joint tree with each joint's channels and rotation order, channel count, "
-      "frames, frame time, fps, duration, skeleton height and units guess, T-pose frame, reader warnings. "
+      "frames, frame time, fps, duration, skeleton height and units guess, T-pose frame, the wraps and flips "
+      "the Euler filter removes, marker glitches (frame, joint, size), reader warnings. "
       "Exit 0 on success, 2 on a bad file (the error, with file, line and column, on stderr).");
   command->add_option("FILE", options->path, "the .bvh file")->required();
   command->add_flag("--json", options->json,
                     "print one JSON object instead of text (fields: file, frames, frame_time, fps, duration, "
                     "channel_count, joint_count, end_site_count, root_count, height, units, height_m, "
-                    "tpose_frame, warnings, joints)");
+                    "tpose_frame, continuous_angles{wraps_removed, flips_removed, values_changed}, "
+                    "glitches[{frame, frames, joint, size_degrees}], warnings, joints)");
   command->callback([options] {
-    const motion::BvhReadResult result = motion::read_bvh_file(options->path);
+    motion::BvhReadResult result = motion::read_bvh_file(options->path);
     if (!result.ok()) {
       std::cerr << result.error->to_string("error") << '\n';
       throw Exit{2};
     }
+    const Analysis analysis = analyse(*result.clip);
     if (options->json) {
-      std::cout << info_json(*result.clip, result.warnings).dump(2) << '\n';
+      std::cout << info_json(*result.clip, result.warnings, analysis).dump(2) << '\n';
     } else {
       for (const motion::BvhWarning& warning : result.warnings) std::cerr << warning.to_string("warning") << '\n';
-      print_text(*result.clip, result.warnings);
+      print_text(*result.clip, result.warnings, analysis);
     }
   });
 }

@@ -119,6 +119,11 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
       ->check(CLI::IsMember(kThresholds))->default_str("static");
   command.add_option("--tpose", options.tpose, "frame 0 as the CMU T-pose: auto (detect), keep, or skip (it stays a key, out of the clustering)")
       ->check(CLI::IsMember(kTpose))->default_str("auto");
+  command.add_option("--glitches", options.glitches,
+                     "marker glitches (a joint jumping away and back within 3 frames): auto (their steps "
+                     "left out of Eq. 2's threshold) or keep (Eq. 2 sees them)")
+      ->check(CLI::IsMember({"auto", "keep"}))
+      ->default_str("auto");
   command.add_option("--max-merges", options.max_merges, "L, merges per iteration (0: half the count)")
       ->check(CLI::NonNegativeNumber)->default_str("0");
   command.add_option("--iterations", options.iterations, "I, iterations (0: Eq. 6, floor(N/2K))")
@@ -152,6 +157,9 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
   s.enforce_count_band = !options.no_band;
   if (options.tpose == "skip") s.skip_leading_frames = prepared.motion.frame_count() > 1 ? 1 : 0;
   else if (options.tpose == "auto") s.skip_leading_frames = extract::leading_tpose_frames(prepared.motion);
+  prepared.glitches = extract::find_glitches(prepared.motion);
+  if (options.glitches == "auto")
+    s.steps_left_out_of_eq2 = extract::glitch_steps(prepared.glitches, prepared.motion.frame_count());
   extract::parse_interpolation(options.interp, prepared.interpolation);
   const std::vector<std::string> problems = s.validate();
   if (!problems.empty()) bad_input("invalid settings: " + problems.front());
@@ -244,7 +252,8 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
   json["time_ms"] = run.time_ms;
   json["error"] = {
       {"eq7", finite_or_null(run.eq7.eq7)},
-      {"eq7_channels", "rotation channels (every joint's Euler angles, degrees; root translation excluded)"},
+      {"eq7_channels",
+       "rotation channels (every joint's Euler angles made continuous in time, degrees; root translation excluded)"},
       {"eq7_sum_squared", run.eq7.sum_squared},
       {"position_mean", run.position.mean},
       {"position_max", run.position.max},
@@ -264,11 +273,19 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
       {"rate_scaling", std::string(extract::to_string(s.rate_scaling))},
       {"thresholds", std::string(extract::to_string(s.threshold_update))},
       {"skip_leading_frames", s.skip_leading_frames},
+      {"steps_left_out_of_eq2", s.steps_left_out_of_eq2},
       {"pose_window_seconds", finite_or_null(s.pose_window_seconds)},  // null: +inf, every cluster
       {"max_merges", s.max_merges_per_iteration},
       {"iterations", s.max_iterations},
       {"band", s.enforce_count_band},
   };
+  nlohmann::json glitches = nlohmann::json::array();
+  for (const extract::Glitch& g : prepared.glitches)
+    glitches.push_back({{"frame", g.first_frame},
+                        {"frames", g.frames},
+                        {"joint", prepared.motion.joints[static_cast<std::size_t>(g.joint)].name},
+                        {"size_degrees", g.size_degrees}});
+  json["glitches"] = glitches;
   if (!run.isodata) {
     json["clusters"] = nullptr;  // no clusters: a fixed-count method
     json["threshold"] = nullptr;
@@ -279,7 +296,9 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
   json["threshold"] = {{"T", r.threshold.T},
                        {"D_T", r.threshold.D_T},
                        {"pair_frame", r.threshold.pair_frame},
-                       {"curve", r.threshold.curve}};
+                       {"curve", r.threshold.curve},
+                       {"left_out_steps", s.steps_left_out_of_eq2.size()}};
+  json["count_source"] = std::string(extract::to_string(extract::count_source(r)));
   json["dif"] = r.dif;
   json["parameters"] = {{"K", r.K}, {"O_N", r.O_N}, {"O_s", r.O_s}, {"O_c", r.O_c}, {"L", r.L}, {"I", r.I}};
   json["joint_weights"] = r.joint_weights;
@@ -306,6 +325,8 @@ motion::Clip load_clip_or_exit(const std::string& path) {
     std::cerr << "error: " << result.error->to_string() << '\n';
     throw Exit{2};
   }
+  // Continuous angles before anything interpolates or differences them (clip_analysis.hpp).
+  motion::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "keyscope/extract/error.hpp"
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
@@ -29,6 +30,7 @@ struct ExtractOptions {
   std::string rate = "per-second";     // per-second | per-frame
   std::string thresholds = "static";   // static | dynamic
   std::string tpose = "auto";          // auto | keep | skip
+  std::string glitches = "auto";       // auto (left out of Eq. 2) | keep
   double pose_window = extract::Settings{}.pose_window_seconds;  // seconds (--clusters pose only)
   int max_merges = 0;                  // L (0: half the count)
   int iterations = 0;                  // I (0: Eq. 6)
@@ -49,6 +51,9 @@ struct PreparedClip {
   motion::PositionMatrix positions;
   double units_to_cm = 1.0;
   std::string unit_name;
+  // Marker glitches of the clip (extract::find_glitches), found whatever --glitches says; under
+  // `auto` their steps are Settings::steps_left_out_of_eq2.
+  std::vector<extract::Glitch> glitches;
 };
 PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& options);
 

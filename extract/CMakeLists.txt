@@ -8,6 +8,8 @@ add_library(keyscope_extract
   src/isodata.cpp
   src/tpose.cpp
   src/rotation.cpp
+  src/continuous.cpp
+  src/glitches.cpp
   src/reconstruct.cpp
   src/error.cpp
   src/baselines.cpp

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "keyscope/extract/error.hpp"
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/methods.hpp"
 #include "keyscope/extract/parallel.hpp"
@@ -43,6 +44,8 @@ struct BridgeClip {
   // channel of every frame (6 ms on 01_03, as long as ISODATA itself), too slow to repeat at each
   // weight change.
   int leading_tpose_frames = 0;
+  // `--glitches auto`'s steps left out of Eq. 2 (extract::glitch_steps), found once at load too.
+  std::vector<int> glitch_steps;
   // Eq. 1's weight-independent features of this clip (extract::isodata_features), kept from one
   // weight change to the next; computed again when the angle-difference setting changes.
   std::shared_ptr<const extract::FrameFeatures> features;
@@ -59,6 +62,8 @@ LoadResult load_clip_file(const std::string& path) {
   if (!read.ok()) {
     return {nullptr, read.error ? read.error->to_string() : path + ": could not be read"};
   }
+  // Continuous angles, as the commands read a clip (clip_analysis.hpp).
+  motion::make_angles_continuous(*read.clip);
   auto clip = std::make_shared<ViewerClip>();
   clip->path = path;
   clip->name = std::filesystem::path(path).filename().string();
@@ -78,6 +83,8 @@ LoadResult load_clip_file(const std::string& path) {
   bridge->prepared.units_to_cm = clip->units_to_cm;
   bridge->prepared.unit_name = std::string(motion::unit_name(units.unit));
   bridge->leading_tpose_frames = extract::leading_tpose_frames(clip->motion);
+  clip->glitches = extract::find_glitches(clip->motion);
+  bridge->glitch_steps = extract::glitch_steps(clip->glitches, clip->motion.frame_count());
   clip->library_clip = bridge;
   measure_clip_bounds(*clip, clip->bounds_min, clip->bounds_max);
   clip->bounds_known = true;
@@ -159,6 +166,9 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
   const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get());
   settings.skip_leading_frames =
       bridge != nullptr ? bridge->leading_tpose_frames : extract::leading_tpose_frames(clip.motion);
+  // As `--glitches auto`: marker glitches do not decide Eq. 2.
+  settings.steps_left_out_of_eq2 =
+      bridge != nullptr ? bridge->glitch_steps : extract::glitch_steps(clip.glitches, clip.motion.frame_count());
   return settings;
 }
 

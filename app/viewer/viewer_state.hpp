@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/motion_data.hpp"
 #include "playback.hpp"
 
@@ -37,6 +38,9 @@ struct ViewerClip {
   std::vector<int> point_joint;         // index into motion.joints, -1 for an end site
   PositionMatrix positions;             // FK of motion.channels
   double units_to_cm = 1.0;             // from the reader's units guess
+  // Marker glitches (extract/glitches.hpp), found at load: marked on the timeline, and their
+  // steps kept out of Eq. 2 as `keyscope extract --glitches auto` keeps them.
+  std::vector<extract::Glitch> glitches;
   // The box of every point over every frame, when the loader has measured it (scene.hpp's
   // clip_bounds uses it instead of a pass over all frames per UI frame).
   bool bounds_known = false;

@@ -799,13 +799,18 @@ ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
   result.joint_weights = joint_weights(motion, settings);
   if (result.frame_count == 0) return result;
 
+  const int first_frame = features->first_frame();  // Dif index 0 is this frame's step
   const FrameDistance distance(std::move(features), result.joint_weights);
   result.feature_columns = distance.columns();
   const int n = result.frame_count;
 
   // Steps 1 and 2: Dif and the adaptive threshold D_T (Eq. 2).
   result.dif = distance.adjacent_differences();
-  result.threshold = adaptive_threshold(result.dif, settings.dispersion);
+  // Glitch steps (Settings::steps_left_out_of_eq2, whole-clip indices) do not decide Eq. 2.
+  std::vector<int> left_out;
+  for (int step : settings.steps_left_out_of_eq2)
+    if (step >= first_frame && step - first_frame < n - 1) left_out.push_back(step - first_frame);
+  result.threshold = adaptive_threshold(result.dif, settings.dispersion, left_out);
   const double D_T = result.threshold.D_T;
 
   // Eq. 3-6.
@@ -895,6 +900,14 @@ ExtractionResult extract(const MotionData& motion, const Settings& settings,
 }
 
 }  // namespace
+
+CountSource count_source(const ExtractionResult& result) {
+  for (const IterationRecord& record : result.iterations)
+    if (record.phase == Phase::Band && record.count_after != record.count_before) return CountSource::Band;
+  return CountSource::Rules;
+}
+
+std::string_view to_string(CountSource source) { return source == CountSource::Band ? "band" : "rules"; }
 
 std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings) {
   const int skip = std::clamp(settings.skip_leading_frames, 0, std::max(0, motion.frame_count() - 1));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 namespace keyscope::extract {
 
@@ -22,16 +24,27 @@ bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const
   }
   if (2 * zeros < columns.size()) return false;
 
-  // And it does not belong to the motion: the step into frame 1 dwarfs every later one.
+  // And it does not belong to the motion: the step into frame 1 is more than twice any later
+  // step. A step is the mean change over the rotation channels (each modulo 360, so that an
+  // Euler angle wrapping from 179 to -179 counts as 2 degrees), the largest tenth of the changes
+  // left out (rounded down: none below 10 channels; 9 of the CMU skeleton's 93, three joints'
+  // triples). The change from the T-pose moves the whole body, so trimming barely lowers it; a
+  // later marker glitch (one joint turning 164 degrees in one frame and back) or a fast kick (one
+  // leg) is trimmed away instead of outgrowing half of it.
+  const std::size_t kept = columns.size() - columns.size() / 10;
+  std::vector<double> changes(columns.size());
   const auto step = [&](Eigen::Index from) {
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      changes[c] = std::abs(std::remainder(channels(from + 1, columns[c]) - channels(from, columns[c]), 360.0));
+    std::nth_element(changes.begin(), changes.begin() + static_cast<std::ptrdiff_t>(kept - 1), changes.end());
     double sum = 0.0;
-    for (Eigen::Index column : columns)
-      sum += std::abs(std::remainder(channels(from + 1, column) - channels(from, column), 360.0));
-    return sum / static_cast<double>(columns.size());
+    for (std::size_t c = 0; c < kept; ++c) sum += changes[c];
+    return sum / static_cast<double>(kept);
   };
-  double largest_later_step = 0.0;
-  for (Eigen::Index frame = 1; frame + 1 < frames; ++frame) largest_later_step = std::max(largest_later_step, step(frame));
-  return step(0) > 2.0 * largest_later_step;
+  const double first_step = step(0);
+  for (Eigen::Index frame = 1; frame + 1 < frames; ++frame)
+    if (!(first_step > 2.0 * step(frame))) return false;
+  return true;
 }
 
 int leading_tpose_frames(const MotionData& motion) {

@@ -16,6 +16,8 @@
 
 #include "cli_run.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
+#include "keyscope/motion/forward_kinematics.hpp"
 
 namespace fs = std::filesystem;
 
@@ -188,6 +190,11 @@ TEST(CliReduce, KeyFramesReadBackWithTheirFrameNumbers) {
   const keyscope::motion::BvhReadResult reduced = keyscope::motion::read_bvh_file(out);
   ASSERT_TRUE(original.ok() && reduced.ok());
   ASSERT_EQ(reduced.clip->frame_count, 40);
+  // reduce writes the continuous angles (the Euler filter every command reads a clip with): the
+  // filtered clip's numbers at the keys, the file's poses.
+  keyscope::motion::Clip continuous = *original.clip;
+  const keyscope::extract::AngleContinuity filtered = keyscope::motion::make_angles_continuous(continuous);
+  EXPECT_GT(filtered.wraps + filtered.flips, 0);  // 01_03 has both: the comparison below is not the file's
   const nlohmann::json keys = read_json(dir / "keys.keys.json");
   ASSERT_EQ(keys["keys"].size(), 40u);
   EXPECT_EQ(keys["keys"].front(), 0);
@@ -195,7 +202,11 @@ TEST(CliReduce, KeyFramesReadBackWithTheirFrameNumbers) {
   for (int k = 0; k < 40; ++k) {
     const int frame = keys["keys"][k].get<int>();
     for (int c = 0; c < original.clip->channel_count; ++c)
-      EXPECT_NEAR(reduced.clip->value(k, c), original.clip->value(frame, c), 1e-4) << k << " " << c;
+      EXPECT_NEAR(reduced.clip->value(k, c), continuous.value(frame, c), 1e-4) << k << " " << c;
+    const std::vector<Eigen::Vector3d> file_pose = keyscope::motion::world_positions(*original.clip, frame);
+    const std::vector<Eigen::Vector3d> written_pose = keyscope::motion::world_positions(*reduced.clip, k);
+    for (std::size_t p = 0; p < file_pose.size(); ++p)
+      EXPECT_LT((file_pose[p] - written_pose[p]).norm(), 1e-3) << k << " point " << p;
   }
 }
 
@@ -212,7 +223,13 @@ TEST(CliReduce, ResampledClipIsFullRateAndExactAtTheKeys) {
   const nlohmann::json info = read_json(dir / "full.keys.json");
   EXPECT_EQ(info["method"], "budget");
   EXPECT_LE(info["error"]["position_max_cm"].get<double>(), 2.0);
-  for (const auto& key : info["keys"])
+  keyscope::motion::Clip continuous = *original.clip;  // reduce writes the continuous angles
+  keyscope::motion::make_angles_continuous(continuous);
+  for (const auto& key : info["keys"]) {
     for (int c = 0; c < original.clip->channel_count; ++c)
-      EXPECT_NEAR(full.clip->value(key.get<int>(), c), original.clip->value(key.get<int>(), c), 1e-4);
+      EXPECT_NEAR(full.clip->value(key.get<int>(), c), continuous.value(key.get<int>(), c), 1e-4);
+    const std::vector<Eigen::Vector3d> file_pose = keyscope::motion::world_positions(*original.clip, key.get<int>());
+    const std::vector<Eigen::Vector3d> written_pose = keyscope::motion::world_positions(*full.clip, key.get<int>());
+    for (std::size_t p = 0; p < file_pose.size(); ++p) EXPECT_LT((file_pose[p] - written_pose[p]).norm(), 1e-3);
+  }
 }

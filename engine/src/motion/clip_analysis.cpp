@@ -69,4 +69,25 @@ bool first_frame_is_tpose(const Clip& clip) {
   return extract::first_frame_is_tpose(clip.motion(), rotation_columns);
 }
 
+extract::AngleContinuity make_angles_continuous(Clip& clip) {
+  // The joint layout without copying the channels: to_motion_data of a clip with no frames.
+  Clip layout;
+  layout.joints = clip.joints;
+  layout.channel_count = clip.channel_count;
+  const extract::MotionData motion = to_motion_data(layout);
+  Eigen::Map<extract::ChannelMatrix> values(clip.values.data(), clip.frame_count, clip.channel_count);
+  return extract::make_angles_continuous(values, motion.joints);
+}
+
+std::vector<extract::Glitch> find_glitches(const Clip& clip) { return extract::find_glitches(to_motion_data(clip)); }
+
+int joint_index_of_motion_joint(const Clip& clip, int motion_joint) {
+  int seen = 0;
+  for (std::size_t i = 0; i < clip.joints.size(); ++i) {
+    if (clip.joints[i].is_end_site) continue;
+    if (seen++ == motion_joint) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace keyscope::motion

@@ -3,7 +3,10 @@
 // frame 0 is the extra T-pose that the cgspeed conversion of the CMU database puts first.
 
 #include <string_view>
+#include <vector>
 
+#include "keyscope/extract/continuous.hpp"
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/motion/clip.hpp"
 
 namespace keyscope::motion {
@@ -37,5 +40,17 @@ UnitsGuess guess_units(const Clip& clip);
 // (the one implementation, also behind `--tpose auto`) on the clip's rotation channels. The
 // reader keeps the frame (the paper's frame counts include it); callers may skip it.
 bool first_frame_is_tpose(const Clip& clip);
+
+// The Euler filter (extract::make_angles_continuous) on the clip's own values, in place: every
+// joint's triples continuous in time, the poses the same. The commands and the viewer run it
+// right after reading a clip, so that interpolation, Eq. 7, every method, `reduce` and the
+// viewer see continuous angles; the report says how many wraps and flips it removed.
+extract::AngleContinuity make_angles_continuous(Clip& clip);
+
+// Marker glitches of the clip (extract::find_glitches); Glitch::joint indexes the clip's
+// ROOTs and JOINTs without end sites (to_motion_data's order): joint_index_of_motion_joint maps
+// it to Clip::joints.
+std::vector<extract::Glitch> find_glitches(const Clip& clip);
+int joint_index_of_motion_joint(const Clip& clip, int motion_joint);
 
 }  // namespace keyscope::motion

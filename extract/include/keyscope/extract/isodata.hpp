@@ -65,6 +65,13 @@ struct ExtractionResult {
   KeySet keys;                         // nearest frame to each centre, plus first and last frame
 };
 
+// Where the final cluster count came from: the split and merge rules (the loop; Rules), or the
+// band step after it (Settings::enforce_count_band), which changed the count because the loop
+// ended outside [K/2, 2K] (Band: the rules stalled, as when Eq. 2 collapses).
+enum class CountSource { Rules, Band };
+CountSource count_source(const ExtractionResult& result);
+std::string_view to_string(CountSource source);
+
 // Runs the pipeline. Throws std::invalid_argument when the settings do not validate (the message
 // lists every problem) or a custom weight names a joint the clip lacks. Deterministic; per
 // iteration O(N * R) for runs (R = rotation channels), O(N * R * W) in pose space (W the

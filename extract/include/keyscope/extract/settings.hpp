@@ -82,6 +82,12 @@ struct Settings {
   // dwarfs every other Dif and would be the threshold). The CLI sets it when the motion layer
   // recognises that frame (`--tpose auto`, leading_tpose_frames()).
   int skip_leading_frames = 0;
+  // Dif indices (0-based, step i = frame i -> i + 1, counted over the whole clip) that Eq. 2 does
+  // not see: the steps into, inside and out of marker glitches (extract/glitches.hpp), which the
+  // CLI and the viewer fill under `--glitches auto` (glitch_steps(find_glitches(...))). One
+  // outlier step must not decide the 2-class split of Dif: left out, the threshold is the one of
+  // the clip's motion. They stay in Dif itself (the initial classes and ISODATA see every frame).
+  std::vector<int> steps_left_out_of_eq2;
 
   // ISODATA, Eq. 3-6
   ClusterSpace cluster_space = ClusterSpace::Runs;

@@ -14,10 +14,11 @@ namespace keyscope::extract {
 // True when frame 0 of `channels` (frames x channels) looks like that hand-made T-pose: at least 3
 // frames; every rotation value of frame 0 finite and a whole number of degrees, at least half of
 // them 0; and the step from frame 0 to frame 1 more than twice any later step between
-// neighbouring frames, a step being the mean change over the rotation channels, each taken modulo
-// 360 (so that an Euler angle wrapping from 179 to -179 counts as 2 degrees). The test uses the
-// data alone, not Eq. 1's weights: whether frame 0 is a T-pose does not depend on them.
-// `rotation_columns`: the columns of the rotation channels (out-of-range ones are ignored).
+// neighbouring frames. A step is the mean change over the rotation channels, each taken modulo
+// 360 (so that an Euler angle wrapping from 179 to -179 counts as 2 degrees), without the largest
+// tenth of the changes: the T-pose step moves the whole body, while a later marker glitch or a
+// fast kick moves one limb and must not hide it. The test uses the data alone, not Eq. 1's
+// weights: whether frame 0 is a T-pose does not depend on them.
 bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const std::vector<int>& rotation_columns);
 
 // 1 when first_frame_is_tpose holds for the clip's rotation channels, else 0: the value for
