@@ -133,7 +133,7 @@ void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>&
             << "  angles:      " << analysis.continuity.wraps << " wraps and " << analysis.continuity.flips
             << " flips removed (the Euler filter: continuous in time, the same poses)\n"
             << "  glitches:    " << analysis.glitches.size()
-            << (analysis.glitches.empty() ? "" : " (joint jumps away and back within 3 frames; left out of Eq. 2)") << '\n';
+            << (analysis.glitches.empty() ? "" : " (joint jumps away and back within 3 frames; bridged by the extraction)") << '\n';
   for (const extract::Glitch& g : analysis.glitches)
     std::cout << "    frame " << g.first_frame << (g.frames > 1 ? "-" + std::to_string(g.first_frame + g.frames - 1) : "")
               << "  " << glitch_joint_name(clip, g) << "  " << fixed(g.size_degrees, 1) << " deg\n";

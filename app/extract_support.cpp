@@ -120,8 +120,8 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--tpose", options.tpose, "frame 0 as the CMU T-pose: auto (detect), keep, or skip (it stays a key, out of the clustering)")
       ->check(CLI::IsMember(kTpose))->default_str("auto");
   command.add_option("--glitches", options.glitches,
-                     "marker glitches (a joint jumping away and back within 3 frames): auto (their steps "
-                     "left out of Eq. 2's threshold) or keep (Eq. 2 sees them)")
+                     "marker glitches (a joint jumping away and back within 3 frames): auto (bridged: the "
+                     "pipeline sees the straight line over them, so they do not decide Eq. 2) or keep")
       ->check(CLI::IsMember({"auto", "keep"}))
       ->default_str("auto");
   command.add_option("--max-merges", options.max_merges, "L, merges per iteration (0: half the count)")
@@ -159,7 +159,7 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
   else if (options.tpose == "auto") s.skip_leading_frames = extract::leading_tpose_frames(prepared.motion);
   prepared.glitches = extract::find_glitches(prepared.motion);
   if (options.glitches == "auto")
-    s.steps_left_out_of_eq2 = extract::glitch_steps(prepared.glitches, prepared.motion.frame_count());
+    s.bridged_glitches = prepared.glitches;
   extract::parse_interpolation(options.interp, prepared.interpolation);
   const std::vector<std::string> problems = s.validate();
   if (!problems.empty()) bad_input("invalid settings: " + problems.front());
@@ -273,7 +273,7 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
       {"rate_scaling", std::string(extract::to_string(s.rate_scaling))},
       {"thresholds", std::string(extract::to_string(s.threshold_update))},
       {"skip_leading_frames", s.skip_leading_frames},
-      {"steps_left_out_of_eq2", s.steps_left_out_of_eq2},
+      {"bridged_glitches", s.bridged_glitches.size()},
       {"pose_window_seconds", finite_or_null(s.pose_window_seconds)},  // null: +inf, every cluster
       {"max_merges", s.max_merges_per_iteration},
       {"iterations", s.max_iterations},
@@ -296,8 +296,7 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
   json["threshold"] = {{"T", r.threshold.T},
                        {"D_T", r.threshold.D_T},
                        {"pair_frame", r.threshold.pair_frame},
-                       {"curve", r.threshold.curve},
-                       {"left_out_steps", s.steps_left_out_of_eq2.size()}};
+                       {"curve", r.threshold.curve}};
   json["count_source"] = std::string(extract::to_string(extract::count_source(r)));
   json["dif"] = r.dif;
   json["parameters"] = {{"K", r.K}, {"O_N", r.O_N}, {"O_s", r.O_s}, {"O_c", r.O_c}, {"L", r.L}, {"I", r.I}};

@@ -52,7 +52,7 @@ struct PreparedClip {
   double units_to_cm = 1.0;
   std::string unit_name;
   // Marker glitches of the clip (extract::find_glitches), found whatever --glitches says; under
-  // `auto` their steps are Settings::steps_left_out_of_eq2.
+  // `auto` the pipeline bridges them (Settings::bridged_glitches).
   std::vector<extract::Glitch> glitches;
 };
 PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& options);

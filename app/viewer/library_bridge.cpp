@@ -44,8 +44,6 @@ struct BridgeClip {
   // channel of every frame (6 ms on 01_03, as long as ISODATA itself), too slow to repeat at each
   // weight change.
   int leading_tpose_frames = 0;
-  // `--glitches auto`'s steps left out of Eq. 2 (extract::glitch_steps), found once at load too.
-  std::vector<int> glitch_steps;
   // Eq. 1's weight-independent features of this clip (extract::isodata_features), kept from one
   // weight change to the next; computed again when the angle-difference setting changes.
   std::shared_ptr<const extract::FrameFeatures> features;
@@ -84,7 +82,6 @@ LoadResult load_clip_file(const std::string& path) {
   bridge->prepared.unit_name = std::string(motion::unit_name(units.unit));
   bridge->leading_tpose_frames = extract::leading_tpose_frames(clip->motion);
   clip->glitches = extract::find_glitches(clip->motion);
-  bridge->glitch_steps = extract::glitch_steps(clip->glitches, clip->motion.frame_count());
   clip->library_clip = bridge;
   measure_clip_bounds(*clip, clip->bounds_min, clip->bounds_max);
   clip->bounds_known = true;
@@ -166,9 +163,8 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
   const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get());
   settings.skip_leading_frames =
       bridge != nullptr ? bridge->leading_tpose_frames : extract::leading_tpose_frames(clip.motion);
-  // As `--glitches auto`: marker glitches do not decide Eq. 2.
-  settings.steps_left_out_of_eq2 =
-      bridge != nullptr ? bridge->glitch_steps : extract::glitch_steps(clip.glitches, clip.motion.frame_count());
+  // As `--glitches auto`: marker glitches are bridged, so they do not decide Eq. 2.
+  settings.bridged_glitches = clip.glitches;
   return settings;
 }
 

@@ -42,12 +42,17 @@ void keep_nearest_the_file(Eigen::Ref<ChannelMatrix> channels, const std::array<
                            const std::array<std::vector<double>, 3>& raw_values, std::vector<char>& flipped_at) {
   const Eigen::Index frames = channels.rows();
   const auto raw = [&](std::size_t i, Eigen::Index f) { return raw_values[i][static_cast<std::size_t>(f)]; };
+  // Frames with a non-finite angle of the joint are left as the file has them.
+  std::vector<char> finite(static_cast<std::size_t>(frames), 1);
+  for (int k = 0; k < count; ++k)
+    for (Eigen::Index f = 0; f < frames; ++f)
+      if (!std::isfinite(raw(static_cast<std::size_t>(k), f))) finite[static_cast<std::size_t>(f)] = 0;
   std::size_t flipped_frames = 0;
   for (char f : flipped_at) flipped_frames += f != 0 ? 1 : 0;
   if (count == 3 && 2 * flipped_frames > static_cast<std::size_t>(frames)) {
     for (Eigen::Index f = 0; f < frames; ++f) {
+      if (finite[static_cast<std::size_t>(f)] == 0) continue;
       const std::array<double, 3> t{channels(f, column[0]), channels(f, column[1]), channels(f, column[2])};
-      if (!std::isfinite(t[0]) || !std::isfinite(t[1]) || !std::isfinite(t[2])) continue;
       const std::array<double, 3> e = equivalent_triple(t);
       for (std::size_t i = 0; i < 3; ++i) channels(f, column[i]) = e[i];
       flipped_at[static_cast<std::size_t>(f)] ^= 1;
@@ -62,7 +67,7 @@ void keep_nearest_the_file(Eigen::Ref<ChannelMatrix> channels, const std::array<
     votes.clear();
     for (Eigen::Index f = 0; f < frames; ++f) {
       const double value = channels(f, column[i]);
-      if (flipped_at[static_cast<std::size_t>(f)] != 0 || !std::isfinite(value) || !std::isfinite(raw(i, f))) continue;
+      if (flipped_at[static_cast<std::size_t>(f)] != 0 || finite[static_cast<std::size_t>(f)] == 0) continue;
       const double whole = std::round((value - raw(i, f)) / 360.0);
       if (!(std::abs(whole) < 1e12)) continue;  // absurd angles: leave the frame as it is
       turns[static_cast<std::size_t>(f)] = static_cast<long long>(whole);
@@ -77,9 +82,9 @@ void keep_nearest_the_file(Eigen::Ref<ChannelMatrix> channels, const std::array<
       }
     for (Eigen::Index f = 0; f < frames; ++f) {
       const double value = channels(f, column[i]);
-      if (!std::isfinite(value)) continue;
-      const bool file_form = flipped_at[static_cast<std::size_t>(f)] == 0 && std::isfinite(raw(i, f)) &&
-                             std::abs(std::round((value - raw(i, f)) / 360.0)) < 1e12;
+      if (finite[static_cast<std::size_t>(f)] == 0) continue;
+      const bool file_form =
+          flipped_at[static_cast<std::size_t>(f)] == 0 && std::abs(std::round((value - raw(i, f)) / 360.0)) < 1e12;
       if (file_form)
         channels(f, column[i]) = raw(i, f) + 360.0 * static_cast<double>(turns[static_cast<std::size_t>(f)] - shift);
       else if (shift != 0)

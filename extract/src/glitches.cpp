@@ -91,14 +91,22 @@ std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& ru
   return glitches;
 }
 
-std::vector<int> glitch_steps(const std::vector<Glitch>& glitches, int frame_count) {
-  std::vector<int> steps;
-  for (const Glitch& glitch : glitches)
-    for (int s = glitch.first_frame - 1; s < glitch.first_frame + glitch.frames; ++s)
-      if (s >= 0 && s + 1 < frame_count) steps.push_back(s);
-  std::sort(steps.begin(), steps.end());
-  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
-  return steps;
+void bridge_glitches(ChannelMatrix& channels, const std::vector<JointChannels>& joints,
+                     const std::vector<Glitch>& glitches) {
+  for (const Glitch& glitch : glitches) {
+    const int before = glitch.first_frame - 1;
+    const int after = glitch.first_frame + glitch.frames;
+    if (glitch.joint < 0 || static_cast<std::size_t>(glitch.joint) >= joints.size() || before < 0 ||
+        after >= channels.rows() || glitch.frames < 1)
+      continue;
+    for (const int column : joints[static_cast<std::size_t>(glitch.joint)].rotation_column) {
+      if (column < 0 || column >= channels.cols()) continue;
+      const double from = channels(before, column);
+      const double to = channels(after, column);
+      for (int f = glitch.first_frame; f < after; ++f)
+        channels(f, column) = from + (to - from) * static_cast<double>(f - before) / static_cast<double>(after - before);
+    }
+  }
 }
 
 }  // namespace keyscope::extract

@@ -799,18 +799,13 @@ ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
   result.joint_weights = joint_weights(motion, settings);
   if (result.frame_count == 0) return result;
 
-  const int first_frame = features->first_frame();  // Dif index 0 is this frame's step
   const FrameDistance distance(std::move(features), result.joint_weights);
   result.feature_columns = distance.columns();
   const int n = result.frame_count;
 
   // Steps 1 and 2: Dif and the adaptive threshold D_T (Eq. 2).
   result.dif = distance.adjacent_differences();
-  // Glitch steps (Settings::steps_left_out_of_eq2, whole-clip indices) do not decide Eq. 2.
-  std::vector<int> left_out;
-  for (int step : settings.steps_left_out_of_eq2)
-    if (step >= first_frame && step - first_frame < n - 1) left_out.push_back(step - first_frame);
-  result.threshold = adaptive_threshold(result.dif, settings.dispersion, left_out);
+  result.threshold = adaptive_threshold(result.dif, settings.dispersion);
   const double D_T = result.threshold.D_T;
 
   // Eq. 3-6.
@@ -911,7 +906,16 @@ std::string_view to_string(CountSource source) { return source == CountSource::B
 
 std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings) {
   const int skip = std::clamp(settings.skip_leading_frames, 0, std::max(0, motion.frame_count() - 1));
-  return std::make_shared<const FrameFeatures>(motion, settings.angle_difference, skip);
+  if (settings.bridged_glitches.empty())
+    return std::make_shared<const FrameFeatures>(motion, settings.angle_difference, skip);
+  // Settings::bridged_glitches: the features of a copy whose glitch frames are bridged (a
+  // clip's channels once, only for a clip with glitches; the viewer keeps the features).
+  MotionData bridged;
+  bridged.channels = motion.channels;
+  bridged.joints = motion.joints;
+  bridged.frame_time = motion.frame_time;
+  bridge_glitches(bridged.channels, bridged.joints, settings.bridged_glitches);
+  return std::make_shared<const FrameFeatures>(bridged, settings.angle_difference, skip);
 }
 
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {

@@ -14,25 +14,13 @@ double sort_key(double value) { return std::isnan(value) ? -std::numeric_limits<
 }  // namespace
 
 Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersion) {
-  return adaptive_threshold(dif, dispersion, {});
-}
-
-Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersion, const std::vector<int>& left_out) {
   Threshold result;
-  std::vector<char> excluded;
-  if (!left_out.empty()) {
-    excluded.assign(dif.size(), 0);
-    for (int i : left_out)
-      if (i >= 0 && static_cast<std::size_t>(i) < dif.size()) excluded[static_cast<std::size_t>(i)] = 1;
-  }
+  const std::size_t m = dif.size();
   // Descending, ties by the lower index: a strict total order on (key, index), so an unstable
   // sort of the pairs gives exactly the stable sort's order, without its buffer and with the
   // keys next to their indices.
-  std::vector<std::pair<double, int>> keyed;
-  keyed.reserve(dif.size());
-  for (std::size_t i = 0; i < dif.size(); ++i)
-    if (excluded.empty() || excluded[i] == 0) keyed.emplace_back(sort_key(dif[i]), static_cast<int>(i));
-  const std::size_t m = keyed.size();
+  std::vector<std::pair<double, int>> keyed(m);
+  for (std::size_t i = 0; i < m; ++i) keyed[i] = {sort_key(dif[i]), static_cast<int>(i)};
   std::sort(keyed.begin(), keyed.end(), [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
     return a.first > b.first || (a.first == b.first && a.second < b.second);
   });
@@ -41,14 +29,13 @@ Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersi
   if (m == 0) return result;
   if (m == 1) {
     result.T = 1;
-    result.pair_frame = result.order[0];
-    result.D_T = dif[static_cast<std::size_t>(result.pair_frame)];
+    result.D_T = dif[0];
+    result.pair_frame = 0;
     return result;
   }
 
   double mean = 0.0;
-  for (std::size_t i = 0; i < dif.size(); ++i)  // in index order, as without left-out steps
-    if (excluded.empty() || excluded[i] == 0) mean += dif[i];
+  for (double d : dif) mean += d;
   mean /= static_cast<double>(m);
   // prefix[k] = sum of the first k sorted (shifted) values, prefix2[k] of their squares.
   std::vector<double> prefix(m + 1, 0.0), prefix2(m + 1, 0.0);

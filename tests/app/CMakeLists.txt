@@ -101,3 +101,10 @@ keyscope_add_test(test_cmd_info
   SOURCES test_cmd_info.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cmd_info keyscope)
+
+# Real motion capture from anywhere: the same motion written another way (equivalent Euler
+# triples, wraps), glitches and fast kicks, and the second studio's clips when ../shared is there.
+keyscope_add_test(test_real_data
+  SOURCES test_real_data.cpp
+  LIBS keyscope_motion nlohmann_json::nlohmann_json)
+add_dependencies(test_real_data keyscope)

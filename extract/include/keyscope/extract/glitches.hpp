@@ -2,8 +2,8 @@
 // Marker glitches: a joint's rotation that jumps away and comes back within a few frames, far
 // faster than the joint moves anywhere else in the clip (a thumb turning 164 degrees in one frame
 // and back two frames later). They are not motion: Eq. 2 must not take its threshold from their
-// steps (the pipeline leaves them out, Settings::steps_left_out_of_eq2), and users want to see
-// them (`keyscope info`, the viewer's timeline).
+// steps, and nothing else of the pipeline should follow them either (it bridges them,
+// Settings::bridged_glitches); users want to see them (`keyscope info`, the viewer's timeline).
 
 #include <vector>
 
@@ -36,8 +36,11 @@ struct Glitch {
 // A frame with a non-finite angle of the joint is never part of a glitch.
 std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& rule = {});
 
-// The Dif indices (0-based: step i is frame i -> i + 1) that touch a glitch: from the frame
-// before it into it, inside it, and out of it to the frame after. Sorted, unique.
-std::vector<int> glitch_steps(const std::vector<Glitch>& glitches, int frame_count);
+// Each glitch's frames of its joint's rotation channels replaced by the straight line from the
+// frame before it to the frame after it (channels continuous in time, as the Euler filter makes
+// them): what the joint would have done without the marker error. Glitches out of range of
+// `channels` are ignored.
+void bridge_glitches(ChannelMatrix& channels, const std::vector<JointChannels>& joints,
+                     const std::vector<Glitch>& glitches);
 
 }  // namespace keyscope::extract

@@ -84,7 +84,8 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
                                  std::shared_ptr<const FrameFeatures> features, WorkerPool* workers = nullptr);
 // The features extract_isodata uses for a clip under these settings: its angle differences,
-// from the first frame after Settings::skip_leading_frames. They do not depend on the weights.
+// from the first frame after Settings::skip_leading_frames, Settings::bridged_glitches bridged.
+// They do not depend on the weights.
 std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings);
 
 // Pose space, one reassignment: from the cluster of every frame (0 .. centres.rows() - 1, every

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "keyscope/extract/glitches.hpp"
+
 namespace keyscope::extract {
 
 // Eq. 1's per-joint weights w_t.
@@ -82,12 +84,13 @@ struct Settings {
   // dwarfs every other Dif and would be the threshold). The CLI sets it when the motion layer
   // recognises that frame (`--tpose auto`, leading_tpose_frames()).
   int skip_leading_frames = 0;
-  // Dif indices (0-based, step i = frame i -> i + 1, counted over the whole clip) that Eq. 2 does
-  // not see: the steps into, inside and out of marker glitches (extract/glitches.hpp), which the
-  // CLI and the viewer fill under `--glitches auto` (glitch_steps(find_glitches(...))). One
-  // outlier step must not decide the 2-class split of Dif: left out, the threshold is the one of
-  // the clip's motion. They stay in Dif itself (the initial classes and ISODATA see every frame).
-  std::vector<int> steps_left_out_of_eq2;
+  // Marker glitches (extract/glitches.hpp) that the pipeline bridges: Eq. 1's features of the
+  // glitching joint in those frames are the straight line between the frames around (the CLI and
+  // the viewer fill it under `--glitches auto` with find_glitches of the clip). One outlier step
+  // must not decide the 2-class split of Dif (Eq. 2), nor start classes or pull centres: bridged,
+  // the glitch's steps are ordinary steps of the joint's motion. Eq. 7 and the position errors
+  // still compare with the clip as it is.
+  std::vector<Glitch> bridged_glitches;
 
   // ISODATA, Eq. 3-6
   ClusterSpace cluster_space = ClusterSpace::Runs;

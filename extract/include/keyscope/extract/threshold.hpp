@@ -9,8 +9,7 @@
 namespace keyscope::extract {
 
 struct Threshold {
-  std::vector<int> order;      // indices into Dif, by descending value (ties: lower index first),
-                               // those left out of Eq. 2 aside
+  std::vector<int> order;      // indices into Dif, by descending value (ties: lower index first)
   // curve[T - 1] = delta_1^2 + delta_2^2 for T = 1 .. M-1 (M = |Dif|): class 1 holds the T largest
   // values, class 2 the rest. Picture 1 plots this against T. Empty when M < 2.
   std::vector<double> curve;
@@ -23,9 +22,5 @@ struct Threshold {
 // sum of squared deviations in O(1) per T. Values are shifted by their mean first so the prefix
 // sums do not cancel. With M == 1 the one value is the threshold (T = 1, no curve).
 Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersion);
-// The same on the values of Dif whose indices `left_out` (sorted or not; out-of-range entries
-// ignored) does not name: `order` and `curve` cover the other values only, indices still into
-// `dif`. Everything left out: as for an empty Dif.
-Threshold adaptive_threshold(const std::vector<double>& dif, Dispersion dispersion, const std::vector<int>& left_out);
 
 }  // namespace keyscope::extract

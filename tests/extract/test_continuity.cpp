@@ -1,0 +1,208 @@
+// The Euler filter (extract/continuous.hpp) and the glitch detector and its bridge
+// (extract/glitches.hpp), on hand-made clips whose answer is known.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "keyscope/extract/continuous.hpp"
+#include "keyscope/extract/glitches.hpp"
+#include "keyscope/extract/rotation.hpp"
+
+namespace keyscope::extract {
+namespace {
+
+// One joint with three rotation channels in ZXY order (columns 0, 1, 2 = Z, X, Y as listed).
+MotionData one_joint(int frames, int rotation_count = 3) {
+  MotionData motion;
+  motion.channels = ChannelMatrix::Zero(frames, rotation_count);
+  JointChannels joint;
+  joint.name = "joint";
+  const std::array<Axis, 3> zxy{Axis::Z, Axis::X, Axis::Y};
+  for (int k = 0; k < rotation_count; ++k) {
+    joint.rotation_order[static_cast<std::size_t>(k)] = zxy[static_cast<std::size_t>(k)];
+    joint.rotation_column[static_cast<std::size_t>(zxy[static_cast<std::size_t>(k)])] = k;
+  }
+  joint.rotation_count = rotation_count;
+  motion.joints.push_back(joint);
+  return motion;
+}
+
+double wrap180(double degrees) {  // into (-180, 180]
+  double w = std::fmod(degrees, 360.0);
+  if (w > 180.0) w -= 360.0;
+  if (w <= -180.0) w += 360.0;
+  return w;
+}
+
+Eigen::Quaterniond rotation_at(const MotionData& motion, int frame) {
+  return joint_quaternion(motion.joints[0], motion.channels.row(frame).data());
+}
+
+// A slow smooth turn of the joint: Z from 150 to 230 degrees, X and Y gently moving.
+MotionData smooth_turn(int frames) {
+  MotionData motion = one_joint(frames);
+  for (int f = 0; f < frames; ++f) {
+    const double t = static_cast<double>(f) / (frames - 1);
+    motion.channels(f, 0) = 150.0 + 80.0 * t;
+    motion.channels(f, 1) = 20.0 * std::sin(3.0 * t);
+    motion.channels(f, 2) = -30.0 + 10.0 * t;
+  }
+  return motion;
+}
+
+TEST(Continuity, WrapsAreRemovedAndThePosesKept) {
+  const MotionData truth = smooth_turn(50);
+  MotionData written = truth;
+  for (int f = 0; f < 50; ++f) written.channels(f, 0) = wrap180(truth.channels(f, 0));  // 179 -> -179
+  const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
+  EXPECT_EQ(report.wraps, 1);
+  EXPECT_EQ(report.flips, 0);
+  EXPECT_GT(report.changed_values, 0);
+  // Most frames are written past 180 (-180 .. -130), so the kept sequence is the file's there and
+  // the frames before 180 are shifted by a turn: the same curve, 360 lower.
+  for (int f = 0; f < 50; ++f) {
+    EXPECT_NEAR(written.channels(f, 0), truth.channels(f, 0) - 360.0, 1e-9) << f;
+    EXPECT_LT(rotation_angle_degrees(rotation_at(truth, f), rotation_at(written, f)), 1e-9);
+  }
+  for (int f = 1; f < 50; ++f) EXPECT_LT(std::abs(written.channels(f, 0) - written.channels(f - 1, 0)), 5.0);
+}
+
+TEST(Continuity, FlipsAreRemovedWhicheverFormTheFileWrites) {
+  const MotionData truth = smooth_turn(41);
+  MotionData written = truth;
+  // Every other frame in the other form, every angle wrapped into (-180, 180].
+  for (int f = 0; f < 41; ++f) {
+    std::array<double, 3> t{truth.channels(f, 0), truth.channels(f, 1), truth.channels(f, 2)};
+    if (f % 2 == 1) t = equivalent_triple(t);
+    for (int k = 0; k < 3; ++k) written.channels(f, k) = wrap180(t[static_cast<std::size_t>(k)]);
+  }
+  const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
+  EXPECT_EQ(report.flips, 40);  // every frame switched form from the one before
+  for (int f = 0; f < 41; ++f) {
+    EXPECT_LT(rotation_angle_degrees(rotation_at(truth, f), rotation_at(written, f)), 1e-9) << f;
+    if (f > 0) {
+      for (int k = 0; k < 3; ++k) EXPECT_LT(std::abs(written.channels(f, k) - written.channels(f - 1, k)), 5.0);
+    }
+  }
+  // The even frames (21 of 41) hold the file's form: the filtered sequence is the truth, up to
+  // whole turns per channel.
+  for (int k = 0; k < 3; ++k) {
+    const double turns = (written.channels(0, k) - truth.channels(0, k)) / 360.0;
+    EXPECT_NEAR(turns, std::round(turns), 1e-12);
+    for (int f = 0; f < 41; ++f)
+      EXPECT_NEAR(written.channels(f, k), truth.channels(f, k) + 360.0 * std::round(turns), 1e-9);
+  }
+}
+
+TEST(Continuity, AContinuousFileKeepsItsNumbersBitForBit) {
+  const MotionData truth = smooth_turn(30);
+  MotionData written = truth;
+  const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
+  EXPECT_EQ(report.wraps, 0);
+  EXPECT_EQ(report.flips, 0);
+  EXPECT_EQ(report.changed_values, 0);
+  EXPECT_EQ(written.channels, truth.channels);
+}
+
+TEST(Continuity, OneAndTwoChannelJointsAreOnlyUnwrapped) {
+  for (int count : {1, 2}) {
+    MotionData motion = one_joint(6, count);
+    for (int f = 0; f < 6; ++f)
+      for (int k = 0; k < count; ++k) motion.channels(f, k) = wrap180(170.0 + 4.0 * f);  // 170 .. 190
+    make_angles_continuous(motion.channels, motion.joints);
+    for (int f = 1; f < 6; ++f)
+      for (int k = 0; k < count; ++k)
+        EXPECT_NEAR(motion.channels(f, k) - motion.channels(f - 1, k), 4.0, 1e-9) << count << " " << f;
+  }
+}
+
+TEST(Continuity, NonFiniteFramesAreLeftAlone) {
+  MotionData motion = smooth_turn(10);
+  for (int f = 0; f < 10; ++f) motion.channels(f, 0) = wrap180(motion.channels(f, 0) + 25.0);
+  motion.channels(4, 1) = std::numeric_limits<double>::quiet_NaN();
+  const ChannelMatrix before = motion.channels;
+  make_angles_continuous(motion.channels, motion.joints);
+  EXPECT_TRUE(std::isnan(motion.channels(4, 1)));
+  EXPECT_EQ(motion.channels(4, 0), before(4, 0));
+  for (int f = 0; f < 10; ++f)
+    if (f != 4) {
+      EXPECT_LT(rotation_angle_degrees(joint_quaternion(motion.joints[0], before.row(f).data()),
+                                       joint_quaternion(motion.joints[0], motion.channels.row(f).data())),
+                1e-9);
+    }
+}
+
+// A calm joint (a slow 0.2 degree per frame drift) for the glitch detector.
+MotionData calm_joint(int frames) {
+  MotionData motion = one_joint(frames);
+  for (int f = 0; f < frames; ++f) {
+    motion.channels(f, 0) = 0.2 * f;
+    motion.channels(f, 1) = 5.0 + 0.1 * f;
+    motion.channels(f, 2) = -3.0;
+  }
+  return motion;
+}
+
+TEST(Glitches, OneToThreeFramesAwayAndBackAreFound) {
+  for (int length = 1; length <= 3; ++length) {
+    MotionData motion = calm_joint(200);
+    for (int f = 100; f < 100 + length; ++f) motion.channels(f, 1) += 120.0;  // the thumb turns 120 and back
+    const std::vector<Glitch> glitches = find_glitches(motion);
+    ASSERT_EQ(glitches.size(), 1u) << length;
+    EXPECT_EQ(glitches[0].joint, 0);
+    EXPECT_EQ(glitches[0].first_frame, 100);
+    EXPECT_EQ(glitches[0].frames, length);
+    EXPECT_NEAR(glitches[0].size_degrees, 120.0, 1.0);
+  }
+}
+
+TEST(Glitches, LongerExcursionsSwingsAndRepresentationsAreNotGlitches) {
+  MotionData four = calm_joint(200);
+  for (int f = 100; f < 104; ++f) four.channels(f, 1) += 120.0;  // four frames: a held pose, not a glitch
+  EXPECT_TRUE(find_glitches(four).empty());
+  MotionData stays = calm_joint(200);
+  for (int f = 100; f < 200; ++f) stays.channels(f, 1) += 120.0;  // jumps and stays: a cut, not a glitch
+  EXPECT_TRUE(find_glitches(stays).empty());
+  // A fast kick: 60 degrees out and back over 6 frames, stepping evenly.
+  MotionData kick = calm_joint(200);
+  for (int f = 100; f <= 106; ++f) kick.channels(f, 1) += 60.0 * (1.0 - std::abs(f - 103) / 3.0);
+  EXPECT_TRUE(find_glitches(kick).empty());
+  // The same rotations written as wraps and in the other form on one frame: no motion at all.
+  MotionData rewritten = calm_joint(200);
+  std::array<double, 3> t{rewritten.channels(100, 0), rewritten.channels(100, 1), rewritten.channels(100, 2)};
+  t = equivalent_triple(t);
+  for (int k = 0; k < 3; ++k) rewritten.channels(100, k) = t[static_cast<std::size_t>(k)] + 360.0;
+  EXPECT_TRUE(find_glitches(rewritten).empty());
+  // Gimbal lock: X at 90 in ZXY, Z and Y swinging 130 degrees against each other while the
+  // rotation stands still (at X = 90, Rz(a) Rx(90) Ry(b) depends on a + b only).
+  MotionData locked = calm_joint(200);
+  for (int f = 0; f < 200; ++f) {
+    locked.channels(f, 1) = 90.0;
+    const double swing = (f % 3 == 1) ? 65.0 : 0.0;
+    locked.channels(f, 0) = 10.0 + swing;
+    locked.channels(f, 2) = 20.0 - swing;
+  }
+  EXPECT_TRUE(find_glitches(locked).empty());
+}
+
+TEST(Glitches, BridgingDrawsTheLineFromTheFrameBeforeToTheFrameAfter) {
+  MotionData motion = calm_joint(50);
+  const ChannelMatrix clean = motion.channels;
+  for (int f = 20; f < 23; ++f) motion.channels(f, 1) += 150.0;
+  const std::vector<Glitch> glitches = find_glitches(motion);
+  ASSERT_EQ(glitches.size(), 1u);
+  bridge_glitches(motion.channels, motion.joints, glitches);
+  // The calm joint moves linearly, so the line over the glitch is the clean motion itself.
+  EXPECT_LT((motion.channels - clean).cwiseAbs().maxCoeff(), 1e-12);
+  // Out of range glitches are ignored.
+  ChannelMatrix copy = motion.channels;
+  bridge_glitches(copy, motion.joints, {{0, 0, 2, 100.0}, {3, 10, 1, 100.0}, {0, 49, 1, 100.0}});
+  EXPECT_EQ(copy, motion.channels);
+}
+
+}  // namespace
+}  // namespace keyscope::extract
