@@ -1,6 +1,8 @@
 // `keyscope batch DIR|FILES... [--method M] [--keys N | --max-error TOL] [--out DIR] [--force]
-// [--jobs N]`: key-frames of many clips on every core. One JSON per clip (what `extract --json`
-// writes) and summary.csv in the output folder; a progress bar on a terminal; clips whose JSON
+// [--jobs N]`: key-frames of many clips on every core, with extract's defaults (ISODATA; a
+// fixed-count method at ISODATA's count). One JSON per clip (what `extract --json` writes),
+// summary.csv and total.json in the output folder, the total printed at the end (the real-data
+// sweep: T, rules or band, glitches, wraps, flips, errors); a progress bar on a terminal; clips whose JSON
 // exists already are skipped unless --force (so an interrupted batch resumes); a clip that
 // fails is reported and the rest carry on (exit code 1 at the end).
 #include <unistd.h>
@@ -23,6 +25,7 @@
 #include "extract_support.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
 #include "methods_support.hpp"
 
 namespace keyscope::cli {
@@ -85,12 +88,25 @@ std::vector<Job> collect(const BatchCommand& command) {
   return jobs;
 }
 
+// What summary.csv and the total take of a clip's JSON (a run of `extract --json`): the figures of
+// the real-data sweep (Eq. 2's T and where the count came from, the glitches, wraps and flips,
+// the errors). ISODATA's fields are null for the other methods.
 nlohmann::json summary_of(const nlohmann::json& run) {
   const nlohmann::json& error = run.at("error");
-  return {{"frames", run.at("frames")},       {"key_count", run.at("key_count")},
-          {"eq7", error.at("eq7")},             {"position_mean_cm", error.at("position_mean_cm")},
-          {"position_max_cm", error.at("position_max_cm")}, {"time_ms", run.at("time_ms")},
-          {"method", run.at("method")}};
+  const nlohmann::json& angles = run.at("continuous_angles");
+  const bool isodata = run.at("threshold").is_object();
+  return {{"frames", run.at("frames")},
+          {"key_count", run.at("key_count")},
+          {"eq7", error.at("eq7")},
+          {"position_mean_cm", error.at("position_mean_cm")},
+          {"position_max_cm", error.at("position_max_cm")},
+          {"time_ms", run.at("time_ms")},
+          {"method", run.at("method")},
+          {"T", isodata ? run.at("threshold").at("T") : nlohmann::json(nullptr)},
+          {"count_source", isodata ? run.at("count_source") : nlohmann::json(nullptr)},
+          {"glitches", run.at("glitches").size()},
+          {"wraps", angles.at("wraps_removed")},
+          {"flips", angles.at("flips_removed")}};
 }
 
 void run_job(const BatchCommand& command, Job& job) {
@@ -112,6 +128,7 @@ void run_job(const BatchCommand& command, Job& job) {
     job.message = read.error->to_string();
     return;
   }
+  motion::make_angles_continuous(*read.clip);  // as every command reads a clip
   try {
     const PreparedClip prepared = prepare_clip(*read.clip, command.options);
     const MethodRun run = run_choice(prepared, command.choice);
@@ -143,19 +160,76 @@ std::string csv_number(const nlohmann::json& value) {
   return out.str();
 }
 
+std::string csv_text(const nlohmann::json& value) {
+  if (value.is_null()) return "";
+  if (value.is_string()) return csv_field(value.get<std::string>());
+  if (value.is_number_integer()) return std::to_string(value.get<long long>());
+  return csv_number(value);
+}
+
+// The columns of summary.csv after file, json and status: summary_of's fields and their headers.
+struct SummaryColumn {
+  const char* field;
+  const char* header;
+};
+constexpr SummaryColumn kSummaryColumns[] = {
+    {"method", "method"}, {"frames", "frames"}, {"key_count", "keys"}, {"eq7", "eq7"},
+    {"position_mean_cm", "position_mean_cm"}, {"position_max_cm", "position_max_cm"}, {"time_ms", "time_ms"},
+    {"T", "T"}, {"count_source", "count_source"}, {"glitches", "glitches"}, {"wraps", "wraps"}, {"flips", "flips"}};
+
 std::string summary_csv(const std::vector<Job>& jobs) {
-  std::string csv = "file,json,status,method,frames,keys,eq7,position_mean_cm,position_max_cm,time_ms,message\n";
+  std::string csv = "file,json,status";
+  for (const SummaryColumn& column : kSummaryColumns) {
+    csv += ',';
+    csv += column.header;
+  }
+  csv += ",message\n";
   for (const Job& job : jobs) {
     const nlohmann::json& s = job.summary;
-    const bool has = !s.is_null();
-    csv += csv_field(job.input.string()) + "," + csv_field(job.json.filename().string()) + "," + job.status + "," +
-           (has ? csv_field(s.at("method").get<std::string>()) : "") + "," +
-           (has ? std::to_string(s.at("frames").get<int>()) : "") + "," +
-           (has ? std::to_string(s.at("key_count").get<int>()) : "") + "," + (has ? csv_number(s.at("eq7")) : "") + "," +
-           (has ? csv_number(s.at("position_mean_cm")) : "") + "," + (has ? csv_number(s.at("position_max_cm")) : "") +
-           "," + (has ? csv_number(s.at("time_ms")) : "") + "," + csv_field(job.message) + "\n";
+    csv += csv_field(job.input.string()) + "," + csv_field(job.json.filename().string()) + "," + job.status;
+    for (const SummaryColumn& column : kSummaryColumns) {
+      csv += ',';
+      if (s.is_object() && s.contains(column.field)) csv += csv_text(s.at(column.field));
+    }
+    csv += "," + csv_field(job.message) + "\n";
   }
   return csv;
+}
+
+// The sweep's total over the clips done or skipped: clips, frames, the glitches, wraps and flips
+// removed, how many counts came from the band step, the lowest T, and the frame-weighted mean of
+// Eq. 7 and of the mean position error.
+nlohmann::json total_of(const std::vector<Job>& jobs) {
+  long long clips = 0, frames = 0, glitches = 0, wraps = 0, flips = 0, band = 0;
+  double eq7_weighted = 0.0, position_weighted = 0.0;
+  long long eq7_frames = 0;
+  nlohmann::json lowest_T = nullptr;
+  for (const Job& job : jobs) {
+    const nlohmann::json& s = job.summary;
+    if (!s.is_object()) continue;
+    const long long n = s.at("frames").get<long long>();
+    ++clips;
+    frames += n;
+    glitches += s.at("glitches").get<long long>();
+    wraps += s.at("wraps").get<long long>();
+    flips += s.at("flips").get<long long>();
+    if (s.at("count_source") == "band") ++band;
+    if (s.at("T").is_number() && (lowest_T.is_null() || s.at("T").get<int>() < lowest_T.get<int>())) lowest_T = s.at("T");
+    if (s.at("eq7").is_number()) {
+      eq7_weighted += s.at("eq7").get<double>() * static_cast<double>(n);
+      eq7_frames += n;
+    }
+    position_weighted += s.at("position_mean_cm").get<double>() * static_cast<double>(n);
+  }
+  return {{"clips", clips},
+          {"frames", frames},
+          {"glitches", glitches},
+          {"wraps", wraps},
+          {"flips", flips},
+          {"counts_from_band", band},
+          {"lowest_T", lowest_T},
+          {"eq7_mean", eq7_frames > 0 ? nlohmann::json(eq7_weighted / static_cast<double>(eq7_frames)) : nlohmann::json(nullptr)},
+          {"position_mean_cm", frames > 0 ? nlohmann::json(position_weighted / static_cast<double>(frames)) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace
@@ -163,7 +237,10 @@ std::string summary_csv(const std::vector<Job>& jobs) {
 void register_batch(CLI::App& app) {
   auto command = std::make_shared<BatchCommand>();
   CLI::App* sub = app.add_subcommand(
-      "batch", "Key-frames of many clips on every core: one JSON each and summary.csv; done clips skipped");
+      "batch",
+      "Key-frames of many clips on every core, with the defaults of `extract`: one JSON each (as extract --json), "
+      "summary.csv (per clip: method, frames, keys, Eq. 7, position errors, time, Eq. 2's T, count_source rules|band, "
+      "glitches, wraps, flips) and total.json; the total is printed at the end; done clips skipped");
   sub->add_option("INPUTS", command->inputs, "BVH files, or folders searched for *.bvh")->required();
   sub->add_option("--out", command->out, "output folder (created)")->default_str("keyscope-batch");
   sub->add_flag("--force", command->force, "redo clips whose JSON exists already");
@@ -217,10 +294,24 @@ void register_batch(CLI::App& app) {
 
     const fs::path summary = fs::path(command->out) / "summary.csv";
     write_file_or_exit(summary.string(), summary_csv(jobs));
+    const nlohmann::json total = total_of(jobs);
+    write_file_or_exit((fs::path(command->out) / "total.json").string(), total.dump(1) + "\n");
     int done = 0, skipped = 0, failed = 0;
     for (const Job& job : jobs) (job.status == "done" ? done : job.status == "skipped" ? skipped : failed)++;
     std::cout << jobs.size() << " clips: " << done << " done, " << skipped << " skipped (already done), " << failed
               << " failed; " << summary.string() << "\n";
+    const auto number = [](const nlohmann::json& value) {
+      if (value.is_null()) return std::string("-");
+      if (value.is_number_integer()) return value.dump();
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3f", value.get<double>());
+      return std::string(text);
+    };
+    std::cout << "total: " << total["clips"] << " clips, " << total["frames"] << " frames; " << total["glitches"]
+              << " glitches, " << total["wraps"] << " wraps and " << total["flips"] << " flips removed; lowest T "
+              << number(total["lowest_T"]) << ", " << total["counts_from_band"] << " counts from the band step; "
+              << "Eq. 7 " << number(total["eq7_mean"]) << ", mean position error " << number(total["position_mean_cm"])
+              << " cm (frame-weighted means)\n";
     if (failed > 0) throw Exit{1};
   });
 }

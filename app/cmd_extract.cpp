@@ -85,11 +85,10 @@ void register_extract(CLI::App& app) {
       if (!command->json.empty()) write_json(command->json, run_json(prepared, run));
       return;
     }
-    int keys = command->keys;
-    const extract::KeyMethod* method = extract::find_key_method(command->method);
-    if (keys <= 0 && method != nullptr && method->honours_key_count && command->method != "isodata")
-      keys = static_cast<int>(run_method(prepared, "isodata", 0).keys.size());
-    const MethodRun run = run_method(prepared, command->method, keys);
+    KeyChoice choice;  // the defaults batch and reduce share
+    choice.method = command->method;
+    choice.keys = command->keys;
+    const MethodRun run = run_choice(prepared, choice);
     if (command->json == "-") {
       write_json("-", run_json(prepared, run));
       return;

@@ -286,6 +286,11 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
                         {"joint", prepared.motion.joints[static_cast<std::size_t>(g.joint)].name},
                         {"size_degrees", g.size_degrees}});
   json["glitches"] = glitches;
+  const extract::AngleContinuity filter = prepared.clip->angle_filter.value_or(extract::AngleContinuity{});
+  json["continuous_angles"] = {{"filtered", prepared.clip->angle_filter.has_value()},
+                               {"wraps_removed", filter.wraps},
+                               {"flips_removed", filter.flips},
+                               {"values_changed", filter.changed_values}};
   if (!run.isodata) {
     json["clusters"] = nullptr;  // no clusters: a fixed-count method
     json["threshold"] = nullptr;

@@ -18,8 +18,8 @@ void add_key_choice_options(CLI::App& command, KeyChoice& choice) {
   for (const extract::KeyMethod& method : extract::key_methods()) names.emplace_back(method.name);
   command.add_option("--method", choice.method, "key-frame method (the registry's names)")
       ->check(CLI::IsMember(names))
-      ->default_str("optimal");
-  command.add_option("--keys", choice.keys, "key count (default: the paper's floor(N/25) + 2)")
+      ->default_str("isodata");
+  command.add_option("--keys", choice.keys, "key count for the fixed-count methods (default: the count ISODATA finds)")
       ->check(CLI::PositiveNumber);
   command.add_option("--max-error", choice.max_error,
                      "error budget instead of a count: the fewest keys whose largest joint position "
@@ -113,8 +113,10 @@ extract::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& t
 
 MethodRun run_choice(const PreparedClip& prepared, const KeyChoice& choice) {
   if (choice.max_error.empty()) {
-    const int frames = prepared.motion.frame_count();
-    const int count = choice.keys > 0 ? choice.keys : frames / 25 + 2;
+    int count = choice.keys;
+    const extract::KeyMethod* method = extract::find_key_method(choice.method);
+    if (count <= 0 && method != nullptr && method->honours_key_count && choice.method != "isodata")
+      count = static_cast<int>(run_method(prepared, "isodata", 0).keys.size());
     return run_method(prepared, choice.method, count);
   }
   Tolerance tolerance;

@@ -13,9 +13,11 @@
 
 namespace keyscope::cli {
 
+// The defaults are `keyscope extract`'s: ISODATA at its own count; another method at the count
+// ISODATA finds for the clip (with the same settings) unless --keys says otherwise.
 struct KeyChoice {
-  std::string method = "optimal";
-  int keys = 0;           // 0: the paper's count, floor(N/25) + 2
+  std::string method = "isodata";
+  int keys = 0;           // 0: ISODATA's count for the clip
   std::string max_error;  // empty: method and count decide
 };
 

@@ -63,10 +63,15 @@ TEST(CliBatch, SkipsDoneFilesResumesAndSurvivesABadFile) {
   const nlohmann::json walk = read_json(out / "walk.json");
   EXPECT_EQ(walk["method"], "simplify");
   EXPECT_EQ(walk["frames"], 2752);
-  EXPECT_EQ(walk["key_count"], 2752 / 25 + 2);
+  // batch and extract share their defaults: a fixed-count method at the count ISODATA finds.
+  const CliRun extract = run_keyscope("extract " + (in / "walk.bvh").string() + " --method simplify --json -");
+  ASSERT_EQ(extract.code, 0);
+  EXPECT_EQ(walk["key_count"], nlohmann::json::parse(extract.out)["key_count"]);
+  EXPECT_EQ(walk["keys"], nlohmann::json::parse(extract.out)["keys"]);
+  EXPECT_EQ(walk["key_count"], 113);
   EXPECT_EQ(walk["keys"].size(), walk["key_count"].get<size_t>());
   const std::string summary = read_text(out / "summary.csv");
-  EXPECT_NE(summary.find("walk.json,done,simplify,2752,112,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("walk.json,done,simplify,2752,113,"), std::string::npos) << summary;
   EXPECT_NE(summary.find("broken.json,failed,"), std::string::npos) << summary;
 
   // Interrupted after one clip: its JSON is gone, the rest is kept and skipped.
@@ -77,7 +82,7 @@ TEST(CliBatch, SkipsDoneFilesResumesAndSurvivesABadFile) {
   EXPECT_NE(second.out.find("1 done, 1 skipped"), std::string::npos) << second.out;
   EXPECT_TRUE(fs::exists(out / "box.json"));
   EXPECT_EQ(fs::last_write_time(out / "walk.json"), walk_time);
-  EXPECT_NE(read_text(out / "summary.csv").find("walk.json,skipped,simplify,2752,112,"), std::string::npos);
+  EXPECT_NE(read_text(out / "summary.csv").find("walk.json,skipped,simplify,2752,113,"), std::string::npos);
 
   // --force redoes them; the good files alone succeed.
   fs::remove(in / "broken.bvh");
@@ -173,6 +178,47 @@ TEST(CliExtract, ErrorBudgetMeetsItsTolerance) {
   EXPECT_EQ(run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1cm --keys 30").code, 2);
   EXPECT_EQ(run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1cm --method uniform").code, 2);
   EXPECT_EQ(run_keyscope("extract " + cmu("01_01.bvh") + " --max-error 1parsec").code, 2);
+}
+
+// The real-data sweep: per clip T, where the count came from, glitches, wraps, flips and the
+// errors; the total in total.json and printed at the end. The default method is extract's.
+TEST(CliBatch, SweepReportsThresholdCountSourceGlitchesWrapsFlipsAndATotal) {
+  const fs::path in = fresh_dir("sweep_in");
+  const fs::path out = fresh_dir("sweep_out");
+  fs::copy_file(cmu("01_03.bvh"), in / "play.bvh");
+  fs::copy_file(cmu("Boxing_Toes.bvh"), in / "box.bvh");
+  const CliRun run = run_keyscope("batch " + in.string() + " --out " + out.string());
+  ASSERT_EQ(run.code, 0) << run.out;
+  const CliRun info = run_keyscope("info " + (in / "play.bvh").string() + " --json");
+  const nlohmann::json play_info = nlohmann::json::parse(info.out);
+  const nlohmann::json play = read_json(out / "play.json");
+  const CliRun extract = run_keyscope("extract " + (in / "play.bvh").string() + " --json -");
+  EXPECT_EQ(play["keys"], nlohmann::json::parse(extract.out)["keys"]);  // extract's defaults: ISODATA
+  EXPECT_EQ(play["method"], "isodata");
+  const std::string summary = read_text(out / "summary.csv");
+  EXPECT_EQ(summary.substr(0, summary.find('\n')),
+            "file,json,status,method,frames,keys,eq7,position_mean_cm,position_max_cm,time_ms,T,count_source,glitches,"
+            "wraps,flips,message");
+  // play.bvh's row: T, rules, and the glitches, wraps and flips info reports.
+  const std::string row = summary.substr(summary.find("play.json"));
+  const std::string expected_tail = "," + std::to_string(play["threshold"]["T"].get<int>()) + ",rules," +
+                                    std::to_string(play_info["glitches"].size()) + "," +
+                                    std::to_string(play_info["continuous_angles"]["wraps_removed"].get<long long>()) +
+                                    "," + std::to_string(play_info["continuous_angles"]["flips_removed"].get<long long>()) +
+                                    ",\n";
+  EXPECT_NE(row.substr(0, row.find('\n') + 1).find(expected_tail), std::string::npos) << row << " vs " << expected_tail;
+  EXPECT_GT(play_info["glitches"].size(), 0u);
+  EXPECT_GT(play_info["continuous_angles"]["wraps_removed"].get<long long>(), 0);
+  const nlohmann::json total = read_json(out / "total.json");
+  const nlohmann::json box = read_json(out / "box.json");
+  EXPECT_EQ(total["clips"], 2);
+  EXPECT_EQ(total["frames"], play["frames"].get<int>() + box["frames"].get<int>());
+  EXPECT_EQ(total["glitches"], play["glitches"].size() + box["glitches"].size());
+  EXPECT_EQ(total["wraps"], play["continuous_angles"]["wraps_removed"].get<long long>() +
+                                box["continuous_angles"]["wraps_removed"].get<long long>());
+  EXPECT_EQ(total["counts_from_band"], 0);
+  EXPECT_EQ(total["lowest_T"], std::min(play["threshold"]["T"].get<int>(), box["threshold"]["T"].get<int>()));
+  EXPECT_NE(run.out.find("total: 2 clips"), std::string::npos) << run.out;
 }
 
 TEST(CliBatch, BadOptionsAndMissingInputsExitTwo) {

@@ -76,7 +76,8 @@ extract::AngleContinuity make_angles_continuous(Clip& clip) {
   layout.channel_count = clip.channel_count;
   const extract::MotionData motion = to_motion_data(layout);
   Eigen::Map<extract::ChannelMatrix> values(clip.values.data(), clip.frame_count, clip.channel_count);
-  return extract::make_angles_continuous(values, motion.joints);
+  clip.angle_filter = extract::make_angles_continuous(values, motion.joints);
+  return *clip.angle_filter;
 }
 
 std::vector<extract::Glitch> find_glitches(const Clip& clip) { return extract::find_glitches(to_motion_data(clip)); }

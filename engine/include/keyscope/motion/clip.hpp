@@ -6,11 +6,13 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "keyscope/extract/continuous.hpp"
 #include "keyscope/extract/motion_data.hpp"
 
 namespace keyscope::motion {
@@ -60,6 +62,9 @@ struct Clip {
   int frame_count = 0;              // rows read: the header's Frames: (rows past it are ignored)
   // frame_count x channel_count values, row-major (one frame is contiguous).
   std::vector<double> values;
+  // What the Euler filter removed when it ran on these values (motion::make_angles_continuous,
+  // which the commands and the viewer run right after reading); empty when it has not run.
+  std::optional<extract::AngleContinuity> angle_filter;
 
   std::span<const double> frame(int frame_index) const {
     return {values.data() + static_cast<std::size_t>(frame_index) * channel_count,
