@@ -255,7 +255,8 @@ extract::ExtractionResult isodata_of(const ViewerClip& clip, const extract::Sett
   auto* bridge = static_cast<BridgeClip*>(clip.library_clip.get());
   if (bridge == nullptr) return extract::extract_isodata(clip.motion, settings);
   if (!bridge->features ||
-      !bridge->features->describes(clip.motion, settings.angle_difference, settings.skip_leading_frames))
+      !bridge->features->describes(clip.motion, settings.angle_difference, settings.skip_leading_frames,
+                                   settings.distance))
     bridge->features = extract::isodata_features(clip.motion, settings);
   return extract::extract_isodata(clip.motion, settings, bridge->features, bridge->workers.get());
 }

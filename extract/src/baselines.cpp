@@ -84,7 +84,12 @@ std::vector<double> curve_saliency(const MotionData& motion, const Settings& set
   const int n = motion.frame_count();
   std::vector<double> saliency(static_cast<std::size_t>(std::max(0, n)), 0.0);
   if (n < 3) return saliency;
-  const FrameDistance distance(motion, equal_weights(motion), settings.angle_difference);
+  // Eq. 1, rotation reading: not followed here. Curve saliency (Bulut and Capin) is defined on
+  // the motion curves themselves, the channels' Euler angles over time, whose curvature it
+  // measures feature by feature; quaternion components are no such curves. So the Euler
+  // features whatever Settings::distance says (the baseline as its paper has it), with the
+  // angle-difference setting.
+  const FrameDistance distance(motion, equal_weights(motion), settings.angle_difference, FrameMetric::Euler);
   const int dims = distance.dimension();
   if (dims == 0) return saliency;
 

@@ -1,6 +1,7 @@
 #include "keyscope/extract/distance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -78,12 +79,33 @@ double wrap_degrees_slow(double difference) {
   return wrapped;
 }
 
-FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame)
+namespace {
+
+// A channel value as the features take it (see FrameFeatures' constructor): a non-finite value
+// counts as 0; with `wrap`, one of a turn or more is brought within one turn (fmod: exactly the
+// same angle, so the same rotation); raw, clamped to +-1e15 degrees.
+double sanitised_angle(double value, bool wrap) {
+  double feature = std::isfinite(value) ? value : 0.0;
+  // (fmod returns a value within one turn unchanged; skipping the call for those is the
+  // same result at a fraction of the cost on long clips.)
+  if (wrap) {
+    if (!(std::abs(feature) < 360.0)) feature = std::fmod(feature, 360.0);
+  } else {
+    feature = std::clamp(feature, -1e15, 1e15);
+  }
+  return feature;
+}
+
+}  // namespace
+
+FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame,
+                             FrameMetric metric)
     : first_frame_(std::clamp(first_frame, 0, motion.frame_count())),
       source_frames_(motion.frame_count()),
       source_channels_(motion.channel_count()),
       source_joints_(motion.joints.size()),
-      wrap_(difference == AngleDifference::Wrapped) {
+      wrap_(metric == FrameMetric::Euler && difference == AngleDifference::Wrapped),
+      metric_(metric) {
   // Features grouped joint by joint (X, Y, Z columns of each joint in turn), so a joint's triple
   // is contiguous.
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
@@ -91,29 +113,56 @@ FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference differenc
     const int offset = static_cast<int>(columns_.size());
     for (int column : joint.rotation_column)
       if (column >= 0 && column < motion.channel_count()) columns_.push_back(column);
-    const int count = static_cast<int>(columns_.size()) - offset;
+    int count = static_cast<int>(columns_.size()) - offset;
+    if (count > 0 && metric_ == FrameMetric::Rotation) {
+      // Eq. 1, rotation reading: the joint's quaternion (w, x, y, z), 4 features that all name
+      // its first rotation column.
+      const int first_column = *std::min_element(columns_.begin() + offset, columns_.end());
+      columns_.resize(static_cast<std::size_t>(offset));
+      columns_.insert(columns_.end(), 4, first_column);
+      count = 4;
+    }
     if (count > 0) groups_.push_back({static_cast<int>(j), offset, count});
   }
   const Eigen::Index frames = motion.channels.rows() - first_frame_;
   values_.resize(frames, static_cast<Eigen::Index>(columns_.size()));
-  for (Eigen::Index f = 0; f < frames; ++f)
-    for (std::size_t c = 0; c < columns_.size(); ++c)
-    {
-      // A non-finite channel value (which a reader should have refused) counts as 0, and huge
-      // ones are brought into range (wrapped: the same angle within one turn, exactly, by fmod;
-      // raw: clamped to +-1e15 degrees), so that no sum of squares overflows and no NaN reaches
-      // the sort of Eq. 2 or the cluster statistics.
-      const double value = motion.channels(first_frame_ + f, columns_[c]);
-      double feature = std::isfinite(value) ? value : 0.0;
-      // (fmod returns a value within one turn unchanged; skipping the call for those is the
-      // same result at a fraction of the cost on long clips.)
-      if (wrap_) {
-        if (!(std::abs(feature) < 360.0)) feature = std::fmod(feature, 360.0);
-      } else {
-        feature = std::clamp(feature, -1e15, 1e15);
+  if (metric_ == FrameMetric::Rotation) {
+    // Eq. 1, rotation reading: each joint's rotation composed from its channels as BVH does
+    // (euler_quaternion, the values sanitised as the Euler features' are), scaled by
+    // kQuaternionFeatureScale so that the per-feature standard deviations of the split rule,
+    // O_s (Eq. 4) and the run split's sums of squares stay in degree-like units. Sign-continuous
+    // along time (q and -q are one rotation: each frame takes the sign whose dot product with
+    // the previous frame's is >= 0; frame 0 the one with w >= 0), so that the plain mean of a
+    // run of frames lies near its members' rotations: a centre is that mean, which the group
+    // norm reads as its normalised quaternion mean.
+    for (Eigen::Index f = 0; f < frames; ++f)
+      for (const Group& group : groups_) {
+        const JointChannels& joint = motion.joints[static_cast<std::size_t>(group.joint)];
+        const int axes = std::clamp(joint.rotation_count, 0, 3);
+        std::array<double, 3> angles{};
+        for (int k = 0; k < axes; ++k) {
+          const int column = joint.rotation_column[static_cast<std::size_t>(joint.rotation_order[static_cast<std::size_t>(k)])];
+          if (column >= 0 && column < motion.channel_count())
+            angles[static_cast<std::size_t>(k)] = sanitised_angle(motion.channels(first_frame_ + f, column), true);
+        }
+        const Eigen::Quaterniond q = euler_quaternion(joint.rotation_order, axes, angles.data());
+        Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
+        v *= kQuaternionFeatureScale;
+        const double along = f > 0 ? Eigen::Map<const Eigen::Vector4d>(values_.row(f - 1).data() + group.offset).dot(v)
+                                   : v[0];
+        if (along < 0.0) v = -v;
+        Eigen::Map<Eigen::Vector4d> stored(values_.row(f).data() + group.offset);
+        stored = v;
       }
-      values_(f, static_cast<Eigen::Index>(c)) = feature;
-    }
+  } else {
+    // A non-finite channel value (which a reader should have refused) counts as 0, and huge
+    // ones are brought into range (wrapped: the same angle within one turn, exactly, by fmod;
+    // raw: clamped to +-1e15 degrees), so that no sum of squares overflows and no NaN reaches
+    // the sort of Eq. 2 or the cluster statistics.
+    for (Eigen::Index f = 0; f < frames; ++f)
+      for (std::size_t c = 0; c < columns_.size(); ++c)
+        values_(f, static_cast<Eigen::Index>(c)) = sanitised_angle(motion.channels(first_frame_ + f, columns_[c]), wrap_);
+  }
   // With wrapped differences, unwrap every angle along time (each step taken as its wrapped
   // value). Every wrapped difference stays the same (the values change by whole turns only), and
   // the mean of a run of frames is then the mean of a continuous curve: cluster centres across a
@@ -125,20 +174,25 @@ FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference differenc
 
   adjacent_norms_.resize(std::max<Eigen::Index>(frames - 1, 0), static_cast<Eigen::Index>(groups_.size()));
   for (Eigen::Index f = 0; f + 1 < frames; ++f)
-    for (std::size_t g = 0; g < groups_.size(); ++g)
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const double* a = values_.row(f).data() + groups_[g].offset;
+      const double* b = values_.row(f + 1).data() + groups_[g].offset;
       adjacent_norms_(f, static_cast<Eigen::Index>(g)) =
-          joint_norm(values_.row(f).data() + groups_[g].offset, values_.row(f + 1).data() + groups_[g].offset,
-                     groups_[g].count, wrap_);
+          metric_ == FrameMetric::Rotation ? rotation_group_norm(a, b) : joint_norm(a, b, groups_[g].count, wrap_);
+    }
 }
 
-bool FrameFeatures::describes(const MotionData& motion, AngleDifference difference, int first_frame) const {
-  return difference == angle_difference() && std::clamp(first_frame, 0, motion.frame_count()) == first_frame_ &&
+bool FrameFeatures::describes(const MotionData& motion, AngleDifference difference, int first_frame,
+                              FrameMetric metric) const {
+  const bool same_difference = metric == FrameMetric::Rotation || difference == angle_difference();
+  return metric == metric_ && same_difference && std::clamp(first_frame, 0, motion.frame_count()) == first_frame_ &&
          motion.frame_count() == source_frames_ && motion.channel_count() == source_channels_ &&
          motion.joints.size() == source_joints_;
 }
 
-FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference)
-    : features_(std::make_shared<const FrameFeatures>(motion, difference)), weights_(std::move(weights)) {
+FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference,
+                             FrameMetric metric)
+    : features_(std::make_shared<const FrameFeatures>(motion, difference, 0, metric)), weights_(std::move(weights)) {
   if (weights_.size() != motion.joints.size())
     throw std::invalid_argument("FrameDistance: one weight per joint expected");
   weigh();
@@ -154,11 +208,21 @@ FrameDistance::FrameDistance(std::shared_ptr<const FrameFeatures> features, std:
 
 void FrameDistance::weigh() {
   wrap_ = features_->angle_difference() == AngleDifference::Wrapped;
+  rotation_ = features_->metric() == FrameMetric::Rotation;
   for (const FrameFeatures::Group& group : features_->groups()) {
     const double weight = weights_[static_cast<std::size_t>(group.joint)];
     weighted_groups_.push_back({group.offset, group.count, weight});
     for (int k = 0; k < group.count; ++k) feature_weights_.push_back(weight);
   }
+}
+
+double FrameDistance::rotation_sum(const double* a, const double* b, bool weighted) const {
+  double total = 0.0;
+  for (const WeightedGroup& group : weighted_groups_) {
+    if (weighted && group.weight == 0.0) continue;
+    total += (weighted ? group.weight : 1.0) * rotation_group_norm(a + group.offset, b + group.offset);
+  }
+  return total;
 }
 
 std::vector<double> FrameDistance::adjacent_differences() const {

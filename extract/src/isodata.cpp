@@ -182,7 +182,8 @@ class Isodata {
     return stats(cluster, scratch) + 2 * dims_;
   }
 
-  // Largest per-feature standard deviation and its feature, from a row.
+  // Largest per-feature standard deviation and its feature, from a row. (Eq. 1, rotation
+  // reading: per quaternion component, in the features' degree-like scale, FrameFeatures.)
   void spread(Cluster& cluster, const double* row) const {
     const auto n = static_cast<double>(cluster.size());
     cluster.max_std = 0.0;
@@ -208,7 +209,9 @@ class Isodata {
 
   // The mean Eq. 1 distance of the members to the centre; `scratch` (3R values) for a cluster
   // without a stored row. The features are time-unwrapped (FrameDistance), so plain means (the
-  // centres, update_all) are right across +-180.
+  // centres, update_all) are right across +-180. (Eq. 1, rotation reading: the features are
+  // sign-continuous quaternions and the centre is their plain mean, which the distance reads as
+  // the normalised mean: no renormalising here.)
   double mean_distance(const Cluster& cluster, double* scratch) const {
     double total = 0.0;
     const double* c = centre(cluster, scratch);
@@ -289,7 +292,8 @@ class Isodata {
     const auto n = static_cast<std::size_t>(cluster.size());
     if (n < 2) return false;
     if (settings_.cluster_space == ClusterSpace::Pose) {
-      // Classic ISODATA: along the widest axis, members above the centre and the rest.
+      // Classic ISODATA: along the widest axis, members above the centre and the rest. (Eq. 1,
+      // rotation reading: the widest quaternion component; difference() is plain for those.)
       const double* c = centre(cluster, scratch_a_.data());
       std::vector<int> below, above;
       cluster.for_each_frame([&](int f) {
@@ -302,7 +306,8 @@ class Isodata {
       return true;
     }
     // A run: the cut that leaves the least weighted sum of squared deviations in the two parts
-    // (§5 leaves the how open). One pass of running sums: O(n * R).
+    // (§5 leaves the how open). One pass of running sums: O(n * R). (Eq. 1, rotation reading:
+    // of the scaled quaternion components, each weighed by its joint's w_t as an Euler angle is.)
     const std::vector<double>& w = distance_.feature_weights();
     const double* row = stats(cluster, scratch_a_.data());
     const double* total = row;
@@ -856,7 +861,7 @@ ExtractionResult extract_skipping(const MotionData& motion, const Settings& sett
   head.joints = motion.joints;
   head.frame_time = motion.frame_time;
   head.channels = motion.channels.topRows(skip + 1);
-  const FrameDistance distance(head, result.joint_weights, settings.angle_difference);
+  const FrameDistance distance(head, result.joint_weights, settings.angle_difference, settings.distance);
   std::vector<double> dif;
   for (int f = 0; f < skip; ++f) dif.push_back(distance(distance.row(f), distance.row(f + 1)));
   dif.insert(dif.end(), result.dif.begin(), result.dif.end());
@@ -888,7 +893,7 @@ ExtractionResult extract(const MotionData& motion, const Settings& settings,
     throw std::invalid_argument(message);
   }
   const int skip = std::min(settings.skip_leading_frames, std::max(0, motion.frame_count() - 1));
-  if (!features || !features->describes(motion, settings.angle_difference, skip))
+  if (!features || !features->describes(motion, settings.angle_difference, skip, settings.distance))
     features = isodata_features(motion, settings);
   if (skip > 0) return extract_skipping(motion, settings, skip, std::move(features), reassignment, workers);
   return extract_on(motion, settings, std::move(features), reassignment, workers);
@@ -907,7 +912,7 @@ std::string_view to_string(CountSource source) { return source == CountSource::B
 std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings) {
   const int skip = std::clamp(settings.skip_leading_frames, 0, std::max(0, motion.frame_count() - 1));
   if (settings.bridged_glitches.empty())
-    return std::make_shared<const FrameFeatures>(motion, settings.angle_difference, skip);
+    return std::make_shared<const FrameFeatures>(motion, settings.angle_difference, skip, settings.distance);
   // Settings::bridged_glitches: the features of a copy whose glitch frames are bridged (a
   // clip's channels once, only for a clip with glitches; the viewer keeps the features).
   MotionData bridged;
@@ -915,7 +920,7 @@ std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, 
   bridged.joints = motion.joints;
   bridged.frame_time = motion.frame_time;
   bridge_glitches(bridged.channels, bridged.joints, settings.bridged_glitches);
-  return std::make_shared<const FrameFeatures>(bridged, settings.angle_difference, skip);
+  return std::make_shared<const FrameFeatures>(bridged, settings.angle_difference, skip, settings.distance);
 }
 
 ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {

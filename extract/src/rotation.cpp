@@ -7,14 +7,25 @@
 namespace keyscope::extract {
 
 Eigen::Quaterniond euler_quaternion(const std::array<Axis, 3>& order, int count, const double* degrees) {
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  for (int k = 0; k < std::clamp(count, 0, 3); ++k) {
+  // q = q * (c + s e_a) for each axis a in turn, written out: with (i, j, a) a cyclic order of
+  // the axes, w' = c w - s v_a, v_a' = c v_a + s w, v_i' = c v_i + s v_j, v_j' = c v_j - s v_i.
+  // The same product as Eigen's quaternion multiplication by the axis rotation, without its
+  // zero terms (Eq. 1's rotation reading composes every joint of every frame).
+  double w = 1.0;
+  double v[3] = {0.0, 0.0, 0.0};
+  const int axes = std::clamp(count, 0, 3);
+  for (int k = 0; k < axes; ++k) {
     const double half = 0.5 * degrees[k] * (std::numbers::pi / 180.0);
-    Eigen::Quaterniond axis_rotation(std::cos(half), 0.0, 0.0, 0.0);
-    axis_rotation.vec()[static_cast<int>(order[static_cast<std::size_t>(k)])] = std::sin(half);
-    q = q * axis_rotation;
+    const double c = std::cos(half), s = std::sin(half);
+    const int a = static_cast<int>(order[static_cast<std::size_t>(k)]);
+    const int i = (a + 1) % 3, j = (a + 2) % 3;
+    const double w0 = w, va = v[a], vi = v[i], vj = v[j];
+    w = c * w0 - s * va;
+    v[a] = c * va + s * w0;
+    v[i] = c * vi + s * vj;
+    v[j] = c * vj - s * vi;
   }
-  return q;
+  return Eigen::Quaterniond(w, v[0], v[1], v[2]);
 }
 
 Eigen::Quaterniond joint_quaternion(const JointChannels& joint, const double* frame_row) {

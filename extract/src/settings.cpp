@@ -67,6 +67,17 @@ std::string_view to_string(WeightScheme v) {
 std::string_view to_string(AngleDifference v) {
   return v == AngleDifference::Wrapped ? "wrapped" : "raw";
 }
+std::string_view to_string(FrameMetric v) {
+  return v == FrameMetric::Rotation ? "rotation" : "euler";
+}
+bool parse_frame_metric(std::string_view word, FrameMetric& out) {
+  for (const FrameMetric metric : {FrameMetric::Euler, FrameMetric::Rotation})
+    if (word == to_string(metric)) {
+      out = metric;
+      return true;
+    }
+  return false;
+}
 std::string_view to_string(Dispersion v) {
   switch (v) {
     case Dispersion::Within: return "within";

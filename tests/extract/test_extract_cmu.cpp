@@ -55,7 +55,7 @@ TEST_P(CmuClip, KeptFeaturesGiveTheFreshResultAndOthersAreNotUsed) {
   ke::Settings settings;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   const std::shared_ptr<const ke::FrameFeatures> kept = ke::isodata_features(motion, settings);
-  ASSERT_TRUE(kept->describes(motion, settings.angle_difference, settings.skip_leading_frames));
+  ASSERT_TRUE(kept->describes(motion, settings.angle_difference, settings.skip_leading_frames, settings.distance));
   const auto same = [](const ke::ExtractionResult& a, const ke::ExtractionResult& b) {
     EXPECT_EQ(a.keys, b.keys);
     EXPECT_EQ(a.cluster, b.cluster);
@@ -73,8 +73,20 @@ TEST_P(CmuClip, KeptFeaturesGiveTheFreshResultAndOthersAreNotUsed) {
   // that run, so they are computed afresh.
   ke::Settings raw = settings;
   raw.angle_difference = ke::AngleDifference::Raw;
-  EXPECT_FALSE(kept->describes(motion, raw.angle_difference, raw.skip_leading_frames));
+  EXPECT_FALSE(kept->describes(motion, raw.angle_difference, raw.skip_leading_frames, raw.distance));
   same(ke::extract_isodata(motion, raw, kept), ke::extract_isodata(motion, raw));
+  // The rotation reading of Eq. 1: other features (quaternions), which do not depend on the
+  // angle-difference setting.
+  ke::Settings rotation = settings;
+  rotation.distance = ke::FrameMetric::Rotation;
+  EXPECT_FALSE(kept->describes(motion, rotation.angle_difference, rotation.skip_leading_frames, rotation.distance));
+  same(ke::extract_isodata(motion, rotation, kept), ke::extract_isodata(motion, rotation));
+  const std::shared_ptr<const ke::FrameFeatures> kept_rotation = ke::isodata_features(motion, rotation);
+  ke::Settings rotation_raw = rotation;
+  rotation_raw.angle_difference = ke::AngleDifference::Raw;
+  EXPECT_TRUE(kept_rotation->describes(motion, rotation_raw.angle_difference, rotation_raw.skip_leading_frames,
+                                       rotation_raw.distance));
+  same(ke::extract_isodata(motion, rotation_raw, kept_rotation), ke::extract_isodata(motion, rotation));
   ke::Settings keep_tpose = settings;
   keep_tpose.skip_leading_frames = 0;
   same(ke::extract_isodata(motion, keep_tpose, kept), ke::extract_isodata(motion, keep_tpose));

@@ -109,6 +109,11 @@ TEST(IsodataOnWorkers, EveryThreadCountGivesTheOneThreadResultOnCmuClips) {
   band.max_merges_per_iteration = 3;
   band.max_iterations = 40;
   settings.emplace_back("L = 3, I = 40", band);
+  ke::Settings rotation;  // Eq. 1's rotation reading, in runs and in pose space
+  rotation.distance = ke::FrameMetric::Rotation;
+  settings.emplace_back("rotation distance", rotation);
+  rotation.cluster_space = ke::ClusterSpace::Pose;
+  settings.emplace_back("rotation distance, pose", rotation);
   ke::WorkerPool one(1), two(2), three(3);
   for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
     const ke::MotionData motion = keyscope::testing::load_cmu_motion(name);

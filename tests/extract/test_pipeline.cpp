@@ -95,6 +95,30 @@ TEST(Distance, Eq1IsWeightedSumOfJointNormsWithWrapOrRaw) {
   EXPECT_DOUBLE_EQ(ke::wrap_degrees(-181.0), 179.0);
 }
 
+// Eq. 1, rotation reading, on hand-made frames: one joint turning about one axis, the other
+// about another, so each joint's relative rotation angle is known exactly.
+TEST(Distance, RotationReadingWeighsEachJointsRelativeRotationAngle) {
+  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 3);
+  motion.channels.row(0) << 0, 0, 0, 10, 0, 0, 179, 0, 0;
+  motion.channels.row(1) << 0, 0, 0, 13, 0, 0, -179, 0, 0;
+  motion.channels.row(2) << 0, 0, 0, 13, 0, 0, -179 + 360.0 * 3, 0, 0;  // whole turns: no motion
+  const std::vector<double> w{0.25, 0.75};
+  const ke::FrameDistance rotation(motion, w, ke::AngleDifference::Raw, ke::FrameMetric::Rotation);
+  ASSERT_EQ(rotation.dimension(), 8);  // a quaternion per joint
+  EXPECT_NEAR(rotation(rotation.row(0), rotation.row(1)), 0.25 * 3.0 + 0.75 * 2.0, 1e-12);
+  EXPECT_NEAR(rotation.unweighted(rotation.row(0), rotation.row(1)), 5.0, 1e-12);
+  EXPECT_NEAR(rotation(rotation.row(1), rotation.row(2)), 0.0, 1e-12);
+  EXPECT_EQ(rotation.difference(5.0, -5.0), 10.0);  // plain differences of the components
+  const std::vector<double> dif = rotation.adjacent_differences();
+  ASSERT_EQ(dif.size(), 2u);
+  EXPECT_NEAR(dif[0], 1.5 + 0.75, 1e-12);
+  // Sign-continuous features: the two frames of the 179/-179 crossing are near in feature space
+  // (their 4-vectors, scaled by 360/pi, differ by about the turn in degrees).
+  double squared = 0.0;
+  for (int k = 0; k < 8; ++k) squared += std::pow(rotation.row(1)[k] - rotation.row(0)[k], 2);
+  EXPECT_NEAR(std::sqrt(squared), std::hypot(3.0, 2.0), 0.01);
+}
+
 TEST(Threshold, Eq2OnAHandMadeDifFindsTheKnownT) {
   // Three large steps among small ones: the split after the third largest value is the minimum.
   const std::vector<double> dif{1.0, 10.0, 1.2, 0.8, 10.5, 1.1, 0.9, 9.5, 1.0, 1.05};
@@ -306,7 +330,7 @@ TEST(Isodata, AdjacentCutGivesTPlusOneInitialClasses) {
 
 TEST(Isodata, SameInputSameResultAndEveryOptionWorks) {
   const ke::MotionData motion = ke::synthetic::wavy_clip(1500, 6);
-  std::vector<ke::Settings> variants(8);
+  std::vector<ke::Settings> variants(10);
   variants[1].dispersion = ke::Dispersion::Printed;
   variants[2].initial_classes = ke::InitialClasses::AdjacentCut;
   variants[3].cluster_space = ke::ClusterSpace::Pose;
@@ -314,6 +338,9 @@ TEST(Isodata, SameInputSameResultAndEveryOptionWorks) {
   variants[5].angle_difference = ke::AngleDifference::Raw;
   variants[6].weights = ke::WeightScheme::Equal;
   variants[7].max_merges_per_iteration = 2;
+  variants[8].distance = ke::FrameMetric::Rotation;
+  variants[9].distance = ke::FrameMetric::Rotation;
+  variants[9].cluster_space = ke::ClusterSpace::Pose;
   for (const ke::Settings& settings : variants) {
     const ke::ExtractionResult a = ke::extract_isodata(motion, settings);
     const ke::ExtractionResult b = ke::extract_isodata(motion, settings);
@@ -331,10 +358,14 @@ TEST(Isodata, NonFiniteAndHugeValuesGiveADefinedResult) {
   motion.channels(9, 5) = std::numeric_limits<double>::infinity();
   motion.channels(20, 6) = 1e300;
   motion.channels(21, 6) = -1e300;
-  for (ke::AngleDifference difference : {ke::AngleDifference::Wrapped, ke::AngleDifference::Raw}) {
+  for (ke::AngleDifference difference : {ke::AngleDifference::Wrapped, ke::AngleDifference::Raw})
+  for (ke::FrameMetric metric : {ke::FrameMetric::Euler, ke::FrameMetric::Rotation}) {
     ke::Settings settings;
     settings.angle_difference = difference;
+    settings.distance = metric;
     const ke::ExtractionResult result = ke::extract_isodata(motion, settings);
+    for (double d : result.dif) EXPECT_TRUE(std::isfinite(d));
+    EXPECT_TRUE(result.centres.allFinite());
     EXPECT_NO_THROW(ke::check_key_set(result.keys, motion.frame_count()));
     EXPECT_EQ(result.keys.front(), 0);
     EXPECT_EQ(result.keys.back(), 119);

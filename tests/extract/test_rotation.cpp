@@ -65,6 +65,26 @@ TEST(Rotation, RelativeAngleIsExactSmallAndLarge) {
   }
 }
 
+// The 4-vector angle behind Eq. 1's rotation reading: any length, either sign, exact when small.
+TEST(Rotation, QuaternionAngleOfFourVectorsIgnoresLengthAndSign) {
+  const std::array<Axis, 3> zxy{Axis::Z, Axis::X, Axis::Y};
+  const std::array<double, 3> a{-30.0, 85.0, 120.0};
+  const Eigen::Quaterniond qa = euler_quaternion(zxy, 3, a.data());
+  for (const double degrees : {1e-7, 1e-3, 0.5, 10.0, 90.0, 170.0, 180.0}) {
+    const Eigen::Quaterniond qb =
+        qa * Eigen::Quaterniond(Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, Eigen::Vector3d(-2, 1, 0.5).normalized()));
+    const Eigen::Vector4d va(qa.w(), qa.x(), qa.y(), qa.z());
+    const Eigen::Vector4d vb(qb.w(), qb.x(), qb.y(), qb.z());
+    const double tolerance = 1e-9 * std::max(1e-3, degrees);
+    EXPECT_NEAR(quaternion_angle_degrees(va.data(), vb.data()), degrees, std::max(tolerance, degrees >= 170.0 ? 1e-6 : 0.0));
+    const Eigen::Vector4d scaled_a = 114.6 * va, flipped_b = -0.3 * vb;
+    EXPECT_NEAR(quaternion_angle_degrees(scaled_a.data(), flipped_b.data()), degrees, std::max(tolerance, degrees >= 170.0 ? 1e-6 : 0.0));
+  }
+  const std::array<double, 4> zero{0, 0, 0, 0}, unit{1, 0, 0, 0};
+  EXPECT_EQ(quaternion_angle_degrees(zero.data(), unit.data()), 180.0);  // no direction: as far as can be
+  EXPECT_EQ(quaternion_angle_degrees(unit.data(), unit.data()), 0.0);
+}
+
 TEST(Rotation, JointQuaternionReadsTheJointsColumnsInItsOrder) {
   JointChannels joint;
   joint.rotation_order = {Axis::Y, Axis::X, Axis::Z};

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/rotation.hpp"
 #include "keyscope/extract/settings.hpp"
 
 namespace keyscope::extract {
@@ -50,33 +52,50 @@ inline double joint_norm(const double* a, const double* b, int count, bool wrap)
   return std::sqrt(squared);
 }
 
+// Eq. 1, rotation reading: a joint's term, the angle (degrees) of the relative rotation of two
+// of its quaternion features (4 values each, any non-zero length: a cluster centre is a plain
+// mean of member quaternions and counts as its normalised mean).
+inline double rotation_group_norm(const double* a, const double* b) { return quaternion_angle_degrees(a, b); }
+
+// Eq. 1, rotation reading: the scale of the quaternion features. A turn by theta degrees moves a
+// unit quaternion's components by about theta/2 radians, i.e. theta * (pi/360); times 360/pi,
+// small component differences read as degrees of rotation.
+inline constexpr double kQuaternionFeatureScale = 360.0 / std::numbers::pi;
+
 // The part of Eq. 1 that does not depend on the weights, for the frames [first_frame, N) of a
 // clip: the features (each joint's rotation channels as one compact frames x R matrix, grouped
-// joint by joint; with wrapped differences unwrapped along time, see the constructor) and, for
-// every pair of adjacent frames, each joint's norm ||F_i,t - F_i+1,t||. Eq. 1 only weighs those
-// norms, so a weight change (the viewer's sliders) re-weights them instead of computing them
-// again: build this once per clip and difference setting and share it between FrameDistances.
+// joint by joint; with wrapped differences unwrapped along time, see the constructor; under
+// FrameMetric::Rotation each joint's quaternion instead, 4 features) and, for every pair of
+// adjacent frames, each joint's norm ||F_i,t - F_i+1,t||. Eq. 1 only weighs those norms, so a
+// weight change (the viewer's sliders) re-weights them instead of computing them again: build
+// this once per clip and difference setting and share it between FrameDistances.
 class FrameFeatures {
  public:
   struct Group {
     int joint;   // index into MotionData::joints
     int offset;  // first feature of the joint
-    int count;   // its rotation channels (1..3)
+    int count;   // its rotation channels (1..3); 4 under FrameMetric::Rotation
   };
 
-  FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame = 0);
+  FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame = 0,
+                FrameMetric metric = FrameMetric::Euler);
 
   const ChannelMatrix& values() const { return values_; }      // frames x R
-  const std::vector<int>& columns() const { return columns_; }  // channel column of each feature
+  // Channel column of each feature (Rotation: a joint's four features all name its first
+  // rotation column).
+  const std::vector<int>& columns() const { return columns_; }
   const std::vector<Group>& groups() const { return groups_; }  // joints with rotation channels
   // (frames - 1) x groups: row i holds every joint's norm between frames i and i + 1.
   const ChannelMatrix& adjacent_norms() const { return adjacent_norms_; }
+  // How feature differences are taken (Rotation: Raw, quaternion components are not angles).
   AngleDifference angle_difference() const { return wrap_ ? AngleDifference::Wrapped : AngleDifference::Raw; }
+  FrameMetric metric() const { return metric_; }
   int first_frame() const { return first_frame_; }
   std::size_t joint_count() const { return source_joints_; }
-  // Whether these are the features of `motion` from `first_frame` under `difference` (same
-  // shape; the values are the caller's to keep in step).
-  bool describes(const MotionData& motion, AngleDifference difference, int first_frame) const;
+  // Whether these are the features of `motion` from `first_frame` under `metric` and (Euler
+  // only: the rotation features do not depend on it) `difference` (same shape; the values are
+  // the caller's to keep in step).
+  bool describes(const MotionData& motion, AngleDifference difference, int first_frame, FrameMetric metric) const;
 
  private:
   ChannelMatrix values_;
@@ -88,13 +107,15 @@ class FrameFeatures {
   int source_channels_ = 0;
   std::size_t source_joints_ = 0;
   bool wrap_ = true;
+  FrameMetric metric_ = FrameMetric::Euler;
 };
 
 // Eq. 1 on rows of a clip's FrameFeatures, with one weight per joint. Every distance of the
 // pipeline (Dif, distances to class centres, Eq. 4 and Eq. 5) goes through this one class.
 class FrameDistance {
  public:
-  FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference);
+  FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference,
+                FrameMetric metric = FrameMetric::Euler);
   // On features computed before (weights.size() must be the clip's joint count).
   FrameDistance(std::shared_ptr<const FrameFeatures> features, std::vector<double> weights);
 
@@ -104,12 +125,15 @@ class FrameDistance {
   const std::vector<double>& weights() const { return weights_; }
 
   // Eq. 1: sum over joints t of w_t * || F_a,t - F_b,t || (Euclidean norm of the joint's Euler
-  // triple difference, "sqrt((F_i,t - F_j,t)^2)"), differences wrapped or raw per the setting.
+  // triple difference, "sqrt((F_i,t - F_j,t)^2)"), differences wrapped or raw per the setting;
+  // under FrameMetric::Rotation the angle of the joint's relative rotation (rotation_group_norm).
   double operator()(const double* a, const double* b) const { return sum(a, b, true); }
   // Eq. 4 reading: the same sum with every w_t = 1 ("the absolute value of difference of the
-  // various joints between the two frames", no weights in the formula).
+  // various joints between the two frames", no weights in the formula). Eq. 1, rotation
+  // reading: the sum of the joints' relative rotation angles, degrees, as O_s compares them with
+  // the per-feature standard deviations of quaternion components in degree-like units.
   double unweighted(const double* a, const double* b) const { return sum(a, b, false); }
-  // One feature difference a - b, wrapped or raw per the setting.
+  // One feature difference a - b, wrapped or raw per the setting (Rotation: always plain).
   double difference(double a, double b) const { return wrap_ ? wrap_degrees(a - b) : a - b; }
   const double* row(int frame) const { return features_->values().row(frame).data(); }
   // w_t of the joint each feature belongs to (for weighted sums of squares, e.g. the run split).
@@ -129,6 +153,9 @@ class FrameDistance {
   };
   void weigh();
   double sum(const double* a, const double* b, bool weighted) const {
+    // One predictable branch per distance, the rotation sum out of line: the Euler loop below
+    // is inlined into ISODATA's loops as it was.
+    if (rotation_) [[unlikely]] return rotation_sum(a, b, weighted);
     double total = 0.0;
     for (const WeightedGroup& group : weighted_groups_) {
       if (weighted && group.weight == 0.0) continue;
@@ -136,12 +163,15 @@ class FrameDistance {
     }
     return total;
   }
+  // Eq. 1, rotation reading: the same weights on each joint's relative rotation angle.
+  double rotation_sum(const double* a, const double* b, bool weighted) const;
 
   std::shared_ptr<const FrameFeatures> features_;
   std::vector<double> weights_;        // per joint, as given
   std::vector<WeightedGroup> weighted_groups_;  // the features' groups with their w_t
   std::vector<double> feature_weights_;
   bool wrap_ = true;  // the features' setting, kept here: the hot loop reads no pointer for it
+  bool rotation_ = false;  // FrameMetric::Rotation, likewise
 };
 
 }  // namespace keyscope::extract

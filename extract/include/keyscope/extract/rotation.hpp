@@ -6,7 +6,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <numbers>
 
 #include "keyscope/extract/motion_data.hpp"
 
@@ -23,6 +26,28 @@ Eigen::Quaterniond joint_quaternion(const JointChannels& joint, const double* fr
 // The angle of the relative rotation a^-1 b, in degrees, in [0, 180]; exact for small angles
 // (from the chord of the unit quaternions, not acos of their dot product).
 double rotation_angle_degrees(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
+
+// The angle, in degrees in [0, 180], of the relative rotation of two quaternions given as
+// 4-vectors of any non-zero length (each is read as its normalised direction; q and -q are one
+// rotation): the rotation reading of Eq. 1's per-joint term, ISODATA's inner loop, so inline and
+// with one sqrt and one asin. With phi the angle between the lines of a and b (<= 90 degrees),
+// the rotation angle is 2 phi, and Lagrange's identity gives sin phi without cancellation:
+// |a|^2 |b|^2 sin^2 phi = sum_{i<j} (a_i b_j - a_j b_i)^2 (acos of the dot product would lose
+// half the digits of small angles). A zero vector (a mean of opposite rotations) has no
+// direction: 180, as far as two rotations can be.
+inline double quaternion_angle_degrees(const double* a, const double* b) {
+  const double m01 = a[0] * b[1] - a[1] * b[0];
+  const double m02 = a[0] * b[2] - a[2] * b[0];
+  const double m03 = a[0] * b[3] - a[3] * b[0];
+  const double m12 = a[1] * b[2] - a[2] * b[1];
+  const double m13 = a[1] * b[3] - a[3] * b[1];
+  const double m23 = a[2] * b[3] - a[3] * b[2];
+  const double cross = m01 * m01 + m02 * m02 + m03 * m03 + m12 * m12 + m13 * m13 + m23 * m23;
+  const double norms = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]) *
+                       (b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3]);
+  if (!(norms > 0.0)) return 180.0;
+  return (360.0 / std::numbers::pi) * std::asin(std::sqrt(std::min(1.0, cross / norms)));
+}
 
 // For three distinct axes (any of BVH's six orders) the triples (a, b, c) and
 // (a + 180, 180 - b, c + 180) give the same rotation; so do triples that differ by whole turns.

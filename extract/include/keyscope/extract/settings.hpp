@@ -27,6 +27,15 @@ enum class AngleDifference {
   Raw,      // the plain difference, as printed
 };
 
+// Eq. 1's per-joint term ||F_i,t - F_j,t|| (§1, docs/paper-readings.md "Eq. 1: Euler or
+// rotation reading"). The paper writes it on the joint's Euler triple; at gimbal lock (a joint
+// at X ~ 90 degrees in ZXY order) the triple's outer angles swing by 100+ degrees in a frame in
+// which the joint barely turns, and that swing, not the motion, then decides Eq. 2's threshold.
+enum class FrameMetric {
+  Euler,     // the norm of the Euler-triple difference, as printed (AngleDifference applies) (default)
+  Rotation,  // the angle of the joint's relative rotation, degrees, from its quaternions
+};
+
 // Eq. 2's class dispersion delta^2, whose printed form lacks a square (§2). Step 2 "takes the
 // data in Dif as a set of samples to cluster and divide into two categories".
 enum class Dispersion {
@@ -73,7 +82,8 @@ struct Settings {
   // unnamed_weight.
   std::vector<double> joint_weight_values;
   double unnamed_weight = 1.0;  // Custom: weight of joints the list does not name (before normalising)
-  AngleDifference angle_difference = AngleDifference::Wrapped;
+  AngleDifference angle_difference = AngleDifference::Wrapped;  // FrameMetric::Euler only
+  FrameMetric distance = FrameMetric::Euler;
 
   // Eq. 2 and step 3
   Dispersion dispersion = Dispersion::Within;
@@ -121,6 +131,9 @@ struct Settings {
 
 std::string_view to_string(WeightScheme v);
 std::string_view to_string(AngleDifference v);
+std::string_view to_string(FrameMetric v);
+// "euler" or "rotation" (to_string's words) into `out`; false (out unchanged) for another word.
+bool parse_frame_metric(std::string_view word, FrameMetric& out);
 std::string_view to_string(Dispersion v);
 std::string_view to_string(InitialClasses v);
 std::string_view to_string(ClusterSpace v);
