@@ -20,6 +20,7 @@ namespace {
 // Every option's allowed words, the first the default.
 const std::vector<std::string> kInterp{"linear", "slerp"};
 const std::vector<std::string> kAngles{"wrapped", "raw"};
+const std::vector<std::string> kDistance{"euler", "rotation"};
 const std::vector<std::string> kDispersion{"within", "variance", "printed"};
 const std::vector<std::string> kInitial{"centre", "adjacent"};
 const std::vector<std::string> kClusters{"runs", "pose"};
@@ -101,6 +102,10 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
       ->check(CLI::IsMember(kInterp))->default_str("linear");
   command.add_option("--angles", options.angles, "Eq. 1 angle differences: wrapped to (-180,180] or raw")
       ->check(CLI::IsMember(kAngles))->default_str("wrapped");
+  command.add_option("--distance", options.distance,
+                     "Eq. 1 per-joint term: euler (norm of the Euler-triple difference, as printed) or rotation "
+                     "(angle of the joint's relative rotation, from quaternions: no gimbal-lock swings)")
+      ->check(CLI::IsMember(kDistance))->default_str("euler");
   command.add_option("--dispersion", options.dispersion,
                      "Eq. 2 class dispersion: within (sum of squared deviations, 2-means), variance, or printed (sqrt/size)")
       ->check(CLI::IsMember(kDispersion))->default_str("within");
@@ -145,6 +150,7 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
     s.custom_weights = read_weights_file(options.weights, clip);
   }
   s.angle_difference = pick(kAngles, options.angles, {extract::AngleDifference::Wrapped, extract::AngleDifference::Raw});
+  s.distance = pick(kDistance, options.distance, {extract::FrameMetric::Euler, extract::FrameMetric::Rotation});
   s.dispersion = pick(kDispersion, options.dispersion,
                       {extract::Dispersion::Within, extract::Dispersion::Variance, extract::Dispersion::Printed});
   s.initial_classes = pick(kInitial, options.initial, {extract::InitialClasses::CentreScan, extract::InitialClasses::AdjacentCut});
@@ -267,6 +273,7 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
   json["settings"] = {
       {"weights", std::string(extract::to_string(s.weights))},
       {"angles", std::string(extract::to_string(s.angle_difference))},
+      {"distance", std::string(extract::to_string(s.distance))},
       {"dispersion", std::string(extract::to_string(s.dispersion))},
       {"initial", std::string(extract::to_string(s.initial_classes))},
       {"clusters", std::string(extract::to_string(s.cluster_space))},

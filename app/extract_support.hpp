@@ -24,6 +24,7 @@ struct ExtractOptions {
   std::string weights = "hierarchy";   // hierarchy | equal | FILE
   std::string interp = "linear";       // linear | slerp
   std::string angles = "wrapped";      // wrapped | raw
+  std::string distance = "euler";      // euler | rotation (Eq. 1's per-joint term)
   std::string dispersion = "within";   // within | variance | printed
   std::string initial = "centre";      // centre | adjacent
   std::string clusters = "runs";       // runs | pose

@@ -45,7 +45,8 @@ struct BridgeClip {
   // weight change.
   int leading_tpose_frames = 0;
   // Eq. 1's weight-independent features of this clip (extract::isodata_features), kept from one
-  // weight change to the next; computed again when the angle-difference setting changes.
+  // weight change to the next; computed again when the angle-difference setting (Euler reading)
+  // or the reading of Eq. 1 (`--distance`) changes.
   std::shared_ptr<const extract::FrameFeatures> features;
   // Threads for the weight change the user waits for (every core; the GL threads idle then):
   // ISODATA's per-cluster pieces, the same keys as on one thread (extract/parallel.hpp).
@@ -156,6 +157,8 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
   }
   settings.angle_difference =
       request.wrap_angles ? extract::AngleDifference::Wrapped : extract::AngleDifference::Raw;
+  settings.distance =
+      request.distance == DistanceReading::Rotation ? extract::FrameMetric::Rotation : extract::FrameMetric::Euler;
   settings.cluster_space =
       request.pose_space_clusters ? extract::ClusterSpace::Pose : extract::ClusterSpace::Runs;
   // As `keyscope extract --tpose auto` (its default): the CMU conversion's T-pose frame stays a

@@ -229,8 +229,19 @@ void draw_method(ViewerState& state, UiState& ui) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("applied when the slider is let go");
   ImGui::SameLine();
   if (ImGui::Checkbox("deg", &ui.budget_degrees) && use_budget) state.set_error_budget(ui.budget_value, ui.budget_degrees);
+  // Eq. 1's per-joint term (`--distance`); the wrap setting belongs to the Euler reading alone.
+  const DistanceReading reading = state.request().distance;
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::BeginCombo("Eq. 1 distance", reading == DistanceReading::Euler ? "euler" : "rotation")) {
+    if (ImGui::Selectable("euler", reading == DistanceReading::Euler)) state.set_distance(DistanceReading::Euler);
+    if (ImGui::Selectable("rotation", reading == DistanceReading::Rotation)) state.set_distance(DistanceReading::Rotation);
+    ImGui::EndCombo();
+  }
+  const bool euler = state.request().distance == DistanceReading::Euler;
+  if (!euler) ImGui::BeginDisabled();
   bool wrap = state.request().wrap_angles;
   if (ImGui::Checkbox("wrap angle differences", &wrap)) state.set_wrap_angles(wrap);
+  if (!euler) ImGui::EndDisabled();
   bool pose = state.request().pose_space_clusters;
   if (ImGui::Checkbox("clusters in pose space", &pose)) state.set_pose_space_clusters(pose);
 

@@ -90,6 +90,12 @@ void ViewerState::set_wrap_angles(bool wrap) {
   rerun_extraction();
 }
 
+void ViewerState::set_distance(DistanceReading distance) {
+  if (distance == request_.distance) return;
+  request_.distance = distance;
+  rerun_extraction();
+}
+
 void ViewerState::set_pose_space_clusters(bool pose_space) {
   if (pose_space == request_.pose_space_clusters) return;
   request_.pose_space_clusters = pose_space;

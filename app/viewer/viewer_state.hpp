@@ -63,6 +63,8 @@ struct LoadResult {
 using ClipLoader = std::function<LoadResult(const std::string& path)>;
 
 enum class Interpolation { Linear, Slerp };
+// Eq. 1's per-joint term (`keyscope extract --distance euler|rotation`).
+enum class DistanceReading { Euler, Rotation };
 enum class WeightPreset { Hierarchy, Equal, NoFingersAndThumbs, Custom };
 
 // What the method panel sets. The method names are the extraction library's (Extractor::methods).
@@ -78,7 +80,8 @@ struct ExtractionRequest {
   // is asked for the preset itself, so a preset's keys are exactly `keyscope extract --weights`'s.
   WeightPreset weight_preset = WeightPreset::Hierarchy;
   Interpolation interpolation = Interpolation::Linear;
-  bool wrap_angles = true;
+  bool wrap_angles = true;           // the Euler reading's angle differences
+  DistanceReading distance = DistanceReading::Euler;
   bool pose_space_clusters = false;  // paper-notes.md section 6: runs (default) or pose space
   std::vector<double> joint_weights; // one per motion.joints entry
 };
@@ -167,6 +170,7 @@ class ViewerState {
   void set_key_count(int keys);
   void set_interpolation(Interpolation interpolation);
   void set_wrap_angles(bool wrap);
+  void set_distance(DistanceReading distance);
   void set_pose_space_clusters(bool pose_space);
   void set_joint_weight(int joint, double weight);  // clamped to [0, 1]
   void apply_weight_preset(WeightPreset preset);

@@ -110,6 +110,27 @@ TEST(CliExtract, WeightsFile) {
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + junk.string()).code, 2);
 }
 
+// --distance euler|rotation (Eq. 1's per-joint term): in the JSON settings, another Dif, the
+// library's keys; a bad word exits 2; compare and table take it too.
+TEST(CliExtract, DistanceOption) {
+  const auto run_json = [](const std::string& args) {
+    const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " " + args + " --json -");
+    EXPECT_EQ(run.code, 0) << args;
+    return run.code == 0 ? nlohmann::json::parse(run.out) : nlohmann::json{};
+  };
+  const auto euler = run_json("");
+  EXPECT_EQ(euler["settings"]["distance"], "euler");
+  EXPECT_EQ(run_json("--distance euler")["keys"], euler["keys"]);
+  const auto rotation = run_json("--distance rotation");
+  EXPECT_EQ(rotation["settings"]["distance"], "rotation");
+  EXPECT_NE(rotation["dif"], euler["dif"]);
+  EXPECT_EQ(rotation["settings"]["angles"], "wrapped");
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --distance quaternion").code, 2);
+  const CliRun help = keyscope("extract --help");
+  EXPECT_NE(help.out.find("--distance"), std::string::npos) << help.out;
+  EXPECT_EQ(keyscope("table " + cmu("01_01.bvh") + " --distance rotation --json -").code, 0);
+}
+
 TEST(CliExtract, PoseWindowOption) {
   const auto run_json = [](const std::string& args) {
     const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " " + args + " --json -");

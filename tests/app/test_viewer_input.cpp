@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "keyscope/extract/isodata.hpp"
 #include "ui_driver.hpp"
 #include "viewer/dropped_files.hpp"
 #include "viewer/library_bridge.hpp"
@@ -580,6 +581,33 @@ TEST_F(ViewerInput, TheSettingsCheckboxes) {
   EXPECT_EQ(state.request().wrap_angles, !wrap);
   driver->click(widget_centre(kMethodPanel, {"clusters in pose space"}));
   EXPECT_EQ(state.request().pose_space_clusters, !pose);
+}
+
+TEST_F(ViewerInput, TheDistanceComboRerunsOnOtherFeatures) {
+  ASSERT_EQ(state.request().distance, kv::DistanceReading::Euler);
+  const std::vector<double> euler_dif_curve = state.extraction().dispersion_curve;
+  driver->click(widget_centre(kMethodPanel, {"Eq. 1 distance"}));
+  driver->frame();  // a popup measures itself on its first frame, hidden
+  const kv::PixelRect popup = UiDriver::rect_of("##Combo_00");
+  ASSERT_GT(popup.height, 0.0f) << "the combo did not open";
+  const auto rotation = driver->find(UiDriver::id_of("##Combo_00", "rotation"), popup);
+  ASSERT_TRUE(rotation);
+  driver->click(rotation->GetCenter());
+  EXPECT_EQ(state.request().distance, kv::DistanceReading::Rotation);
+  // The bridge's features were rebuilt for the rotation reading: another Eq. 2 curve, and the
+  // keys of `keyscope extract --distance rotation`.
+  EXPECT_NE(state.extraction().dispersion_curve, euler_dif_curve);
+  keyscope::extract::Settings rotation_settings;
+  rotation_settings.distance = keyscope::extract::FrameMetric::Rotation;
+  rotation_settings.skip_leading_frames = keyscope::extract::leading_tpose_frames(state.clip()->motion);
+  EXPECT_EQ(state.extraction().keys, keyscope::extract::extract_isodata(state.clip()->motion, rotation_settings).keys);
+  // The wrap checkbox is the Euler reading's: disabled now, a click changes nothing.
+  const bool wrap = state.request().wrap_angles;
+  driver->click(widget_centre(kMethodPanel, {"wrap angle differences"}));
+  EXPECT_EQ(state.request().wrap_angles, wrap);
+  // And back: the Euler features again.
+  state.set_distance(kv::DistanceReading::Euler);
+  EXPECT_EQ(state.extraction().dispersion_curve, euler_dif_curve);
 }
 
 TEST_F(ViewerInput, TheReconstructionViewAndInterpolation) {

@@ -176,7 +176,12 @@ TEST(ViewerState, MethodAndSettingsChangesRerun) {
   EXPECT_FALSE(recorder.calls->back().wrap_angles);
   state.set_pose_space_clusters(true);
   EXPECT_TRUE(recorder.calls->back().pose_space_clusters);
-  EXPECT_EQ(recorder.calls->size(), 6u);
+  state.set_distance(kv::DistanceReading::Rotation);
+  EXPECT_EQ(recorder.calls->back().distance, kv::DistanceReading::Rotation);
+  const auto runs = recorder.calls->size();
+  state.set_distance(kv::DistanceReading::Rotation);  // no change: no run
+  EXPECT_EQ(recorder.calls->size(), runs);
+  EXPECT_EQ(recorder.calls->size(), 7u);
 }
 
 TEST(ViewerState, ClusterSelectionAndKeyJumps) {
