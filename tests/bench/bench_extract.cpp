@@ -85,6 +85,31 @@ void run_isodata(benchmark::State& state, const ke::MotionData& motion, ke::Sett
 void BM_Isodata_01_01(benchmark::State& state) { run_isodata(state, cmu_01_01()); }
 BENCHMARK(BM_Isodata_01_01)->Unit(benchmark::kMillisecond);
 
+// Eq. 1's rotation reading (--distance rotation) on the same clip: its ratio to BM_Isodata_01_01
+// in the same run is the cost of the quaternion features and the per-joint angle.
+void BM_IsodataRotation_01_01(benchmark::State& state) {
+  ke::Settings settings;
+  settings.distance = ke::FrameMetric::Rotation;
+  run_isodata(state, cmu_01_01(), settings);
+}
+BENCHMARK(BM_IsodataRotation_01_01)->Unit(benchmark::kMillisecond);
+
+// The same two readings with the features kept (the viewer's weight change, one thread): the
+// clustering alone, Arg 0 Euler, Arg 1 rotation.
+void BM_IsodataKeptFeatures_01_01(benchmark::State& state) {
+  const ke::MotionData& motion = cmu_01_01();
+  ke::Settings settings;
+  settings.distance = state.range(0) == 0 ? ke::FrameMetric::Euler : ke::FrameMetric::Rotation;
+  settings.skip_leading_frames = ke::leading_tpose_frames(motion);
+  const auto features = ke::isodata_features(motion, settings);
+  benchmark::DoNotOptimize(ke::extract_isodata(motion, settings, features).keys.size());
+  for (auto _ : state) {
+    const ke::ExtractionResult result = ke::extract_isodata(motion, settings, features);
+    benchmark::DoNotOptimize(result.keys.data());
+  }
+}
+BENCHMARK(BM_IsodataKeptFeatures_01_01)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // 01_03 (4511 frames) is the clip the viewer's frame budget is measured on.
 void BM_Isodata_01_03(benchmark::State& state) { run_isodata(state, cmu_clip("01_03.bvh")); }
 BENCHMARK(BM_Isodata_01_03)->Unit(benchmark::kMillisecond);
