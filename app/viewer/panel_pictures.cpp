@@ -178,6 +178,10 @@ RgbaPicture rasterize_timeline(const TimelinePictureInput& in) {
   std::vector<float> curve_x(in.curve_y.size());
   for (std::size_t c = 0; c < curve_x.size(); ++c) curve_x[c] = in.curve_x0 + static_cast<float>(c) * in.curve_step;
   canvas.polyline(curve_x, in.curve_y, s, in.curve_colour);
+  for (const auto& [x0, x1] : in.glitches) {
+    const float middle = 0.5f * (x0 + x1), half = std::max(0.5f * (x1 - x0), s);
+    canvas.fill_rect(middle - half, in.glitch_y0, middle + half, in.glitch_y1, in.glitch_colour);
+  }
   for (const auto& run : in.strip) canvas.fill_rect(run.x0, in.strip_y0, run.x1, in.strip_y1, run.colour);
   // A cross of 6 x (row - 2) units per removed key; a triangle 8 units wide per key; a square of
   // 5 units per added key (the sizes the panel used to draw with ImGui).

@@ -95,12 +95,17 @@ struct TimelinePictureInput {
   std::vector<float> added_left;
   float added_top = 0;
   Rgba8 removed_colour{}, added_colour{};
+  // Marker glitches (extract/glitches.hpp): a bar over each one's frames [x0, x1) between
+  // glitch_y0 and glitch_y1, at least 2 units wide so that a one-frame glitch shows.
+  std::vector<std::pair<float, float>> glitches;
+  float glitch_y0 = 0, glitch_y1 = 0;
+  Rgba8 glitch_colour{};
 
   bool operator==(const TimelinePictureInput&) const = default;
 };
 
-// Draws the layer, bottom to top: background, grid, curve, strip, removed crosses, key markers,
-// added squares (the order the panel drew them in as ImGui primitives).
+// Draws the layer, bottom to top: background, grid, curve, glitch bars, strip, removed crosses,
+// key markers, added squares (the order the panel drew them in as ImGui primitives).
 RgbaPicture rasterize_timeline(const TimelinePictureInput& input);
 
 // What the threshold panel plots, in the picture's pixels: its rounded track (over the panel's

@@ -624,6 +624,13 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   in.added_top = py(std::floor(y_diff + diff_h * 0.5f) - 2.0f);
   in.removed_colour = rgba8(kRemoved);
   in.added_colour = rgba8(kAdded);
+  // Marker glitches: an orange bar along the top of the curve's row over each glitch's frames.
+  if (const ViewerClip* glitch_clip = state.clip(); glitch_clip != nullptr)
+    for (const extract::Glitch& g : glitch_clip->glitches)
+      in.glitches.emplace_back(px(tl.x_of_frame(g.first_frame)), px(tl.x_of_frame(g.first_frame + g.frames)));
+  in.glitch_y0 = py(y_curve + 1);
+  in.glitch_y1 = py(y_curve + 5);
+  in.glitch_colour = rgba8(IM_COL32(255, 150, 40, 255));
   update_picture(ui.timeline_picture, in);
   place_picture(ui.timeline_picture, left, top);
   add_background_around(ImVec2(static_cast<float>(left) / scale, static_cast<float>(top) / scale),
@@ -690,6 +697,19 @@ void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
                 1.0 / clip->motion.frame_time, static_cast<int>(clip->motion.joints.size()));
   } else {
     ImGui::TextDisabled("no clip: type a path above or drop a .bvh file on the window");
+  }
+  if (clip && !clip->glitches.empty()) {
+    // The orange bars on the timeline; the list on hover (frame, joint, size).
+    ImGui::SameLine(0, 16);
+    ImGui::TextColored(ImVec4(1.0f, 0.59f, 0.16f, 1), "%d glitch%s (orange on the timeline; bridged)",
+                       static_cast<int>(clip->glitches.size()), clip->glitches.size() == 1 ? "" : "es");
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      for (const extract::Glitch& g : clip->glitches)
+        ImGui::Text("frame %d (%d frame%s)  %s  %.0f deg", g.first_frame, g.frames, g.frames == 1 ? "" : "s",
+                    clip->motion.joints[static_cast<std::size_t>(g.joint)].name.c_str(), g.size_degrees);
+      ImGui::EndTooltip();
+    }
   }
   if (clip && !clip->warnings.empty()) {
     ImGui::SameLine(0, 16);

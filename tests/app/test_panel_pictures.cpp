@@ -195,6 +195,27 @@ TEST(TimelinePicture, MarkersStripAndChangesAreWhereTheirKeysAre) {
   EXPECT_EQ(p.pixel(150, 45), kTrack) << "the grid stays in the curve's row";
 }
 
+TEST(TimelinePicture, GlitchBarsCoverTheirFramesAndOneFrameShowsTwoUnitsWide) {
+  kv::TimelinePictureInput in = timeline_input();
+  const kv::Rgba8 orange{255, 150, 40, 255};
+  in.glitches = {{30.0f, 36.0f}, {100.0f, 100.5f}};  // three frames at 2 px per frame; one at 0.5 px
+  in.glitch_y0 = 2;
+  in.glitch_y1 = 6;
+  in.glitch_colour = orange;
+  const kv::RgbaPicture p = kv::rasterize_timeline(in);
+  for (int x = 30; x < 36; ++x) EXPECT_EQ(p.pixel(x, 4), orange) << x;
+  EXPECT_EQ(p.pixel(29, 4), kTrack);
+  EXPECT_EQ(p.pixel(36, 4), kTrack);
+  EXPECT_EQ(p.pixel(33, 1), kTrack) << "above the bar";
+  EXPECT_EQ(p.pixel(33, 6), kTrack) << "below the bar";
+  EXPECT_EQ(p.pixel(99, 4), orange) << "a one-frame glitch is two units wide";
+  EXPECT_EQ(p.pixel(100, 4), orange);
+  // Without glitches nothing of that colour is drawn.
+  in.glitches.clear();
+  const kv::RgbaPicture none = kv::rasterize_timeline(in);
+  EXPECT_EQ(none.pixel(33, 4), kTrack);
+}
+
 TEST(TimelinePicture, AtTwiceTheScaleMarkersAreTwiceAsLarge) {
   kv::TimelinePictureInput one = timeline_input();
   one.keys = {{40.5f, kWhite}};

@@ -306,3 +306,31 @@ TEST(ViewerLibrary, TheComparisonHasEveryMethodWithTheOptimumAsItsFloor) {
   }
   EXPECT_TRUE(saw_optimal);
 }
+
+// A clip with marker glitches (01_03 has some on its fingers, thumbs and toes): the viewer holds
+// the glitches `keyscope info` lists (the timeline marks them) and, like `keyscope extract`
+// under --glitches auto, bridges them: the same keys.
+TEST(ViewerLibrary, GlitchesAreTheOnesInfoListsAndBridgedAsExtractBridgesThem) {
+  const std::string path = std::string(KEYSCOPE_CMU_DIR) + "/01_03.bvh";
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(path)) << state.load_error();
+  ASSERT_TRUE(state.extraction().error.empty()) << state.extraction().error;
+  const keyscope::test::CliRun info = keyscope::test::run_keyscope("info " + path + " --json", false);
+  ASSERT_EQ(info.code, 0);
+  const nlohmann::json listed = nlohmann::json::parse(info.out)["glitches"];
+  const std::vector<kx::Glitch>& glitches = state.clip()->glitches;
+  ASSERT_FALSE(glitches.empty());
+  ASSERT_EQ(glitches.size(), listed.size());
+  for (std::size_t g = 0; g < glitches.size(); ++g) {
+    EXPECT_EQ(glitches[g].first_frame, listed[g]["frame"].get<int>());
+    EXPECT_EQ(glitches[g].frames, listed[g]["frames"].get<int>());
+    EXPECT_EQ(state.clip()->motion.joints[static_cast<std::size_t>(glitches[g].joint)].name, listed[g]["joint"]);
+  }
+  const keyscope::test::CliRun extract = keyscope::test::run_keyscope("extract " + path + " --json -", false);
+  ASSERT_EQ(extract.code, 0);
+  EXPECT_EQ(state.extraction().keys, nlohmann::json::parse(extract.out)["keys"].get<std::vector<int>>());
+  const keyscope::test::CliRun kept = keyscope::test::run_keyscope("extract " + path + " --glitches keep --json -", false);
+  ASSERT_EQ(kept.code, 0);
+  EXPECT_NE(state.extraction().keys, nlohmann::json::parse(kept.out)["keys"].get<std::vector<int>>())
+      << "the glitches change the keys when they are not bridged, so the comparison above means something";
+}

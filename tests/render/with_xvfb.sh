@@ -1,6 +1,9 @@
 #!/bin/sh
 # Runs a command on an Xvfb display of its own. Xvfb picks a free display number itself
-# (-displayfd), so tests running in parallel never race for one (xvfb-run -a can).
+# (-displayfd), so tests running in parallel never race for one (xvfb-run -a can). -noreset:
+# without it Xvfb resets itself whenever its last client disconnects, and a test binary whose
+# tests open and close a window one after another (or the next connection of the same binary)
+# can find the server mid-reset: "X11: Failed to open display" (seen once under load).
 #   tests/render/with_xvfb.sh COMMAND [ARGS...]
 set -eu
 dir=$(mktemp -d)
@@ -9,7 +12,7 @@ cleanup() {
   rm -rf "$dir"
 }
 trap cleanup EXIT INT TERM
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$dir/display" 2>"$dir/log" &
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp -noreset 3>"$dir/display" 2>"$dir/log" &
 server=$!
 tries=0
 while [ ! -s "$dir/display" ]; do
