@@ -198,6 +198,7 @@ TEST_P(CmuForwardKinematics, LinearReconstructionByRecurrenceWithinRoundingOfThe
   EXPECT_THROW(linear_reconstruction_positions(clip, narrow, keys, first, positions), std::invalid_argument);
 }
 
+// Under either reading of the position channels (the rest pose is the OFFSETs').
 TEST_P(CmuForwardKinematics, RestPoseIsTheSumOfOffsets) {
   const Clip clip = read_cmu(GetParam());
   const std::vector<Eigen::Vector3d> rest = rest_positions(clip);
@@ -275,17 +276,22 @@ TEST(RotationOrdersGeneral, MatchEigenAngleAxisComposition) {
   }
 }
 
-TEST(ForwardKinematics, PositionChannelsAddToTheOffsetOnAnyJoint) {
-  const Clip clip = testing::read_ok(
+// Position channels on any joint, each on an axis where the joint's OFFSET is 0: the two readings
+// (replace that component, add to it) agree. Where they differ: test_position_channels.cpp.
+TEST(ForwardKinematics, PositionChannelsOnAxesWhereOffsetIsZeroReadTheSameEitherWay) {
+  Clip clip = testing::read_ok(
       "HIERARCHY\nROOT root\n{\n  OFFSET 10 0 0\n  CHANNELS 1 Yposition\n"
       "  JOINT slider\n  {\n    OFFSET 0 1 0\n    CHANNELS 2 Zposition Xrotation\n"
       "    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.1\n5 3 90\n");
-  const std::vector<Eigen::Vector3d> positions = world_positions(clip, 0);
-  EXPECT_LT((positions[0] - Eigen::Vector3d(10, 5, 0)).norm(), 1e-12);
-  EXPECT_LT((positions[1] - Eigen::Vector3d(10, 6, 3)).norm(), 1e-12);
-  // Rx(90) turns the end site's (0, 1, 0) into (0, 0, 1).
-  EXPECT_LT((positions[2] - Eigen::Vector3d(10, 6, 4)).norm(), 1e-12);
+  for (const PositionChannels reading : {PositionChannels::Replace, PositionChannels::Add}) {
+    clip.position_channels = reading;
+    const std::vector<Eigen::Vector3d> positions = world_positions(clip, 0);
+    EXPECT_LT((positions[0] - Eigen::Vector3d(10, 5, 0)).norm(), 1e-12);
+    EXPECT_LT((positions[1] - Eigen::Vector3d(10, 6, 3)).norm(), 1e-12);
+    // Rx(90) turns the end site's (0, 1, 0) into (0, 0, 1).
+    EXPECT_LT((positions[2] - Eigen::Vector3d(10, 6, 4)).norm(), 1e-12);
+  }
 }
 
 }  // namespace

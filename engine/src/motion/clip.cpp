@@ -17,6 +17,22 @@ extract::Axis channel_axis(ChannelType type) {
   return static_cast<extract::Axis>(static_cast<int>(type) % 3);
 }
 
+std::string_view to_string(PositionChannels reading) {
+  return reading == PositionChannels::Add ? "add" : "replace";
+}
+
+bool parse_position_channels(std::string_view text, PositionChannels& out) {
+  if (text == "replace") {
+    out = PositionChannels::Replace;
+    return true;
+  }
+  if (text == "add") {
+    out = PositionChannels::Add;
+    return true;
+  }
+  return false;
+}
+
 int Clip::joint_count() const {
   int count = 0;
   for (const Joint& joint : joints) count += joint.is_end_site ? 0 : 1;

@@ -61,6 +61,22 @@ UnitsGuess guess_units(const Clip& clip) {
   return guess;
 }
 
+PositionChannelUse position_channel_use(const Clip& clip) {
+  PositionChannelUse use;
+  for (const Joint& joint : clip.joints) {
+    bool has_position = false;
+    bool differs = false;
+    for (const ChannelType type : joint.channels) {
+      if (!is_position(type)) continue;
+      has_position = true;
+      differs = differs || joint.offset[static_cast<int>(channel_axis(type))] != 0.0;
+    }
+    use.joints_with_position_channels += has_position ? 1 : 0;
+    use.joints_where_readings_differ += differs ? 1 : 0;
+  }
+  return use;
+}
+
 bool first_frame_is_tpose(const Clip& clip) {
   std::vector<int> rotation_columns;
   for (const Joint& joint : clip.joints)

@@ -43,8 +43,16 @@ Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const double> frame
   return rotation;
 }
 
-Eigen::Vector3d local_translation(const Joint& joint, std::span<const double> frame_values) {
-  Eigen::Vector3d translation = joint.offset;
+Eigen::Vector3d kept_offset(const Joint& joint, PositionChannels reading) {
+  Eigen::Vector3d offset = joint.offset;
+  if (reading == PositionChannels::Replace)
+    for (const ChannelType type : joint.channels)
+      if (is_position(type)) offset[static_cast<int>(channel_axis(type))] = 0.0;
+  return offset;
+}
+
+Eigen::Vector3d local_translation(const Joint& joint, std::span<const double> frame_values, PositionChannels reading) {
+  Eigen::Vector3d translation = kept_offset(joint, reading);
   for (std::size_t c = 0; c < joint.channels.size(); ++c) {
     const ChannelType type = joint.channels[c];
     if (is_position(type))
@@ -62,7 +70,7 @@ void pose(const Clip& clip, std::span<const double> frame_values, std::vector<Ei
     const Joint& joint = clip.joints[i];
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     local.linear() = local_rotation(joint, frame_values);
-    local.translation() = local_translation(joint, frame_values);
+    local.translation() = local_translation(joint, frame_values, clip.position_channels);
     world[i] = joint.parent >= 0 ? world[joint.parent] * local : local;
   }
 }
@@ -84,12 +92,13 @@ std::vector<Eigen::Vector3d> world_positions(const Clip& clip, int frame) {
 }
 
 std::vector<Eigen::Vector3d> rest_positions(const Clip& clip) {
-  const std::vector<double> zeros(static_cast<std::size_t>(clip.channel_count), 0.0);
-  std::vector<Eigen::Isometry3d> world;
-  pose(clip, zeros, world);
-  std::vector<Eigen::Vector3d> positions;
-  positions.reserve(world.size());
-  for (const Eigen::Isometry3d& transform : world) positions.push_back(transform.translation());
+  // No rotation anywhere: each point is its parent's plus its OFFSET (parents come first).
+  std::vector<Eigen::Vector3d> positions(clip.joints.size());
+  for (std::size_t i = 0; i < clip.joints.size(); ++i) {
+    const Joint& joint = clip.joints[i];
+    positions[i] = joint.parent >= 0 ? Eigen::Vector3d(positions[static_cast<std::size_t>(joint.parent)] + joint.offset)
+                                     : joint.offset;
+  }
   return positions;
 }
 
@@ -98,7 +107,7 @@ namespace {
 // What world_positions_all_frames needs of a joint, looked up once instead of per frame.
 struct JointPlan {
   int parent = -1;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // kept_offset under the clip's reading
   std::vector<std::pair<extract::Axis, int>> rotations;  // (axis, column), CHANNELS order
   std::vector<std::pair<int, int>> positions;            // (axis index, column)
   bool has_children = false;
@@ -110,7 +119,7 @@ std::vector<JointPlan> plan_joints(const Clip& clip) {
     const Joint& joint = clip.joints[i];
     JointPlan& p = plan[i];
     p.parent = joint.parent;
-    p.offset = joint.offset;
+    p.offset = kept_offset(joint, clip.position_channels);
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
       const ChannelType type = joint.channels[c];
       const int column = joint.first_column + static_cast<int>(c);
@@ -203,8 +212,8 @@ void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatri
 
 namespace {
 
-// What linear_reconstruction_positions needs of the skeleton, flat: per point its parent, offset
-// and ranges into the rotation and position channel lists; per rotation channel its column and
+// What linear_reconstruction_positions needs of the skeleton, flat: per point its parent, kept
+// offset (plan_joints') and ranges into the rotation and position channel lists; per rotation channel its column and
 // the two columns of the rotation matrix it mixes (for axis k: k + 1 and k + 2, mod 3).
 struct SegmentPlan {
   struct Point {

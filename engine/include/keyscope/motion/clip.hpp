@@ -34,6 +34,19 @@ bool is_position(ChannelType type);
 // X, Y or Z.
 extract::Axis channel_axis(ChannelType type);
 
+// How a joint's position channels combine with its OFFSET (docs/motion-model.md). Files differ:
+// - Replace (the default, and Blender's reading): a position channel is the joint's whole
+//   translation from its parent along its axis and stands in for that component of OFFSET, so a
+//   file whose every joint has position channels holding its OFFSET at rest (Bandai Namco,
+//   Mixamo-style exports) keeps its bone lengths.
+// - Add: a position channel is a displacement added to OFFSET (the older reading; the same as
+//   Replace when OFFSET is 0 on the channel's axis, as for the CMU roots).
+enum class PositionChannels : std::uint8_t { Replace, Add };
+
+std::string_view to_string(PositionChannels reading);  // "replace", "add"
+// "replace" or "add" into `out`; false (out unchanged) for anything else.
+bool parse_position_channels(std::string_view text, PositionChannels& out);
+
 struct Joint {
   // As written in the file (ROOT/JOINT name, or the optional name after "End Site", which is
   // empty when the file gives none). May hold spaces, dots, colons, non-ASCII bytes.
@@ -58,6 +71,9 @@ struct Clip {
   // several joints with parent -1 (see README, "The motion model").
   std::vector<Joint> joints;
   double frame_time = 1.0 / 120.0;  // seconds per frame (the file's "Frame Time:")
+  // How forward kinematics reads the position channels of every joint. Not in the file: the
+  // reader leaves the default, the caller (`--position-channels`) may change it.
+  PositionChannels position_channels = PositionChannels::Replace;
   int channel_count = 0;            // columns: the sum of every joint's channel count
   int frame_count = 0;              // rows read: the header's Frames: (rows past it are ignored)
   // frame_count x channel_count values, row-major (one frame is contiguous).

@@ -1,6 +1,7 @@
 #pragma once
 // What can be guessed about a clip beyond what the file states: its length unit, and whether
-// frame 0 is the extra T-pose that the cgspeed conversion of the CMU database puts first.
+// frame 0 is the extra T-pose that the cgspeed conversion of the CMU database puts first; how the
+// position channels are used.
 
 #include <string_view>
 #include <vector>
@@ -35,6 +36,17 @@ struct UnitsGuess {
 
 // The unit for which the skeleton's size is nearest (by ratio) to an adult's 1.7 m.
 UnitsGuess guess_units(const Clip& clip);
+
+// Which joints have position channels, and whether the two readings of them (PositionChannels,
+// clip.hpp) pose the clip differently: they do when some joint has a position channel on an axis
+// where its OFFSET is not 0 (under Add the channel moves the joint from OFFSET, under Replace
+// from the parent). The CMU clips: 1 joint (the root, OFFSET 0), readings the same.
+struct PositionChannelUse {
+  int joints_with_position_channels = 0;
+  int joints_where_readings_differ = 0;
+  bool readings_differ() const { return joints_where_readings_differ > 0; }
+};
+PositionChannelUse position_channel_use(const Clip& clip);
 
 // True when frame 0 looks like the cgspeed conversion's added T-pose: extract::first_frame_is_tpose
 // (the one implementation, also behind `--tpose auto`) on the clip's rotation channels. The

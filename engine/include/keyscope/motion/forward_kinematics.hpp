@@ -3,10 +3,13 @@
 // Sites) in the same order, so point i is joints[i].
 //
 // BVH convention used: a joint's local transform is
-//     T(offset + position channels) * R(c0) * R(c1) * R(c2)
+//     T(translation) * R(c0) * R(c1) * R(c2)
 // where c0, c1, c2 are its rotation channels in the order the CHANNELS line lists them (so
-// "Zrotation Yrotation Xrotation" is R = Rz * Ry * Rx) and angles are degrees. Its world
-// transform is the parent's world transform times the local one.
+// "Zrotation Yrotation Xrotation" is R = Rz * Ry * Rx) and angles are degrees. The translation
+// is OFFSET with each position channel's axis set to the channel's value (Clip::position_channels
+// Replace, the default) or OFFSET plus the position channels (Add); see clip.hpp. Its world
+// transform is the parent's world transform times the local one. Every function below reads the
+// clip's (or skeleton's) position_channels.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -25,14 +28,21 @@ using PositionMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 
 // The rotation a joint's channels give for one frame's values (all channels of the clip).
 Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const double> frame_values);
-// offset + the joint's position channels (zero where absent).
-Eigen::Vector3d local_translation(const Joint& joint, std::span<const double> frame_values);
+// The part of OFFSET a reading keeps: all of it under Add; under Replace, OFFSET with 0 on each
+// axis the joint has a position channel for (the channel gives that component).
+Eigen::Vector3d kept_offset(const Joint& joint, PositionChannels reading);
+// kept_offset + the joint's position channels.
+Eigen::Vector3d local_translation(const Joint& joint, std::span<const double> frame_values, PositionChannels reading);
 
 // World transform of every point for one frame (0 <= frame < clip.frame_count).
 std::vector<Eigen::Isometry3d> world_transforms(const Clip& clip, int frame);
 // World position of every point for one frame.
 std::vector<Eigen::Vector3d> world_positions(const Clip& clip, int frame);
-// Every point with all channel values zero: each point is the sum of the offsets on its path.
+// The rest pose: the skeleton the OFFSETs describe, no rotation, every joint translated by its
+// OFFSET (each point is the sum of the offsets on its path). It is the pose of all-zero channels
+// under Add, and of zero rotations with position channels equal to OFFSET under Replace: the same
+// pose under both readings (all-zero channels under Replace would fold every bone with position
+// channels to nothing).
 std::vector<Eigen::Vector3d> rest_positions(const Clip& clip);
 // World position of every point for every frame, frames x (3 * points). `threads` > 1 splits
 // the frames into that many blocks, each on a thread of its own (the viewer's weight change;
