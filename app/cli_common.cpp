@@ -1,6 +1,7 @@
 #include "cli_common.hpp"
 
 #include <iostream>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "keyscope/io/atomic_file.hpp"
@@ -8,6 +9,24 @@
 #include "keyscope/motion/clip_analysis.hpp"
 
 namespace keyscope::cli {
+
+void add_motion_options(CLI::App& command, MotionOptions& options) {
+  command
+      .add_option("--position-channels", options.position_channels,
+                  "how position channels on a joint read: replace (default: the channel is the joint's "
+                  "translation from its parent on its axis, in place of that OFFSET component; Blender's "
+                  "reading, e.g. Bandai Namco or Mixamo files with six channels on every joint) or add "
+                  "(a displacement added to OFFSET); the same for files whose OFFSET is 0 on those axes, "
+                  "like the CMU clips (docs/motion-model.md)")
+      ->check(CLI::IsMember({"replace", "add"}))
+      ->default_str("replace");
+}
+
+void apply_motion_options(motion::Clip& clip, const MotionOptions& options) {
+  if (!motion::parse_position_channels(options.position_channels, clip.position_channels))
+    throw std::invalid_argument("--position-channels: expected replace or add, found \"" + options.position_channels +
+                                "\"");
+}
 
 motion::Clip load_clip_or_exit(const std::filesystem::path& path) {
   motion::BvhReadResult result = motion::read_bvh_file(path);

@@ -1,13 +1,34 @@
 #pragma once
-// Helpers every sub-command shares: loading a clip with the reader's diagnostics on stderr, and
-// writing an output file atomically. Both end the program through keyscope::cli::Exit.
+// Helpers every sub-command shares: loading a clip with the reader's diagnostics on stderr,
+// writing an output file atomically (both end the program through keyscope::cli::Exit), and the
+// options of how a clip's motion is read.
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include "keyscope/motion/clip.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace keyscope::cli {
+
+// How the commands that read a clip for its motion (info, extract, compare, table, batch,
+// reduce, render, view and the bare `keyscope FILE`) interpret it: the one place such options
+// are declared, added to a command and applied to a clip. A new option goes into all three
+// functions below and every command has it.
+struct MotionOptions {
+  std::string position_channels = "replace";  // replace | add (motion::PositionChannels)
+};
+
+// Adds --position-channels to `command` (checked: a bad word is an error naming the option and
+// the allowed words).
+void add_motion_options(CLI::App& command, MotionOptions& options);
+
+// Sets the clip's reading from the options (after it is read, before any forward kinematics).
+void apply_motion_options(motion::Clip& clip, const MotionOptions& options);
 
 // Reads the BVH file at `path`. Warnings go to stderr ("<file>:<line>:<col>: warning: ...");
 // an error goes to stderr ("<file>:<line>:<col>: error: ...") and ends the command with

@@ -2,9 +2,10 @@
 // [--jobs N]`: key-frames of many clips on every core, with extract's defaults (ISODATA; a
 // fixed-count method at ISODATA's count). One JSON per clip (what `extract --json` writes),
 // summary.csv and total.json in the output folder, the total printed at the end (the real-data
-// sweep: T, rules or band, glitches, wraps, flips, errors); a progress bar on a terminal; clips whose JSON
-// exists already are skipped unless --force (so an interrupted batch resumes); a clip that
-// fails is reported and the rest carry on (exit code 1 at the end).
+// sweep: T, rules or band, glitches, wraps, flips, errors); a progress bar on a terminal; clips
+// whose JSON exists already (made with the same --position-channels) are skipped unless --force
+// (so an interrupted batch resumes); a clip that fails is reported and the rest carry on (exit
+// code 1 at the end).
 #include <unistd.h>
 
 #include <algorithm>
@@ -40,6 +41,7 @@ struct BatchCommand {
   int jobs = 0;
   std::string progress = "auto";  // auto: a bar when stderr is a terminal; always; never
   KeyChoice choice;
+  MotionOptions motion;
   ExtractOptions options;
 };
 
@@ -115,9 +117,14 @@ void run_job(const BatchCommand& command, Job& job) {
     // Done by an earlier run: keep it, and take its figures for the summary.
     try {
       std::ifstream in(job.json);
-      job.summary = summary_of(nlohmann::json::parse(in));
-      job.status = "skipped";
-      return;
+      const nlohmann::json done = nlohmann::json::parse(in);
+      // Positions measured under the other reading of the position channels (or before the
+      // JSON said which: the add reading then) are not this run's: do it again.
+      if (done.value("position_channels", std::string()) == command.motion.position_channels) {
+        job.summary = summary_of(done);
+        job.status = "skipped";
+        return;
+      }
     } catch (const std::exception&) {
       // Unreadable (an older format, or damaged): do it again.
     }
@@ -130,6 +137,7 @@ void run_job(const BatchCommand& command, Job& job) {
   }
   motion::make_angles_continuous(*read.clip);  // as every command reads a clip
   try {
+    apply_motion_options(*read.clip, command.motion);
     const PreparedClip prepared = prepare_clip(*read.clip, command.options);
     const MethodRun run = run_choice(prepared, command.choice);
     nlohmann::json json = run_json(prepared, run);
@@ -243,13 +251,15 @@ void register_batch(CLI::App& app) {
       "glitches, wraps, flips) and total.json; the total is printed at the end; done clips skipped");
   sub->add_option("INPUTS", command->inputs, "BVH files, or folders searched for *.bvh")->required();
   sub->add_option("--out", command->out, "output folder (created)")->default_str("keyscope-batch");
-  sub->add_flag("--force", command->force, "redo clips whose JSON exists already");
+  sub->add_flag("--force", command->force,
+                "redo clips whose JSON exists already (one made under another --position-channels is redone anyway)");
   sub->add_option("--jobs", command->jobs, "worker threads (default: every core)")->check(CLI::PositiveNumber);
   sub->add_option("--progress", command->progress,
                   "progress bar on stderr: auto (when stderr is a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->default_str("auto");
   add_key_choice_options(*sub, command->choice);
+  add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
     std::vector<Job> jobs = collect(*command);

@@ -37,6 +37,7 @@ struct CompareCommand {
   std::string json;
   std::string plot;
   std::string plot_size = "1500x520";
+  MotionOptions motion;
   ExtractOptions options;
 };
 
@@ -224,7 +225,7 @@ void register_compare(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", command->json,
                   "write the comparison as JSON to PATH, or - for stdout: {file, frames, frame_time, interpolation, "
-                  "settings, counts: [{label, key_count, optimal_sum_squared, methods: [{method, keys, key_count, "
+                  "position_channels, settings, counts: [{label, key_count, optimal_sum_squared, methods: [{method, keys, key_count, "
                   "compression, time_ms, error (as extract --json), ratio_to_optimal, position_chord_sum_squared, "
                   "position_ratio_to_optimal}], optimal_position_sum_squared, optimal_position_keys}], isodata: {the same "
                   "fields, optimal_sum_squared and optimal_position_sum_squared at its count}}");
@@ -234,6 +235,7 @@ void register_compare(CLI::App& app) {
                   "point; drawn offscreen (OSMesa), written atomically");
   sub->add_option("--plot-size", command->plot_size, "WIDTHxHEIGHT of the --plot picture (each 200..8192)")
       ->default_str("1500x520");
+  add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
     int plot_width = 0, plot_height = 0;
@@ -249,7 +251,7 @@ void register_compare(CLI::App& app) {
       throw Exit{2};
 #endif
     }
-    const motion::Clip clip = load_clip_or_exit(command->path);
+    const motion::Clip clip = load_clip_or_exit(command->path, command->motion);
     const PreparedClip prepared = prepare_clip(clip, command->options);
     const int frames = prepared.motion.frame_count();
 
@@ -282,6 +284,7 @@ void register_compare(CLI::App& app) {
     json["frames"] = frames;
     json["frame_time"] = prepared.motion.frame_time;
     json["interpolation"] = std::string(extract::to_string(prepared.interpolation));
+    json["position_channels"] = std::string(motion::to_string(clip.position_channels));
     json["settings"] = run_json(prepared, isodata)["settings"];
     json["counts"] = nlohmann::json::array();
     for (const CountBlock& block : blocks) {

@@ -21,6 +21,7 @@ struct ExtractCommand {
   int keys = 0;
   std::string max_error;  // an error budget instead of a method and count (methods_support.hpp)
   std::string json;
+  MotionOptions motion;
   ExtractOptions options;
 };
 
@@ -68,9 +69,10 @@ void register_extract(CLI::App& app) {
       ->excludes(keys_option)
       ->excludes(method_option);
   sub->add_option("--json", command->json, "write the full result as JSON to PATH, or - for stdout");
+  add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
-    const motion::Clip clip = load_clip_or_exit(command->path);
+    const motion::Clip clip = load_clip_or_exit(command->path, command->motion);
     const PreparedClip prepared = prepare_clip(clip, command->options);
     if (!command->max_error.empty()) {
       KeyChoice choice;

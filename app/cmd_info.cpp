@@ -1,6 +1,8 @@
-// `keyscope info FILE.bvh [--json]`: what a clip holds (joint tree, channels and rotation order,
-// frames, timing), what can be guessed about it (height and unit, the cgspeed T-pose frame) and
-// the reader's warnings. Bad input: the reader's error on stderr, exit 2.
+// `keyscope info FILE.bvh [--json] [--position-channels replace|add]`: what a clip holds (joint
+// tree, channels and rotation order, frames, timing), what can be guessed about it (height and
+// unit, the cgspeed T-pose frame), which reading of its position channels applies and whether the
+// other one would pose it differently, and the reader's warnings. Bad input: the reader's error on
+// stderr, exit 2.
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -19,6 +21,7 @@ namespace {
 struct InfoOptions {
   std::string path;
   bool json = false;
+  MotionOptions motion;
 };
 
 std::string rotation_order(const motion::Joint& joint) {
@@ -45,6 +48,20 @@ std::string display_name(const motion::Joint& joint) {
   return joint.name.empty() ? std::string("End Site") : "End Site " + joint.name;
 }
 
+// One line of the text output: the reading in force, and whether it matters for this clip.
+std::string position_channels_text(const motion::Clip& clip) {
+  const motion::PositionChannelUse use = motion::position_channel_use(clip);
+  const int joints = use.joints_with_position_channels;
+  std::string text = std::string(motion::to_string(clip.position_channels)) + " (" + std::to_string(joints) +
+                     (joints == 1 ? " joint" : " joints") + " with position channels; ";
+  if (use.readings_differ())
+    text += "add and replace differ on " + std::to_string(use.joints_where_readings_differ) +
+            " of them, whose OFFSET is not 0 on a channel's axis)";
+  else
+    text += "add and replace give the same poses)";
+  return text;
+}
+
 // What KeyScope's analysis sees of the clip beyond its header: the Euler filter's report (the
 // clip is filtered, as every command reads it) and the marker glitches.
 struct Analysis {
@@ -67,6 +84,7 @@ std::string glitch_joint_name(const motion::Clip& clip, const extract::Glitch& g
 nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings,
                          const Analysis& analysis) {
   const motion::UnitsGuess units = motion::guess_units(clip);
+  const motion::PositionChannelUse use = motion::position_channel_use(clip);
   nlohmann::json joints = nlohmann::json::array();
   for (std::size_t i = 0; i < clip.joints.size(); ++i) {
     const motion::Joint& joint = clip.joints[i];
@@ -113,6 +131,11 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
             {"flips_removed", analysis.continuity.flips},
             {"values_changed", analysis.continuity.changed_values}}},
           {"glitches", glitches},
+          {"position_channels",
+           {{"reading", std::string(motion::to_string(clip.position_channels))},
+            {"joints_with_position_channels", use.joints_with_position_channels},
+            {"joints_where_readings_differ", use.joints_where_readings_differ},
+            {"readings_differ", use.readings_differ()}}},
           {"warnings", warning_list},
           {"joints", joints}};
 }
@@ -130,6 +153,7 @@ void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>&
             << motion::unit_name(units.unit) << " (" << fixed(units.height_in_meters, 2) << " m)\n"
             << "  T-pose frame: "
             << (motion::first_frame_is_tpose(clip) ? "0 (the cgspeed conversion's extra pose; kept)" : "none") << '\n'
+            << "  position channels: " << position_channels_text(clip) << '\n'
             << "  angles:      " << analysis.continuity.wraps << " wraps and " << analysis.continuity.flips
             << " flips removed (the Euler filter: continuous in time, the same poses)\n"
             << "  glitches:    " << analysis.glitches.size()
@@ -161,21 +185,25 @@ void register_info(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "info",
       "Describe a BVH clip: joint tree with each joint's channels and rotation order, channel count, "
-      "frames, frame time, fps, duration, skeleton height and units guess, T-pose frame, the wraps and flips "
-      "the Euler filter removes, marker glitches (frame, joint, size), reader warnings. "
+      "frames, frame time, fps, duration, skeleton height and units guess, T-pose frame, the reading of the "
+      "position channels (and whether add and replace differ for this file), the wraps and flips the Euler "
+      "filter removes, marker glitches (frame, joint, size), reader warnings. "
       "Exit 0 on success, 2 on a bad file (the error, with file, line and column, on stderr).");
   command->add_option("FILE", options->path, "the .bvh file")->required();
   command->add_flag("--json", options->json,
                     "print one JSON object instead of text (fields: file, frames, frame_time, fps, duration, "
                     "channel_count, joint_count, end_site_count, root_count, height, units, height_m, "
-                    "tpose_frame, continuous_angles{wraps_removed, flips_removed, values_changed}, "
-                    "glitches[{frame, frames, joint, size_degrees}], warnings, joints)");
+                    "tpose_frame, position_channels{reading, joints_with_position_channels, "
+                    "joints_where_readings_differ, readings_differ}, continuous_angles{wraps_removed, "
+                    "flips_removed, values_changed}, glitches[{frame, frames, joint, size_degrees}], warnings, joints)");
+  add_motion_options(*command, options->motion);
   command->callback([options] {
     motion::BvhReadResult result = motion::read_bvh_file(options->path);
     if (!result.ok()) {
       std::cerr << result.error->to_string("error") << '\n';
       throw Exit{2};
     }
+    apply_motion_options(*result.clip, options->motion);
     const Analysis analysis = analyse(*result.clip);
     if (options->json) {
       std::cout << info_json(*result.clip, result.warnings, analysis).dump(2) << '\n';

@@ -19,6 +19,7 @@ struct ReduceCommand {
   std::string out;
   bool resample = false;
   KeyChoice choice;
+  MotionOptions motion;
   ExtractOptions options;
 };
 
@@ -40,9 +41,10 @@ void register_reduce(CLI::App& app) {
   sub->add_flag("--resample", command->resample,
                 "write the full-rate reconstruction from the key-frames instead of the key-frames alone");
   add_key_choice_options(*sub, command->choice);
+  add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
-    const motion::Clip clip = load_clip_or_exit(command->path);
+    const motion::Clip clip = load_clip_or_exit(command->path, command->motion);
     const PreparedClip prepared = prepare_clip(clip, command->options);
     const MethodRun run = run_choice(prepared, command->choice);
     try {

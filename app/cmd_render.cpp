@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "keyscope/render/image.hpp"
 #include "keyscope/render/offscreen_context.hpp"
@@ -24,6 +25,7 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string view = "full";
   std::string out;
+  MotionOptions motion;
 };
 
 bool parse_size(const std::string& text, int& width, int& height) {
@@ -46,7 +48,7 @@ int run_render(const RenderOptions& options) {
     std::cerr << "keyscope render: --size: expected WIDTHxHEIGHT (16..8192 each), found \"" << options.size << "\"\n";
     return 2;
   }
-  viewer::ViewerState state(viewer::load_clip_file, viewer::library_extractor());
+  viewer::ViewerState state(viewer::clip_file_loader(options.motion), viewer::library_extractor());
   if (!state.open(options.file)) {
     std::cerr << state.load_error() << "\n";
     return 2;
@@ -98,6 +100,7 @@ void register_render(CLI::App& app) {
   render->add_option("--view", options->view, "viewport: the 3D view alone; full: the whole UI with its panels (default)")
       ->check(CLI::IsMember({"viewport", "full"}));
   render->add_option("--out", options->out, "PNG to write (default FILE-frameN.png in the current folder)");
+  add_motion_options(*render, options->motion);
   render->callback([options] { throw Exit{run_render(*options)}; });
 }
 

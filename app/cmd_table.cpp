@@ -21,6 +21,7 @@ struct TableCommand {
   std::string method = "isodata";
   int keys = 0;
   std::string json;
+  MotionOptions motion;
   ExtractOptions options;
 };
 
@@ -36,12 +37,13 @@ void register_table(CLI::App& app) {
   sub->add_option("--keys", command->keys, "key count for the fixed-count methods (default: the count ISODATA finds)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", command->json, "write the rows as JSON to PATH, or - for stdout");
+  add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
     nlohmann::json rows = nlohmann::json::array();
     std::vector<std::string> lines;
     for (const std::string& path : command->paths) {
-      const motion::Clip clip = load_clip_or_exit(path);
+      const motion::Clip clip = load_clip_or_exit(path, command->motion);
       const PreparedClip prepared = prepare_clip(clip, command->options);
       const extract::KeyMethod* method = extract::find_key_method(command->method);
       int keys = command->keys;

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "keyscope/render/window_context.hpp"
 #include "viewer/dropped_files.hpp"
@@ -39,6 +40,7 @@ struct ViewOptions {
   int width = 1280;
   int height = 720;
   std::string present = "auto";
+  MotionOptions motion;  // every clip the window opens (the first, --then, dropped, typed)
 };
 
 // Files dropped on the window, opened by the loop (GLFW calls back with C strings only).
@@ -89,7 +91,7 @@ int run_viewer(const ViewOptions& options) {
   const bool bench = options.bench_frames > 0;
   const int scripted_frames = bench ? options.bench_frames : options.frames;
 
-  viewer::ViewerState state(viewer::load_clip_file, viewer::library_extractor());
+  viewer::ViewerState state(viewer::clip_file_loader(options.motion), viewer::library_extractor());
   if (!options.file.empty() && !state.open(options.file)) {
     // Scripted runs (tests, benchmarks) must not show a window over a clip that is not there.
     if (scripted_frames > 0) {
@@ -274,12 +276,16 @@ void register_view(CLI::App& app) {
                    "last frame, GLX_MESA_copy_sub_buffer), swap (swap buffers, redraw from a cached panel layer), "
                    "auto (default: regions on a software renderer that has them, else swap)")
       ->check(CLI::IsMember({"auto", "swap", "regions"}));
+  add_motion_options(*view, options->motion);
   view->callback([options] { throw Exit{run_viewer(*options)}; });
 
-  // `keyscope FILE.bvh` is `keyscope view FILE.bvh`.
+  // `keyscope FILE.bvh` is `keyscope view FILE.bvh`; `keyscope --position-channels add FILE.bvh`
+  // too (the root's own motion options, for this form only: a command has its own).
   auto root_file = std::make_shared<std::string>();
+  auto root_motion = std::make_shared<MotionOptions>();
   app.add_option("file", *root_file, "A BVH file: opens the viewer on it (same as `keyscope view FILE`)");
-  app.callback([root_file, &app] {
+  add_motion_options(app, *root_motion);
+  app.callback([root_file, root_motion, &app] {
     if (root_file->empty() || !app.get_subcommands().empty()) return;
     if (!std::filesystem::exists(*root_file)) {
       std::cerr << "keyscope: \"" << *root_file << "\" is neither a command nor a file\n" << app.help();
@@ -287,6 +293,7 @@ void register_view(CLI::App& app) {
     }
     ViewOptions direct;
     direct.file = *root_file;
+    direct.motion = *root_motion;
     throw Exit{run_viewer(direct)};
   });
 }

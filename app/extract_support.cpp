@@ -250,6 +250,8 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
   json["frame_time"] = prepared.motion.frame_time;
   json["method"] = run.method;
   json["interpolation"] = std::string(extract::to_string(prepared.interpolation));
+  // The reading behind the position errors (--position-channels).
+  json["position_channels"] = std::string(motion::to_string(prepared.clip->position_channels));
   json["keys"] = run.keys;
   json["key_count"] = run.keys.size();
   json["compression"] = prepared.motion.frame_count() > 0
@@ -339,6 +341,12 @@ motion::Clip load_clip_or_exit(const std::string& path) {
   // Continuous angles before anything interpolates or differences them (clip_analysis.hpp).
   motion::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
+}
+
+motion::Clip load_clip_or_exit(const std::string& path, const MotionOptions& motion_options) {
+  motion::Clip clip = load_clip_or_exit(path);
+  apply_motion_options(clip, motion_options);
+  return clip;
 }
 
 void write_file_or_exit(const std::string& path, std::string_view bytes) {

@@ -54,12 +54,16 @@ struct BridgeClip {
       std::make_shared<extract::WorkerPool>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 };
 
-}  // namespace
-
-LoadResult load_clip_file(const std::string& path) {
+// The clip at `path` read as the motion options say, with the caches the viewer keeps of it.
+LoadResult load_clip_file_as(const std::string& path, const cli::MotionOptions& options) {
   motion::BvhReadResult read = motion::read_bvh_file(path);
   if (!read.ok()) {
     return {nullptr, read.error ? read.error->to_string() : path + ": could not be read"};
+  }
+  try {
+    cli::apply_motion_options(*read.clip, options);
+  } catch (const std::invalid_argument& error) {
+    return {nullptr, path + ": " + error.what()};
   }
   // Continuous angles, as the commands read a clip (clip_analysis.hpp).
   motion::make_angles_continuous(*read.clip);
@@ -103,6 +107,14 @@ LoadResult load_clip_file(const std::string& path) {
     return motion::world_positions_all_frames(frames, static_cast<int>(std::thread::hardware_concurrency()));
   };
   return {std::move(clip), ""};
+}
+
+}  // namespace
+
+LoadResult load_clip_file(const std::string& path) { return load_clip_file_as(path, cli::MotionOptions{}); }
+
+ClipLoader clip_file_loader(const cli::MotionOptions& options) {
+  return [options](const std::string& path) { return load_clip_file_as(path, options); };
 }
 
 bool is_finger_or_thumb(const std::string& joint_name) {

@@ -92,6 +92,27 @@ TEST(CliBatch, SkipsDoneFilesResumesAndSurvivesABadFile) {
   EXPECT_EQ(read_json(out / "walk.json")["key_count"], 30);
 }
 
+// A clip's JSON records the reading of its position channels; a batch under the other reading
+// redoes it instead of skipping it (its position errors were measured on other positions), and so
+// does a JSON without the field (made before it existed, under the add reading).
+TEST(CliBatch, RedoesAClipDoneUnderTheOtherPositionChannelsReading) {
+  const fs::path in = fresh_dir("batch_reading_in");
+  const fs::path out = fresh_dir("batch_reading_out");
+  fs::copy_file(cmu("01_01.bvh"), in / "walk.bvh");
+  const std::string batch = "batch " + in.string() + " --out " + out.string() + " --method simplify";
+  CliRun first = run_keyscope(batch);
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_EQ(read_json(out / "walk.json")["position_channels"], "replace");
+  EXPECT_NE(run_keyscope(batch).out.find("0 done, 1 skipped"), std::string::npos);
+  CliRun add = run_keyscope(batch + " --position-channels add");
+  EXPECT_NE(add.out.find("1 done, 0 skipped"), std::string::npos) << add.out;
+  EXPECT_EQ(read_json(out / "walk.json")["position_channels"], "add");
+  nlohmann::json older = read_json(out / "walk.json");
+  older.erase("position_channels");
+  std::ofstream(out / "walk.json") << older.dump();
+  EXPECT_NE(run_keyscope(batch + " --position-channels add").out.find("1 done, 0 skipped"), std::string::npos);
+}
+
 // The progress bar: drawn with --progress always (here into a pipe), left out with never, and
 // with auto (the default) drawn only when stderr is a terminal.
 namespace {

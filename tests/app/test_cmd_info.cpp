@@ -106,4 +106,77 @@ TEST(CmdInfo, MissingFileAndBadOptionsAreExit2) {
   EXPECT_EQ(keyscope("info --help").exit_code, 0);
 }
 
+// A CMU clip: only the root has position channels, and its OFFSET is 0, so the readings agree.
+TEST(CmdInfo, PositionChannelsOfACmuClipReadTheSameEitherWay) {
+  const CommandResult run = keyscope("info --json " + kCmu + "/01_01.bvh");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json info = nlohmann::json::parse(run.out);
+  const nlohmann::json& channels = info["position_channels"];
+  EXPECT_EQ(channels["reading"], "replace");
+  EXPECT_EQ(channels["joints_with_position_channels"], 1);
+  EXPECT_EQ(channels["joints_where_readings_differ"], 0);
+  EXPECT_EQ(channels["readings_differ"], false);
+  EXPECT_EQ(info["frames"], 2752);  // the other fields stay
+  const CommandResult text = keyscope("info " + kCmu + "/01_01.bvh");
+  EXPECT_NE(text.out.find("  position channels: replace (1 joint with position channels; add and replace give the "
+                          "same poses)\n"),
+            std::string::npos)
+      << text.out;
+}
+
+// tests/corpus/valid/position_channel_on_child.bvh: Stretchy has OFFSET 0 1 0 and a Yposition
+// channel, so add and replace differ there (the root's channels are on a zero OFFSET).
+TEST(CmdInfo, PositionChannelsOnAJointWithAnOffsetOnTheirAxisMakeTheReadingsDiffer) {
+  const std::string clip = std::string(KEYSCOPE_SOURCE_DIR) + "/tests/corpus/valid/position_channel_on_child.bvh";
+  const CommandResult run = keyscope("info --json " + clip);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json channels = nlohmann::json::parse(run.out)["position_channels"];
+  EXPECT_EQ(channels["reading"], "replace");
+  EXPECT_EQ(channels["joints_with_position_channels"], 2);
+  EXPECT_EQ(channels["joints_where_readings_differ"], 1);
+  EXPECT_EQ(channels["readings_differ"], true);
+  const CommandResult add = keyscope("info --json --position-channels add " + clip);
+  ASSERT_EQ(add.exit_code, 0) << add.err;
+  EXPECT_EQ(nlohmann::json::parse(add.out)["position_channels"]["reading"], "add");
+  const CommandResult text = keyscope("info --position-channels add " + clip);
+  EXPECT_NE(text.out.find("  position channels: add (2 joints with position channels; add and replace differ on 1 of "
+                          "them, whose OFFSET is not 0 on a channel's axis)\n"),
+            std::string::npos)
+      << text.out;
+}
+
+TEST(CmdInfo, BadPositionChannelsWordIsExit2NamingTheOptionAndTheWords) {
+  const CommandResult run = keyscope("info --position-channels sideways " + kCmu + "/01_01.bvh");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--position-channels"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("sideways"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("replace"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("add"), std::string::npos) << run.err;
+}
+
+// One shared option (cli_common.hpp's MotionOptions) on every command that reads a clip's motion,
+// and on the root for the bare `keyscope FILE`.
+TEST(CmdMotionOptions, EveryCommandThatReadsMotionTakesPositionChannels) {
+  for (const std::string command : {"info", "extract", "compare", "table", "batch", "reduce", "render", "view", ""}) {
+    const CommandResult run = keyscope(command + " --help");
+    EXPECT_EQ(run.exit_code, 0) << command;
+    EXPECT_NE(run.out.find("--position-channels"), std::string::npos) << "keyscope " << command << " --help";
+  }
+}
+
+// The extraction commands measure under the asked reading and say which in their JSON; on a CMU
+// clip the two readings give the same keys and errors.
+TEST(CmdMotionOptions, ExtractJsonSaysTheReadingAndCmuIsTheSameUnderBoth) {
+  const CommandResult replace = keyscope("extract --json - " + kCmu + "/01_01.bvh");
+  const CommandResult add = keyscope("extract --json - --position-channels add " + kCmu + "/01_01.bvh");
+  ASSERT_EQ(replace.exit_code, 0) << replace.err;
+  ASSERT_EQ(add.exit_code, 0) << add.err;
+  nlohmann::json a = nlohmann::json::parse(replace.out), b = nlohmann::json::parse(add.out);
+  EXPECT_EQ(a["position_channels"], "replace");
+  EXPECT_EQ(b["position_channels"], "add");
+  EXPECT_EQ(a["keys"], b["keys"]);
+  EXPECT_EQ(a["error"]["position_mean"], b["error"]["position_mean"]);
+  EXPECT_EQ(a["error"]["position_max"], b["error"]["position_max"]);
+}
+
 }  // namespace

@@ -334,3 +334,28 @@ TEST(ViewerLibrary, GlitchesAreTheOnesInfoListsAndBridgedAsExtractBridgesThem) {
   EXPECT_NE(state.extraction().keys, nlohmann::json::parse(kept.out)["keys"].get<std::vector<int>>())
       << "the glitches change the keys when they are not bridged, so the comparison above means something";
 }
+
+// The window and `keyscope render` read clips through clip_file_loader with the command's motion
+// options: on a clip whose Spine and Head have position channels holding their OFFSET (0 10 0),
+// replace keeps the OFFSET skeleton in the cached positions and in the reconstruction's FK, add
+// moves each joint by its OFFSET once more. load_clip_file is the default (replace).
+TEST(ViewerLibrary, ClipLoaderReadsThePositionChannelsAsTheOptionsSay) {
+  const std::string six = std::string(KEYSCOPE_SOURCE_DIR) + "/tests/corpus/valid/six_channels_every_joint.bvh";
+  keyscope::cli::MotionOptions add;
+  add.position_channels = "add";
+  const kv::LoadResult replaced = kv::clip_file_loader(keyscope::cli::MotionOptions{})(six);
+  const kv::LoadResult added = kv::clip_file_loader(add)(six);
+  const kv::LoadResult by_default = kv::load_clip_file(six);
+  ASSERT_TRUE(replaced.clip && added.clip && by_default.clip) << replaced.error << added.error;
+  EXPECT_TRUE(by_default.clip->positions == replaced.clip->positions);
+  // Frame 0, Spine (point 1): its own channels are (3, 3.5, 4), so its translation from Hips (in
+  // Hips' rotated frame: the distance tells) is (3, 3.5, 4) replacing, (3, 13.5, 4) adding.
+  const Eigen::Vector3d hips = replaced.clip->positions.block<1, 3>(0, 0).transpose();
+  const Eigen::Vector3d spine_replaced = replaced.clip->positions.block<1, 3>(0, 3).transpose();
+  const Eigen::Vector3d spine_added = added.clip->positions.block<1, 3>(0, 3).transpose();
+  EXPECT_NEAR((spine_replaced - hips).norm(), Eigen::Vector3d(3, 3.5, 4).norm(), 1e-9);
+  EXPECT_NEAR((spine_added - hips).norm(), Eigen::Vector3d(3, 13.5, 4).norm(), 1e-9);
+  const kx::ChannelMatrix frames = added.clip->motion.channels;
+  EXPECT_TRUE(added.clip->forward_kinematics(frames) == added.clip->positions);
+  EXPECT_FALSE(replaced.clip->forward_kinematics(frames) == added.clip->positions);
+}
