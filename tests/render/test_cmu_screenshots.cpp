@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <string>
 
+#include "../motion/channel_rewrite.hpp"
 #include "golden.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/render/motion_pose.hpp"
@@ -80,6 +82,24 @@ TEST(ScreenshotCmu, Clip01_03AndBoxingToes) {
                         kScreenshotTolerance);
   EXPECT_MATCHES_GOLDEN(render_clip_frame(context, renderer, read_clip("Boxing_Toes"), 1500),
                         "boxing_toes_frame1500", kScreenshotTolerance);
+}
+
+// 01_01 written with position channels on every joint, each holding the joint's OFFSET (the
+// layout of the Bandai Namco and Mixamo-style exports; tests/motion/channel_rewrite.hpp), read
+// back with the default reading (replace): a person, in the very pose of the original. Its golden,
+// and the original clip's golden of the same frame within the same tolerance (a reading that adds
+// the channels to OFFSET would draw a figure twice as tall).
+TEST(ScreenshotCmu, SixChannelsOnEveryJointDrawTheOriginalPerson) {
+  const motion::Clip six = motion::testing::with_position_channels_everywhere(read_clip("01_01"));
+  ASSERT_EQ(six.channel_count, 6 * six.joint_count());
+  OffscreenContext context(640, 360);
+  SkeletonRenderer renderer;
+  const Image picture = render_clip_frame(context, renderer, six, 900);
+  EXPECT_MATCHES_GOLDEN(picture, "cmu_01_01_six_channels_frame900", kScreenshotTolerance);
+  const std::filesystem::path beside = test::screenshot_dir() / "six_channels_against_the_original";
+  std::filesystem::create_directories(beside);
+  EXPECT_TRUE(test::matches_golden_in(test::golden_dir(), beside, picture, "cmu_01_01_frame900", kScreenshotTolerance,
+                                      /*update=*/false));
 }
 
 }  // namespace
