@@ -20,12 +20,23 @@ void add_motion_options(CLI::App& command, MotionOptions& options) {
                   "like the CMU clips (docs/motion-model.md)")
       ->check(CLI::IsMember({"replace", "add"}))
       ->default_str("replace");
+  command
+      .add_option("--euler-filter", options.euler_filter,
+                  "on (default): make every joint's Euler angles continuous in time right after reading (no "
+                  "+-360 wraps, no switches between the two triples of a rotation; the same poses), so that "
+                  "interpolation, Eq. 7, every method, reduce and the viewer never go the long way round; off: "
+                  "the file's numbers as they are (docs/paper-readings.md, \"Real motion capture\")")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->default_str("on");
 }
 
 void apply_motion_options(motion::Clip& clip, const MotionOptions& options) {
   if (!motion::parse_position_channels(options.position_channels, clip.position_channels))
     throw std::invalid_argument("--position-channels: expected replace or add, found \"" + options.position_channels +
                                 "\"");
+  if (options.euler_filter != "on" && options.euler_filter != "off")
+    throw std::invalid_argument("--euler-filter: expected on or off, found \"" + options.euler_filter + "\"");
+  if (options.euler_filter == "on") motion::make_angles_continuous(clip);
 }
 
 motion::Clip load_clip_or_exit(const std::filesystem::path& path) {
@@ -35,8 +46,6 @@ motion::Clip load_clip_or_exit(const std::filesystem::path& path) {
     std::cerr << result.error->to_string("error") << '\n';
     throw Exit{2};
   }
-  // Continuous angles before anything interpolates or differences them (clip_analysis.hpp).
-  motion::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
 }
 

@@ -21,13 +21,16 @@ namespace keyscope::cli {
 // functions below and every command has it.
 struct MotionOptions {
   std::string position_channels = "replace";  // replace | add (motion::PositionChannels)
+  std::string euler_filter = "on";            // on | off (motion::make_angles_continuous)
 };
 
-// Adds --position-channels to `command` (checked: a bad word is an error naming the option and
-// the allowed words).
+// Adds --position-channels and --euler-filter to `command` (checked: a bad word is an error
+// naming the option and the allowed words).
 void add_motion_options(CLI::App& command, MotionOptions& options);
 
-// Sets the clip's reading from the options (after it is read, before any forward kinematics).
+// Sets the clip's reading from the options and, unless --euler-filter off, makes its angles
+// continuous (the report in Clip::angle_filter): after it is read, before any forward
+// kinematics, interpolation or extraction.
 void apply_motion_options(motion::Clip& clip, const MotionOptions& options);
 
 // Reads the BVH file at `path`. Warnings go to stderr ("<file>:<line>:<col>: warning: ...");

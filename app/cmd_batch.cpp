@@ -135,7 +135,6 @@ void run_job(const BatchCommand& command, Job& job) {
     job.message = read.error->to_string();
     return;
   }
-  motion::make_angles_continuous(*read.clip);  // as every command reads a clip
   try {
     apply_motion_options(*read.clip, command.motion);
     const PreparedClip prepared = prepare_clip(*read.clip, command.options);

@@ -69,9 +69,10 @@ struct Analysis {
   std::vector<extract::Glitch> glitches;
 };
 
-Analysis analyse(motion::Clip& clip) {
+Analysis analyse(const motion::Clip& clip) {
   Analysis analysis;
-  analysis.continuity = motion::make_angles_continuous(clip);
+  // The Euler filter ran in apply_motion_options (unless --euler-filter off: nothing removed).
+  analysis.continuity = clip.angle_filter.value_or(extract::AngleContinuity{});
   analysis.glitches = motion::find_glitches(clip);
   return analysis;
 }
@@ -127,7 +128,8 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
           {"height_m", units.height_in_meters},
           {"tpose_frame", tpose ? nlohmann::json(0) : nlohmann::json(nullptr)},
           {"continuous_angles",
-           {{"wraps_removed", analysis.continuity.wraps},
+           {{"filtered", clip.angle_filter.has_value()},
+            {"wraps_removed", analysis.continuity.wraps},
             {"flips_removed", analysis.continuity.flips},
             {"values_changed", analysis.continuity.changed_values}}},
           {"glitches", glitches},
@@ -154,8 +156,12 @@ void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>&
             << "  T-pose frame: "
             << (motion::first_frame_is_tpose(clip) ? "0 (the cgspeed conversion's extra pose; kept)" : "none") << '\n'
             << "  position channels: " << position_channels_text(clip) << '\n'
-            << "  angles:      " << analysis.continuity.wraps << " wraps and " << analysis.continuity.flips
-            << " flips removed (the Euler filter: continuous in time, the same poses)\n"
+            << "  angles:      "
+            << (clip.angle_filter ? std::to_string(analysis.continuity.wraps) + " wraps and " +
+                                        std::to_string(analysis.continuity.flips) +
+                                        " flips removed (the Euler filter: continuous in time, the same poses)"
+                                  : std::string("as the file writes them (--euler-filter off)"))
+            << '\n'
             << "  glitches:    " << analysis.glitches.size()
             << (analysis.glitches.empty() ? "" : " (joint jumps away and back within 3 frames; bridged by the extraction)") << '\n';
   for (const extract::Glitch& g : analysis.glitches)
@@ -194,7 +200,7 @@ void register_info(CLI::App& app) {
                     "print one JSON object instead of text (fields: file, frames, frame_time, fps, duration, "
                     "channel_count, joint_count, end_site_count, root_count, height, units, height_m, "
                     "tpose_frame, position_channels{reading, joints_with_position_channels, "
-                    "joints_where_readings_differ, readings_differ}, continuous_angles{wraps_removed, "
+                    "joints_where_readings_differ, readings_differ}, continuous_angles{filtered, wraps_removed, "
                     "flips_removed, values_changed}, glitches[{frame, frames, joint, size_degrees}], warnings, joints)");
   add_motion_options(*command, options->motion);
   command->callback([options] {

@@ -338,8 +338,6 @@ motion::Clip load_clip_or_exit(const std::string& path) {
     std::cerr << "error: " << result.error->to_string() << '\n';
     throw Exit{2};
   }
-  // Continuous angles before anything interpolates or differences them (clip_analysis.hpp).
-  motion::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
 }
 

@@ -94,7 +94,8 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run);
 // Reads the BVH file at `path`: warnings on stderr, an error on stderr (file:line:column: what
 // was expected) and Exit{2}.
 motion::Clip load_clip_or_exit(const std::string& path);
-// The same, then the motion options applied (apply_motion_options).
+// The same, then the motion options applied (apply_motion_options: the position-channel reading
+// and the Euler filter).
 motion::Clip load_clip_or_exit(const std::string& path, const MotionOptions& motion_options);
 
 // Writes `bytes` through keyscope::io::write_file_atomic (temporary file + rename); a failure on

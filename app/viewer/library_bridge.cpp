@@ -65,8 +65,6 @@ LoadResult load_clip_file_as(const std::string& path, const cli::MotionOptions& 
   } catch (const std::invalid_argument& error) {
     return {nullptr, path + ": " + error.what()};
   }
-  // Continuous angles, as the commands read a clip (clip_analysis.hpp).
-  motion::make_angles_continuous(*read.clip);
   auto clip = std::make_shared<ViewerClip>();
   clip->path = path;
   clip->name = std::filesystem::path(path).filename().string();

@@ -200,6 +200,38 @@ TEST_P(CmuWithTPose, TheTPoseSurvivesAFastKickAndAGlitch) {
   EXPECT_EQ(info_json(kicked)["tpose_frame"], 0);
 }
 
+// --euler-filter off keeps the file's numbers: the rewritten clip of (a) then gives other keys and
+// a far larger Eq. 7 (every other frame's triple differs by 180 degrees in two channels from its
+// neighbours), and info and extract say that the filter did not run.
+TEST_P(CmuRewritten, WithoutTheFilterTheLongWayRoundComesBack) {
+  km::Clip clip = read_clip(cmu(GetParam()));
+  for (int f = 1; f < clip.frame_count; f += 2)
+    for (const km::Joint& joint : clip.joints) {
+      const std::vector<int> columns = rotation_columns(joint);
+      if (columns.size() != 3) continue;
+      std::array<double, 3> t{clip.value(f, columns[0]), clip.value(f, columns[1]), clip.value(f, columns[2])};
+      t = ke::equivalent_triple(t);
+      for (std::size_t k = 0; k < 3; ++k) clip.frame(f)[static_cast<std::size_t>(columns[k])] = wrap180(t[k]);
+    }
+  const fs::path rewritten = scratch(std::string("unfiltered_") + GetParam());
+  km::write_bvh_file(rewritten, clip);
+  const nlohmann::json filtered = extract_json(rewritten);
+  const nlohmann::json raw = extract_json(rewritten, "--euler-filter off");
+  ASSERT_FALSE(filtered.empty());
+  ASSERT_FALSE(raw.empty());
+  EXPECT_TRUE(filtered["continuous_angles"]["filtered"].get<bool>());
+  EXPECT_FALSE(raw["continuous_angles"]["filtered"].get<bool>());
+  EXPECT_EQ(raw["continuous_angles"]["flips_removed"], 0);
+  EXPECT_GT(raw["error"]["eq7"].get<double>(), filtered["error"]["eq7"].get<double>() + 1.0);
+  EXPECT_NE(raw["keys"], filtered["keys"]);
+  EXPECT_FALSE(info_json(rewritten).empty());
+  const keyscope::test::CliRun info =
+      keyscope::test::run_keyscope("info " + rewritten.string() + " --json --euler-filter off", false);
+  ASSERT_EQ(info.code, 0);
+  EXPECT_FALSE(nlohmann::json::parse(info.out)["continuous_angles"]["filtered"].get<bool>());
+  EXPECT_EQ(keyscope::test::run_keyscope("extract " + rewritten.string() + " --euler-filter sideways", true).code, 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cmu, CmuRewritten, ::testing::Values("01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"));
 // The two clips of the cgspeed conversion, which put a T-pose before the motion.
 INSTANTIATE_TEST_SUITE_P(Cmu, CmuWithTPose, ::testing::Values("01_01.bvh", "01_03.bvh"));
