@@ -81,13 +81,10 @@ std::vector<int> rotation_columns(const km::Joint& joint) {
   return columns;
 }
 
-class CmuRewritten : public ::testing::TestWithParam<const char*> {};
-
-// (a) Every other frame's triples replaced by the equivalent triple of the same rotation, every
-// angle wrapped into (-180, 180]: the same keys, Eq. 7 and position errors.
-TEST_P(CmuRewritten, EquivalentTriplesGiveTheSameAnswer) {
-  const fs::path original = cmu(GetParam());
-  km::Clip clip = read_clip(original);
+// Every odd frame's triples (joints with three rotation channels) replaced by the equivalent
+// triple of the same rotation, each angle wrapped into (-180, 180]: the same motion, written
+// with a flip and wraps at every other frame.
+void rewrite_odd_frames_as_equivalent(km::Clip& clip) {
   for (int f = 1; f < clip.frame_count; f += 2)
     for (const km::Joint& joint : clip.joints) {
       const std::vector<int> columns = rotation_columns(joint);
@@ -96,6 +93,16 @@ TEST_P(CmuRewritten, EquivalentTriplesGiveTheSameAnswer) {
       t = ke::equivalent_triple(t);
       for (std::size_t k = 0; k < 3; ++k) clip.frame(f)[static_cast<std::size_t>(columns[k])] = wrap180(t[k]);
     }
+}
+
+class CmuRewritten : public ::testing::TestWithParam<const char*> {};
+
+// (a) Every other frame's triples replaced by the equivalent triple of the same rotation, every
+// angle wrapped into (-180, 180]: the same keys, Eq. 7 and position errors.
+TEST_P(CmuRewritten, EquivalentTriplesGiveTheSameAnswer) {
+  const fs::path original = cmu(GetParam());
+  km::Clip clip = read_clip(original);
+  rewrite_odd_frames_as_equivalent(clip);
   const fs::path rewritten = scratch(std::string("equivalent_") + GetParam());
   km::write_bvh_file(rewritten, clip);
 
@@ -205,14 +212,7 @@ TEST_P(CmuWithTPose, TheTPoseSurvivesAFastKickAndAGlitch) {
 // neighbours), and info and extract say that the filter did not run.
 TEST_P(CmuRewritten, WithoutTheFilterTheLongWayRoundComesBack) {
   km::Clip clip = read_clip(cmu(GetParam()));
-  for (int f = 1; f < clip.frame_count; f += 2)
-    for (const km::Joint& joint : clip.joints) {
-      const std::vector<int> columns = rotation_columns(joint);
-      if (columns.size() != 3) continue;
-      std::array<double, 3> t{clip.value(f, columns[0]), clip.value(f, columns[1]), clip.value(f, columns[2])};
-      t = ke::equivalent_triple(t);
-      for (std::size_t k = 0; k < 3; ++k) clip.frame(f)[static_cast<std::size_t>(columns[k])] = wrap180(t[k]);
-    }
+  rewrite_odd_frames_as_equivalent(clip);
   const fs::path rewritten = scratch(std::string("unfiltered_") + GetParam());
   km::write_bvh_file(rewritten, clip);
   const nlohmann::json filtered = extract_json(rewritten);
