@@ -12,6 +12,7 @@
 #include "keyscope/extract/optimal.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
+#include "keyscope/motion/clip_analysis.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace ke = keyscope::extract;
@@ -19,12 +20,16 @@ namespace km = keyscope::motion;
 
 namespace {
 
-km::Clip load(const std::string& name) {
+// The clip as every command reads it: angles made continuous (the Euler filter), so the optimum
+// and the budgets are those of Eq. 7 on continuous angles, what `keyscope extract` reports.
+// `filtered` false: the file's numbers (`--euler-filter off`).
+km::Clip load(const std::string& name, bool filtered = true) {
   km::BvhReadResult result = km::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
   if (!result.ok()) {
     ADD_FAILURE() << result.error->to_string();
     return {};
   }
+  if (filtered) km::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
 }
 
@@ -39,7 +44,9 @@ ke::MotionData prefix(const ke::MotionData& motion, int frames) {
 class MethodsOnCmu : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
-  const km::Clip clip = load(GetParam());
+  // On the file's numbers: their wraps are where the optimiser's repair and gap paths (checked
+  // below to run) happen on these clips; the programme is exact on any channel matrix.
+  const km::Clip clip = load(GetParam(), false);
   ASSERT_GT(clip.frame_count, 1200);
   const ke::MotionData motion = prefix(km::to_motion_data(clip), 1200);
   const ke::ChordCost cost(motion.channels, motion.rotation_columns());
@@ -62,6 +69,20 @@ TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
   // every clip and its answer checked against the plain programme above.
   EXPECT_GT(repaired, 0) << GetParam();
   EXPECT_GT(gaps, 0) << GetParam();  // and so is the gap path (trimmed bound, Lagrangian filter)
+}
+
+// As the commands read the clip: the optimum is the minimum of Eq. 7 on continuous angles.
+TEST_P(MethodsOnCmu, OnContinuousAnglesTheOptimumIsEq7sMinimum) {
+  const km::Clip clip = load(GetParam());
+  const ke::MotionData motion = prefix(km::to_motion_data(clip), 1200);
+  const ke::ChordCost cost(motion.channels, motion.rotation_columns());
+  for (int k : {8, 50}) {
+    const ke::OptimalResult fast = ke::optimal_keys(cost, k);
+    EXPECT_NEAR(fast.cost, ke::optimal_keys_plain(cost, k).cost, 1e-9 * fast.cost) << GetParam() << " k " << k;
+    const ke::ChannelError eq7 =
+        ke::rotation_channel_error(motion, ke::reconstruct(motion, fast.keys, ke::Interpolation::Linear));
+    EXPECT_NEAR(eq7.sum_squared, fast.cost, 1e-9 * fast.cost);
+  }
 }
 
 TEST_P(MethodsOnCmu, EveryRegisteredMethodSitsOnOrAboveTheOptimum) {

@@ -5,6 +5,7 @@
 
 #include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/error.hpp"
+#include "keyscope/extract/continuous.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "synthetic.hpp"
 
@@ -74,19 +75,25 @@ TEST(Reconstruct, SlerpFollowsTheJointRotationOrder) {
   }
 }
 
-TEST(Reconstruct, SlerpIsImmuneToAnEulerFlipLinearIsNot) {
+TEST(Reconstruct, AWrapIsTheLongWayForLinearOnTheFilesNumbersOnlyAndNeverForSlerp) {
   // A turn about Z from 170 to 190 degrees, written the way CMU files do: 170 .. 180, -179 .. -170.
   ke::MotionData motion = ke::synthetic::chain_skeleton(1, 21);
   for (int f = 0; f <= 20; ++f) motion.channels(f, 3) = ke::wrap_degrees(170.0 + f);
-  const ke::ChannelMatrix linear = ke::reconstruct(motion, {0, 20}, ke::Interpolation::Linear);
-  const ke::ChannelMatrix slerp = ke::reconstruct(motion, {0, 20}, ke::Interpolation::Slerp);
-  double worst_linear = 0.0, worst_slerp = 0.0;
-  for (int f = 0; f <= 20; ++f) {
-    worst_linear = std::max(worst_linear, std::abs(ke::wrap_degrees(linear(f, 3) - motion.channels(f, 3))));
-    worst_slerp = std::max(worst_slerp, std::abs(ke::wrap_degrees(slerp(f, 3) - motion.channels(f, 3))));
-  }
-  EXPECT_GT(worst_linear, 150.0);
-  EXPECT_LT(worst_slerp, 1e-6);
+  const auto worst = [](const ke::ChannelMatrix& got, const ke::MotionData& truth) {
+    double w = 0.0;
+    for (int f = 0; f <= 20; ++f) w = std::max(w, std::abs(ke::wrap_degrees(got(f, 3) - truth.channels(f, 3))));
+    return w;
+  };
+  // On the file's numbers (what `--euler-filter off` keeps), linear interpolation turns the long
+  // way round; slerp does not.
+  EXPECT_GT(worst(ke::reconstruct(motion, {0, 20}, ke::Interpolation::Linear), motion), 150.0);
+  EXPECT_LT(worst(ke::reconstruct(motion, {0, 20}, ke::Interpolation::Slerp), motion), 1e-6);
+  // Every command reads a clip through the Euler filter first: then linear goes the short way
+  // too (the turn is linear in time, so the reconstruction is exact), and so does slerp.
+  ke::MotionData continuous = motion;
+  ke::make_angles_continuous(continuous.channels, continuous.joints);
+  EXPECT_LT(worst(ke::reconstruct(continuous, {0, 20}, ke::Interpolation::Linear), motion), 1e-9);
+  EXPECT_LT(worst(ke::reconstruct(continuous, {0, 20}, ke::Interpolation::Slerp), motion), 1e-6);
 }
 
 TEST(Error, Eq7SumsSquaredRotationDifferencesOverFrames) {
