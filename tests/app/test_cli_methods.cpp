@@ -300,3 +300,20 @@ TEST(CliReduce, ResampledClipIsFullRateAndExactAtTheKeys) {
     for (std::size_t p = 0; p < file_pose.size(); ++p) EXPECT_LT((file_pose[p] - written_pose[p]).norm(), 1e-3);
   }
 }
+
+// The clip KeyScope ships (assets/clips/fallback.bvh, made by assets/clips/make_fallback.py):
+// every channel is piecewise linear with breakpoints at 0, 30, 75, 110, 160, 200, 239, so the
+// exact optimum at 7 keys is those frames and reconstructs the clip (to the file's 6 decimals).
+TEST(ShippedClip, TheOptimumFindsItsBreakpointsExactly) {
+  const std::string clip = std::string(KEYSCOPE_SOURCE_DIR) + "/assets/clips/fallback.bvh";
+  const CliRun run = keyscope::test::run_keyscope("extract " + clip + " --method optimal --keys 7 --json -", false);
+  ASSERT_EQ(run.code, 0) << run.out;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["keys"], nlohmann::json({0, 30, 75, 110, 160, 200, 239}));
+  EXPECT_LT(json["error"]["eq7"].get<double>(), -10.0);  // the rounding of 6 decimals, nothing more
+  EXPECT_LT(json["error"]["position_max_cm"].get<double>(), 1e-3);
+  // One key fewer cannot be exact.
+  const CliRun fewer = keyscope::test::run_keyscope("extract " + clip + " --method optimal --keys 6 --json -", false);
+  ASSERT_EQ(fewer.code, 0);
+  EXPECT_GT(nlohmann::json::parse(fewer.out)["error"]["eq7"].get<double>(), 0.0);
+}
