@@ -88,7 +88,7 @@ motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, co
                                                 extract::WorkerPool* workers = nullptr);
 
 // The JSON of one run: frames, frame_time, method, keys, clusters, threshold{T, D_T, curve},
-// error{eq7, position_mean, position_max, ...}, time_ms, and more (see README).
+// error{eq7, position_mean, position_max, ...}, time_ms, and more (docs/commands.md).
 nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run);
 
 // Reads the BVH file at `path`: warnings on stderr, an error on stderr (file:line:column: what

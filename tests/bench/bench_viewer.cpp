@@ -3,7 +3,7 @@
 // its forward kinematics and the error curves that the timeline shows in the same frame. The
 // extraction alone is BM_Isodata_01_03 (bench_extract.cpp): the ratio of the two is the
 // viewer's own overhead. The window's whole frame is measured by
-// `keyscope view FILE --bench-frames N --bench-weight-changes M` (README, viewer section).
+// `keyscope view FILE --bench-frames N --bench-weight-changes M` (docs/viewer.md).
 #include <benchmark/benchmark.h>
 
 #include <stdexcept>
