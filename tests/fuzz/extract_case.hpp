@@ -17,7 +17,9 @@
 #include <utility>
 #include <vector>
 
+#include "keyscope/extract/continuous.hpp"
 #include "keyscope/extract/error.hpp"
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/methods.hpp"
 #include "keyscope/extract/motion_data.hpp"
@@ -28,6 +30,11 @@ namespace keyscope::fuzz {
 
 struct ExtractCase {
   extract::Settings settings;
+  // What the commands do to a clip before extracting from it: the Euler filter
+  // (extract/continuous.hpp) and, under --glitches auto, the glitch search whose finds the
+  // pipeline bridges (extract/glitches.hpp).
+  bool continuous_angles = false;
+  bool bridge_glitches = false;
   int method = -1;     // index into extract::key_methods(); -1: the paper's pipeline
   int key_count = 0;   // <= 0: the method's own count
   extract::MotionData motion;
@@ -107,15 +114,38 @@ inline ExtractCase decode_extract_case(const std::uint8_t* data, std::size_t siz
       motion.channels(f, col) = raw * scale;
     }
   }
+  // The bytes left after the values (fewer than a frame's) choose what the commands do before
+  // extracting; read last, so that inputs found before these choices decode as they did.
+  const std::uint8_t reading = in.next();
+  c.continuous_angles = (reading & 1) != 0;
+  c.bridge_glitches = (reading & 2) != 0;
+  settings.distance = (reading & 4) ? FrameMetric::Rotation : FrameMetric::Euler;
   return c;
 }
 
 // Runs the case and lists every property it violates (empty: all hold). Settings that do not
 // validate may be refused with std::invalid_argument (a defined result); any other exception
 // propagates (the fuzzer then reports a crash, a test a failure).
-inline std::vector<std::string> extract_case_violations(const ExtractCase& c) {
+inline std::vector<std::string> extract_case_violations(const ExtractCase& fuzzed) {
   using namespace extract;
   std::vector<std::string> violated;
+  ExtractCase c = fuzzed;
+  if (c.continuous_angles) {
+    const ChannelMatrix before = c.motion.channels;
+    make_angles_continuous(c.motion.channels, c.motion.joints);
+    // The filter moves values by whole turns and half turns only: what was finite stays finite.
+    for (Eigen::Index i = 0; i < before.size(); ++i)
+      if (std::isfinite(before.data()[i]) && !std::isfinite(c.motion.channels.data()[i]))
+        violated.emplace_back("the Euler filter keeps finite values finite");
+  }
+  if (c.bridge_glitches) {
+    c.settings.bridged_glitches = find_glitches(c.motion);
+    for (const Glitch& g : c.settings.bridged_glitches)
+      if (g.joint < 0 || static_cast<std::size_t>(g.joint) >= c.motion.joints.size() || g.frames < 1 || g.frames > 3 ||
+          g.first_frame < 1 || g.first_frame + g.frames >= c.motion.frame_count() || !std::isfinite(g.size_degrees))
+        violated.emplace_back("a glitch in range");
+  }
+  if (!violated.empty()) return violated;
   const auto require = [&](bool condition, const char* what) {
     if (!condition) violated.emplace_back(what);
   };

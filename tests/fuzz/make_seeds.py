@@ -2,7 +2,8 @@
 """Writes seeds/extract/*: inputs for fuzz_extract in its byte layout (see fuzz_extract.cpp):
 settings byte, frames_per_cluster, min_cluster_frames, method byte (even: the paper's pipeline,
 odd: registry method (byte / 2) % count), key count + 16, joint count, per joint (parent byte for
-non-roots) and layout byte, scale index, frame-time index, then int16 big-endian values."""
+non-roots) and layout byte, scale index, frame-time index, then int16 big-endian values, then (optional) one reading byte:
+bit 0 the Euler filter, bit 1 the glitch bridge, bit 2 Eq. 1's rotation reading."""
 import math
 import os
 import struct
@@ -10,7 +11,7 @@ import struct
 HERE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "seeds", "extract")
 
 
-def seed(settings, joints, scale, frame_time, frames, motion, method=0, keys=16):
+def seed(settings, joints, scale, frame_time, frames, motion, method=0, keys=16, reading=None):
     out = bytearray([settings, 24, 24, method, keys, joints - 1])
     columns = 3
     for j in range(joints):
@@ -22,6 +23,8 @@ def seed(settings, joints, scale, frame_time, frames, motion, method=0, keys=16)
     for f in range(frames):
         for c in range(columns):
             out += struct.pack(">h", max(-32768, min(32767, int(motion(f, c)))))
+    if reading is not None:
+        out.append(reading)
     return bytes(out)
 
 
@@ -38,6 +41,11 @@ seeds = {
     "uniform_10.bin": seed(0, 3, 3, 0, 200, lambda f, c: 40 * math.sin(f / 15 + c), 1, 26),
     "saliency_8.bin": seed(0, 3, 3, 0, 200, lambda f, c: 40 * math.sin(f / 15 + c), 3, 24),
     "method_own_count.bin": seed(0, 3, 3, 0, 150, lambda f, c: 20 * math.cos(f / 7 + c), 5, 0),
+    # As the commands read real clips: continuous angles, glitches bridged, rotation distance.
+    "walk_like_real_data.bin": seed(0, 4, 3, 0, 250, lambda f, c: 40 * math.sin(f / 20 + c), reading=7),
+    "wrap_real_data.bin": seed(2, 2, 5, 1, 150, lambda f, c: (f * 7) % 360 - 180, reading=7),
+    "huge_real_data.bin": seed(0, 2, 7, 0, 60, lambda f, c: 32000 * math.cos(f + c), reading=7),
+    "pose_space_real_data.bin": seed(16, 3, 3, 2, 180, lambda f, c: 50 * math.sin(f / 9) * (c % 3), reading=7),
 }
 for name, data in seeds.items():
     with open(os.path.join(HERE, name), "wb") as f:
