@@ -1,5 +1,5 @@
 keyscope_add_test(test_extract
-  SOURCES test_motion_data.cpp test_reconstruct.cpp test_pipeline.cpp test_baselines.cpp test_rotation.cpp test_continuity.cpp
+  SOURCES test_motion_data.cpp test_reconstruct.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp test_tpose.cpp test_settings.cpp test_baselines.cpp test_rotation.cpp test_continuity.cpp
   LIBS keyscope_extract)
 
 keyscope_add_test(test_methods
