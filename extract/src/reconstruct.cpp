@@ -83,21 +83,15 @@ std::array<double, 3> euler_nearest(const Eigen::Quaterniond& q, const JointChan
 
 }  // namespace
 
-std::string_view to_string(Interpolation interpolation) {
-  return interpolation == Interpolation::Slerp ? "slerp" : "linear";
+template <>
+std::span<const std::string_view> words<Interpolation>() {
+  static constexpr std::string_view list[] = {"linear", "slerp"};
+  return list;
 }
 
-bool parse_interpolation(std::string_view text, Interpolation& out) {
-  if (text == "linear") {
-    out = Interpolation::Linear;
-    return true;
-  }
-  if (text == "slerp") {
-    out = Interpolation::Slerp;
-    return true;
-  }
-  return false;
-}
+std::string_view to_string(Interpolation interpolation) { return word_of(interpolation); }
+
+bool parse_interpolation(std::string_view text, Interpolation& out) { return parse(text, out); }
 
 void check_key_set(const KeySet& keys, int frame_count) {
   if (frame_count > 0 && keys.empty()) throw std::invalid_argument("key set is empty");

@@ -56,45 +56,55 @@ std::vector<std::string> Settings::validate() const {
   return problems;
 }
 
-std::string_view to_string(WeightScheme v) {
-  switch (v) {
-    case WeightScheme::Hierarchy: return "hierarchy";
-    case WeightScheme::Equal: return "equal";
-    case WeightScheme::Custom: return "custom";
-  }
-  return "?";
+// In each enum's declaration order (words.hpp).
+template <>
+std::span<const std::string_view> words<WeightScheme>() {
+  static constexpr std::string_view list[] = {"hierarchy", "equal", "custom"};
+  return list;
 }
-std::string_view to_string(AngleDifference v) {
-  return v == AngleDifference::Wrapped ? "wrapped" : "raw";
+template <>
+std::span<const std::string_view> words<AngleDifference>() {
+  static constexpr std::string_view list[] = {"wrapped", "raw"};
+  return list;
 }
-std::string_view to_string(FrameMetric v) {
-  return v == FrameMetric::Rotation ? "rotation" : "euler";
+template <>
+std::span<const std::string_view> words<FrameMetric>() {
+  static constexpr std::string_view list[] = {"euler", "rotation"};
+  return list;
 }
-bool parse_frame_metric(std::string_view word, FrameMetric& out) {
-  for (const FrameMetric metric : {FrameMetric::Euler, FrameMetric::Rotation})
-    if (word == to_string(metric)) {
-      out = metric;
-      return true;
-    }
-  return false;
+template <>
+std::span<const std::string_view> words<Dispersion>() {
+  static constexpr std::string_view list[] = {"within", "variance", "printed"};
+  return list;
 }
-std::string_view to_string(Dispersion v) {
-  switch (v) {
-    case Dispersion::Within: return "within";
-    case Dispersion::Variance: return "variance";
-    case Dispersion::Printed: return "printed";
-  }
-  return "?";
+template <>
+std::span<const std::string_view> words<InitialClasses>() {
+  static constexpr std::string_view list[] = {"centre", "adjacent"};
+  return list;
 }
-std::string_view to_string(InitialClasses v) {
-  return v == InitialClasses::CentreScan ? "centre" : "adjacent";
+template <>
+std::span<const std::string_view> words<ClusterSpace>() {
+  static constexpr std::string_view list[] = {"runs", "pose"};
+  return list;
 }
-std::string_view to_string(ClusterSpace v) { return v == ClusterSpace::Runs ? "runs" : "pose"; }
-std::string_view to_string(RateScaling v) {
-  return v == RateScaling::PerSecond ? "per-second" : "per-frame";
+template <>
+std::span<const std::string_view> words<RateScaling>() {
+  static constexpr std::string_view list[] = {"per-second", "per-frame"};
+  return list;
 }
-std::string_view to_string(ThresholdUpdate v) {
-  return v == ThresholdUpdate::Dynamic ? "dynamic" : "static";
+template <>
+std::span<const std::string_view> words<ThresholdUpdate>() {
+  static constexpr std::string_view list[] = {"static", "dynamic"};
+  return list;
 }
+
+std::string_view to_string(WeightScheme v) { return word_of(v); }
+std::string_view to_string(AngleDifference v) { return word_of(v); }
+std::string_view to_string(FrameMetric v) { return word_of(v); }
+std::string_view to_string(Dispersion v) { return word_of(v); }
+std::string_view to_string(InitialClasses v) { return word_of(v); }
+std::string_view to_string(ClusterSpace v) { return word_of(v); }
+std::string_view to_string(RateScaling v) { return word_of(v); }
+std::string_view to_string(ThresholdUpdate v) { return word_of(v); }
 
 }  // namespace keyscope::extract

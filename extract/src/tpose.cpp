@@ -51,4 +51,21 @@ int leading_tpose_frames(const MotionData& motion) {
   return first_frame_is_tpose(motion.channels, motion.rotation_columns()) ? 1 : 0;
 }
 
+template <>
+std::span<const std::string_view> words<LeadingTPose>() {
+  static constexpr std::string_view list[] = {"auto", "keep", "skip"};
+  return list;
+}
+
+std::string_view to_string(LeadingTPose v) { return word_of(v); }
+
+int leading_frames_to_skip(const MotionData& motion, LeadingTPose handling) {
+  switch (handling) {
+    case LeadingTPose::Auto: return leading_tpose_frames(motion);
+    case LeadingTPose::Keep: return 0;
+    case LeadingTPose::Skip: return motion.frame_count() > 1 ? 1 : 0;
+  }
+  return 0;
+}
+
 }  // namespace keyscope::extract

@@ -8,6 +8,7 @@
 #include "keyscope/extract/continuous.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "synthetic.hpp"
+#include "words_round_trip.hpp"
 
 namespace ke = keyscope::extract;
 
@@ -94,6 +95,15 @@ TEST(Reconstruct, AWrapIsTheLongWayForLinearOnTheFilesNumbersOnlyAndNeverForSler
   ke::make_angles_continuous(continuous.channels, continuous.joints);
   EXPECT_LT(worst(ke::reconstruct(continuous, {0, 20}, ke::Interpolation::Linear), motion), 1e-9);
   EXPECT_LT(worst(ke::reconstruct(continuous, {0, 20}, ke::Interpolation::Slerp), motion), 1e-6);
+}
+
+TEST(Reconstruct, InterpolationWordsParseBack) {
+  ke::testing::expect_words_round_trip({ke::Interpolation::Linear, ke::Interpolation::Slerp});
+  ke::Interpolation interpolation = ke::Interpolation::Linear;
+  EXPECT_TRUE(ke::parse_interpolation("slerp", interpolation));
+  EXPECT_EQ(interpolation, ke::Interpolation::Slerp);
+  EXPECT_FALSE(ke::parse_interpolation("cubic", interpolation));
+  EXPECT_EQ(interpolation, ke::Interpolation::Slerp);
 }
 
 TEST(Error, Eq7SumsSquaredRotationDifferencesOverFrames) {

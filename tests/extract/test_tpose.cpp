@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "keyscope/extract/tpose.hpp"
+#include "synthetic.hpp"
+#include "words_round_trip.hpp"
 
 namespace ke = keyscope::extract;
 
@@ -39,4 +41,18 @@ TEST(TPose, EveryConditionOfTheRule) {
   // Only the rotation columns count: a position column (here column 1) is not looked at.
   ke::ChannelMatrix position = few_zeros;
   EXPECT_TRUE(ke::first_frame_is_tpose(position, {0, 2}));
+}
+
+// `--tpose auto|keep|skip` as Settings::skip_leading_frames, and its words.
+TEST(TPose, EachHandlingGivesItsLeadingFrames) {
+  ke::testing::expect_words_round_trip({ke::LeadingTPose::Auto, ke::LeadingTPose::Keep, ke::LeadingTPose::Skip});
+  ke::synthetic::PoseClip tpose = ke::synthetic::pose_clip(4, 50, 20);
+  tpose.motion.channels.row(0).setZero();
+  tpose.motion.channels(0, 3) = 90.0;  // whole degrees, mostly 0, far from frame 1
+  const ke::MotionData plain = ke::synthetic::pose_clip(4, 50, 20).motion;
+  EXPECT_EQ(ke::leading_frames_to_skip(tpose.motion, ke::LeadingTPose::Auto), 1);
+  EXPECT_EQ(ke::leading_frames_to_skip(plain, ke::LeadingTPose::Auto), 0);
+  EXPECT_EQ(ke::leading_frames_to_skip(tpose.motion, ke::LeadingTPose::Keep), 0);
+  EXPECT_EQ(ke::leading_frames_to_skip(plain, ke::LeadingTPose::Skip), 1);
+  EXPECT_EQ(ke::leading_frames_to_skip(ke::synthetic::chain_skeleton(2, 1), ke::LeadingTPose::Skip), 0);
 }

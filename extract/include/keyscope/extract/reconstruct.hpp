@@ -7,6 +7,7 @@
 
 #include "keyscope/extract/motion_data.hpp"
 #include "keyscope/extract/parallel.hpp"
+#include "keyscope/extract/words.hpp"
 
 namespace keyscope::extract {
 
@@ -22,8 +23,9 @@ enum class Interpolation {
   Slerp,
 };
 
+template <> std::span<const std::string_view> words<Interpolation>();  // words.hpp
 std::string_view to_string(Interpolation interpolation);
-// "linear" or "slerp"; returns false for anything else.
+// "linear" or "slerp"; returns false for anything else. The same as parse(text, out).
 bool parse_interpolation(std::string_view text, Interpolation& out);
 
 // Checks that keys are sorted, unique, inside [0, frame_count) and non-empty when frame_count > 0.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "keyscope/extract/glitches.hpp"
+#include "keyscope/extract/words.hpp"
 
 namespace keyscope::extract {
 
@@ -129,11 +130,20 @@ struct Settings {
   std::vector<std::string> validate() const;
 };
 
+// Each enum's words (words.hpp: parse and word_of read them). The CLI's flags take them, except
+// WeightScheme::Custom's "custom": --weights takes a file there.
+template <> std::span<const std::string_view> words<WeightScheme>();
+template <> std::span<const std::string_view> words<AngleDifference>();
+template <> std::span<const std::string_view> words<FrameMetric>();
+template <> std::span<const std::string_view> words<Dispersion>();
+template <> std::span<const std::string_view> words<InitialClasses>();
+template <> std::span<const std::string_view> words<ClusterSpace>();
+template <> std::span<const std::string_view> words<RateScaling>();
+template <> std::span<const std::string_view> words<ThresholdUpdate>();
+
 std::string_view to_string(WeightScheme v);
 std::string_view to_string(AngleDifference v);
 std::string_view to_string(FrameMetric v);
-// "euler" or "rotation" (to_string's words) into `out`; false (out unchanged) for another word.
-bool parse_frame_metric(std::string_view word, FrameMetric& out);
 std::string_view to_string(Dispersion v);
 std::string_view to_string(InitialClasses v);
 std::string_view to_string(ClusterSpace v);

@@ -3,11 +3,13 @@
 // implementation on plain matrices: the extraction (`--tpose auto`, Settings::skip_leading_frames)
 // and the motion layer's clip analysis (`keyscope info`) both ask it.
 
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/words.hpp"
 
 namespace keyscope::extract {
 
@@ -24,5 +26,17 @@ bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const
 // 1 when first_frame_is_tpose holds for the clip's rotation channels, else 0: the value for
 // Settings::skip_leading_frames under `--tpose auto`.
 int leading_tpose_frames(const MotionData& motion);
+
+// What becomes of frame 0 (`--tpose`), as Settings::skip_leading_frames.
+enum class LeadingTPose {
+  Auto,  // left out of the clustering when first_frame_is_tpose holds (default)
+  Keep,  // clustered like every other frame
+  Skip,  // left out whatever it is, in a clip of more than one frame
+};
+template <> std::span<const std::string_view> words<LeadingTPose>();  // words.hpp
+std::string_view to_string(LeadingTPose v);
+
+// Settings::skip_leading_frames for the clip under `handling`.
+int leading_frames_to_skip(const MotionData& motion, LeadingTPose handling);
 
 }  // namespace keyscope::extract
