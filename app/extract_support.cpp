@@ -6,10 +6,14 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <span>
 #include <sstream>
+#include <string_view>
 
 #include "commands.hpp"
 #include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/tpose.hpp"
+#include "keyscope/extract/words.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
@@ -17,16 +21,12 @@
 namespace keyscope::cli {
 namespace {
 
-// Every option's allowed words, the first the default.
-const std::vector<std::string> kInterp{"linear", "slerp"};
-const std::vector<std::string> kAngles{"wrapped", "raw"};
-const std::vector<std::string> kDistance{"euler", "rotation"};
-const std::vector<std::string> kDispersion{"within", "variance", "printed"};
-const std::vector<std::string> kInitial{"centre", "adjacent"};
-const std::vector<std::string> kClusters{"runs", "pose"};
-const std::vector<std::string> kRate{"per-second", "per-frame"};
-const std::vector<std::string> kThresholds{"static", "dynamic"};
-const std::vector<std::string> kTpose{"auto", "keep", "skip"};
+// A settings enum's words (the library's list, in its order) as CLI::IsMember takes them.
+template <typename Enum>
+std::vector<std::string> word_list() {
+  const std::span<const std::string_view> words = extract::words<Enum>();
+  return {words.begin(), words.end()};
+}
 
 std::string trim(std::string_view text) {
   const auto begin = text.find_first_not_of(" \t\r");
@@ -74,11 +74,13 @@ std::vector<std::pair<std::string, double>> read_weights_file(const std::string&
   return weights;
 }
 
+// `word` as the enum it names. The flags' checks admit only the library's words, so a word that
+// does not parse is a caller's bug.
 template <typename Enum>
-Enum pick(const std::vector<std::string>& words, const std::string& word, std::initializer_list<Enum> values) {
-  for (std::size_t i = 0; i < words.size(); ++i)
-    if (words[i] == word) return *(values.begin() + i);
-  return *values.begin();
+Enum parsed(const std::string& word) {
+  Enum value{};
+  if (!extract::parse(word, value)) bad_input("unknown word \"" + word + "\"");
+  return value;
 }
 
 std::string number_text(double value) {
@@ -97,33 +99,33 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--weights", options.weights,
                      "Eq. 1 joint weights: hierarchy (subtree size, parents weigh more), equal, or a "
                      "FILE of '<joint name> <weight>' lines (unnamed joints weigh 1)")
-      ->default_str("hierarchy");
+      ->default_str(options.weights);
   command.add_option("--interp", options.interp, "reconstruction: linear (the paper) or slerp (per-joint quaternions, linear root position)")
-      ->check(CLI::IsMember(kInterp))->default_str("linear");
+      ->check(CLI::IsMember(word_list<extract::Interpolation>()))->default_str(options.interp);
   command.add_option("--angles", options.angles, "Eq. 1 angle differences: wrapped to (-180,180] or raw")
-      ->check(CLI::IsMember(kAngles))->default_str("wrapped");
+      ->check(CLI::IsMember(word_list<extract::AngleDifference>()))->default_str(options.angles);
   command.add_option("--distance", options.distance,
                      "Eq. 1 per-joint term: euler (norm of the Euler-triple difference, as printed) or rotation "
                      "(angle of the joint's relative rotation, from quaternions: no gimbal-lock swings)")
-      ->check(CLI::IsMember(kDistance))->default_str("euler");
+      ->check(CLI::IsMember(word_list<extract::FrameMetric>()))->default_str(options.distance);
   command.add_option("--dispersion", options.dispersion,
                      "Eq. 2 class dispersion: within (sum of squared deviations, 2-means), variance, or printed (sqrt/size)")
-      ->check(CLI::IsMember(kDispersion))->default_str("within");
+      ->check(CLI::IsMember(word_list<extract::Dispersion>()))->default_str(options.dispersion);
   command.add_option("--initial", options.initial,
                      "step 3 initial classes: centre (distance to the class mean >= D_T) or adjacent (D_i >= D_T)")
-      ->check(CLI::IsMember(kInitial))->default_str("centre");
+      ->check(CLI::IsMember(word_list<extract::InitialClasses>()))->default_str(options.initial);
   command.add_option("--clusters", options.clusters, "ISODATA clusters: runs of consecutive frames or pose (nearest centre)")
-      ->check(CLI::IsMember(kClusters))->default_str("runs");
+      ->check(CLI::IsMember(word_list<extract::ClusterSpace>()))->default_str(options.clusters);
   command.add_option("--pose-window", options.pose_window,
                      "with --clusters pose: a frame may move only to a cluster with a member within this many "
                      "SECONDS of it (> 0; inf: any cluster, classic ISODATA, N x clusters distances)")
       ->type_name("SECONDS")->default_str(number_text(extract::Settings{}.pose_window_seconds));
   command.add_option("--rate-scaling", options.rate, "K and O_N at rates other than 120 Hz: per-second (same keys per second) or per-frame (N/25 as printed)")
-      ->check(CLI::IsMember(kRate))->default_str("per-second");
+      ->check(CLI::IsMember(word_list<extract::RateScaling>()))->default_str(options.rate);
   command.add_option("--thresholds", options.thresholds, "O_s and O_c: static (Eq. 4/5 once) or dynamic (re-derived after each split/merge)")
-      ->check(CLI::IsMember(kThresholds))->default_str("static");
+      ->check(CLI::IsMember(word_list<extract::ThresholdUpdate>()))->default_str(options.thresholds);
   command.add_option("--tpose", options.tpose, "frame 0 as the CMU T-pose: auto (detect), keep, or skip (it stays a key, out of the clustering)")
-      ->check(CLI::IsMember(kTpose))->default_str("auto");
+      ->check(CLI::IsMember(word_list<extract::LeadingTPose>()))->default_str(options.tpose);
   command.add_option("--glitches", options.glitches,
                      "marker glitches (a joint jumping away and back within 3 frames): auto (bridged: the "
                      "pipeline sees the straight line over them, so they do not decide Eq. 2) or keep")
@@ -141,32 +143,28 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
   prepared.clip = &clip;
   prepared.motion = motion::to_motion_data(clip);
   extract::Settings& s = prepared.settings;
-  if (options.weights == "hierarchy") {
-    s.weights = extract::WeightScheme::Hierarchy;
-  } else if (options.weights == "equal") {
-    s.weights = extract::WeightScheme::Equal;
-  } else {
+  // "custom" is not a word of --weights: any word but a preset's names a weights file.
+  if (!extract::parse(options.weights, s.weights) || s.weights == extract::WeightScheme::Custom) {
     s.weights = extract::WeightScheme::Custom;
     s.custom_weights = read_weights_file(options.weights, clip);
   }
-  s.angle_difference = pick(kAngles, options.angles, {extract::AngleDifference::Wrapped, extract::AngleDifference::Raw});
-  s.distance = pick(kDistance, options.distance, {extract::FrameMetric::Euler, extract::FrameMetric::Rotation});
-  s.dispersion = pick(kDispersion, options.dispersion,
-                      {extract::Dispersion::Within, extract::Dispersion::Variance, extract::Dispersion::Printed});
-  s.initial_classes = pick(kInitial, options.initial, {extract::InitialClasses::CentreScan, extract::InitialClasses::AdjacentCut});
-  s.cluster_space = pick(kClusters, options.clusters, {extract::ClusterSpace::Runs, extract::ClusterSpace::Pose});
-  s.rate_scaling = pick(kRate, options.rate, {extract::RateScaling::PerSecond, extract::RateScaling::PerFrame});
-  s.threshold_update = pick(kThresholds, options.thresholds, {extract::ThresholdUpdate::Static, extract::ThresholdUpdate::Dynamic});
+  s.angle_difference = parsed<extract::AngleDifference>(options.angles);
+  s.distance = parsed<extract::FrameMetric>(options.distance);
+  s.dispersion = parsed<extract::Dispersion>(options.dispersion);
+  s.initial_classes = parsed<extract::InitialClasses>(options.initial);
+  s.cluster_space = parsed<extract::ClusterSpace>(options.clusters);
+  s.rate_scaling = parsed<extract::RateScaling>(options.rate);
+  s.threshold_update = parsed<extract::ThresholdUpdate>(options.thresholds);
   s.pose_window_seconds = options.pose_window;
   s.max_merges_per_iteration = options.max_merges;
   s.max_iterations = options.iterations;
   s.enforce_count_band = !options.no_band;
-  if (options.tpose == "skip") s.skip_leading_frames = prepared.motion.frame_count() > 1 ? 1 : 0;
-  else if (options.tpose == "auto") s.skip_leading_frames = extract::leading_tpose_frames(prepared.motion);
+  s.skip_leading_frames =
+      extract::leading_frames_to_skip(prepared.motion, parsed<extract::LeadingTPose>(options.tpose));
   prepared.glitches = extract::find_glitches(prepared.motion);
   if (options.glitches == "auto")
     s.bridged_glitches = prepared.glitches;
-  extract::parse_interpolation(options.interp, prepared.interpolation);
+  prepared.interpolation = parsed<extract::Interpolation>(options.interp);
   const std::vector<std::string> problems = s.validate();
   if (!problems.empty()) bad_input("invalid settings: " + problems.front());
 

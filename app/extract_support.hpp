@@ -15,6 +15,7 @@
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
+#include "keyscope/extract/tpose.hpp"
 #include "cli_common.hpp"
 #include "keyscope/motion/clip.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
@@ -22,16 +23,17 @@
 namespace keyscope::cli {
 
 struct ExtractOptions {
-  std::string weights = "hierarchy";   // hierarchy | equal | FILE
-  std::string interp = "linear";       // linear | slerp
-  std::string angles = "wrapped";      // wrapped | raw
-  std::string distance = "euler";      // euler | rotation (Eq. 1's per-joint term)
-  std::string dispersion = "within";   // within | variance | printed
-  std::string initial = "centre";      // centre | adjacent
-  std::string clusters = "runs";       // runs | pose
-  std::string rate = "per-second";     // per-second | per-frame
-  std::string thresholds = "static";   // static | dynamic
-  std::string tpose = "auto";          // auto | keep | skip
+  // Each setting's default in the library's words (extract/words.hpp), the words its flag takes.
+  std::string weights{extract::to_string(extract::Settings{}.weights)};  // or a weights FILE
+  std::string interp{extract::to_string(extract::Interpolation::Linear)};
+  std::string angles{extract::to_string(extract::Settings{}.angle_difference)};
+  std::string distance{extract::to_string(extract::Settings{}.distance)};  // Eq. 1's per-joint term
+  std::string dispersion{extract::to_string(extract::Settings{}.dispersion)};
+  std::string initial{extract::to_string(extract::Settings{}.initial_classes)};
+  std::string clusters{extract::to_string(extract::Settings{}.cluster_space)};
+  std::string rate{extract::to_string(extract::Settings{}.rate_scaling)};
+  std::string thresholds{extract::to_string(extract::Settings{}.threshold_update)};
+  std::string tpose{extract::to_string(extract::LeadingTPose::Auto)};
   std::string glitches = "auto";       // auto (left out of Eq. 2) | keep
   double pose_window = extract::Settings{}.pose_window_seconds;  // seconds (--clusters pose only)
   int max_merges = 0;                  // L (0: half the count)
