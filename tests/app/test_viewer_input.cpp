@@ -73,6 +73,19 @@ class ViewerInput : public ::testing::Test {
     return widget(window, path).GetCenter();
   }
   ImRect toolbar_widget(const char* label) { return widget("##toolbar", {label}); }
+  // Opens the combo `combo` of `window` and clicks its item `item`; false (with a failure) when
+  // the popup does not open or lacks the item.
+  bool choose_in_combo(const char* window, const char* combo, const char* item) {
+    driver->click(widget_centre(window, {combo}));
+    driver->frame();  // a popup measures itself on its first frame, hidden
+    const kv::PixelRect popup = UiDriver::rect_of("##Combo_00");
+    EXPECT_GT(popup.height, 0.0f) << "the combo " << combo << " did not open";
+    const auto found = driver->find(UiDriver::id_of("##Combo_00", item), popup);
+    EXPECT_TRUE(found) << "no item " << item << " in " << combo;
+    if (popup.height <= 0.0f || !found) return false;
+    driver->click(found->GetCenter());
+    return true;
+  }
 
   kv::ViewerState state{kv::load_clip_file, kv::library_extractor()};
   kv::UiState ui;
@@ -537,13 +550,7 @@ TEST_F(ViewerInput, ThePresetButtonsSetEveryWeight) {
 }
 
 TEST_F(ViewerInput, TheMethodComboAndTheKeyCount) {
-  driver->click(widget_centre(kMethodPanel, {"##method"}));
-  driver->frame();  // a popup measures itself on its first frame, hidden
-  const kv::PixelRect popup = UiDriver::rect_of("##Combo_00");
-  ASSERT_GT(popup.height, 0.0f) << "the combo did not open";
-  const auto uniform = driver->find(UiDriver::id_of("##Combo_00", "uniform"), popup);
-  ASSERT_TRUE(uniform);
-  driver->click(uniform->GetCenter());
+  ASSERT_TRUE(choose_in_combo(kMethodPanel, "##method", "uniform"));
   EXPECT_EQ(state.request().method, "uniform");
   EXPECT_EQ(state.extraction().method, "uniform");
   // InputInt's + button, three times.
@@ -586,13 +593,7 @@ TEST_F(ViewerInput, TheSettingsCheckboxes) {
 TEST_F(ViewerInput, TheDistanceComboRerunsOnOtherFeatures) {
   ASSERT_EQ(state.request().distance, kv::DistanceReading::Euler);
   const std::vector<double> euler_dif_curve = state.extraction().dispersion_curve;
-  driver->click(widget_centre(kMethodPanel, {"Eq. 1 distance"}));
-  driver->frame();  // a popup measures itself on its first frame, hidden
-  const kv::PixelRect popup = UiDriver::rect_of("##Combo_00");
-  ASSERT_GT(popup.height, 0.0f) << "the combo did not open";
-  const auto rotation = driver->find(UiDriver::id_of("##Combo_00", "rotation"), popup);
-  ASSERT_TRUE(rotation);
-  driver->click(rotation->GetCenter());
+  ASSERT_TRUE(choose_in_combo(kMethodPanel, "Eq. 1 distance", "rotation"));
   EXPECT_EQ(state.request().distance, kv::DistanceReading::Rotation);
   // The bridge's features were rebuilt for the rotation reading: another Eq. 2 curve, and the
   // keys of `keyscope extract --distance rotation`.
