@@ -1,13 +1,16 @@
-# What the commands share (and the viewer uses, so that its export and error budget are the
-# commands' own): extraction options, running and measuring a method, the run JSON
-# (`keyscope extract --json`), error budgets, loading and writing files.
+# The analysis core (app/analysis): a clip loaded once, one run of a request, its JSON. The CLI
+# commands and the viewer both run it.
+add_subdirectory(analysis)
+
+# What the commands share: their options (CLI11) and the requests they describe, loading and
+# writing files with messages on stderr.
 add_library(keyscope_cli_support STATIC
   cli_common.cpp
   extract_support.cpp
   methods_support.cpp
 )
 target_include_directories(keyscope_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keyscope_cli_support PUBLIC keyscope_motion keyscope_extract CLI11::CLI11
+target_link_libraries(keyscope_cli_support PUBLIC keyscope_analysis keyscope_motion keyscope_extract CLI11::CLI11
   nlohmann_json::nlohmann_json PRIVATE keyscope_warnings)
 
 # The viewer's state model: pure logic (no GL, no ImGui), shared by the window, `keyscope render`
@@ -17,10 +20,11 @@ add_library(keyscope_viewer_state STATIC
   viewer/viewer_state.cpp
   viewer/scene.cpp
   viewer/library_bridge.cpp
+  viewer/weight_presets.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keyscope_viewer_state PUBLIC keyscope_motion keyscope_extract keyscope_render_scene
-  PRIVATE keyscope_cli_support keyscope_warnings)
+target_link_libraries(keyscope_viewer_state PUBLIC keyscope_analysis keyscope_motion keyscope_extract
+  keyscope_render_scene PRIVATE keyscope_warnings)
 
 # Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -5,8 +5,7 @@
 
 #include "commands.hpp"
 #include "keyscope/io/atomic_file.hpp"
-#include "keyscope/motion/bvh_reader.hpp"
-#include "keyscope/motion/clip_analysis.hpp"
+#include "analysis/errors.hpp"
 
 namespace keyscope::cli {
 
@@ -30,23 +29,25 @@ void add_motion_options(CLI::App& command, MotionOptions& options) {
       ->default_str("on");
 }
 
-void apply_motion_options(motion::Clip& clip, const MotionOptions& options) {
-  if (!motion::parse_position_channels(options.position_channels, clip.position_channels))
-    throw std::invalid_argument("--position-channels: expected replace or add, found \"" + options.position_channels +
-                                "\"");
+analysis::MotionReading reading_of(const MotionOptions& options) {
+  analysis::MotionReading reading;
+  if (!motion::parse_position_channels(options.position_channels, reading.position_channels))
+    throw analysis::InputError("--position-channels: expected replace or add, found \"" + options.position_channels +
+                               "\"");
   if (options.euler_filter != "on" && options.euler_filter != "off")
-    throw std::invalid_argument("--euler-filter: expected on or off, found \"" + options.euler_filter + "\"");
-  if (options.euler_filter == "on") motion::make_angles_continuous(clip);
+    throw analysis::InputError("--euler-filter: expected on or off, found \"" + options.euler_filter + "\"");
+  reading.euler_filter = options.euler_filter == "on";
+  return reading;
 }
 
-motion::Clip load_clip_or_exit(const std::filesystem::path& path) {
-  motion::BvhReadResult result = motion::read_bvh_file(path);
-  for (const motion::BvhWarning& warning : result.warnings) std::cerr << warning.to_string("warning") << '\n';
-  if (!result.ok()) {
-    std::cerr << result.error->to_string("error") << '\n';
-    throw Exit{2};
-  }
-  return std::move(*result.clip);
+void apply_motion_options(motion::Clip& clip, const MotionOptions& options) {
+  analysis::apply_reading(clip, reading_of(options));
+}
+
+std::shared_ptr<analysis::LoadedClip> read_clip(const std::string& path, const MotionOptions& options) {
+  std::shared_ptr<analysis::LoadedClip> clip = analysis::read_clip(path, reading_of(options));
+  for (const motion::BvhWarning& warning : clip->warnings) std::cerr << "warning: " << warning.to_string() << '\n';
+  return clip;
 }
 
 void write_file_or_exit(const std::filesystem::path& path, std::string_view bytes) {

@@ -4,9 +4,11 @@
 // options of how a clip's motion is read.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "analysis/loaded_clip.hpp"
 #include "keyscope/motion/clip.hpp"
 
 namespace CLI {
@@ -28,15 +30,18 @@ struct MotionOptions {
 // naming the option and the allowed words).
 void add_motion_options(CLI::App& command, MotionOptions& options);
 
-// Sets the clip's reading from the options and, unless --euler-filter off, makes its angles
-// continuous (the report in Clip::angle_filter): after it is read, before any forward
+// The reading the options name. Throws analysis::InputError for a word the options do not take
+// (the flags' checks admit none).
+analysis::MotionReading reading_of(const MotionOptions& options);
+
+// analysis::apply_reading with the options' reading: after a clip is read, before any forward
 // kinematics, interpolation or extraction.
 void apply_motion_options(motion::Clip& clip, const MotionOptions& options);
 
-// Reads the BVH file at `path`. Warnings go to stderr ("<file>:<line>:<col>: warning: ...");
-// an error goes to stderr ("<file>:<line>:<col>: error: ...") and ends the command with
-// Exit{2} (bad input).
-motion::Clip load_clip_or_exit(const std::filesystem::path& path);
+// Reads and loads the BVH file at `path` with the options' reading; the reader's warnings go to
+// stderr ("warning: <file>:<line>:<col>: ..."). A file that does not read throws
+// analysis::InputError (main.cpp prints it and exits 2).
+std::shared_ptr<analysis::LoadedClip> read_clip(const std::string& path, const MotionOptions& options);
 
 // Writes `bytes` to `path` through keyscope::io::write_file_atomic (the old file stays whole
 // if the write fails). A failure goes to stderr and ends the command with Exit{1}.

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "analysis/run.hpp"
+#include "analysis/run_json.hpp"
 #include "extract_support.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
@@ -129,24 +131,16 @@ void run_job(const BatchCommand& command, Job& job) {
       // Unreadable (an older format, or damaged): do it again.
     }
   }
-  motion::BvhReadResult read = motion::read_bvh_file(job.input);
-  if (!read.ok()) {
-    job.status = "failed";
-    job.message = read.error->to_string();
-    return;
-  }
   try {
-    apply_motion_options(*read.clip, command.motion);
-    const PreparedClip prepared = prepare_clip(*read.clip, command.options);
-    const MethodRun run = run_choice(prepared, command.choice);
-    nlohmann::json json = run_json(prepared, run);
+    const std::shared_ptr<const analysis::LoadedClip> clip = analysis::read_clip(job.input, reading_of(command.motion));
+    analysis::Request request = request_from(command.options, *clip);
+    apply_choice(request, command.choice);
+    const analysis::Run run = analysis::run(*clip, request);
+    nlohmann::json json = analysis::to_json(*clip, run);
     if (!command.choice.max_error.empty()) json["max_error"] = command.choice.max_error;
     io::write_file_atomic(job.json, json.dump(2) + "\n");
     job.summary = summary_of(json);
     job.status = "done";
-  } catch (const Exit&) {
-    job.status = "failed";
-    job.message = "bad input (reported above)";
   } catch (const std::exception& error) {
     job.status = "failed";
     job.message = error.what();

@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "analysis/run.hpp"
+#include "analysis/run_json.hpp"
 #include "extract_support.hpp"
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/methods.hpp"
@@ -45,7 +47,7 @@ struct CompareCommand {
 struct CountBlock {
   std::string label;  // "floor(N/25)+2", "2%", "4%", "8%", "--keys"
   int key_count = 0;
-  std::vector<MethodRun> runs;  // registry order; "optimal" is one of them
+  std::vector<analysis::Run> runs;  // registry order; "optimal" is one of them
   double optimal_sum_squared = 0.0;
   // The second objective of the optimum (issue 5): linear interpolation of the world joint
   // positions between the keys, its exact minimum at this count and the keys that reach it.
@@ -71,8 +73,8 @@ std::vector<CountBlock> counts_for(int frames, int keys) {
   return blocks;
 }
 
-const MethodRun& optimal_run(const CountBlock& block) {
-  for (const MethodRun& run : block.runs)
+const analysis::Run& optimal_run(const CountBlock& block) {
+  for (const analysis::Run& run : block.runs)
     if (run.method == "optimal") return run;
   return block.runs.front();  // unreachable: the registry has "optimal"
 }
@@ -92,12 +94,19 @@ std::string ratio_text(const nlohmann::json& ratio) {
   return buffer;
 }
 
+// `method` at `count` keys with the request's settings (0: the count ISODATA finds).
+analysis::Run run_at(const analysis::LoadedClip& clip, analysis::Request request, const std::string& method, int count) {
+  request.method = method;
+  request.keys = count;
+  return analysis::run(clip, request);
+}
+
 // One method's entry: `method`, `keys`, `key_count`, `compression`, `time_ms` and `error` exactly
-// as `keyscope extract --json` writes them (run_json), `ratio_to_optimal`, and the world joint
+// as `keyscope extract --json` writes them (analysis::to_json), `ratio_to_optimal`, and the world joint
 // positions' chord error of its keys with its ratio to the positions' optimum.
-nlohmann::json method_json(const PreparedClip& prepared, const MethodRun& run, double optimal_sum_squared,
+nlohmann::json method_json(const analysis::LoadedClip& clip, const analysis::Run& run, double optimal_sum_squared,
                            const extract::ChordCost& position_chord, double optimal_position_sum_squared) {
-  const nlohmann::json full = run_json(prepared, run);
+  const nlohmann::json full = analysis::to_json(clip, run);
   nlohmann::json one;
   for (const char* field : {"method", "keys", "key_count", "compression", "time_ms", "error"}) one[field] = full[field];
   one["ratio_to_optimal"] = ratio_json(run.eq7.sum_squared, optimal_sum_squared);
@@ -107,7 +116,7 @@ nlohmann::json method_json(const PreparedClip& prepared, const MethodRun& run, d
   return one;
 }
 
-void print_row(const MethodRun& run, const nlohmann::json& entry) {
+void print_row(const analysis::Run& run, const nlohmann::json& entry) {
   std::printf("  %-10s %6zu %10s %14.3f %13.3f %11s %11s %10.1f\n", run.method.c_str(), run.keys.size(),
               format_eq7(run.eq7.eq7).c_str(), run.position.mean_cm(), run.position.max_cm(),
               ratio_text(entry["ratio_to_optimal"]).c_str(), ratio_text(entry["position_ratio_to_optimal"]).c_str(),
@@ -133,8 +142,8 @@ std::vector<int> sweep_counts(int frames, const std::vector<CountBlock>& blocks)
 
 // Every count-honouring method at each count not yet in `runs`, on every core (each (count,
 // method) pair is one job writing its own slot, so the result does not depend on the timing).
-void run_counts_parallel(const PreparedClip& prepared, const std::vector<int>& counts,
-                         std::map<int, std::vector<MethodRun>>& runs) {
+void run_counts_parallel(const analysis::LoadedClip& clip, const analysis::Request& request, const std::vector<int>& counts,
+                         std::map<int, std::vector<analysis::Run>>& runs) {
   std::vector<std::string> methods;
   for (const extract::KeyMethod& method : extract::key_methods())
     if (method.honours_key_count) methods.emplace_back(method.name);
@@ -153,7 +162,7 @@ void run_counts_parallel(const PreparedClip& prepared, const std::vector<int>& c
   const auto work = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
-        runs.at(jobs[j].count)[jobs[j].method] = run_method(prepared, methods[jobs[j].method], jobs[j].count);
+        runs.at(jobs[j].count)[jobs[j].method] = run_at(clip, request, methods[jobs[j].method], jobs[j].count);
       } catch (...) {
         failures[j] = std::current_exception();
       }
@@ -170,26 +179,26 @@ void run_counts_parallel(const PreparedClip& prepared, const std::vector<int>& c
 
 // Three charts against the key count: E (Eq. 7), the mean joint position error (cm, log), the
 // squared error over the optimum's (log). The optimum first (drawn darkest), ISODATA as a point.
-void write_plot(const PreparedClip& prepared, const std::map<int, std::vector<MethodRun>>& runs,
-                const MethodRun& isodata, double isodata_floor, const std::string& path, int width, int height) {
-  const std::vector<MethodRun>& any = runs.begin()->second;
+void write_plot(const analysis::LoadedClip& clip, const std::map<int, std::vector<analysis::Run>>& runs,
+                const analysis::Run& isodata, double isodata_floor, const std::string& path, int width, int height) {
+  const std::vector<analysis::Run>& any = runs.begin()->second;
   std::vector<std::size_t> order;
   for (std::size_t m = 0; m < any.size(); ++m)
     if (any[m].method == "optimal") order.insert(order.begin(), m);
     else order.push_back(m);
-  const std::string frames = std::to_string(prepared.motion.frame_count());
+  const std::string frames = std::to_string(clip.frame_count());
   const std::string x_label = "key-frames (of " + frames + " frames)";
-  plot::Chart eq7{prepared.clip->source_name.empty() ? "E (Eq. 7)" : std::filesystem::path(prepared.clip->source_name).filename().string() + ": E (Eq. 7)",
+  plot::Chart eq7{clip.skeleton.source_name.empty() ? "E (Eq. 7)" : std::filesystem::path(clip.skeleton.source_name).filename().string() + ": E (Eq. 7)",
                   x_label, "log10 of the mean squared rotation error (deg^2)", false, true, {}};
   plot::Chart position{"Mean joint position error", x_label, "cm, log scale", true, false, {}};
   plot::Chart ratio{"Squared error over the optimum's", x_label, "ratio, log scale (optimal = 1)", true, false, {}};
   for (std::size_t m : order) {
     plot::Series e{any[m].method, {}, {}}, p = e, r = e;
     for (const auto& [count, at] : runs) {
-      const MethodRun* optimal = nullptr;
-      for (const MethodRun& run : at)
+      const analysis::Run* optimal = nullptr;
+      for (const analysis::Run& run : at)
         if (run.method == "optimal") optimal = &run;
-      const MethodRun& run = at[m];
+      const analysis::Run& run = at[m];
       const double x = static_cast<double>(run.keys.size());
       e.x.push_back(x), p.x.push_back(x), r.x.push_back(x);
       e.y.push_back(run.eq7.eq7);
@@ -251,22 +260,23 @@ void register_compare(CLI::App& app) {
       throw Exit{2};
 #endif
     }
-    const motion::Clip clip = load_clip_or_exit(command->path, command->motion);
-    const PreparedClip prepared = prepare_clip(clip, command->options);
-    const int frames = prepared.motion.frame_count();
+    const std::shared_ptr<const analysis::LoadedClip> loaded = read_clip(command->path, command->motion);
+    const analysis::LoadedClip& clip = *loaded;
+    const analysis::Request request = request_from(command->options, clip);
+    const int frames = clip.frame_count();
 
-    const extract::ChordCost position_chord(prepared.positions);
+    const extract::ChordCost position_chord(clip.positions);
     std::vector<CountBlock> blocks = counts_for(frames, command->keys);
     for (CountBlock& block : blocks) {
       for (const extract::KeyMethod& method : extract::key_methods())
-        if (method.honours_key_count) block.runs.push_back(run_method(prepared, std::string(method.name), block.key_count));
+        if (method.honours_key_count) block.runs.push_back(run_at(clip, request, std::string(method.name), block.key_count));
       block.optimal_sum_squared = optimal_run(block).eq7.sum_squared;
       const extract::OptimalResult positions = extract::optimal_keys(position_chord, block.key_count);
       block.optimal_position_sum_squared = positions.cost;
       block.optimal_position_keys = positions.keys;
     }
     // ISODATA finds its own count; the optima at that count are its floors.
-    const MethodRun isodata = run_method(prepared, "isodata", 0);
+    const analysis::Run isodata = run_at(clip, request, "isodata", 0);
     const int isodata_count = static_cast<int>(isodata.keys.size());
     double isodata_floor = 0.0;
     double isodata_position_floor = 0.0;
@@ -275,17 +285,17 @@ void register_compare(CLI::App& app) {
       isodata_floor = same_count->optimal_sum_squared;
       isodata_position_floor = same_count->optimal_position_sum_squared;
     } else {
-      isodata_floor = run_method(prepared, "optimal", isodata_count).eq7.sum_squared;
+      isodata_floor = run_at(clip, request, "optimal", isodata_count).eq7.sum_squared;
       isodata_position_floor = extract::optimal_keys(position_chord, isodata_count).cost;
     }
 
     nlohmann::json json;
-    json["file"] = clip.source_name;
+    json["file"] = clip.skeleton.source_name;
     json["frames"] = frames;
-    json["frame_time"] = prepared.motion.frame_time;
-    json["interpolation"] = std::string(extract::to_string(prepared.interpolation));
-    json["position_channels"] = std::string(motion::to_string(clip.position_channels));
-    json["settings"] = run_json(prepared, isodata)["settings"];
+    json["frame_time"] = clip.motion.frame_time;
+    json["interpolation"] = std::string(extract::to_string(request.interpolation));
+    json["position_channels"] = std::string(motion::to_string(clip.skeleton.position_channels));
+    json["settings"] = analysis::to_json(clip, isodata)["settings"];
     json["counts"] = nlohmann::json::array();
     for (const CountBlock& block : blocks) {
       nlohmann::json entry{{"label", block.label},
@@ -294,20 +304,20 @@ void register_compare(CLI::App& app) {
                            {"optimal_position_sum_squared", block.optimal_position_sum_squared},
                            {"optimal_position_keys", block.optimal_position_keys},
                            {"methods", nlohmann::json::array()}};
-      for (const MethodRun& run : block.runs)
-        entry["methods"].push_back(method_json(prepared, run, block.optimal_sum_squared, position_chord,
+      for (const analysis::Run& run : block.runs)
+        entry["methods"].push_back(method_json(clip, run, block.optimal_sum_squared, position_chord,
                                                block.optimal_position_sum_squared));
       json["counts"].push_back(entry);
     }
-    json["isodata"] = method_json(prepared, isodata, isodata_floor, position_chord, isodata_position_floor);
+    json["isodata"] = method_json(clip, isodata, isodata_floor, position_chord, isodata_position_floor);
     json["isodata"]["optimal_sum_squared"] = isodata_floor;
     json["isodata"]["optimal_position_sum_squared"] = isodata_position_floor;
 #ifdef KEYSCOPE_HAS_VIEWER
     if (!command->plot.empty()) {
-      std::map<int, std::vector<MethodRun>> runs;
+      std::map<int, std::vector<analysis::Run>> runs;
       for (const CountBlock& block : blocks) runs[block.key_count] = block.runs;
-      run_counts_parallel(prepared, sweep_counts(frames, blocks), runs);
-      write_plot(prepared, runs, isodata, isodata_floor, command->plot, plot_width, plot_height);
+      run_counts_parallel(clip, request, sweep_counts(frames, blocks), runs);
+      write_plot(clip, runs, isodata, isodata_floor, command->plot, plot_width, plot_height);
     }
 #endif
     if (command->json == "-") {
@@ -315,8 +325,8 @@ void register_compare(CLI::App& app) {
       return;
     }
 
-    std::printf("%s: %d frames, %s reconstruction\n", clip.source_name.c_str(), frames,
-                std::string(extract::to_string(prepared.interpolation)).c_str());
+    std::printf("%s: %d frames, %s reconstruction\n", clip.skeleton.source_name.c_str(), frames,
+                std::string(extract::to_string(request.interpolation)).c_str());
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       const CountBlock& block = blocks[b];
       std::printf("\n%d key-frames (%s)\n", block.key_count, block.label.c_str());

@@ -9,6 +9,8 @@
 
 #include "commands.hpp"
 #include "extract_support.hpp"
+#include "analysis/run.hpp"
+#include "analysis/run_json.hpp"
 #include "keyscope/extract/methods.hpp"
 #include "methods_support.hpp"
 
@@ -25,24 +27,24 @@ struct ExtractCommand {
   ExtractOptions options;
 };
 
-void print_summary(const PreparedClip& prepared, const MethodRun& run) {
-  const int frames = prepared.motion.frame_count();
-  std::printf("%s: %d frames at %.1f Hz, method %s, %s reconstruction\n", prepared.clip->source_name.c_str(),
-              frames, prepared.motion.frame_time > 0 ? 1.0 / prepared.motion.frame_time : 0.0,
-              run.method.c_str(), std::string(extract::to_string(prepared.interpolation)).c_str());
+void print_summary(const analysis::LoadedClip& clip, const analysis::Run& run) {
+  const int frames = clip.frame_count();
+  std::printf("%s: %d frames at %.1f Hz, method %s, %s reconstruction\n", clip.skeleton.source_name.c_str(),
+              frames, clip.motion.frame_time > 0 ? 1.0 / clip.motion.frame_time : 0.0,
+              run.method.c_str(), std::string(extract::to_string(run.interpolation)).c_str());
   std::printf("  key-frames   %zu (compression %.2f%%)\n", run.keys.size(),
               frames > 0 ? 100.0 * static_cast<double>(run.keys.size()) / frames : 0.0);
   if (run.isodata) {
     const extract::ExtractionResult& r = *run.isodata;
     std::printf("  threshold    T = %d, D_T = %.4f (Eq. 2, %s)%s\n", r.threshold.T, r.threshold.D_T,
-                std::string(extract::to_string(prepared.settings.dispersion)).c_str(),
-                prepared.settings.skip_leading_frames > 0 ? ", T-pose frame 0 skipped" : "");
+                std::string(extract::to_string(run.settings.dispersion)).c_str(),
+                run.settings.skip_leading_frames > 0 ? ", T-pose frame 0 skipped" : "");
     std::printf("  clusters     %zu (initial %d, K = %d, %d iterations of I = %d)\n", r.clusters.size(),
                 r.initial_class_count, r.K, r.iterations_run, r.I);
   }
   std::printf("  E (Eq. 7)    %s over %zu rotation channels\n", format_eq7(run.eq7.eq7).c_str(), run.eq7.columns.size());
   std::printf("  position     mean %.3f cm, max %.3f cm (unit %s = %.3f cm)\n", run.position.mean_cm(),
-              run.position.max_cm(), prepared.unit_name.c_str(), prepared.units_to_cm);
+              run.position.max_cm(), clip.unit_name.c_str(), clip.units_to_cm);
   std::printf("  time         %.3f ms (extraction alone)\n", run.time_ms);
 }
 
@@ -63,8 +65,8 @@ void register_extract(CLI::App& app) {
                   "error budget instead of a method and count: the fewest keys whose largest joint position error "
                   "(1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it (method \"budget\" in the output)")
       ->check([](const std::string& text) {
-        Tolerance t;
-        return parse_tolerance(text, t) ? std::string() : "expected a positive number and cm, mm, m or deg";
+        analysis::Tolerance t;
+        return analysis::parse_tolerance(text, t) ? std::string() : "expected a positive number and cm, mm, m or deg";
       })
       ->excludes(keys_option)
       ->excludes(method_option);
@@ -72,31 +74,23 @@ void register_extract(CLI::App& app) {
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
-    const motion::Clip clip = load_clip_or_exit(command->path, command->motion);
-    const PreparedClip prepared = prepare_clip(clip, command->options);
-    if (!command->max_error.empty()) {
-      KeyChoice choice;
-      choice.max_error = command->max_error;
-      const MethodRun run = run_choice(prepared, choice);
-      if (command->json == "-") {
-        write_json("-", run_json(prepared, run));
-        return;
-      }
-      print_summary(prepared, run);
-      std::printf("  budget       --max-error %s (the fewest keys within it)\n", command->max_error.c_str());
-      if (!command->json.empty()) write_json(command->json, run_json(prepared, run));
-      return;
-    }
+    const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    analysis::Request request = request_from(command->options, *clip);
     KeyChoice choice;  // the defaults batch and reduce share
     choice.method = command->method;
     choice.keys = command->keys;
-    const MethodRun run = run_choice(prepared, choice);
+    choice.max_error = command->max_error;
+    apply_choice(request, choice);
+    const analysis::Run run = analysis::run(*clip, request);
+    const nlohmann::json json = analysis::to_json(*clip, run);
     if (command->json == "-") {
-      write_json("-", run_json(prepared, run));
+      write_json("-", json);
       return;
     }
-    print_summary(prepared, run);
-    if (!command->json.empty()) write_json(command->json, run_json(prepared, run));
+    print_summary(*clip, run);
+    if (request.max_error)
+      std::printf("  budget       --max-error %s (the fewest keys within it)\n", command->max_error.c_str());
+    if (!command->json.empty()) write_json(command->json, json);
   });
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "analysis/run.hpp"
+#include "analysis/run_json.hpp"
 #include "extract_support.hpp"
 #include "keyscope/motion/bvh_writer.hpp"
 #include "methods_support.hpp"
@@ -44,24 +46,22 @@ void register_reduce(CLI::App& app) {
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
-    const motion::Clip clip = load_clip_or_exit(command->path, command->motion);
-    const PreparedClip prepared = prepare_clip(clip, command->options);
-    const MethodRun run = run_choice(prepared, command->choice);
+    const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    analysis::Request request = request_from(command->options, *clip);
+    apply_choice(request, command->choice);
+    const analysis::Run run = analysis::run(*clip, request);
     try {
       if (command->resample) {
-        motion::Clip full = clip;
-        const extract::ChannelMatrix reconstruction =
-            extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
-        full.values.assign(reconstruction.data(), reconstruction.data() + reconstruction.size());
-        motion::write_bvh_file(command->out, full);
+        const extract::ChannelMatrix reconstruction = extract::reconstruct(clip->motion, run.keys, run.interpolation);
+        motion::write_bvh_file(command->out, clip->clip_with_channels(reconstruction));
       } else {
-        motion::write_bvh_file(command->out, clip, run.keys);
+        motion::write_bvh_file(command->out, clip->clip_with_channels(clip->motion.channels), run.keys);
       }
     } catch (const std::exception& error) {
       std::cerr << "error: " << command->out << ": " << error.what() << "\n";
       throw Exit{1};
     }
-    nlohmann::json json = run_json(prepared, run);
+    nlohmann::json json = analysis::to_json(*clip, run);
     json["error"].erase("per_frame_eq7");
     json["error"].erase("per_frame_position_mean");
     json["source"] = command->path;
@@ -71,8 +71,8 @@ void register_reduce(CLI::App& app) {
     if (!command->choice.max_error.empty()) json["max_error"] = command->choice.max_error;
     const std::string beside = keys_json_path(command->out);
     write_json(beside, json);
-    std::cout << command->out << ": " << (command->resample ? clip.frame_count : static_cast<int>(run.keys.size()))
-              << " frames (" << run.keys.size() << " key-frames of " << clip.frame_count << ", method "
+    std::cout << command->out << ": " << (command->resample ? clip->frame_count() : static_cast<int>(run.keys.size()))
+              << " frames (" << run.keys.size() << " key-frames of " << clip->frame_count() << ", method "
               << run.method << "), E " << format_eq7(run.eq7.eq7) << ", position max "
               << run.position.max_cm() << " cm; frame numbers in " << beside << "\n";
   });

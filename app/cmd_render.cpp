@@ -48,7 +48,7 @@ int run_render(const RenderOptions& options) {
     std::cerr << "keyscope render: --size: expected WIDTHxHEIGHT (16..8192 each), found \"" << options.size << "\"\n";
     return 2;
   }
-  viewer::ViewerState state(viewer::clip_file_loader(options.motion), viewer::library_extractor());
+  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor());
   if (!state.open(options.file)) {
     std::cerr << state.load_error() << "\n";
     return 2;

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "extract_support.hpp"
+#include "analysis/run.hpp"
 #include "keyscope/extract/methods.hpp"
 
 namespace keyscope::cli {
@@ -43,14 +44,12 @@ void register_table(CLI::App& app) {
     nlohmann::json rows = nlohmann::json::array();
     std::vector<std::string> lines;
     for (const std::string& path : command->paths) {
-      const motion::Clip clip = load_clip_or_exit(path, command->motion);
-      const PreparedClip prepared = prepare_clip(clip, command->options);
-      const extract::KeyMethod* method = extract::find_key_method(command->method);
-      int keys = command->keys;
-      if (keys <= 0 && method != nullptr && method->honours_key_count)
-        keys = static_cast<int>(run_method(prepared, "isodata", 0).keys.size());
-      const MethodRun run = run_method(prepared, command->method, keys);
-      const int frames = prepared.motion.frame_count();
+      const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(path, command->motion);
+      analysis::Request request = request_from(command->options, *clip);
+      request.method = command->method;
+      request.keys = command->keys;  // 0: the count ISODATA finds
+      const analysis::Run run = analysis::run(*clip, request);
+      const int frames = clip->frame_count();
       const double compression = frames > 0 ? static_cast<double>(run.keys.size()) / frames : 0.0;
       char line[512];
       std::snprintf(line, sizeof line, "%-20s %8d %10zu %11.1f%% %10.3f %10s",

@@ -91,7 +91,7 @@ int run_viewer(const ViewOptions& options) {
   const bool bench = options.bench_frames > 0;
   const int scripted_frames = bench ? options.bench_frames : options.frames;
 
-  viewer::ViewerState state(viewer::clip_file_loader(options.motion), viewer::library_extractor());
+  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor());
   if (!options.file.empty() && !state.open(options.file)) {
     // Scripted runs (tests, benchmarks) must not show a window over a clip that is not there.
     if (scripted_frames > 0) {

@@ -1,22 +1,14 @@
 #include "extract_support.hpp"
 
-#include <charconv>
-#include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <span>
 #include <sstream>
 #include <string_view>
 
-#include "commands.hpp"
-#include "keyscope/extract/methods.hpp"
-#include "keyscope/extract/tpose.hpp"
+#include "analysis/errors.hpp"
+#include "analysis/run_json.hpp"
 #include "keyscope/extract/words.hpp"
-#include "keyscope/io/atomic_file.hpp"
-#include "keyscope/motion/bvh_reader.hpp"
-#include "keyscope/motion/clip_analysis.hpp"
 
 namespace keyscope::cli {
 namespace {
@@ -28,58 +20,12 @@ std::vector<std::string> word_list() {
   return {words.begin(), words.end()};
 }
 
-std::string trim(std::string_view text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string_view::npos) return {};
-  const auto end = text.find_last_not_of(" \t\r");
-  return std::string(text.substr(begin, end - begin + 1));
-}
-
-[[noreturn]] void bad_input(const std::string& message) {
-  std::cerr << "error: " << message << '\n';
-  throw Exit{2};
-}
-
-// A weights file: one "<joint name> <weight>" per line (the weight is the last word, so names
-// may hold spaces), '#' starts a comment, blank lines are skipped. Joints it does not name keep
-// weight 1; all weights are then normalised to sum 1.
-std::vector<std::pair<std::string, double>> read_weights_file(const std::string& path,
-                                                              const motion::Clip& clip) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) bad_input(path + ": cannot open the weights file (expected hierarchy, equal or a file)");
-  std::vector<std::pair<std::string, double>> weights;
-  std::map<std::string, int> seen;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    std::string text = trim(line.substr(0, line.find('#')));
-    if (text.empty()) continue;
-    const auto space = text.find_last_of(" \t");
-    if (space == std::string::npos)
-      bad_input(where + "expected '<joint name> <weight>', found \"" + text + "\"");
-    const std::string name = trim(std::string_view(text).substr(0, space));
-    const std::string value = text.substr(space + 1);
-    double weight = 0.0;
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), weight);
-    if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(weight) || weight < 0.0)
-      bad_input(where + "expected a weight >= 0 after the joint name, found \"" + value + "\"");
-    if (clip.find_joint(name) < 0)
-      bad_input(where + "the clip " + clip.source_name + " has no joint named \"" + name + "\"");
-    if (!seen.emplace(name, number).second)
-      bad_input(where + "joint \"" + name + "\" already weighted on line " + std::to_string(seen[name]));
-    weights.emplace_back(name, weight);
-  }
-  return weights;
-}
-
 // `word` as the enum it names. The flags' checks admit only the library's words, so a word that
 // does not parse is a caller's bug.
 template <typename Enum>
 Enum parsed(const std::string& word) {
   Enum value{};
-  if (!extract::parse(word, value)) bad_input("unknown word \"" + word + "\"");
+  if (!extract::parse(word, value)) throw analysis::InputError("unknown word \"" + word + "\"");
   return value;
 }
 
@@ -87,10 +33,6 @@ std::string number_text(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-nlohmann::json finite_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
 }  // namespace
@@ -138,15 +80,13 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_flag("--no-band", options.no_band, "do not bring the final cluster count into [K/2, 2K]");
 }
 
-PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& options) {
-  PreparedClip prepared;
-  prepared.clip = &clip;
-  prepared.motion = motion::to_motion_data(clip);
-  extract::Settings& s = prepared.settings;
+analysis::Request request_from(const ExtractOptions& options, const analysis::LoadedClip& clip) {
+  analysis::Request request;
+  extract::Settings& s = request.settings;
   // "custom" is not a word of --weights: any word but a preset's names a weights file.
   if (!extract::parse(options.weights, s.weights) || s.weights == extract::WeightScheme::Custom) {
     s.weights = extract::WeightScheme::Custom;
-    s.custom_weights = read_weights_file(options.weights, clip);
+    s.custom_weights = analysis::read_weights_file(options.weights, clip.skeleton);
   }
   s.angle_difference = parsed<extract::AngleDifference>(options.angles);
   s.distance = parsed<extract::FrameMetric>(options.distance);
@@ -159,205 +99,14 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
   s.max_merges_per_iteration = options.max_merges;
   s.max_iterations = options.iterations;
   s.enforce_count_band = !options.no_band;
-  s.skip_leading_frames =
-      extract::leading_frames_to_skip(prepared.motion, parsed<extract::LeadingTPose>(options.tpose));
-  prepared.glitches = extract::find_glitches(prepared.motion);
-  if (options.glitches == "auto")
-    s.bridged_glitches = prepared.glitches;
-  prepared.interpolation = parsed<extract::Interpolation>(options.interp);
-  const std::vector<std::string> problems = s.validate();
-  if (!problems.empty()) bad_input("invalid settings: " + problems.front());
-
-  prepared.positions = motion::world_positions_all_frames(clip);
-  const motion::UnitsGuess units = motion::guess_units(clip);
-  prepared.units_to_cm = motion::meters_per_unit(units.unit) * 100.0;
-  prepared.unit_name = std::string(motion::unit_name(units.unit));
-  return prepared;
+  request.tpose = parsed<extract::LeadingTPose>(options.tpose);
+  request.bridge_glitches = options.glitches == "auto";
+  request.interpolation = parsed<extract::Interpolation>(options.interp);
+  return request;
 }
-
-MethodRun run_method(const PreparedClip& prepared, const std::string& method, int key_count) {
-  if (extract::find_key_method(method) == nullptr) {
-    std::string known;
-    for (const extract::KeyMethod& m : extract::key_methods()) known += (known.empty() ? "" : ", ") + std::string(m.name);
-    bad_input("unknown method \"" + method + "\" (known: " + known + ")");
-  }
-  MethodRun run;
-  run.method = method;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    if (method == "isodata") {
-      run.isodata = extract::extract_isodata(prepared.motion, prepared.settings);
-      run.keys = run.isodata->keys;
-    } else {
-      run.keys = extract::select_keys(method, prepared.motion, prepared.settings, key_count);
-    }
-  } catch (const std::invalid_argument& error) {
-    bad_input(prepared.clip->source_name + ": " + error.what());
-  }
-  const double time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  MethodRun measured = measure_keys(prepared, method, std::move(run.keys), time_ms);
-  measured.isodata = std::move(run.isodata);
-  return measured;
-}
-
-motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels) {
-  motion::Clip copy = clip;
-  copy.values.assign(channels.data(), channels.data() + channels.size());
-  return motion::world_positions_all_frames(copy);
-}
-
-motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const extract::KeySet& keys,
-                                                const extract::ChannelMatrix& reconstruction,
-                                                extract::WorkerPool* workers) {
-  if (prepared.interpolation != extract::Interpolation::Linear || keys.empty())
-    return positions_for(*prepared.clip, reconstruction);
-  const motion::PositionMatrix& original = prepared.positions;
-  const auto frames = static_cast<int>(original.rows());
-  motion::PositionMatrix out(original.rows(), original.cols());
-  // At a key, and before the first or after the last one, the reconstruction is a key's row.
-  for (int f = 0; f <= keys.front(); ++f) out.row(f) = original.row(keys.front());
-  for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
-  for (const int key : keys) out.row(key) = original.row(key);
-  std::vector<int> segments;
-  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
-    if (keys[i + 1] - keys[i] > 1) segments.push_back(static_cast<int>(i));
-  motion::linear_reconstruction_positions(*prepared.clip, prepared.motion.channels, keys, segments, out, workers);
-  return out;
-}
-
-MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms) {
-  MethodRun run;
-  run.method = std::move(method);
-  run.keys = std::move(keys);
-  run.time_ms = time_ms;
-  if (prepared.motion.frame_count() == 0) return run;
-  const extract::ChannelMatrix reconstruction =
-      extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
-  run.eq7 = extract::rotation_channel_error(prepared.motion, reconstruction);
-  run.position = extract::position_error(prepared.positions, reconstruction_positions(prepared, run.keys, reconstruction),
-                                         prepared.units_to_cm);
-  return run;
-}
-
-nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
-  const extract::Settings& s = prepared.settings;
-  nlohmann::json json;
-  json["file"] = prepared.clip->source_name;
-  json["frames"] = prepared.motion.frame_count();
-  json["frame_time"] = prepared.motion.frame_time;
-  json["method"] = run.method;
-  json["interpolation"] = std::string(extract::to_string(prepared.interpolation));
-  // The reading behind the position errors (--position-channels).
-  json["position_channels"] = std::string(motion::to_string(prepared.clip->position_channels));
-  json["keys"] = run.keys;
-  json["key_count"] = run.keys.size();
-  json["compression"] = prepared.motion.frame_count() > 0
-                            ? static_cast<double>(run.keys.size()) / prepared.motion.frame_count()
-                            : 0.0;
-  json["time_ms"] = run.time_ms;
-  json["error"] = {
-      {"eq7", finite_or_null(run.eq7.eq7)},
-      {"eq7_channels",
-       "rotation channels (every joint's Euler angles made continuous in time, degrees; root translation excluded)"},
-      {"eq7_sum_squared", run.eq7.sum_squared},
-      {"position_mean", run.position.mean},
-      {"position_max", run.position.max},
-      {"position_mean_cm", run.position.mean_cm()},
-      {"position_max_cm", run.position.max_cm()},
-      {"unit", prepared.unit_name},
-      {"unit_cm", prepared.units_to_cm},
-      {"per_frame_eq7", run.eq7.per_frame},
-      {"per_frame_position_mean", run.position.per_frame_mean},
-  };
-  json["settings"] = {
-      {"weights", std::string(extract::to_string(s.weights))},
-      {"angles", std::string(extract::to_string(s.angle_difference))},
-      {"distance", std::string(extract::to_string(s.distance))},
-      {"dispersion", std::string(extract::to_string(s.dispersion))},
-      {"initial", std::string(extract::to_string(s.initial_classes))},
-      {"clusters", std::string(extract::to_string(s.cluster_space))},
-      {"rate_scaling", std::string(extract::to_string(s.rate_scaling))},
-      {"thresholds", std::string(extract::to_string(s.threshold_update))},
-      {"skip_leading_frames", s.skip_leading_frames},
-      {"bridged_glitches", s.bridged_glitches.size()},
-      {"pose_window_seconds", finite_or_null(s.pose_window_seconds)},  // null: +inf, every cluster
-      {"max_merges", s.max_merges_per_iteration},
-      {"iterations", s.max_iterations},
-      {"band", s.enforce_count_band},
-  };
-  nlohmann::json glitches = nlohmann::json::array();
-  for (const extract::Glitch& g : prepared.glitches)
-    glitches.push_back({{"frame", g.first_frame},
-                        {"frames", g.frames},
-                        {"joint", prepared.motion.joints[static_cast<std::size_t>(g.joint)].name},
-                        {"size_degrees", g.size_degrees}});
-  json["glitches"] = glitches;
-  const extract::AngleContinuity filter = prepared.clip->angle_filter.value_or(extract::AngleContinuity{});
-  json["continuous_angles"] = {{"filtered", prepared.clip->angle_filter.has_value()},
-                               {"wraps_removed", filter.wraps},
-                               {"flips_removed", filter.flips},
-                               {"values_changed", filter.changed_values}};
-  if (!run.isodata) {
-    json["clusters"] = nullptr;  // no clusters: a fixed-count method
-    json["threshold"] = nullptr;
-    return json;
-  }
-  const extract::ExtractionResult& r = *run.isodata;
-  json["clusters"] = r.cluster;
-  json["threshold"] = {{"T", r.threshold.T},
-                       {"D_T", r.threshold.D_T},
-                       {"pair_frame", r.threshold.pair_frame},
-                       {"curve", r.threshold.curve}};
-  json["count_source"] = std::string(extract::to_string(extract::count_source(r)));
-  json["dif"] = r.dif;
-  json["parameters"] = {{"K", r.K}, {"O_N", r.O_N}, {"O_s", r.O_s}, {"O_c", r.O_c}, {"L", r.L}, {"I", r.I}};
-  json["joint_weights"] = r.joint_weights;
-  json["initial_classes"] = {{"count", r.initial_class_count}, {"of_frame", r.initial_class}};
-  nlohmann::json iterations = nlohmann::json::array();
-  for (const extract::IterationRecord& it : r.iterations)
-    iterations.push_back({{"iteration", it.iteration}, {"phase", std::string(extract::to_string(it.phase))},
-                          {"count_before", it.count_before}, {"count_after", it.count_after},
-                          {"splits", it.splits}, {"merges", it.merges}, {"O_s", it.O_s}, {"O_c", it.O_c}});
-  json["iterations"] = iterations;
-  json["reached_expected_count"] = r.reached_expected_count;
-  nlohmann::json clusters = nlohmann::json::array();
-  for (const extract::ClusterSummary& c : r.clusters)
-    clusters.push_back({{"first", c.first_frame}, {"last", c.last_frame}, {"size", c.size},
-                        {"key_frame", c.key_frame}, {"dispersion", c.dispersion}});
-  json["cluster_summary"] = clusters;
-  return json;
-}
-
-motion::Clip load_clip_or_exit(const std::string& path) {
-  motion::BvhReadResult result = motion::read_bvh_file(path);
-  for (const motion::BvhWarning& warning : result.warnings) std::cerr << "warning: " << warning.to_string() << '\n';
-  if (!result.ok()) {
-    std::cerr << "error: " << result.error->to_string() << '\n';
-    throw Exit{2};
-  }
-  return std::move(*result.clip);
-}
-
-motion::Clip load_clip_or_exit(const std::string& path, const MotionOptions& motion_options) {
-  motion::Clip clip = load_clip_or_exit(path);
-  apply_motion_options(clip, motion_options);
-  return clip;
-}
-
-void write_file_or_exit(const std::string& path, std::string_view bytes) {
-  try {
-    io::write_file_atomic(path, bytes);
-  } catch (const io::FileWriteError& error) {
-    std::cerr << "error: " << error.what() << '\n';
-    throw Exit{1};
-  }
-}
-
-std::string json_text(const nlohmann::json& json) { return json.dump(1) + "\n"; }
 
 void write_json(const std::string& path, const nlohmann::json& json) {
-  const std::string text = json_text(json);
+  const std::string text = analysis::json_text(json);
   if (path == "-") {
     std::cout << text;
     return;

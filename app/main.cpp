@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "analysis/errors.hpp"
 #include "commands.hpp"
 #include "keyscope/motion/version.hpp"
 
@@ -30,6 +31,13 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   } catch (const keyscope::cli::Exit& exit) {
     return exit.code;
+  } catch (const keyscope::analysis::InputError& error) {
+    // Bad input the analysis core refused (a file, a weights file, settings): one line, exit 2.
+    std::cerr << "error: " << error.what() << '\n';
+    return 2;
+  } catch (const keyscope::analysis::OutputError& error) {
+    std::cerr << "error: " << error.what() << '\n';
+    return 1;
   }
   if (app.get_subcommands().empty()) {
     std::cout << app.help();

@@ -1,24 +1,24 @@
 #pragma once
-// The real ClipLoader and Extractor of the viewer: keyscope::motion's BVH reader and forward
-// kinematics, keyscope::extract's methods, reconstruction and error measures.
+// The real ClipLoader and Extractor of the viewer: the analysis core's read_clip and run (the
+// code of `keyscope extract`), with the viewer's request turned into the core's.
 
-#include "cli_common.hpp"
+#include "analysis/loaded_clip.hpp"
 #include "viewer_state.hpp"
+#include "weight_presets.hpp"
 
 namespace keyscope::viewer {
 
-// Reads a BVH file with the commands' default motion options (cli::MotionOptions{}), caches FK
-// of every frame, keeps the reader's warnings. A file that does not read gives the reader's
-// message (file, line, column, what was expected).
+// Reads BVH files with this reading (`keyscope view --position-channels ...`); a file that does not
+// read gives the reader's message (file, line, column, what was expected). Each clip gets threads
+// of its own for the weight changes a person waits for.
+ClipLoader clip_file_loader(const analysis::MotionReading& reading = {});
+// clip_file_loader()'s loader: the commands' default reading.
 LoadResult load_clip_file(const std::string& path);
-// load_clip_file with the commands' motion options applied to every clip it reads (`keyscope
-// view` and `render` pass theirs: --position-channels).
-ClipLoader clip_file_loader(const cli::MotionOptions& options);
 
 // Every method of the extraction library, and the weight presets.
 Extractor library_extractor();
 
-// Whether a joint name is a finger or a thumb (CMU: LeftFingerBase, LThumb, LeftHandIndex1...).
-bool is_finger_or_thumb(const std::string& joint_name);
+// The analysis request of the viewer's request on a clip (what `keyscope extract` would be given).
+analysis::Request analysis_request(const LoadedClip& clip, const ExtractionRequest& request);
 
 }  // namespace keyscope::viewer

@@ -28,7 +28,7 @@ Rgba cluster_colour(int cluster) {
   return palette[static_cast<std::size_t>(cluster) % palette.size()];
 }
 
-void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
+void clip_bounds(const LoadedClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
   if (clip.bounds_known) {
     box_min = clip.bounds_min;
     box_max = clip.bounds_max;
@@ -37,25 +37,11 @@ void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector
   measure_clip_bounds(clip, box_min, box_max);
 }
 
-void measure_clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
-  box_min.setConstant(0.0f);
-  box_max.setConstant(0.0f);
-  const auto& p = clip.positions;
-  if (p.rows() == 0 || p.cols() < 3) return;
-  box_min.setConstant(std::numeric_limits<float>::max());
-  box_max.setConstant(std::numeric_limits<float>::lowest());
-  for (Eigen::Index f = 0; f < p.rows(); ++f) {
-    for (Eigen::Index c = 0; c + 2 < p.cols(); c += 3) {
-      const Eigen::Vector3f q = Eigen::Vector3d(p(f, c), p(f, c + 1), p(f, c + 2)).cast<float>();
-      if (!q.allFinite()) continue;
-      box_min = box_min.cwiseMin(q);
-      box_max = box_max.cwiseMax(q);
-    }
-  }
-  if (box_min.x() > box_max.x()) box_min = box_max = Eigen::Vector3f::Zero();
+void measure_clip_bounds(const LoadedClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max) {
+  analysis::measure_bounds(clip.positions, box_min, box_max);
 }
 
-float side_by_side_spacing(const ViewerClip& clip) {
+float side_by_side_spacing(const LoadedClip& clip) {
   if (clip.positions.rows() == 0 || clip.positions.cols() < 3) return 1.0f;
   // Frame 0's skeleton is steadier than the whole clip's box (a walk spans metres).
   const float metres = static_cast<float>(clip.units_to_cm / 100.0);
@@ -71,7 +57,7 @@ float side_by_side_spacing(const ViewerClip& clip) {
 
 namespace {
 
-SkeletonDraw skeleton_at(const ViewerClip& clip, const PositionMatrix& positions, int frame,
+SkeletonDraw skeleton_at(const LoadedClip& clip, const PositionMatrix& positions, int frame,
                          const Eigen::Vector3f& offset) {
   SkeletonDraw draw;
   const int points = clip.point_count();
@@ -90,7 +76,7 @@ SkeletonDraw skeleton_at(const ViewerClip& clip, const PositionMatrix& positions
 Scene build_scene(const ViewerState& state, const render::OrbitCamera& camera, const SceneOptions& options) {
   Scene scene;
   scene.camera = camera;
-  const ViewerClip* clip = state.clip();
+  const LoadedClip* clip = state.clip();
   if (!clip || clip->frame_count() == 0) return scene;
   scene.units_to_cm = static_cast<float>(clip->units_to_cm);
   Eigen::Vector3f lo, hi;
@@ -98,7 +84,7 @@ Scene build_scene(const ViewerState& state, const render::OrbitCamera& camera, c
   scene.ground_height = lo.y();
 
   const int frame = state.frame();
-  const PositionMatrix& recon = state.extraction().reconstruction;
+  const PositionMatrix& recon = state.extraction().reconstruction();
   const bool have_recon = options.reconstruction_view != ReconstructionView::Off &&
                           recon.rows() == clip->positions.rows() &&
                           recon.cols() == clip->positions.cols();

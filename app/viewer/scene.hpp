@@ -45,14 +45,14 @@ Rgba cluster_colour(int cluster);
 
 // Distance between the two skeletons of the side-by-side view, in the clip's units: the
 // renderer's side_by_side_offset for the first frame's skeleton.
-float side_by_side_spacing(const ViewerClip& clip);
+float side_by_side_spacing(const LoadedClip& clip);
 
 Scene build_scene(const ViewerState& state, const render::OrbitCamera& camera, const SceneOptions& options);
 
 // The bounding box of the clip over all frames (for framing and the ground): the loader's
-// measurement when it has one (ViewerClip::bounds_known), else measure_clip_bounds.
-void clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
+// measurement when it has one (LoadedClip::bounds_known), else measure_clip_bounds.
+void clip_bounds(const LoadedClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
 // One pass over every point of every frame (the loader runs it once per clip).
-void measure_clip_bounds(const ViewerClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
+void measure_clip_bounds(const LoadedClip& clip, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
 
 }  // namespace keyscope::viewer

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "keyscope/extract/words.hpp"
+
 namespace keyscope::viewer {
 
 namespace {
@@ -173,7 +175,7 @@ void draw_weights(ViewerState& state, float height) {
     ImGui::SameLine();
     ImGui::TextDisabled("custom");
   }
-  const ViewerClip* clip = state.clip();
+  const LoadedClip* clip = state.clip();
   ImGui::BeginChild("##weights", ImVec2(0, height), false);
   if (clip) {
     const auto& joints = clip->motion.joints;
@@ -230,20 +232,25 @@ void draw_method(ViewerState& state, UiState& ui) {
   ImGui::SameLine();
   if (ImGui::Checkbox("deg", &ui.budget_degrees) && use_budget) state.set_error_budget(ui.budget_value, ui.budget_degrees);
   // Eq. 1's per-joint term (`--distance`); the wrap setting belongs to the Euler reading alone.
-  const DistanceReading reading = state.request().distance;
+  const extract::FrameMetric reading = state.request().distance;
   ImGui::SetNextItemWidth(110);
-  if (ImGui::BeginCombo("Eq. 1 distance", reading == DistanceReading::Euler ? "euler" : "rotation")) {
-    if (ImGui::Selectable("euler", reading == DistanceReading::Euler)) state.set_distance(DistanceReading::Euler);
-    if (ImGui::Selectable("rotation", reading == DistanceReading::Rotation)) state.set_distance(DistanceReading::Rotation);
+  if (ImGui::BeginCombo("Eq. 1 distance", std::string(extract::to_string(reading)).c_str())) {
+    for (const std::string_view word : extract::words<extract::FrameMetric>()) {
+      extract::FrameMetric metric{};
+      if (!extract::parse(word, metric)) continue;
+      if (ImGui::Selectable(std::string(word).c_str(), metric == reading)) state.set_distance(metric);
+    }
     ImGui::EndCombo();
   }
-  const bool euler = state.request().distance == DistanceReading::Euler;
+  const bool euler = reading == extract::FrameMetric::Euler;
   if (!euler) ImGui::BeginDisabled();
-  bool wrap = state.request().wrap_angles;
-  if (ImGui::Checkbox("wrap angle differences", &wrap)) state.set_wrap_angles(wrap);
+  bool wrap = state.request().angle_difference == extract::AngleDifference::Wrapped;
+  if (ImGui::Checkbox("wrap angle differences", &wrap))
+    state.set_angle_difference(wrap ? extract::AngleDifference::Wrapped : extract::AngleDifference::Raw);
   if (!euler) ImGui::EndDisabled();
-  bool pose = state.request().pose_space_clusters;
-  if (ImGui::Checkbox("clusters in pose space", &pose)) state.set_pose_space_clusters(pose);
+  bool pose = state.request().cluster_space == extract::ClusterSpace::Pose;
+  if (ImGui::Checkbox("clusters in pose space", &pose))
+    state.set_cluster_space(pose ? extract::ClusterSpace::Pose : extract::ClusterSpace::Runs);
 
   const ExtractionView& x = state.extraction();
   ImGui::Spacing();
@@ -471,11 +478,11 @@ void draw_reconstruction(ViewerState& state, UiState& ui) {
   ImGui::SameLine();
   ImGui::RadioButton("overlaid", &view, static_cast<int>(ReconstructionView::Overlay));
   ui.scene.reconstruction_view = static_cast<ReconstructionView>(view);
-  int interp = state.request().interpolation == Interpolation::Slerp ? 1 : 0;
+  int interp = state.request().interpolation == extract::Interpolation::Slerp ? 1 : 0;
   bool changed = ImGui::RadioButton("linear", &interp, 0);
   ImGui::SameLine();
   changed |= ImGui::RadioButton("slerp", &interp, 1);
-  if (changed) state.set_interpolation(interp == 1 ? Interpolation::Slerp : Interpolation::Linear);
+  if (changed) state.set_interpolation(interp == 1 ? extract::Interpolation::Slerp : extract::Interpolation::Linear);
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("red at (cm)", &ui.scene.error_full_scale_cm, 1.0f, 50.0f, "%.0f");
   // The colour ramp of the bones.
@@ -521,7 +528,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   begin_panel("Timeline", r, kPictureWindowFlags);
   ui.timeline_picture.shown = false;
   draw_window_border();
-  const ViewerClip* clip = state.clip();
+  const LoadedClip* clip = state.clip();
   const int frames = clip ? clip->frame_count() : 0;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -625,7 +632,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   in.removed_colour = rgba8(kRemoved);
   in.added_colour = rgba8(kAdded);
   // Marker glitches: an orange bar along the top of the curve's row over each glitch's frames.
-  if (const ViewerClip* glitch_clip = state.clip(); glitch_clip != nullptr)
+  if (const LoadedClip* glitch_clip = state.clip(); glitch_clip != nullptr)
     for (const extract::Glitch& g : glitch_clip->glitches)
       in.glitches.emplace_back(px(tl.x_of_frame(g.first_frame)), px(tl.x_of_frame(g.first_frame + g.frames)));
   in.glitch_y0 = py(y_curve + 1);
@@ -691,7 +698,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
 
 void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
   begin_panel("##status", r, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-  const ViewerClip* clip = state.clip();
+  const LoadedClip* clip = state.clip();
   if (clip) {
     ImGui::Text("%s   %d frames   %.0f fps   %d joints", clip->name.c_str(), clip->frame_count(),
                 1.0 / clip->motion.frame_time, static_cast<int>(clip->motion.joints.size()));
@@ -717,7 +724,7 @@ void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
                        clip->warnings.size() == 1 ? "" : "s");
     if (ImGui::IsItemHovered()) {
       ImGui::BeginTooltip();
-      for (const auto& w : clip->warnings) ImGui::TextUnformatted(w.c_str());
+      for (const auto& w : clip->warnings) ImGui::TextUnformatted(w.to_string().c_str());
       ImGui::EndTooltip();
     }
   }
@@ -761,7 +768,7 @@ void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRec
   ImGui::Checkbox("follow root", &ui.follow_root);
   ImGui::SameLine();
   if (ImGui::SmallButton("frame skeleton")) ui.camera_framed = false;
-  if (const ViewerClip* clip = state.clip()) {
+  if (const LoadedClip* clip = state.clip()) {
     ImGui::SetCursorPos(ImVec2(8, r.height - 24));
     ImGui::TextDisabled("%s%s", clip->name.c_str(),
                         ui.scene.reconstruction_view == ReconstructionView::SideBySide
@@ -849,7 +856,7 @@ bool open_clip(ViewerState& state, UiState& ui, std::string path) {
 }
 
 void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewport) {
-  const ViewerClip* clip = state.clip();
+  const LoadedClip* clip = state.clip();
   if (!clip || clip->frame_count() == 0 || clip->positions.cols() < 3) return;
   // The engine's camera works in metres.
   const float metres = static_cast<float>(clip->units_to_cm / 100.0);

@@ -6,7 +6,14 @@
 #include <iterator>
 #include <utility>
 
+#include "analysis/run_json.hpp"
+
 namespace keyscope::viewer {
+
+const PositionMatrix& ExtractionView::reconstruction() const {
+  static const PositionMatrix none;
+  return run ? run->reconstruction : none;
+}
 
 extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b) {
   extract::KeySet out;
@@ -41,7 +48,7 @@ bool ViewerState::open(const std::string& path) {
   return true;
 }
 
-void ViewerState::set_clip(std::shared_ptr<const ViewerClip> clip) {
+void ViewerState::set_clip(std::shared_ptr<const LoadedClip> clip) {
   if (!clip) return;
   clip_ = std::move(clip);
   playback_.reset(clip_->frame_count(), clip_->motion.frame_time);
@@ -78,27 +85,27 @@ void ViewerState::set_key_count(int keys) {
   rerun_extraction();
 }
 
-void ViewerState::set_interpolation(Interpolation interpolation) {
+void ViewerState::set_interpolation(extract::Interpolation interpolation) {
   if (interpolation == request_.interpolation) return;
   request_.interpolation = interpolation;
   rerun_extraction();
 }
 
-void ViewerState::set_wrap_angles(bool wrap) {
-  if (wrap == request_.wrap_angles) return;
-  request_.wrap_angles = wrap;
+void ViewerState::set_angle_difference(extract::AngleDifference difference) {
+  if (difference == request_.angle_difference) return;
+  request_.angle_difference = difference;
   rerun_extraction();
 }
 
-void ViewerState::set_distance(DistanceReading distance) {
+void ViewerState::set_distance(extract::FrameMetric distance) {
   if (distance == request_.distance) return;
   request_.distance = distance;
   rerun_extraction();
 }
 
-void ViewerState::set_pose_space_clusters(bool pose_space) {
-  if (pose_space == request_.pose_space_clusters) return;
-  request_.pose_space_clusters = pose_space;
+void ViewerState::set_cluster_space(extract::ClusterSpace space) {
+  if (space == request_.cluster_space) return;
+  request_.cluster_space = space;
   rerun_extraction();
 }
 
@@ -144,8 +151,8 @@ void ViewerState::compare_methods() {
 }
 
 std::string ViewerState::export_json() const {
-  if (!clip_ || !extractor_.export_json) return {};
-  return extractor_.export_json(*clip_, request_, extraction_);
+  if (!clip_ || !extraction_.run) return {};
+  return analysis::json_text(analysis::to_json(*clip_, *extraction_.run));
 }
 
 void ViewerState::select_cluster(int cluster) {
@@ -173,7 +180,7 @@ void ViewerState::jump_to_adjacent_key(int direction) {
 
 void ViewerState::rerun_extraction() {
   if (!clip_ || !extractor_.run) return;
-  const bool have_previous = extraction_count_ > 0 && extraction_.reconstruction.rows() == clip_->frame_count();
+  const bool have_previous = extraction_count_ > 0 && extraction_.run != nullptr;
   ExtractionView next = extractor_.run(*clip_, request_, have_previous ? &extraction_ : nullptr);
   added_keys_ = key_difference(next.keys, extraction_.keys);
   removed_keys_ = key_difference(extraction_.keys, next.keys);

@@ -3,9 +3,9 @@
 // ImGui). The window, `keyscope render` and the UI-state tests drive the same object; what the
 // panels draw is read from here, and every user action is a method here.
 //
-// Loading and extraction come in as functions (ClipLoader, Extractor) so that this file does not
-// depend on the reader's or the extraction library's types; viewer/library_bridge.cpp supplies
-// the real ones (keyscope::motion's reader + FK, keyscope::extract's methods).
+// Loading and extraction come in as functions (ClipLoader, Extractor), so that the state logic is
+// tested against doubles; viewer/library_bridge.cpp supplies the real ones, the analysis core's
+// read_clip and run.
 
 #include <Eigen/Core>
 
@@ -15,74 +15,46 @@
 #include <string>
 #include <vector>
 
-#include "keyscope/extract/glitches.hpp"
-#include "keyscope/extract/motion_data.hpp"
+#include "analysis/loaded_clip.hpp"
+#include "analysis/request.hpp"
+#include "analysis/run.hpp"
 #include "playback.hpp"
 
 namespace keyscope::viewer {
 
 // World positions of every drawn point (joints and end sites), frames x (3 * points), row-major so
 // one frame is contiguous: what the skeleton renderer draws for a frame.
-// (The same layout keyscope::motion's forward kinematics and extract's position_error use.)
-using PositionMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using PositionMatrix = motion::PositionMatrix;
 
-// A clip as the viewer holds it: the channels, the skeleton's drawable points and their forward
-// kinematics cached for every frame (computed once at load, never per UI frame).
-struct ViewerClip {
-  std::string path;
-  std::string name;                     // file name, for titles
-  extract::MotionData motion;           // the extraction library's input
-  std::vector<std::string> warnings;    // the reader's warnings, shown in the window
-  std::vector<std::string> point_names; // joints and end sites, depth-first
-  std::vector<int> point_parents;       // -1 for a root
-  std::vector<int> point_joint;         // index into motion.joints, -1 for an end site
-  PositionMatrix positions;             // FK of motion.channels
-  double units_to_cm = 1.0;             // from the reader's units guess
-  // Marker glitches (extract/glitches.hpp), found at load: marked on the timeline, and their
-  // steps kept out of Eq. 2 as `keyscope extract --glitches auto` keeps them.
-  std::vector<extract::Glitch> glitches;
-  // The box of every point over every frame, when the loader has measured it (scene.hpp's
-  // clip_bounds uses it instead of a pass over all frames per UI frame).
-  bool bounds_known = false;
-  Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero();
-  Eigen::Vector3f bounds_max = Eigen::Vector3f::Zero();
-  // FK of any channel matrix of this skeleton (the reconstruction's), same layout as positions.
-  std::function<PositionMatrix(const extract::ChannelMatrix&)> forward_kinematics;
-  // The extractor's own data of this clip (the library bridge keeps the commands' PreparedClip
-  // there, for the export, the error budget and the comparison); null for test doubles.
-  std::shared_ptr<void> library_clip;
-
-  int frame_count() const { return motion.frame_count(); }
-  int point_count() const { return static_cast<int>(point_names.size()); }
-};
+// The clip the viewer shows is the analysis core's (app/analysis/loaded_clip.hpp): the same
+// object `keyscope extract` measures, loaded once.
+using analysis::LoadedClip;
 
 struct LoadResult {
-  std::shared_ptr<const ViewerClip> clip;  // null on failure
+  std::shared_ptr<const LoadedClip> clip;  // null on failure
   std::string error;                       // file, line, what was expected
 };
 using ClipLoader = std::function<LoadResult(const std::string& path)>;
 
-enum class Interpolation { Linear, Slerp };
-// Eq. 1's per-joint term (`keyscope extract --distance euler|rotation`).
-enum class DistanceReading { Euler, Rotation };
 enum class WeightPreset { Hierarchy, Equal, NoFingersAndThumbs, Custom };
 
 // What the method panel sets. The method names are the extraction library's (Extractor::methods).
 struct ExtractionRequest {
   std::string method = "isodata";
   int keys = 0;  // key count for the fixed-count methods; 0 = the count ISODATA finds
-  // Error budget (issue 5): > 0 replaces method and count by the fewest keys whose largest joint
-  // position error (cm) or largest rotation channel error (degrees) stays within it, as
-  // `keyscope batch/reduce --max-error 1cm|2deg` chooses them.
+  // Error budget: > 0 replaces method and count by the fewest keys whose largest joint position
+  // error (cm) or largest rotation channel error (degrees) stays within it, as
+  // `keyscope extract --max-error 1cm|2deg` chooses them.
   double max_error = 0.0;
   bool max_error_degrees = false;
   // Which preset the weights come from (Custom: the values below are the user's). The library
   // is asked for the preset itself, so a preset's keys are exactly `keyscope extract --weights`'s.
   WeightPreset weight_preset = WeightPreset::Hierarchy;
-  Interpolation interpolation = Interpolation::Linear;
-  bool wrap_angles = true;           // the Euler reading's angle differences
-  DistanceReading distance = DistanceReading::Euler;
-  bool pose_space_clusters = false;  // paper-notes.md section 6: runs (default) or pose space
+  // The settings' words are the library's (`keyscope extract --interp/--angles/--distance/--clusters`).
+  extract::Interpolation interpolation = extract::Interpolation::Linear;
+  extract::AngleDifference angle_difference = extract::Settings{}.angle_difference;
+  extract::FrameMetric distance = extract::Settings{}.distance;  // Eq. 1's per-joint term
+  extract::ClusterSpace cluster_space = extract::Settings{}.cluster_space;  // paper-readings.md §6
   std::vector<double> joint_weights; // one per motion.joints entry
 };
 
@@ -107,14 +79,15 @@ struct ExtractionView {
   double position_mean_cm = 0.0;  // world joint position error of the reconstruction
   double position_max_cm = 0.0;
   std::vector<double> frame_error_cm;  // mean joint position error per frame (the timeline curve)
-  PositionMatrix reconstruction;      // FK of the reconstructed channels
-  Interpolation interpolation = Interpolation::Linear;  // how `reconstruction` was made
   double time_ms = 0.0;               // the extraction alone
   double follow_up_ms = 0.0;          // reconstruction, its FK and the error measures
   std::string error;                  // non-empty when the method refused the input
-  // The extractor's own record of the run (the bridge: the commands' MethodRun, which the
-  // export writes); null for test doubles.
-  std::shared_ptr<const void> library_run;
+  // The analysis core's run the figures above come from: its reconstruction is drawn, its JSON
+  // exported. Null for an extraction that failed (and for test doubles that need none).
+  std::shared_ptr<const analysis::Run> run;
+
+  // World positions of the reconstruction (FK of the reconstructed channels); empty without a run.
+  const PositionMatrix& reconstruction() const;
 };
 
 // One row of the comparison panel: a method of the library at the current key count.
@@ -134,12 +107,10 @@ struct Extractor {
   std::vector<std::string> methods;  // every method the library has, first is the default
   // `previous` is the result shown until now (nullptr for a new clip): what does not change
   // between the two (the reconstruction of a segment whose two keys stay) may be reused.
-  std::function<ExtractionView(const ViewerClip&, const ExtractionRequest&, const ExtractionView* previous)> run;
-  std::function<std::vector<double>(const ViewerClip&, WeightPreset)> preset_weights;
+  std::function<ExtractionView(const LoadedClip&, const ExtractionRequest&, const ExtractionView* previous)> run;
+  std::function<std::vector<double>(const LoadedClip&, WeightPreset)> preset_weights;
   // Every method at `key_count` keys (with the request's settings), in the library's order.
-  std::function<std::vector<MethodComparison>(const ViewerClip&, const ExtractionRequest&, int key_count)> compare;
-  // The key-frames of a run as `keyscope extract --json` writes them.
-  std::function<std::string(const ViewerClip&, const ExtractionRequest&, const ExtractionView&)> export_json;
+  std::function<std::vector<MethodComparison>(const LoadedClip&, const ExtractionRequest&, int key_count)> compare;
 };
 
 class ViewerState {
@@ -151,8 +122,8 @@ class ViewerState {
   // the error is kept for the window to show; returns false.
   bool open(const std::string& path);
   // Uses an already loaded clip (tests, drag-and-drop after a background load).
-  void set_clip(std::shared_ptr<const ViewerClip> clip);
-  const ViewerClip* clip() const { return clip_.get(); }
+  void set_clip(std::shared_ptr<const LoadedClip> clip);
+  const LoadedClip* clip() const { return clip_.get(); }
   bool has_clip() const { return clip_ != nullptr; }
   const std::string& load_error() const { return load_error_; }
   const std::string& load_error_path() const { return load_error_path_; }
@@ -168,10 +139,10 @@ class ViewerState {
   const ExtractionRequest& request() const { return request_; }
   void set_method(const std::string& method);
   void set_key_count(int keys);
-  void set_interpolation(Interpolation interpolation);
-  void set_wrap_angles(bool wrap);
-  void set_distance(DistanceReading distance);
-  void set_pose_space_clusters(bool pose_space);
+  void set_interpolation(extract::Interpolation interpolation);
+  void set_angle_difference(extract::AngleDifference difference);
+  void set_distance(extract::FrameMetric distance);
+  void set_cluster_space(extract::ClusterSpace space);
   void set_joint_weight(int joint, double weight);  // clamped to [0, 1]
   void apply_weight_preset(WeightPreset preset);
   WeightPreset weight_preset() const { return preset_; }
@@ -188,7 +159,8 @@ class ViewerState {
   bool comparison_current() const { return comparison_extraction_ == extraction_count_ && !comparison_.empty(); }
   double comparison_ms() const { return comparison_ms_; }
 
-  // The current key-frames as `keyscope extract --json` writes them ("" without a clip).
+  // The current key-frames as `keyscope extract --json` writes them (analysis::to_json of the
+  // run shown: the same bytes but time_ms; "" without a run).
   std::string export_json() const;
 
   // --- the extraction result ---------------------------------------------------------------
@@ -211,7 +183,7 @@ class ViewerState {
 
   ClipLoader loader_;
   Extractor extractor_;
-  std::shared_ptr<const ViewerClip> clip_;
+  std::shared_ptr<const LoadedClip> clip_;
   std::string load_error_;
   std::string load_error_path_;
   Playback playback_;

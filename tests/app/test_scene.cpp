@@ -14,7 +14,7 @@ namespace {
 // A two-point skeleton (root at the origin, a child 10 units up) over 5 frames; the fake
 // extraction's reconstruction moves the child by 2 units (x) on frame 3 only.
 kv::ViewerState make_state() {
-  auto clip = std::make_shared<kv::ViewerClip>();
+  auto clip = std::make_shared<kv::LoadedClip>();
   clip->path = clip->name = "two.bvh";
   clip->motion.channels = keyscope::extract::ChannelMatrix::Zero(5, 3);
   keyscope::extract::JointChannels root;
@@ -30,11 +30,14 @@ kv::ViewerState make_state() {
   clip->units_to_cm = 1.0;
   kv::Extractor extractor;
   extractor.methods = {"isodata"};
-  extractor.run = [](const kv::ViewerClip& c, const kv::ExtractionRequest&, const kv::ExtractionView*) {
+  extractor.run = [](const kv::LoadedClip& c, const kv::ExtractionRequest&, const kv::ExtractionView*) {
     kv::ExtractionView view;
     view.keys = {0, 4};
-    view.reconstruction = c.positions;
-    view.reconstruction(3, 3) += 2.0;
+    auto run = std::make_shared<keyscope::analysis::Run>();
+    run->keys = view.keys;
+    run->reconstruction = c.positions;
+    run->reconstruction(3, 3) += 2.0;
+    view.run = std::move(run);
     return view;
   };
   kv::ViewerState state([clip](const std::string&) { return kv::LoadResult{clip, ""}; }, extractor);

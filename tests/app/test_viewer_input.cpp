@@ -30,8 +30,8 @@ const std::string kClip0101 = std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh";
 const std::string kClip0103 = std::string(KEYSCOPE_CMU_DIR) + "/01_03.bvh";
 
 // 01_01 read once for the whole suite (each test gets a state of its own on it).
-std::shared_ptr<const kv::ViewerClip> clip_0101() {
-  static const std::shared_ptr<const kv::ViewerClip> clip = [] {
+std::shared_ptr<const kv::LoadedClip> clip_0101() {
+  static const std::shared_ptr<const kv::LoadedClip> clip = [] {
     kv::LoadResult loaded = kv::load_clip_file(kClip0101);
     EXPECT_TRUE(loaded.clip) << loaded.error;
     return loaded.clip;
@@ -583,18 +583,21 @@ TEST_F(ViewerInput, TheErrorBudgetAppliesWhenItsSliderIsLetGo) {
 }
 
 TEST_F(ViewerInput, TheSettingsCheckboxes) {
-  const bool wrap = state.request().wrap_angles, pose = state.request().pose_space_clusters;
+  using keyscope::extract::AngleDifference;
+  using keyscope::extract::ClusterSpace;
+  ASSERT_EQ(state.request().angle_difference, AngleDifference::Wrapped);
+  ASSERT_EQ(state.request().cluster_space, ClusterSpace::Runs);
   driver->click(widget_centre(kMethodPanel, {"wrap angle differences"}));
-  EXPECT_EQ(state.request().wrap_angles, !wrap);
+  EXPECT_EQ(state.request().angle_difference, AngleDifference::Raw);
   driver->click(widget_centre(kMethodPanel, {"clusters in pose space"}));
-  EXPECT_EQ(state.request().pose_space_clusters, !pose);
+  EXPECT_EQ(state.request().cluster_space, ClusterSpace::Pose);
 }
 
 TEST_F(ViewerInput, TheDistanceComboRerunsOnOtherFeatures) {
-  ASSERT_EQ(state.request().distance, kv::DistanceReading::Euler);
+  ASSERT_EQ(state.request().distance, keyscope::extract::FrameMetric::Euler);
   const std::vector<double> euler_dif_curve = state.extraction().dispersion_curve;
   ASSERT_TRUE(choose_in_combo(kMethodPanel, "Eq. 1 distance", "rotation"));
-  EXPECT_EQ(state.request().distance, kv::DistanceReading::Rotation);
+  EXPECT_EQ(state.request().distance, keyscope::extract::FrameMetric::Rotation);
   // The bridge's features were rebuilt for the rotation reading: another Eq. 2 curve, and the
   // keys of `keyscope extract --distance rotation`.
   EXPECT_NE(state.extraction().dispersion_curve, euler_dif_curve);
@@ -603,11 +606,11 @@ TEST_F(ViewerInput, TheDistanceComboRerunsOnOtherFeatures) {
   rotation_settings.skip_leading_frames = keyscope::extract::leading_tpose_frames(state.clip()->motion);
   EXPECT_EQ(state.extraction().keys, keyscope::extract::extract_isodata(state.clip()->motion, rotation_settings).keys);
   // The wrap checkbox is the Euler reading's: disabled now, a click changes nothing.
-  const bool wrap = state.request().wrap_angles;
+  const keyscope::extract::AngleDifference wrap = state.request().angle_difference;
   driver->click(widget_centre(kMethodPanel, {"wrap angle differences"}));
-  EXPECT_EQ(state.request().wrap_angles, wrap);
+  EXPECT_EQ(state.request().angle_difference, wrap);
   // And back: the Euler features again.
-  state.set_distance(kv::DistanceReading::Euler);
+  state.set_distance(keyscope::extract::FrameMetric::Euler);
   EXPECT_EQ(state.extraction().dispersion_curve, euler_dif_curve);
 }
 
@@ -619,10 +622,12 @@ TEST_F(ViewerInput, TheReconstructionViewAndInterpolation) {
   driver->click(widget_centre("Reconstruction", {"side by side"}));
   EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::SideBySide);
   driver->click(widget_centre("Reconstruction", {"slerp"}));
-  EXPECT_EQ(state.request().interpolation, kv::Interpolation::Slerp);
-  EXPECT_EQ(state.extraction().interpolation, kv::Interpolation::Slerp) << "the reconstruction was remade";
+  using keyscope::extract::Interpolation;
+  EXPECT_EQ(state.request().interpolation, Interpolation::Slerp);
+  ASSERT_NE(state.extraction().run, nullptr);
+  EXPECT_EQ(state.extraction().run->interpolation, Interpolation::Slerp) << "the reconstruction was remade";
   driver->click(widget_centre("Reconstruction", {"linear"}));
-  EXPECT_EQ(state.extraction().interpolation, kv::Interpolation::Linear);
+  EXPECT_EQ(state.extraction().run->interpolation, Interpolation::Linear);
 }
 
 TEST_F(ViewerInput, ExportAndScreenshotButtonsAskTheHost) {

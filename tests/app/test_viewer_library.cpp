@@ -11,13 +11,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <regex>
 #include <string>
 
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip.hpp"
-#include "extract_support.hpp"
+#include "analysis/run.hpp"
+#include "analysis/run_json.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/viewer_state.hpp"
 
@@ -56,7 +59,7 @@ std::filesystem::path write_temp(const std::string& name, const std::string& tex
 TEST(ViewerLibrary, OpenedClipShowsTheLibrarysHierarchyKeys) {
   kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
   ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
-  const kv::ViewerClip& clip = *state.clip();
+  const kv::LoadedClip& clip = *state.clip();
   EXPECT_EQ(clip.frame_count(), 2752);
   EXPECT_EQ(clip.positions.rows(), 2752);
   EXPECT_EQ(clip.positions.cols(), 3 * clip.point_count());
@@ -152,20 +155,20 @@ TEST(ViewerLibrary, ReusedReconstructionEqualsAFreshOne) {
   ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
   state.set_joint_weight(3, 0.0);
   state.set_joint_weight(5, 0.0);
-  state.set_interpolation(kv::Interpolation::Slerp);
+  state.set_interpolation(kx::Interpolation::Slerp);
   state.set_joint_weight(7, 0.0);
-  const kv::ViewerClip& clip = *state.clip();
+  const kv::LoadedClip& clip = *state.clip();
   for (auto interpolation : {kx::Interpolation::Slerp}) {
     const kx::ChannelMatrix rebuilt = kx::reconstruct(clip.motion, state.extraction().keys, interpolation);
-    const kv::PositionMatrix fresh = clip.forward_kinematics(rebuilt);
-    ASSERT_EQ(fresh.rows(), state.extraction().reconstruction.rows());
-    EXPECT_LT((fresh - state.extraction().reconstruction).cwiseAbs().maxCoeff(), 1e-9);
+    const kv::PositionMatrix fresh = keyscope::analysis::positions_of(clip, rebuilt);
+    ASSERT_EQ(fresh.rows(), state.extraction().reconstruction().rows());
+    EXPECT_LT((fresh - state.extraction().reconstruction()).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
 
 TEST(ViewerLibrary, LinearReconstructionIsTheLibrarysBitForBitAfterReuse) {
   // Linear: the viewer's positions (reused segments, recomputed segments, copied key rows) are
-  // those `keyscope extract` measures (cli::reconstruction_positions of the whole key set), bit
+  // those `keyscope extract` measures (analysis::reconstruction_positions of the whole key set, no previous run), bit
   // for bit, and so are its error figures.
   kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
   ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
@@ -173,41 +176,43 @@ TEST(ViewerLibrary, LinearReconstructionIsTheLibrarysBitForBitAfterReuse) {
   state.set_joint_weight(5, 0.5);
   state.set_joint_weight(7, 0.0);
   ASSERT_GT(state.added_keys().size() + state.removed_keys().size(), 0u);
-  const kv::ViewerClip& clip = *state.clip();
-  const auto read = keyscope::motion::read_bvh_file(kClip0101);
-  ASSERT_TRUE(read.ok());
-  keyscope::cli::PreparedClip prepared;
-  prepared.clip = &*read.clip;
-  prepared.motion = clip.motion;
-  prepared.positions = clip.positions;
-  prepared.units_to_cm = clip.units_to_cm;
+  const kv::LoadedClip& clip = *state.clip();
   const kx::KeySet& keys = state.extraction().keys;
   const kv::PositionMatrix library =
-      keyscope::cli::reconstruction_positions(prepared, keys, kx::reconstruct(clip.motion, keys));
-  const kv::PositionMatrix& viewer = state.extraction().reconstruction;
+      keyscope::analysis::reconstruction_positions(clip, keys, kx::reconstruct(clip.motion, keys), kx::Interpolation::Linear);
+  const kv::PositionMatrix& viewer = state.extraction().reconstruction();
   ASSERT_EQ(library.rows(), viewer.rows());
   ASSERT_EQ(library.cols(), viewer.cols());
   EXPECT_EQ(std::memcmp(library.data(), viewer.data(), static_cast<std::size_t>(library.size()) * sizeof(double)), 0);
-  const keyscope::cli::MethodRun run = keyscope::cli::measure_keys(prepared, "isodata", keys, 0.0);
+  const keyscope::analysis::Run run = keyscope::analysis::measure(clip, keyscope::analysis::Request{}, "isodata", keys, 0.0);
   EXPECT_EQ(run.position.mean_cm(), state.extraction().position_mean_cm);
   EXPECT_EQ(run.position.max_cm(), state.extraction().position_max_cm);
 }
 
 namespace {
 
-// Runs the built keyscope and reads the JSON it wrote.
-nlohmann::json extract_json(const std::string& args) {
+// Runs the built keyscope and returns the bytes of the JSON it wrote.
+std::string extract_json_text(const std::string& args) {
   const std::filesystem::path out = std::filesystem::path(KEYSCOPE_BINARY_DIR) / "viewer_export_check.json";
   const keyscope::test::CliRun run = keyscope::test::run_keyscope("extract " + args + " --json " + out.string(), false);
   EXPECT_EQ(run.code, 0) << args;
-  std::ifstream in(out);
-  return nlohmann::json::parse(in, nullptr, false);
+  std::ifstream in(out, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+nlohmann::json extract_json(const std::string& args) {
+  return nlohmann::json::parse(extract_json_text(args), nullptr, false);
+}
+
+// The text with the wall time's value (the one field two runs cannot share) blanked.
+std::string without_time(const std::string& text) {
+  return std::regex_replace(text, std::regex(R"("time_ms": [-+.0-9eE]+)"), "\"time_ms\": 0");
 }
 
 }  // namespace
 
 // "Export keys" writes what `keyscope extract --json` writes for the same clip and settings:
-// the same writer on the same measurements (everything but the wall time).
+// the same writer (analysis::to_json) on the same run, so the same bytes but the wall time.
 TEST(ViewerLibrary, KeyExportIsExactlyWhatKeyscopeExtractWrites) {
   const std::string path = keyscope::test::cmu("01_01.bvh");
   for (const char* method : {"isodata", "uniform"}) {
@@ -219,11 +224,13 @@ TEST(ViewerLibrary, KeyExportIsExactlyWhatKeyscopeExtractWrites) {
     ASSERT_FALSE(exported.is_discarded());
     ASSERT_FALSE(written.is_discarded());
     EXPECT_EQ(exported["keys"], state.extraction().keys);
-    exported.erase("time_ms");
-    written.erase("time_ms");
+    exported["time_ms"] = 0.0;
+    written["time_ms"] = 0.0;
     for (const auto& [key, value] : written.items())
       EXPECT_EQ(exported[key], value) << method << ": field " << key << " differs";
     EXPECT_EQ(exported.size(), written.size()) << method;
+    EXPECT_EQ(without_time(state.export_json()), without_time(extract_json_text(path + " --method " + method)))
+        << method << ": the bytes differ";
   }
   // A preset other than the default: the same as --weights equal.
   kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
@@ -231,9 +238,10 @@ TEST(ViewerLibrary, KeyExportIsExactlyWhatKeyscopeExtractWrites) {
   state.apply_weight_preset(kv::WeightPreset::Equal);
   nlohmann::json exported = nlohmann::json::parse(state.export_json());
   nlohmann::json written = extract_json(path + " --weights equal");
-  exported.erase("time_ms");
-  written.erase("time_ms");
+  exported["time_ms"] = 0.0;
+  written["time_ms"] = 0.0;
   EXPECT_EQ(exported, written);
+  EXPECT_EQ(without_time(state.export_json()), without_time(extract_json_text(path + " --weights equal")));
 }
 
 // The error budget's slider picks what `keyscope batch --max-error` picks, and meets it.
@@ -341,9 +349,9 @@ TEST(ViewerLibrary, GlitchesAreTheOnesInfoListsAndBridgedAsExtractBridgesThem) {
 // moves each joint by its OFFSET once more. load_clip_file is the default (replace).
 TEST(ViewerLibrary, ClipLoaderReadsThePositionChannelsAsTheOptionsSay) {
   const std::string six = std::string(KEYSCOPE_SOURCE_DIR) + "/tests/corpus/valid/six_channels_every_joint.bvh";
-  keyscope::cli::MotionOptions add;
-  add.position_channels = "add";
-  const kv::LoadResult replaced = kv::clip_file_loader(keyscope::cli::MotionOptions{})(six);
+  keyscope::analysis::MotionReading add;
+  add.position_channels = keyscope::motion::PositionChannels::Add;
+  const kv::LoadResult replaced = kv::clip_file_loader(keyscope::analysis::MotionReading{})(six);
   const kv::LoadResult added = kv::clip_file_loader(add)(six);
   const kv::LoadResult by_default = kv::load_clip_file(six);
   ASSERT_TRUE(replaced.clip && added.clip && by_default.clip) << replaced.error << added.error;
@@ -356,6 +364,6 @@ TEST(ViewerLibrary, ClipLoaderReadsThePositionChannelsAsTheOptionsSay) {
   EXPECT_NEAR((spine_replaced - hips).norm(), Eigen::Vector3d(3, 3.5, 4).norm(), 1e-9);
   EXPECT_NEAR((spine_added - hips).norm(), Eigen::Vector3d(3, 13.5, 4).norm(), 1e-9);
   const kx::ChannelMatrix frames = added.clip->motion.channels;
-  EXPECT_TRUE(added.clip->forward_kinematics(frames) == added.clip->positions);
-  EXPECT_FALSE(replaced.clip->forward_kinematics(frames) == added.clip->positions);
+  EXPECT_TRUE(keyscope::analysis::positions_of(*added.clip, frames) == added.clip->positions);
+  EXPECT_FALSE(keyscope::analysis::positions_of(*replaced.clip, frames) == added.clip->positions);
 }

@@ -14,8 +14,8 @@ namespace kv = keyscope::viewer;
 
 namespace {
 
-std::shared_ptr<const kv::ViewerClip> make_clip(const std::string& path, int frames, int joints) {
-  auto clip = std::make_shared<kv::ViewerClip>();
+std::shared_ptr<const kv::LoadedClip> make_clip(const std::string& path, int frames, int joints) {
+  auto clip = std::make_shared<kv::LoadedClip>();
   clip->path = path;
   clip->name = path;
   clip->motion.channels = keyscope::extract::ChannelMatrix::Zero(frames, 3 * joints);
@@ -52,7 +52,7 @@ struct RecordingExtractor {
     kv::Extractor extractor;
     extractor.methods = {"isodata", "uniform"};
     auto log = calls;
-    extractor.run = [log](const kv::ViewerClip& clip, const kv::ExtractionRequest& request,
+    extractor.run = [log](const kv::LoadedClip& clip, const kv::ExtractionRequest& request,
                           const kv::ExtractionView*) {
       log->push_back(request);
       kv::ExtractionView view;
@@ -65,7 +65,7 @@ struct RecordingExtractor {
                                  view.keys[k + 1] - view.keys[k], view.keys[k], 1.0});
       return view;
     };
-    extractor.preset_weights = [](const kv::ViewerClip& clip, kv::WeightPreset preset) {
+    extractor.preset_weights = [](const kv::LoadedClip& clip, kv::WeightPreset preset) {
       const auto n = clip.motion.joints.size();
       std::vector<double> weights(n, 1.0);
       if (preset == kv::WeightPreset::Hierarchy)
@@ -170,16 +170,17 @@ TEST(ViewerState, MethodAndSettingsChangesRerun) {
   EXPECT_EQ(state.request().method, "uniform");
   state.set_key_count(12);
   EXPECT_EQ(recorder.calls->back().keys, 12);
-  state.set_interpolation(kv::Interpolation::Slerp);
-  EXPECT_EQ(recorder.calls->back().interpolation, kv::Interpolation::Slerp);
-  state.set_wrap_angles(false);
-  EXPECT_FALSE(recorder.calls->back().wrap_angles);
-  state.set_pose_space_clusters(true);
-  EXPECT_TRUE(recorder.calls->back().pose_space_clusters);
-  state.set_distance(kv::DistanceReading::Rotation);
-  EXPECT_EQ(recorder.calls->back().distance, kv::DistanceReading::Rotation);
+  namespace kx = keyscope::extract;
+  state.set_interpolation(kx::Interpolation::Slerp);
+  EXPECT_EQ(recorder.calls->back().interpolation, kx::Interpolation::Slerp);
+  state.set_angle_difference(kx::AngleDifference::Raw);
+  EXPECT_EQ(recorder.calls->back().angle_difference, kx::AngleDifference::Raw);
+  state.set_cluster_space(kx::ClusterSpace::Pose);
+  EXPECT_EQ(recorder.calls->back().cluster_space, kx::ClusterSpace::Pose);
+  state.set_distance(kx::FrameMetric::Rotation);
+  EXPECT_EQ(recorder.calls->back().distance, kx::FrameMetric::Rotation);
   const auto runs = recorder.calls->size();
-  state.set_distance(kv::DistanceReading::Rotation);  // no change: no run
+  state.set_distance(kx::FrameMetric::Rotation);  // no change: no run
   EXPECT_EQ(recorder.calls->size(), runs);
   EXPECT_EQ(recorder.calls->size(), 7u);
 }
@@ -236,7 +237,7 @@ TEST(ViewerState, TheComparisonRunsOnDemandAtTheShownCountAndThenGoesStale) {
   RecordingExtractor recorder;
   kv::Extractor extractor = recorder.make();
   auto counts = std::make_shared<std::vector<int>>();
-  extractor.compare = [counts](const kv::ViewerClip&, const kv::ExtractionRequest&, int key_count) {
+  extractor.compare = [counts](const kv::LoadedClip&, const kv::ExtractionRequest&, int key_count) {
     counts->push_back(key_count);
     kv::MethodComparison row;
     row.method = "uniform";

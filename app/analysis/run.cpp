@@ -1,0 +1,222 @@
+#include "run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "errors.hpp"
+#include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/max_error.hpp"
+#include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/parallel.hpp"
+
+namespace keyscope::analysis {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+extract::WorkerPool* workers_for(const LoadedClip& clip, const RunOptions& options) {
+  return options.use_clip_workers ? clip.workers.get() : nullptr;
+}
+
+extract::Settings validated_settings(const LoadedClip& clip, const Request& request) {
+  extract::Settings settings = settings_for(clip, request);
+  const std::vector<std::string> problems = settings.validate();
+  if (!problems.empty()) throw InputError("invalid settings: " + problems.front());
+  return settings;
+}
+
+// Eq. 1's features for these settings: the previous run's when they describe the same clip
+// reading (only the weights moved), else computed afresh.
+std::shared_ptr<const extract::FrameFeatures> features_for(const LoadedClip& clip, const extract::Settings& settings,
+                                                           const Run* previous) {
+  const int skip = std::min(settings.skip_leading_frames, std::max(0, clip.frame_count() - 1));
+  // FrameFeatures::describes does not see the bridged glitches: the same clip bridges the same
+  // ones or none, so the count tells them apart.
+  if (previous != nullptr && previous->features &&
+      previous->settings.bridged_glitches.size() == settings.bridged_glitches.size() &&
+      previous->features->describes(clip.motion, settings.angle_difference, skip, settings.distance))
+    return previous->features;
+  return extract::isodata_features(clip.motion, settings);
+}
+
+std::string known_methods() {
+  std::string known;
+  for (const extract::KeyMethod& m : extract::key_methods()) known += (known.empty() ? "" : ", ") + std::string(m.name);
+  return known;
+}
+
+}  // namespace
+
+Run run(const LoadedClip& clip, const Request& request, const Run* previous, const RunOptions& options) {
+  const extract::Settings settings = validated_settings(clip, request);
+  if (request.max_error) {
+    const auto start = Clock::now();
+    extract::KeySet keys = budget_keys(clip, request, *request.max_error);
+    return measure(clip, request, "budget", std::move(keys), ms_since(start), previous, options);
+  }
+  const extract::KeyMethod* method = extract::find_key_method(request.method);
+  if (method == nullptr) throw InputError("unknown method \"" + request.method + "\" (known: " + known_methods() + ")");
+  extract::WorkerPool* workers = workers_for(clip, options);
+  std::optional<extract::ExtractionResult> isodata;
+  std::shared_ptr<const extract::FrameFeatures> features;
+  extract::KeySet keys;
+  auto start = Clock::now();
+  try {
+    if (request.method == "isodata") {
+      features = features_for(clip, settings, previous);
+      isodata = extract::extract_isodata(clip.motion, settings, features, workers);
+      keys = isodata->keys;
+    } else {
+      // A fixed-count method without a count takes the count ISODATA finds with these settings.
+      int count = request.keys;
+      if (count <= 0 && method->honours_key_count) {
+        features = features_for(clip, settings, previous);
+        count = static_cast<int>(extract::extract_isodata(clip.motion, settings, features, workers).keys.size());
+      }
+      start = Clock::now();  // the method alone
+      keys = extract::select_keys(request.method, clip.motion, settings, count);
+    }
+  } catch (const std::invalid_argument& error) {
+    throw InputError(clip.path + ": " + error.what());
+  }
+  Run measured = measure(clip, request, request.method, std::move(keys), ms_since(start), previous, options);
+  measured.isodata = std::move(isodata);
+  measured.features = std::move(features);
+  return measured;
+}
+
+Run measure(const LoadedClip& clip, const Request& request, std::string method, extract::KeySet keys, double time_ms,
+            const Run* previous, const RunOptions& options) {
+  Run run;
+  run.method = std::move(method);
+  run.keys = std::move(keys);
+  run.time_ms = time_ms;
+  run.settings = settings_for(clip, request);
+  run.interpolation = request.interpolation;
+  if (clip.frame_count() == 0) return run;
+  const auto start = Clock::now();
+  extract::WorkerPool* workers = workers_for(clip, options);
+  const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, run.keys, run.interpolation, workers);
+  run.eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers);
+  motion::PositionMatrix positions =
+      reconstruction_positions(clip, run.keys, rebuilt, run.interpolation, previous, workers);
+  run.position = extract::position_error(clip.positions, positions, clip.units_to_cm, workers);
+  if (options.keep_reconstruction) run.reconstruction = std::move(positions);
+  run.follow_up_ms = ms_since(start);
+  return run;
+}
+
+motion::PositionMatrix reconstruction_positions(const LoadedClip& clip, const extract::KeySet& keys,
+                                                const extract::ChannelMatrix& rebuilt,
+                                                extract::Interpolation interpolation, const Run* previous,
+                                                extract::WorkerPool* workers) {
+  const int frames = static_cast<int>(rebuilt.rows());
+  const motion::PositionMatrix& original = clip.positions;
+  motion::PositionMatrix out(frames, original.cols());
+  // A reconstructed frame depends only on the two keys around it (linear and slerp alike), and
+  // at a key it is the clip's own frame: key rows are copied, and so is every segment whose two
+  // keys were neighbours in the previous run too.
+  std::vector<char> known(static_cast<std::size_t>(frames), 0);
+  for (const int key : keys) {
+    out.row(key) = original.row(key);
+    known[static_cast<std::size_t>(key)] = 1;
+  }
+  const bool reuse = previous != nullptr && previous->interpolation == interpolation &&
+                     previous->reconstruction.rows() == frames && previous->reconstruction.cols() == out.cols();
+  if (reuse) {
+    const extract::KeySet& old_keys = previous->keys;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+      const auto it = std::lower_bound(old_keys.begin(), old_keys.end(), keys[i]);
+      if (it == old_keys.end() || *it != keys[i] || it + 1 == old_keys.end() || *(it + 1) != keys[i + 1]) continue;
+      for (int f = keys[i] + 1; f < keys[i + 1]; ++f) {
+        out.row(f) = previous->reconstruction.row(f);
+        known[static_cast<std::size_t>(f)] = 1;
+      }
+    }
+  }
+  if (interpolation == extract::Interpolation::Linear && !keys.empty()) {
+    // Before the first key and after the last the reconstruction is that key's frame.
+    for (int f = 0; f < keys.front(); ++f) out.row(f) = original.row(keys.front());
+    for (int f = keys.back() + 1; f < frames; ++f) out.row(f) = original.row(keys.back());
+    std::vector<int> segments;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+      if (keys[i + 1] - keys[i] > 1 && !known[static_cast<std::size_t>(keys[i] + 1)])
+        segments.push_back(static_cast<int>(i));
+    motion::linear_reconstruction_positions(clip.skeleton, clip.motion.channels, keys, segments, out, workers);
+    return out;
+  }
+  std::vector<int> todo;
+  for (int f = 0; f < frames; ++f)
+    if (!known[static_cast<std::size_t>(f)]) todo.push_back(f);
+  if (!todo.empty()) motion::world_positions_of_frames(clip.skeleton, rebuilt, todo, out, workers);
+  return out;
+}
+
+namespace {
+
+// Per frame, the largest error of the clip's own reconstruction from `keys`, in the tolerance's
+// unit (cm or degrees).
+std::vector<double> frame_errors(const LoadedClip& clip, const Request& request, const extract::KeySet& keys,
+                                 const Tolerance& tolerance) {
+  const extract::ChannelMatrix reconstruction = extract::reconstruct(clip.motion, keys, request.interpolation);
+  const int n = clip.frame_count();
+  std::vector<double> worst(static_cast<std::size_t>(n), 0.0);
+  if (tolerance.kind == Tolerance::Kind::Position) {
+    const extract::PositionError error =
+        extract::position_error(clip.positions, positions_of(clip, reconstruction), clip.units_to_cm);
+    for (int t = 0; t < n; ++t) worst[t] = error.per_frame_max[t] * clip.units_to_cm;
+  } else {
+    for (const int column : clip.motion.rotation_columns())
+      for (int t = 0; t < n; ++t)
+        worst[t] = std::max(worst[t], std::abs(clip.motion.channels(t, column) - reconstruction(t, column)));
+  }
+  return worst;
+}
+
+}  // namespace
+
+extract::KeySet budget_keys(const LoadedClip& clip, const Request& request, const Tolerance& tolerance) {
+  const extract::MotionData& motion = clip.motion;
+  const int n = motion.frame_count();
+  if (n <= 2) {
+    extract::KeySet all;
+    for (int t = 0; t < n; ++t) all.push_back(t);
+    return all;
+  }
+  extract::KeySet keys;
+  if (tolerance.kind == Tolerance::Kind::Position) {
+    // In the clip's units: the chord between the keys' world positions.
+    const double limit = tolerance.value / clip.units_to_cm;
+    const extract::ChordCost bounds(clip.positions);
+    keys = extract::budget_keys(extract::point_max_error(clip.positions), bounds, limit);
+  } else {
+    const extract::ChordCost channels(motion.channels, motion.rotation_columns());
+    keys = extract::budget_keys(extract::channel_max_error(channels), channels, tolerance.value);
+  }
+  // The chord of world positions is not the clip's reconstruction (forward kinematics of
+  // interpolated angles bends between keys; slerp differs from linear angles): repair where that
+  // reconstruction still breaks the tolerance, at the worst frame of each bad segment.
+  for (int round = 0; round < n; ++round) {
+    const std::vector<double> worst = frame_errors(clip, request, keys, tolerance);
+    extract::KeySet added;
+    for (std::size_t k = 1; k < keys.size(); ++k) {
+      int bad = -1;
+      for (int t = keys[k - 1] + 1; t < keys[k]; ++t)
+        if (worst[t] > tolerance.value && (bad < 0 || worst[t] > worst[bad])) bad = t;
+      if (bad >= 0) added.push_back(bad);
+    }
+    if (added.empty()) break;
+    keys.insert(keys.end(), added.begin(), added.end());
+    std::sort(keys.begin(), keys.end());
+  }
+  return keys;
+}
+
+}  // namespace keyscope::analysis
