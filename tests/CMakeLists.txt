@@ -5,6 +5,13 @@ include(GoogleTest)
 # them fail, not skip, when they are missing: the set-up is broken then.
 set(KEYSCOPE_CMU_DIR "/usr/share/assimp/models/BVH" CACHE PATH "Folder of the assimp-testmodels BVH clips")
 
+# The Bandai Namco clips (CC BY-NC 4.0): a shared corpus beside the repository, read where it is
+# and never copied in. Every test that uses them reads this one folder (KEYSCOPE_BANDAI_NAMCO_DIR)
+# and skips, saying so, when it is absent (a fresh clone).
+get_filename_component(keyscope_bandai_namco_default "${KEYSCOPE_SOURCE_DIR}/../shared/corpus/bandai-namco" ABSOLUTE)
+set(KEYSCOPE_BANDAI_NAMCO_DIR "${keyscope_bandai_namco_default}" CACHE PATH
+  "Folder of the Bandai Namco Research Motion Dataset clips (optional)")
+
 # Sanitizer build (-DKEYSCOPE_SANITIZE=ON, scripts/test.sh): every test runs with LeakSanitizer's
 # suppressions of Mesa's own leaks (sanitize/lsan.supp; nothing of ours is suppressed, see
 # sanitize/CMakeLists.txt), and a test that opens a GLFW window runs with Mesa's DRI driver kept
@@ -35,6 +42,7 @@ function(keyscope_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock keyscope_warnings)
   target_compile_definitions(${name} PRIVATE
     KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}"
+    KEYSCOPE_BANDAI_NAMCO_DIR="${KEYSCOPE_BANDAI_NAMCO_DIR}"
     KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}"
     KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60

@@ -239,7 +239,7 @@ INSTANTIATE_TEST_SUITE_P(Cmu, CmuWithTPose, ::testing::Values("01_01.bvh", "01_0
 // The clips of the second studio's data set, when ../shared is there (not in a fresh clone).
 std::vector<fs::path> corpus_clips() {
   std::vector<fs::path> clips;
-  const fs::path folder = fs::path(KEYSCOPE_SOURCE_DIR) / ".." / "shared" / "corpus" / "bandai-namco";
+  const fs::path folder = KEYSCOPE_BANDAI_NAMCO_DIR;
   std::error_code error;
   if (!fs::is_directory(folder, error)) return clips;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, error))
@@ -299,7 +299,7 @@ TEST(RealData, DebianClipsExtractWithoutCollapse) {
 
 TEST(RealData, SecondStudioClipsExtractWithoutCollapse) {
   const std::vector<fs::path> clips = corpus_clips();
-  if (clips.empty()) GTEST_SKIP() << "../shared/corpus/bandai-namco is not here (a fresh clone): nothing to read";
+  if (clips.empty()) GTEST_SKIP() << "no Bandai Namco clips in " KEYSCOPE_BANDAI_NAMCO_DIR " (a fresh clone has none): nothing to read";
   EXPECT_EQ(clips.size(), 12u);
   for (const fs::path& clip : clips) expect_real_clip_extracts_well(clip);
 }

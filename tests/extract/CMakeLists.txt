@@ -26,10 +26,8 @@ keyscope_add_test(test_parallel
   SOURCES test_parallel.cpp
   LIBS keyscope_motion keyscope_extract)
 
-# Eq. 1's rotation reading on the CMU clips, and on the Bandai Namco clips when this folder is
-# there (CC BY-NC: never copied into the repository; the test skips without them).
-set(KEYSCOPE_BANDAI_NAMCO_DIR "/work/shared/corpus/bandai-namco" CACHE PATH "Folder of the Bandai Namco BVH clips (optional)")
+# Eq. 1's rotation reading on the CMU clips, and on the Bandai Namco clips when they are there
+# (KEYSCOPE_BANDAI_NAMCO_DIR, tests/CMakeLists.txt; the test skips without them).
 keyscope_add_test(test_rotation_distance
   SOURCES test_rotation_distance.cpp
   LIBS keyscope_motion keyscope_extract)
-target_compile_definitions(test_rotation_distance PRIVATE KEYSCOPE_BANDAI_NAMCO_DIR="${KEYSCOPE_BANDAI_NAMCO_DIR}")

@@ -8,10 +8,3 @@ keyscope_add_test(test_motion
     test_writer_and_model.cpp
   LIBS keyscope_motion FastFloat::fast_float)
 
-# The Bandai Namco clips (CC BY-NC 4.0): a shared corpus beside the repository, read where it is
-# and never copied in. The tests that use them skip, saying so, when the folder is absent (a
-# fresh clone).
-get_filename_component(keyscope_bandai_namco_default "${KEYSCOPE_SOURCE_DIR}/../shared/corpus/bandai-namco" ABSOLUTE)
-set(KEYSCOPE_BANDAI_NAMCO_DIR "${keyscope_bandai_namco_default}" CACHE PATH
-  "Folder of the Bandai Namco Research Motion Dataset clips (optional)")
-target_compile_definitions(test_motion PRIVATE KEYSCOPE_BANDAI_NAMCO_DIR="${KEYSCOPE_BANDAI_NAMCO_DIR}")
