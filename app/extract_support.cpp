@@ -71,8 +71,8 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--glitches", options.glitches,
                      "marker glitches (a joint jumping away and back within 3 frames): auto (bridged: the "
                      "pipeline sees the straight line over them, so they do not decide Eq. 2) or keep")
-      ->check(CLI::IsMember({"auto", "keep"}))
-      ->default_str("auto");
+      ->check(CLI::IsMember(word_list<extract::GlitchHandling>()))
+      ->default_str(options.glitches);
   command.add_option("--max-merges", options.max_merges, "L, merges per iteration (0: half the count)")
       ->check(CLI::NonNegativeNumber)->default_str("0");
   command.add_option("--iterations", options.iterations, "I, iterations (0: Eq. 6, floor(N/2K))")
@@ -100,7 +100,7 @@ analysis::Request request_from(const ExtractOptions& options, const analysis::Lo
   s.max_iterations = options.iterations;
   s.enforce_count_band = !options.no_band;
   request.tpose = parsed<extract::LeadingTPose>(options.tpose);
-  request.bridge_glitches = options.glitches == "auto";
+  request.glitches = parsed<extract::GlitchHandling>(options.glitches);
   request.interpolation = parsed<extract::Interpolation>(options.interp);
   return request;
 }

@@ -10,6 +10,7 @@
 #include "analysis/loaded_clip.hpp"
 #include "analysis/request.hpp"
 #include "cli_common.hpp"
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/settings.hpp"
 #include "keyscope/extract/tpose.hpp"
 
@@ -27,7 +28,7 @@ struct ExtractOptions {
   std::string rate{extract::to_string(extract::Settings{}.rate_scaling)};
   std::string thresholds{extract::to_string(extract::Settings{}.threshold_update)};
   std::string tpose{extract::to_string(extract::LeadingTPose::Auto)};
-  std::string glitches = "auto";       // auto (left out of Eq. 2) | keep
+  std::string glitches{extract::to_string(extract::GlitchHandling::Auto)};
   double pose_window = extract::Settings{}.pose_window_seconds;  // seconds (--clusters pose only)
   int max_merges = 0;                  // L (0: half the count)
   int iterations = 0;                  // I (0: Eq. 6)

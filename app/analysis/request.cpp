@@ -47,7 +47,8 @@ extract::Settings settings_for(const LoadedClip& clip, const Request& request) {
     case extract::LeadingTPose::Keep: settings.skip_leading_frames = 0; break;
     case extract::LeadingTPose::Skip: settings.skip_leading_frames = clip.frame_count() > 1 ? 1 : 0; break;
   }
-  settings.bridged_glitches = request.bridge_glitches ? clip.glitches : std::vector<extract::Glitch>{};
+  settings.bridged_glitches =
+      request.glitches == extract::GlitchHandling::Auto ? clip.glitches : std::vector<extract::Glitch>{};
   return settings;
 }
 

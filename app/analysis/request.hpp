@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
 #include "keyscope/extract/tpose.hpp"
@@ -35,11 +36,11 @@ struct Request {
   // When set, replaces method and count: the fewest keys within the budget (method "budget").
   std::optional<Tolerance> max_error;
   // The pipeline's settings. skip_leading_frames and bridged_glitches are not read from here:
-  // they follow from `tpose` and `bridge_glitches` on the clip (settings_for).
+  // they follow from `tpose` and `glitches` on the clip (settings_for).
   extract::Settings settings;
   extract::Interpolation interpolation = extract::Interpolation::Linear;
   extract::LeadingTPose tpose = extract::LeadingTPose::Auto;
-  bool bridge_glitches = true;  // `--glitches auto`: Eq. 1 sees the straight line over them
+  extract::GlitchHandling glitches = extract::GlitchHandling::Auto;
 };
 
 // The request's settings completed for the clip: the T-pose frames to skip (auto: the clip's

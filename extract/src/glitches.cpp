@@ -109,4 +109,12 @@ void bridge_glitches(ChannelMatrix& channels, const std::vector<JointChannels>& 
   }
 }
 
+template <>
+std::span<const std::string_view> words<GlitchHandling>() {
+  static constexpr std::string_view list[] = {"auto", "keep"};
+  return list;
+}
+
+std::string_view to_string(GlitchHandling v) { return word_of(v); }
+
 }  // namespace keyscope::extract

@@ -3,6 +3,11 @@ keyscope_add_test(test_viewer_state
   SOURCES test_playback.cpp test_viewer_state.cpp test_scene.cpp
   LIBS keyscope_viewer_ui)
 
+# The analysis core (app/analysis) on the CMU clips: loading, runs, typed errors. No GL.
+keyscope_add_test(test_analysis
+  SOURCES test_analysis.cpp
+  LIBS keyscope_analysis)
+
 # `keyscope extract`, `compare`, `table` end to end on the CMU clips (runs the built binary).
 keyscope_add_test(test_cli_extract
   SOURCES test_cli_extract.cpp

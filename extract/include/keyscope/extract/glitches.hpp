@@ -5,9 +5,12 @@
 // steps, and nothing else of the pipeline should follow them either (it bridges them,
 // Settings::bridged_glitches); users want to see them (`keyscope info`, the viewer's timeline).
 
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "keyscope/extract/motion_data.hpp"
+#include "keyscope/extract/words.hpp"
 
 namespace keyscope::extract {
 
@@ -42,5 +45,13 @@ std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& ru
 // `channels` are ignored.
 void bridge_glitches(ChannelMatrix& channels, const std::vector<JointChannels>& joints,
                      const std::vector<Glitch>& glitches);
+
+// What becomes of a clip's glitches (`--glitches`), as Settings::bridged_glitches.
+enum class GlitchHandling {
+  Auto,  // bridged: Eq. 1 sees the straight line over them, so they do not decide Eq. 2 (default)
+  Keep,  // the frames as the file has them
+};
+template <> std::span<const std::string_view> words<GlitchHandling>();  // words.hpp
+std::string_view to_string(GlitchHandling v);
 
 }  // namespace keyscope::extract
