@@ -3,9 +3,10 @@
 add_subdirectory(analysis)
 
 # What the commands share: their options (CLI11) and the requests they describe, loading and
-# writing files with messages on stderr.
+# writing files with messages on stderr, the one line a bad option prints (cli_errors.hpp).
 add_library(keyscope_cli_support STATIC
   cli_common.cpp
+  cli_errors.cpp
   extract_support.cpp
   methods_support.cpp
 )

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "analysis/errors.hpp"
+#include "cli_errors.hpp"
 #include "commands.hpp"
 #include "keyscope/motion/version.hpp"
 
@@ -10,8 +11,11 @@ int main(int argc, char** argv) {
   CLI::App app{"KeyScope: find, inspect and judge key-frames in motion-capture data"};
   app.set_version_flag("--version", keyscope::version());
   app.require_subcommand(0, 1);
-  // A bad option prints what was wrong followed by the usage of the command it was given to.
-  app.failure_message(CLI::FailureMessage::help);
+  // A bad option prints one line: the command, the option, what it takes and what it was given
+  // (cli_errors.hpp). The whole usage is one --help away; printed after every mistake it buries it.
+  app.failure_message([](const CLI::App* root, const CLI::Error& error) {
+    return keyscope::cli::one_line_failure(*root, error) + "\n";
+  });
   keyscope::cli::register_info(app);
   keyscope::cli::register_extract(app);
   keyscope::cli::register_compare(app);
@@ -26,7 +30,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    // A bad option prints the usage and exits 2 (CLI11's own code for --help is 0).
+    // A bad option prints its line and exits 2 (CLI11's own code for --help is 0).
     const int code = app.exit(error);
     return code == 0 ? 0 : 2;
   } catch (const keyscope::cli::Exit& exit) {

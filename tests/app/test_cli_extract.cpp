@@ -91,12 +91,11 @@ TEST(CliExtract, BadInputAndBadOptionsExitTwo) {
   EXPECT_EQ(keyscope("table").code, 2);
 }
 
-TEST(CliExtract, BadOptionPrintsTheUsageAndExits2) {
+TEST(CliExtract, BadOptionPrintsOneLineAndExits2) {
   const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " --no-such-flag", true);
   EXPECT_EQ(run.code, 2);
-  EXPECT_NE(run.out.find("--no-such-flag"), std::string::npos) << run.out;  // what was wrong
-  EXPECT_NE(run.out.find("Usage:"), std::string::npos) << run.out;          // then the usage
-  EXPECT_NE(run.out.find("--method"), std::string::npos) << run.out;        // of that command
+  EXPECT_EQ(run.out, "keyscope extract: unknown option or extra argument: --no-such-flag "
+                     "(keyscope extract --help lists the options)\n");  // what was wrong, where to read on
 }
 
 TEST(CliExtract, WeightsFile) {

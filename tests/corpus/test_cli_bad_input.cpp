@@ -103,7 +103,7 @@ TEST(Cli, MissingFileAndFolderExitTwo) {
   EXPECT_EQ(keyscope("extract " + quoted(corpus_dir()), "folder").exit_code, 2);
 }
 
-TEST(Cli, BadOptionExitsTwoWithUsage) {
+TEST(Cli, BadOptionExitsTwoNamingIt) {
   const fs::path valid = corpus_dir() / "valid" / "cmu_style_zyx.bvh";
   const CliRun bad = keyscope("extract --no-such-option " + quoted(valid), "bad_option");
   EXPECT_EQ(bad.exit_code, 2);
