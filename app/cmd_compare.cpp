@@ -242,8 +242,17 @@ void register_compare(CLI::App& app) {
                   "also draw PNG: E (Eq. 7), mean position error and squared error over the optimum's against the key "
                   "count (12 counts from 2% to 10% of the frames and the table's), every method a curve, ISODATA a "
                   "point; drawn offscreen (OSMesa), written atomically");
-  sub->add_option("--plot-size", command->plot_size, "WIDTHxHEIGHT of the --plot picture (each 200..8192)")
-      ->default_str("1500x520");
+  CLI::Option* plot_size = sub->add_option("--plot-size", command->plot_size, "WIDTHxHEIGHT of the --plot picture (each 200..8192)")
+                               ->default_str("1500x520");
+#ifdef KEYSCOPE_HAS_VIEWER
+  plot_size->check([](const std::string& text) {
+    int width = 0, height = 0;
+    return plot::parse_size(text, width, height, 200) ? std::string()
+                                                      : "expected WIDTHxHEIGHT with each in 200..8192, found \"" + text + "\"";
+  });
+#else
+  (void)plot_size;
+#endif
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {

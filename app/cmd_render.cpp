@@ -96,7 +96,12 @@ void register_render(CLI::App& app) {
       "render", "Draw what the viewer shows for a clip offscreen (OSMesa, no display) into a PNG");
   render->add_option("file", options->file, "BVH file")->required();
   render->add_option("--frame", options->frame, "Frame to show (0-based, default 0)");
-  render->add_option("--size", options->size, "Picture size WIDTHxHEIGHT (default 1280x720)");
+  render->add_option("--size", options->size, "Picture size WIDTHxHEIGHT (default 1280x720)")
+      ->check([](const std::string& text) {
+        int width = 0, height = 0;
+        return parse_size(text, width, height) ? std::string()
+                                               : "expected WIDTHxHEIGHT (16..8192 each), found \"" + text + "\"";
+      });
   render->add_option("--view", options->view, "viewport: the 3D view alone; full: the whole UI with its panels (default)")
       ->check(CLI::IsMember({"viewport", "full"}));
   render->add_option("--out", options->out, "PNG to write (default FILE-frameN.png in the current folder)");

@@ -1,6 +1,8 @@
 #include "extract_support.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <span>
 #include <sstream>
@@ -41,6 +43,15 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--weights", options.weights,
                      "Eq. 1 joint weights: hierarchy (subtree size, parents weigh more), equal, or a "
                      "FILE of '<joint name> <weight>' lines (unnamed joints weigh 1)")
+      ->check([](const std::string& text) {
+        // A preset's word, or a file: what is in the file is read, and checked, with the clip.
+        extract::WeightScheme preset{};
+        if (extract::parse(text, preset) && preset != extract::WeightScheme::Custom) return std::string();
+        std::error_code error;
+        if (std::filesystem::is_regular_file(text, error)) return std::string();
+        return "expected hierarchy, equal or a weights file, found \"" + text + "\" (" +
+               (std::filesystem::exists(text, error) ? "not a file" : "no such file") + ")";
+      })
       ->default_str(options.weights);
   command.add_option("--interp", options.interp, "reconstruction: linear (the paper) or slerp (per-joint quaternions, linear root position)")
       ->check(CLI::IsMember(word_list<extract::Interpolation>()))->default_str(options.interp);
@@ -61,7 +72,14 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--pose-window", options.pose_window,
                      "with --clusters pose: a frame may move only to a cluster with a member within this many "
                      "SECONDS of it (> 0; inf: any cluster, classic ISODATA, N x clusters distances)")
-      ->type_name("SECONDS")->default_str(number_text(extract::Settings{}.pose_window_seconds));
+      ->type_name("SECONDS")
+      ->check([](const std::string& text) {
+        char* end = nullptr;
+        const double seconds = std::strtod(text.c_str(), &end);
+        if (!text.empty() && *end == '\0' && seconds > 0.0) return std::string();  // NaN is not > 0
+        return "expected a number of seconds greater than 0, or inf, found \"" + text + "\"";
+      })
+      ->default_str(number_text(extract::Settings{}.pose_window_seconds));
   command.add_option("--rate-scaling", options.rate, "K and O_N at rates other than 120 Hz: per-second (same keys per second) or per-frame (N/25 as printed)")
       ->check(CLI::IsMember(word_list<extract::RateScaling>()))->default_str(options.rate);
   command.add_option("--thresholds", options.thresholds, "O_s and O_c: static (Eq. 4/5 once) or dynamic (re-derived after each split/merge)")

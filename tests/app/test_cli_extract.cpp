@@ -153,15 +153,13 @@ TEST(CliExtract, PoseWindowOption) {
   const CliRun table = keyscope("table " + cmu("01_01.bvh") + " --clusters pose --pose-window inf --json -");
   ASSERT_EQ(table.code, 0);
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(table.out)[0]["eq7"].get<double>(), pose_all["error"]["eq7"].get<double>());
-  // Bad windows: what is wrong, exit 2; not a number: the usage, exit 2.
-  for (const char* bad : {"0", "-1", "nan"}) {
+  // Bad windows, numbers or not: what the option takes, exit 2.
+  for (const char* bad : {"0", "-1", "nan", "wide"}) {
     const CliRun run = keyscope("extract " + cmu("01_01.bvh") + " --clusters pose --pose-window " + bad, true);
     EXPECT_EQ(run.code, 2) << bad;
-    EXPECT_NE(run.out.find("pose_window_seconds must be a number > 0"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("--pose-window: expected a number of seconds greater than 0, or inf"), std::string::npos)
+        << run.out;
   }
-  const CliRun junk = keyscope("extract " + cmu("01_01.bvh") + " --pose-window wide", true);
-  EXPECT_EQ(junk.code, 2);
-  EXPECT_NE(junk.out.find("--pose-window"), std::string::npos) << junk.out;
   const CliRun help = keyscope("extract --help");
   EXPECT_NE(help.out.find("--pose-window SECONDS"), std::string::npos) << help.out;
 }
