@@ -8,18 +8,23 @@ namespace keyscope::cli {
 void add_key_choice_options(CLI::App& command, KeyChoice& choice) {
   std::vector<std::string> names;
   for (const extract::KeyMethod& method : extract::key_methods()) names.emplace_back(method.name);
-  command.add_option("--method", choice.method, "key-frame method (the registry's names)")
+  CLI::Option* method_option = command.add_option("--method", choice.method, "key-frame method (the registry's names)")
       ->check(CLI::IsMember(names))
       ->default_str("isodata");
-  command.add_option("--keys", choice.keys, "key count for the fixed-count methods (default: the count ISODATA finds)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* keys_option =
+      command.add_option("--keys", choice.keys, "key count for the fixed-count methods (default: the count ISODATA finds)")
+          ->check(CLI::PositiveNumber);
   command.add_option("--max-error", choice.max_error,
-                     "error budget instead of a count: the fewest keys whose largest joint position "
+                     "error budget instead of a method and count: the fewest keys whose largest joint position "
                      "error (1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it")
       ->check([](const std::string& text) {
         analysis::Tolerance t;
-        return analysis::parse_tolerance(text, t) ? std::string() : "expected a positive number and cm, mm, m or deg";
-      });
+        return analysis::parse_tolerance(text, t)
+                   ? std::string()
+                   : "expected a positive number and cm, mm, m or deg, found \"" + text + "\"";
+      })
+      ->excludes(keys_option)
+      ->excludes(method_option);
 }
 
 void apply_choice(analysis::Request& request, const KeyChoice& choice) {
