@@ -66,7 +66,9 @@ void register_extract(CLI::App& app) {
                   "(1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it (method \"budget\" in the output)")
       ->check([](const std::string& text) {
         analysis::Tolerance t;
-        return analysis::parse_tolerance(text, t) ? std::string() : "expected a positive number and cm, mm, m or deg";
+        return analysis::parse_tolerance(text, t)
+                   ? std::string()
+                   : "expected a positive number and cm, mm, m or deg, found \"" + text + "\"";
       })
       ->excludes(keys_option)
       ->excludes(method_option);

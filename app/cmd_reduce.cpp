@@ -10,6 +10,7 @@
 #include "analysis/run.hpp"
 #include "analysis/run_json.hpp"
 #include "extract_support.hpp"
+#include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/bvh_writer.hpp"
 #include "methods_support.hpp"
 
@@ -57,6 +58,9 @@ void register_reduce(CLI::App& app) {
       } else {
         motion::write_bvh_file(command->out, clip->clip_with_channels(clip->motion.channels), run.keys);
       }
+    } catch (const io::FileWriteError& error) {
+      std::cerr << "error: " << error.what() << "\n";  // it names the file
+      throw Exit{1};
     } catch (const std::exception& error) {
       std::cerr << "error: " << command->out << ": " << error.what() << "\n";
       throw Exit{1};
