@@ -14,6 +14,14 @@ keyscope_add_test(test_cli_extract
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_extract keyscope)
 
+# Bad options of every command: one line on stderr, exit 2 (runs the built binary).
+keyscope_add_test(test_cli_bad_options
+  SOURCES test_cli_bad_options.cpp)
+add_dependencies(test_cli_bad_options keyscope)
+if(TARGET keyscope_viewer_gl)  # the same condition that gives keyscope its view and render
+  target_compile_definitions(test_cli_bad_options PRIVATE KEYSCOPE_HAS_VIEWER=1)
+endif()
+
 # batch, reduce and compare end to end (runs the built keyscope executable).
 keyscope_add_test(test_cli_methods
   SOURCES test_cli_methods.cpp test_cli_compare.cpp
