@@ -534,7 +534,7 @@ class Reader {
              "more motion values than the limit of " + std::to_string(limits_.max_motion_values), static_cast<int>(rows));
       if (rows == header_frames && channels > 0) {
         // Rows past Frames: are counted, not read: the header is what the file's exporter (and
-        // every other reader, Assimp's too) calls the clip's length. See docs/cli.md, "The motion model".
+        // every other reader, Assimp's too) calls the clip's length. See docs/bvh-reader.md, "Decisions".
         first_extra_row_line = line_;
         extra_rows = count_remaining_lines();
         break;

@@ -1,5 +1,5 @@
 #pragma once
-// Reading BVH (Biovision Hierarchy) text into a Clip. See docs/cli.md, "The motion model", for the
+// Reading BVH (Biovision Hierarchy) text into a Clip. See docs/bvh-reader.md for the
 // grammar accepted, the variants tolerated and the decisions taken (several ROOTs, extra rows).
 
 #include <filesystem>

@@ -68,7 +68,7 @@ struct Clip {
   // The file name (or any label) messages use.
   std::string source_name;
   // Every ROOT, JOINT and End Site in file (depth-first) order. A file with several ROOTs holds
-  // several joints with parent -1 (docs/cli.md, "The motion model").
+  // several joints with parent -1 (docs/bvh-reader.md, "Decisions").
   std::vector<Joint> joints;
   double frame_time = 1.0 / 120.0;  // seconds per frame (the file's "Frame Time:")
   // How forward kinematics reads the position channels of every joint. Not in the file: the
