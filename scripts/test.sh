@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command (and .ci/run): set everything up, then the whole suite through ctest;
-# then the hardening part:
+# then the hardening part (docs/testing.md):
 # - the whole suite again, every test, built with ASan + UBSan (build-sanitize/, g++ -O1, no
 #   NDEBUG; the renderer, the viewer and their OSMesa, Xvfb and golden-picture tests included;
 #   only keyscope_bench is left out: it is not part of ctest). UBSan is built with
