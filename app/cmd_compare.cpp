@@ -3,7 +3,7 @@
 // the one count of --keys), with E (Eq. 7), the world joint position error (mean and max) and
 // each method's squared error (the sum inside Eq. 7's log) as a ratio to the exact optimum's at
 // that count; ISODATA, which finds its own count, beside the optimum at that count. The paper's
-// Figure 3, extended (issue 5). `--plot PNG`: the error of every method against the key count
+// Figure 3, extended. `--plot PNG`: the error of every method against the key count
 // (2% to 10% of the frames), drawn offscreen.
 #include <algorithm>
 #include <atomic>
@@ -49,7 +49,7 @@ struct CountBlock {
   int key_count = 0;
   std::vector<analysis::Run> runs;  // registry order; "optimal" is one of them
   double optimal_sum_squared = 0.0;
-  // The second objective of the optimum (issue 5): linear interpolation of the world joint
+  // The second objective of the optimum: linear interpolation of the world joint
   // positions between the keys, its exact minimum at this count and the keys that reach it.
   double optimal_position_sum_squared = 0.0;
   extract::KeySet optimal_position_keys;

@@ -1,4 +1,4 @@
-// `keyscope compare` end to end (issue 5): every method at the paper's count floor(N/25)+2 and at
+// `keyscope compare` end to end: every method at the paper's count floor(N/25)+2 and at
 // 2%, 4% and 8% of the frames, E, position mean and max, the squared error over the optimum's;
 // and `keyscope table --method`.
 #include <gtest/gtest.h>
@@ -125,7 +125,7 @@ TEST(CliCompare, HumanTableHasEveryCountAndMethod) {
   EXPECT_EQ(ones, 4u);
 }
 
-// `keyscope table --method`: any registered method where ISODATA is (issue 5); at ISODATA's own
+// `keyscope table --method`: any registered method where ISODATA is; at ISODATA's own
 // count the optimum's E is never above ISODATA's.
 TEST(CliTable, MethodByName) {
   const auto rows = [](const std::string& args) {

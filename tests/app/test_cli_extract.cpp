@@ -1,5 +1,5 @@
 // `keyscope extract`, `compare` and `table` end to end: the built executable on the CMU clips,
-// exit codes, and the JSON fields issue 3 names.
+// exit codes, and the JSON fields docs/cli.md names.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-// `keyscope compare --plot` (issue 5): the chart drawing on known data against a golden, and the
+// `keyscope compare --plot`: the chart drawing on known data against a golden, and the
 // command's picture on a CMU clip: written, of the asked size, a curve of every method's colour.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Real motion capture from anywhere (issue 13): the same motion written another way gives the same
+// Real motion capture from anywhere: the same motion written another way gives the same
 // answer, glitches and fast motion do not fool Eq. 2 or the T-pose rule, and the second studio's
 // clips (../shared/corpus/bandai-namco, when present) extract without Eq. 2 collapsing. Built at
 // test time from the Debian CMU clips; runs the built keyscope end to end.

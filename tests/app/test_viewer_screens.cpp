@@ -234,7 +234,7 @@ TEST(DamageBoxes, MergedBoxesCoverEveryDamagedPixelWithoutOverlap) {
   }
 }
 
-// The comparison panel (issue 5) after "Compare methods": every method at the shown count.
+// The comparison panel after "Compare methods": every method at the shown count.
 TEST(ScreenshotViewer, ComparisonPanel) {
   const Shot shot = render_state(kClip0101, 400, true, [](kv::ViewerState& state, kv::UiState& ui) {
     state.compare_methods();

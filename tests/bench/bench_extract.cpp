@@ -1,4 +1,4 @@
-// Extraction benchmarks (issue 3): the paper's pipeline on CMU 01_01 (2752 frames; target
+// Extraction benchmarks: the paper's pipeline on CMU 01_01 (2752 frames; target
 // <= 5 ms) and on synthetic 31-joint clips of 10k, 100k and 432k frames (an hour at 120 Hz;
 // target: time per frame within 1.5x from 10k to 432k). The "ns_per_frame" counter is what to
 // compare across sizes; the baselines run beside them at ISODATA's count. IsodataPose: the same

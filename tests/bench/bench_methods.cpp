@@ -1,5 +1,5 @@
 // The methods beyond the paper on CMU 01_03.bvh (4511 frames, 120 Hz), at the paper's count
-// floor(N/25) + 2 = 182 unless an argument says otherwise. Targets (issue 5): the exact optimum
+// floor(N/25) + 2 = 182 unless an argument says otherwise. Targets: the exact optimum
 // <= 200 ms on the full clip, the greedy methods (uniform, saliency, simplify) <= 10 ms.
 //
 // Baseline for the optimum, measured in the same run: the plain O(K N^2 D) programme

@@ -1,5 +1,5 @@
 // The motion model's speed, against Assimp's BVH import of the same bytes in the same run.
-// Target (issue 2): read_bvh at least 10x faster than Assimp on 01_03.bvh (4511 frames).
+// Target: read_bvh at least 10x faster than Assimp on 01_03.bvh (4511 frames).
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>

@@ -1,4 +1,4 @@
-// The viewer's weight-change update (issue 4) without GL: what ViewerState::set_joint_weight
+// The viewer's weight-change update without GL: what ViewerState::set_joint_weight
 // costs on 01_03 (4511 frames) through the library bridge — the extraction, the reconstruction,
 // its forward kinematics and the error curves that the timeline shows in the same frame. The
 // extraction alone is BM_Isodata_01_03 (bench_extract.cpp): the ratio of the two is the

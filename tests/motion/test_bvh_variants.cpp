@@ -1,5 +1,5 @@
-// Every variant the reader accepts, each in a small file of its own (issue 2, "Accepts what real
-// files do"), with what it must read as.
+// Every variant the reader accepts ("accepts what real files do"), each in a small file of its
+// own, with what it must read as (docs/bvh-reader.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
