@@ -65,7 +65,7 @@ TEST(ViewerLibrary, OpenedClipShowsTheLibrarysHierarchyKeys) {
   EXPECT_EQ(clip.positions.cols(), 3 * clip.point_count());
   ASSERT_TRUE(state.extraction().error.empty()) << state.extraction().error;
 
-  // The default preset is the library's hierarchy weighting (Eq. 1, paper-notes.md section 1).
+  // The default preset is the library's hierarchy weighting (Eq. 1, docs/paper-readings.md §1).
   // Like `keyscope extract`'s default (--tpose auto), the T-pose frame 0 stays out of the
   // clustering, so the threshold is not the degenerate T = 1 its step to frame 1 would give.
   const kx::MotionData motion = library_input(kClip0101);

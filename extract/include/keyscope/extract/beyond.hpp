@@ -1,6 +1,6 @@
 #pragma once
 // The methods beyond the paper as registry entries (methods.hpp): each takes the clip's
-// rotation channels (the channels Eq. 7 sums over, paper-notes.md section 8) and the asked key
+// rotation channels (the channels Eq. 7 sums over, docs/paper-readings.md §8) and the asked key
 // count (key_count <= 0: the paper's floor(N/25) + 2, as the baselines take).
 
 #include "keyscope/extract/motion_data.hpp"

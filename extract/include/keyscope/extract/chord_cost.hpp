@@ -1,7 +1,7 @@
 #pragma once
 // The cost of one reconstruction segment in O(D): the squared error of linear interpolation (the
 // chord) between two key frames, summed over the frames strictly between them and over a chosen
-// set of columns. This is the numerator of the paper's Eq. 7 (paper-notes.md section 8) split by
+// set of columns. This is the numerator of the paper's Eq. 7 (docs/paper-readings.md §8) split by
 // segment, so the Eq. 7 sum of a key set is the sum of its segments' costs. Every method of the
 // "beyond the paper" family (optimal, minimax, simplify, error budget) is built on it.
 

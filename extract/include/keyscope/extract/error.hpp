@@ -20,7 +20,7 @@ struct ChannelError {
 
 // Eq. 7 over the rotation channels (MotionData::rotation_columns(): every joint's Euler angle
 // channels in degrees; root translation excluded), which is how Table 1's 2.8-3.8 range comes
-// out (paper-notes.md section 8). The difference is the raw channel difference, as printed.
+// out (docs/paper-readings.md §8). The difference is the raw channel difference, as printed.
 // With `workers`, the frames are shared among its threads and the sums taken in frame order
 // after: the same numbers bit for bit (parallel.hpp); likewise for the other two.
 ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed,

@@ -109,7 +109,7 @@ int pose_window_frames(int frames, double frame_time, const Settings& settings);
 
 // K of Eq. 3 for a clip (>= 1 when frames > 0), with the rate scaling of the settings.
 int expected_cluster_count(int frames, double frame_time, const Settings& settings);
-// The key count Table 1 shows for ISODATA, K + 2 (paper-notes §7); what the baselines take when
+// The key count Table 1 shows for ISODATA, K + 2 (docs/paper-readings.md §7); what the baselines take when
 // no count is given and ISODATA has not run.
 int paper_key_count(int frames, double frame_time, const Settings& settings);
 

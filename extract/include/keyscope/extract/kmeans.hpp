@@ -3,7 +3,7 @@
 // a ChordCost's columns (rotation channels, as Eq. 1 and Eq. 7 use); Lloyd's iterations from
 // centres seeded deterministically at evenly spaced frames; the key frames are the frame
 // nearest each centre plus the first and last frame, which linear reconstruction needs
-// (paper-notes.md section 7).
+// (docs/paper-readings.md §7).
 
 #include "keyscope/extract/chord_cost.hpp"
 

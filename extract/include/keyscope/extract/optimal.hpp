@@ -1,8 +1,8 @@
 #pragma once
 // The exact optimum: the key set of a given size, first and last frame included, whose linear
-// reconstruction has the smallest total squared error (the numerator of Eq. 7, paper-notes.md
-// section 8) over the columns a ChordCost covers (rotation channels for Eq. 7, or a world joint
-// positions matrix). It is the floor every other method is measured against.
+// reconstruction has the smallest total squared error (the numerator of Eq. 7,
+// docs/paper-readings.md §8) over the columns a ChordCost covers (rotation channels for Eq. 7,
+// or a world joint positions matrix). It is the floor every other method is measured against.
 //
 // Two solvers that give the same optimum:
 // - optimal_keys_plain: the textbook dynamic programme over every pair of frames, O(K N^2 D)

@@ -1,7 +1,7 @@
 #pragma once
 // Every setting of the paper's pipeline (Zhang et al., adaptive threshold + ISODATA) with its
-// default, unit and source. Section numbers "§n" refer to docs/../shared/design/paper-notes.md as
-// copied into docs/paper-readings.md, which also measures each reading against the other.
+// default, unit and source. Section numbers "§n" are those of docs/paper-readings.md, which says
+// each reading taken, the option for the other, and measures one against the other.
 
 #include <string>
 #include <string_view>
