@@ -27,8 +27,19 @@ target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(keyscope_viewer_state PUBLIC keyscope_analysis keyscope_motion keyscope_extract
   keyscope_render_scene PRIVATE keyscope_warnings)
 
-# Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).
+# What the host's partial redraws rest on, without GL: pixel boxes and their merging, the
+# triangles of ImGui's draw lists, and which of them changed from one frame to the next (ImGui's
+# draw data only), so that it builds and is tested without a GL context.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(keyscope_viewer_damage STATIC
+  viewer/damage_boxes.cpp
+  viewer/draw_triangles.cpp
+  viewer/draw_damage.cpp
+)
+target_include_directories(keyscope_viewer_damage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(keyscope_viewer_damage PUBLIC PkgConfig::IMGUI PRIVATE keyscope_warnings)
+
+# Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).
 add_library(keyscope_viewer_ui STATIC
   viewer/ui.cpp
   viewer/panel_pictures.cpp
@@ -39,11 +50,15 @@ target_link_libraries(keyscope_viewer_ui PUBLIC keyscope_viewer_state PkgConfig:
 
 set(keyscope_viewer_commands)
 if(TARGET keyscope_render)
-  # Whole UI frames into the current GL context (window or OSMesa): panels + viewport.
+  # Whole UI frames into the current GL context (window or OSMesa): panels + viewport, the panel
+  # layer, the pictures' textures, ImGui's lists drawn cut to the damaged boxes.
   add_library(keyscope_viewer_gl STATIC
     viewer/viewer_host.cpp
+    viewer/draw_cut.cpp
+    viewer/panel_layer.cpp
+    viewer/picture_texture.cpp
   )
-  target_link_libraries(keyscope_viewer_gl PUBLIC keyscope_viewer_ui keyscope_render
+  target_link_libraries(keyscope_viewer_gl PUBLIC keyscope_viewer_ui keyscope_viewer_damage keyscope_render
     PRIVATE nlohmann_json::nlohmann_json keyscope_warnings)
   set(keyscope_viewer_commands cmd_view.cpp cmd_render.cpp)
 

@@ -5,7 +5,7 @@
 // follows its triangles, and a weight change redrew some 6000 of them here (two or more per
 // pixel column of a curve, seven per anti-aliased marker); as pictures they are copied into the
 // framebuffer, only the tiles that changed. Pure code: no ImGui, no GL; the panels fill the
-// inputs and place the pictures, the host uploads and copies them (viewer_host.cpp).
+// inputs and place the pictures, the host uploads and copies them (picture_texture.hpp).
 
 #include <array>
 #include <cstddef>

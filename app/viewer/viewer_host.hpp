@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "keyscope/render/image.hpp"
+#include "damage_boxes.hpp"
+#include "draw_cut.hpp"
+#include "draw_damage.hpp"
 #include "ui.hpp"
 #include "viewer_state.hpp"
 
@@ -23,54 +25,8 @@ class SkeletonRenderer;
 
 namespace keyscope::viewer {
 
-// An integer pixel box of the framebuffer, top-left origin, [x0, x1) x [y0, y1).
-struct PixelBox {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
-  PixelBox intersect(const PixelBox& o) const;
-  PixelBox unite(const PixelBox& o) const;  // the bounding box of both (an empty one is ignored)
-  bool overlaps(const PixelBox& o) const { return !intersect(o).empty(); }
-  bool operator==(const PixelBox&) const = default;
-};
-
-// Few boxes for many small damaged ones: every pixel of `boxes` is in one of the result, no two
-// of the result overlap (so a pixel is never drawn twice), boxes whose union costs little more
-// area than both are joined, and there are at most max(max_boxes, 1) of them. Deterministic.
-std::vector<PixelBox> merge_damage_boxes(std::vector<PixelBox> boxes, std::size_t max_boxes);
-
-// Which pixels of ImGui's picture change from one frame's draw data to the next, at triangle
-// granularity (see viewer_host.cpp). Keeps the last frame's triangles per draw list.
-class DrawDamageTracker {
- public:
-  DrawDamageTracker();
-  ~DrawDamageTracker();
-  DrawDamageTracker(const DrawDamageTracker&) = delete;
-  DrawDamageTracker& operator=(const DrawDamageTracker&) = delete;
-
-  // The boxes (merged, not overlapping, inside the framebuffer) whose pixels differ between
-  // the draw data of the last call and `data`, joined with `more_damage` (pixels that changed
-  // by other means: the panels' pictures), and remembers `data` for the next call. The first
-  // call, and the first after forget() or another size or scale, gives the whole framebuffer.
-  // scale: framebuffer pixels per ImGui unit.
-  std::vector<PixelBox> damage_boxes(const ImDrawData& data, float scale, int fb_width, int fb_height,
-                                     const std::vector<PixelBox>& more_damage = {});
-  void forget();
-  // draw_imgui_cut of `data`, which must be what the last damage_boxes call was given and not
-  // changed since: it reuses the triangles' boxes that call found (lists and commands that reach
-  // no box are skipped whole), so it looks at no vertex. The same pixels as draw_imgui_cut.
-  void draw_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height);
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-};
-
-// Draws the lists of `data` into the bound framebuffer cut to `boxes` (which must not overlap),
-// in one call of ImGui's OpenGL3 backend: each command once per box it reaches, its clip
-// rectangle cut to that box. Inside the boxes the pixels are exactly a full draw's. `data` is
-// given back unchanged.
-void draw_imgui_cut(ImDrawData& data, const std::vector<PixelBox>& boxes, float scale, int fb_height);
+class PanelLayer;
+class PictureTexture;
 
 class ViewerHost {
  public:
@@ -122,10 +78,14 @@ class ViewerHost {
   // Draws the viewport's every pixel; false when it is empty (nothing drawn).
   bool draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale);
   // Draws this frame's ImGui draw data: panels through the cached layer, the viewport's overlay
-  // directly (see UiLayer in viewer_host.cpp).
+  // directly (see panel_layer.hpp).
   void draw_imgui(int width, int height, const PixelRect& viewport, float pixel_scale);
   // draw_imgui with a persistent framebuffer: the damaged panel boxes in place, then the overlay.
   void draw_imgui_in_place(ImDrawData& data, int width, int height, const PixelBox& hole, float pixel_scale);
+  // Clears `boxes` of the bound framebuffer, copies the panels' pictures there and draws the
+  // lists cut to them (the triangles `known` found); returns how many pixels that redrew.
+  long long redraw_boxes(ImDrawData& data, const std::vector<PixelBox>& boxes, int height, float pixel_scale,
+                         const DrawDamageTracker& known, CutDrawer& cut);
 
   ViewerState& state_;
   UiState& ui_;
@@ -134,16 +94,15 @@ class ViewerHost {
   bool platform_ = false;
   bool profile_gl_ = false;
   FrameTimes times_;
-  struct UiLayer;
-  std::unique_ptr<UiLayer> layer_;
+  std::unique_ptr<PanelLayer> layer_;
   // The panels' pictures (panel_pictures.hpp): uploaded as they change, copied into the
   // framebuffer under ImGui's lists, their changed tiles part of the frame's damage.
-  struct PictureTexture;
   std::unique_ptr<PictureTexture> timeline_texture_, threshold_texture_;
   std::vector<PixelBox> picture_damage() const;
   void copy_pictures(const std::vector<PixelBox>& boxes, int height);
   bool persistent_ = false;
   DrawDamageTracker panel_damage_;  // persistent framebuffer: what changed since the last frame
+  CutDrawer panel_cut_;             // persistent framebuffer: draws the lists cut to boxes
   PixelBox last_hole_;              // persistent framebuffer: the viewport last drawn
   long long persistent_redrawn_ = 0;
   std::vector<PixelBox> changed_;
@@ -154,8 +113,5 @@ class ViewerHost {
   // on the first frame). For tests and the benchmark's report.
   long long last_redrawn_pixels() const;
 };
-
-// The default framebuffer of the current context, top row first.
-render::Image read_framebuffer(int width, int height);
 
 }  // namespace keyscope::viewer

@@ -41,6 +41,13 @@ keyscope_add_test(test_viewer_input
   SOURCES test_viewer_input.cpp test_dropped_files.cpp
   LIBS keyscope_viewer_ui)
 
+# What the host's partial redraws rest on, without GL (so the sanitizer build and a build without
+# the viewer run it too): pixel boxes and their merging, and the damage tracker on ImGui's draw
+# data made without a renderer.
+keyscope_add_test(test_viewer_damage
+  SOURCES test_damage_boxes.cpp test_draw_damage.cpp
+  LIBS keyscope_viewer_damage)
+
 # The panels' pictures (timeline data layer, threshold curve) rasterized on the CPU, and the
 # real timeline's picture through the real panels; no GL.
 keyscope_add_test(test_panel_pictures

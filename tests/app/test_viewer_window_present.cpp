@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "keyscope/render/gl.hpp"
+#include "keyscope/render/readback.hpp"
 #include "keyscope/render/window_context.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/viewer_host.hpp"
@@ -124,7 +125,7 @@ class WindowPresentRegions : public ::testing::Test {
   void expect_window_shows_the_frame(const char* when) {
     XSync(display, False);
     const Image shown = window_pixels(display, x_window);
-    const Image frame = kv::read_framebuffer(kWidth, kHeight);
+    const Image frame = keyscope::render::read_framebuffer(kWidth, kHeight, /*opaque=*/true);
     EXPECT_EQ(differing_pixels(shown, frame), 0) << when << ": the window does not show the back buffer's frame";
   }
 
@@ -189,7 +190,7 @@ TEST_F(WindowPresentRegions, SwappingWithTheLayerPathShowsTheFrameToo) {
   // The frame just presented is the front buffer now; draw the same state again and compare
   // what the window shows with it.
   host->frame(kWidth, kHeight, 0.0);
-  const Image frame = kv::read_framebuffer(kWidth, kHeight);
+  const Image frame = keyscope::render::read_framebuffer(kWidth, kHeight, /*opaque=*/true);
   XSync(display, False);
   EXPECT_EQ(differing_pixels(window_pixels(display, x_window), frame), 0);
 }
