@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <iostream>
+#include <ostream>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -86,36 +88,213 @@ void keep_big_blocks_in_the_heap() {
 #endif
 }
 
-int run_viewer(const ViewOptions& options) {
-  keep_big_blocks_in_the_heap();
-  const bool bench = options.bench_frames > 0;
-  const int scripted_frames = bench ? options.bench_frames : options.frames;
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
-  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor());
-  if (!options.file.empty() && !state.open(options.file)) {
-    // Scripted runs (tests, benchmarks) must not show a window over a clip that is not there.
-    if (scripted_frames > 0) {
-      std::cerr << state.load_error() << "\n";
-      return 2;
+// One measured frame of --bench-frames: the whole frame (to the end of its GL work and present)
+// and its parts as the host times them, in ms, and the panel pixels it redrew.
+struct FrameFigures {
+  double frame_ms = 0.0;
+  double panels_ms = 0.0;
+  double viewport_ms = 0.0;
+  double imgui_ms = 0.0;
+  double present_ms = 0.0;
+  double redrawn_pixels = 0.0;
+};
+
+// A frame that moved a weight slider: the frame's figures and its state update's (settings,
+// extraction, reconstruction, errors), the extraction's and the follow-up's as the state times them.
+struct WeightChangeFigures {
+  FrameFigures frame;
+  double update_ms = 0.0;
+  double extraction_ms = 0.0;
+  double follow_up_ms = 0.0;
+};
+
+// The --bench-frames report: playing frames and weight-change frames apart (frame 0, which
+// builds fonts and caches, is in neither).
+class BenchReport {
+ public:
+  void add_playing(const FrameFigures& figures) { playing_.push_back(figures); }
+  void add_weight_change(const WeightChangeFigures& figures) { weight_changes_.push_back(figures); }
+
+  // `setting`: what the first line names after the frame count (renderer, present mode).
+  void print(std::ostream& out, const std::string& clip, int width, int height, const std::string& setting) const {
+    const auto frame = [](const FrameFigures& f) { return f.frame_ms; };
+    out << "clip " << clip << ", " << width << "x" << height << ", " << playing_.size() << " frames playing ("
+        << setting << ")\n";
+    out << "median frame " << median_of(playing_, frame) << " ms, slowest " << slowest_of(playing_, frame) << " ms\n";
+    if (!weight_changes_.empty()) {
+      const auto part = [](double FrameFigures::*field) {
+        return [field](const WeightChangeFigures& w) { return w.frame.*field; };
+      };
+      const auto update = [](double WeightChangeFigures::*field) {
+        return [field](const WeightChangeFigures& w) { return w.*field; };
+      };
+      const auto& w = weight_changes_;
+      out << "weight-change frames (" << w.size() << "): median " << median_of(w, part(&FrameFigures::frame_ms))
+          << " ms, slowest " << slowest_of(w, part(&FrameFigures::frame_ms))
+          << " ms; medians: extraction " << median_of(w, update(&WeightChangeFigures::extraction_ms))
+          << " ms, reconstruction + FK + errors " << median_of(w, update(&WeightChangeFigures::follow_up_ms))
+          << " ms, whole state update " << median_of(w, update(&WeightChangeFigures::update_ms)) << " ms, panels "
+          << median_of(w, part(&FrameFigures::panels_ms)) << " ms, 3D viewport "
+          << median_of(w, part(&FrameFigures::viewport_ms)) << " ms, ImGui draw "
+          << median_of(w, part(&FrameFigures::imgui_ms)) << " ms, present "
+          << median_of(w, part(&FrameFigures::present_ms)) << " ms (panel pixels redrawn "
+          << median_of(w, part(&FrameFigures::redrawn_pixels)) << ")\n";
     }
-    std::cerr << state.load_error() << "\n";  // the window shows it too, and stays open
+    const auto& p = playing_;
+    out << "  medians: panels and state " << median_of(p, &FrameFigures::panels_ms) << " ms, 3D viewport "
+        << median_of(p, &FrameFigures::viewport_ms) << " ms, ImGui draw " << median_of(p, &FrameFigures::imgui_ms)
+        << " ms, present " << median_of(p, &FrameFigures::present_ms) << " ms (panel pixels redrawn "
+        << median_of(p, &FrameFigures::redrawn_pixels) << " of " << width * height << ")\n";
   }
-  viewer::UiState ui;
-  ui.path_field = options.file;
 
+ private:
+  template <typename Row, typename Field>
+  static std::vector<double> column(const std::vector<Row>& rows, Field field) {
+    std::vector<double> values;
+    values.reserve(rows.size());
+    for (const Row& row : rows) values.push_back(std::invoke(field, row));
+    return values;
+  }
+  template <typename Row, typename Field>
+  static double median_of(const std::vector<Row>& rows, Field field) {
+    return median(column(rows, field));
+  }
+  template <typename Row, typename Field>
+  static double slowest_of(const std::vector<Row>& rows, Field field) {
+    const std::vector<double> values = column(rows, field);
+    return values.empty() ? 0.0 : *std::max_element(values.begin(), values.end());
+  }
+
+  std::vector<FrameFigures> playing_;
+  std::vector<WeightChangeFigures> weight_changes_;
+};
+
+// What a scripted run (--frames, --bench-frames) does to the state before its frames: the
+// second file half-way (--then), the benchmark's weight changes, playing from the start, the
+// screenshot of the last frame.
+class Script {
+ public:
+  explicit Script(const ViewOptions& options)
+      : options_(options),
+        bench_(options.bench_frames > 0),
+        frames_(bench_ ? options.bench_frames : options.frames),
+        weight_changes_(bench_ ? std::max(options.bench_weight_changes, 0) : 0),
+        weight_stride_(weight_changes_ > 0 ? std::max(frames_ / (weight_changes_ + 1), 1) : 0) {}
+
+  bool bench() const { return bench_; }
+  int frames() const { return frames_; }  // 0: the user's window, not a scripted run
+  bool done(int frames_run) const { return frames_ > 0 && frames_run >= frames_; }
+
+  // Before frame `index`: true when this frame moved a weight slider, its update's figures in `figures`.
+  bool before_frame(int index, viewer::ViewerState& state, viewer::UiState& ui, WeightChangeFigures& figures) {
+    if (frames_ > 0 && !options_.then_open.empty() && index == frames_ / 2) open_second_file(state, ui);
+    const bool weight_frame = change_weight(index, state, figures);
+    if (options_.frames > 0 && index == 0) state.playback().set_playing(true);
+    if (!options_.screenshot.empty() && frames_ > 0 && index == frames_ - 1) {
+      ui.screenshot_path = options_.screenshot;
+      ui.want_screenshot = true;
+    }
+    return weight_frame;
+  }
+
+ private:
+  void open_second_file(viewer::ViewerState& state, viewer::UiState& ui) const {
+    if (state.open(options_.then_open)) {
+      ui.camera_framed = false;
+      state.playback().set_playing(true);  // a scripted run plays the second clip too
+    } else {
+      std::cerr << state.load_error() << "\n";
+    }
+    ui.path_field = options_.then_open;
+  }
+
+  // The benchmark moves the slider of the first joint that turns every `weight_stride_` frames
+  // (half-way when there is one change): that frame re-runs the extraction, the reconstruction
+  // and the error curve, and is reported on its own. The slider goes down and up again in
+  // turns, so every change moves keys.
+  bool change_weight(int index, viewer::ViewerState& state, WeightChangeFigures& figures) {
+    const bool due = weight_stride_ > 0 && index > 0 && index % weight_stride_ == 0 &&
+                     weight_changes_done_ < weight_changes_ && state.has_clip();
+    const int joint = due ? viewer::first_turning_joint(state.clip()->motion) : -1;
+    if (joint < 0) return false;
+    const double weight = state.request().joint_weights[static_cast<std::size_t>(joint)];
+    const auto start = std::chrono::steady_clock::now();
+    state.set_joint_weight(joint, weight_changes_done_ % 2 == 0 ? weight * 0.5 : weight * 2.0);
+    figures.update_ms = ms_since(start);
+    figures.extraction_ms = state.extraction().time_ms;
+    figures.follow_up_ms = state.extraction().follow_up_ms;
+    ++weight_changes_done_;
+    return true;
+  }
+
+  const ViewOptions& options_;
+  const bool bench_;
+  const int frames_;
+  const int weight_changes_;
+  const int weight_stride_;
+  int weight_changes_done_ = 0;
+};
+
+// Hands the frame (fb_width x fb_height) to the window: with regions, the boxes the host changed
+// (all of it after an expose). Returns the present's time in ms (to the end of its GL work when
+// `finish`).
+double present_frame(render::WindowContext& window, const viewer::ViewerHost& host, render::PresentMode present,
+                     int fb_width, int fb_height, bool finish) {
+  const auto start = std::chrono::steady_clock::now();
+  if (present == render::PresentMode::Regions) {
+    std::vector<render::FramebufferBox> changed;
+    for (const viewer::PixelBox& box : host.changed_boxes()) changed.push_back({box.x0, box.y0, box.x1, box.y1});
+    if (g_present_everything) changed.assign(1, render::FramebufferBox{0, 0, fb_width, fb_height});
+    g_present_everything = false;
+    window.present(present, changed);
+  } else {
+    window.present(present);
+  }
+  if (finish) glFinish();  // the present's copy is part of the frame; measured apart
+  return ms_since(start);
+}
+
+FrameFigures host_figures(const viewer::ViewerHost& host, double frame_ms, double present_ms) {
+  const viewer::ViewerHost::FrameTimes& times = host.last_frame_times();
+  return {frame_ms, times.panels_ms, times.viewport_ms, times.imgui_draw_ms, present_ms,
+          static_cast<double>(host.last_redrawn_pixels())};
+}
+
+// The window at --width x --height; null (and why on stderr) when there is no display.
+std::unique_ptr<render::WindowContext> open_window(const ViewOptions& options, bool vsync) {
   render::WindowOptions window_options;
   window_options.width = options.width;
   window_options.height = options.height;
   window_options.title = "KeyScope";
-  window_options.vsync = !bench;
-  std::unique_ptr<render::WindowContext> window;
+  window_options.vsync = vsync;
   try {
-    window = std::make_unique<render::WindowContext>(window_options);
+    return std::make_unique<render::WindowContext>(window_options);
   } catch (const std::exception& e) {
     std::cerr << "keyscope view: cannot open a window: " << e.what()
               << "\n(no display? `keyscope render` draws the same offscreen)\n";
-    return 1;
+    return nullptr;
   }
+}
+
+int run_viewer(const ViewOptions& options) {
+  keep_big_blocks_in_the_heap();
+  Script script(options);
+
+  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor());
+  if (!options.file.empty() && !state.open(options.file)) {
+    std::cerr << state.load_error() << "\n";  // the window shows it too, and stays open
+    // Scripted runs (tests, benchmarks) must not show a window over a clip that is not there.
+    if (script.frames() > 0) return 2;
+  }
+  viewer::UiState ui;
+  ui.path_field = options.file;
+
+  const std::unique_ptr<render::WindowContext> window = open_window(options, /*vsync=*/!script.bench());
+  if (!window) return 1;
   GLFWwindow* handle = window->handle();
   viewer::ViewerHost host(state, ui);
   ImGui_ImplGlfw_InitForOpenGL(handle, true);
@@ -129,57 +308,19 @@ int run_viewer(const ViewOptions& options) {
   // Regions have no vsync: the loop keeps the display's pace itself (scripted runs go flat out).
   const GLFWvidmode* mode = glfwGetVideoMode(glfwGetPrimaryMonitor());
   const double frame_period_s = 1.0 / (mode != nullptr && mode->refreshRate > 0 ? mode->refreshRate : 60);
-  const bool pace = present == render::PresentMode::Regions && !bench && options.frames == 0;
+  const bool pace = present == render::PresentMode::Regions && script.frames() == 0;
 
-  if (bench) state.playback().set_playing(true);
-  std::vector<double> frame_ms, panels_ms, viewport_ms, imgui_ms, redrawn;
-  host.set_profile_gl(bench);
-  // Weight-change frames, measured apart from the others: whole frame, the state's update
-  // (settings, extraction, reconstruction, errors), and the extraction's own time.
-  std::vector<double> weight_frame_ms, weight_update_ms, weight_extraction_ms, weight_follow_up_ms;
-  std::vector<double> weight_viewport_ms, weight_imgui_ms, weight_redrawn, weight_panels_ms, weight_present_ms;
-  std::vector<double> present_ms;
-  const int weight_changes = bench ? std::max(options.bench_weight_changes, 0) : 0;
-  const int weight_stride = weight_changes > 0 ? std::max(scripted_frames / (weight_changes + 1), 1) : 0;
-  int weight_changes_done = 0;
+  if (script.bench()) state.playback().set_playing(true);
+  host.set_profile_gl(script.bench());
+  BenchReport report;
   int frame_index = 0;
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(handle)) {
     const auto start = std::chrono::steady_clock::now();
     glfwPollEvents();
     g_dropped.open_pending(state, ui);
-    if (scripted_frames > 0 && !options.then_open.empty() && frame_index == scripted_frames / 2) {
-      if (state.open(options.then_open)) {
-        ui.camera_framed = false;
-        if (bench || options.frames > 0) state.playback().set_playing(true);
-      } else {
-        std::cerr << state.load_error() << "\n";
-      }
-      ui.path_field = options.then_open;
-    }
-    // The benchmark moves the slider of the first joint that turns every `weight_stride` frames (half-way when there is
-    // one change): that frame re-runs the extraction, the reconstruction and the error curve, and
-    // is reported on its own. The slider goes down and up again in turns, so every change moves
-    // keys.
-    const bool weight_due = weight_stride > 0 && frame_index > 0 && frame_index % weight_stride == 0 &&
-                            weight_changes_done < weight_changes && state.has_clip();
-    const int weight_joint = weight_due ? viewer::first_turning_joint(state.clip()->motion) : -1;
-    const bool weight_frame = weight_joint >= 0;
-    if (weight_frame) {
-      const double weight = state.request().joint_weights[static_cast<std::size_t>(weight_joint)];
-      const auto update_start = std::chrono::steady_clock::now();
-      state.set_joint_weight(weight_joint, weight_changes_done % 2 == 0 ? weight * 0.5 : weight * 2.0);
-      weight_update_ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - update_start).count());
-      weight_extraction_ms.push_back(state.extraction().time_ms);
-      weight_follow_up_ms.push_back(state.extraction().follow_up_ms);
-      ++weight_changes_done;
-    }
-    if (options.frames > 0 && frame_index == 0) state.playback().set_playing(true);
-    if (!options.screenshot.empty() && scripted_frames > 0 && frame_index == scripted_frames - 1) {
-      ui.screenshot_path = options.screenshot;
-      ui.want_screenshot = true;
-    }
+    WeightChangeFigures weight_change;
+    const bool weight_frame = script.before_frame(frame_index, state, ui, weight_change);
 
     ImGui_ImplGlfw_NewFrame();
     const double dt = std::chrono::duration<double>(start - last).count();
@@ -187,63 +328,28 @@ int run_viewer(const ViewOptions& options) {
     const int fb_w = window->framebuffer_width(), fb_h = window->framebuffer_height();
     host.frame(fb_w, fb_h, frame_index == 0 ? 0.0 : dt);
     host.handle_requests(fb_w, fb_h);
-    const auto present_start = std::chrono::steady_clock::now();
-    if (present == render::PresentMode::Regions) {
-      std::vector<render::FramebufferBox> changed;
-      for (const viewer::PixelBox& box : host.changed_boxes()) changed.push_back({box.x0, box.y0, box.x1, box.y1});
-      if (g_present_everything) changed.assign(1, render::FramebufferBox{0, 0, fb_w, fb_h});
-      g_present_everything = false;
-      window->present(present, changed);
-    } else {
-      window->present(present);
-    }
-    if (bench) glFinish();  // the present's copy is part of the frame; measured apart
-    const double present_time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - present_start).count();
+    const double present_ms = present_frame(*window, host, present, fb_w, fb_h, script.bench());
     if (pace) std::this_thread::sleep_until(start + std::chrono::duration<double>(frame_period_s));
-    if (bench) {
+    if (script.bench()) {
       glFinish();
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      const FrameFigures figures = host_figures(host, ms_since(start), present_ms);
       if (weight_frame) {
-        weight_frame_ms.push_back(ms);
-        weight_viewport_ms.push_back(host.last_frame_times().viewport_ms);
-        weight_imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
-        weight_redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
-        weight_panels_ms.push_back(host.last_frame_times().panels_ms);
-        weight_present_ms.push_back(present_time_ms);
+        weight_change.frame = figures;
+        report.add_weight_change(weight_change);
       } else if (frame_index > 0) {  // frame 0 builds fonts and caches
-        frame_ms.push_back(ms);
-        panels_ms.push_back(host.last_frame_times().panels_ms);
-        viewport_ms.push_back(host.last_frame_times().viewport_ms);
-        imgui_ms.push_back(host.last_frame_times().imgui_draw_ms);
-        redrawn.push_back(static_cast<double>(host.last_redrawn_pixels()));
-        present_ms.push_back(present_time_ms);
+        report.add_playing(figures);
       }
     }
     ++frame_index;
-    if (scripted_frames > 0 && frame_index >= scripted_frames) break;
+    if (script.done(frame_index)) break;
   }
-  if (!ui.message.empty() && scripted_frames > 0) std::cout << ui.message << "\n";
-  if (bench) {
-    const auto slowest = frame_ms.empty() ? 0.0 : *std::max_element(frame_ms.begin(), frame_ms.end());
-    std::cout << "clip " << (state.clip() ? state.clip()->name : "-") << ", " << window->framebuffer_width() << "x" << window->framebuffer_height()
-              << ", " << frame_ms.size() << " frames playing (renderer: " << render::gl_renderer_string()
-              << "; present: " << (present == render::PresentMode::Regions ? "regions" : "swap") << ")\n";
-    std::cout << "median frame " << median(frame_ms) << " ms, slowest " << slowest << " ms\n";
-    if (!weight_frame_ms.empty())
-      std::cout << "weight-change frames (" << weight_frame_ms.size() << "): median " << median(weight_frame_ms)
-                << " ms, slowest " << *std::max_element(weight_frame_ms.begin(), weight_frame_ms.end())
-                << " ms; medians: extraction " << median(weight_extraction_ms)
-                << " ms, reconstruction + FK + errors " << median(weight_follow_up_ms)
-                << " ms, whole state update " << median(weight_update_ms) << " ms, panels "
-                << median(weight_panels_ms) << " ms, 3D viewport " << median(weight_viewport_ms)
-                << " ms, ImGui draw " << median(weight_imgui_ms) << " ms, present " << median(weight_present_ms)
-                << " ms (panel pixels redrawn " << median(weight_redrawn) << ")\n";
-    std::cout << "  medians: panels and state " << median(panels_ms) << " ms, 3D viewport " << median(viewport_ms)
-              << " ms, ImGui draw " << median(imgui_ms) << " ms, present " << median(present_ms)
-              << " ms (panel pixels redrawn " << median(redrawn) << " of "
-              << window->framebuffer_width() * window->framebuffer_height() << ")\n";
-  } else if (scripted_frames > 0) {
+  if (!ui.message.empty() && script.frames() > 0) std::cout << ui.message << "\n";
+  if (script.bench()) {
+    const std::string setting = std::string("renderer: ") + render::gl_renderer_string() +
+                                "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap");
+    report.print(std::cout, state.clip() ? state.clip()->name : "-", window->framebuffer_width(),
+                 window->framebuffer_height(), setting);
+  } else if (script.frames() > 0) {
     std::cout << "ran " << frame_index << " frames; clip " << (state.clip() ? state.clip()->path : "-") << "\n";
   }
   ImGui_ImplGlfw_Shutdown();
