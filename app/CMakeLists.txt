@@ -42,6 +42,17 @@ target_link_libraries(keyscope_viewer_damage PUBLIC PkgConfig::IMGUI PRIVATE key
 # Every panel as Dear ImGui code (no GL calls: the host draws ImGui's draw data).
 add_library(keyscope_viewer_ui STATIC
   viewer/ui.cpp
+  viewer/layout.cpp
+  viewer/panel_common.cpp
+  viewer/toolbar.cpp
+  viewer/weights_panel.cpp
+  viewer/method_panel.cpp
+  viewer/threshold_panel.cpp
+  viewer/analysis_panel.cpp
+  viewer/reconstruction_panel.cpp
+  viewer/timeline_panel.cpp
+  viewer/status_bar.cpp
+  viewer/viewport_panel.cpp
   viewer/panel_pictures.cpp
   viewer/dropped_files.cpp
 )
