@@ -60,7 +60,7 @@ int run_render(const RenderOptions& options) {
   }
   state.playback().seek(options.frame);
   viewer::UiState ui;
-  ui.path_field = options.file;
+  ui.prefs.path_field = options.file;
 
   std::filesystem::path out = options.out;
   if (out.empty())

@@ -195,8 +195,8 @@ class Script {
     const bool weight_frame = change_weight(index, state, figures);
     if (options_.frames > 0 && index == 0) state.playback().set_playing(true);
     if (!options_.screenshot.empty() && frames_ > 0 && index == frames_ - 1) {
-      ui.screenshot_path = options_.screenshot;
-      ui.want_screenshot = true;
+      ui.prefs.screenshot_path = options_.screenshot;
+      ui.requests.want_screenshot = true;
     }
     return weight_frame;
   }
@@ -204,12 +204,12 @@ class Script {
  private:
   void open_second_file(viewer::ViewerState& state, viewer::UiState& ui) const {
     if (state.open(options_.then_open)) {
-      ui.camera_framed = false;
+      ui.requests.frame_camera = true;
       state.playback().set_playing(true);  // a scripted run plays the second clip too
     } else {
       std::cerr << state.load_error() << "\n";
     }
-    ui.path_field = options_.then_open;
+    ui.prefs.path_field = options_.then_open;
   }
 
   // The benchmark moves the slider of the first joint that turns every `weight_stride_` frames
@@ -291,7 +291,7 @@ int run_viewer(const ViewOptions& options) {
     if (script.frames() > 0) return 2;
   }
   viewer::UiState ui;
-  ui.path_field = options.file;
+  ui.prefs.path_field = options.file;
 
   const std::unique_ptr<render::WindowContext> window = open_window(options, /*vsync=*/!script.bench());
   if (!window) return 1;
@@ -343,7 +343,7 @@ int run_viewer(const ViewOptions& options) {
     ++frame_index;
     if (script.done(frame_index)) break;
   }
-  if (!ui.message.empty() && script.frames() > 0) std::cout << ui.message << "\n";
+  if (!ui.requests.message.empty() && script.frames() > 0) std::cout << ui.requests.message << "\n";
   if (script.bench()) {
     const std::string setting = std::string("renderer: ") + render::gl_renderer_string() +
                                 "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap");

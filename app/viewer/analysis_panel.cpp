@@ -65,7 +65,7 @@ void draw_comparison(ViewerState& state, const UiState& ui, float height) {
   }
   if (!state.comparison_current())
     ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "made at %d keys, before the last change", state.comparison_key_count());
-  else if (!ui.hide_timings)
+  else if (!ui.prefs.hide_timings)
     ImGui::TextDisabled("took %.0f ms", state.comparison_ms());
   else
     ImGui::TextDisabled("at %d keys", state.comparison_key_count());
@@ -105,20 +105,20 @@ void draw_analysis_panel(ViewerState& state, UiState& ui, const PixelRect& r) {
     std::snprintf(clusters_title, sizeof clusters_title, "Clusters (%d)###clusters",
                   static_cast<int>(state.extraction().clusters.size()));
     const auto select = [&](int tab) {
-      return ui.select_analysis_tab == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+      return ui.requests.select_analysis_tab == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
     };
-    const int request = ui.select_analysis_tab;
+    const int request = ui.requests.select_analysis_tab;
     if (ImGui::BeginTabItem(clusters_title, nullptr, select(0))) {
-      ui.analysis_tab = 0;
+      ui.prefs.analysis_tab = 0;
       draw_clusters(state, std::max(ImGui::GetContentRegionAvail().y, 30.0f));
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Compare methods###compare", nullptr, select(1))) {
-      ui.analysis_tab = 1;
+      ui.prefs.analysis_tab = 1;
       draw_comparison(state, ui, ImGui::GetContentRegionAvail().y + ImGui::GetCursorPosY());
       ImGui::EndTabItem();
     }
-    if (request == ui.select_analysis_tab) ui.select_analysis_tab = -1;
+    if (request == ui.requests.select_analysis_tab) ui.requests.select_analysis_tab = -1;
     ImGui::EndTabBar();
   }
   ImGui::End();

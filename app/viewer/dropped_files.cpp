@@ -14,9 +14,9 @@ bool DroppedFiles::open_pending(ViewerState& state, UiState& ui) {
   for (const std::string& path : dropped) {
     if (!open_clip(state, ui, path)) continue;
     if (dropped.size() > 1) {
-      ui.message = std::to_string(dropped.size()) + " files dropped: opened " + state.clip()->name +
+      ui.requests.message = std::to_string(dropped.size()) + " files dropped: opened " + state.clip()->name +
                    " (the viewer shows one clip at a time)";
-      ui.message_is_error = false;
+      ui.requests.message_is_error = false;
     }
     return true;
   }

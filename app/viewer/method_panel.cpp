@@ -33,15 +33,15 @@ void draw_method(ViewerState& state, UiState& ui) {
   // instead of the method and its count (as `keyscope batch --max-error 2cm|2deg`).
   bool use_budget = budget;
   if (ImGui::Checkbox("max error", &use_budget))
-    state.set_error_budget(use_budget ? ui.budget_value : 0.0, ui.budget_degrees);
+    state.set_error_budget(use_budget ? ui.prefs.budget_value : 0.0, ui.prefs.budget_degrees);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(92);
-  ImGui::SliderFloat("##budget", &ui.budget_value, 0.1f, 30.0f, ui.budget_degrees ? "%.1f deg" : "%.1f cm",
+  ImGui::SliderFloat("##budget", &ui.prefs.budget_value, 0.1f, 30.0f, ui.prefs.budget_degrees ? "%.1f deg" : "%.1f cm",
                      ImGuiSliderFlags_Logarithmic);
-  if (ImGui::IsItemDeactivatedAfterEdit() && use_budget) state.set_error_budget(ui.budget_value, ui.budget_degrees);
+  if (ImGui::IsItemDeactivatedAfterEdit() && use_budget) state.set_error_budget(ui.prefs.budget_value, ui.prefs.budget_degrees);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("applied when the slider is let go");
   ImGui::SameLine();
-  if (ImGui::Checkbox("deg", &ui.budget_degrees) && use_budget) state.set_error_budget(ui.budget_value, ui.budget_degrees);
+  if (ImGui::Checkbox("deg", &ui.prefs.budget_degrees) && use_budget) state.set_error_budget(ui.prefs.budget_value, ui.prefs.budget_degrees);
   // Eq. 1's per-joint term (`--distance`); the wrap setting belongs to the Euler reading alone.
   const extract::FrameMetric reading = state.request().distance;
   ImGui::SetNextItemWidth(110);
@@ -91,7 +91,7 @@ void draw_method(ViewerState& state, UiState& ui) {
     row("pos. error mean", "%.2f cm", x.position_mean_cm);
     row("pos. error max", "%.2f cm", x.position_max_cm);
     row("clusters", "%.0f", static_cast<double>(x.clusters.size()));
-    if (!ui.hide_timings) row("time", "%.2f ms", x.time_ms);
+    if (!ui.prefs.hide_timings) row("time", "%.2f ms", x.time_ms);
     ImGui::EndTable();
   }
 }

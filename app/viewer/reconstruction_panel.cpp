@@ -11,20 +11,20 @@ namespace keyscope::viewer {
 namespace {
 
 void draw_reconstruction(ViewerState& state, UiState& ui) {
-  int view = static_cast<int>(ui.scene.reconstruction_view);
+  int view = static_cast<int>(ui.prefs.scene.reconstruction_view);
   ImGui::RadioButton("off", &view, static_cast<int>(ReconstructionView::Off));
   ImGui::SameLine();
   ImGui::RadioButton("side by side", &view, static_cast<int>(ReconstructionView::SideBySide));
   ImGui::SameLine();
   ImGui::RadioButton("overlaid", &view, static_cast<int>(ReconstructionView::Overlay));
-  ui.scene.reconstruction_view = static_cast<ReconstructionView>(view);
+  ui.prefs.scene.reconstruction_view = static_cast<ReconstructionView>(view);
   int interp = state.request().interpolation == extract::Interpolation::Slerp ? 1 : 0;
   bool changed = ImGui::RadioButton("linear", &interp, 0);
   ImGui::SameLine();
   changed |= ImGui::RadioButton("slerp", &interp, 1);
   if (changed) state.set_interpolation(interp == 1 ? extract::Interpolation::Slerp : extract::Interpolation::Linear);
   ImGui::SetNextItemWidth(120);
-  ImGui::SliderFloat("red at (cm)", &ui.scene.error_full_scale_cm, 1.0f, 50.0f, "%.0f");
+  ImGui::SliderFloat("red at (cm)", &ui.prefs.scene.error_full_scale_cm, 1.0f, 50.0f, "%.0f");
   // The colour ramp of the bones.
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -32,7 +32,7 @@ void draw_reconstruction(ViewerState& state, UiState& ui) {
   for (int i = 0; i < 32; ++i) {
     const float a = w * static_cast<float>(i) / 32.0f, b = w * static_cast<float>(i + 1) / 32.0f;
     dl->AddRectFilled(ImVec2(p.x + a, p.y), ImVec2(p.x + b, p.y + 8),
-                      to_u32(error_colour(ui.scene.error_full_scale_cm * static_cast<float>(i) / 31.0f, ui.scene.error_full_scale_cm)));
+                      to_u32(error_colour(ui.prefs.scene.error_full_scale_cm * static_cast<float>(i) / 31.0f, ui.prefs.scene.error_full_scale_cm)));
   }
   ImGui::Dummy(ImVec2(w, 10));
   const auto& errors = state.extraction().frame_error_cm;

@@ -45,10 +45,10 @@ void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
     ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.42f, 1), "%s", state.load_error().c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("dismiss")) state.dismiss_load_error();
-  } else if (!ui.message.empty()) {
+  } else if (!ui.requests.message.empty()) {
     ImGui::SameLine(0, 16);
-    ImGui::TextColored(ui.message_is_error ? ImVec4(1, 0.42f, 0.42f, 1) : ImVec4(0.55f, 0.85f, 0.6f, 1), "%s",
-                       ui.message.c_str());
+    ImGui::TextColored(ui.requests.message_is_error ? ImVec4(1, 0.42f, 0.42f, 1) : ImVec4(0.55f, 0.85f, 0.6f, 1), "%s",
+                       ui.requests.message.c_str());
   }
   ImGui::End();
 }

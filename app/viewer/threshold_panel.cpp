@@ -23,7 +23,7 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   const ImVec2 p1(p0.x + w, p0.y + height);
   ImGui::Dummy(ImVec2(w, height));
   const auto& curve = x.dispersion_curve;
-  ui.threshold_picture.shown = false;
+  ui.caches.threshold_picture.shown = false;
   if (curve.size() < 2) {
     add_background_around(p0, p0);
     dl->AddRectFilled(p0, p1, kTrack, 3.0f);
@@ -33,8 +33,8 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   // One value per pixel column (the minimum in the column, so the minimum stays visible), on a
   // log scale: the curve spans decades near its ends.
   const int columns = std::max(static_cast<int>(w), 2);
-  if (ui.cache_curve_extraction != state.extraction_count() || ui.cache_curve_width != w) {
-    ui.curve_columns.assign(columns, 0.0f);
+  if (ui.caches.curve_extraction != state.extraction_count() || ui.caches.curve_width != w) {
+    ui.caches.curve_columns.assign(columns, 0.0f);
     const double n = static_cast<double>(curve.size());
     for (int c = 0; c < columns; ++c) {
       const auto a = static_cast<std::size_t>(c * n / columns);
@@ -42,12 +42,12 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
       double lo = std::numeric_limits<double>::max();
       for (std::size_t i = a; i < std::min(b, curve.size()); ++i)
         if (std::isfinite(curve[i])) lo = std::min(lo, curve[i]);
-      ui.curve_columns[c] = static_cast<float>(std::log10(std::max(lo, 1e-12)));
+      ui.caches.curve_columns[c] = static_cast<float>(std::log10(std::max(lo, 1e-12)));
     }
-    ui.cache_curve_extraction = state.extraction_count();
-    ui.cache_curve_width = w;
+    ui.caches.curve_extraction = state.extraction_count();
+    ui.caches.curve_width = w;
   }
-  const auto [mn, mx] = std::minmax_element(ui.curve_columns.begin(), ui.curve_columns.end());
+  const auto [mn, mx] = std::minmax_element(ui.caches.curve_columns.begin(), ui.caches.curve_columns.end());
   const float lo = *mn, hi = std::max(*mx, *mn + 1e-6f);
   const float top = p0.y + 18, bottom = p1.y - 6;
   auto y_of = [&](float v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
@@ -66,7 +66,7 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
   in.track_colour = rgba8(kTrack);
   in.track_rounding = 3.0f * scale;
   in.curve_y.resize(static_cast<std::size_t>(columns));
-  for (int c = 0; c < columns; ++c) in.curve_y[c] = py(y_of(ui.curve_columns[c]));
+  for (int c = 0; c < columns; ++c) in.curve_y[c] = py(y_of(ui.caches.curve_columns[c]));
   in.curve_x0 = px(p0.x);
   in.curve_step = scale;
   in.curve_colour = rgba8(kAccent);
@@ -83,8 +83,8 @@ void draw_threshold(const ViewerState& state, UiState& ui, float height) {
     in.minimum_line_y1 = py(bottom + 0.5f);
     in.minimum_y = py(y_of(static_cast<float>(std::log10(std::max(curve[ti], 1e-12)))));
   }
-  update_picture(ui.threshold_picture, in);
-  place_picture(ui.threshold_picture, left, picture_top);
+  update_picture(ui.caches.threshold_picture, in);
+  place_picture(ui.caches.threshold_picture, left, picture_top);
   // The panel's background around the picture (the window draws none: see draw_timeline).
   const ImVec2 picture_min(static_cast<float>(left) / scale, static_cast<float>(picture_top) / scale);
   const ImVec2 picture_max(static_cast<float>(right) / scale, static_cast<float>(picture_bottom) / scale);

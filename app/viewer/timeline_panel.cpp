@@ -16,25 +16,25 @@ namespace keyscope::viewer {
 
 namespace {
 
-void rebuild_timeline_cache(const ViewerState& state, UiState& ui, float width) {
+void rebuild_timeline_cache(const ViewerState& state, UiCaches& cache, float width) {
   const ExtractionView& x = state.extraction();
   const int frames = state.clip() ? state.clip()->frame_count() : 0;
   const int columns = std::max(static_cast<int>(width), 1);
-  ui.error_columns.assign(columns, 0.0f);
-  ui.cluster_columns.assign(columns, -1);
+  cache.error_columns.assign(columns, 0.0f);
+  cache.cluster_columns.assign(columns, -1);
   for (int c = 0; c < columns && frames > 0; ++c) {
     const int a = static_cast<int>(static_cast<long long>(c) * frames / columns);
     const int b = std::max(a + 1, static_cast<int>(static_cast<long long>(c + 1) * frames / columns));
     float worst = 0.0f;
     for (int f = a; f < b && f < static_cast<int>(x.frame_error_cm.size()); ++f)
       worst = std::max(worst, static_cast<float>(x.frame_error_cm[f]));
-    ui.error_columns[c] = worst;  // max over the column: an error spike never disappears
+    cache.error_columns[c] = worst;  // max over the column: an error spike never disappears
     const int mid = std::min((a + b) / 2, frames - 1);
-    if (mid < static_cast<int>(x.cluster_of_frame.size())) ui.cluster_columns[c] = x.cluster_of_frame[mid];
+    if (mid < static_cast<int>(x.cluster_of_frame.size())) cache.cluster_columns[c] = x.cluster_of_frame[mid];
   }
-  ui.cache_extraction = state.extraction_count();
-  ui.cache_clip = state.clip();
-  ui.cache_width = width;
+  cache.timeline_extraction = state.extraction_count();
+  cache.timeline_clip = state.clip();
+  cache.timeline_width = width;
 }
 
 }  // namespace
@@ -50,7 +50,7 @@ int TimelineGeometry::frame_at(float x) const {
 
 void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   begin_panel("Timeline", r, kPictureWindowFlags);
-  ui.timeline_picture.shown = false;
+  ui.caches.timeline_picture.shown = false;
   draw_window_border();
   const LoadedClip* clip = state.clip();
   const int frames = clip ? clip->frame_count() : 0;
@@ -64,8 +64,8 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
               diff_h = 10, strip_h = 16;
   const float y_axis = origin.y, y_curve = y_axis + axis_h, y_keys = y_curve + curve_h,
               y_diff = y_keys + key_h, y_strip = y_diff + diff_h, y_end = y_strip + strip_h;
-  ui.timeline = {x0, width, y_axis, y_curve, y_keys, y_diff, y_strip, y_end, frames};
-  const TimelineGeometry& tl = ui.timeline;
+  ui.caches.timeline = {x0, width, y_axis, y_curve, y_keys, y_diff, y_strip, y_end, frames};
+  const TimelineGeometry& tl = ui.caches.timeline;
 
   dl->AddText(ImVec2(origin.x, y_curve + 2), kLabel, "error cm");
   dl->AddText(ImVec2(origin.x, y_keys + 2), kLabel, "keys");
@@ -81,8 +81,8 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
     ImGui::End();
     return;
   }
-  if (ui.cache_extraction != state.extraction_count() || ui.cache_clip != clip || ui.cache_width != width)
-    rebuild_timeline_cache(state, ui, width);
+  if (ui.caches.timeline_extraction != state.extraction_count() || ui.caches.timeline_clip != clip || ui.caches.timeline_width != width)
+    rebuild_timeline_cache(state, ui.caches, width);
 
   // Axis ticks at a step that keeps labels ~80 px apart.
   const int raw_step = std::max(1, static_cast<int>(80.0f * static_cast<float>(frames) / width));
@@ -97,7 +97,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
     dl->AddText(ImVec2(x + 2, y_axis - 2), kLabel, t);
   }
   const ExtractionView& x = state.extraction();
-  const float peak = std::max(*std::max_element(ui.error_columns.begin(), ui.error_columns.end()), 1e-3f);
+  const float peak = std::max(*std::max_element(ui.caches.error_columns.begin(), ui.caches.error_columns.end()), 1e-3f);
   char peak_label[32];
   std::snprintf(peak_label, sizeof peak_label, "%.1f", peak);
   dl->AddText(ImVec2(origin.x, y_curve + 16), kLabel, peak_label);
@@ -120,18 +120,18 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   in.grid_y1 = py(y_keys + 0.5f);
   in.grid_colour = rgba8(IM_COL32(50, 53, 60, 255));
   // Error curve (max per column), scaled to the clip's worst frame.
-  const int columns = static_cast<int>(ui.error_columns.size());
+  const int columns = static_cast<int>(ui.caches.error_columns.size());
   in.curve_y.resize(static_cast<std::size_t>(columns));
-  for (int c = 0; c < columns; ++c) in.curve_y[c] = py(y_keys - 2 - ui.error_columns[c] / peak * (curve_h - 6));
+  for (int c = 0; c < columns; ++c) in.curve_y[c] = py(y_keys - 2 - ui.caches.error_columns[c] / peak * (curve_h - 6));
   in.curve_x0 = px(x0);
   in.curve_step = scale;
   in.curve_colour = rgba8(kErrorCurve);
   // Cluster strip (dimmed outside the selected cluster): one run per stretch of columns of one cluster.
   const int selected = state.selected_cluster();
   for (int c = 0; c < columns;) {
-    const int k = ui.cluster_columns[c];
+    const int k = ui.caches.cluster_columns[c];
     int end = c + 1;
-    while (end < columns && ui.cluster_columns[end] == k) ++end;
+    while (end < columns && ui.caches.cluster_columns[end] == k) ++end;
     if (k >= 0) {
       const float alpha = selected < 0 || selected == k ? 1.0f : 0.25f;
       in.strip.push_back({px(x0 + static_cast<float>(c)), px(x0 + static_cast<float>(end)),
@@ -162,8 +162,8 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   in.glitch_y0 = py(y_curve + 1);
   in.glitch_y1 = py(y_curve + 5);
   in.glitch_colour = rgba8(IM_COL32(255, 150, 40, 255));
-  update_picture(ui.timeline_picture, in);
-  place_picture(ui.timeline_picture, left, top);
+  update_picture(ui.caches.timeline_picture, in);
+  place_picture(ui.caches.timeline_picture, left, top);
   add_background_around(ImVec2(static_cast<float>(left) / scale, static_cast<float>(top) / scale),
                         ImVec2(static_cast<float>(right) / scale, static_cast<float>(bottom) / scale));
 
@@ -189,7 +189,7 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   // (else a click lands half a pixel left: on the key left of the marker under it).
   const ImVec2 mouse(ImGui::GetIO().MousePos.x + 0.5f, ImGui::GetIO().MousePos.y + 0.5f);
   if (clicked) {
-    ui.timeline_key_grab = false;
+    ui.requests.timeline_key_grab = false;
     if (mouse.y >= y_keys && mouse.y < y_diff) {
       int best = -1;
       float best_d = 6.0f;
@@ -202,12 +202,12 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
       }
       if (best >= 0) {
         state.jump_to_key(best);
-        ui.timeline_key_grab = true;
+        ui.requests.timeline_key_grab = true;
       }
     }
   }
-  if (active && !ui.timeline_key_grab) state.playback().seek(tl.frame_at(mouse.x));
-  if (!active) ui.timeline_key_grab = false;
+  if (active && !ui.requests.timeline_key_grab) state.playback().seek(tl.frame_at(mouse.x));
+  if (!active) ui.requests.timeline_key_grab = false;
   if (ImGui::IsItemHovered()) {
     const int hover = tl.frame_at(mouse.x);
     ImGui::SetTooltip("frame %d  (%.3f s)%s", hover, hover * clip->motion.frame_time,

@@ -18,15 +18,15 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
   ImGui::SameLine();
   // A path set from outside the field (a file dropped while typing) replaces the typing: an
   // active ImGui text field keeps its own copy of the text and would write that back.
-  if (ui.path_field_replaced) {
+  if (ui.requests.path_field_replaced) {
     if (ImGui::GetActiveID() == ImGui::GetID("##path")) ImGui::ClearActiveID();
-    ui.path_field_replaced = false;
+    ui.requests.path_field_replaced = false;
   }
   ImGui::SetNextItemWidth(230.0f);
-  const bool enter = ImGui::InputTextWithHint("##path", "path to a .bvh file", &ui.path_field,
+  const bool enter = ImGui::InputTextWithHint("##path", "path to a .bvh file", &ui.prefs.path_field,
                                               ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !ui.path_field.empty()) open_clip(state, ui, ui.path_field);
+  if ((ImGui::Button("Open") || enter) && !ui.prefs.path_field.empty()) open_clip(state, ui, ui.prefs.path_field);
   ImGui::SameLine(0, 18.0f);
 
   Playback& playback = state.playback();
@@ -56,12 +56,12 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
   ImGui::SameLine(0, 18.0f);
   const bool has = state.has_clip();
   if (!has) ImGui::BeginDisabled();
-  if (ImGui::Button("Export keys")) ui.want_export = true;
+  if (ImGui::Button("Export keys")) ui.requests.want_export = true;
   ImGui::SameLine();
   ImGui::SetNextItemWidth(130.0f);
-  ImGui::InputText("##export", &ui.export_path);
+  ImGui::InputText("##export", &ui.prefs.export_path);
   ImGui::SameLine();
-  if (ImGui::Button("Screenshot")) ui.want_screenshot = true;
+  if (ImGui::Button("Screenshot")) ui.requests.want_screenshot = true;
   if (!has) ImGui::EndDisabled();
   ImGui::End();
 }

@@ -50,10 +50,10 @@ void apply_theme() {
 }
 
 bool open_clip(ViewerState& state, UiState& ui, std::string path) {
-  ui.path_field = path;
-  ui.path_field_replaced = true;
+  ui.prefs.path_field = path;
+  ui.requests.path_field_replaced = true;
   if (!state.open(path)) return false;
-  ui.camera_framed = false;
+  ui.requests.frame_camera = true;
   return true;
 }
 

@@ -40,10 +40,9 @@ struct TimelineGeometry {
   int frame_at(float x) const;        // the frame whose column holds x, clamped to the clip
 };
 
-// View state that is not the model's: what the user arranged, plus requests for the host.
-struct UiState {
-  std::string path_field;
-  bool path_field_replaced = false;  // set by open_clip: the field drops what is being typed
+// What the user arranged and keeps from one frame to the next (not the model's: ViewerState).
+struct UiPreferences {
+  std::string path_field;  // what the toolbar's path field holds
   std::string export_path = "keyframes.json";
   std::string screenshot_path = "keyscope-screenshot.png";
   SceneOptions scene;
@@ -53,36 +52,52 @@ struct UiState {
   // frame) and its unit.
   float budget_value = 2.0f;
   bool budget_degrees = false;
-  // The analysis column's tabs: 0 clusters, 1 the comparison of every method. A request selects
-  // one on the next frame (tests, screenshots).
-  int analysis_tab = 0;
-  int select_analysis_tab = -1;
+  int analysis_tab = 0;  // the analysis column's tab shown: 0 clusters, 1 the comparison of every method
   // Hides the extraction's wall time, the one value that differs between two runs of the same
   // state (the screenshot tests compare pixels).
   bool hide_timings = false;
-  bool camera_framed = false;  // set once the camera has been framed on the clip
-  std::string message;         // last result of an action (export, screenshot)
+};
+
+// Requests from one frame to the next: set by a panel, the host or the code around them (a
+// dropped file, a test), handled and cleared by the other side; and the answer to the last one.
+struct UiRequests {
+  bool path_field_replaced = false;  // set by open_clip: the field drops what is being typed
+  bool frame_camera = true;          // frame the camera on the clip (a new clip, "frame skeleton")
+  int select_analysis_tab = -1;      // select this tab on the next frame (tests, screenshots)
+  bool want_screenshot = false;      // for the host, after the frame
+  bool want_export = false;          // for the host, after the frame
+  // The press on the timeline started on a key marker: it holds that key until released,
+  // instead of scrubbing.
+  bool timeline_key_grab = false;
+  std::string message;  // the last action's outcome (export, screenshot), in the status line
   bool message_is_error = false;
+};
 
-  // Requests for the host, set by a frame of draw_ui and cleared by the host.
-  bool want_screenshot = false;
-  bool want_export = false;
-  bool timeline_key_grab = false;  // the press started on a key marker
-  TimelineGeometry timeline;       // as the last frame drew it
-
-  // Caches of what does not change per frame (rebuilt when the extraction or the width changes).
-  int cache_extraction = -1;
-  const void* cache_clip = nullptr;
-  float cache_width = -1.0f;
-  std::vector<float> error_columns;    // timeline error curve, one value per pixel column
-  std::vector<int> cluster_columns;    // cluster strip, one cluster per pixel column
+// What the last frames drew or derived, kept so that a frame does not redo it: rebuilt when
+// the extraction, the clip or the width it was made for changes.
+struct UiCaches {
+  TimelineGeometry timeline;  // as the last frame drew it (the mouse's hit tests use it)
+  // The timeline's columns, one value per pixel column, and what they were made for.
+  int timeline_extraction = -1;
+  const void* timeline_clip = nullptr;
+  float timeline_width = -1.0f;
+  std::vector<float> error_columns;  // the error curve (the worst frame of each column)
+  std::vector<int> cluster_columns;  // the cluster strip
+  // The threshold panel's dispersion curve, one value per pixel column, and what it was made for.
+  std::vector<float> curve_columns;
+  float curve_width = -1.0f;
+  int curve_extraction = -1;
   // The timeline's data layer and the threshold panel's plot as pictures (the host draws them
   // where the panels placed them).
   TimelinePicture timeline_picture;
   ThresholdPicture threshold_picture;
-  std::vector<float> curve_columns;    // threshold panel: dispersion curve, one per column
-  float cache_curve_width = -1.0f;
-  int cache_curve_extraction = -1;
+};
+
+// View state that is not the model's, in three parts.
+struct UiState {
+  UiPreferences prefs;
+  UiRequests requests;
+  UiCaches caches;
 };
 
 // Applies the dark theme shared by every panel.

@@ -67,7 +67,7 @@ ViewerHost::~ViewerHost() {
 }
 
 bool ViewerHost::draw_scene(const PixelRect& rect, int framebuffer_height, float pixel_scale) {
-  const Scene scene = build_scene(state_, ui_.camera, ui_.scene);
+  const Scene scene = build_scene(state_, ui_.prefs.camera, ui_.prefs.scene);
   const float metres = state_.clip() ? static_cast<float>(state_.clip()->units_to_cm / 100.0) : 0.01f;
   // Spans into these vectors stay valid while render() runs.
   std::vector<std::vector<glm::vec3>> points(scene.skeletons.size());
@@ -183,10 +183,10 @@ void ViewerHost::draw_imgui_in_place(ImDrawData& data, int width, int height, co
 
 std::vector<PixelBox> ViewerHost::picture_damage() const {
   std::vector<PixelBox> out;
-  timeline_texture_->damage(picture_shown(ui_.timeline_picture), picture_box(ui_.timeline_picture),
-                            ui_.timeline_picture.tiles, out);
-  threshold_texture_->damage(picture_shown(ui_.threshold_picture), picture_box(ui_.threshold_picture),
-                             ui_.threshold_picture.tiles, out);
+  timeline_texture_->damage(picture_shown(ui_.caches.timeline_picture), picture_box(ui_.caches.timeline_picture),
+                            ui_.caches.timeline_picture.tiles, out);
+  threshold_texture_->damage(picture_shown(ui_.caches.threshold_picture), picture_box(ui_.caches.threshold_picture),
+                             ui_.caches.threshold_picture.tiles, out);
   return out;
 }
 
@@ -198,15 +198,15 @@ void ViewerHost::copy_pictures(const std::vector<PixelBox>& boxes, int height) {
     if (shown) texture.copy_into(picture_box(picture), boxes, height);
     texture.mark_drawn(shown, picture_box(picture), picture.tiles);
   };
-  copy(*timeline_texture_, ui_.timeline_picture);
-  copy(*threshold_texture_, ui_.threshold_picture);
+  copy(*timeline_texture_, ui_.caches.timeline_picture);
+  copy(*threshold_texture_, ui_.caches.threshold_picture);
 }
 
 void ViewerHost::draw_imgui(int width, int height, const PixelRect& viewport, float scale) {
   ImDrawData* data = ImGui::GetDrawData();
   if (data == nullptr || width <= 0 || height <= 0) return;
-  timeline_texture_->upload(ui_.timeline_picture.tiles);
-  threshold_texture_->upload(ui_.threshold_picture.tiles);
+  timeline_texture_->upload(ui_.caches.timeline_picture.tiles);
+  threshold_texture_->upload(ui_.caches.threshold_picture.tiles);
   const Box screen{0, 0, width, height};
   if (persistent_) {
     draw_imgui_in_place(*data, width, height, viewport_box(viewport, scale).intersect(screen), scale);
@@ -266,28 +266,28 @@ void ViewerHost::viewport_only(int width, int height) {
 }
 
 void ViewerHost::handle_requests(int width, int height) {
-  if (ui_.want_screenshot) {
-    ui_.want_screenshot = false;
+  if (ui_.requests.want_screenshot) {
+    ui_.requests.want_screenshot = false;
     try {
-      render::write_png(ui_.screenshot_path, render::read_framebuffer(width, height, /*opaque=*/true));
-      ui_.message = "screenshot saved to " + ui_.screenshot_path;
-      ui_.message_is_error = false;
+      render::write_png(ui_.prefs.screenshot_path, render::read_framebuffer(width, height, /*opaque=*/true));
+      ui_.requests.message = "screenshot saved to " + ui_.prefs.screenshot_path;
+      ui_.requests.message_is_error = false;
     } catch (const std::exception& e) {
-      ui_.message = e.what();
-      ui_.message_is_error = true;
+      ui_.requests.message = e.what();
+      ui_.requests.message_is_error = true;
     }
   }
-  if (ui_.want_export) {
-    ui_.want_export = false;
+  if (ui_.requests.want_export) {
+    ui_.requests.want_export = false;
     try {
       const std::string json = state_.export_json();
       if (json.empty()) throw std::runtime_error("no key-frames to export");
-      io::write_file_atomic(ui_.export_path, json);
-      ui_.message = std::to_string(state_.extraction().keys.size()) + " key-frames saved to " + ui_.export_path;
-      ui_.message_is_error = false;
+      io::write_file_atomic(ui_.prefs.export_path, json);
+      ui_.requests.message = std::to_string(state_.extraction().keys.size()) + " key-frames saved to " + ui_.prefs.export_path;
+      ui_.requests.message_is_error = false;
     } catch (const std::exception& e) {
-      ui_.message = e.what();
-      ui_.message_is_error = true;
+      ui_.requests.message = e.what();
+      ui_.requests.message_is_error = true;
     }
   }
 }

@@ -21,15 +21,15 @@ void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRec
   // The viewport's own controls first: ImGui gives the mouse to the first item submitted under
   // it, so a click on them is theirs (submitted after the scene's button, they never got one).
   ImGui::SetCursorPos(ImVec2(8, 8));
-  ImGui::Checkbox("follow root", &ui.follow_root);
+  ImGui::Checkbox("follow root", &ui.prefs.follow_root);
   ImGui::SameLine();
-  if (ImGui::SmallButton("frame skeleton")) ui.camera_framed = false;
+  if (ImGui::SmallButton("frame skeleton")) ui.requests.frame_camera = true;
   if (const LoadedClip* clip = state.clip()) {
     ImGui::SetCursorPos(ImVec2(8, r.height - 24));
     ImGui::TextDisabled("%s%s", clip->name.c_str(),
-                        ui.scene.reconstruction_view == ReconstructionView::SideBySide
+                        ui.prefs.scene.reconstruction_view == ReconstructionView::SideBySide
                             ? "   left: original   right: reconstruction"
-                            : (ui.scene.reconstruction_view == ReconstructionView::Overlay ? "   overlaid: reconstruction in colour" : ""));
+                            : (ui.prefs.scene.reconstruction_view == ReconstructionView::Overlay ? "   overlaid: reconstruction in colour" : ""));
   }
   // The scene under them: drags orbit and pan, the wheel zooms.
   ImGui::SetCursorPos(ImVec2(0, 0));
@@ -38,13 +38,13 @@ void handle_viewport_input(const ViewerState& state, UiState& ui, const PixelRec
                              ImGuiButtonFlags_MouseButtonMiddle);
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemActive()) {
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) ui.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) ui.prefs.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) {
-      ui.camera.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<int>(r.height));
-      ui.follow_root = false;
+      ui.prefs.camera.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<int>(r.height));
+      ui.prefs.follow_root = false;
     }
   }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) ui.camera.zoom(io.MouseWheel);
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) ui.prefs.camera.zoom(io.MouseWheel);
   ImGui::End();
 }
 
@@ -58,21 +58,21 @@ void update_camera(const ViewerState& state, UiState& ui, const PixelRect& viewp
     return glm::vec3(static_cast<float>(clip->positions(f, c)), static_cast<float>(clip->positions(f, c + 1)),
                      static_cast<float>(clip->positions(f, c + 2))) * metres;
   };
-  if (!ui.camera_framed) {
+  if (ui.requests.frame_camera) {
     // Frame this frame's skeleton (the whole clip's box would be a walk's length), and in the
     // side-by-side view the reconstruction beside it as well.
     render::Bounds box;
     for (Eigen::Index c = 0; c + 2 < clip->positions.cols(); c += 3) box.add(point(c));
-    if (ui.scene.reconstruction_view == ReconstructionView::SideBySide && !box.empty()) {
+    if (ui.prefs.scene.reconstruction_view == ReconstructionView::SideBySide && !box.empty()) {
       const float half = 0.5f * side_by_side_spacing(*clip) * metres;
       box.min.x -= half;
       box.max.x += half;
     }
-    ui.camera.frame(box, viewport.height > 0 ? viewport.width / viewport.height : 16.0f / 9.0f);
-    ui.camera_framed = true;
+    ui.prefs.camera.frame(box, viewport.height > 0 ? viewport.width / viewport.height : 16.0f / 9.0f);
+    ui.requests.frame_camera = false;
   }
   // Follow the root across the floor; the camera keeps its height so the ground does not bob.
-  if (ui.follow_root) ui.camera.follow(point(0));
+  if (ui.prefs.follow_root) ui.prefs.camera.follow(point(0));
 }
 
 }  // namespace keyscope::viewer

@@ -31,7 +31,7 @@ struct Viewer {
 
   Viewer() {
     EXPECT_TRUE(kv::open_clip(state, ui, kClip0101)) << state.load_error();
-    ui.camera_framed = true;  // as after the first UI frame
+    ui.requests.frame_camera = false;  // as after the first UI frame
   }
   // GLFW's drop callback: a count and C strings.
   template <std::size_t N>
@@ -47,7 +47,7 @@ TEST(DroppedFiles, NothingDroppedDoesNothing) {
   EXPECT_TRUE(viewer.dropped.empty());
   EXPECT_FALSE(viewer.dropped.open_pending(viewer.state, viewer.ui));
   EXPECT_EQ(viewer.state.clip()->path, kClip0101);
-  EXPECT_TRUE(viewer.ui.camera_framed);
+  EXPECT_FALSE(viewer.ui.requests.frame_camera);
 }
 
 TEST(DroppedFiles, ADroppedClipOpensAndTheCameraFramesIt) {
@@ -59,9 +59,9 @@ TEST(DroppedFiles, ADroppedClipOpensAndTheCameraFramesIt) {
   EXPECT_TRUE(viewer.dropped.empty());
   EXPECT_EQ(viewer.state.clip()->path, kClip0103);
   EXPECT_EQ(viewer.state.clip()->frame_count(), 4511);
-  EXPECT_EQ(viewer.ui.path_field, kClip0103);
-  EXPECT_FALSE(viewer.ui.camera_framed) << "the next frame frames the new clip";
-  EXPECT_TRUE(viewer.ui.message.empty());
+  EXPECT_EQ(viewer.ui.prefs.path_field, kClip0103);
+  EXPECT_TRUE(viewer.ui.requests.frame_camera) << "the next frame frames the new clip";
+  EXPECT_TRUE(viewer.ui.requests.message.empty());
   // Opened once: the queue is empty afterwards.
   EXPECT_FALSE(viewer.dropped.open_pending(viewer.state, viewer.ui));
 }
@@ -75,10 +75,10 @@ TEST(DroppedFiles, ABadFileShowsItsErrorAndTheClipStays) {
   EXPECT_FALSE(viewer.dropped.open_pending(viewer.state, viewer.ui));
   EXPECT_EQ(viewer.state.clip(), before);
   EXPECT_EQ(viewer.state.frame(), 700);
-  EXPECT_TRUE(viewer.ui.camera_framed);
+  EXPECT_FALSE(viewer.ui.requests.frame_camera);
   EXPECT_EQ(viewer.state.load_error().rfind(broken + ":5:", 0), 0u) << viewer.state.load_error();
   EXPECT_NE(viewer.state.load_error().find("expected"), std::string::npos) << viewer.state.load_error();
-  EXPECT_EQ(viewer.ui.path_field, broken);
+  EXPECT_EQ(viewer.ui.prefs.path_field, broken);
 }
 
 // The viewer shows one clip: of several files dropped at once it opens the first that loads, in
@@ -90,9 +90,9 @@ TEST(DroppedFiles, OfSeveralFilesTheFirstThatLoadsOpens) {
   EXPECT_TRUE(viewer.dropped.open_pending(viewer.state, viewer.ui));
   EXPECT_EQ(viewer.state.clip()->path, kBoxing);
   EXPECT_TRUE(viewer.state.load_error().empty()) << "a clip opened: no error in the status line";
-  EXPECT_EQ(viewer.ui.path_field, kBoxing);
-  EXPECT_EQ(viewer.ui.message, "3 files dropped: opened Boxing_Toes.bvh (the viewer shows one clip at a time)");
-  EXPECT_FALSE(viewer.ui.message_is_error);
+  EXPECT_EQ(viewer.ui.prefs.path_field, kBoxing);
+  EXPECT_EQ(viewer.ui.requests.message, "3 files dropped: opened Boxing_Toes.bvh (the viewer shows one clip at a time)");
+  EXPECT_FALSE(viewer.ui.requests.message_is_error);
   EXPECT_TRUE(viewer.dropped.empty());
 }
 
@@ -112,5 +112,5 @@ TEST(DroppedFiles, DropsQueuedBeforeTheLoopRunsAreOneBatch) {
   viewer.drop({kBoxing.c_str()});
   EXPECT_TRUE(viewer.dropped.open_pending(viewer.state, viewer.ui));
   EXPECT_EQ(viewer.state.clip()->path, kClip0103);
-  EXPECT_NE(viewer.ui.message.find("2 files dropped"), std::string::npos);
+  EXPECT_NE(viewer.ui.requests.message.find("2 files dropped"), std::string::npos);
 }

@@ -311,7 +311,7 @@ class TimelinePanelPicture : public ::testing::Test {
     kv::LoadResult loaded = kv::load_clip_file(std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh");
     ASSERT_TRUE(loaded.clip) << loaded.error;
     state.set_clip(loaded.clip);
-    ui.hide_timings = true;
+    ui.prefs.hide_timings = true;
   }
   kv::ViewerState state{kv::load_clip_file, kv::library_extractor()};
   kv::UiState ui;
@@ -323,8 +323,8 @@ TEST_F(TimelinePanelPicture, ThePictureCoversTheTrackInFramebufferPixelsAtAnyWid
     ImGui::GetIO().DisplayFramebufferScale = ImVec2(scale, scale);
     driver.frame();
     driver.frame();
-    const kv::TimelineGeometry& tl = ui.timeline;
-    const kv::RgbaPicture& picture = ui.timeline_picture.tiles.picture;
+    const kv::TimelineGeometry& tl = ui.caches.timeline;
+    const kv::RgbaPicture& picture = ui.caches.timeline_picture.tiles.picture;
     EXPECT_NEAR(picture.width, tl.width * scale, 1.0) << width << " at " << scale;
     EXPECT_NEAR(picture.height, (tl.y_end - tl.y_curve) * scale, 1.0) << width << " at " << scale;
     // The markers at the keys' columns, in framebuffer pixels (the first key's marker, in the
@@ -333,19 +333,19 @@ TEST_F(TimelinePanelPicture, ThePictureCoversTheTrackInFramebufferPixelsAtAnyWid
     const int left = static_cast<int>(std::ceil(tl.x0 * scale - 0.5f));
     const int top = static_cast<int>(std::ceil(tl.y_curve * scale - 0.5f));
     // Placed where the track's fill took its first pixel (the host copies it there).
-    EXPECT_TRUE(ui.timeline_picture.shown);
-    EXPECT_EQ(ui.timeline_picture.left, left);
-    EXPECT_EQ(ui.timeline_picture.top, top);
+    EXPECT_TRUE(ui.caches.timeline_picture.shown);
+    EXPECT_EQ(ui.caches.timeline_picture.left, left);
+    EXPECT_EQ(ui.caches.timeline_picture.top, top);
     const int x = static_cast<int>(std::floor(tl.x_of_frame(key) * scale)) - left;
     const int y = static_cast<int>(std::floor((tl.y_keys + 11.0f) * scale)) - top;
-    EXPECT_NE(picture.pixel(x, y), ui.timeline_picture.input.background) << width << " at " << scale;
+    EXPECT_NE(picture.pixel(x, y), ui.caches.timeline_picture.input.background) << width << " at " << scale;
   }
 }
 
 TEST_F(TimelinePanelPicture, ThePictureChangesExactlyWhenWhatItShowsChanges) {
   keyscope::test::UiDriver driver(state, ui);
   driver.frame();
-  const auto revisions = [&] { return ui.timeline_picture.tiles.tile_revision; };
+  const auto revisions = [&] { return ui.caches.timeline_picture.tiles.tile_revision; };
   const std::vector<std::uint32_t> start = revisions();
   ASSERT_FALSE(start.empty());
   state.playback().seek(900);  // the cursor is no part of the picture
@@ -362,7 +362,7 @@ TEST_F(TimelinePanelPicture, ThePictureChangesExactlyWhenWhatItShowsChanges) {
   ASSERT_FALSE(state.added_keys().empty() && state.removed_keys().empty());
   driver.frame();
   EXPECT_NE(revisions(), selected) << "a weight change";
-  EXPECT_EQ(ui.timeline_picture.tiles.picture, kv::rasterize_timeline(ui.timeline_picture.input));
+  EXPECT_EQ(ui.caches.timeline_picture.tiles.picture, kv::rasterize_timeline(ui.caches.timeline_picture.input));
 }
 
 TEST_F(TimelinePanelPicture, WithoutAClipNoPictureIsShown) {
@@ -370,8 +370,8 @@ TEST_F(TimelinePanelPicture, WithoutAClipNoPictureIsShown) {
   kv::UiState fresh;
   keyscope::test::UiDriver driver(empty, fresh);
   driver.frame();
-  EXPECT_FALSE(fresh.timeline_picture.shown);
-  EXPECT_FALSE(fresh.threshold_picture.shown) << "no dispersion curve without a clip";
+  EXPECT_FALSE(fresh.caches.timeline_picture.shown);
+  EXPECT_FALSE(fresh.caches.threshold_picture.shown) << "no dispersion curve without a clip";
 }
 
 }  // namespace

@@ -52,15 +52,15 @@ class ViewerInput : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(clip_0101());
     state.set_clip(clip_0101());
-    ui.path_field = kClip0101;
+    ui.prefs.path_field = kClip0101;
     driver = std::make_unique<UiDriver>(state, ui);
   }
 
   kv::Playback& playback() { return state.playback(); }
   const kv::Layout layout = kv::compute_layout(1280, 720);
   // The middle of the timeline's row of key markers, and of its error curve.
-  float key_row_y() const { return 0.5f * (ui.timeline.y_keys + ui.timeline.y_diff); }
-  float curve_row_y() const { return 0.5f * (ui.timeline.y_curve + ui.timeline.y_keys); }
+  float key_row_y() const { return 0.5f * (ui.caches.timeline.y_keys + ui.caches.timeline.y_diff); }
+  float curve_row_y() const { return 0.5f * (ui.caches.timeline.y_curve + ui.caches.timeline.y_keys); }
   ImVec2 centre(const ImRect& r) const { return r.GetCenter(); }
   // A widget by its window and label (or the labels' path to it), found where ImGui answers the
   // mouse for it.
@@ -148,7 +148,7 @@ TEST_F(ViewerInput, KeysTypedIntoThePathFieldEditTheTextNotThePlayback) {
   driver->press_key(GLFW_KEY_HOME);
   EXPECT_FALSE(playback().playing());
   EXPECT_EQ(state.frame(), 50);
-  EXPECT_EQ(ui.path_field, kClip0101 + " ");
+  EXPECT_EQ(ui.prefs.path_field, kClip0101 + " ");
 }
 
 // --- toolbar -----------------------------------------------------------------------------------
@@ -219,7 +219,7 @@ TEST_F(ViewerInput, TheLoopCheckboxTogglesLooping) {
 TEST_F(ViewerInput, TheTimelineTrackSpansTheClip) {
   const auto track = driver->find(UiDriver::id_of("Timeline", "##timeline"), layout.timeline);
   ASSERT_TRUE(track);
-  const kv::TimelineGeometry& tl = ui.timeline;
+  const kv::TimelineGeometry& tl = ui.caches.timeline;
   EXPECT_EQ(tl.frames, clip_0101()->frame_count());
   EXPECT_NEAR(track->Min.x, tl.x0, 1.0f);
   EXPECT_NEAR(track->Max.x + 1, tl.x0 + tl.width, 1.0f);  // Max: the last pixel that answers
@@ -235,7 +235,7 @@ TEST_F(ViewerInput, TheTimelineTrackSpansTheClip) {
 }
 
 TEST_F(ViewerInput, AClickOnTheTimelineSeeksToTheFrameUnderIt) {
-  const kv::TimelineGeometry& tl = ui.timeline;
+  const kv::TimelineGeometry& tl = ui.caches.timeline;
   int previous = -1;
   for (float fraction : {0.01f, 0.2f, 0.5f, 0.5f + 1.0f / tl.width, 0.77f, 0.99f}) {
     const float x = std::floor(tl.x0 + fraction * tl.width);
@@ -252,7 +252,7 @@ TEST_F(ViewerInput, AClickOnTheTimelineSeeksToTheFrameUnderIt) {
 }
 
 TEST_F(ViewerInput, ADragScrubsThroughTheFramesUnderTheMouse) {
-  const kv::TimelineGeometry& tl = ui.timeline;
+  const kv::TimelineGeometry& tl = ui.caches.timeline;
   const ImVec2 from(tl.x_of_frame(200), curve_row_y()), to(tl.x_of_frame(2400), curve_row_y());
   int previous = -1, moves = 0;
   driver->drag(from, to, 12, 0, [&] {
@@ -271,7 +271,7 @@ TEST_F(ViewerInput, ADragScrubsThroughTheFramesUnderTheMouse) {
 }
 
 TEST_F(ViewerInput, AClickOnAKeyMarkerJumpsExactlyToThatKey) {
-  const kv::TimelineGeometry& tl = ui.timeline;
+  const kv::TimelineGeometry& tl = ui.caches.timeline;
   const auto& keys = state.extraction().keys;
   ASSERT_GE(keys.size(), 5u);
   // Markers less than a pixel apart share the pixel: a click there may take either key.
@@ -346,8 +346,8 @@ TEST_F(ViewerInput, AClickInTheClustersTableSelectsThatClusterAndHighlightsItOnT
     EXPECT_EQ(state.frame(), clusters[cluster].key_frame) << "selecting a cluster shows its key-frame";
     // The outline on the timeline spans the cluster's first to last frame.
     const auto [lo, hi] = selection_outline_x();
-    EXPECT_NEAR(lo, ui.timeline.x_of_frame(clusters[cluster].first) - 1, 1.5f);
-    EXPECT_NEAR(hi, ui.timeline.x_of_frame(clusters[cluster].last) + 1, 1.5f);
+    EXPECT_NEAR(lo, ui.caches.timeline.x_of_frame(clusters[cluster].first) - 1, 1.5f);
+    EXPECT_NEAR(hi, ui.caches.timeline.x_of_frame(clusters[cluster].last) + 1, 1.5f);
   }
   // A second click on the selected row clears the selection and the outline.
   driver->click(ImVec2(layout.clusters.x + 30, row(3).middle()));
@@ -366,13 +366,13 @@ TEST_F(ViewerInput, APathTypedIntoTheFieldOpensOnEnter) {
   driver->press_key(GLFW_KEY_ENTER);
   ASSERT_TRUE(state.has_clip());
   EXPECT_EQ(state.clip()->frame_count(), 4511);
-  EXPECT_EQ(ui.path_field, kClip0103);
+  EXPECT_EQ(ui.prefs.path_field, kClip0103);
   EXPECT_TRUE(state.load_error().empty());
-  EXPECT_TRUE(ui.camera_framed) << "the camera frames the new clip";
+  EXPECT_FALSE(ui.requests.frame_camera) << "the camera frames the new clip";
 }
 
 TEST_F(ViewerInput, TheOpenButtonOpensThePathField) {
-  ui.path_field = kClip0103;
+  ui.prefs.path_field = kClip0103;
   driver->click(centre(toolbar_widget("Open")));
   EXPECT_EQ(state.clip()->frame_count(), 4511);
 }
@@ -393,9 +393,9 @@ TEST_F(ViewerInput, ABadPathShowsTheReadersErrorAndTheClipStays) {
   EXPECT_EQ(state.frame(), 321);
   EXPECT_EQ(state.selected_cluster(), 1);
   EXPECT_EQ(state.extraction_count(), extractions);
-  EXPECT_EQ(ui.path_field, broken) << "the field keeps what was typed, to correct it";
+  EXPECT_EQ(ui.prefs.path_field, broken) << "the field keeps what was typed, to correct it";
   // A path that is not there at all, by the Open button.
-  ui.path_field = "/no/such/clip.bvh";
+  ui.prefs.path_field = "/no/such/clip.bvh";
   driver->click(centre(toolbar_widget("Open")));
   EXPECT_NE(state.load_error().find("/no/such/clip.bvh"), std::string::npos) << state.load_error();
   EXPECT_EQ(state.clip(), clip_0101().get());
@@ -415,52 +415,52 @@ void expect_same_camera(const keyscope::render::OrbitCamera& a, const keyscope::
 TEST_F(ViewerInput, LeftDragOrbitsTheCamera) {
   const kv::PixelRect v = driver->viewport();
   const ImVec2 from(v.x + v.width * 0.5f, v.y + v.height * 0.6f);
-  keyscope::render::OrbitCamera expected = ui.camera;
+  keyscope::render::OrbitCamera expected = ui.prefs.camera;
   expected.orbit(40, -25);
   driver->drag(from, ImVec2(from.x + 40, from.y - 25), 1, 0);
-  expect_same_camera(ui.camera, expected);
-  EXPECT_TRUE(ui.follow_root) << "orbiting keeps following the root";
+  expect_same_camera(ui.prefs.camera, expected);
+  EXPECT_TRUE(ui.prefs.follow_root) << "orbiting keeps following the root";
 }
 
 TEST_F(ViewerInput, RightOrMiddleDragPansTheCameraAndStopsFollowingTheRoot) {
   const kv::PixelRect v = driver->viewport();
   const ImVec2 from(v.x + v.width * 0.5f, v.y + v.height * 0.6f);
   for (int button : {1, 2}) {
-    ui.follow_root = true;
+    ui.prefs.follow_root = true;
     driver->frame();
-    keyscope::render::OrbitCamera expected = ui.camera;
+    keyscope::render::OrbitCamera expected = ui.prefs.camera;
     expected.pan(-30, 18, static_cast<int>(v.height));
     driver->drag(from, ImVec2(from.x - 30, from.y + 18), 1, button);
-    expect_same_camera(ui.camera, expected);
-    EXPECT_FALSE(ui.follow_root) << "a pan moves off the root (button " << button << ")";
+    expect_same_camera(ui.prefs.camera, expected);
+    EXPECT_FALSE(ui.prefs.follow_root) << "a pan moves off the root (button " << button << ")";
   }
 }
 
 TEST_F(ViewerInput, TheWheelZoomsTheCamera) {
   const kv::PixelRect v = driver->viewport();
-  keyscope::render::OrbitCamera expected = ui.camera;
+  keyscope::render::OrbitCamera expected = ui.prefs.camera;
   expected.zoom(2);
   driver->scroll(ImVec2(v.x + v.width * 0.5f, v.y + v.height * 0.5f), 2);
-  expect_same_camera(ui.camera, expected);
-  EXPECT_LT(ui.camera.distance, ui.camera.distance / 0.88f);
+  expect_same_camera(ui.prefs.camera, expected);
+  EXPECT_LT(ui.prefs.camera.distance, ui.prefs.camera.distance / 0.88f);
   expected.zoom(-3);
   driver->scroll(ImVec2(v.x + v.width * 0.3f, v.y + v.height * 0.7f), -3);
-  expect_same_camera(ui.camera, expected);
+  expect_same_camera(ui.prefs.camera, expected);
 }
 
 // Over a panel ImGui wants the mouse: drags and the wheel there leave the camera alone.
 TEST_F(ViewerInput, TheMouseOverAPanelLeavesTheCameraAlone) {
-  ui.follow_root = false;  // the drag on the timeline below moves the root
+  ui.prefs.follow_root = false;  // the drag on the timeline below moves the root
   driver->frame();
-  const keyscope::render::OrbitCamera before = ui.camera;
+  const keyscope::render::OrbitCamera before = ui.prefs.camera;
   const ImVec2 on_clusters(layout.clusters.x + 100, layout.clusters.y + 120);
   driver->drag(on_clusters, ImVec2(on_clusters.x - 300, on_clusters.y), 4, 0);
   driver->drag(on_clusters, ImVec2(on_clusters.x - 300, on_clusters.y + 50), 4, 1);
   driver->scroll(ImVec2(layout.weights.x + 50, layout.weights.y + 50), 3);
   // A drag that starts on the timeline and ends over the viewport scrubs, it does not orbit.
-  driver->drag(ImVec2(ui.timeline.x_of_frame(300), curve_row_y()), ImVec2(640, 300), 4, 0);
-  expect_same_camera(ui.camera, before);
-  EXPECT_FALSE(ui.follow_root) << "nothing panned";
+  driver->drag(ImVec2(ui.caches.timeline.x_of_frame(300), curve_row_y()), ImVec2(640, 300), 4, 0);
+  expect_same_camera(ui.prefs.camera, before);
+  EXPECT_FALSE(ui.prefs.follow_root) << "nothing panned";
   EXPECT_NE(state.frame(), 0) << "the timeline drag scrubbed";
 }
 
@@ -470,21 +470,21 @@ TEST_F(ViewerInput, TheViewportControlsTakeTheirClicks) {
   const kv::PixelRect corner{v.x, v.y, 260, 40};
   const auto follow = driver->find(UiDriver::id_of("##viewport", "follow root"), corner);
   ASSERT_TRUE(follow) << "the follow-root checkbox does not answer the mouse";
-  const keyscope::render::OrbitCamera before = ui.camera;
+  const keyscope::render::OrbitCamera before = ui.prefs.camera;
   driver->click(follow->GetCenter());
-  EXPECT_FALSE(ui.follow_root);
+  EXPECT_FALSE(ui.prefs.follow_root);
   driver->click(follow->GetCenter());
-  EXPECT_TRUE(ui.follow_root);
-  expect_same_camera(ui.camera, before);
+  EXPECT_TRUE(ui.prefs.follow_root);
+  expect_same_camera(ui.prefs.camera, before);
 
   const auto frame_button = driver->find(UiDriver::id_of("##viewport", "frame skeleton"), corner);
   ASSERT_TRUE(frame_button);
-  ui.camera.zoom(5);  // away from the framing
+  ui.prefs.camera.zoom(5);  // away from the framing
   driver->move_to(frame_button->GetCenter());
   driver->press(0);
   driver->release(0);  // the button fires on release; the same frame frames the camera again
-  EXPECT_TRUE(ui.camera_framed);
-  EXPECT_FLOAT_EQ(ui.camera.distance, before.distance);
+  EXPECT_FALSE(ui.requests.frame_camera);
+  EXPECT_FLOAT_EQ(ui.prefs.camera.distance, before.distance);
 }
 
 }  // namespace
@@ -564,7 +564,7 @@ TEST_F(ViewerInput, TheMethodComboAndTheKeyCount) {
 
 TEST_F(ViewerInput, TheErrorBudgetAppliesWhenItsSliderIsLetGo) {
   driver->click(widget_centre(kMethodPanel, {"max error"}));
-  EXPECT_DOUBLE_EQ(state.request().max_error, static_cast<double>(ui.budget_value));
+  EXPECT_DOUBLE_EQ(state.request().max_error, static_cast<double>(ui.prefs.budget_value));
   EXPECT_FALSE(state.request().max_error_degrees);
   const ImRect slider = widget(kMethodPanel, {"##budget"});
   const int runs = state.extraction_count();
@@ -573,8 +573,8 @@ TEST_F(ViewerInput, TheErrorBudgetAppliesWhenItsSliderIsLetGo) {
     EXPECT_EQ(state.request().max_error, before) << "applied while dragging";
     EXPECT_EQ(state.extraction_count(), runs);
   });
-  EXPECT_NE(static_cast<double>(ui.budget_value), before);
-  EXPECT_DOUBLE_EQ(state.request().max_error, static_cast<double>(ui.budget_value));
+  EXPECT_NE(static_cast<double>(ui.prefs.budget_value), before);
+  EXPECT_DOUBLE_EQ(state.request().max_error, static_cast<double>(ui.prefs.budget_value));
   EXPECT_EQ(state.extraction_count(), runs + 1) << "applied once, on release";
   driver->click(widget_centre(kMethodPanel, {"deg"}));
   EXPECT_TRUE(state.request().max_error_degrees);
@@ -616,11 +616,11 @@ TEST_F(ViewerInput, TheDistanceComboRerunsOnOtherFeatures) {
 
 TEST_F(ViewerInput, TheReconstructionViewAndInterpolation) {
   driver->click(widget_centre("Reconstruction", {"overlaid"}));
-  EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::Overlay);
+  EXPECT_EQ(ui.prefs.scene.reconstruction_view, kv::ReconstructionView::Overlay);
   driver->click(widget_centre("Reconstruction", {"off"}));
-  EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::Off);
+  EXPECT_EQ(ui.prefs.scene.reconstruction_view, kv::ReconstructionView::Off);
   driver->click(widget_centre("Reconstruction", {"side by side"}));
-  EXPECT_EQ(ui.scene.reconstruction_view, kv::ReconstructionView::SideBySide);
+  EXPECT_EQ(ui.prefs.scene.reconstruction_view, kv::ReconstructionView::SideBySide);
   driver->click(widget_centre("Reconstruction", {"slerp"}));
   using keyscope::extract::Interpolation;
   EXPECT_EQ(state.request().interpolation, Interpolation::Slerp);
@@ -632,9 +632,9 @@ TEST_F(ViewerInput, TheReconstructionViewAndInterpolation) {
 
 TEST_F(ViewerInput, ExportAndScreenshotButtonsAskTheHost) {
   driver->click(centre(toolbar_widget("Export keys")));
-  EXPECT_TRUE(ui.want_export);
+  EXPECT_TRUE(ui.requests.want_export);
   driver->click(centre(toolbar_widget("Screenshot")));
-  EXPECT_TRUE(ui.want_screenshot);
+  EXPECT_TRUE(ui.requests.want_screenshot);
 }
 
 TEST_F(ViewerInput, TheLoadErrorIsDismissedFromTheStatusLine) {
@@ -650,14 +650,14 @@ TEST_F(ViewerInput, TheCompareTabRunsEveryMethodOnItsButton) {
   ASSERT_GE(tabs.size(), 2u);
   driver->click(ImVec2(tabs[1].middle(), layout.clusters.y + 12));
   driver->frame();
-  EXPECT_EQ(ui.analysis_tab, 1);
+  EXPECT_EQ(ui.prefs.analysis_tab, 1);
   EXPECT_FALSE(state.comparison_current());
   driver->click(widget_centre("##analysis", {"##analysis_tabs", "Compare methods###compare", "Compare methods"}));
   EXPECT_TRUE(state.comparison_current());
   EXPECT_EQ(state.comparison().size(), state.methods().size());
   driver->click(ImVec2(tabs[0].middle(), layout.clusters.y + 12));
   driver->frame();
-  EXPECT_EQ(ui.analysis_tab, 0);
+  EXPECT_EQ(ui.prefs.analysis_tab, 0);
 }
 
 // --- held keys and a drop while typing ---------------------------------------------------------------
@@ -690,16 +690,16 @@ TEST_F(ViewerInput, AFileDroppedWhileTypingInThePathFieldReplacesTheText) {
   driver->click(centre(toolbar_widget("##path")));
   driver->press_key(GLFW_KEY_A, /*ctrl=*/true);
   driver->type("half typed");
-  ASSERT_EQ(ui.path_field, "half typed");
+  ASSERT_EQ(ui.prefs.path_field, "half typed");
   kv::DroppedFiles dropped;
   const char* paths[] = {kClip0103.c_str()};
   dropped.add(1, paths);
   EXPECT_TRUE(dropped.open_pending(state, ui));
   driver->frame();
   driver->frame();
-  EXPECT_EQ(ui.path_field, kClip0103);
+  EXPECT_EQ(ui.prefs.path_field, kClip0103);
   driver->press_key(GLFW_KEY_ENTER);
-  EXPECT_EQ(ui.path_field, kClip0103);
+  EXPECT_EQ(ui.prefs.path_field, kClip0103);
   EXPECT_TRUE(state.load_error().empty()) << state.load_error();
   EXPECT_EQ(state.clip()->path, kClip0103);
 }

@@ -50,8 +50,8 @@ class PersistentFramebuffer : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
     state.playback().seek(400);
-    ui.path_field = "01_01.bvh";
-    ui.hide_timings = true;
+    ui.prefs.path_field = "01_01.bvh";
+    ui.prefs.hide_timings = true;
     host = std::make_unique<kv::ViewerHost>(state, ui);
     host->set_persistent_framebuffer(true);
     host->frame(kWidth, kHeight, 0.0);
@@ -126,13 +126,13 @@ TEST_F(PersistentFramebuffer, EveryKindOfChangeGivesAFreshHostsPicture) {
   frame_and_check("cluster");
   state.set_method("uniform");
   frame_and_check("method");
-  ui.scene.reconstruction_view = kv::ReconstructionView::Overlay;
+  ui.prefs.scene.reconstruction_view = kv::ReconstructionView::Overlay;
   frame_and_check("overlay");
   frame_and_check("overlay, again");
   expect_fresh_picture("changes");
 
   state.set_method("isodata");
-  ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+  ui.prefs.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
   frame_and_check("isodata");
   const int joint = kv::first_turning_joint(state.clip()->motion);
   ASSERT_GE(joint, 0);

@@ -49,8 +49,8 @@ Shot render_state(const std::string& path, int frame, bool full,
   EXPECT_TRUE(state.open(path)) << state.load_error();
   state.playback().seek(frame);
   kv::UiState ui;
-  ui.path_field = path.substr(path.rfind('/') + 1);
-  ui.hide_timings = true;
+  ui.prefs.path_field = path.substr(path.rfind('/') + 1);
+  ui.prefs.hide_timings = true;
   if (adjust) adjust(state, ui);
   keyscope::render::OffscreenContext context(kWidth, kHeight);
   kv::ViewerHost host(state, ui);
@@ -87,11 +87,11 @@ TEST(ScreenshotViewer, WholeUiAndEachPanel) {
 
 TEST(ScreenshotViewer, SideBySideAndOverlaidReconstruction) {
   const Shot side = render_state(kClip0101, 400, false, [](kv::ViewerState&, kv::UiState& ui) {
-    ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+    ui.prefs.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
   });
   EXPECT_MATCHES_GOLDEN(side.picture, "viewer_side_by_side_01_01_f400", kViewportTolerance);
   const Shot overlay = render_state(kClip0101, 400, false, [](kv::ViewerState&, kv::UiState& ui) {
-    ui.scene.reconstruction_view = kv::ReconstructionView::Overlay;
+    ui.prefs.scene.reconstruction_view = kv::ReconstructionView::Overlay;
   });
   EXPECT_MATCHES_GOLDEN(overlay.picture, "viewer_overlay_01_01_f400", kViewportTolerance);
 }
@@ -121,8 +121,8 @@ TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
   ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
   state.playback().seek(400);
   kv::UiState ui;
-  ui.path_field = "01_01.bvh";
-  ui.hide_timings = true;
+  ui.prefs.path_field = "01_01.bvh";
+  ui.prefs.hide_timings = true;
   keyscope::render::OffscreenContext context(kWidth, kHeight);
   // What a host of its own draws for the state now (it leaves the context's picture to us).
   const auto fresh_picture = [&] {
@@ -153,7 +153,7 @@ TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
   state.select_cluster(5);
   host.frame(kWidth, kHeight, 0.0);
   state.set_method("uniform");
-  ui.scene.reconstruction_view = kv::ReconstructionView::Overlay;
+  ui.prefs.scene.reconstruction_view = kv::ReconstructionView::Overlay;
   host.frame(kWidth, kHeight, 0.0);
   host.frame(kWidth, kHeight, 0.0);
   expect_same(context.read_pixels(), "changes");
@@ -164,7 +164,7 @@ TEST(ScreenshotViewer, CachedPanelLayerShowsWhatAFreshFrameShows) {
   // 921,600 pixels (whole draw lists' boxes covered 889,600 on 01_03, about 165,000 now); the
   // bound leaves twice as much.
   state.set_method("isodata");
-  ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+  ui.prefs.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
   for (int i = 0; i < 2; ++i) host.frame(kWidth, kHeight, 0.0);
   const int joint = kv::first_turning_joint(state.clip()->motion);
   ASSERT_GE(joint, 0);
@@ -187,7 +187,7 @@ TEST(ScreenshotViewer, ComparisonPanel) {
   const Shot shot = render_state(kClip0101, 400, true, [](kv::ViewerState& state, kv::UiState& ui) {
     state.compare_methods();
     ASSERT_TRUE(state.comparison_current());
-    ui.select_analysis_tab = 1;
+    ui.requests.select_analysis_tab = 1;
   });
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.clusters), "viewer_panel_compare_methods", kUiTolerance);
 }

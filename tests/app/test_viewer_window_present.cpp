@@ -103,8 +103,8 @@ class WindowPresentRegions : public ::testing::Test {
     ASSERT_NE(x_window, 0u) << "no X window titled \"" << kTitle << "\"";
     ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
     state.playback().seek(400);
-    ui.path_field = "01_01.bvh";
-    ui.hide_timings = true;
+    ui.prefs.path_field = "01_01.bvh";
+    ui.prefs.hide_timings = true;
     host = std::make_unique<kv::ViewerHost>(state, ui);
     host->set_persistent_framebuffer(true);
   }
@@ -166,7 +166,7 @@ TEST_F(WindowPresentRegions, TheWindowShowsEveryFrameWholeFromItsChangedBoxes) {
   frame_and_present();
   expect_window_shows_the_frame("weight change");
 
-  ui.scene.reconstruction_view = kv::ReconstructionView::Overlay;
+  ui.prefs.scene.reconstruction_view = kv::ReconstructionView::Overlay;
   state.set_method("uniform");
   frame_and_present();
   frame_and_present();
