@@ -54,10 +54,13 @@ void draw_clusters(ViewerState& state, float height) {
 void draw_comparison(ViewerState& state, const UiState& ui, float height) {
   const int count = static_cast<int>(state.extraction().keys.size());
   if (ImGui::Button("Compare methods")) state.compare_methods();
-  ImGui::SameLine();
-  ImGui::TextDisabled("each at %d keys; on demand", count);
+  char about[64];
+  std::snprintf(about, sizeof about, "each at %d keys; on demand", count);
+  same_line_if_fits(ImGui::CalcTextSize(about).x);
+  ImGui::TextDisabled("%s", about);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Runs every method of the library once (the exact optimum alone takes about 0.2 s on 4511 frames)");
+    ImGui::SetTooltip("Runs every method of the library once, on demand (the exact optimum alone takes about 0.2 s on "
+                      "4511 frames); mean and max: joint position error in cm");
   const auto& rows = state.comparison();
   if (rows.empty()) {
     ImGui::TextDisabled("not run for this clip yet");
@@ -66,10 +69,10 @@ void draw_comparison(ViewerState& state, const UiState& ui, float height) {
   if (!state.comparison_current())
     ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "made at %d keys, before the last change", state.comparison_key_count());
   else if (!ui.prefs.hide_timings)
-    ImGui::TextDisabled("took %.0f ms", state.comparison_ms());
+    ImGui::TextDisabled("took %.0f ms; errors in cm", state.comparison_ms());
   else
-    ImGui::TextDisabled("at %d keys", state.comparison_key_count());
-  if (!begin_table("##comparison", {"method", "keys", "E", "mean cm", "max cm", "SSE/opt"},
+    ImGui::TextDisabled("at %d keys; errors in cm", state.comparison_key_count());
+  if (!begin_table("##comparison", {"method", "keys", "E", "mean", "max", "SSE/opt"},
                    std::max(height - ImGui::GetCursorPosY(), 40.0f)))
     return;
   for (const MethodComparison& row : rows) {

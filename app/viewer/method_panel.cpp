@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 
@@ -27,7 +28,9 @@ void draw_method(ViewerState& state, UiState& ui) {
   }
   int keys = state.request().keys;
   ImGui::SetNextItemWidth(110);
-  if (ImGui::InputInt("keys (0: as ISODATA)", &keys, 1, 10)) state.set_key_count(keys);
+  if (ImGui::InputInt("keys (0: auto)", &keys, 1, 10)) state.set_key_count(keys);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("key count of the fixed-count methods; 0: as many as ISODATA finds");
   if (budget) ImGui::EndDisabled();
   // Error budget: the fewest keys whose largest error stays within the slider's value,
   // instead of the method and its count (as `keyscope batch --max-error 2cm|2deg`).
@@ -35,7 +38,10 @@ void draw_method(ViewerState& state, UiState& ui) {
   if (ImGui::Checkbox("max error", &use_budget))
     state.set_error_budget(use_budget ? ui.prefs.budget_value : 0.0, ui.prefs.budget_degrees);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(92);
+  // The slider gives up width on a narrow panel so that "deg" stays beside it.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float deg_width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize("deg").x;
+  ImGui::SetNextItemWidth(std::min(92.0f, ImGui::GetContentRegionAvail().x - style.ItemSpacing.x - deg_width));
   ImGui::SliderFloat("##budget", &ui.prefs.budget_value, 0.1f, 30.0f, ui.prefs.budget_degrees ? "%.1f deg" : "%.1f cm",
                      ImGuiSliderFlags_Logarithmic);
   if (ImGui::IsItemDeactivatedAfterEdit() && use_budget) state.set_error_budget(ui.prefs.budget_value, ui.prefs.budget_degrees);
@@ -44,7 +50,8 @@ void draw_method(ViewerState& state, UiState& ui) {
   if (ImGui::Checkbox("deg", &ui.prefs.budget_degrees) && use_budget) state.set_error_budget(ui.prefs.budget_value, ui.prefs.budget_degrees);
   // Eq. 1's per-joint term (`--distance`); the wrap setting belongs to the Euler reading alone.
   const extract::FrameMetric reading = state.request().distance;
-  ImGui::SetNextItemWidth(110);
+  ImGui::SetNextItemWidth(std::min(
+      110.0f, ImGui::GetContentRegionAvail().x - style.ItemInnerSpacing.x - ImGui::CalcTextSize("Eq. 1 distance").x));
   if (ImGui::BeginCombo("Eq. 1 distance", std::string(extract::to_string(reading)).c_str())) {
     for (const std::string_view word : extract::words<extract::FrameMetric>()) {
       extract::FrameMetric metric{};
@@ -70,6 +77,9 @@ void draw_method(ViewerState& state, UiState& ui) {
     return;
   }
   if (ImGui::BeginTable("##results", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    // The names as wide as the longest, the values the rest: both whole on a narrow panel.
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
     auto row = [](const char* name, const char* fmt, double value) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();

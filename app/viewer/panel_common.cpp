@@ -32,6 +32,16 @@ void draw_window_border() {
   dl->PopClipRect();
 }
 
+void same_line_if_fits(float width) {
+  const float next_x = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (next_x + width <= right) ImGui::SameLine();
+}
+
+float small_button_width(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
 bool begin_table(const char* id, std::initializer_list<const char*> columns, float height) {
   constexpr ImGuiTableFlags flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
                                     ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;

@@ -73,6 +73,13 @@ void add_background_around(const ImVec2& hole_min, const ImVec2& hole_max);
 // the window's inner rectangle).
 void draw_window_border();
 
+// Puts the next item, `width` wide, on the line of the last one when it still fits in the
+// window's content region; else it starts the next line (a row of buttons wraps on a narrow panel).
+void same_line_if_fits(float width);
+
+// The width of a SmallButton labelled `label`.
+float small_button_width(const char* label);
+
 // A scrolling table of `height` pixels with a frozen header row of `columns`; false when ImGui
 // skips it (then no EndTable).
 bool begin_table(const char* id, std::initializer_list<const char*> columns, float height);

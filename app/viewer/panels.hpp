@@ -7,7 +7,7 @@
 
 namespace keyscope::viewer {
 
-void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r);               // toolbar.cpp
+void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r, int rows);     // toolbar.cpp
 void draw_weights_panel(ViewerState& state, const PixelRect& r);                      // weights_panel.cpp
 void draw_method_panel(ViewerState& state, UiState& ui, const PixelRect& r);          // method_panel.cpp
 void draw_threshold_panel(const ViewerState& state, UiState& ui, const PixelRect& r); // threshold_panel.cpp

@@ -12,7 +12,7 @@
 
 namespace keyscope::viewer {
 
-void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
+void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r, int rows) {
   begin_panel("##toolbar", r, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
   ImGui::TextColored(ImVec4(0.26f, 0.59f, 0.98f, 1.0f), "KeyScope");
   ImGui::SameLine();
@@ -53,7 +53,8 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r) {
   ImGui::Text("frame %d / %d  %.3f s", playback.frame(), std::max(playback.frame_count() - 1, 0),
               playback.time());
 
-  ImGui::SameLine(0, 18.0f);
+  // On two rows (a narrow display) the export and the screenshot start the second.
+  if (rows < 2) ImGui::SameLine(0, 18.0f);
   const bool has = state.has_clip();
   if (!has) ImGui::BeginDisabled();
   if (ImGui::Button("Export keys")) ui.requests.want_export = true;

@@ -61,7 +61,7 @@ PixelRect draw_ui(ViewerState& state, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
   const Layout layout = compute_layout(io.DisplaySize.x, io.DisplaySize.y);
   handle_keys(state);
-  draw_toolbar(state, ui, layout.toolbar);
+  draw_toolbar(state, ui, layout.toolbar, layout.toolbar_rows);
   draw_weights_panel(state, layout.weights);
   draw_method_panel(state, ui, layout.method);
   draw_threshold_panel(state, ui, layout.threshold);

@@ -22,11 +22,17 @@ struct PixelRect {
 // The fixed layout of the main window for a display size: a toolbar, the weights/method column
 // on the left, the analysis column on the right, the timeline at the bottom, the viewport in the
 // middle. Fixed (not user-dockable) so that a state always looks the same, on screen and in tests.
+// From 1024x600 up every panel shows all its controls and whole labels (tests/app/
+// test_viewer_layout.cpp): below kToolbarOneRowWidth the toolbar takes two rows, and the
+// columns keep the width their tables need.
 struct Layout {
   PixelRect toolbar, left, right, timeline, viewport, status;
   // The panels inside the two columns.
   PixelRect weights, method, threshold, clusters, reconstruction;
+  int toolbar_rows = 1;  // 2: the export and the screenshot go on a second row
 };
+// The narrowest display whose toolbar fits one row (with room for a clip of 100,000 frames).
+inline constexpr float kToolbarOneRowWidth = 1280.0f;
 Layout compute_layout(float display_width, float display_height);
 
 // Where the last frame drew the timeline's track, in pixels: its frame columns and its rows

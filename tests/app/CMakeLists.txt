@@ -48,6 +48,12 @@ keyscope_add_test(test_viewer_damage
   SOURCES test_damage_boxes.cpp test_draw_damage.cpp
   LIBS keyscope_viewer_damage)
 
+# The panels at 1024x600 and up (suite ViewerLayout): nothing cut off, by ImGui's own measures of
+# the real panels' windows, tables, tabs and toolbar controls; no GL.
+keyscope_add_test(test_viewer_layout
+  SOURCES test_viewer_layout.cpp
+  LIBS keyscope_viewer_ui)
+
 # The panels' pictures (timeline data layer, threshold curve) rasterized on the CPU, and the
 # real timeline's picture through the real panels; no GL.
 keyscope_add_test(test_panel_pictures

@@ -535,7 +535,7 @@ TEST_F(ViewerInput, ThePresetButtonsSetEveryWeight) {
   EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Equal);
   const auto& equal = state.request().joint_weights;
   EXPECT_TRUE(std::all_of(equal.begin(), equal.end(), [&](double w) { return w == equal.front() && w > 0; }));
-  driver->click(widget_centre(kWeightsPanel, {"No fingers/thumbs"}));
+  driver->click(widget_centre(kWeightsPanel, {"No fingers"}));
   EXPECT_EQ(state.weight_preset(), kv::WeightPreset::NoFingersAndThumbs);
   const auto& joints = clip_0101()->motion.joints;
   int fingers = 0;
@@ -554,11 +554,11 @@ TEST_F(ViewerInput, TheMethodComboAndTheKeyCount) {
   EXPECT_EQ(state.request().method, "uniform");
   EXPECT_EQ(state.extraction().method, "uniform");
   // InputInt's + button, three times.
-  const ImRect plus = widget(kMethodPanel, {"keys (0: as ISODATA)", "+"});
+  const ImRect plus = widget(kMethodPanel, {"keys (0: auto)", "+"});
   for (int i = 0; i < 3; ++i) driver->click(plus.GetCenter());
   EXPECT_EQ(state.request().keys, 3);
   EXPECT_EQ(state.extraction().keys.size(), 3u);
-  driver->click(widget_centre(kMethodPanel, {"keys (0: as ISODATA)", "-"}));
+  driver->click(widget_centre(kMethodPanel, {"keys (0: auto)", "-"}));
   EXPECT_EQ(state.request().keys, 2);
 }
 
