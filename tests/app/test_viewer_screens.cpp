@@ -1,6 +1,7 @@
 // Screenshot tests of the viewer through OSMesa, against goldens in tests/golden/: the whole UI
-// on a CMU clip, each panel of it, the side-by-side and overlaid reconstruction, and the timeline
-// after a weight change (added and removed keys marked). Pictures go to <build>/screenshots/.
+// on a CMU clip (at 1280x720 and at 1024x600), each panel of it, the side-by-side and overlaid
+// reconstruction, and the timeline after a weight change (added and removed keys marked).
+// Pictures go to <build>/screenshots/.
 // Refresh on purpose: KEYSCOPE_UPDATE_GOLDENS=1 ctest --test-dir build -R Screenshot
 #include <gtest/gtest.h>
 
@@ -42,9 +43,10 @@ struct Shot {
 };
 
 // Opens a clip at a frame, lets `adjust` change the state, and renders the whole UI (or the
-// viewport alone) as `keyscope render` does.
+// viewport alone) as `keyscope render` does, at width x height.
 Shot render_state(const std::string& path, int frame, bool full,
-                  const std::function<void(kv::ViewerState&, kv::UiState&)>& adjust = {}) {
+                  const std::function<void(kv::ViewerState&, kv::UiState&)>& adjust = {}, int width = kWidth,
+                  int height = kHeight) {
   kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
   EXPECT_TRUE(state.open(path)) << state.load_error();
   state.playback().seek(frame);
@@ -52,14 +54,14 @@ Shot render_state(const std::string& path, int frame, bool full,
   ui.prefs.path_field = path.substr(path.rfind('/') + 1);
   ui.prefs.hide_timings = true;
   if (adjust) adjust(state, ui);
-  keyscope::render::OffscreenContext context(kWidth, kHeight);
+  keyscope::render::OffscreenContext context(width, height);
   kv::ViewerHost host(state, ui);
   if (full) {
-    for (int i = 0; i < 3; ++i) host.frame(kWidth, kHeight, 0.0);
+    for (int i = 0; i < 3; ++i) host.frame(width, height, 0.0);
   } else {
-    host.viewport_only(kWidth, kHeight);
+    host.viewport_only(width, height);
   }
-  return {context.read_pixels(), kv::compute_layout(kWidth, kHeight)};
+  return {context.read_pixels(), kv::compute_layout(static_cast<float>(width), static_cast<float>(height))};
 }
 
 Image crop(const Image& image, const kv::PixelRect& r) {
@@ -83,6 +85,16 @@ TEST(ScreenshotViewer, WholeUiAndEachPanel) {
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.right), "viewer_panel_threshold_clusters_reconstruction",
                         kUiTolerance);
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.timeline), "viewer_panel_timeline", kUiTolerance);
+}
+
+// At a laptop's 1024x600: the toolbar on two rows, the columns at their least widths, every
+// control and label whole (test_viewer_layout.cpp checks that on ImGui's measures).
+TEST(ScreenshotViewer, WholeUiAt1024x600) {
+  const Shot shot = render_state(kClip0101, 400, true, {}, 1024, 600);
+  ASSERT_EQ(shot.picture.width, 1024);
+  ASSERT_EQ(shot.picture.height, 600);
+  EXPECT_EQ(shot.layout.toolbar_rows, 2);
+  EXPECT_MATCHES_GOLDEN(shot.picture, "viewer_full_01_01_f400_1024x600", kViewportTolerance);
 }
 
 TEST(ScreenshotViewer, SideBySideAndOverlaidReconstruction) {
