@@ -96,7 +96,9 @@ void register_render(CLI::App& app) {
       "render", "Draw what the viewer shows for a clip offscreen (OSMesa, no display) into a PNG");
   render->add_option("file", options->file, "BVH file")->required();
   render->add_option("--frame", options->frame, "Frame to show (0-based, default 0)");
-  render->add_option("--size", options->size, "Picture size WIDTHxHEIGHT (default 1280x720)")
+  render->add_option("--size", options->size,
+                     "Picture size WIDTHxHEIGHT (default 1280x720; the window's layout at that size: every control "
+                     "shows from 1024x600 up)")
       ->check([](const std::string& text) {
         int width = 0, height = 0;
         return parse_size(text, width, height) ? std::string()

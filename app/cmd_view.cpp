@@ -375,7 +375,9 @@ void register_view(CLI::App& app) {
                    "With --frames/--bench-frames: open this second file half-way through");
   view->add_option("--screenshot", options->screenshot,
                    "With --frames/--bench-frames: save the last frame as this PNG");
-  view->add_option("--width", options->width, "Window width in pixels (default 1280)")->check(CLI::Range(320, 8192));
+  view->add_option("--width", options->width,
+                   "Window width in pixels (default 1280; every control shows from 1024x600 up, the toolbar on "
+                   "two rows below 1280)")->check(CLI::Range(320, 8192));
   view->add_option("--height", options->height, "Window height in pixels (default 720)")->check(CLI::Range(240, 8192));
   view->add_option("--present", options->present,
                    "How frames reach the window: regions (copy only the changed boxes; the back buffer keeps the "
