@@ -47,7 +47,7 @@ inline PixelBox triangle_box(const ImDrawVert* const (&v)[3], const PixelBox& sc
   const float max_x = std::max({v[0]->pos.x, v[1]->pos.x, v[2]->pos.x});
   const float max_y = std::max({v[0]->pos.y, v[1]->pos.y, v[2]->pos.y});
   const PixelBox vertices{static_cast<int>(std::floor(min_x * scale)) - 1, static_cast<int>(std::floor(min_y * scale)) - 1,
-                     static_cast<int>(std::ceil(max_x * scale)) + 1, static_cast<int>(std::ceil(max_y * scale)) + 1};
+                          static_cast<int>(std::ceil(max_x * scale)) + 1, static_cast<int>(std::ceil(max_y * scale)) + 1};
   return vertices.intersect(scissor);
 }
 
@@ -63,8 +63,8 @@ struct ListTriangles {
     PixelBox extent;
   };
   std::vector<Command> commands;
-  PixelBox extent;                  // all of them
-  bool has_callback = false;   // a user callback: pixels unknown
+  PixelBox extent;            // all of them
+  bool has_callback = false;  // a user callback: pixels unknown
 };
 
 // The triangles of `list` that touch a pixel of `screen` (the framebuffer, top-left origin) at
