@@ -81,16 +81,23 @@ if(TARGET keyscope_viewer_gl)
     LIBS keyscope_plot keyscope_test_golden)
   add_dependencies(test_compare_plot keyscope)
 
-  # The window under Xvfb: opens a clip, plays, loads a second clip half-way, exits 0.
-  # On a display of its own (render's with_xvfb.sh: no race between parallel tests; the prefix
-  # KEYSCOPE_WITH_XVFB comes from tests/CMakeLists.txt).
+  # The window under Xvfb: opens a clip, plays, loads a second clip half-way, saves its last
+  # frame and exits 0. On a display of its own (render's with_xvfb.sh: no race between parallel
+  # tests; the prefix KEYSCOPE_WITH_XVFB comes from tests/CMakeLists.txt). expect_lines.sh fails
+  # the test on another exit code or a missing line (PASS_REGULAR_EXPRESSION would pass a crash
+  # after the line).
+  set(KEYSCOPE_EXPECT_LINES ${CMAKE_CURRENT_SOURCE_DIR}/expect_lines.sh)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/screenshots)  # the smoke test's last frame goes there
+  set(smoke_screenshot ${CMAKE_BINARY_DIR}/screenshots/viewer_window_xvfb_01_03.png)
   add_test(NAME viewer_window_smoke
-    COMMAND ${KEYSCOPE_WITH_XVFB}
+    COMMAND ${KEYSCOPE_EXPECT_LINES}
+      "screenshot saved to ${smoke_screenshot}"
+      "ran 40 frames; clip ${KEYSCOPE_CMU_DIR}/01_03.bvh"
+      --
+      ${KEYSCOPE_WITH_XVFB}
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh
-      --screenshot ${CMAKE_BINARY_DIR}/screenshots/viewer_window_xvfb_01_03.png)
-  set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "ran 40 frames; clip [^\n]*01_03\\.bvh")
+      --screenshot ${smoke_screenshot})
+  set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
   # The viewer's keys through the real GLFW platform backend in a hidden window (suite
   # ViewerWindowInput): the input tests' key map is the backend's.
   add_executable(test_viewer_window_input test_viewer_window_input.cpp)
@@ -114,12 +121,16 @@ if(TARGET keyscope_viewer_gl)
   set_tests_properties(WindowPresentRegions.UnderXvfb PROPERTIES TIMEOUT 300
     ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 
-  # A second file that does not read: the window keeps the first clip and still exits 0.
+  # A second file that does not read: the window says why, keeps the first clip and still exits 0.
   add_test(NAME viewer_window_bad_second_file
-    COMMAND ${KEYSCOPE_WITH_XVFB}
+    COMMAND ${KEYSCOPE_EXPECT_LINES}
+      "/no/such/file.bvh: cannot read the file: no such file"
+      "ran 20 frames; clip ${KEYSCOPE_CMU_DIR}/01_01.bvh"
+      --
+      ${KEYSCOPE_WITH_XVFB}
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 20 --then /no/such/file.bvh)
-  set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}"
-    PASS_REGULAR_EXPRESSION "ran 20 frames; clip [^\n]*01_01\\.bvh")
+  set_tests_properties(viewer_window_bad_second_file PROPERTIES TIMEOUT 300
+    ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 endif()
 
 # `keyscope info` end to end: runs the built executable.
