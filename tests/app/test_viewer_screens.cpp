@@ -205,14 +205,25 @@ TEST(ScreenshotViewer, ComparisonPanel) {
 }
 
 // `keyscope render` end to end: the built command draws through OSMesa what the viewer draws for
-// that state (the viewport alone: exactly this suite's golden; the whole UI: the same timeline
-// and analysis column; the method panel's wall time and the path field differ by design).
+// that state: the viewport alone exactly the viewer's viewport (side by side, the default), the
+// whole UI the same timeline and analysis column (the method panel's wall time and the path field
+// differ by design). Each of its pictures has a golden of its own (keyscope_render_*), so that a
+// refresh of the goldens does not make one test's picture the other's reference.
 // Its pictures: <build>/screenshots/keyscope_render_01_01_f400_{viewport,full}.png.
 TEST(ScreenshotViewer, KeyscopeRenderDrawsWhatTheViewerDraws) {
   const std::filesystem::path dir = keyscope::test::screenshot_dir();
   std::filesystem::create_directories(dir);
+  const Shot viewer_viewport = render_state(kClip0101, 400, false, [](kv::ViewerState&, kv::UiState& ui) {
+    ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+  });
+  const Shot viewer_full = render_state(kClip0101, 400, true);
+  const kv::Layout layout = kv::compute_layout(kWidth, kHeight);
+  const auto same = [](const Image& a, const Image& b) {
+    return keyscope::render::compare_images(a, b, Tolerance{0, 0.0});
+  };
   for (const char* view : {"viewport", "full"}) {
-    const std::filesystem::path out = dir / (std::string("keyscope_render_01_01_f400_") + view + ".png");
+    const std::string name = std::string("keyscope_render_01_01_f400_") + view;
+    const std::filesystem::path out = dir / (name + ".png");
     std::filesystem::remove(out);
     const keyscope::test::CliRun run = keyscope::test::run_keyscope(
         "render " + kClip0101 + " --frame 400 --size 1280x720 --view " + view + " --out " + out.string(), true);
@@ -222,11 +233,15 @@ TEST(ScreenshotViewer, KeyscopeRenderDrawsWhatTheViewerDraws) {
     ASSERT_EQ(picture.width, kWidth);
     ASSERT_EQ(picture.height, kHeight);
     if (std::string(view) == "viewport") {
-      EXPECT_MATCHES_GOLDEN(picture, "viewer_side_by_side_01_01_f400", kViewportTolerance);
+      const auto comparison = same(picture, viewer_viewport.picture);
+      EXPECT_TRUE(comparison.passed) << "not the viewer's viewport: " << comparison.summary;
+      EXPECT_MATCHES_GOLDEN(picture, name, kViewportTolerance);
     } else {
-      const kv::Layout layout = kv::compute_layout(kWidth, kHeight);
-      EXPECT_MATCHES_GOLDEN(crop(picture, layout.timeline), "viewer_panel_timeline", kUiTolerance);
-      EXPECT_MATCHES_GOLDEN(crop(picture, layout.right), "viewer_panel_threshold_clusters_reconstruction", kUiTolerance);
+      for (const auto& [part, rect] : {std::pair{"timeline", layout.timeline}, std::pair{"analysis_column", layout.right}}) {
+        const auto comparison = same(crop(picture, rect), crop(viewer_full.picture, rect));
+        EXPECT_TRUE(comparison.passed) << "not the viewer's " << part << ": " << comparison.summary;
+        EXPECT_MATCHES_GOLDEN(crop(picture, rect), name + "_" + part, kUiTolerance);
+      }
     }
   }
 }
