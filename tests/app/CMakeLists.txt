@@ -62,10 +62,12 @@ keyscope_add_test(test_panel_pictures
 
 if(TARGET keyscope_viewer_gl)
   # Screenshot tests of the viewer's panels through OSMesa (suite ScreenshotViewer), against
-  # goldens in tests/golden/viewer_*.png; pictures in <build>/screenshots/.
+  # goldens in tests/golden/viewer_*.png and keyscope_render_*.png; pictures in
+  # <build>/screenshots/. The panels' numbers as printed text (panel_text.hpp) against the
+  # built keyscope's extract and compare JSON.
   keyscope_add_test(test_viewer_screens
     SOURCES test_viewer_screens.cpp
-    LIBS keyscope_viewer_gl keyscope_test_golden)
+    LIBS keyscope_viewer_gl keyscope_test_golden nlohmann_json::nlohmann_json)
   add_dependencies(test_viewer_screens keyscope)  # runs `keyscope render` too
 
   # The host drawing in place into a framebuffer that keeps its pixels (the window's --present
