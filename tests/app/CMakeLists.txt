@@ -82,6 +82,9 @@ if(TARGET keyscope_viewer_gl)
     SOURCES test_compare_plot.cpp
     LIBS keyscope_plot keyscope_test_golden)
   add_dependencies(test_compare_plot keyscope)
+  if(KEYSCOPE_PLOT_FONT)  # the test maps values to pixels with the chart font's size
+    target_compile_definitions(test_compare_plot PRIVATE KEYSCOPE_PLOT_FONT="${KEYSCOPE_PLOT_FONT}")
+  endif()
 
   # The window under Xvfb: opens a clip, plays, loads a second clip half-way, saves its last
   # frame and exits 0. On a display of its own (render's with_xvfb.sh: no race between parallel

@@ -40,11 +40,13 @@ namespace {
 constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 // Panels are text, lines and flat fills, exact under llvmpipe; their pictures keep the layout
-// (a moved or missing widget), their numbers are checked as text (a changed digit is 8-18
-// pixels, under the room left here). The whole UI includes the shaded viewport and gets the
-// viewport's room.
+// (a moved or missing widget), their numbers are checked as text. The whole UI includes the
+// shaded viewport and gets the viewport's room: 0.2% of the pixels (1,843 of 1280x720; a limb
+// drawn elsewhere moves more) may be off by more than 32 of 255 in a channel. Measured on
+// llvmpipe: at most 1 such pixel, the same in 5 runs (3 of them beside other builds, load 7-9 on
+// 2 cores).
 const Tolerance kUiTolerance{16, 0.0002};
-const Tolerance kViewportTolerance{32, 0.01};
+const Tolerance kViewportTolerance{32, 0.002};
 
 const std::string kClip0101 = std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh";
 
