@@ -1,7 +1,11 @@
 // What the viewport draws for a state, without pixels: the skeletons, where, and their colours.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
 #include <memory>
+#include <utility>
 
 #include "viewer/scene.hpp"
 #include "viewer/ui.hpp"
@@ -100,11 +104,39 @@ TEST(Scene, NeighbouringClustersGetDifferentColours) {
   for (int c = 0; c < 30; ++c) EXPECT_NE(kv::cluster_colour(c), kv::cluster_colour(c + 1));
 }
 
+// Rectangles tile a region when none overlaps another, each lies inside it and their areas add
+// up to its area.
+::testing::AssertionResult tile(const kv::PixelRect& region, std::initializer_list<kv::PixelRect> parts) {
+  const auto overlap = [](const kv::PixelRect& a, const kv::PixelRect& b) {
+    const float w = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+    const float h = std::min(a.y + a.height, b.y + b.height) - std::max(a.y, b.y);
+    return w > 1e-3f && h > 1e-3f;
+  };
+  double area = 0;
+  for (auto a = parts.begin(); a != parts.end(); ++a) {
+    if (a->width <= 0 || a->height <= 0) return ::testing::AssertionFailure() << "part " << a - parts.begin() << " is empty";
+    if (a->x < region.x - 1e-3f || a->y < region.y - 1e-3f || a->x + a->width > region.x + region.width + 1e-3f ||
+        a->y + a->height > region.y + region.height + 1e-3f)
+      return ::testing::AssertionFailure() << "part " << a - parts.begin() << " reaches outside";
+    for (auto b = a + 1; b != parts.end(); ++b)
+      if (overlap(*a, *b))
+        return ::testing::AssertionFailure() << "parts " << a - parts.begin() << " and " << b - parts.begin() << " overlap";
+    area += static_cast<double>(a->width) * a->height;
+  }
+  const double whole = static_cast<double>(region.width) * region.height;
+  if (std::abs(area - whole) > 1e-3 * whole)
+    return ::testing::AssertionFailure() << "the parts cover " << area << " of " << whole;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(Layout, PanelsTileTheDisplayWithoutOverlap) {
+  for (const auto& [w, h] : {std::pair{1280.0f, 720.0f}, std::pair{1920.0f, 1080.0f}, std::pair{800.0f, 600.0f}}) {
+    const kv::Layout l = kv::compute_layout(w, h);
+    EXPECT_TRUE(tile({0, 0, w, h}, {l.toolbar, l.left, l.viewport, l.right, l.timeline, l.status})) << w << "x" << h;
+    EXPECT_TRUE(tile(l.left, {l.weights, l.method})) << w << "x" << h;
+    EXPECT_TRUE(tile(l.right, {l.threshold, l.clusters, l.reconstruction})) << w << "x" << h;
+  }
   const kv::Layout l = kv::compute_layout(1280, 720);
-  EXPECT_FLOAT_EQ(l.left.width + l.viewport.width + l.right.width, 1280.0f);
-  EXPECT_FLOAT_EQ(l.viewport.x, l.left.x + l.left.width);
-  EXPECT_FLOAT_EQ(l.toolbar.height + l.viewport.height + l.timeline.height + l.status.height, 720.0f);
   EXPECT_GT(l.viewport.width, 500.0f);
   EXPECT_GT(l.viewport.height, 300.0f);
 }

@@ -177,9 +177,9 @@ TEST_F(ViewerInput, TheSpeedSliderSpansPointOneToFourTimes) {
   const ImRect slider = toolbar_widget("##speed");
   ASSERT_DOUBLE_EQ(playback().speed(), 1.0);
   driver->click(ImVec2(slider.Max.x, slider.GetCenter().y));
-  EXPECT_NEAR(playback().speed(), kv::Playback::kMaxSpeed, 1e-6);
+  EXPECT_NEAR(playback().speed(), 4.0, 1e-6);
   driver->click(ImVec2(slider.Min.x, slider.GetCenter().y));
-  EXPECT_NEAR(playback().speed(), kv::Playback::kMinSpeed, 1e-6);
+  EXPECT_NEAR(playback().speed(), 0.1, 1e-6);
   // A drag from the left end to the middle: a logarithmic slider's middle is the geometric mean
   // of its ends, 0.63x (the value rounded to the label's one decimal).
   driver->drag(ImVec2(slider.Min.x, slider.GetCenter().y), slider.GetCenter(), 4);
@@ -438,14 +438,17 @@ TEST_F(ViewerInput, RightOrMiddleDragPansTheCameraAndStopsFollowingTheRoot) {
 
 TEST_F(ViewerInput, TheWheelZoomsTheCamera) {
   const kv::PixelRect v = driver->viewport();
+  const float framed = ui.prefs.camera.distance;
   keyscope::render::OrbitCamera expected = ui.prefs.camera;
   expected.zoom(2);
   driver->scroll(ImVec2(v.x + v.width * 0.5f, v.y + v.height * 0.5f), 2);
   expect_same_camera(ui.prefs.camera, expected);
-  EXPECT_LT(ui.prefs.camera.distance, ui.prefs.camera.distance / 0.88f);
+  // Two steps up: closer, by 12% of the distance a step (camera.hpp).
+  EXPECT_NEAR(ui.prefs.camera.distance, framed * 0.88f * 0.88f, 1e-5f * framed);
   expected.zoom(-3);
   driver->scroll(ImVec2(v.x + v.width * 0.3f, v.y + v.height * 0.7f), -3);
   expect_same_camera(ui.prefs.camera, expected);
+  EXPECT_NEAR(ui.prefs.camera.distance, framed / 0.88f, 1e-5f * framed) << "three steps down: one step farther than framed";
 }
 
 // Over a panel ImGui wants the mouse: drags and the wheel there leave the camera alone.

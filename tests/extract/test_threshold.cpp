@@ -44,19 +44,27 @@ TEST(Threshold, Eq2OnAHandMadeDifFindsTheKnownT) {
 }
 
 TEST(Threshold, TheTwoReadingsDifferWhereClassSizesDiffer) {
-  // A long tail of moderate values: the printed reading (dispersion / size) prefers a larger
-  // class 1 than the variance reading.
+  // A long tail of moderate values above a flat floor: the printed reading (sqrt(ssd) / size)
+  // charges a small class less than the variance reading (ssd / size) does, so it cuts after
+  // fewer of the top values: the two minima lie at different T (1 and 12 by the brute-force
+  // curves), each the minimum of its own curve.
   std::vector<double> dif;
   for (int i = 0; i < 200; ++i) dif.push_back(1.0 + 0.01 * (i % 7));
   for (int i = 0; i < 30; ++i) dif.push_back(3.0 + 0.5 * i);
   const ke::Threshold variance = ke::adaptive_threshold(dif, ke::Dispersion::Variance);
   const ke::Threshold printed = ke::adaptive_threshold(dif, ke::Dispersion::Printed);
-  for (const ke::Threshold* t : {&variance, &printed})
-    for (int T = 1; T < static_cast<int>(dif.size()); ++T)
-      EXPECT_NEAR(t->curve[static_cast<std::size_t>(T - 1)],
-                  brute_dispersion(dif, T, t == &variance ? ke::Dispersion::Variance : ke::Dispersion::Printed), 1e-9);
-  EXPECT_GE(variance.T, 1);
-  EXPECT_GE(printed.T, 1);
+  for (const ke::Threshold* t : {&variance, &printed}) {
+    const ke::Dispersion dispersion = t == &variance ? ke::Dispersion::Variance : ke::Dispersion::Printed;
+    int brute_T = 1;
+    for (int T = 1; T < static_cast<int>(dif.size()); ++T) {
+      const double brute = brute_dispersion(dif, T, dispersion);
+      EXPECT_NEAR(t->curve[static_cast<std::size_t>(T - 1)], brute, 1e-9);
+      if (brute < brute_dispersion(dif, brute_T, dispersion) - 1e-12) brute_T = T;
+    }
+    EXPECT_EQ(t->T, brute_T) << "each reading's T is its own curve's minimum";
+  }
+  EXPECT_NE(variance.T, printed.T);
+  EXPECT_LT(printed.T, variance.T) << "the printed reading keeps the smaller upper class";
 }
 
 TEST(Threshold, ALongTailPullsTheLiteralReadingsToTheTopValues) {

@@ -52,24 +52,40 @@ TEST(OrbitCamera, FollowMovesTheTargetHorizontallyOnly) {
 
 TEST(OrbitCamera, ZoomChangesDistanceOnlyAndStaysPositive) {
   OrbitCamera camera;
-  const glm::vec3 target = camera.target;
+  const OrbitCamera before = camera;
   camera.zoom(1);
-  EXPECT_LT(camera.distance, 4.0f);
-  EXPECT_EQ(camera.target, target);
+  EXPECT_FLOAT_EQ(camera.distance, before.distance * 0.88f) << "a step is 12% of the distance";
+  EXPECT_EQ(camera.target, before.target);
+  EXPECT_EQ(camera.yaw, before.yaw);
+  EXPECT_EQ(camera.pitch, before.pitch);
+  EXPECT_EQ(camera.fov_y, before.fov_y);
+  // However far the wheel turns, the distance stays positive and finite: clamped to its range.
   camera.zoom(1000);
-  EXPECT_GT(camera.distance, 0.0f);
-  camera.zoom(-1000);
-  EXPECT_LT(camera.distance, 1000.0f);
+  const float nearest = camera.distance;
+  EXPECT_GT(nearest, 0.0f);
+  camera.zoom(1);
+  EXPECT_EQ(camera.distance, nearest) << "no closer than the nearest distance";
+  camera.zoom(-100000);
+  EXPECT_TRUE(std::isfinite(camera.distance));
+  EXPECT_GT(camera.distance, nearest);
+  const float farthest = camera.distance;
+  camera.zoom(-1);
+  EXPECT_EQ(camera.distance, farthest) << "no farther than the farthest distance";
 }
 
 TEST(OrbitCamera, OrbitKeepsDistanceAndClampsPitch) {
   OrbitCamera camera;
+  const OrbitCamera before = camera;
   camera.orbit(100, 0);
-  EXPECT_NEAR(glm::distance(camera.eye(), camera.target), camera.distance, 1e-4f);
+  EXPECT_EQ(camera.distance, before.distance);
+  EXPECT_EQ(camera.target, before.target);
+  EXPECT_NE(camera.yaw, before.yaw);
+  EXPECT_NEAR(glm::distance(camera.eye(), before.target), before.distance, 1e-4f) << "the eye stays on the sphere";
   camera.orbit(0, 100000);
-  EXPECT_LE(camera.pitch, 1.5f);
+  EXPECT_FLOAT_EQ(camera.pitch, 1.5f);
   camera.orbit(0, -100000);
-  EXPECT_GE(camera.pitch, -1.5f);
+  EXPECT_FLOAT_EQ(camera.pitch, -1.5f);
+  EXPECT_EQ(camera.distance, before.distance);
 }
 
 TEST(OrbitCamera, PanMovesTargetAcrossTheView) {
