@@ -31,3 +31,10 @@ keyscope_add_test(test_parallel
 keyscope_add_test(test_rotation_distance
   SOURCES test_rotation_distance.cpp
   LIBS keyscope_motion keyscope_extract)
+
+# The paper's Picture 1 (Eq. 2's minimum inside its curve) on the CMU clips, and on the Bandai
+# Namco clips when they are there (KEYSCOPE_BANDAI_NAMCO_DIR, tests/CMakeLists.txt; skipped
+# otherwise).
+keyscope_add_test(test_threshold_real_clips
+  SOURCES test_threshold_real_clips.cpp
+  LIBS keyscope_motion keyscope_extract)
