@@ -186,12 +186,12 @@ TEST(ScreenshotViewer, WholeUiAndEachPanel) {
   EXPECT_TRUE(printed(method, words("pos. error mean %.2f cm", error["position_mean_cm"].get<double>())));
   EXPECT_TRUE(printed(method, words("pos. error max %.2f cm", error["position_max_cm"].get<double>())));
   EXPECT_TRUE(printed(method, words("clusters %d", static_cast<int>(clusters.size()))));
-  EXPECT_TRUE(printed(method, "0 - + keys (0: as ISODATA)"));
+  EXPECT_TRUE(printed(method, "0 - + keys (0: auto)"));
   EXPECT_EQ(keyscope::test::line_starting(method, "time"), "") << "timings are hidden in screenshots";
   // Weights panel: the visible rows are the joints in order with their weights.
   const auto& weights = text.at("Joint weights (Eq. 1)");
   ASSERT_GE(weights.size(), 3u + 5u);
-  EXPECT_EQ(weights[1], "Hierarchy Equal No fingers/thumbs");
+  EXPECT_EQ(weights[1], "Hierarchy Equal No fingers");
   for (std::size_t row = 2; row < weights.size(); ++row)
     EXPECT_EQ(weights[row], words("%s %.2f", joint_names.at(row - 2).c_str(), joint_weights.at(row - 2)));
   // Threshold panel: T and D_T of Eq. 2.
@@ -352,7 +352,7 @@ TEST(ScreenshotViewer, ComparisonPanel) {
   // Each method's row as `keyscope compare --keys N` measures it at the shown count N (ISODATA at
   // its own count, which is N here), in the panel's order and formats.
   const auto& lines = shot.text.at("##analysis");
-  const auto header = std::find(lines.begin(), lines.end(), "method keys E mean cm max cm SSE/opt");
+  const auto header = std::find(lines.begin(), lines.end(), "method keys E mean max SSE/opt");
   ASSERT_NE(header, lines.end()) << "no comparison table";
   ASSERT_TRUE(printed(lines, "Compare methods each at 113 keys; on demand"));
   const nlohmann::json compared = keyscope_json("compare " + kClip0101 + " --keys 113 --json -");
@@ -382,7 +382,7 @@ TEST(ScreenshotViewer, KeyscopeRenderDrawsWhatTheViewerDraws) {
   const std::filesystem::path dir = keyscope::test::screenshot_dir();
   std::filesystem::create_directories(dir);
   const Shot viewer_viewport = render_state(kClip0101, 400, false, [](kv::ViewerState&, kv::UiState& ui) {
-    ui.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
+    ui.prefs.scene.reconstruction_view = kv::ReconstructionView::SideBySide;
   });
   const Shot viewer_full = render_state(kClip0101, 400, true);
   const kv::Layout layout = kv::compute_layout(kWidth, kHeight);
