@@ -19,9 +19,7 @@ namespace {
 
 struct ExtractCommand {
   std::string path;
-  std::string method = "isodata";
-  int keys = 0;
-  std::string max_error;  // an error budget instead of a method and count (methods_support.hpp)
+  KeyChoice choice;  // --method, --keys or --max-error, as batch and reduce take them
   std::string json;
   MotionOptions motion;
   ExtractOptions options;
@@ -54,35 +52,14 @@ void register_extract(CLI::App& app) {
   auto command = std::make_shared<ExtractCommand>();
   CLI::App* sub = app.add_subcommand("extract", "Key-frames of a clip: the paper's ISODATA method or a baseline");
   sub->add_option("FILE", command->path, "BVH file")->required();
-  std::vector<std::string> names;
-  for (const extract::KeyMethod& method : extract::key_methods()) names.emplace_back(method.name);
-  CLI::Option* method_option =
-      sub->add_option("--method", command->method, "key-frame method")->check(CLI::IsMember(names))->default_str("isodata");
-  CLI::Option* keys_option = sub->add_option("--keys", command->keys,
-                                             "key count for the fixed-count methods (default: the count ISODATA finds)")
-                                 ->check(CLI::PositiveNumber);
-  sub->add_option("--max-error", command->max_error,
-                  "error budget instead of a method and count: the fewest keys whose largest joint position error "
-                  "(1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it (method \"budget\" in the output)")
-      ->check([](const std::string& text) {
-        analysis::Tolerance t;
-        return analysis::parse_tolerance(text, t)
-                   ? std::string()
-                   : "expected a positive number and cm, mm, m or deg, found \"" + text + "\"";
-      })
-      ->excludes(keys_option)
-      ->excludes(method_option);
+  add_key_choice_options(*sub, command->choice);
   sub->add_option("--json", command->json, "write the full result as JSON to PATH, or - for stdout");
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
   sub->callback([command] {
     const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(command->path, command->motion);
     analysis::Request request = request_from(command->options, *clip);
-    KeyChoice choice;  // the defaults batch and reduce share
-    choice.method = command->method;
-    choice.keys = command->keys;
-    choice.max_error = command->max_error;
-    apply_choice(request, choice);
+    apply_choice(request, command->choice);
     const analysis::Run run = analysis::run(*clip, request);
     const nlohmann::json json = analysis::to_json(*clip, run);
     if (command->json == "-") {
@@ -91,7 +68,7 @@ void register_extract(CLI::App& app) {
     }
     print_summary(*clip, run);
     if (request.max_error)
-      std::printf("  budget       --max-error %s (the fewest keys within it)\n", command->max_error.c_str());
+      std::printf("  budget       --max-error %s (the fewest keys within it)\n", command->choice.max_error.c_str());
     if (!command->json.empty()) write_json(command->json, json);
   });
 }

@@ -16,7 +16,8 @@ void add_key_choice_options(CLI::App& command, KeyChoice& choice) {
           ->check(CLI::PositiveNumber);
   command.add_option("--max-error", choice.max_error,
                      "error budget instead of a method and count: the fewest keys whose largest joint position "
-                     "error (1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it")
+                     "error (1cm, 10mm, 0.02m) or largest rotation channel error (2deg) is within it (method "
+                     "\"budget\" in the output)")
       ->check([](const std::string& text) {
         analysis::Tolerance t;
         return analysis::parse_tolerance(text, t)
