@@ -3,6 +3,8 @@
 // clips (../shared/corpus/bandai-namco, when present) extract without Eq. 2 collapsing. Built at
 // test time from the Debian CMU clips; runs the built keyscope end to end.
 #include <gtest/gtest.h>
+
+#include "../bandai_namco.hpp"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -236,17 +238,6 @@ INSTANTIATE_TEST_SUITE_P(Cmu, CmuRewritten, ::testing::Values("01_01.bvh", "01_0
 // The two clips of the cgspeed conversion, which put a T-pose before the motion.
 INSTANTIATE_TEST_SUITE_P(Cmu, CmuWithTPose, ::testing::Values("01_01.bvh", "01_03.bvh"));
 
-// The clips of the second studio's data set, when ../shared is there (not in a fresh clone).
-std::vector<fs::path> corpus_clips() {
-  std::vector<fs::path> clips;
-  const fs::path folder = KEYSCOPE_BANDAI_NAMCO_DIR;
-  std::error_code error;
-  if (!fs::is_directory(folder, error)) return clips;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error))
-    if (entry.path().extension() == ".bvh") clips.push_back(entry.path());
-  std::sort(clips.begin(), clips.end());
-  return clips;
-}
 
 // The per-channel short way between keys, from the file's own numbers: an oracle of "linear
 // interpolation of the continuous angles" that does not use the Euler filter.
@@ -298,8 +289,8 @@ TEST(RealData, DebianClipsExtractWithoutCollapse) {
 }
 
 TEST(RealData, SecondStudioClipsExtractWithoutCollapse) {
-  const std::vector<fs::path> clips = corpus_clips();
-  if (clips.empty()) GTEST_SKIP() << "no Bandai Namco clips in " KEYSCOPE_BANDAI_NAMCO_DIR " (a fresh clone has none): nothing to read";
+  const std::vector<fs::path> clips = keyscope::test::bandai_namco_clips();
+  SKIP_WITHOUT_BANDAI_NAMCO(clips);
   EXPECT_EQ(clips.size(), 12u);
   for (const fs::path& clip : clips) expect_real_clip_extracts_well(clip);
 }

@@ -3,6 +3,8 @@
 // and Eq. 2 under a joint held at gimbal lock with compensating swings (built at test time).
 #include <gtest/gtest.h>
 
+#include "../bandai_namco.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -226,20 +228,15 @@ TEST(RotationReadingGimbalLock, CompensatingSwingsDoNotCollapseEq2UnderRotation)
 // not collapse to the handful of gimbal-lock steps. Not in the repository (CC BY-NC): skipped
 // when the folder is absent.
 TEST(RotationReadingCorpus, BandaiNamcoThresholdsDoNotCollapse) {
-  const std::filesystem::path folder = KEYSCOPE_BANDAI_NAMCO_DIR;
-  if (!std::filesystem::is_directory(folder))
-    GTEST_SKIP() << folder << " is absent (the Bandai Namco clips are CC BY-NC, not in the repository)";
-  int clips = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.path().extension() != ".bvh") continue;
-    const auto read = keyscope::motion::read_bvh_file(entry.path().string());
-    ASSERT_TRUE(read.ok()) << entry.path();
+  const std::vector<std::filesystem::path> corpus = keyscope::test::bandai_namco_clips();
+  SKIP_WITHOUT_BANDAI_NAMCO(corpus);
+  for (const std::filesystem::path& path : corpus) {
+    const auto read = keyscope::motion::read_bvh_file(path.string());
+    ASSERT_TRUE(read.ok()) << path;
     const ke::MotionData motion = keyscope::motion::to_motion_data(*read.clip);
     const ke::ExtractionResult result = ke::extract_isodata(motion, rotation_settings(motion));
-    EXPECT_GT(result.threshold.T, 3) << entry.path().filename();
-    ++clips;
+    EXPECT_GT(result.threshold.T, 3) << path.filename();
   }
-  EXPECT_GT(clips, 0) << "no .bvh file in " << folder;
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 // step has no dispersion): Picture 1's shape is not theirs to reproduce.
 #include <gtest/gtest.h>
 
+#include "../bandai_namco.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -141,18 +143,12 @@ TEST_P(Picture1OnCmu, TheThresholdIsTheInnerMinimumOfEq2sCurve) {
 INSTANTIATE_TEST_SUITE_P(Cmu, Picture1OnCmu, ::testing::Values("01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"));
 
 TEST(Picture1OnBandaiNamco, TheThresholdIsTheInnerMinimumOfEq2sCurve) {
-  const std::filesystem::path folder = KEYSCOPE_BANDAI_NAMCO_DIR;
-  if (!std::filesystem::is_directory(folder))
-    GTEST_SKIP() << folder << " is absent (the Bandai Namco clips are CC BY-NC, not in the repository)";
-  int clips = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.path().extension() != ".bvh") continue;
-    const Prepared clip = read_as_the_commands_do(entry.path());
-    for (const Reading& reading : readings())
-      expect_picture_1(clip.motion, clip.glitches, reading, entry.path().filename().string());
-    ++clips;
+  const std::vector<std::filesystem::path> corpus = keyscope::test::bandai_namco_clips();
+  SKIP_WITHOUT_BANDAI_NAMCO(corpus);
+  for (const std::filesystem::path& path : corpus) {
+    const Prepared clip = read_as_the_commands_do(path);
+    for (const Reading& reading : readings()) expect_picture_1(clip.motion, clip.glitches, reading, path.filename().string());
   }
-  EXPECT_GT(clips, 0) << "no .bvh file in " << folder;
 }
 
 }  // namespace

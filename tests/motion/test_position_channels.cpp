@@ -4,6 +4,8 @@
 // channels on every joint, the channels holding the joints' translations) when they are there.
 #include <gtest/gtest.h>
 
+#include "../bandai_namco.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -348,19 +350,7 @@ INSTANTIATE_TEST_SUITE_P(RealClips, CmuWithSixChannelsEverywhere, ::testing::Val
 // ---------------------------------------------------------------------------------------------
 // The Bandai Namco clips (CC BY-NC: read where they are, never copied into the repository).
 
-std::vector<std::filesystem::path> bandai_namco_clips() {
-  std::vector<std::filesystem::path> clips;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(KEYSCOPE_BANDAI_NAMCO_DIR, error))
-    if (entry.path().extension() == ".bvh") clips.push_back(entry.path());
-  std::sort(clips.begin(), clips.end());
-  return clips;
-}
-
-#define SKIP_WITHOUT_BANDAI_NAMCO(clips)                                                                     \
-  if ((clips).empty())                                                                                       \
-  GTEST_SKIP() << "no Bandai Namco clips in " KEYSCOPE_BANDAI_NAMCO_DIR " (a fresh clone has none; they are " \
-                  "a shared corpus beside the repository)"
+using keyscope::test::bandai_namco_clips;
 
 // The largest range over the frames of a joint's position channels.
 double position_channel_range(const Clip& clip, const Joint& joint) {
