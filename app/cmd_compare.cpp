@@ -50,7 +50,7 @@ struct CountBlock {
   // The second objective of the optimum (issue 5): linear interpolation of the world joint
   // positions between the keys, its exact minimum at this count and the keys that reach it.
   double optimal_position_sum_squared = 0.0;
-  extract::KeySet optimal_position_keys;
+  base::KeySet optimal_position_keys;
 };
 
 int clamp_count(int count, int frames) { return std::clamp(count, std::min(2, frames), frames); }

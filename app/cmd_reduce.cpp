@@ -50,7 +50,7 @@ void register_reduce(CLI::App& app) {
     try {
       if (command->resample) {
         motion::Clip full = clip;
-        const extract::ChannelMatrix reconstruction =
+        const base::ChannelMatrix reconstruction =
             extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
         full.values.assign(reconstruction.data(), reconstruction.data() + reconstruction.size());
         motion::write_bvh_file(command->out, full);

@@ -201,15 +201,15 @@ MethodRun run_method(const PreparedClip& prepared, const std::string& method, in
   return measured;
 }
 
-motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels) {
+motion::PositionMatrix positions_for(const motion::Clip& clip, const base::ChannelMatrix& channels) {
   motion::Clip copy = clip;
   copy.values.assign(channels.data(), channels.data() + channels.size());
   return motion::world_positions_all_frames(copy);
 }
 
-motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const extract::KeySet& keys,
-                                                const extract::ChannelMatrix& reconstruction,
-                                                extract::WorkerPool* workers) {
+motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const base::KeySet& keys,
+                                                const base::ChannelMatrix& reconstruction,
+                                                base::WorkerPool* workers) {
   if (prepared.interpolation != extract::Interpolation::Linear || keys.empty())
     return positions_for(*prepared.clip, reconstruction);
   const motion::PositionMatrix& original = prepared.positions;
@@ -226,13 +226,13 @@ motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, co
   return out;
 }
 
-MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms) {
+MethodRun measure_keys(const PreparedClip& prepared, std::string method, base::KeySet keys, double time_ms) {
   MethodRun run;
   run.method = std::move(method);
   run.keys = std::move(keys);
   run.time_ms = time_ms;
   if (prepared.motion.frame_count() == 0) return run;
-  const extract::ChannelMatrix reconstruction =
+  const base::ChannelMatrix reconstruction =
       extract::reconstruct(prepared.motion, run.keys, prepared.interpolation);
   run.eq7 = extract::rotation_channel_error(prepared.motion, reconstruction);
   run.position = extract::position_error(prepared.positions, reconstruction_positions(prepared, run.keys, reconstruction),

@@ -49,7 +49,7 @@ void add_extract_options(CLI::App& command, ExtractOptions& options);
 // every point for the position error, and the clip's length unit in cm.
 struct PreparedClip {
   const motion::Clip* clip = nullptr;
-  extract::MotionData motion;
+  base::MotionData motion;
   extract::Settings settings;
   extract::Interpolation interpolation = extract::Interpolation::Linear;
   motion::PositionMatrix positions;
@@ -64,7 +64,7 @@ PreparedClip prepare_clip(const motion::Clip& clip, const ExtractOptions& option
 // One method's run on a prepared clip.
 struct MethodRun {
   std::string method;
-  extract::KeySet keys;
+  base::KeySet keys;
   double time_ms = 0.0;                             // the key selection alone
   std::optional<extract::ExtractionResult> isodata; // the pipeline's full result (isodata only)
   extract::ChannelError eq7;
@@ -75,19 +75,19 @@ struct MethodRun {
 MethodRun run_method(const PreparedClip& prepared, const std::string& method, int key_count);
 
 // The measurement of given keys (Eq. 7 and position error), of any key set (run_method ends with it).
-MethodRun measure_keys(const PreparedClip& prepared, std::string method, extract::KeySet keys, double time_ms);
+MethodRun measure_keys(const PreparedClip& prepared, std::string method, base::KeySet keys, double time_ms);
 
 // The world positions of every point for a channel matrix of the clip's layout.
-motion::PositionMatrix positions_for(const motion::Clip& clip, const extract::ChannelMatrix& channels);
+motion::PositionMatrix positions_for(const motion::Clip& clip, const base::ChannelMatrix& channels);
 
 // The world positions of the reconstruction `reconstruction` of the prepared clip from `keys`
 // (extract::reconstruct with prepared.interpolation): linear, the keys' rows and those outside
 // the keys copied from prepared.positions and every segment by
 // motion::linear_reconstruction_positions (no sincos per frame); slerp, positions_for. What
 // measure_keys and the viewer measure (the viewer's rows bit for bit these).
-motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const extract::KeySet& keys,
-                                                const extract::ChannelMatrix& reconstruction,
-                                                extract::WorkerPool* workers = nullptr);
+motion::PositionMatrix reconstruction_positions(const PreparedClip& prepared, const base::KeySet& keys,
+                                                const base::ChannelMatrix& reconstruction,
+                                                base::WorkerPool* workers = nullptr);
 
 // The JSON of one run: frames, frame_time, method, keys, clusters, threshold{T, D_T, curve},
 // error{eq7, position_mean, position_max, ...}, time_ms, and more (docs/commands.md).

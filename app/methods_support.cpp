@@ -54,9 +54,9 @@ namespace {
 
 // Per frame, the largest error of the clip's own reconstruction from `keys`, in the
 // tolerance's unit (cm or degrees).
-std::vector<double> frame_errors(const PreparedClip& prepared, const extract::KeySet& keys,
+std::vector<double> frame_errors(const PreparedClip& prepared, const base::KeySet& keys,
                                  const Tolerance& tolerance) {
-  const extract::ChannelMatrix reconstruction =
+  const base::ChannelMatrix reconstruction =
       extract::reconstruct(prepared.motion, keys, prepared.interpolation);
   const int n = prepared.motion.frame_count();
   std::vector<double> worst(static_cast<size_t>(n), 0.0);
@@ -74,15 +74,15 @@ std::vector<double> frame_errors(const PreparedClip& prepared, const extract::Ke
 
 }  // namespace
 
-extract::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& tolerance) {
-  const extract::MotionData& motion = prepared.motion;
+base::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& tolerance) {
+  const base::MotionData& motion = prepared.motion;
   const int n = motion.frame_count();
   if (n <= 2) {
-    extract::KeySet all;
+    base::KeySet all;
     for (int t = 0; t < n; ++t) all.push_back(t);
     return all;
   }
-  extract::KeySet keys;
+  base::KeySet keys;
   if (tolerance.kind == Tolerance::Kind::Position) {
     // In the clip's units: the chord between the keys' world positions.
     const double limit = tolerance.value / prepared.units_to_cm;
@@ -97,7 +97,7 @@ extract::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& t
   // that reconstruction still breaks the tolerance, at the worst frame of each bad segment.
   for (int round = 0; round < n; ++round) {
     const std::vector<double> worst = frame_errors(prepared, keys, tolerance);
-    extract::KeySet added;
+    base::KeySet added;
     for (size_t k = 1; k < keys.size(); ++k) {
       int bad = -1;
       for (int t = keys[k - 1] + 1; t < keys[k]; ++t)
@@ -125,7 +125,7 @@ MethodRun run_choice(const PreparedClip& prepared, const KeyChoice& choice) {
     throw Exit{2};
   }
   const auto start = std::chrono::steady_clock::now();
-  extract::KeySet keys = budget_keys_for(prepared, tolerance);
+  base::KeySet keys = budget_keys_for(prepared, tolerance);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return measure_keys(prepared, "budget", std::move(keys), ms);
 }

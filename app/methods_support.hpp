@@ -38,7 +38,7 @@ bool parse_tolerance(std::string_view text, Tolerance& out);
 // (slerp, or forward kinematics of the interpolated channels) still exceeds it somewhere, a key
 // added at the worst frame of each such segment until it does not. The result meets the
 // tolerance by the measure `extract` reports.
-extract::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& tolerance);
+base::KeySet budget_keys_for(const PreparedClip& prepared, const Tolerance& tolerance);
 
 // The keys and their measurement for a choice. Method name in the run: the method, or
 // "budget" for --max-error. Unknown method or bad tolerance: message, Exit{2}.

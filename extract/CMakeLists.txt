@@ -1,7 +1,9 @@
-# keyscope_extract: pure computation on plain matrices. Eigen and the standard library only:
-# no GL, no files, no UI. Nothing else may be linked here.
+# keyscope_base (base/): the types and the worker pool the motion model shares with this library.
+add_subdirectory(base)
+
+# keyscope_extract: pure computation on plain matrices. keyscope_base, Eigen and the standard
+# library only: no GL, no files, no UI. Nothing else may be linked here.
 add_library(keyscope_extract
-  src/motion_data.cpp
   src/settings.cpp
   src/distance.cpp
   src/threshold.cpp
@@ -20,8 +22,6 @@ add_library(keyscope_extract
   src/max_error.cpp
   src/kmeans.cpp
   src/beyond.cpp
-  src/parallel.cpp
 )
 target_include_directories(keyscope_extract PUBLIC include)
-find_package(Threads REQUIRED)  # std::thread for WorkerPool (parallel.hpp)
-target_link_libraries(keyscope_extract PUBLIC Eigen3::Eigen Threads::Threads PRIVATE keyscope_warnings)
+target_link_libraries(keyscope_extract PUBLIC keyscope_base Eigen3::Eigen PRIVATE keyscope_warnings)

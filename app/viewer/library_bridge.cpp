@@ -13,18 +13,18 @@
 #include <utility>
 #include <vector>
 
+#include "commands.hpp"
+#include "extract_support.hpp"
+#include "keyscope/base/parallel.hpp"
+#include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/methods.hpp"
-#include "keyscope/extract/parallel.hpp"
-#include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
-#include "commands.hpp"
-#include "extract_support.hpp"
 #include "methods_support.hpp"
 #include "scene.hpp"
 
@@ -49,9 +49,9 @@ struct BridgeClip {
   // or the reading of Eq. 1 (`--distance`) changes.
   std::shared_ptr<const extract::FrameFeatures> features;
   // Threads for the weight change the user waits for (every core; the GL threads idle then):
-  // ISODATA's per-cluster pieces, the same keys as on one thread (extract/parallel.hpp).
-  std::shared_ptr<extract::WorkerPool> workers =
-      std::make_shared<extract::WorkerPool>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  // ISODATA's per-cluster pieces, the same keys as on one thread (base/parallel.hpp).
+  std::shared_ptr<base::WorkerPool> workers =
+      std::make_shared<base::WorkerPool>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 };
 
 // The clip at `path` read as the motion options say, with the caches the viewer keeps of it.
@@ -97,7 +97,7 @@ LoadResult load_clip_file_as(const std::string& path, const cli::MotionOptions& 
   skeleton->values.clear();
   skeleton->values.shrink_to_fit();
   skeleton->frame_count = 0;
-  clip->forward_kinematics = [skeleton](const extract::ChannelMatrix& channels) {
+  clip->forward_kinematics = [skeleton](const base::ChannelMatrix& channels) {
     motion::Clip frames = *skeleton;
     frames.frame_count = static_cast<int>(channels.rows());
     frames.values.assign(channels.data(), channels.data() + channels.size());
@@ -187,8 +187,8 @@ extract::Settings settings_for(const ViewerClip& clip, const ExtractionRequest& 
 // segment whose two keys were neighbours in the previous key set too (same interpolation) copy
 // the previous reconstruction, and only the rest go through forward kinematics. A weight change
 // that moves a few keys re-runs FK on a few segments, not on the whole clip.
-PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::ChannelMatrix& rebuilt,
-                                        const extract::KeySet& keys, Interpolation interpolation,
+PositionMatrix reconstruction_positions(const ViewerClip& clip, const base::ChannelMatrix& rebuilt,
+                                        const base::KeySet& keys, Interpolation interpolation,
                                         const ExtractionView* previous) {
   const int frames = static_cast<int>(rebuilt.rows());
   PositionMatrix out(frames, clip.positions.cols());
@@ -201,7 +201,7 @@ PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::C
                      previous->reconstruction.rows() == frames &&
                      previous->reconstruction.cols() == out.cols();
   if (reuse) {
-    const extract::KeySet& old_keys = previous->keys;
+    const base::KeySet& old_keys = previous->keys;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
       const auto it = std::lower_bound(old_keys.begin(), old_keys.end(), keys[i]);
       if (it == old_keys.end() || *it != keys[i] || it + 1 == old_keys.end() || *(it + 1) != keys[i + 1]) continue;
@@ -236,7 +236,7 @@ PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::C
     motion::world_positions_of_frames(bridge->clip, rebuilt, todo, out, bridge->workers.get());
     return out;
   }
-  extract::ChannelMatrix subset(static_cast<Eigen::Index>(todo.size()), rebuilt.cols());
+  base::ChannelMatrix subset(static_cast<Eigen::Index>(todo.size()), rebuilt.cols());
   for (std::size_t i = 0; i < todo.size(); ++i) subset.row(static_cast<Eigen::Index>(i)) = rebuilt.row(todo[i]);
   const PositionMatrix computed = clip.forward_kinematics(subset);
   for (std::size_t i = 0; i < todo.size(); ++i) out.row(todo[i]) = computed.row(static_cast<Eigen::Index>(i));
@@ -244,7 +244,7 @@ PositionMatrix reconstruction_positions(const ViewerClip& clip, const extract::C
 }
 
 // The bridge's threads for this clip (null for test doubles: the calling thread alone).
-extract::WorkerPool* workers_of(const ViewerClip& clip) {
+base::WorkerPool* workers_of(const ViewerClip& clip) {
   const auto* bridge = static_cast<const BridgeClip*>(clip.library_clip.get());
   return bridge != nullptr ? bridge->workers.get() : nullptr;
 }
@@ -314,7 +314,7 @@ ExtractionView run_extraction(const ViewerClip& clip, const ExtractionRequest& r
 
     const auto follow_up_start = std::chrono::steady_clock::now();
     const auto interpolation = library_interpolation(request.interpolation);
-    const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation, workers_of(clip));
+    const base::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, view.keys, interpolation, workers_of(clip));
     record->eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers_of(clip));
     view.eq7 = record->eq7.eq7;
     view.interpolation = request.interpolation;

@@ -8,13 +8,13 @@
 
 namespace keyscope::viewer {
 
-extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b) {
-  extract::KeySet out;
+base::KeySet key_difference(const base::KeySet& a, const base::KeySet& b) {
+  base::KeySet out;
   std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
   return out;
 }
 
-int first_turning_joint(const extract::MotionData& motion) {
+int first_turning_joint(const base::MotionData& motion) {
   for (std::size_t j = 0; j < motion.joints.size(); ++j)
     for (int column : motion.joints[j].rotation_column)
       if (column >= 0 && motion.frame_count() > 0 &&

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/glitches.hpp"
-#include "keyscope/extract/motion_data.hpp"
 #include "playback.hpp"
 
 namespace keyscope::viewer {
@@ -31,7 +31,7 @@ using PositionMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 struct ViewerClip {
   std::string path;
   std::string name;                     // file name, for titles
-  extract::MotionData motion;           // the extraction library's input
+  base::MotionData motion;              // the extraction library's input
   std::vector<std::string> warnings;    // the reader's warnings, shown in the window
   std::vector<std::string> point_names; // joints and end sites, depth-first
   std::vector<int> point_parents;       // -1 for a root
@@ -47,7 +47,7 @@ struct ViewerClip {
   Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero();
   Eigen::Vector3f bounds_max = Eigen::Vector3f::Zero();
   // FK of any channel matrix of this skeleton (the reconstruction's), same layout as positions.
-  std::function<PositionMatrix(const extract::ChannelMatrix&)> forward_kinematics;
+  std::function<PositionMatrix(const base::ChannelMatrix&)> forward_kinematics;
   // The extractor's own data of this clip (the library bridge keeps the commands' PreparedClip
   // there, for the export, the error budget and the comparison); null for test doubles.
   std::shared_ptr<void> library_clip;
@@ -97,7 +97,7 @@ struct ClusterRow {
 // Everything the panels show of one extraction, in the viewer's own terms.
 struct ExtractionView {
   std::string method;
-  extract::KeySet keys;
+  base::KeySet keys;
   std::vector<int> cluster_of_frame;  // empty for methods without clusters
   std::vector<ClusterRow> clusters;
   std::vector<double> dispersion_curve;  // Eq. 2 over T; empty for methods without it
@@ -194,8 +194,8 @@ class ViewerState {
   // --- the extraction result ---------------------------------------------------------------
   const ExtractionView& extraction() const { return extraction_; }
   // Keys present now and absent before the last change, and the reverse (the timeline marks them).
-  const extract::KeySet& added_keys() const { return added_keys_; }
-  const extract::KeySet& removed_keys() const { return removed_keys_; }
+  const base::KeySet& added_keys() const { return added_keys_; }
+  const base::KeySet& removed_keys() const { return removed_keys_; }
   // How many extractions have run (each change of settings runs one at once).
   int extraction_count() const { return extraction_count_; }
 
@@ -218,8 +218,8 @@ class ViewerState {
   ExtractionRequest request_;
   WeightPreset preset_ = WeightPreset::Hierarchy;
   ExtractionView extraction_;
-  extract::KeySet added_keys_;
-  extract::KeySet removed_keys_;
+  base::KeySet added_keys_;
+  base::KeySet removed_keys_;
   int extraction_count_ = 0;
   int selected_cluster_ = -1;
   std::vector<MethodComparison> comparison_;
@@ -229,10 +229,10 @@ class ViewerState {
 };
 
 // Sorted set differences (a \ b) of two sorted key sets.
-extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b);
+base::KeySet key_difference(const base::KeySet& a, const base::KeySet& b);
 
 // The first joint (file order) whose rotation changes during the clip, -1 if none: the slider
 // the benchmarks move (CMU's LHipJoint, joint 1, never turns, so its weight moves no key).
-int first_turning_joint(const extract::MotionData& motion);
+int first_turning_joint(const base::MotionData& motion);
 
 }  // namespace keyscope::viewer

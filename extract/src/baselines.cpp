@@ -69,18 +69,18 @@ void normalise_map(std::vector<double>& map) {
 
 }  // namespace
 
-KeySet uniform_keys(int frames, int count) {
+base::KeySet uniform_keys(int frames, int count) {
   if (frames <= 0) return {};
   count = clamp_count(frames, count);
   if (count == 1) return {0};
-  KeySet keys(static_cast<std::size_t>(count));
+  base::KeySet keys(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i)
     keys[static_cast<std::size_t>(i)] = static_cast<int>(
         std::llround(static_cast<double>(i) * (frames - 1) / static_cast<double>(count - 1)));
   return keys;  // strictly increasing since count <= frames
 }
 
-std::vector<double> curve_saliency(const MotionData& motion, const Settings& settings) {
+std::vector<double> curve_saliency(const base::MotionData& motion, const Settings& settings) {
   const int n = motion.frame_count();
   std::vector<double> saliency(static_cast<std::size_t>(std::max(0, n)), 0.0);
   if (n < 3) return saliency;
@@ -127,12 +127,12 @@ std::vector<double> curve_saliency(const MotionData& motion, const Settings& set
   return saliency;
 }
 
-KeySet saliency_keys(const MotionData& motion, const Settings& settings, int count) {
+base::KeySet saliency_keys(const base::MotionData& motion, const Settings& settings, int count) {
   const int n = motion.frame_count();
   if (n <= 0) return {};
   count = clamp_count(n, count);
   if (count >= n) {
-    KeySet all(static_cast<std::size_t>(n));
+    base::KeySet all(static_cast<std::size_t>(n));
     std::iota(all.begin(), all.end(), 0);
     return all;
   }
@@ -146,7 +146,7 @@ KeySet saliency_keys(const MotionData& motion, const Settings& settings, int cou
   // closer than half the mean key spacing.
   const int min_gap = std::max(1, n / (2 * count));
   std::vector<char> taken(static_cast<std::size_t>(n), 0);
-  KeySet keys{0, n - 1};
+  base::KeySet keys{0, n - 1};
   taken[0] = taken[static_cast<std::size_t>(n - 1)] = 1;
   auto too_close = [&](int t) {
     for (int d = -min_gap + 1; d < min_gap; ++d) {

@@ -9,24 +9,24 @@
 
 namespace keyscope::extract {
 
-KeySet optimal_method(const MotionData& motion, const Settings& settings, int key_count) {
+base::KeySet optimal_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   const ChordCost cost(motion.channels, motion.rotation_columns());
   return optimal_keys(cost, default_key_count(motion, settings, key_count)).keys;
 }
 
-KeySet minimax_method(const MotionData& motion, const Settings& settings, int key_count) {
+base::KeySet minimax_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   const ChordCost cost(motion.channels, motion.rotation_columns());
   return minimax_keys(channel_max_error(cost), motion.frame_count(),
                       default_key_count(motion, settings, key_count))
       .keys;
 }
 
-KeySet simplify_method(const MotionData& motion, const Settings& settings, int key_count) {
+base::KeySet simplify_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   const ChordCost cost(motion.channels, motion.rotation_columns());
   return simplify_keys(cost, {default_key_count(motion, settings, key_count), 0.0});
 }
 
-KeySet kmeans_method(const MotionData& motion, const Settings& settings, int key_count) {
+base::KeySet kmeans_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   const ChordCost cost(motion.channels, motion.rotation_columns());
   return kmeans_keys(cost, {default_key_count(motion, settings, key_count), 50});
 }

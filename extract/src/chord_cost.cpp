@@ -9,7 +9,7 @@ namespace {
 using RowMap = Eigen::Map<const Eigen::RowVectorXd>;
 }
 
-ChordCost::ChordCost(const ChannelMatrix& values, const std::vector<int>& columns)
+ChordCost::ChordCost(const base::ChannelMatrix& values, const std::vector<int>& columns)
     : frames_(static_cast<int>(values.rows())) {
   std::vector<int> varying;
   for (int column : columns) {
@@ -27,14 +27,14 @@ ChordCost::ChordCost(const ChannelMatrix& values, const std::vector<int>& column
 }
 
 namespace {
-std::vector<int> every_column(const ChannelMatrix& values) {
+std::vector<int> every_column(const base::ChannelMatrix& values) {
   std::vector<int> columns(static_cast<size_t>(values.cols()));
   for (int c = 0; c < static_cast<int>(values.cols()); ++c) columns[c] = c;
   return columns;
 }
 }  // namespace
 
-ChordCost::ChordCost(const ChannelMatrix& values) : ChordCost(values, every_column(values)) {}
+ChordCost::ChordCost(const base::ChannelMatrix& values) : ChordCost(values, every_column(values)) {}
 
 void ChordCost::build() {
   if (frames_ > 0) centred_.rowwise() -= centred_.colwise().mean();
@@ -162,13 +162,13 @@ double ChordCost::largest_column_line_fit(int first, int last) const {
   return std::max(0.0, (sxx - sx.cwiseAbs2() / nd - cov.cwiseAbs2() / var_tau).maxCoeff());
 }
 
-double ChordCost::key_set(const KeySet& keys) const {
+double ChordCost::key_set(const base::KeySet& keys) const {
   double total = 0.0;
   for (size_t k = 1; k < keys.size(); ++k) total += segment(keys[k - 1], keys[k]);
   return total;
 }
 
-double ChordCost::key_set_direct(const KeySet& keys) const {
+double ChordCost::key_set_direct(const base::KeySet& keys) const {
   double total = 0.0;
   for (size_t k = 1; k < keys.size(); ++k) {
     const int i = keys[k - 1];

@@ -38,8 +38,9 @@ double unwrap_triple(std::array<double, 3>& t, const std::array<double, 3>& refe
 // shift). So frame 0 follows the clip rather than the clip following frame 0 (a CMU T-pose frame
 // in the other form would otherwise rewrite the whole root), and a file that is continuous
 // already keeps its numbers.
-void keep_nearest_the_file(Eigen::Ref<ChannelMatrix> channels, const std::array<Eigen::Index, 3>& column, int count,
-                           const std::array<std::vector<double>, 3>& raw_values, std::vector<char>& flipped_at) {
+void keep_nearest_the_file(Eigen::Ref<base::ChannelMatrix> channels, const std::array<Eigen::Index, 3>& column,
+                           int count, const std::array<std::vector<double>, 3>& raw_values,
+                           std::vector<char>& flipped_at) {
   const Eigen::Index frames = channels.rows();
   const auto raw = [&](std::size_t i, Eigen::Index f) { return raw_values[i][static_cast<std::size_t>(f)]; };
   // Frames with a non-finite angle of the joint are left as the file has them.
@@ -95,10 +96,11 @@ void keep_nearest_the_file(Eigen::Ref<ChannelMatrix> channels, const std::array<
 
 }  // namespace
 
-AngleContinuity make_angles_continuous(Eigen::Ref<ChannelMatrix> channels, const std::vector<JointChannels>& joints) {
+AngleContinuity make_angles_continuous(Eigen::Ref<base::ChannelMatrix> channels,
+                                       const std::vector<base::JointChannels>& joints) {
   AngleContinuity report;
   const Eigen::Index frames = channels.rows();
-  for (const JointChannels& joint : joints) {
+  for (const base::JointChannels& joint : joints) {
     const int count = joint.rotation_count;
     if (count <= 0) continue;
     // The joint's columns in CHANNELS order: the triple (a, b, c) of R = R(a) R(b) R(c).

@@ -19,7 +19,7 @@ void normalise(std::vector<double>& weights) {
 
 }  // namespace
 
-std::vector<double> hierarchy_weights(const MotionData& motion) {
+std::vector<double> hierarchy_weights(const base::MotionData& motion) {
   const std::size_t n = motion.joints.size();
   std::vector<double> subtree(n, 1.0);
   // Joints are in depth-first file order, so every child comes after its parent: one backward
@@ -35,7 +35,7 @@ std::vector<double> hierarchy_weights(const MotionData& motion) {
   return subtree;
 }
 
-std::vector<double> equal_weights(const MotionData& motion) {
+std::vector<double> equal_weights(const base::MotionData& motion) {
   std::vector<double> weights(motion.joints.size(), 0.0);
   for (std::size_t j = 0; j < weights.size(); ++j)
     if (motion.joints[j].has_rotation()) weights[j] = 1.0;
@@ -43,7 +43,7 @@ std::vector<double> equal_weights(const MotionData& motion) {
   return weights;
 }
 
-std::vector<double> joint_weights(const MotionData& motion, const Settings& settings) {
+std::vector<double> joint_weights(const base::MotionData& motion, const Settings& settings) {
   switch (settings.weights) {
     case WeightScheme::Hierarchy: return hierarchy_weights(motion);
     case WeightScheme::Equal: return equal_weights(motion);
@@ -98,7 +98,7 @@ double sanitised_angle(double value, bool wrap) {
 
 }  // namespace
 
-FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame,
+FrameFeatures::FrameFeatures(const base::MotionData& motion, AngleDifference difference, int first_frame,
                              FrameMetric metric)
     : first_frame_(std::clamp(first_frame, 0, motion.frame_count())),
       source_frames_(motion.frame_count()),
@@ -109,7 +109,7 @@ FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference differenc
   // Features grouped joint by joint (X, Y, Z columns of each joint in turn), so a joint's triple
   // is contiguous.
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const JointChannels& joint = motion.joints[j];
+    const base::JointChannels& joint = motion.joints[j];
     const int offset = static_cast<int>(columns_.size());
     for (int column : joint.rotation_column)
       if (column >= 0 && column < motion.channel_count()) columns_.push_back(column);
@@ -137,7 +137,7 @@ FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference differenc
     // norm reads as its normalised quaternion mean.
     for (Eigen::Index f = 0; f < frames; ++f)
       for (const Group& group : groups_) {
-        const JointChannels& joint = motion.joints[static_cast<std::size_t>(group.joint)];
+        const base::JointChannels& joint = motion.joints[static_cast<std::size_t>(group.joint)];
         const int axes = std::clamp(joint.rotation_count, 0, 3);
         std::array<double, 3> angles{};
         for (int k = 0; k < axes; ++k) {
@@ -182,7 +182,7 @@ FrameFeatures::FrameFeatures(const MotionData& motion, AngleDifference differenc
     }
 }
 
-bool FrameFeatures::describes(const MotionData& motion, AngleDifference difference, int first_frame,
+bool FrameFeatures::describes(const base::MotionData& motion, AngleDifference difference, int first_frame,
                               FrameMetric metric) const {
   const bool same_difference = metric == FrameMetric::Rotation || difference == angle_difference();
   return metric == metric_ && same_difference && std::clamp(first_frame, 0, motion.frame_count()) == first_frame_ &&
@@ -190,7 +190,7 @@ bool FrameFeatures::describes(const MotionData& motion, AngleDifference differen
          motion.joints.size() == source_joints_;
 }
 
-FrameDistance::FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference,
+FrameDistance::FrameDistance(const base::MotionData& motion, std::vector<double> weights, AngleDifference difference,
                              FrameMetric metric)
     : features_(std::make_shared<const FrameFeatures>(motion, difference, 0, metric)), weights_(std::move(weights)) {
   if (weights_.size() != motion.joints.size())
@@ -226,7 +226,7 @@ double FrameDistance::rotation_sum(const double* a, const double* b, bool weight
 }
 
 std::vector<double> FrameDistance::adjacent_differences() const {
-  const ChannelMatrix& norms = features_->adjacent_norms();
+  const base::ChannelMatrix& norms = features_->adjacent_norms();
   std::vector<double> dif(static_cast<std::size_t>(norms.rows()));
   for (Eigen::Index f = 0; f < norms.rows(); ++f) {
     double total = 0.0;

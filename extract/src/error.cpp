@@ -8,8 +8,8 @@
 
 namespace keyscope::extract {
 
-ChannelError channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
-                           const std::vector<int>& columns, WorkerPool* workers) {
+ChannelError channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                           const std::vector<int>& columns, base::WorkerPool* workers) {
   if (reconstructed.rows() != original.channels.rows() ||
       reconstructed.cols() != original.channels.cols())
     throw std::invalid_argument("reconstruction has " + std::to_string(reconstructed.rows()) + "x" +
@@ -25,7 +25,7 @@ ChannelError channel_error(const MotionData& original, const ChannelMatrix& reco
   const int frames = original.frame_count();
   error.per_frame.assign(static_cast<std::size_t>(frames), 0.0);
   // Each frame's sum on any thread, then the total in frame order.
-  for_each_block(workers, static_cast<std::size_t>(frames), 256, [&](std::size_t begin, std::size_t end) {
+  base::for_each_block(workers, static_cast<std::size_t>(frames), 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const double* q = original.channels.row(static_cast<Eigen::Index>(f)).data();
       const double* r = reconstructed.row(static_cast<Eigen::Index>(f)).data();
@@ -42,13 +42,14 @@ ChannelError channel_error(const MotionData& original, const ChannelMatrix& reco
   return error;
 }
 
-ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
-                                    WorkerPool* workers) {
+ChannelError rotation_channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                                    base::WorkerPool* workers) {
   return channel_error(original, reconstructed, original.rotation_columns(), workers);
 }
 
-PositionError position_error(const ChannelMatrix& original_positions,
-                             const ChannelMatrix& reconstructed_positions, double units_to_cm, WorkerPool* workers) {
+PositionError position_error(const base::ChannelMatrix& original_positions,
+                             const base::ChannelMatrix& reconstructed_positions, double units_to_cm,
+                             base::WorkerPool* workers) {
   if (original_positions.rows() != reconstructed_positions.rows() ||
       original_positions.cols() != reconstructed_positions.cols())
     throw std::invalid_argument("position matrices differ in shape");
@@ -67,9 +68,9 @@ PositionError position_error(const ChannelMatrix& original_positions,
 
   // Every distance and each frame's sum and maximum on any thread (rows of `distances` and
   // `frame_sums` are the frame's own); then the sums over frames, in frame order.
-  ChannelMatrix distances(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(points));
+  base::ChannelMatrix distances(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(points));
   std::vector<double> frame_sums(frames, 0.0);
-  for_each_block(workers, frames, 256, [&](std::size_t begin, std::size_t end) {
+  base::for_each_block(workers, frames, 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const double* a = original_positions.row(static_cast<Eigen::Index>(f)).data();
       const double* b = reconstructed_positions.row(static_cast<Eigen::Index>(f)).data();

@@ -11,8 +11,8 @@ namespace keyscope::extract {
 namespace {
 
 // The joint's rotation in every frame; `finite[f]` says whether its angles were all finite.
-void joint_rotations(const MotionData& motion, const JointChannels& joint, std::vector<Eigen::Quaterniond>& q,
-                     std::vector<char>& finite) {
+void joint_rotations(const base::MotionData& motion, const base::JointChannels& joint,
+                     std::vector<Eigen::Quaterniond>& q, std::vector<char>& finite) {
   const Eigen::Index frames = motion.channels.rows();
   q.resize(static_cast<std::size_t>(frames));
   finite.assign(static_cast<std::size_t>(frames), 1);
@@ -26,7 +26,7 @@ void joint_rotations(const MotionData& motion, const JointChannels& joint, std::
   }
 }
 
-bool columns_in_range(const MotionData& motion, const JointChannels& joint) {
+bool columns_in_range(const base::MotionData& motion, const base::JointChannels& joint) {
   for (int k = 0; k < joint.rotation_count; ++k) {
     const int column = joint.rotation_column[static_cast<std::size_t>(joint.rotation_order[static_cast<std::size_t>(k)])];
     if (column < 0 || column >= motion.channel_count()) return false;
@@ -36,7 +36,7 @@ bool columns_in_range(const MotionData& motion, const JointChannels& joint) {
 
 }  // namespace
 
-std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& rule) {
+std::vector<Glitch> find_glitches(const base::MotionData& motion, const GlitchRule& rule) {
   std::vector<Glitch> glitches;
   const int frames = motion.frame_count();
   const int longest = std::max(1, rule.max_frames);
@@ -46,7 +46,7 @@ std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& ru
   std::vector<double> step;
   std::vector<double> sorted;
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const JointChannels& joint = motion.joints[j];
+    const base::JointChannels& joint = motion.joints[j];
     if (!joint.has_rotation() || !columns_in_range(motion, joint)) continue;
     joint_rotations(motion, joint, q, finite);
     const auto at = [&](int f) -> const Eigen::Quaterniond& { return q[static_cast<std::size_t>(f)]; };
@@ -91,7 +91,7 @@ std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& ru
   return glitches;
 }
 
-void bridge_glitches(ChannelMatrix& channels, const std::vector<JointChannels>& joints,
+void bridge_glitches(base::ChannelMatrix& channels, const std::vector<base::JointChannels>& joints,
                      const std::vector<Glitch>& glitches) {
   for (const Glitch& glitch : glitches) {
     const int before = glitch.first_frame - 1;

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/distance.hpp"
-#include "keyscope/extract/parallel.hpp"
 
 namespace keyscope::extract {
 namespace {
@@ -59,7 +59,7 @@ double rate_factor(double frame_time, const Settings& settings) {
 class Isodata {
  public:
   Isodata(const FrameDistance& distance, const Settings& settings, ExtractionResult& result,
-          const PoseReassignment* reassignment, WorkerPool* workers)
+          const PoseReassignment* reassignment, base::WorkerPool* workers)
       : distance_(distance), settings_(settings), result_(result), reassignment_(reassignment), workers_(workers),
         dims_(distance.dimension()), frames_(result.frame_count),
         window_frames_(pose_window_frames(result.frame_count, result.frame_time, settings)) {}
@@ -236,7 +236,7 @@ class Isodata {
         stale.push_back(&cluster);
         cluster.stale = false;
       }
-    for_each_block(workers_, stale.size(), 8, [&](std::size_t begin, std::size_t end) {
+    base::for_each_block(workers_, stale.size(), 8, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
       for (std::size_t i = begin; i < end; ++i) {
         Cluster& cluster = *stale[i];
@@ -252,7 +252,7 @@ class Isodata {
     std::vector<Cluster*> todo;
     for (Cluster& cluster : clusters_)
       if (!cluster.dispersion_valid) todo.push_back(&cluster);
-    for_each_block(workers_, todo.size(), 8, [&](std::size_t begin, std::size_t end) {
+    base::for_each_block(workers_, todo.size(), 8, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
       for (std::size_t i = begin; i < end; ++i) {
         todo[i]->dispersion = mean_distance(*todo[i], scratch.data());
@@ -264,7 +264,7 @@ class Isodata {
   // Pose space (§6): every frame to its nearest centre among the clusters of its temporal
   // window (nearest_centre_in_window), empty clusters go.
   void reassign() {
-    ChannelMatrix centres(count(), dims_);
+    base::ChannelMatrix centres(count(), dims_);
     std::vector<int> label(static_cast<std::size_t>(frames_), 0);
     for (int c = 0; c < count(); ++c) {
       const Cluster& cluster = clusters_[static_cast<std::size_t>(c)];
@@ -478,7 +478,7 @@ class Isodata {
     };
     const std::vector<std::pair<int, int>> pairs = adjacent_pairs();
     std::vector<double> gaps(pairs.size());  // each pair's distance, computed on any thread
-    for_each_block(workers_, pairs.size(), 16, [&](std::size_t begin, std::size_t end) {
+    base::for_each_block(workers_, pairs.size(), 16, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(6 * dims_));
       for (std::size_t i = begin; i < end; ++i)
         gaps[i] = distance_(centre(clusters_[static_cast<std::size_t>(pairs[i].first)], scratch.data()),
@@ -562,11 +562,11 @@ class Isodata {
     result_.cluster.assign(static_cast<std::size_t>(frames_), 0);
     result_.centres.resize(count(), dims_);
     result_.clusters.assign(clusters_.size(), ClusterSummary{});
-    for_each_block(workers_, clusters_.size(), 8, [&](std::size_t begin, std::size_t end) {
+    base::for_each_block(workers_, clusters_.size(), 8, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
       for (std::size_t c = begin; c < end; ++c) summarise(static_cast<int>(c), scratch.data());
     });
-    KeySet keys{0, frames_ - 1};
+    base::KeySet keys{0, frames_ - 1};
     for (const ClusterSummary& summary : result_.clusters) keys.push_back(summary.key_frame);
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
@@ -609,7 +609,7 @@ class Isodata {
   const Settings& settings_;
   ExtractionResult& result_;
   const PoseReassignment* reassignment_;  // null: nearest_centre_in_window
-  WorkerPool* workers_;                   // null: the calling thread alone
+  base::WorkerPool* workers_;             // null: the calling thread alone
   const int dims_;
   const int frames_;
   const int window_frames_;  // W of the pose-space window, frames
@@ -662,7 +662,7 @@ int pose_window_frames(int frames, double frame_time, const Settings& settings) 
 // result is exactly the exhaustive one. Poses repeated further apart than W stay in separate
 // clusters (the merge rule joins only clusters adjacent in frame order).
 std::vector<int> nearest_centre_in_window(const FrameDistance& distance, const std::vector<int>& cluster,
-                                          const ChannelMatrix& centres, int window_frames) {
+                                          const base::ChannelMatrix& centres, int window_frames) {
   const int n = static_cast<int>(cluster.size());
   const int window = std::clamp(window_frames, 0, std::max(0, n));
   const auto clusters = static_cast<std::size_t>(centres.rows());
@@ -765,7 +765,7 @@ int centre_scan(const FrameDistance& distance, double D_T, int begin, int end, S
 // runs on from each block's start only until it and the guess start a class at the same frame
 // (usually within a class or two); the guess is the true scan from there. On one thread: the
 // plain scan. The same starts either way, bit for bit the same arithmetic.
-std::vector<char> centre_scan_starts(const FrameDistance& distance, double D_T, WorkerPool* workers) {
+std::vector<char> centre_scan_starts(const FrameDistance& distance, double D_T, base::WorkerPool* workers) {
   const int n = static_cast<int>(distance.features().rows());
   std::vector<char> starts(static_cast<std::size_t>(n), 0);
   if (n == 0) return starts;
@@ -775,7 +775,7 @@ std::vector<char> centre_scan_starts(const FrameDistance& distance, double D_T, 
   for (int b = 0; b <= blocks; ++b)
     block_first[static_cast<std::size_t>(b)] = static_cast<int>(static_cast<long long>(n) * b / blocks);
   std::vector<ScanState> block_end(static_cast<std::size_t>(blocks));
-  for_each_block(workers, static_cast<std::size_t>(blocks), 1, [&](std::size_t first, std::size_t last) {
+  base::for_each_block(workers, static_cast<std::size_t>(blocks), 1, [&](std::size_t first, std::size_t last) {
     for (std::size_t b = first; b < last; ++b) {
       const int begin = block_first[b];
       ScanState state = class_at(distance, begin);
@@ -795,9 +795,9 @@ std::vector<char> centre_scan_starts(const FrameDistance& distance, double D_T, 
 
 // The pipeline on the frames [features->first_frame(), N) of `motion`, with frame indices counted
 // from that frame.
-ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
+ExtractionResult extract_on(const base::MotionData& motion, const Settings& settings,
                             std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment,
-                            WorkerPool* workers) {
+                            base::WorkerPool* workers) {
   ExtractionResult result;
   result.frame_count = motion.frame_count() - features->first_frame();
   result.frame_time = motion.frame_time;
@@ -851,13 +851,13 @@ ExtractionResult extract_on(const MotionData& motion, const Settings& settings,
 // Settings::skip_leading_frames: the pipeline runs on frames [skip, N) (the features start
 // there); the skipped frames are keys, belong to no cluster (-1) and keep their Dif entries,
 // which Eq. 2 does not see.
-ExtractionResult extract_skipping(const MotionData& motion, const Settings& settings, int skip,
+ExtractionResult extract_skipping(const base::MotionData& motion, const Settings& settings, int skip,
                                   std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment,
-                                  WorkerPool* workers) {
+                                  base::WorkerPool* workers) {
   ExtractionResult result = extract_on(motion, settings, std::move(features), reassignment, workers);
 
   result.frame_count = motion.frame_count();
-  MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
+  base::MotionData head;  // frames 0 .. skip: enough for the skipped Dif entries
   head.joints = motion.joints;
   head.frame_time = motion.frame_time;
   head.channels = motion.channels.topRows(skip + 1);
@@ -875,7 +875,7 @@ ExtractionResult extract_skipping(const MotionData& motion, const Settings& sett
     cluster.last_frame += skip;
     cluster.key_frame += skip;
   }
-  KeySet keys;
+  base::KeySet keys;
   for (int f = 0; f < skip; ++f) keys.push_back(f);
   for (int key : result.keys) keys.push_back(key + skip);
   result.keys = std::move(keys);
@@ -883,9 +883,9 @@ ExtractionResult extract_skipping(const MotionData& motion, const Settings& sett
 }
 
 // Validation, the features (the caller's when they describe this run), the skipped frames.
-ExtractionResult extract(const MotionData& motion, const Settings& settings,
+ExtractionResult extract(const base::MotionData& motion, const Settings& settings,
                          std::shared_ptr<const FrameFeatures> features, const PoseReassignment* reassignment,
-                         WorkerPool* workers) {
+                         base::WorkerPool* workers) {
   const std::vector<std::string> problems = settings.validate();
   if (!problems.empty()) {
     std::string message = "invalid extraction settings:";
@@ -909,13 +909,13 @@ CountSource count_source(const ExtractionResult& result) {
 
 std::string_view to_string(CountSource source) { return source == CountSource::Band ? "band" : "rules"; }
 
-std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings) {
+std::shared_ptr<const FrameFeatures> isodata_features(const base::MotionData& motion, const Settings& settings) {
   const int skip = std::clamp(settings.skip_leading_frames, 0, std::max(0, motion.frame_count() - 1));
   if (settings.bridged_glitches.empty())
     return std::make_shared<const FrameFeatures>(motion, settings.angle_difference, skip, settings.distance);
   // Settings::bridged_glitches: the features of a copy whose glitch frames are bridged (a
   // clip's channels once, only for a clip with glitches; the viewer keeps the features).
-  MotionData bridged;
+  base::MotionData bridged;
   bridged.channels = motion.channels;
   bridged.joints = motion.joints;
   bridged.frame_time = motion.frame_time;
@@ -923,17 +923,17 @@ std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, 
   return std::make_shared<const FrameFeatures>(bridged, settings.angle_difference, skip, settings.distance);
 }
 
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings) {
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings) {
   return extract(motion, settings, nullptr, nullptr, nullptr);
 }
 
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
                                  const PoseReassignment& reassignment) {
   return extract(motion, settings, nullptr, reassignment ? &reassignment : nullptr, nullptr);
 }
 
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
-                                 std::shared_ptr<const FrameFeatures> features, WorkerPool* workers) {
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
+                                 std::shared_ptr<const FrameFeatures> features, base::WorkerPool* workers) {
   return extract(motion, settings, std::move(features), nullptr, workers);
 }
 

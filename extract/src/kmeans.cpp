@@ -10,13 +10,13 @@ namespace {
 using Matrix = Eigen::MatrixXd;
 }
 
-KeySet kmeans_keys(const ChordCost& values, const KMeansOptions& options) {
+base::KeySet kmeans_keys(const ChordCost& values, const KMeansOptions& options) {
   const int n = values.frame_count();
   if (n == 0) return {};
   if (n == 1) return {0};
   const int key_count = std::clamp(options.key_count, 2, n);
   const int k = key_count - 2;  // centres; the end frames are keys in any case
-  KeySet keys{0, n - 1};
+  base::KeySet keys{0, n - 1};
   if (k == 0) return keys;
 
   const int d = values.column_count();
@@ -91,7 +91,7 @@ KeySet kmeans_keys(const ChordCost& values, const KMeansOptions& options) {
     for (int r = 0; r < std::min(n, k + 2); ++r)
       if (chosen.insert(order[r]).second) break;
   }
-  return KeySet(chosen.begin(), chosen.end());
+  return base::KeySet(chosen.begin(), chosen.end());
 }
 
 }  // namespace keyscope::extract

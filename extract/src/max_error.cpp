@@ -25,7 +25,7 @@ SegmentMaxError channel_max_error(const ChordCost& values) {
   };
 }
 
-SegmentMaxError point_max_error(const ChannelMatrix& positions) {
+SegmentMaxError point_max_error(const base::ChannelMatrix& positions) {
   return [&positions](int i, int j, double stop_above) {
     const int points = static_cast<int>(positions.cols() / 3);
     const double stop_squared = stop_above * stop_above;
@@ -76,7 +76,7 @@ int farthest_within(const SegmentMaxError& error, int from, int last, double tol
 
 }  // namespace
 
-KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance) {
+base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance) {
   const int n = bounds.frame_count();
   if (n <= 0) return {};
   if (n == 1) return {0};
@@ -111,21 +111,21 @@ KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double
       }
     }
   }
-  KeySet keys;
+  base::KeySet keys;
   for (int j = n - 1; j >= 0; j = parent[j]) keys.push_back(j);
   std::reverse(keys.begin(), keys.end());
   return keys;
 }
 
-KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance) {
+base::KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance) {
   if (frame_count <= 0) return {};
-  KeySet keys{0};
+  base::KeySet keys{0};
   while (keys.back() < frame_count - 1)
     keys.push_back(farthest_within(error, keys.back(), frame_count - 1, tolerance));
   return keys;
 }
 
-double key_set_max_error(const SegmentMaxError& error, const KeySet& keys) {
+double key_set_max_error(const SegmentMaxError& error, const base::KeySet& keys) {
   double worst = 0.0;
   for (size_t k = 1; k < keys.size(); ++k)
     worst = std::max(worst, error(keys[k - 1], keys[k], std::numeric_limits<double>::infinity()));
@@ -143,10 +143,10 @@ MinimaxResult minimax_keys(const SegmentMaxError& error, int frame_count, int ke
   // Bisect on the tolerance: high always has a greedy set of <= key_count keys.
   double low = 0.0;
   double high = error(0, frame_count - 1, std::numeric_limits<double>::infinity());
-  KeySet best{0, frame_count - 1};
+  base::KeySet best{0, frame_count - 1};
   for (int iteration = 0; iteration < 60 && high - low > 1e-6 * high; ++iteration) {
     const double middle = 0.5 * (low + high);
-    KeySet keys = budget_keys_greedy(error, frame_count, middle);
+    base::KeySet keys = budget_keys_greedy(error, frame_count, middle);
     if (static_cast<int>(keys.size()) <= key_count) {
       high = middle;
       best = std::move(keys);

@@ -12,15 +12,15 @@
 namespace keyscope::extract {
 namespace {
 
-KeySet isodata_method(const MotionData& motion, const Settings& settings, int /*key_count*/) {
+base::KeySet isodata_method(const base::MotionData& motion, const Settings& settings, int /*key_count*/) {
   return extract_isodata(motion, settings).keys;
 }
 
-KeySet uniform_method(const MotionData& motion, const Settings& settings, int key_count) {
+base::KeySet uniform_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   return uniform_keys(motion.frame_count(), default_key_count(motion, settings, key_count));
 }
 
-KeySet saliency_method(const MotionData& motion, const Settings& settings, int key_count) {
+base::KeySet saliency_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   return saliency_keys(motion, settings, default_key_count(motion, settings, key_count));
 }
 
@@ -44,7 +44,7 @@ const KeyMethod* find_key_method(std::string_view name) {
   return nullptr;
 }
 
-KeySet select_keys(std::string_view name, const MotionData& motion, const Settings& settings,
+base::KeySet select_keys(std::string_view name, const base::MotionData& motion, const Settings& settings,
                    int key_count) {
   const KeyMethod* method = find_key_method(name);
   if (method == nullptr) {
@@ -55,7 +55,7 @@ KeySet select_keys(std::string_view name, const MotionData& motion, const Settin
   return method->select(motion, settings, key_count);
 }
 
-int default_key_count(const MotionData& motion, const Settings& settings, int key_count) {
+int default_key_count(const base::MotionData& motion, const Settings& settings, int key_count) {
   const int frames = motion.frame_count();
   const int count = key_count > 0 ? key_count : paper_key_count(frames, motion.frame_time, settings);
   return std::clamp(count, std::min(2, frames), frames);

@@ -16,8 +16,8 @@ int clamp_count(int key_count, int frames) {
   return frames == 0 ? 0 : std::clamp(key_count, std::min(2, frames), frames);
 }
 
-KeySet evenly_spaced(int frames, int count) {
-  KeySet keys;
+base::KeySet evenly_spaced(int frames, int count) {
+  base::KeySet keys;
   for (int m = 0; m < count; ++m)
     keys.push_back(static_cast<int>(std::lround(m * (frames - 1.0) / (count - 1.0))));
   return keys;
@@ -121,11 +121,11 @@ std::vector<double> priced_backward(const SegmentSet& set, int frames, double pr
 // Fact 3: bisect the price for a best priced key set with exactly `segments` segments. The
 // smallest optimal count never increases with the price. Returns its keys (empty when no price
 // tried gives that count) and the price with the best Lagrangian lower bound.
-KeySet trace(const std::vector<int>& parent, int last);
+base::KeySet trace(const std::vector<int>& parent, int last);
 
 struct PriceSearch {
-  KeySet keys;
-  KeySet too_many;  // at the largest price tried whose best set had more than K keys (or empty)
+  base::KeySet keys;
+  base::KeySet too_many;  // at the largest price tried whose best set had more than K keys (or empty)
   double best_price = 0.0;
   double price = 0.0;  // the price that gave `keys`
   int iterations = 0;
@@ -166,7 +166,7 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
 // key whose removal adds the least cost (joining its two segments). Only an upper bound (fact 1):
 // when no price gives exactly K keys, the set just above K is close to the optimum, and a close
 // bound lets the Lagrangian filter below drop most segments.
-KeySet trimmed_to(const ChordCost& cost, KeySet keys, int key_count) {
+base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count) {
   while (static_cast<int>(keys.size()) > key_count && keys.size() > 2) {
     size_t drop = 1;
     double least = kInfinity;
@@ -270,15 +270,15 @@ SegmentSet with_segments(const SegmentSet& set, std::vector<Segment> extra) {
   return merged;
 }
 
-KeySet trace(const std::vector<int>& parent, int last) {
-  KeySet keys;
+base::KeySet trace(const std::vector<int>& parent, int last) {
+  base::KeySet keys;
   for (int j = last; j >= 0; j = parent[j]) keys.push_back(j);
   std::reverse(keys.begin(), keys.end());
   return keys;
 }
 
 // The plain layered programme over a segment set: exactly `key_count` keys.
-KeySet layered(const SegmentSet& set, int frames, int key_count) {
+base::KeySet layered(const SegmentSet& set, int frames, int key_count) {
   const int n = frames;
   std::vector<double> previous(n, kInfinity);
   std::vector<double> current(n, kInfinity);
@@ -304,7 +304,7 @@ KeySet layered(const SegmentSet& set, int frames, int key_count) {
     }
     std::swap(previous, current);
   }
-  KeySet keys(key_count);
+  base::KeySet keys(key_count);
   int j = n - 1;
   for (int k = key_count; k >= 1; --k) {
     if (j < 0) return {};  // no path through the set (a pruned set can lose them all): caller decides
@@ -352,9 +352,9 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   const int segments = key_count - 1;
 
   // Fact 1: a feasible key set bounds the optimum.
-  KeySet best = simplify_keys(cost, SimplifyOptions{key_count, 0.0});
+  base::KeySet best = simplify_keys(cost, SimplifyOptions{key_count, 0.0});
   double upper = cost.key_set(best);
-  const KeySet uniform = evenly_spaced(n, key_count);
+  const base::KeySet uniform = evenly_spaced(n, key_count);
   if (const double u = cost.key_set(uniform); u < upper) {
     upper = u;
     best = uniform;
@@ -379,7 +379,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
         // A duality gap at this count: the full programme decides, with the closest bound the
         // priced sets give.
         if (!search.too_many.empty())
-          if (const KeySet trimmed = trimmed_to(cost, search.too_many, key_count);
+          if (const base::KeySet trimmed = trimmed_to(cost, search.too_many, key_count);
               static_cast<int>(trimmed.size()) == key_count && cost.key_set(trimmed) < upper) {
             upper = cost.key_set(trimmed);
             best = trimmed;

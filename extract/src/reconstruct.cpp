@@ -16,31 +16,31 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kRadToDeg = 180.0 / kPi;
 
-Eigen::Vector3d unit_axis(Axis axis) {
+Eigen::Vector3d unit_axis(base::Axis axis) {
   switch (axis) {
-    case Axis::X: return Eigen::Vector3d::UnitX();
-    case Axis::Y: return Eigen::Vector3d::UnitY();
-    case Axis::Z: return Eigen::Vector3d::UnitZ();
+    case base::Axis::X: return Eigen::Vector3d::UnitX();
+    case base::Axis::Y: return Eigen::Vector3d::UnitY();
+    case base::Axis::Z: return Eigen::Vector3d::UnitZ();
   }
   return Eigen::Vector3d::UnitX();
 }
 
-int axis_index(Axis axis) { return static_cast<int>(axis); }
+int axis_index(base::Axis axis) { return static_cast<int>(axis); }
 
 // A joint whose rotation slerp can handle: three distinct rotation axes, all with a column.
-bool slerp_capable(const JointChannels& joint) {
+bool slerp_capable(const base::JointChannels& joint) {
   if (joint.rotation_count != 3) return false;
   const auto& order = joint.rotation_order;
   if (order[0] == order[1] || order[1] == order[2] || order[0] == order[2]) return false;
-  for (Axis axis : order)
+  for (base::Axis axis : order)
     if (joint.rotation_column[static_cast<std::size_t>(axis_index(axis))] < 0) return false;
   return true;
 }
 
 // The joint's rotation at one frame, composed in its channel order (BVH: R = R0 * R1 * R2).
-Eigen::Quaterniond joint_rotation(const JointChannels& joint, const double* row) {
+Eigen::Quaterniond joint_rotation(const base::JointChannels& joint, const double* row) {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  for (Axis axis : joint.rotation_order) {
+  for (base::Axis axis : joint.rotation_order) {
     const int column = joint.rotation_column[static_cast<std::size_t>(axis_index(axis))];
     q = q * Eigen::Quaterniond(Eigen::AngleAxisd(row[column] * kDegToRad, unit_axis(axis)));
   }
@@ -55,7 +55,7 @@ double nearest_equivalent_angle(double angle, double reference) {
 // solutions (a, b, c) and (a + 180, 180 - b, c + 180), each shifted by whole turns, as the
 // triple nearest `reference` (the linear reconstruction). Without this the decomposition's own
 // ranges would show up as 360-degree "errors" against the original channels.
-std::array<double, 3> euler_nearest(const Eigen::Quaterniond& q, const JointChannels& joint,
+std::array<double, 3> euler_nearest(const Eigen::Quaterniond& q, const base::JointChannels& joint,
                                     const std::array<double, 3>& reference) {
   const Eigen::Vector3d e = q.toRotationMatrix().eulerAngles(
       axis_index(joint.rotation_order[0]), axis_index(joint.rotation_order[1]),
@@ -93,7 +93,7 @@ std::string_view to_string(Interpolation interpolation) { return word_of(interpo
 
 bool parse_interpolation(std::string_view text, Interpolation& out) { return parse(text, out); }
 
-void check_key_set(const KeySet& keys, int frame_count) {
+void check_key_set(const base::KeySet& keys, int frame_count) {
   if (frame_count > 0 && keys.empty()) throw std::invalid_argument("key set is empty");
   for (std::size_t i = 0; i < keys.size(); ++i) {
     if (keys[i] < 0 || keys[i] >= frame_count)
@@ -105,16 +105,16 @@ void check_key_set(const KeySet& keys, int frame_count) {
   }
 }
 
-ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation) {
+base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeySet& keys, Interpolation interpolation) {
   return reconstruct(motion, keys, interpolation, nullptr);
 }
 
-ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation,
-                          WorkerPool* workers) {
+base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeySet& keys, Interpolation interpolation,
+                          base::WorkerPool* workers) {
   const int frames = motion.frame_count();
   check_key_set(keys, frames);
-  const ChannelMatrix& original = motion.channels;
-  ChannelMatrix out(original.rows(), original.cols());
+  const base::ChannelMatrix& original = motion.channels;
+  base::ChannelMatrix out(original.rows(), original.cols());
   if (frames == 0) return out;
 
   // Linear reconstruction of every channel first; slerp then replaces the rotation channels of
@@ -123,7 +123,7 @@ ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpol
   for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
   std::vector<std::array<int, 3>> slerp_joints;  // the columns of each joint slerp handles, in its rotation order
   if (interpolation == Interpolation::Slerp)
-    for (const JointChannels& joint : motion.joints) {
+    for (const base::JointChannels& joint : motion.joints) {
       if (!slerp_capable(joint)) continue;
       std::array<int, 3> columns{};
       for (std::size_t i = 0; i < 3; ++i)
@@ -131,7 +131,7 @@ ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpol
       slerp_joints.push_back(columns);
     }
   // Segment k (keys k and k + 1) writes rows keys[k] .. keys[k + 1] - 1 only: any thread.
-  for_each_block(workers, keys.size() - 1, 8, [&](std::size_t begin, std::size_t end) {
+  base::for_each_block(workers, keys.size() - 1, 8, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const int a = keys[k];
       const int b = keys[k + 1];
@@ -142,7 +142,7 @@ ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpol
       }
       if (b - a < 2 || slerp_joints.empty()) continue;
       std::size_t j = 0;
-      for (const JointChannels& joint : motion.joints) {
+      for (const base::JointChannels& joint : motion.joints) {
         if (!slerp_capable(joint)) continue;
         const std::array<int, 3>& columns = slerp_joints[j++];
         const Eigen::Quaterniond qa = joint_rotation(joint, original.row(a).data());

@@ -6,7 +6,7 @@
 
 namespace keyscope::extract {
 
-Eigen::Quaterniond euler_quaternion(const std::array<Axis, 3>& order, int count, const double* degrees) {
+Eigen::Quaterniond euler_quaternion(const std::array<base::Axis, 3>& order, int count, const double* degrees) {
   // q = q * (c + s e_a) for each axis a in turn, written out: with (i, j, a) a cyclic order of
   // the axes, w' = c w - s v_a, v_a' = c v_a + s w, v_i' = c v_i + s v_j, v_j' = c v_j - s v_i.
   // The same product as Eigen's quaternion multiplication by the axis rotation, without its
@@ -28,7 +28,7 @@ Eigen::Quaterniond euler_quaternion(const std::array<Axis, 3>& order, int count,
   return Eigen::Quaterniond(w, v[0], v[1], v[2]);
 }
 
-Eigen::Quaterniond joint_quaternion(const JointChannels& joint, const double* frame_row) {
+Eigen::Quaterniond joint_quaternion(const base::JointChannels& joint, const double* frame_row) {
   std::array<double, 3> angles{};
   for (int k = 0; k < joint.rotation_count; ++k)
     angles[static_cast<std::size_t>(k)] =

@@ -44,12 +44,12 @@ Split worst_frame(const ChordCost& cost, int first, int last) {
 
 }  // namespace
 
-KeySet simplify_keys(const ChordCost& cost, const SimplifyOptions& options) {
+base::KeySet simplify_keys(const ChordCost& cost, const SimplifyOptions& options) {
   const int n = cost.frame_count();
   if (n == 0) return {};
   if (n == 1) return {0};
   const int limit = options.key_count > 0 ? std::clamp(options.key_count, 2, n) : n;
-  KeySet keys{0, n - 1};
+  base::KeySet keys{0, n - 1};
   std::priority_queue<Split> queue;
   queue.push(worst_frame(cost, 0, n - 1));
   while (static_cast<int>(keys.size()) < limit && !queue.empty()) {

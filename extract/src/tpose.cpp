@@ -7,7 +7,8 @@
 
 namespace keyscope::extract {
 
-bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const std::vector<int>& rotation_columns) {
+bool first_frame_is_tpose(const Eigen::Ref<const base::ChannelMatrix>& channels,
+                          const std::vector<int>& rotation_columns) {
   const Eigen::Index frames = channels.rows();
   if (frames < 3) return false;
   std::vector<Eigen::Index> columns;
@@ -47,7 +48,7 @@ bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const
   return true;
 }
 
-int leading_tpose_frames(const MotionData& motion) {
+int leading_tpose_frames(const base::MotionData& motion) {
   return first_frame_is_tpose(motion.channels, motion.rotation_columns()) ? 1 : 0;
 }
 
@@ -59,7 +60,7 @@ std::span<const std::string_view> words<LeadingTPose>() {
 
 std::string_view to_string(LeadingTPose v) { return word_of(v); }
 
-int leading_frames_to_skip(const MotionData& motion, LeadingTPose handling) {
+int leading_frames_to_skip(const base::MotionData& motion, LeadingTPose handling) {
   switch (handling) {
     case LeadingTPose::Auto: return leading_tpose_frames(motion);
     case LeadingTPose::Keep: return 0;

@@ -16,8 +16,8 @@ namespace {
 kv::ViewerState make_state() {
   auto clip = std::make_shared<kv::ViewerClip>();
   clip->path = clip->name = "two.bvh";
-  clip->motion.channels = keyscope::extract::ChannelMatrix::Zero(5, 3);
-  keyscope::extract::JointChannels root;
+  clip->motion.channels = keyscope::base::ChannelMatrix::Zero(5, 3);
+  keyscope::base::JointChannels root;
   root.name = "Hips";
   root.rotation_column = {0, 1, 2};
   root.rotation_count = 3;

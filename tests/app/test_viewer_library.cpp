@@ -22,6 +22,7 @@
 #include "viewer/viewer_state.hpp"
 
 namespace kv = keyscope::viewer;
+namespace kb = keyscope::base;
 namespace kx = keyscope::extract;
 
 namespace {
@@ -29,13 +30,13 @@ namespace {
 const std::string kClip0101 = std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh";
 const std::string kBoxing = std::string(KEYSCOPE_CMU_DIR) + "/Boxing_Toes.bvh";
 
-kx::MotionData library_input(const std::string& path) {
+kb::MotionData library_input(const std::string& path) {
   auto read = keyscope::motion::read_bvh_file(path);
   EXPECT_TRUE(read.ok());
   return keyscope::motion::to_motion_data(*read.clip);
 }
 
-kx::Settings custom_settings(const kx::MotionData& motion, const std::vector<double>& weights) {
+kx::Settings custom_settings(const kb::MotionData& motion, const std::vector<double>& weights) {
   kx::Settings settings;
   settings.weights = kx::WeightScheme::Custom;
   settings.unnamed_weight = 0.0;
@@ -65,7 +66,7 @@ TEST(ViewerLibrary, OpenedClipShowsTheLibrarysHierarchyKeys) {
   // The default preset is the library's hierarchy weighting (Eq. 1, paper-notes.md section 1).
   // Like `keyscope extract`'s default (--tpose auto), the T-pose frame 0 stays out of the
   // clustering, so the threshold is not the degenerate T = 1 its step to frame 1 would give.
-  const kx::MotionData motion = library_input(kClip0101);
+  const kb::MotionData motion = library_input(kClip0101);
   kx::Settings defaults;
   defaults.skip_leading_frames = kx::leading_tpose_frames(motion);
   EXPECT_EQ(defaults.skip_leading_frames, 1);
@@ -84,19 +85,19 @@ TEST(ViewerLibrary, OpenedClipShowsTheLibrarysHierarchyKeys) {
 TEST(ViewerLibrary, AWeightChangeChangesTheKeysAsTheLibrarySays) {
   kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
   ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
-  const kx::KeySet before = state.extraction().keys;
+  const kb::KeySet before = state.extraction().keys;
 
   // Weigh only the root: the keys follow the root's rotation alone. Each change runs at once.
   const int joints = static_cast<int>(state.clip()->motion.joints.size());
   const int runs_before = state.extraction_count();
   for (int j = 1; j + 1 < joints; ++j) state.set_joint_weight(j, 0.0);
-  const kx::KeySet second_last = state.extraction().keys;
+  const kb::KeySet second_last = state.extraction().keys;
   state.set_joint_weight(joints - 1, 0.0);
   EXPECT_EQ(state.extraction_count(), runs_before + joints - 1);
   const std::vector<double> weights = state.request().joint_weights;
   EXPECT_DOUBLE_EQ(weights[0], 1.0);
 
-  const kx::MotionData motion = library_input(kClip0101);
+  const kb::MotionData motion = library_input(kClip0101);
   const kx::ExtractionResult expected = kx::extract_isodata(motion, custom_settings(motion, weights));
   EXPECT_EQ(state.extraction().keys, expected.keys);
   EXPECT_NE(state.extraction().keys, before);
@@ -120,7 +121,7 @@ TEST(ViewerLibrary, ABadFileLeavesTheCurrentClipInPlace) {
   kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
   ASSERT_TRUE(state.open(kBoxing)) << state.load_error();
   state.playback().seek(100);
-  const kx::KeySet keys = state.extraction().keys;
+  const kb::KeySet keys = state.extraction().keys;
 
   const auto bad = write_temp("keyscope_viewer_bad.bvh",
                               "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition\n}\n");
@@ -156,7 +157,7 @@ TEST(ViewerLibrary, ReusedReconstructionEqualsAFreshOne) {
   state.set_joint_weight(7, 0.0);
   const kv::ViewerClip& clip = *state.clip();
   for (auto interpolation : {kx::Interpolation::Slerp}) {
-    const kx::ChannelMatrix rebuilt = kx::reconstruct(clip.motion, state.extraction().keys, interpolation);
+    const kb::ChannelMatrix rebuilt = kx::reconstruct(clip.motion, state.extraction().keys, interpolation);
     const kv::PositionMatrix fresh = clip.forward_kinematics(rebuilt);
     ASSERT_EQ(fresh.rows(), state.extraction().reconstruction.rows());
     EXPECT_LT((fresh - state.extraction().reconstruction).cwiseAbs().maxCoeff(), 1e-9);
@@ -181,7 +182,7 @@ TEST(ViewerLibrary, LinearReconstructionIsTheLibrarysBitForBitAfterReuse) {
   prepared.motion = clip.motion;
   prepared.positions = clip.positions;
   prepared.units_to_cm = clip.units_to_cm;
-  const kx::KeySet& keys = state.extraction().keys;
+  const kb::KeySet& keys = state.extraction().keys;
   const kv::PositionMatrix library =
       keyscope::cli::reconstruction_positions(prepared, keys, kx::reconstruct(clip.motion, keys));
   const kv::PositionMatrix& viewer = state.extraction().reconstruction;
@@ -261,8 +262,8 @@ TEST(ViewerLibrary, AnErrorBudgetGivesTheKeysOfBatchMaxError) {
   // In degrees: no rotation channel of the reconstruction is off by more than the budget.
   state.set_error_budget(4.0, true);
   const kv::ExtractionView& d = state.extraction();
-  const keyscope::extract::MotionData& motion = state.clip()->motion;
-  const keyscope::extract::ChannelMatrix rebuilt =
+  const keyscope::base::MotionData& motion = state.clip()->motion;
+  const keyscope::base::ChannelMatrix rebuilt =
       keyscope::extract::reconstruct(motion, d.keys, keyscope::extract::Interpolation::Linear);
   double worst = 0.0;
   for (int column : motion.rotation_columns())
@@ -355,7 +356,7 @@ TEST(ViewerLibrary, ClipLoaderReadsThePositionChannelsAsTheOptionsSay) {
   const Eigen::Vector3d spine_added = added.clip->positions.block<1, 3>(0, 3).transpose();
   EXPECT_NEAR((spine_replaced - hips).norm(), Eigen::Vector3d(3, 3.5, 4).norm(), 1e-9);
   EXPECT_NEAR((spine_added - hips).norm(), Eigen::Vector3d(3, 13.5, 4).norm(), 1e-9);
-  const kx::ChannelMatrix frames = added.clip->motion.channels;
+  const kb::ChannelMatrix frames = added.clip->motion.channels;
   EXPECT_TRUE(added.clip->forward_kinematics(frames) == added.clip->positions);
   EXPECT_FALSE(replaced.clip->forward_kinematics(frames) == added.clip->positions);
 }

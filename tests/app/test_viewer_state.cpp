@@ -18,9 +18,9 @@ std::shared_ptr<const kv::ViewerClip> make_clip(const std::string& path, int fra
   auto clip = std::make_shared<kv::ViewerClip>();
   clip->path = path;
   clip->name = path;
-  clip->motion.channels = keyscope::extract::ChannelMatrix::Zero(frames, 3 * joints);
+  clip->motion.channels = keyscope::base::ChannelMatrix::Zero(frames, 3 * joints);
   for (int j = 0; j < joints; ++j) {
-    keyscope::extract::JointChannels joint;
+    keyscope::base::JointChannels joint;
     joint.name = "joint" + std::to_string(j);
     joint.parent = j - 1;
     joint.rotation_column = {3 * j, 3 * j + 1, 3 * j + 2};
@@ -85,7 +85,7 @@ TEST(ViewerState, OpeningAClipRunsTheExtractionOnce) {
   EXPECT_EQ(state.clip()->path, "a.bvh");
   EXPECT_EQ(state.playback().frame_count(), 40);
   EXPECT_EQ(recorder.calls->size(), 1u);
-  EXPECT_EQ(state.extraction().keys, (keyscope::extract::KeySet{0, 10, 20, 30, 39}));
+  EXPECT_EQ(state.extraction().keys, (keyscope::base::KeySet{0, 10, 20, 30, 39}));
   // A fresh clip marks nothing as added or removed.
   EXPECT_TRUE(state.added_keys().empty());
   EXPECT_TRUE(state.removed_keys().empty());
@@ -131,21 +131,21 @@ TEST(ViewerState, AWeightChangeRerunsAtOnceAndMarksAddedAndRemovedKeys) {
   EXPECT_EQ(recorder.calls->size(), 2u);
   EXPECT_DOUBLE_EQ(recorder.calls->back().joint_weights[0], 0.2);
   EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Custom);
-  EXPECT_EQ(state.extraction().keys, (keyscope::extract::KeySet{0, 15, 30, 39}));
-  EXPECT_EQ(state.added_keys(), (keyscope::extract::KeySet{15}));
-  EXPECT_EQ(state.removed_keys(), (keyscope::extract::KeySet{10, 20}));
+  EXPECT_EQ(state.extraction().keys, (keyscope::base::KeySet{0, 15, 30, 39}));
+  EXPECT_EQ(state.added_keys(), (keyscope::base::KeySet{15}));
+  EXPECT_EQ(state.removed_keys(), (keyscope::base::KeySet{10, 20}));
 
   // The same value again is no change: no run, the diff stays that of the last change.
   state.set_joint_weight(0, 0.2);
   EXPECT_EQ(recorder.calls->size(), 2u);
-  EXPECT_EQ(state.added_keys(), (keyscope::extract::KeySet{15}));
+  EXPECT_EQ(state.added_keys(), (keyscope::base::KeySet{15}));
 
   // A preset is a change too; back to every 10.
   state.apply_weight_preset(kv::WeightPreset::Equal);
   EXPECT_EQ(recorder.calls->size(), 3u);
   EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Equal);
-  EXPECT_EQ(state.added_keys(), (keyscope::extract::KeySet{10, 20}));
-  EXPECT_EQ(state.removed_keys(), (keyscope::extract::KeySet{15}));
+  EXPECT_EQ(state.added_keys(), (keyscope::base::KeySet{10, 20}));
+  EXPECT_EQ(state.removed_keys(), (keyscope::base::KeySet{15}));
 }
 
 TEST(ViewerState, WeightsAreClampedAndOutOfRangeJointsIgnored) {
@@ -205,7 +205,7 @@ TEST(ViewerState, ClusterSelectionAndKeyJumps) {
 }
 
 TEST(KeyDifference, IsTheSortedSetDifference) {
-  EXPECT_EQ(kv::key_difference({0, 3, 5, 9}, {0, 5, 7}), (keyscope::extract::KeySet{3, 9}));
+  EXPECT_EQ(kv::key_difference({0, 3, 5, 9}, {0, 5, 7}), (keyscope::base::KeySet{3, 9}));
   EXPECT_TRUE(kv::key_difference({}, {1, 2}).empty());
 }
 

@@ -20,11 +20,12 @@
 #include <string>
 
 #include "../extract/synthetic.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/baselines.hpp"
 #include "keyscope/extract/isodata.hpp"
-#include "keyscope/extract/parallel.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
@@ -39,23 +40,23 @@ namespace {
 }();
 
 // A CMU clip of Debian's assimp-testmodels as the extraction sees it (read once).
-const ke::MotionData& cmu_clip(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<ke::MotionData>> cache;
+const kb::MotionData& cmu_clip(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<kb::MotionData>> cache;
   auto& slot = cache[name];
   if (!slot) {
     const auto result = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
     if (!result.ok()) throw std::runtime_error("cannot read " + name + ": " + result.error->to_string());
-    slot = std::make_unique<ke::MotionData>(keyscope::motion::to_motion_data(*result.clip));
+    slot = std::make_unique<kb::MotionData>(keyscope::motion::to_motion_data(*result.clip));
   }
   return *slot;
 }
 
-const ke::MotionData& cmu_01_01() { return cmu_clip("01_01.bvh"); }
+const kb::MotionData& cmu_01_01() { return cmu_clip("01_01.bvh"); }
 
-const ke::MotionData& synthetic(int frames) {
-  static std::map<int, std::unique_ptr<ke::MotionData>> cache;
+const kb::MotionData& synthetic(int frames) {
+  static std::map<int, std::unique_ptr<kb::MotionData>> cache;
   auto& slot = cache[frames];
-  if (!slot) slot = std::make_unique<ke::MotionData>(ke::synthetic::wavy_clip(frames, 31));
+  if (!slot) slot = std::make_unique<kb::MotionData>(ke::synthetic::wavy_clip(frames, 31));
   return *slot;
 }
 
@@ -66,7 +67,7 @@ ke::Settings pose_space(double window_seconds = ke::Settings{}.pose_window_secon
   return settings;
 }
 
-void run_isodata(benchmark::State& state, const ke::MotionData& motion, ke::Settings settings = {}) {
+void run_isodata(benchmark::State& state, const kb::MotionData& motion, ke::Settings settings = {}) {
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   benchmark::DoNotOptimize(ke::extract_isodata(motion, settings).keys.size());  // warm-up
   std::size_t keys = 0;
@@ -97,7 +98,7 @@ BENCHMARK(BM_IsodataRotation_01_01)->Unit(benchmark::kMillisecond);
 // The same two readings with the features kept (the viewer's weight change, one thread): the
 // clustering alone, Arg 0 Euler, Arg 1 rotation.
 void BM_IsodataKeptFeatures_01_01(benchmark::State& state) {
-  const ke::MotionData& motion = cmu_01_01();
+  const kb::MotionData& motion = cmu_01_01();
   ke::Settings settings;
   settings.distance = state.range(0) == 0 ? ke::FrameMetric::Euler : ke::FrameMetric::Rotation;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
@@ -118,11 +119,11 @@ BENCHMARK(BM_Isodata_01_03)->Unit(benchmark::kMillisecond);
 // Arg threads): Arg 1 is the one-thread baseline of the same run, the ratio what the pool buys.
 // Wall time (UseRealTime): the other threads' work is not in the caller's CPU time.
 void BM_IsodataWeightChange_01_03(benchmark::State& state) {
-  const ke::MotionData& motion = cmu_clip("01_03.bvh");
+  const kb::MotionData& motion = cmu_clip("01_03.bvh");
   ke::Settings settings;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   const auto features = ke::isodata_features(motion, settings);
-  ke::WorkerPool workers(static_cast<int>(state.range(0)));
+  kb::WorkerPool workers(static_cast<int>(state.range(0)));
   benchmark::DoNotOptimize(ke::extract_isodata(motion, settings, features, &workers).keys.size());
   for (auto _ : state) {
     const ke::ExtractionResult result = ke::extract_isodata(motion, settings, features, &workers);
@@ -173,7 +174,7 @@ BENCHMARK_CAPTURE(BM_IsodataPoseWindow, Boxing_Toes, "Boxing_Toes.bvh")
     ->Arg(-1)->Arg(50)->Arg(100)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(5000)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_Saliency_01_01(benchmark::State& state) {
-  const ke::MotionData& motion = cmu_01_01();
+  const kb::MotionData& motion = cmu_01_01();
   for (auto _ : state) benchmark::DoNotOptimize(ke::saliency_keys(motion, {}, 113));
 }
 BENCHMARK(BM_Saliency_01_01)->Unit(benchmark::kMillisecond);

@@ -28,6 +28,7 @@
 
 namespace {
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 namespace km = keyscope::motion;
 
@@ -40,8 +41,8 @@ const km::Clip& clip_01_03() {
   return clip;
 }
 
-const ke::MotionData& motion_01_03() {
-  static const ke::MotionData motion = km::to_motion_data(clip_01_03());
+const kb::MotionData& motion_01_03() {
+  static const kb::MotionData motion = km::to_motion_data(clip_01_03());
   return motion;
 }
 
@@ -52,7 +53,7 @@ const ke::ChordCost& cost_01_03() {
 }
 
 const ke::ChordCost& cost_prefix() {
-  static const ke::ChannelMatrix prefix = motion_01_03().channels.topRows(1500);
+  static const kb::ChannelMatrix prefix = motion_01_03().channels.topRows(1500);
   static const ke::ChordCost cost(prefix, motion_01_03().rotation_columns());
   return cost;
 }
@@ -106,7 +107,7 @@ void BM_Uniform_01_03(benchmark::State& state) {
 BENCHMARK(BM_Uniform_01_03)->Unit(benchmark::kMillisecond);
 
 void BM_Saliency_01_03(benchmark::State& state) {
-  const ke::MotionData& motion = motion_01_03();
+  const kb::MotionData& motion = motion_01_03();
   const ke::Settings settings;
   for (auto _ : state) benchmark::DoNotOptimize(ke::saliency_keys(motion, settings, paper_count(motion.frame_count())));
 }
@@ -139,7 +140,7 @@ void BM_BudgetExactDeg_01_03(benchmark::State& state) {
   const ke::ChordCost& cost = cost_01_03();
   const ke::SegmentMaxError error = ke::channel_max_error(cost);
   const double degrees = static_cast<double>(state.range(0));
-  ke::KeySet keys;
+  kb::KeySet keys;
   for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys(error, cost, degrees));
   state.counters["keys"] = static_cast<double>(keys.size());
 }
@@ -149,7 +150,7 @@ void BM_BudgetGreedyDeg_01_03(benchmark::State& state) {
   const ke::ChordCost& cost = cost_01_03();
   const ke::SegmentMaxError error = ke::channel_max_error(cost);
   const double degrees = static_cast<double>(state.range(0));
-  ke::KeySet keys;
+  kb::KeySet keys;
   for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys_greedy(error, cost.frame_count(), degrees));
   state.counters["keys"] = static_cast<double>(keys.size());
 }
@@ -162,7 +163,7 @@ void BM_BudgetExact1cm_01_03(benchmark::State& state) {
   const ke::ChordCost bounds(positions);
   const ke::SegmentMaxError error = ke::point_max_error(positions);
   const double limit = one_cm_in_units();
-  ke::KeySet keys;
+  kb::KeySet keys;
   for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys(error, bounds, limit));
   state.counters["keys"] = static_cast<double>(keys.size());
 }
@@ -171,7 +172,7 @@ BENCHMARK(BM_BudgetExact1cm_01_03)->Unit(benchmark::kMillisecond);
 // --- every registry method as the CLI runs it ----------------------------------------------
 
 void BM_Method(benchmark::State& state, const char* name) {
-  const ke::MotionData& motion = motion_01_03();
+  const kb::MotionData& motion = motion_01_03();
   const ke::Settings settings;
   const int keys = paper_count(motion.frame_count());
   for (auto _ : state) benchmark::DoNotOptimize(ke::select_keys(name, motion, settings, keys));

@@ -78,8 +78,8 @@ BENCHMARK(BM_ForwardKinematicsAllFrames01_03)->Unit(benchmark::kMillisecond);
 // of motion::linear_reconstruction_positions (what keyscope extract and the viewer use).
 void BM_LinearReconstructionPositions01_03(benchmark::State& state) {
   const keyscope::motion::Clip& clip = clip_01_03();
-  const keyscope::extract::ChannelMatrix original = clip.motion();
-  keyscope::extract::KeySet keys;
+  const keyscope::base::ChannelMatrix original = clip.motion();
+  keyscope::base::KeySet keys;
   for (int f = 0; f < clip.frame_count; f += 25) keys.push_back(f);
   if (keys.back() != clip.frame_count - 1) keys.push_back(clip.frame_count - 1);
   std::vector<int> segments, inside;
@@ -87,8 +87,8 @@ void BM_LinearReconstructionPositions01_03(benchmark::State& state) {
     segments.push_back(static_cast<int>(s));
     for (int f = keys[s] + 1; f < keys[s + 1]; ++f) inside.push_back(f);
   }
-  const keyscope::extract::ChannelMatrix rebuilt =
-      keyscope::extract::reconstruct(keyscope::extract::MotionData{original, {}, clip.frame_time}, keys);
+  const keyscope::base::ChannelMatrix rebuilt =
+      keyscope::extract::reconstruct(keyscope::base::MotionData{original, {}, clip.frame_time}, keys);
   keyscope::motion::PositionMatrix positions(clip.frame_count, 3 * static_cast<Eigen::Index>(clip.joints.size()));
   for (auto _ : state) {
     if (state.range(0) == 0) {

@@ -13,22 +13,22 @@
 #include <string>
 #include <vector>
 
+#include "../extract/synthetic.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/methods.hpp"
-#include "keyscope/extract/motion_data.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
-#include "../extract/synthetic.hpp"
 
 namespace keyscope::extract {
 namespace {
 
 // A root with XYZ position and ZXY rotation, and two child joints with ZXY rotation: 12 columns.
-MotionData skeleton(int frames) { return synthetic::chain_skeleton(3, frames); }
+base::MotionData skeleton(int frames) { return synthetic::chain_skeleton(3, frames); }
 
-MotionData filled(int frames, const std::function<double(int, int)>& value) {
-  MotionData motion = skeleton(frames);
+base::MotionData filled(int frames, const std::function<double(int, int)>& value) {
+  base::MotionData motion = skeleton(frames);
   for (int f = 0; f < frames; ++f)
     for (int c = 0; c < 12; ++c) motion.channels(f, c) = value(f, c);
   return motion;
@@ -36,7 +36,7 @@ MotionData filled(int frames, const std::function<double(int, int)>& value) {
 
 struct Case {
   std::string name;
-  MotionData motion;
+  base::MotionData motion;
 };
 
 std::vector<Case> degenerate_cases() {
@@ -60,18 +60,18 @@ std::vector<Case> degenerate_cases() {
   cases.push_back({"huge root translation only",
                    filled(60, [](int f, int c) { return c < 3 ? f * 1e200 : 0.0; })});
   // No rotation channels at all: Eq. 1 has nothing to sum.
-  MotionData positions;
-  positions.channels = ChannelMatrix::Zero(30, 3);
+  base::MotionData positions;
+  positions.channels = base::ChannelMatrix::Zero(30, 3);
   for (int f = 0; f < 30; ++f) positions.channels(f, 1) = f;
-  JointChannels root;
+  base::JointChannels root;
   root.name = "root";
   root.position_column = {0, 1, 2};
   positions.joints.push_back(root);
   cases.push_back({"positions only", positions});
   // Frames but no channels (a BVH whose joints all have CHANNELS 0).
-  MotionData empty;
-  empty.channels = ChannelMatrix::Zero(25, 0);
-  JointChannels still;
+  base::MotionData empty;
+  empty.channels = base::ChannelMatrix::Zero(25, 0);
+  base::JointChannels still;
   still.name = "still";
   empty.joints.push_back(still);
   cases.push_back({"no channels", empty});
@@ -90,7 +90,7 @@ std::vector<Settings> setting_variants() {
   return variants;
 }
 
-void expect_valid_keys(const KeySet& keys, int frames) {
+void expect_valid_keys(const base::KeySet& keys, int frames) {
   EXPECT_NO_THROW(check_key_set(keys, frames));
   EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
   EXPECT_EQ(std::adjacent_find(keys.begin(), keys.end()), keys.end());
@@ -108,10 +108,10 @@ bool no_nan(const std::vector<double>& values) {
 }
 
 // Reconstruction from the keys, and Eq. 7 on it: a number or -infinity (exact), never NaN.
-void expect_reconstruction_defined(const MotionData& motion, const KeySet& keys) {
+void expect_reconstruction_defined(const base::MotionData& motion, const base::KeySet& keys) {
   for (auto interpolation : {Interpolation::Linear, Interpolation::Slerp}) {
     SCOPED_TRACE(std::string(to_string(interpolation)));
-    const ChannelMatrix rebuilt = reconstruct(motion, keys, interpolation);
+    const base::ChannelMatrix rebuilt = reconstruct(motion, keys, interpolation);
     ASSERT_EQ(rebuilt.rows(), motion.channels.rows());
     ASSERT_EQ(rebuilt.cols(), motion.channels.cols());
     EXPECT_FALSE(rebuilt.hasNaN());
@@ -168,7 +168,7 @@ TEST(Degenerate, EveryKeyMethodGivesValidKeysAtEveryCount) {
       const int frames = c.motion.frame_count();
       for (int count : {0, 1, 2, 3, 5, frames, frames + 7}) {
         SCOPED_TRACE(std::string(method.name) + ", " + c.name + ", count " + std::to_string(count));
-        KeySet keys;
+        base::KeySet keys;
         ASSERT_NO_THROW(keys = method.select(c.motion, Settings{}, count));
         expect_valid_keys(keys, frames);
         if (method.honours_key_count && count > 0) {
@@ -188,8 +188,8 @@ TEST(Degenerate, EveryKeyMethodGivesValidKeysAtEveryCount) {
 TEST(Degenerate, KMeansOnAFeaturelessClipSpreadsTheAskedCount) {
   const KeyMethod* kmeans = find_key_method("kmeans");
   ASSERT_NE(kmeans, nullptr);
-  const MotionData constant = filled(101, [](int, int c) { return 3.0 * c; });
-  EXPECT_EQ(kmeans->select(constant, Settings{}, 5), (KeySet{0, 25, 50, 75, 100}));
+  const base::MotionData constant = filled(101, [](int, int c) { return 3.0 * c; });
+  EXPECT_EQ(kmeans->select(constant, Settings{}, 5), (base::KeySet{0, 25, 50, 75, 100}));
   EXPECT_EQ(kmeans->select(constant, Settings{}, 101).size(), 101u);
 }
 
@@ -203,11 +203,11 @@ TEST(Degenerate, EveryMethodAtEveryCountOnLargeRoughMotion) {
     state = state * 1103515245u + 12345u;
     return static_cast<double>(static_cast<std::int16_t>(state >> 16)) * 1e5;
   };
-  const MotionData rough = filled(101, noise);
+  const base::MotionData rough = filled(101, noise);
   for (const KeyMethod& method : key_methods()) {
     for (int count = 2; count <= rough.frame_count(); ++count) {
       SCOPED_TRACE(std::string(method.name) + ", count " + std::to_string(count));
-      KeySet keys;
+      base::KeySet keys;
       ASSERT_NO_THROW(keys = method.select(rough, Settings{}, count));
       ASSERT_NO_THROW(check_key_set(keys, rough.frame_count()));
       if (method.honours_key_count) {

@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
 namespace keyscope::testing {
 
-inline extract::MotionData load_cmu_motion(const std::string& name) {
+inline base::MotionData load_cmu_motion(const std::string& name) {
   const auto result = motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
   if (!result.ok()) {
     ADD_FAILURE() << name << ": " << result.error->to_string();

@@ -4,25 +4,25 @@
 #include <cmath>
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract::synthetic {
 
 // A chain skeleton: joint 0 is the root with X/Y/Z position (columns 0-2) and Z X Y rotation
 // (columns 3-5); each further joint j has Z X Y rotation at columns 3j+3 .. 3j+5 and parent j-1.
-inline MotionData chain_skeleton(int joints, int frames, double frame_time = 1.0 / 120.0) {
-  MotionData motion;
+inline base::MotionData chain_skeleton(int joints, int frames, double frame_time = 1.0 / 120.0) {
+  base::MotionData motion;
   motion.frame_time = frame_time;
-  motion.channels = ChannelMatrix::Zero(frames, 3 + 3 * joints);
+  motion.channels = base::ChannelMatrix::Zero(frames, 3 + 3 * joints);
   for (int j = 0; j < joints; ++j) {
-    JointChannels joint;
+    base::JointChannels joint;
     joint.name = "joint" + std::to_string(j);
     joint.parent = j - 1;
     if (j == 0) joint.position_column = {0, 1, 2};
-    const int base = 3 + 3 * j;
-    // Channel order Z X Y: Z at base, X at base + 1, Y at base + 2.
-    joint.rotation_column = {base + 1, base + 2, base};
-    joint.rotation_order = {Axis::Z, Axis::X, Axis::Y};
+    const int z_column = 3 + 3 * j;
+    // Channel order Z X Y: Z at z_column, X at z_column + 1, Y at z_column + 2.
+    joint.rotation_column = {z_column + 1, z_column + 2, z_column};
+    joint.rotation_order = {base::Axis::Z, base::Axis::X, base::Axis::Y};
     joint.rotation_count = 3;
     motion.joints.push_back(joint);
   }
@@ -35,7 +35,7 @@ inline double pose_angle(int pose, int channel) {
 }
 
 struct PoseClip {
-  MotionData motion;
+  base::MotionData motion;
   std::vector<std::pair<int, int>> holds;  // [first, last] frames of each held pose
 };
 
@@ -44,7 +44,7 @@ struct PoseClip {
 inline PoseClip pose_clip(int poses, int hold, int transition, int joints = 4) {
   const int frames = poses * hold + (poses - 1) * transition;
   PoseClip clip{chain_skeleton(joints, frames), {}};
-  ChannelMatrix& c = clip.motion.channels;
+  base::ChannelMatrix& c = clip.motion.channels;
   int f = 0;
   for (int p = 0; p < poses; ++p) {
     clip.holds.emplace_back(f, f + hold - 1);
@@ -61,9 +61,9 @@ inline PoseClip pose_clip(int poses, int hold, int transition, int joints = 4) {
 }
 
 // A long irregular clip for the benchmark: sums of incommensurate sines per channel.
-inline MotionData wavy_clip(int frames, int joints = 31) {
-  MotionData motion = chain_skeleton(joints, frames);
-  ChannelMatrix& c = motion.channels;
+inline base::MotionData wavy_clip(int frames, int joints = 31) {
+  base::MotionData motion = chain_skeleton(joints, frames);
+  base::ChannelMatrix& c = motion.channels;
   for (int f = 0; f < frames; ++f) {
     const double t = f / 120.0;
     for (int k = 0; k < c.cols(); ++k)

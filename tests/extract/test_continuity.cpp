@@ -16,12 +16,12 @@ namespace keyscope::extract {
 namespace {
 
 // One joint with three rotation channels in ZXY order (columns 0, 1, 2 = Z, X, Y as listed).
-MotionData one_joint(int frames, int rotation_count = 3) {
-  MotionData motion;
-  motion.channels = ChannelMatrix::Zero(frames, rotation_count);
-  JointChannels joint;
+base::MotionData one_joint(int frames, int rotation_count = 3) {
+  base::MotionData motion;
+  motion.channels = base::ChannelMatrix::Zero(frames, rotation_count);
+  base::JointChannels joint;
   joint.name = "joint";
-  const std::array<Axis, 3> zxy{Axis::Z, Axis::X, Axis::Y};
+  const std::array<base::Axis, 3> zxy{base::Axis::Z, base::Axis::X, base::Axis::Y};
   for (int k = 0; k < rotation_count; ++k) {
     joint.rotation_order[static_cast<std::size_t>(k)] = zxy[static_cast<std::size_t>(k)];
     joint.rotation_column[static_cast<std::size_t>(zxy[static_cast<std::size_t>(k)])] = k;
@@ -38,13 +38,13 @@ double wrap180(double degrees) {  // into (-180, 180]
   return w;
 }
 
-Eigen::Quaterniond rotation_at(const MotionData& motion, int frame) {
+Eigen::Quaterniond rotation_at(const base::MotionData& motion, int frame) {
   return joint_quaternion(motion.joints[0], motion.channels.row(frame).data());
 }
 
 // A slow smooth turn of the joint: Z from 150 to 230 degrees, X and Y gently moving.
-MotionData smooth_turn(int frames) {
-  MotionData motion = one_joint(frames);
+base::MotionData smooth_turn(int frames) {
+  base::MotionData motion = one_joint(frames);
   for (int f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / (frames - 1);
     motion.channels(f, 0) = 150.0 + 80.0 * t;
@@ -55,8 +55,8 @@ MotionData smooth_turn(int frames) {
 }
 
 TEST(Continuity, WrapsAreRemovedAndThePosesKept) {
-  const MotionData truth = smooth_turn(50);
-  MotionData written = truth;
+  const base::MotionData truth = smooth_turn(50);
+  base::MotionData written = truth;
   for (int f = 0; f < 50; ++f) written.channels(f, 0) = wrap180(truth.channels(f, 0));  // 179 -> -179
   const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
   EXPECT_EQ(report.wraps, 1);
@@ -72,8 +72,8 @@ TEST(Continuity, WrapsAreRemovedAndThePosesKept) {
 }
 
 TEST(Continuity, FlipsAreRemovedWhicheverFormTheFileWrites) {
-  const MotionData truth = smooth_turn(41);
-  MotionData written = truth;
+  const base::MotionData truth = smooth_turn(41);
+  base::MotionData written = truth;
   // Every other frame in the other form, every angle wrapped into (-180, 180].
   for (int f = 0; f < 41; ++f) {
     std::array<double, 3> t{truth.channels(f, 0), truth.channels(f, 1), truth.channels(f, 2)};
@@ -99,8 +99,8 @@ TEST(Continuity, FlipsAreRemovedWhicheverFormTheFileWrites) {
 }
 
 TEST(Continuity, AContinuousFileKeepsItsNumbersBitForBit) {
-  const MotionData truth = smooth_turn(30);
-  MotionData written = truth;
+  const base::MotionData truth = smooth_turn(30);
+  base::MotionData written = truth;
   const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
   EXPECT_EQ(report.wraps, 0);
   EXPECT_EQ(report.flips, 0);
@@ -110,7 +110,7 @@ TEST(Continuity, AContinuousFileKeepsItsNumbersBitForBit) {
 
 TEST(Continuity, OneAndTwoChannelJointsAreOnlyUnwrapped) {
   for (int count : {1, 2}) {
-    MotionData motion = one_joint(6, count);
+    base::MotionData motion = one_joint(6, count);
     for (int f = 0; f < 6; ++f)
       for (int k = 0; k < count; ++k) motion.channels(f, k) = wrap180(170.0 + 4.0 * f);  // 170 .. 190
     make_angles_continuous(motion.channels, motion.joints);
@@ -121,10 +121,10 @@ TEST(Continuity, OneAndTwoChannelJointsAreOnlyUnwrapped) {
 }
 
 TEST(Continuity, NonFiniteFramesAreLeftAlone) {
-  MotionData motion = smooth_turn(10);
+  base::MotionData motion = smooth_turn(10);
   for (int f = 0; f < 10; ++f) motion.channels(f, 0) = wrap180(motion.channels(f, 0) + 25.0);
   motion.channels(4, 1) = std::numeric_limits<double>::quiet_NaN();
-  const ChannelMatrix before = motion.channels;
+  const base::ChannelMatrix before = motion.channels;
   make_angles_continuous(motion.channels, motion.joints);
   EXPECT_TRUE(std::isnan(motion.channels(4, 1)));
   EXPECT_EQ(motion.channels(4, 0), before(4, 0));
@@ -137,8 +137,8 @@ TEST(Continuity, NonFiniteFramesAreLeftAlone) {
 }
 
 // A calm joint (a slow 0.2 degree per frame drift) for the glitch detector.
-MotionData calm_joint(int frames) {
-  MotionData motion = one_joint(frames);
+base::MotionData calm_joint(int frames) {
+  base::MotionData motion = one_joint(frames);
   for (int f = 0; f < frames; ++f) {
     motion.channels(f, 0) = 0.2 * f;
     motion.channels(f, 1) = 5.0 + 0.1 * f;
@@ -149,7 +149,7 @@ MotionData calm_joint(int frames) {
 
 TEST(Glitches, OneToThreeFramesAwayAndBackAreFound) {
   for (int length = 1; length <= 3; ++length) {
-    MotionData motion = calm_joint(200);
+    base::MotionData motion = calm_joint(200);
     for (int f = 100; f < 100 + length; ++f) motion.channels(f, 1) += 120.0;  // the thumb turns 120 and back
     const std::vector<Glitch> glitches = find_glitches(motion);
     ASSERT_EQ(glitches.size(), 1u) << length;
@@ -161,25 +161,25 @@ TEST(Glitches, OneToThreeFramesAwayAndBackAreFound) {
 }
 
 TEST(Glitches, LongerExcursionsSwingsAndRepresentationsAreNotGlitches) {
-  MotionData four = calm_joint(200);
+  base::MotionData four = calm_joint(200);
   for (int f = 100; f < 104; ++f) four.channels(f, 1) += 120.0;  // four frames: a held pose, not a glitch
   EXPECT_TRUE(find_glitches(four).empty());
-  MotionData stays = calm_joint(200);
+  base::MotionData stays = calm_joint(200);
   for (int f = 100; f < 200; ++f) stays.channels(f, 1) += 120.0;  // jumps and stays: a cut, not a glitch
   EXPECT_TRUE(find_glitches(stays).empty());
   // A fast kick: 60 degrees out and back over 6 frames, stepping evenly.
-  MotionData kick = calm_joint(200);
+  base::MotionData kick = calm_joint(200);
   for (int f = 100; f <= 106; ++f) kick.channels(f, 1) += 60.0 * (1.0 - std::abs(f - 103) / 3.0);
   EXPECT_TRUE(find_glitches(kick).empty());
   // The same rotations written as wraps and in the other form on one frame: no motion at all.
-  MotionData rewritten = calm_joint(200);
+  base::MotionData rewritten = calm_joint(200);
   std::array<double, 3> t{rewritten.channels(100, 0), rewritten.channels(100, 1), rewritten.channels(100, 2)};
   t = equivalent_triple(t);
   for (int k = 0; k < 3; ++k) rewritten.channels(100, k) = t[static_cast<std::size_t>(k)] + 360.0;
   EXPECT_TRUE(find_glitches(rewritten).empty());
   // Gimbal lock: X at 90 in ZXY, Z and Y swinging 130 degrees against each other while the
   // rotation stands still (at X = 90, Rz(a) Rx(90) Ry(b) depends on a + b only).
-  MotionData locked = calm_joint(200);
+  base::MotionData locked = calm_joint(200);
   for (int f = 0; f < 200; ++f) {
     locked.channels(f, 1) = 90.0;
     const double swing = (f % 3 == 1) ? 65.0 : 0.0;
@@ -190,8 +190,8 @@ TEST(Glitches, LongerExcursionsSwingsAndRepresentationsAreNotGlitches) {
 }
 
 TEST(Glitches, BridgingDrawsTheLineFromTheFrameBeforeToTheFrameAfter) {
-  MotionData motion = calm_joint(50);
-  const ChannelMatrix clean = motion.channels;
+  base::MotionData motion = calm_joint(50);
+  const base::ChannelMatrix clean = motion.channels;
   for (int f = 20; f < 23; ++f) motion.channels(f, 1) += 150.0;
   const std::vector<Glitch> glitches = find_glitches(motion);
   ASSERT_EQ(glitches.size(), 1u);
@@ -199,7 +199,7 @@ TEST(Glitches, BridgingDrawsTheLineFromTheFrameBeforeToTheFrameAfter) {
   // The calm joint moves linearly, so the line over the glitch is the clean motion itself.
   EXPECT_LT((motion.channels - clean).cwiseAbs().maxCoeff(), 1e-12);
   // Out of range glitches are ignored.
-  ChannelMatrix copy = motion.channels;
+  base::ChannelMatrix copy = motion.channels;
   bridge_glitches(copy, motion.joints, {{0, 0, 2, 100.0}, {3, 10, 1, 100.0}, {0, 49, 1, 100.0}});
   EXPECT_EQ(copy, motion.channels);
 }

@@ -8,10 +8,11 @@
 #include "keyscope/extract/settings.hpp"
 #include "synthetic.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 TEST(Weights, HierarchyWeighsParentsMoreEqualIsFlatCustomByName) {
-  const ke::MotionData motion = ke::synthetic::chain_skeleton(3, 2);
+  const kb::MotionData motion = ke::synthetic::chain_skeleton(3, 2);
   const std::vector<double> h = ke::hierarchy_weights(motion);
   EXPECT_DOUBLE_EQ(h[0], 3.0 / 6.0);
   EXPECT_DOUBLE_EQ(h[1], 2.0 / 6.0);
@@ -30,7 +31,7 @@ TEST(Weights, HierarchyWeighsParentsMoreEqualIsFlatCustomByName) {
 }
 
 TEST(Distance, Eq1IsWeightedSumOfJointNormsWithWrapOrRaw) {
-  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 2);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 2);
   motion.channels.row(1) << 0, 0, 0, 3, 4, 0, 179, 0, 0;
   motion.channels(0, 6) = -179;
   const std::vector<double> w{0.25, 0.75};
@@ -47,7 +48,7 @@ TEST(Distance, Eq1IsWeightedSumOfJointNormsWithWrapOrRaw) {
 // Eq. 1, rotation reading, on hand-made frames: one joint turning about one axis, the other
 // about another, so each joint's relative rotation angle is known exactly.
 TEST(Distance, RotationReadingWeighsEachJointsRelativeRotationAngle) {
-  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 3);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 3);
   motion.channels.row(0) << 0, 0, 0, 10, 0, 0, 179, 0, 0;
   motion.channels.row(1) << 0, 0, 0, 13, 0, 0, -179, 0, 0;
   motion.channels.row(2) << 0, 0, 0, 13, 0, 0, -179 + 360.0 * 3, 0, 0;  // whole turns: no motion

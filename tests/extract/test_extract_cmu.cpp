@@ -13,16 +13,17 @@
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
 
-ke::MotionData load(const std::string& name) { return keyscope::testing::load_cmu_motion(name); }
+kb::MotionData load(const std::string& name) { return keyscope::testing::load_cmu_motion(name); }
 
 class CmuClip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CmuClip, IsodataIsDeterministicInRangeAndExactAtKeys) {
-  const ke::MotionData motion = load(GetParam());
+  const kb::MotionData motion = load(GetParam());
   ASSERT_GT(motion.frame_count(), 1000);
   ke::Settings settings;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
@@ -39,7 +40,7 @@ TEST_P(CmuClip, IsodataIsDeterministicInRangeAndExactAtKeys) {
   EXPECT_GT(first.threshold.T, 1);
   EXPECT_LT(first.threshold.T, static_cast<int>(first.dif.size()));
   for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
-    const ke::ChannelMatrix reconstruction = ke::reconstruct(motion, first.keys, interpolation);
+    const kb::ChannelMatrix reconstruction = ke::reconstruct(motion, first.keys, interpolation);
     const ke::ChannelError error = ke::rotation_channel_error(motion, reconstruction);
     EXPECT_TRUE(std::isfinite(error.eq7));
     EXPECT_GT(error.eq7, 0.0);
@@ -51,7 +52,7 @@ TEST_P(CmuClip, IsodataIsDeterministicInRangeAndExactAtKeys) {
 // Features kept from one run to the next (the viewer's weight change) give the very result of a
 // fresh run, for other weights too; features of other settings are not used.
 TEST_P(CmuClip, KeptFeaturesGiveTheFreshResultAndOthersAreNotUsed) {
-  const ke::MotionData motion = load(GetParam());
+  const kb::MotionData motion = load(GetParam());
   ke::Settings settings;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
   const std::shared_ptr<const ke::FrameFeatures> kept = ke::isodata_features(motion, settings);
@@ -93,11 +94,11 @@ TEST_P(CmuClip, KeptFeaturesGiveTheFreshResultAndOthersAreNotUsed) {
 }
 
 TEST_P(CmuClip, BaselinesGiveExactlyTheAskedCount) {
-  const ke::MotionData motion = load(GetParam());
+  const kb::MotionData motion = load(GetParam());
   const int n = motion.frame_count();
   for (int count : {ke::paper_key_count(n, motion.frame_time, {}), n / 50, n / 12}) {
     for (const char* method : {"uniform", "saliency"}) {
-      const ke::KeySet keys = ke::select_keys(method, motion, {}, count);
+      const kb::KeySet keys = ke::select_keys(method, motion, {}, count);
       EXPECT_EQ(static_cast<int>(keys.size()), count) << method;
       EXPECT_NO_THROW(ke::check_key_set(keys, n));
       const ke::ChannelError error = ke::rotation_channel_error(motion, ke::reconstruct(motion, keys));

@@ -11,12 +11,13 @@
 #include "keyscope/extract/tpose.hpp"
 #include "synthetic.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
 
 // Properties every extraction result must have.
-void expect_well_formed(const ke::MotionData& motion, const ke::ExtractionResult& result) {
+void expect_well_formed(const kb::MotionData& motion, const ke::ExtractionResult& result) {
   const int n = motion.frame_count();
   ASSERT_EQ(result.frame_count, n);
   ASSERT_EQ(static_cast<int>(result.cluster.size()), n);
@@ -36,7 +37,7 @@ void expect_well_formed(const ke::MotionData& motion, const ke::ExtractionResult
   }
   if (n > 0) {
     for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
-      const ke::ChannelMatrix out = ke::reconstruct(motion, result.keys, interpolation);
+      const kb::ChannelMatrix out = ke::reconstruct(motion, result.keys, interpolation);
       EXPECT_TRUE(out.allFinite());
       for (int key : result.keys) EXPECT_EQ(out.row(key), motion.channels.row(key));
     }
@@ -93,11 +94,11 @@ TEST(Isodata, DistinctPosesEachGetAKeyInBothClusterSpaces) {
 }
 
 TEST(Isodata, ConstantClipGivesTheTwoEndFrames) {
-  ke::MotionData motion = ke::synthetic::chain_skeleton(3, 100);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(3, 100);
   motion.channels.setConstant(12.5);
   const ke::ExtractionResult result = ke::extract_isodata(motion, {});
   expect_well_formed(motion, result);
-  EXPECT_EQ(result.keys, (ke::KeySet{0, 99}));
+  EXPECT_EQ(result.keys, (kb::KeySet{0, 99}));
   EXPECT_DOUBLE_EQ(result.threshold.D_T, 0.0);
   EXPECT_EQ(result.initial_class_count, 1);
   EXPECT_EQ(result.clusters.size(), 1u);
@@ -107,15 +108,15 @@ TEST(Isodata, ConstantClipGivesTheTwoEndFrames) {
 
 TEST(Isodata, ShortClips) {
   for (int frames : {0, 1, 2, 3, 24}) {
-    ke::MotionData motion = ke::synthetic::chain_skeleton(3, frames);
+    kb::MotionData motion = ke::synthetic::chain_skeleton(3, frames);
     for (int f = 0; f < frames; ++f)
       for (int k = 0; k < motion.channel_count(); ++k) motion.channels(f, k) = 10.0 * std::sin(0.4 * f + k);
     const ke::ExtractionResult result = ke::extract_isodata(motion, {});
     expect_well_formed(motion, result);
     switch (frames) {
       case 0: EXPECT_TRUE(result.keys.empty()); break;
-      case 1: EXPECT_EQ(result.keys, (ke::KeySet{0})); break;
-      case 2: EXPECT_EQ(result.keys, (ke::KeySet{0, 1})); break;
+      case 1: EXPECT_EQ(result.keys, (kb::KeySet{0})); break;
+      case 2: EXPECT_EQ(result.keys, (kb::KeySet{0, 1})); break;
       default:
         // K = 1 (Eq. 3 floored, at least one cluster): the frame nearest its centre and the ends.
         EXPECT_EQ(result.K, 1);
@@ -127,7 +128,7 @@ TEST(Isodata, ShortClips) {
 
 TEST(Isodata, DuplicatedFramesKeepEveryPoseKeyed) {
   const ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(5, 60, 15);
-  ke::MotionData doubled = clip.motion;
+  kb::MotionData doubled = clip.motion;
   doubled.channels.resize(2 * clip.motion.frame_count(), clip.motion.channel_count());
   for (int f = 0; f < clip.motion.frame_count(); ++f)
     doubled.channels.row(2 * f) = doubled.channels.row(2 * f + 1) = clip.motion.channels.row(f);
@@ -146,7 +147,7 @@ TEST(Isodata, DuplicatedFramesKeepEveryPoseKeyed) {
 TEST(Isodata, SplitIsTriggeredByAWideClassBelowKOverTwo) {
   // One jump in the light leaf joint sets D_T; a slow ramp of the (nearly weightless) root then
   // stays one initial class although it spreads far more than O_s = the unweighted jump.
-  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 200);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 200);
   motion.channels(0, 6) = -10.0;  // joint 1, Z: the jump between frames 0 and 1
   for (int f = 1; f < 200; ++f) motion.channels(f, 3) = 1.0 * f;  // root Z ramp, 1 degree a frame
   ke::Settings settings;
@@ -164,7 +165,7 @@ TEST(Isodata, SplitIsTriggeredByAWideClassBelowKOverTwo) {
 
 TEST(Isodata, MergeIsTriggeredByManySmallClassesAbove2K) {
   // Two poses alternating every 5 frames: 20 initial classes of 5 frames, K = 4 > 20 / 2K.
-  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 100);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 100);
   for (int f = 0; f < 100; ++f)
     for (int k = 3; k < motion.channel_count(); ++k) motion.channels(f, k) = ((f / 5) % 2) ? 30.0 : 0.0;
   const ke::ExtractionResult result = ke::extract_isodata(motion, {});
@@ -190,7 +191,7 @@ TEST(Isodata, AdjacentCutGivesTPlusOneInitialClasses) {
 }
 
 TEST(Isodata, SameInputSameResultAndEveryOptionWorks) {
-  const ke::MotionData motion = ke::synthetic::wavy_clip(1500, 6);
+  const kb::MotionData motion = ke::synthetic::wavy_clip(1500, 6);
   std::vector<ke::Settings> variants(10);
   variants[1].dispersion = ke::Dispersion::Printed;
   variants[2].initial_classes = ke::InitialClasses::AdjacentCut;
@@ -214,7 +215,7 @@ TEST(Isodata, SameInputSameResultAndEveryOptionWorks) {
 }
 
 TEST(Isodata, NonFiniteAndHugeValuesGiveADefinedResult) {
-  ke::MotionData motion = ke::synthetic::wavy_clip(120, 3);
+  kb::MotionData motion = ke::synthetic::wavy_clip(120, 3);
   motion.channels(5, 4) = std::numeric_limits<double>::quiet_NaN();
   motion.channels(9, 5) = std::numeric_limits<double>::infinity();
   motion.channels(20, 6) = 1e300;

@@ -13,16 +13,17 @@
 #include "keyscope/extract/optimal.hpp"
 #include "keyscope/extract/simplify.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
 
 // A smooth random motion: each column a sum of a few sines plus a slow random walk, in a range
 // like joint angles in degrees. Seeded, so every run sees the same clip.
-ke::ChannelMatrix random_motion(int frames, int columns, unsigned seed) {
+kb::ChannelMatrix random_motion(int frames, int columns, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  ke::ChannelMatrix m(frames, columns);
+  kb::ChannelMatrix m(frames, columns);
   for (int c = 0; c < columns; ++c) {
     const double a1 = 40 * unit(rng), f1 = 0.01 + 0.05 * unit(rng), p1 = 6.28 * unit(rng);
     const double a2 = 10 * unit(rng), f2 = 0.05 + 0.2 * unit(rng), p2 = 6.28 * unit(rng);
@@ -36,14 +37,14 @@ ke::ChannelMatrix random_motion(int frames, int columns, unsigned seed) {
 }
 
 // Piecewise linear columns with corners at `corners` (and the ends): a clip with a known answer.
-ke::ChannelMatrix piecewise_linear(int frames, int columns, const std::vector<int>& corners,
+kb::ChannelMatrix piecewise_linear(int frames, int columns, const std::vector<int>& corners,
                                    unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> value(-90.0, 90.0);
   std::vector<int> knots{0};
   knots.insert(knots.end(), corners.begin(), corners.end());
   knots.push_back(frames - 1);
-  ke::ChannelMatrix m(frames, columns);
+  kb::ChannelMatrix m(frames, columns);
   for (int c = 0; c < columns; ++c) {
     std::vector<double> at;
     for (size_t k = 0; k < knots.size(); ++k) at.push_back(value(rng));
@@ -56,7 +57,7 @@ ke::ChannelMatrix piecewise_linear(int frames, int columns, const std::vector<in
   return m;
 }
 
-void expect_valid_key_set(const ke::KeySet& keys, int frames, int count) {
+void expect_valid_key_set(const kb::KeySet& keys, int frames, int count) {
   ASSERT_EQ(static_cast<int>(keys.size()), count);
   EXPECT_EQ(keys.front(), 0);
   EXPECT_EQ(keys.back(), frames - 1);
@@ -70,7 +71,7 @@ double brute_force_optimum(const ke::ChordCost& cost, int key_count) {
   std::fill(choose.begin(), choose.begin() + (key_count - 2), 1);
   double best = std::numeric_limits<double>::infinity();
   do {
-    ke::KeySet keys{0};
+    kb::KeySet keys{0};
     for (int t = 0; t < n - 2; ++t)
       if (choose[t]) keys.push_back(t + 1);
     keys.push_back(n - 1);
@@ -84,7 +85,7 @@ double relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std
 }  // namespace
 
 TEST(ChordCost, PrefixSumFormulaMatchesDirectSum) {
-  const ke::ChannelMatrix m = random_motion(400, 12, 1);
+  const kb::ChannelMatrix m = random_motion(400, 12, 1);
   const ke::ChordCost cost(m);
   std::mt19937 rng(2);
   for (int trial = 0; trial < 200; ++trial) {
@@ -96,9 +97,9 @@ TEST(ChordCost, PrefixSumFormulaMatchesDirectSum) {
 }
 
 TEST(ChordCost, ColumnsSelectAndLineFitIsAMonotoneLowerBound) {
-  const ke::ChannelMatrix m = random_motion(300, 8, 3);
+  const kb::ChannelMatrix m = random_motion(300, 8, 3);
   const ke::ChordCost some(m, {1, 4, 6});
-  ke::ChannelMatrix picked(300, 3);
+  kb::ChannelMatrix picked(300, 3);
   picked << m.col(1), m.col(4), m.col(6);
   const ke::ChordCost same(picked);
   EXPECT_LE(relative(some.segment(10, 90), same.segment(10, 90)), 1e-12);
@@ -116,7 +117,7 @@ TEST(ChordCost, ColumnsSelectAndLineFitIsAMonotoneLowerBound) {
 
 TEST(Optimal, MatchesBruteForceOnSmallClips) {
   for (unsigned seed = 0; seed < 6; ++seed) {
-    const ke::ChannelMatrix m = random_motion(14, 4, 10 + seed);
+    const kb::ChannelMatrix m = random_motion(14, 4, 10 + seed);
     const ke::ChordCost cost(m);
     for (int k = 2; k <= 7; ++k) {
       const double brute = brute_force_optimum(cost, k);
@@ -135,7 +136,7 @@ TEST(Optimal, MatchesBruteForceOnSmallClips) {
 TEST(Optimal, MatchesThePlainProgrammeOnLargerClips) {
   int certified = 0;
   for (unsigned seed = 0; seed < 4; ++seed) {
-    const ke::ChannelMatrix m = random_motion(500, 10, 100 + seed);
+    const kb::ChannelMatrix m = random_motion(500, 10, 100 + seed);
     const ke::ChordCost cost(m);
     for (int k : {3, 8, 22, 40, 90}) {
       const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
@@ -155,7 +156,7 @@ TEST(Optimal, FindsTheCornersOfAPiecewiseLinearClip) {
   const std::vector<int> corners{17, 40, 41, 90, 133};
   const ke::ChordCost cost(piecewise_linear(160, 5, corners, 7));
   const ke::OptimalResult best = ke::optimal_keys(cost, 7);
-  EXPECT_EQ(best.keys, (ke::KeySet{0, 17, 40, 41, 90, 133, 159}));
+  EXPECT_EQ(best.keys, (kb::KeySet{0, 17, 40, 41, 90, 133, 159}));
   EXPECT_LE(best.cost, 1e-6);
   // With one key fewer no set is exact.
   EXPECT_GT(ke::optimal_keys(cost, 6).cost, 1e-3);
@@ -165,22 +166,22 @@ TEST(Optimal, FindsTheCornersOfAPiecewiseLinearClip) {
 
 TEST(Optimal, ClampsTheCountAndHandlesTinyClips) {
   const ke::ChordCost cost(random_motion(5, 3, 4));
-  EXPECT_EQ(ke::optimal_keys(cost, 1).keys, (ke::KeySet{0, 4}));
-  EXPECT_EQ(ke::optimal_keys(cost, 99).keys, (ke::KeySet{0, 1, 2, 3, 4}));
+  EXPECT_EQ(ke::optimal_keys(cost, 1).keys, (kb::KeySet{0, 4}));
+  EXPECT_EQ(ke::optimal_keys(cost, 99).keys, (kb::KeySet{0, 1, 2, 3, 4}));
   const ke::ChordCost one(random_motion(1, 3, 4));
-  EXPECT_EQ(ke::optimal_keys(one, 5).keys, (ke::KeySet{0}));
-  const ke::ChordCost none(ke::ChannelMatrix(0, 3));
+  EXPECT_EQ(ke::optimal_keys(one, 5).keys, (kb::KeySet{0}));
+  const ke::ChordCost none(kb::ChannelMatrix(0, 3));
   EXPECT_TRUE(ke::optimal_keys(none, 5).keys.empty());
 }
 
 TEST(Methods, EveryMethodReturnsTheCountAskedForWithTheEnds) {
-  const ke::ChannelMatrix m = random_motion(700, 9, 55);
+  const kb::ChannelMatrix m = random_motion(700, 9, 55);
   const ke::ChordCost cost(m);
   const double optimum_floor = ke::optimal_keys(cost, 30).cost;
   for (int k : {2, 3, 10, 30, 100, 700}) {
-    const ke::KeySet simplified = ke::simplify_keys(cost, {k, 0.0});
+    const kb::KeySet simplified = ke::simplify_keys(cost, {k, 0.0});
     expect_valid_key_set(simplified, 700, k);
-    const ke::KeySet clustered = ke::kmeans_keys(cost, {k, 50});
+    const kb::KeySet clustered = ke::kmeans_keys(cost, {k, 50});
     expect_valid_key_set(clustered, 700, k);
     const ke::MinimaxResult minimax = ke::minimax_keys(ke::channel_max_error(cost), 700, k);
     expect_valid_key_set(minimax.keys, 700, k);
@@ -205,10 +206,10 @@ TEST(Methods, MinimaxHasTheSmallestLargestErrorAmongTheMethods) {
 }
 
 TEST(ErrorBudget, MeetsTheToleranceAndLosesItWithOneKeyFewer) {
-  const ke::ChannelMatrix m = random_motion(900, 8, 91);
+  const kb::ChannelMatrix m = random_motion(900, 8, 91);
   const ke::ChordCost cost(m);
   const ke::SegmentMaxError channels = ke::channel_max_error(cost);
-  ke::ChannelMatrix positions = random_motion(900, 12, 92);  // 4 points
+  kb::ChannelMatrix positions = random_motion(900, 12, 92);  // 4 points
   const ke::ChordCost position_bounds(positions);
   const ke::SegmentMaxError points = ke::point_max_error(positions);
   struct Budget {
@@ -220,7 +221,7 @@ TEST(ErrorBudget, MeetsTheToleranceAndLosesItWithOneKeyFewer) {
                                Budget{points, position_bounds, 1.0}, Budget{points, position_bounds, 3.0}}) {
     const ke::SegmentMaxError& error = budget.error;
     const double tolerance = budget.tolerance;
-    const ke::KeySet keys = ke::budget_keys(error, budget.bounds, tolerance);
+    const kb::KeySet keys = ke::budget_keys(error, budget.bounds, tolerance);
     EXPECT_LE(keys.size(), ke::budget_keys_greedy(error, 900, tolerance).size());
     const int count = static_cast<int>(keys.size());
     expect_valid_key_set(keys, 900, count);
@@ -231,31 +232,31 @@ TEST(ErrorBudget, MeetsTheToleranceAndLosesItWithOneKeyFewer) {
 }
 
 TEST(ErrorBudget, PointErrorIsEuclideanPerPoint) {
-  ke::ChannelMatrix positions(3, 3);
+  kb::ChannelMatrix positions(3, 3);
   positions << 0, 0, 0, 3, 4, 0, 0, 0, 0;  // the middle frame is 5 away from the chord
   EXPECT_DOUBLE_EQ(ke::point_max_error(positions)(0, 2, 1e9), 5.0);
   const ke::ChordCost bounds(positions);
-  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), bounds, 4.9), (ke::KeySet{0, 1, 2}));
-  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), bounds, 5.0), (ke::KeySet{0, 2}));
+  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), bounds, 4.9), (kb::KeySet{0, 1, 2}));
+  EXPECT_EQ(ke::budget_keys(ke::point_max_error(positions), bounds, 5.0), (kb::KeySet{0, 2}));
 }
 
 TEST(ErrorBudget, HasTheFewestKeysOfAnySetOnSmallClips) {
   for (unsigned seed = 0; seed < 8; ++seed) {
-    const ke::ChannelMatrix m = random_motion(13, 3, 300 + seed);
+    const kb::ChannelMatrix m = random_motion(13, 3, 300 + seed);
     const ke::ChordCost cost(m);
     const ke::SegmentMaxError error = ke::channel_max_error(cost);
     for (double tolerance : {0.3, 1.0, 3.0}) {
       // Every subset of the 11 interior frames.
       int fewest = 13;
       for (int mask = 0; mask < (1 << 11); ++mask) {
-        ke::KeySet keys{0};
+        kb::KeySet keys{0};
         for (int t = 0; t < 11; ++t)
           if (mask & (1 << t)) keys.push_back(t + 1);
         keys.push_back(12);
         if (ke::key_set_max_error(error, keys) <= tolerance)
           fewest = std::min(fewest, static_cast<int>(keys.size()));
       }
-      const ke::KeySet keys = ke::budget_keys(error, cost, tolerance);
+      const kb::KeySet keys = ke::budget_keys(error, cost, tolerance);
       EXPECT_EQ(static_cast<int>(keys.size()), fewest) << "seed " << seed << " tolerance " << tolerance;
       EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
     }
@@ -263,7 +264,7 @@ TEST(ErrorBudget, HasTheFewestKeysOfAnySetOnSmallClips) {
 }
 
 TEST(ChordCost, BlockFormulaMatchesOnePairAtATime) {
-  const ke::ChannelMatrix m = random_motion(300, 7, 12);
+  const kb::ChannelMatrix m = random_motion(300, 7, 12);
   const ke::ChordCost cost(m);
   Eigen::MatrixXd block;
   ke::ChordCost::BlockWorkspace workspace;

@@ -15,6 +15,7 @@
 #include "keyscope/motion/clip_analysis.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 namespace km = keyscope::motion;
 
@@ -33,8 +34,8 @@ km::Clip load(const std::string& name, bool filtered = true) {
   return std::move(*result.clip);
 }
 
-ke::MotionData prefix(const ke::MotionData& motion, int frames) {
-  ke::MotionData cut = motion;
+kb::MotionData prefix(const kb::MotionData& motion, int frames) {
+  kb::MotionData cut = motion;
   cut.channels = motion.channels.topRows(frames);
   return cut;
 }
@@ -48,7 +49,7 @@ TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
   // below to run) happen on these clips; the programme is exact on any channel matrix.
   const km::Clip clip = load(GetParam(), false);
   ASSERT_GT(clip.frame_count, 1200);
-  const ke::MotionData motion = prefix(km::to_motion_data(clip), 1200);
+  const kb::MotionData motion = prefix(km::to_motion_data(clip), 1200);
   const ke::ChordCost cost(motion.channels, motion.rotation_columns());
   int repaired = 0;  // answers for which fact 4 found long segments that relax, added them, re-ran
   int gaps = 0;      // counts no price gives (a duality gap): the layered programme decided
@@ -74,7 +75,7 @@ TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
 // As the commands read the clip: the optimum is the minimum of Eq. 7 on continuous angles.
 TEST_P(MethodsOnCmu, OnContinuousAnglesTheOptimumIsEq7sMinimum) {
   const km::Clip clip = load(GetParam());
-  const ke::MotionData motion = prefix(km::to_motion_data(clip), 1200);
+  const kb::MotionData motion = prefix(km::to_motion_data(clip), 1200);
   const ke::ChordCost cost(motion.channels, motion.rotation_columns());
   for (int k : {8, 50}) {
     const ke::OptimalResult fast = ke::optimal_keys(cost, k);
@@ -87,16 +88,16 @@ TEST_P(MethodsOnCmu, OnContinuousAnglesTheOptimumIsEq7sMinimum) {
 
 TEST_P(MethodsOnCmu, EveryRegisteredMethodSitsOnOrAboveTheOptimum) {
   const km::Clip clip = load(GetParam());
-  const ke::MotionData motion = km::to_motion_data(clip);
+  const kb::MotionData motion = km::to_motion_data(clip);
   const int n = motion.frame_count();
   const ke::Settings settings;
   const int count = n / 25 + 2;
-  const ke::KeySet optimum = ke::select_keys("optimal", motion, settings, count);
+  const kb::KeySet optimum = ke::select_keys("optimal", motion, settings, count);
   ASSERT_EQ(static_cast<int>(optimum.size()), count);
   const double floor =
       ke::rotation_channel_error(motion, ke::reconstruct(motion, optimum)).sum_squared;
   for (const char* name : {"uniform", "saliency", "minimax", "simplify", "kmeans"}) {
-    const ke::KeySet keys = ke::select_keys(name, motion, settings, count);
+    const kb::KeySet keys = ke::select_keys(name, motion, settings, count);
     ASSERT_EQ(static_cast<int>(keys.size()), count) << name;
     EXPECT_EQ(keys.front(), 0) << name;
     EXPECT_EQ(keys.back(), n - 1) << name;
@@ -109,7 +110,7 @@ TEST_P(MethodsOnCmu, EveryRegisteredMethodSitsOnOrAboveTheOptimum) {
 
 TEST_P(MethodsOnCmu, ErrorBudgetsHoldAndLoseTheirToleranceWithOneKeyFewer) {
   const km::Clip clip = load(GetParam());
-  const ke::MotionData motion = km::to_motion_data(clip);
+  const kb::MotionData motion = km::to_motion_data(clip);
   const int n = motion.frame_count();
   const ke::ChordCost channels(motion.channels, motion.rotation_columns());
   const ke::SegmentMaxError degrees = ke::channel_max_error(channels);
@@ -125,7 +126,7 @@ TEST_P(MethodsOnCmu, ErrorBudgetsHoldAndLoseTheirToleranceWithOneKeyFewer) {
                                Budget{distance, position_bounds, 0.5}, Budget{distance, position_bounds, 1.0}}) {
     const ke::SegmentMaxError& error = budget.error;
     const double tolerance = budget.tolerance;
-    const ke::KeySet keys = ke::budget_keys(error, budget.bounds, tolerance);
+    const kb::KeySet keys = ke::budget_keys(error, budget.bounds, tolerance);
     ASSERT_GT(keys.size(), 2u);
     EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
     EXPECT_GT(ke::minimax_keys(error, n, static_cast<int>(keys.size()) - 1).max_error, tolerance);

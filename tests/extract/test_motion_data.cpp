@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
-using keyscope::extract::MotionData;
+using keyscope::base::MotionData;
 
 TEST(MotionData, RotationColumnsAreSortedAndSkipPositions) {
   MotionData motion;

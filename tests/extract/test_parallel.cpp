@@ -1,4 +1,4 @@
-// WorkerPool (extract/parallel.hpp) and ISODATA on it: every index once, failures passed on,
+// WorkerPool (base/parallel.hpp) and ISODATA on it: every index once, failures passed on,
 // and the pipeline's whole result on N threads bit for bit the one-thread result on the real
 // CMU clips, in both cluster spaces and with the dynamic thresholds.
 #include <gtest/gtest.h>
@@ -10,20 +10,21 @@
 #include <vector>
 
 #include "cmu_motion.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
-#include "keyscope/extract/parallel.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
 
 TEST(WorkerPool, VisitsEveryIndexOnceForAnySizeAndThreadCount) {
   for (int threads : {1, 2, 3, 5}) {
-    ke::WorkerPool pool(threads);
+    kb::WorkerPool pool(threads);
     EXPECT_EQ(pool.threads(), threads);
     for (std::size_t n : {0u, 1u, 7u, 64u, 1000u, 4511u}) {
       for (std::size_t min_chunk : {1u, 16u}) {
@@ -41,7 +42,7 @@ TEST(WorkerPool, VisitsEveryIndexOnceForAnySizeAndThreadCount) {
 }
 
 TEST(WorkerPool, PassesOnTheFirstFailureAndStaysUsable) {
-  ke::WorkerPool pool(2);
+  kb::WorkerPool pool(2);
   EXPECT_THROW(pool.for_each(1000, 1,
                              [](std::size_t begin, std::size_t end) {
                                if (begin <= 500 && 500 < end) throw std::runtime_error("chunk of 500");
@@ -54,7 +55,7 @@ TEST(WorkerPool, PassesOnTheFirstFailureAndStaysUsable) {
 
 TEST(WorkerPool, WithoutAPoolTheCallerRunsTheWholeRange) {
   std::vector<std::pair<std::size_t, std::size_t>> calls;
-  ke::for_each_block(nullptr, 10, 1, [&](std::size_t begin, std::size_t end) { calls.emplace_back(begin, end); });
+  kb::for_each_block(nullptr, 10, 1, [&](std::size_t begin, std::size_t end) { calls.emplace_back(begin, end); });
   ASSERT_EQ(calls.size(), 1u);
   EXPECT_EQ(calls[0], std::make_pair(std::size_t{0}, std::size_t{10}));
 }
@@ -114,16 +115,16 @@ TEST(IsodataOnWorkers, EveryThreadCountGivesTheOneThreadResultOnCmuClips) {
   settings.emplace_back("rotation distance", rotation);
   rotation.cluster_space = ke::ClusterSpace::Pose;
   settings.emplace_back("rotation distance, pose", rotation);
-  ke::WorkerPool one(1), two(2), three(3);
+  kb::WorkerPool one(1), two(2), three(3);
   for (const char* name : {"01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"}) {
-    const ke::MotionData motion = keyscope::testing::load_cmu_motion(name);
+    const kb::MotionData motion = keyscope::testing::load_cmu_motion(name);
     ASSERT_GT(motion.frame_count(), 1000) << name;
     for (auto [label, s] : settings) {
       s.skip_leading_frames = ke::leading_tpose_frames(motion);
       const ke::ExtractionResult alone = ke::extract_isodata(motion, s);
       ASSERT_GT(alone.keys.size(), 10u) << name << " " << label;
       const auto features = ke::isodata_features(motion, s);
-      for (ke::WorkerPool* pool : {&one, &two, &three}) {
+      for (kb::WorkerPool* pool : {&one, &two, &three}) {
         // Twice on the same pool: a pool reused from one weight change to the next.
         for (int run = 0; run < 2; ++run)
           expect_identical(alone, ke::extract_isodata(motion, s, features, pool),
@@ -139,11 +140,11 @@ TEST(ErrorsOnWorkers, EveryThreadCountGivesTheOneThreadErrorsOnCmuClips) {
   for (const char* name : {"01_03.bvh", "Boxing_Toes.bvh"}) {
     const auto read = keyscope::motion::read_bvh_file(std::string(KEYSCOPE_CMU_DIR) + "/" + name);
     ASSERT_TRUE(read.ok()) << name;
-    const ke::MotionData motion = keyscope::motion::to_motion_data(*read.clip);
+    const kb::MotionData motion = keyscope::motion::to_motion_data(*read.clip);
     ke::Settings s;
     s.skip_leading_frames = ke::leading_tpose_frames(motion);
-    const ke::KeySet keys = ke::extract_isodata(motion, s).keys;
-    const ke::ChannelMatrix rebuilt = ke::reconstruct(motion, keys, ke::Interpolation::Linear);
+    const kb::KeySet keys = ke::extract_isodata(motion, s).keys;
+    const kb::ChannelMatrix rebuilt = ke::reconstruct(motion, keys, ke::Interpolation::Linear);
     keyscope::motion::Clip rebuilt_clip = *read.clip;
     rebuilt_clip.values.assign(rebuilt.data(), rebuilt.data() + rebuilt.size());
     const keyscope::motion::PositionMatrix original = keyscope::motion::world_positions_all_frames(*read.clip);
@@ -152,8 +153,8 @@ TEST(ErrorsOnWorkers, EveryThreadCountGivesTheOneThreadErrorsOnCmuClips) {
     const ke::PositionError position = ke::position_error(original, positions, 2.5);
     ASSERT_GT(eq7.sum_squared, 0.0);
     ASSERT_GT(position.mean, 0.0);
-    ke::WorkerPool one(1), two(2), three(3);
-    for (ke::WorkerPool* pool : {&one, &two, &three}) {
+    kb::WorkerPool one(1), two(2), three(3);
+    for (kb::WorkerPool* pool : {&one, &two, &three}) {
       SCOPED_TRACE(std::string(name) + ", " + std::to_string(pool->threads()) + " threads");
       const ke::ChannelError eq7_on_pool = ke::rotation_channel_error(motion, rebuilt, pool);
       EXPECT_TRUE(same_bits(eq7.eq7, eq7_on_pool.eq7));
@@ -174,18 +175,18 @@ TEST(ErrorsOnWorkers, EveryThreadCountGivesTheOneThreadErrorsOnCmuClips) {
 // The reconstruction with its segments on a pool: the one-thread matrix bit for bit, linear and
 // slerp, for ISODATA's keys and for keys with long segments.
 TEST(ReconstructOnWorkers, EveryThreadCountGivesTheOneThreadMatrixOnCmuClips) {
-  ke::WorkerPool one(1), two(2), three(3);
+  kb::WorkerPool one(1), two(2), three(3);
   for (const char* name : {"01_01.bvh", "Boxing_Toes.bvh"}) {
-    const ke::MotionData motion = keyscope::testing::load_cmu_motion(name);
+    const kb::MotionData motion = keyscope::testing::load_cmu_motion(name);
     ke::Settings s;
     s.skip_leading_frames = ke::leading_tpose_frames(motion);
-    ke::KeySet sparse;
+    kb::KeySet sparse;
     for (int f = 5; f < motion.frame_count(); f += 301) sparse.push_back(f);
-    for (const ke::KeySet& keys : {ke::extract_isodata(motion, s).keys, sparse}) {
+    for (const kb::KeySet& keys : {ke::extract_isodata(motion, s).keys, sparse}) {
       for (const auto interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
-        const ke::ChannelMatrix alone = ke::reconstruct(motion, keys, interpolation);
-        for (ke::WorkerPool* pool : {static_cast<ke::WorkerPool*>(nullptr), &one, &two, &three}) {
-          const ke::ChannelMatrix on_pool = ke::reconstruct(motion, keys, interpolation, pool);
+        const kb::ChannelMatrix alone = ke::reconstruct(motion, keys, interpolation);
+        for (kb::WorkerPool* pool : {static_cast<kb::WorkerPool*>(nullptr), &one, &two, &three}) {
+          const kb::ChannelMatrix on_pool = ke::reconstruct(motion, keys, interpolation, pool);
           ASSERT_EQ(on_pool.rows(), alone.rows());
           ASSERT_EQ(on_pool.cols(), alone.cols());
           EXPECT_EQ(std::memcmp(on_pool.data(), alone.data(), static_cast<std::size_t>(alone.size()) * sizeof(double)), 0)

@@ -17,6 +17,7 @@
 #include "keyscope/motion/bvh_reader.hpp"
 #include "synthetic.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
@@ -26,7 +27,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The oracle: classic ISODATA's reassignment, every frame to its nearest centre over all
 // clusters (ties: the lower cluster), exactly as extract/src/isodata.cpp did before the window.
 std::vector<int> exhaustive_reassignment(const ke::FrameDistance& distance, const std::vector<int>& cluster,
-                                         const ke::ChannelMatrix& centres) {
+                                         const kb::ChannelMatrix& centres) {
   std::vector<int> next(cluster.size());
   for (std::size_t f = 0; f < cluster.size(); ++f) {
     int best = 0;
@@ -46,7 +47,7 @@ std::vector<int> exhaustive_reassignment(const ke::FrameDistance& distance, cons
 // The second oracle: the window's rule by brute force, the candidates of f collected from the
 // labels of frames f-W .. f+W directly.
 std::vector<int> brute_force_window(const ke::FrameDistance& distance, const std::vector<int>& cluster,
-                                    const ke::ChannelMatrix& centres, int window) {
+                                    const kb::ChannelMatrix& centres, int window) {
   const int n = static_cast<int>(cluster.size());
   std::vector<int> next(cluster.size());
   for (int f = 0; f < n; ++f) {
@@ -67,7 +68,7 @@ std::vector<int> brute_force_window(const ke::FrameDistance& distance, const std
   return next;
 }
 
-ke::FrameDistance distance_of(const ke::MotionData& motion) {
+ke::FrameDistance distance_of(const kb::MotionData& motion) {
   return ke::FrameDistance(motion, ke::hierarchy_weights(motion), ke::AngleDifference::Wrapped);
 }
 
@@ -94,11 +95,11 @@ void expect_same_clustering(const ke::ExtractionResult& a, const ke::ExtractionR
 
 // A clip of held poses in the given order (pose indices of synthetic::pose_angle), each held
 // `hold` frames, with cosine-eased transitions of `transition` frames between them.
-ke::MotionData sequence_clip(const std::vector<int>& poses, int hold, int transition) {
+kb::MotionData sequence_clip(const std::vector<int>& poses, int hold, int transition) {
   const int count = static_cast<int>(poses.size());
   const int frames = count * hold + (count - 1) * transition;
-  ke::MotionData motion = ke::synthetic::chain_skeleton(4, frames);
-  ke::ChannelMatrix& c = motion.channels;
+  kb::MotionData motion = ke::synthetic::chain_skeleton(4, frames);
+  kb::ChannelMatrix& c = motion.channels;
   int f = 0;
   for (int p = 0; p < count; ++p) {
     for (int h = 0; h < hold; ++h, ++f)
@@ -114,10 +115,10 @@ ke::MotionData sequence_clip(const std::vector<int>& poses, int hold, int transi
   return motion;
 }
 
-ke::MotionData load_cmu(const std::string& name) { return keyscope::testing::load_cmu_motion(name); }
+kb::MotionData load_cmu(const std::string& name) { return keyscope::testing::load_cmu_motion(name); }
 
 TEST(PoseWindow, SlidingWindowEqualsBruteForceOnRandomLabels) {
-  const ke::MotionData motion = ke::synthetic::wavy_clip(400, 5);
+  const kb::MotionData motion = ke::synthetic::wavy_clip(400, 5);
   const ke::FrameDistance distance = distance_of(motion);
   std::mt19937 random(7);  // seeded: the same labels on every run
   for (int clusters : {1, 3, 17, 60}) {
@@ -129,7 +130,7 @@ TEST(PoseWindow, SlidingWindowEqualsBruteForceOnRandomLabels) {
       for (int r = run(random); r > 0 && f < label.size(); --r) label[f++] = c;
     }
     for (int c = 0; c < clusters; ++c) label[static_cast<std::size_t>(c)] = c;
-    ke::ChannelMatrix centres(clusters, distance.dimension());
+    kb::ChannelMatrix centres(clusters, distance.dimension());
     for (int c = 0; c < clusters; ++c) centres.row(c) = distance.features().row((c * 37) % 400);
     for (int window : {0, 1, 2, 7, 25, 120, 399, 400, 100000}) {
       const std::vector<int> next = ke::nearest_centre_in_window(distance, label, centres, window);
@@ -148,11 +149,11 @@ TEST(PoseWindow, SlidingWindowEqualsBruteForceOnRandomLabels) {
 TEST(PoseWindow, TiesGoToTheLowerCandidateAndFarClustersAreNoCandidates) {
   // Nine identical frames, three clusters of three frames with identical centres: every candidate
   // is at distance 0, so each frame takes the lowest cluster within W = 1 frame of it.
-  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 9);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 9);
   motion.channels.setConstant(10.0);
   const ke::FrameDistance distance = distance_of(motion);
   const std::vector<int> label{0, 0, 0, 1, 1, 1, 2, 2, 2};
-  ke::ChannelMatrix centres(3, distance.dimension());
+  kb::ChannelMatrix centres(3, distance.dimension());
   for (int c = 0; c < 3; ++c) centres.row(c) = distance.features().row(0);
   EXPECT_EQ(ke::nearest_centre_in_window(distance, label, centres, 1),
             (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 2, 2}));
@@ -182,7 +183,7 @@ TEST(PoseWindow, ValidationNamesBadWindows) {
     const std::vector<std::string> problems = settings.validate();
     ASSERT_EQ(problems.size(), 1u) << bad;
     EXPECT_NE(problems[0].find("pose_window_seconds must be a number > 0"), std::string::npos) << problems[0];
-    const ke::MotionData motion = ke::synthetic::wavy_clip(100, 3);
+    const kb::MotionData motion = ke::synthetic::wavy_clip(100, 3);
     EXPECT_THROW(ke::extract_isodata(motion, settings), std::invalid_argument) << bad;
   }
   for (double good : {0.001, 0.5, 30.0, kInfinity}) EXPECT_TRUE(pose_settings(good).validate().empty()) << good;
@@ -190,7 +191,7 @@ TEST(PoseWindow, ValidationNamesBadWindows) {
 
 TEST(PoseWindow, AsLongAsTheClipItIsClassicIsodataOnSyntheticClips) {
   const ke::PoseReassignment oracle = exhaustive_reassignment;
-  for (const ke::MotionData& motion :
+  for (const kb::MotionData& motion :
        {ke::synthetic::wavy_clip(3000, 8), ke::synthetic::pose_clip(6, 60, 30).motion,
         sequence_clip({0, 1, 0, 2, 0, 1}, 80, 20)}) {
     const double clip_seconds = motion.frame_count() * motion.frame_time;
@@ -202,7 +203,7 @@ TEST(PoseWindow, AsLongAsTheClipItIsClassicIsodataOnSyntheticClips) {
     // Not vacuous: the reassignment ran (the pipeline called the oracle) ...
     int calls = 0;
     const ke::PoseReassignment counting = [&](const ke::FrameDistance& d, const std::vector<int>& c,
-                                              const ke::ChannelMatrix& centres) {
+                                              const kb::ChannelMatrix& centres) {
       ++calls;
       return exhaustive_reassignment(d, c, centres);
     };
@@ -210,19 +211,19 @@ TEST(PoseWindow, AsLongAsTheClipItIsClassicIsodataOnSyntheticClips) {
     EXPECT_GT(calls, 0);
   }
   // ... and a window shorter than the clip's repetitions gives another clustering.
-  const ke::MotionData repeated = sequence_clip({0, 1, 0, 2, 0, 1}, 80, 20);
+  const kb::MotionData repeated = sequence_clip({0, 1, 0, 2, 0, 1}, 80, 20);
   EXPECT_NE(ke::extract_isodata(repeated, pose_settings(0.5)).cluster,
             ke::extract_isodata(repeated, pose_settings(kInfinity), oracle).cluster);
 }
 
 TEST(PoseWindow, RunsModeIgnoresTheWindow) {
-  const ke::MotionData motion = ke::synthetic::wavy_clip(3000, 8);
+  const kb::MotionData motion = ke::synthetic::wavy_clip(3000, 8);
   ke::Settings a, b;
   a.pose_window_seconds = 0.01;
   b.pose_window_seconds = kInfinity;
   int calls = 0;
   const ke::PoseReassignment counting = [&](const ke::FrameDistance& d, const std::vector<int>& c,
-                                            const ke::ChannelMatrix& centres) {
+                                            const kb::ChannelMatrix& centres) {
     ++calls;
     return exhaustive_reassignment(d, c, centres);
   };
@@ -238,7 +239,7 @@ TEST(PoseWindow, RunsModeIgnoresTheWindow) {
 // between them), and every A hold keeps a key of its own (at most a few transition frames off).
 TEST(PoseWindow, RepeatedPoseFarApartInTime) {
   const int hold = 80, transition = 20;
-  const ke::MotionData motion = sequence_clip({0, 1, 0, 2, 0}, hold, transition);
+  const kb::MotionData motion = sequence_clip({0, 1, 0, 2, 0}, hold, transition);
   std::vector<std::pair<int, int>> a_holds;  // [first, last] of each hold of pose 0
   for (int p : {0, 2, 4}) a_holds.emplace_back(p * (hold + transition), p * (hold + transition) + hold - 1);
   const auto a_holds_in_cluster = [&](const ke::ExtractionResult& result, int cluster) {
@@ -272,7 +273,7 @@ class CmuPoseWindow : public ::testing::TestWithParam<const char*> {};
 class CmuPoseWindowShort : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CmuPoseWindowShort, AsLongAsTheClipItIsClassicIsodata) {
-  const ke::MotionData motion = load_cmu(GetParam());
+  const kb::MotionData motion = load_cmu(GetParam());
   ASSERT_GT(motion.frame_count(), 1000);
   ke::Settings settings = pose_settings(kInfinity);
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
@@ -283,7 +284,7 @@ TEST_P(CmuPoseWindowShort, AsLongAsTheClipItIsClassicIsodata) {
 }
 
 TEST_P(CmuPoseWindow, DefaultWindowIsDeterministicAndInTheBand) {
-  const ke::MotionData motion = load_cmu(GetParam());
+  const kb::MotionData motion = load_cmu(GetParam());
   ke::Settings settings;
   settings.cluster_space = ke::ClusterSpace::Pose;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);

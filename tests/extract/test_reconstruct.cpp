@@ -10,6 +10,7 @@
 #include "synthetic.hpp"
 #include "words_round_trip.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
@@ -24,10 +25,10 @@ Eigen::Quaterniond zxy(double z, double x, double y) {
 }  // namespace
 
 TEST(Reconstruct, LinearIsExactAtKeysAndOnALinearRamp) {
-  ke::MotionData motion = ke::synthetic::chain_skeleton(2, 11);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 11);
   for (int f = 0; f < 11; ++f)
     for (int k = 0; k < motion.channel_count(); ++k) motion.channels(f, k) = 3.0 * f - k;
-  const ke::ChannelMatrix out = ke::reconstruct(motion, {0, 10});
+  const kb::ChannelMatrix out = ke::reconstruct(motion, {0, 10});
   EXPECT_TRUE(out.isApprox(motion.channels, 1e-12));
   const ke::ChannelError error = ke::rotation_channel_error(motion, out);
   EXPECT_LT(error.eq7, -20.0);  // rounding only
@@ -36,7 +37,7 @@ TEST(Reconstruct, LinearIsExactAtKeysAndOnALinearRamp) {
 
 TEST(Reconstruct, HoldsTheEndKeysOutsideTheKeyRange) {
   ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(3, 10, 5);
-  const ke::ChannelMatrix out = ke::reconstruct(clip.motion, {4, 20});
+  const kb::ChannelMatrix out = ke::reconstruct(clip.motion, {4, 20});
   for (int f = 0; f < 4; ++f) EXPECT_EQ(out.row(f), clip.motion.channels.row(4));
   for (int f = 20; f < clip.motion.frame_count(); ++f) EXPECT_EQ(out.row(f), clip.motion.channels.row(20));
 }
@@ -48,26 +49,26 @@ TEST(Reconstruct, RejectsBadKeySets) {
   EXPECT_THROW(ke::reconstruct(clip.motion, {5, 2}), std::invalid_argument);
   EXPECT_THROW(ke::reconstruct(clip.motion, {0, 12}), std::invalid_argument);
   EXPECT_THROW(ke::reconstruct(clip.motion, {-1, 3}), std::invalid_argument);
-  ke::MotionData empty = ke::synthetic::chain_skeleton(1, 0);
+  kb::MotionData empty = ke::synthetic::chain_skeleton(1, 0);
   EXPECT_EQ(ke::reconstruct(empty, {}).rows(), 0);
 }
 
 TEST(Reconstruct, BothInterpolationsAreExactAtEveryKey) {
   ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(4, 12, 9);
-  const ke::KeySet keys{0, 7, 19, 30, 44, clip.motion.frame_count() - 1};
+  const kb::KeySet keys{0, 7, 19, 30, 44, clip.motion.frame_count() - 1};
   for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
-    const ke::ChannelMatrix out = ke::reconstruct(clip.motion, keys, interpolation);
+    const kb::ChannelMatrix out = ke::reconstruct(clip.motion, keys, interpolation);
     ASSERT_TRUE(out.allFinite());
     for (int key : keys) EXPECT_EQ(out.row(key), clip.motion.channels.row(key)) << key;
   }
 }
 
 TEST(Reconstruct, SlerpFollowsTheJointRotationOrder) {
-  ke::MotionData motion = ke::synthetic::chain_skeleton(1, 9);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(1, 9);
   // Joint 0: Z at column 3, X at 4, Y at 5; order Z X Y.
   motion.channels.row(0) << 0, 0, 0, 10, 70, -20;
   motion.channels.row(8) << 0, 0, 0, 80, -30, 45;
-  const ke::ChannelMatrix out = ke::reconstruct(motion, {0, 8}, ke::Interpolation::Slerp);
+  const kb::ChannelMatrix out = ke::reconstruct(motion, {0, 8}, ke::Interpolation::Slerp);
   const Eigen::Quaterniond a = zxy(10, 70, -20), b = zxy(80, -30, 45);
   for (int f = 1; f < 8; ++f) {
     const Eigen::Quaterniond expected = a.slerp(f / 8.0, b);
@@ -78,9 +79,9 @@ TEST(Reconstruct, SlerpFollowsTheJointRotationOrder) {
 
 TEST(Reconstruct, AWrapIsTheLongWayForLinearOnTheFilesNumbersOnlyAndNeverForSlerp) {
   // A turn about Z from 170 to 190 degrees, written the way CMU files do: 170 .. 180, -179 .. -170.
-  ke::MotionData motion = ke::synthetic::chain_skeleton(1, 21);
+  kb::MotionData motion = ke::synthetic::chain_skeleton(1, 21);
   for (int f = 0; f <= 20; ++f) motion.channels(f, 3) = ke::wrap_degrees(170.0 + f);
-  const auto worst = [](const ke::ChannelMatrix& got, const ke::MotionData& truth) {
+  const auto worst = [](const kb::ChannelMatrix& got, const kb::MotionData& truth) {
     double w = 0.0;
     for (int f = 0; f <= 20; ++f) w = std::max(w, std::abs(ke::wrap_degrees(got(f, 3) - truth.channels(f, 3))));
     return w;
@@ -91,7 +92,7 @@ TEST(Reconstruct, AWrapIsTheLongWayForLinearOnTheFilesNumbersOnlyAndNeverForSler
   EXPECT_LT(worst(ke::reconstruct(motion, {0, 20}, ke::Interpolation::Slerp), motion), 1e-6);
   // Every command reads a clip through the Euler filter first: then linear goes the short way
   // too (the turn is linear in time, so the reconstruction is exact), and so does slerp.
-  ke::MotionData continuous = motion;
+  kb::MotionData continuous = motion;
   ke::make_angles_continuous(continuous.channels, continuous.joints);
   EXPECT_LT(worst(ke::reconstruct(continuous, {0, 20}, ke::Interpolation::Linear), motion), 1e-9);
   EXPECT_LT(worst(ke::reconstruct(continuous, {0, 20}, ke::Interpolation::Slerp), motion), 1e-6);
@@ -107,8 +108,8 @@ TEST(Reconstruct, InterpolationWordsParseBack) {
 }
 
 TEST(Error, Eq7SumsSquaredRotationDifferencesOverFrames) {
-  ke::MotionData motion = ke::synthetic::chain_skeleton(1, 4);
-  ke::ChannelMatrix other = motion.channels;
+  kb::MotionData motion = ke::synthetic::chain_skeleton(1, 4);
+  kb::ChannelMatrix other = motion.channels;
   other(1, 3) = 2.0;   // rotation: counts
   other(2, 4) = -1.0;  // rotation: counts
   other(3, 0) = 50.0;  // root position: not in Eq. 7 over rotations
@@ -123,8 +124,8 @@ TEST(Error, Eq7SumsSquaredRotationDifferencesOverFrames) {
 }
 
 TEST(Error, PositionErrorMeanMaxPerFrameAndJointInUnitsAndCm) {
-  ke::ChannelMatrix a = ke::ChannelMatrix::Zero(2, 6);
-  ke::ChannelMatrix b = a;
+  kb::ChannelMatrix a = kb::ChannelMatrix::Zero(2, 6);
+  kb::ChannelMatrix b = a;
   b(0, 0) = 3.0;  // frame 0, point 0: 3
   b(1, 4) = 4.0;  // frame 1, point 1: 4
   b(1, 5) = 3.0;  //                    -> 5

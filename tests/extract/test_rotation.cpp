@@ -12,7 +12,7 @@
 namespace keyscope::extract {
 namespace {
 
-Eigen::Matrix3d by_angle_axis(const std::array<Axis, 3>& order, const std::array<double, 3>& degrees) {
+Eigen::Matrix3d by_angle_axis(const std::array<base::Axis, 3>& order, const std::array<double, 3>& degrees) {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   for (int k = 0; k < 3; ++k)
     r = r * Eigen::AngleAxisd(degrees[k] * std::numbers::pi / 180.0,
@@ -21,12 +21,12 @@ Eigen::Matrix3d by_angle_axis(const std::array<Axis, 3>& order, const std::array
   return r;
 }
 
-const std::array<std::array<Axis, 3>, 6> kOrders{{{Axis::X, Axis::Y, Axis::Z},
-                                                  {Axis::X, Axis::Z, Axis::Y},
-                                                  {Axis::Y, Axis::X, Axis::Z},
-                                                  {Axis::Y, Axis::Z, Axis::X},
-                                                  {Axis::Z, Axis::X, Axis::Y},
-                                                  {Axis::Z, Axis::Y, Axis::X}}};
+const std::array<std::array<base::Axis, 3>, 6> kOrders{{{base::Axis::X, base::Axis::Y, base::Axis::Z},
+                                                  {base::Axis::X, base::Axis::Z, base::Axis::Y},
+                                                  {base::Axis::Y, base::Axis::X, base::Axis::Z},
+                                                  {base::Axis::Y, base::Axis::Z, base::Axis::X},
+                                                  {base::Axis::Z, base::Axis::X, base::Axis::Y},
+                                                  {base::Axis::Z, base::Axis::Y, base::Axis::X}}};
 
 TEST(Rotation, EulerQuaternionComposesInChannelOrderForEveryOrder) {
   std::mt19937 random(7);
@@ -53,7 +53,7 @@ TEST(Rotation, EquivalentTripleIsTheSameRotationForEveryOrder) {
 }
 
 TEST(Rotation, RelativeAngleIsExactSmallAndLarge) {
-  const std::array<Axis, 3> zxy{Axis::Z, Axis::X, Axis::Y};
+  const std::array<base::Axis, 3> zxy{base::Axis::Z, base::Axis::X, base::Axis::Y};
   for (const double degrees : {1e-6, 0.01, 1.0, 90.0, 179.0, 180.0, 270.0}) {
     const std::array<double, 3> a{10.0, 20.0, 30.0};
     const Eigen::Quaterniond qa = euler_quaternion(zxy, 3, a.data());
@@ -67,7 +67,7 @@ TEST(Rotation, RelativeAngleIsExactSmallAndLarge) {
 
 // The 4-vector angle behind Eq. 1's rotation reading: any length, either sign, exact when small.
 TEST(Rotation, QuaternionAngleOfFourVectorsIgnoresLengthAndSign) {
-  const std::array<Axis, 3> zxy{Axis::Z, Axis::X, Axis::Y};
+  const std::array<base::Axis, 3> zxy{base::Axis::Z, base::Axis::X, base::Axis::Y};
   const std::array<double, 3> a{-30.0, 85.0, 120.0};
   const Eigen::Quaterniond qa = euler_quaternion(zxy, 3, a.data());
   for (const double degrees : {1e-7, 1e-3, 0.5, 10.0, 90.0, 170.0, 180.0}) {
@@ -86,15 +86,15 @@ TEST(Rotation, QuaternionAngleOfFourVectorsIgnoresLengthAndSign) {
 }
 
 TEST(Rotation, JointQuaternionReadsTheJointsColumnsInItsOrder) {
-  JointChannels joint;
-  joint.rotation_order = {Axis::Y, Axis::X, Axis::Z};
+  base::JointChannels joint;
+  joint.rotation_order = {base::Axis::Y, base::Axis::X, base::Axis::Z};
   joint.rotation_count = 3;
   joint.rotation_column = {4, 3, 5};  // X in column 4, Y in 3, Z in 5
   const std::array<double, 6> row{0, 0, 0, 25.0, -40.0, 70.0};
   const std::array<double, 3> yxz{25.0, -40.0, 70.0};
   const Eigen::Matrix3d expected = by_angle_axis(joint.rotation_order, yxz);
   EXPECT_LT((joint_quaternion(joint, row.data()).toRotationMatrix() - expected).cwiseAbs().maxCoeff(), 1e-12);
-  JointChannels none;
+  base::JointChannels none;
   EXPECT_EQ(joint_quaternion(none, row.data()).w(), 1.0);
 }
 

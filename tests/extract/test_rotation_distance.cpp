@@ -19,6 +19,7 @@
 #include "keyscope/extract/rotation.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
@@ -26,7 +27,7 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 // The joint's Euler angles of frame f, in its channel order.
-std::array<double, 3> triple(const ke::MotionData& motion, const ke::JointChannels& joint, int f) {
+std::array<double, 3> triple(const kb::MotionData& motion, const kb::JointChannels& joint, int f) {
   std::array<double, 3> t{};
   for (int k = 0; k < joint.rotation_count; ++k)
     t[static_cast<std::size_t>(k)] =
@@ -34,14 +35,14 @@ std::array<double, 3> triple(const ke::MotionData& motion, const ke::JointChanne
   return t;
 }
 
-void set_triple(ke::MotionData& motion, const ke::JointChannels& joint, int f, const std::array<double, 3>& t) {
+void set_triple(kb::MotionData& motion, const kb::JointChannels& joint, int f, const std::array<double, 3>& t) {
   for (int k = 0; k < joint.rotation_count; ++k)
     motion.channels(f, joint.rotation_column[static_cast<std::size_t>(joint.rotation_order[static_cast<std::size_t>(k)])]) =
         t[static_cast<std::size_t>(k)];
 }
 
 // The joint's rotation matrix by AngleAxis products in channel order (not rotation.hpp's code).
-Eigen::Matrix3d joint_matrix(const ke::MotionData& motion, const ke::JointChannels& joint, int f) {
+Eigen::Matrix3d joint_matrix(const kb::MotionData& motion, const kb::JointChannels& joint, int f) {
   const std::array<double, 3> t = triple(motion, joint, f);
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   for (int k = 0; k < joint.rotation_count; ++k)
@@ -52,10 +53,10 @@ Eigen::Matrix3d joint_matrix(const ke::MotionData& motion, const ke::JointChanne
 }
 
 // sum_t w_t * angle(R_a,t^T R_b,t), degrees, by Eigen's AngleAxis.
-double expected_rotation_distance(const ke::MotionData& motion, const std::vector<double>& w, int a, int b) {
+double expected_rotation_distance(const kb::MotionData& motion, const std::vector<double>& w, int a, int b) {
   double total = 0.0;
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const ke::JointChannels& joint = motion.joints[j];
+    const kb::JointChannels& joint = motion.joints[j];
     if (!joint.has_rotation() || w[j] == 0.0) continue;
     const Eigen::Matrix3d relative = joint_matrix(motion, joint, a).transpose() * joint_matrix(motion, joint, b);
     total += w[j] * Eigen::AngleAxisd(relative).angle() / kDegree;
@@ -63,7 +64,7 @@ double expected_rotation_distance(const ke::MotionData& motion, const std::vecto
   return total;
 }
 
-ke::Settings rotation_settings(const ke::MotionData& motion) {
+ke::Settings rotation_settings(const kb::MotionData& motion) {
   ke::Settings settings;
   settings.distance = ke::FrameMetric::Rotation;
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
@@ -73,7 +74,7 @@ ke::Settings rotation_settings(const ke::MotionData& motion) {
 class RotationReading : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RotationReading, DistanceIsTheWeightedAngleOfEachJointsRelativeRotation) {
-  const ke::MotionData motion = keyscope::testing::load_cmu_motion(GetParam());
+  const kb::MotionData motion = keyscope::testing::load_cmu_motion(GetParam());
   ASSERT_GT(motion.frame_count(), 1000);
   const std::vector<double> w = ke::hierarchy_weights(motion);
   const ke::FrameDistance distance(motion, w, ke::AngleDifference::Wrapped, ke::FrameMetric::Rotation);
@@ -105,11 +106,11 @@ TEST_P(RotationReading, DistanceIsTheWeightedAngleOfEachJointsRelativeRotation) 
 // into (-180, 180]: the same rotations, so the same Dif and the same keys under `rotation`;
 // under `euler` Dif jumps by hundreds of degrees.
 TEST_P(RotationReading, EquivalentTriplesGiveTheSameDifAndKeys) {
-  const ke::MotionData motion = keyscope::testing::load_cmu_motion(GetParam());
+  const kb::MotionData motion = keyscope::testing::load_cmu_motion(GetParam());
   ASSERT_GT(motion.frame_count(), 1000);
-  ke::MotionData flipped = motion;
+  kb::MotionData flipped = motion;
   for (int f = 1; f < motion.frame_count(); f += 2)
-    for (const ke::JointChannels& joint : motion.joints) {
+    for (const kb::JointChannels& joint : motion.joints) {
       if (joint.rotation_count != 3) continue;
       std::array<double, 3> e = ke::equivalent_triple(triple(motion, joint, f));
       for (double& angle : e) angle = ke::wrap_degrees(angle);
@@ -145,14 +146,14 @@ INSTANTIATE_TEST_SUITE_P(Cmu, RotationReading, ::testing::Values("01_01.bvh", "0
 // swings by 60..130 degrees from one frame to the next in compensating directions, so that the
 // composed rotation is all but the clean one (as a converter near the singularity writes it).
 struct GimbalClips {
-  ke::MotionData clean;
-  ke::MotionData swung;
+  kb::MotionData clean;
+  kb::MotionData swung;
   int first_swing = 0;
   int swing_frames = 0;
 };
 
-GimbalClips gimbal_clips(const ke::MotionData& motion, std::size_t joint_index) {
-  const ke::JointChannels& joint = motion.joints[joint_index];
+GimbalClips gimbal_clips(const kb::MotionData& motion, std::size_t joint_index) {
+  const kb::JointChannels& joint = motion.joints[joint_index];
   // With the middle angle at 90 degrees the rotation depends on a + sign * c alone.
   const std::array<double, 3> first{10.0, 90.0, 0.0}, plus{0.0, 90.0, 10.0};
   const double sign =
@@ -174,7 +175,7 @@ GimbalClips gimbal_clips(const ke::MotionData& motion, std::size_t joint_index) 
 }
 
 TEST(RotationReadingGimbalLock, CompensatingSwingsDoNotCollapseEq2UnderRotation) {
-  const ke::MotionData motion = keyscope::testing::load_cmu_motion("01_01.bvh");
+  const kb::MotionData motion = keyscope::testing::load_cmu_motion("01_01.bvh");
   ASSERT_GT(motion.frame_count(), 1000);
   const std::size_t hips = 0;
   ASSERT_EQ(motion.joints[hips].rotation_count, 3);
@@ -234,7 +235,7 @@ TEST(RotationReadingCorpus, BandaiNamcoThresholdsDoNotCollapse) {
     if (entry.path().extension() != ".bvh") continue;
     const auto read = keyscope::motion::read_bvh_file(entry.path().string());
     ASSERT_TRUE(read.ok()) << entry.path();
-    const ke::MotionData motion = keyscope::motion::to_motion_data(*read.clip);
+    const kb::MotionData motion = keyscope::motion::to_motion_data(*read.clip);
     const ke::ExtractionResult result = ke::extract_isodata(motion, rotation_settings(motion));
     EXPECT_GT(result.threshold.T, 3) << entry.path().filename();
     ++clips;

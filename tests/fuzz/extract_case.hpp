@@ -17,12 +17,12 @@
 #include <utility>
 #include <vector>
 
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/continuous.hpp"
 #include "keyscope/extract/error.hpp"
 #include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/methods.hpp"
-#include "keyscope/extract/motion_data.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/settings.hpp"
 
@@ -37,7 +37,7 @@ struct ExtractCase {
   bool bridge_glitches = false;
   int method = -1;     // index into extract::key_methods(); -1: the paper's pipeline
   int key_count = 0;   // <= 0: the method's own count
-  extract::MotionData motion;
+  base::MotionData motion;
 };
 
 namespace detail {
@@ -52,6 +52,7 @@ struct Bytes {
 }  // namespace detail
 
 inline ExtractCase decode_extract_case(const std::uint8_t* data, std::size_t size) {
+  using namespace base;
   using namespace extract;
   detail::Bytes in{data, size};
   ExtractCase c;
@@ -127,6 +128,7 @@ inline ExtractCase decode_extract_case(const std::uint8_t* data, std::size_t siz
 // validate may be refused with std::invalid_argument (a defined result); any other exception
 // propagates (the fuzzer then reports a crash, a test a failure).
 inline std::vector<std::string> extract_case_violations(const ExtractCase& fuzzed) {
+  using namespace base;
   using namespace extract;
   std::vector<std::string> violated;
   ExtractCase c = fuzzed;

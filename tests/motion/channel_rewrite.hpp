@@ -48,7 +48,7 @@ inline Clip written_and_read_back(const Clip& clip) {
   return std::move(*read.clip);
 }
 
-inline Eigen::Matrix3d axis_rotation(extract::Axis axis, double degrees) {
+inline Eigen::Matrix3d axis_rotation(base::Axis axis, double degrees) {
   return Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, Eigen::Vector3d::Unit(static_cast<int>(axis)))
       .toRotationMatrix();
 }
@@ -57,8 +57,8 @@ inline Eigen::Matrix3d axis_rotation(extract::Axis axis, double degrees) {
 // ("XYZ", "YXZ", ...: the CHANNELS order, R = R(order[0]) R(order[1]) R(order[2])): the same
 // rotation matrix, up to rounding. Position channels come first, as they were.
 inline Clip with_rotation_order(const Clip& clip, std::string_view order) {
-  const auto axis_of = [](char letter) { return static_cast<extract::Axis>(letter - 'X'); };
-  const std::array<extract::Axis, 3> axes{axis_of(order[0]), axis_of(order[1]), axis_of(order[2])};
+  const auto axis_of = [](char letter) { return static_cast<base::Axis>(letter - 'X'); };
+  const std::array<base::Axis, 3> axes{axis_of(order[0]), axis_of(order[1]), axis_of(order[2])};
   const auto channels_of = [&](std::size_t, const Joint& joint) {
     std::vector<ChannelType> channels;
     int rotations = 0;
@@ -67,7 +67,7 @@ inline Clip with_rotation_order(const Clip& clip, std::string_view order) {
       rotations += is_rotation(type) ? 1 : 0;
     }
     if (rotations != 3) throw std::invalid_argument(joint.name + ": not three rotation channels");
-    for (const extract::Axis axis : axes) channels.push_back(static_cast<ChannelType>(3 + static_cast<int>(axis)));
+    for (const base::Axis axis : axes) channels.push_back(static_cast<ChannelType>(3 + static_cast<int>(axis)));
     return channels;
   };
   // The new angles of one joint at one frame, from its rotation matrix (Eigen: R = R(a0) R(a1) R(a2)).

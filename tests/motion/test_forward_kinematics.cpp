@@ -97,12 +97,12 @@ TEST_P(CmuForwardKinematics, ChosenFramesOfAnyChannelMatrixBitForBitOnAnyPool) {
     std::copy(from.begin(), from.end(), reversed.frame(frame).begin());
   }
   const PositionMatrix expected = world_positions_all_frames(reversed);
-  const extract::ChannelMatrix values =
-      Eigen::Map<const extract::ChannelMatrix>(reversed.values.data(), clip.frame_count, clip.channel_count);
+  const base::ChannelMatrix values =
+      Eigen::Map<const base::ChannelMatrix>(reversed.values.data(), clip.frame_count, clip.channel_count);
   std::vector<int> chosen;
   for (int frame = 1; frame < clip.frame_count; frame += 2) chosen.push_back(frame);
-  extract::WorkerPool one(1), two(2), three(3);
-  for (extract::WorkerPool* pool : {static_cast<extract::WorkerPool*>(nullptr), &one, &two, &three}) {
+  base::WorkerPool one(1), two(2), three(3);
+  for (base::WorkerPool* pool : {static_cast<base::WorkerPool*>(nullptr), &one, &two, &three}) {
     PositionMatrix positions = PositionMatrix::Constant(expected.rows(), expected.cols(), -7.0);
     world_positions_of_frames(clip, values, chosen, positions, pool);
     int wrong = 0;
@@ -122,7 +122,7 @@ TEST_P(CmuForwardKinematics, ChosenFramesOfAnyChannelMatrixBitForBitOnAnyPool) {
   PositionMatrix positions(expected.rows(), expected.cols());
   const std::vector<int> outside{clip.frame_count};
   EXPECT_THROW(world_positions_of_frames(clip, values, outside, positions), std::invalid_argument);
-  const extract::ChannelMatrix narrow = values.leftCols(clip.channel_count - 1);
+  const base::ChannelMatrix narrow = values.leftCols(clip.channel_count - 1);
   EXPECT_THROW(world_positions_of_frames(clip, narrow, chosen, positions), std::invalid_argument);
 }
 
@@ -134,21 +134,21 @@ TEST_P(CmuForwardKinematics, ChosenFramesOfAnyChannelMatrixBitForBitOnAnyPool) {
 TEST_P(CmuForwardKinematics, LinearReconstructionByRecurrenceWithinRoundingOfTheDirectPath) {
   const Clip clip = read_cmu(GetParam());
   ASSERT_GT(clip.frame_count, 1000);
-  const extract::ChannelMatrix original = clip.motion();
+  const base::ChannelMatrix original = clip.motion();
   const PositionMatrix clip_positions = world_positions_all_frames(clip);
   const double extent = clip_positions.cwiseAbs().maxCoeff();
   ASSERT_GT(extent, 0.0);
   const int n = clip.frame_count;
-  std::vector<extract::KeySet> key_sets{{0, n - 1}, {3, n / 2, n - 5}};
-  extract::KeySet every_25, irregular;
+  std::vector<base::KeySet> key_sets{{0, n - 1}, {3, n / 2, n - 5}};
+  base::KeySet every_25, irregular;
   for (int f = 0; f < n; f += 25) every_25.push_back(f);
   for (int f = 1, step = 1; f < n; f += step, step = step % 97 + 1) irregular.push_back(f);
   key_sets.push_back(every_25);
   key_sets.push_back(irregular);
-  extract::WorkerPool one(1), two(2), three(3);
-  for (const extract::KeySet& keys : key_sets) {
+  base::WorkerPool one(1), two(2), three(3);
+  for (const base::KeySet& keys : key_sets) {
     SCOPED_TRACE(std::to_string(keys.size()) + " keys");
-    const extract::ChannelMatrix rebuilt = extract::reconstruct(extract::MotionData{original, {}, 0.0}, keys);
+    const base::ChannelMatrix rebuilt = extract::reconstruct(base::MotionData{original, {}, 0.0}, keys);
     std::vector<int> inside, segments;
     for (std::size_t s = 0; s + 1 < keys.size(); ++s) {
       segments.push_back(static_cast<int>(s));
@@ -166,7 +166,7 @@ TEST_P(CmuForwardKinematics, LinearReconstructionByRecurrenceWithinRoundingOfThe
     int untouched = 0;
     for (const int key : keys) untouched += (alone.row(key).array() == -7.0).all() ? 1 : 0;
     EXPECT_EQ(untouched, static_cast<int>(keys.size()));
-    for (extract::WorkerPool* pool : {&one, &two, &three}) {
+    for (base::WorkerPool* pool : {&one, &two, &three}) {
       PositionMatrix on_pool = PositionMatrix::Constant(n, clip_positions.cols(), -7.0);
       linear_reconstruction_positions(clip, original, keys, segments, on_pool, pool);
       EXPECT_EQ(std::memcmp(on_pool.data(), alone.data(), static_cast<std::size_t>(alone.size()) * sizeof(double)), 0)
@@ -187,14 +187,14 @@ TEST_P(CmuForwardKinematics, LinearReconstructionByRecurrenceWithinRoundingOfThe
     }
   }
   PositionMatrix positions(n, clip_positions.cols());
-  const extract::KeySet keys{0, n - 1};
+  const base::KeySet keys{0, n - 1};
   const std::vector<int> first{0}, beyond{1};
   EXPECT_THROW(linear_reconstruction_positions(clip, original, keys, beyond, positions), std::invalid_argument);
   EXPECT_THROW(linear_reconstruction_positions(clip, original, {n - 1, 0}, first, positions), std::invalid_argument);
   EXPECT_THROW(linear_reconstruction_positions(clip, original, {0, n}, first, positions), std::invalid_argument);
   PositionMatrix too_small(n - 1, clip_positions.cols());
   EXPECT_THROW(linear_reconstruction_positions(clip, original, keys, first, too_small), std::invalid_argument);
-  const extract::ChannelMatrix narrow = original.leftCols(clip.channel_count - 1);
+  const base::ChannelMatrix narrow = original.leftCols(clip.channel_count - 1);
   EXPECT_THROW(linear_reconstruction_positions(clip, narrow, keys, first, positions), std::invalid_argument);
 }
 

@@ -19,7 +19,7 @@
 
 #include "bvh_test_util.hpp"
 #include "channel_rewrite.hpp"
-#include "keyscope/extract/parallel.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
@@ -62,7 +62,7 @@ std::vector<Eigen::Affine3d> oracle_transforms(const Clip& clip, std::span<const
   return world;
 }
 
-PositionMatrix oracle_positions(const Clip& clip, const extract::ChannelMatrix& values, PositionChannels reading) {
+PositionMatrix oracle_positions(const Clip& clip, const base::ChannelMatrix& values, PositionChannels reading) {
   PositionMatrix positions(values.rows(), 3 * static_cast<Eigen::Index>(clip.joints.size()));
   for (Eigen::Index f = 0; f < values.rows(); ++f) {
     const std::vector<Eigen::Affine3d> world =
@@ -149,8 +149,8 @@ TEST(PositionChannels, KnownAnswerOnOneJoint) {
 TEST(PositionChannelOracle, EveryForwardKinematicsPathUnderBothReadings) {
   Clip clip = oracle_chain();
   ASSERT_EQ(clip.frame_count, 600);
-  const extract::ChannelMatrix values = clip.motion();
-  extract::WorkerPool pool(2);
+  const base::ChannelMatrix values = clip.motion();
+  base::WorkerPool pool(2);
   for (const PositionChannels reading : kBothReadings) {
     SCOPED_TRACE(reading_name(reading));
     clip.position_channels = reading;
@@ -179,7 +179,7 @@ TEST(PositionChannelOracle, EveryForwardKinematicsPathUnderBothReadings) {
     EXPECT_LE(largest_difference(world_positions_all_frames(clip, 3), expected), tolerance);
 
     // Frames of another matrix (the clip's rows reversed in time) into the same rows.
-    const extract::ChannelMatrix reversed = values.colwise().reverse();
+    const base::ChannelMatrix reversed = values.colwise().reverse();
     const PositionMatrix expected_reversed = oracle_positions(clip, reversed, reading);
     std::vector<int> chosen;
     for (int f = 0; f < clip.frame_count; f += 3) chosen.push_back(f);
@@ -190,8 +190,8 @@ TEST(PositionChannelOracle, EveryForwardKinematicsPathUnderBothReadings) {
     EXPECT_LE(of_frames, tolerance);
 
     // The linear reconstruction from keys, segments of 6, 142 and 448 frames inside.
-    const extract::KeySet keys{0, 7, 150, 599};
-    extract::ChannelMatrix rebuilt = values;
+    const base::KeySet keys{0, 7, 150, 599};
+    base::ChannelMatrix rebuilt = values;
     for (std::size_t s = 0; s + 1 < keys.size(); ++s)
       for (int f = keys[s] + 1; f < keys[s + 1]; ++f) {
         const double t = static_cast<double>(f - keys[s]) / static_cast<double>(keys[s + 1] - keys[s]);
@@ -314,7 +314,7 @@ TEST_P(CmuWithSixChannelsEverywhere, ReplaceGivesTheOriginalAndAddDoublesTheBone
   EXPECT_TRUE(world_positions_all_frames(six) == original);
   EXPECT_EQ(rest_positions(six), rest_positions(clip));
   EXPECT_EQ(guess_units(six).unit, guess_units(clip).unit);
-  const extract::KeySet keys{0, clip.frame_count / 3, clip.frame_count - 1};
+  const base::KeySet keys{0, clip.frame_count / 3, clip.frame_count - 1};
   const std::vector<int> segments{0, 1};
   PositionMatrix from_six = original, from_clip = original;
   linear_reconstruction_positions(six, six.motion(), keys, segments, from_six);

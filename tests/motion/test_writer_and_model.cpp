@@ -111,18 +111,18 @@ TEST(BvhWriter, FrameOutsideTheClipThrows) {
 
 TEST(ToMotionData, CmuLayout) {
   const Clip clip = read_cmu("01_01.bvh");
-  const extract::MotionData data = to_motion_data(clip);
+  const base::MotionData data = to_motion_data(clip);
   EXPECT_EQ(data.frame_count(), 2752);
   EXPECT_EQ(data.channel_count(), 96);
   EXPECT_DOUBLE_EQ(data.frame_time, 0.0083333);
   ASSERT_EQ(data.joints.size(), 31u);  // end sites excluded
-  const extract::JointChannels& hips = data.joints[0];
+  const base::JointChannels& hips = data.joints[0];
   EXPECT_EQ(hips.name, "Hips");
   EXPECT_EQ(hips.parent, -1);
   EXPECT_EQ(hips.position_column, (std::array<int, 3>{0, 1, 2}));
   EXPECT_EQ(hips.rotation_column, (std::array<int, 3>{5, 4, 3}));  // Z Y X listed at 3, 4, 5
   EXPECT_EQ(hips.rotation_count, 3);
-  EXPECT_EQ(hips.rotation_order, (std::array{extract::Axis::Z, extract::Axis::Y, extract::Axis::X}));
+  EXPECT_EQ(hips.rotation_order, (std::array{base::Axis::Z, base::Axis::Y, base::Axis::X}));
   // Parents re-indexed to the list without end sites.
   for (std::size_t i = 1; i < data.joints.size(); ++i) {
     ASSERT_GE(data.joints[i].parent, 0);
@@ -136,17 +136,17 @@ TEST(ToMotionData, CmuLayout) {
 }
 
 TEST(ToMotionData, BoxingOrderAndPartialChannels) {
-  const extract::MotionData boxing = to_motion_data(read_cmu("Boxing_Toes.bvh"));
-  EXPECT_EQ(boxing.joints[1].rotation_order, (std::array{extract::Axis::Z, extract::Axis::X, extract::Axis::Y}));
+  const base::MotionData boxing = to_motion_data(read_cmu("Boxing_Toes.bvh"));
+  EXPECT_EQ(boxing.joints[1].rotation_order, (std::array{base::Axis::Z, base::Axis::X, base::Axis::Y}));
   const Clip clip = testing::read_ok(
       "HIERARCHY\nROOT r\n{\n  OFFSET 0 0 0\n  CHANNELS 2 Zposition Xrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.1\n4 5\n");
-  const extract::MotionData data = to_motion_data(clip);
+  const base::MotionData data = to_motion_data(clip);
   ASSERT_EQ(data.joints.size(), 1u);
   EXPECT_EQ(data.joints[0].position_column, (std::array<int, 3>{-1, -1, 0}));
   EXPECT_EQ(data.joints[0].rotation_column, (std::array<int, 3>{1, -1, -1}));
   EXPECT_EQ(data.joints[0].rotation_count, 1);
-  EXPECT_EQ(data.joints[0].rotation_order[0], extract::Axis::X);
+  EXPECT_EQ(data.joints[0].rotation_order[0], base::Axis::X);
 }
 
 TEST(ClipAnalysis, UnitsGuessOnTheRealClips) {

@@ -13,8 +13,8 @@ std::string_view channel_type_name(ChannelType type) {
 bool is_rotation(ChannelType type) { return static_cast<int>(type) >= 3; }
 bool is_position(ChannelType type) { return static_cast<int>(type) < 3; }
 
-extract::Axis channel_axis(ChannelType type) {
-  return static_cast<extract::Axis>(static_cast<int>(type) % 3);
+base::Axis channel_axis(ChannelType type) {
+  return static_cast<base::Axis>(static_cast<int>(type) % 3);
 }
 
 std::string_view to_string(PositionChannels reading) {
@@ -81,8 +81,8 @@ std::string Clip::column_label(int column) const {
   return label;
 }
 
-extract::MotionData to_motion_data(const Clip& clip) {
-  extract::MotionData data;
+base::MotionData to_motion_data(const Clip& clip) {
+  base::MotionData data;
   data.channels = clip.motion();
   data.frame_time = clip.frame_time;
   // End sites are leaves, so a ROOT/JOINT's parent is never an end site; re-index parents to
@@ -91,7 +91,7 @@ extract::MotionData to_motion_data(const Clip& clip) {
   for (std::size_t i = 0; i < clip.joints.size(); ++i) {
     const Joint& joint = clip.joints[i];
     if (joint.is_end_site) continue;
-    extract::JointChannels channels;
+    base::JointChannels channels;
     channels.name = joint.name;
     channels.parent = joint.parent >= 0 ? index_without_end_sites[joint.parent] : -1;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {

@@ -90,8 +90,8 @@ extract::AngleContinuity make_angles_continuous(Clip& clip) {
   Clip layout;
   layout.joints = clip.joints;
   layout.channel_count = clip.channel_count;
-  const extract::MotionData motion = to_motion_data(layout);
-  Eigen::Map<extract::ChannelMatrix> values(clip.values.data(), clip.frame_count, clip.channel_count);
+  const base::MotionData motion = to_motion_data(layout);
+  Eigen::Map<base::ChannelMatrix> values(clip.values.data(), clip.frame_count, clip.channel_count);
   clip.angle_filter = extract::make_angles_continuous(values, motion.joints);
   return *clip.angle_filter;
 }

@@ -17,7 +17,7 @@ constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
 // rotation = rotation * R(axis, degrees), done on the two columns R(axis) mixes: for axis k
 // with a = k+1, b = k+2 (mod 3), R has c at (a,a) and (b,b), -s at (a,b) and s at (b,a).
-void multiply_axis_rotation(Eigen::Matrix3d& rotation, extract::Axis axis, double degrees) {
+void multiply_axis_rotation(Eigen::Matrix3d& rotation, base::Axis axis, double degrees) {
   // Many channels of real clips hold exactly 0 (CMU: fingers, the spine's unused axes).
   if (degrees == 0.0) return;
   const double angle = degrees * kRadiansPerDegree;
@@ -108,7 +108,7 @@ namespace {
 struct JointPlan {
   int parent = -1;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // kept_offset under the clip's reading
-  std::vector<std::pair<extract::Axis, int>> rotations;  // (axis, column), CHANNELS order
+  std::vector<std::pair<base::Axis, int>> rotations;  // (axis, column), CHANNELS order
   std::vector<std::pair<int, int>> positions;            // (axis index, column)
   bool has_children = false;
 };
@@ -191,8 +191,8 @@ PositionMatrix world_positions_all_frames(const Clip& clip, int threads) {
   return positions;
 }
 
-void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatrix& values, std::span<const int> frames,
-                               PositionMatrix& positions, extract::WorkerPool* workers) {
+void world_positions_of_frames(const Clip& skeleton, const base::ChannelMatrix& values, std::span<const int> frames,
+                               PositionMatrix& positions, base::WorkerPool* workers) {
   const auto points = static_cast<Eigen::Index>(skeleton.joints.size());
   if (values.cols() != skeleton.channel_count)
     throw std::invalid_argument("world_positions_of_frames: " + std::to_string(values.cols()) +
@@ -204,7 +204,7 @@ void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatri
       throw std::invalid_argument("world_positions_of_frames: frame " + std::to_string(frame) + " out of range");
   const std::vector<JointPlan> plan = plan_joints(skeleton);
   // Each frame's row is its own: chunks of frames on any thread give the same numbers.
-  extract::for_each_block(workers, frames.size(), 64, [&](std::size_t begin, std::size_t end) {
+  base::for_each_block(workers, frames.size(), 64, [&](std::size_t begin, std::size_t end) {
     positions_of_rows(plan, values.data(), static_cast<std::size_t>(values.cols()), frames.data(), begin, end,
                       positions);
   });
@@ -278,7 +278,7 @@ struct ChannelTrig {
 // point's rotation formed by turning its parent's by its channels in turn (R_parent * R0 * R1 * R2
 // in that association, one column pair per channel, no 3x3 product). `trig`, `rotation` (9 per
 // point, column-major) and `translation` (3 per point): scratch of the caller.
-void positions_of_segment(const SegmentPlan& plan, const extract::ChannelMatrix& original, int a, int b,
+void positions_of_segment(const SegmentPlan& plan, const base::ChannelMatrix& original, int a, int b,
                           std::vector<ChannelTrig>& trig, std::vector<Lanes>& rotation,
                           std::vector<Lanes>& translation, PositionMatrix& positions) {
   const double* first = original.row(a).data();
@@ -364,9 +364,9 @@ void positions_of_segment(const SegmentPlan& plan, const extract::ChannelMatrix&
 
 }  // namespace
 
-void linear_reconstruction_positions(const Clip& skeleton, const extract::ChannelMatrix& original,
-                                     const extract::KeySet& keys, std::span<const int> segments,
-                                     PositionMatrix& positions, extract::WorkerPool* workers) {
+void linear_reconstruction_positions(const Clip& skeleton, const base::ChannelMatrix& original,
+                                     const base::KeySet& keys, std::span<const int> segments,
+                                     PositionMatrix& positions, base::WorkerPool* workers) {
   const auto points = static_cast<Eigen::Index>(skeleton.joints.size());
   if (original.cols() != skeleton.channel_count)
     throw std::invalid_argument("linear_reconstruction_positions: " + std::to_string(original.cols()) +
@@ -382,7 +382,7 @@ void linear_reconstruction_positions(const Clip& skeleton, const extract::Channe
                                   " out of range");
   const SegmentPlan plan = plan_segments(plan_joints(skeleton));
   // Each segment's rows are its own: segments on any thread give the same numbers.
-  extract::for_each_block(workers, segments.size(), 4, [&](std::size_t begin, std::size_t end) {
+  base::for_each_block(workers, segments.size(), 4, [&](std::size_t begin, std::size_t end) {
     std::vector<ChannelTrig> trig(plan.rotations.size());
     std::vector<Lanes> rotation(9 * plan.points.size());
     std::vector<Lanes> translation(3 * plan.points.size());

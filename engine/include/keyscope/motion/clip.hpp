@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/continuous.hpp"
-#include "keyscope/extract/motion_data.hpp"
 
 namespace keyscope::motion {
 
@@ -32,7 +32,7 @@ std::string_view channel_type_name(ChannelType type);
 bool is_rotation(ChannelType type);
 bool is_position(ChannelType type);
 // X, Y or Z.
-extract::Axis channel_axis(ChannelType type);
+base::Axis channel_axis(ChannelType type);
 
 // How a joint's position channels combine with its OFFSET (docs/motion-model.md). Files differ:
 // - Replace (the default, and Blender's reading): a position channel is the joint's whole
@@ -94,7 +94,7 @@ struct Clip {
     return values[static_cast<std::size_t>(frame_index) * channel_count + column];
   }
   // The values as a frames x channels matrix view (no copy).
-  Eigen::Map<const extract::ChannelMatrix> motion() const {
+  Eigen::Map<const base::ChannelMatrix> motion() const {
     return {values.data(), frame_count, channel_count};
   }
 
@@ -117,6 +117,6 @@ struct Clip {
 // The extraction input (keyscope::extract::MotionData) for a clip: the channel matrix copied,
 // one JointChannels per ROOT/JOINT (end sites excluded, parents re-indexed to that list), with
 // rotation_column/position_column/rotation_order/rotation_count filled from the channels.
-extract::MotionData to_motion_data(const Clip& clip);
+base::MotionData to_motion_data(const Clip& clip);
 
 }  // namespace keyscope::motion

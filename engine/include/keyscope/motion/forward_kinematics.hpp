@@ -17,8 +17,8 @@
 #include <span>
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
-#include "keyscope/extract/parallel.hpp"
+#include "keyscope/base/motion_data.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/motion/clip.hpp"
 
 namespace keyscope::motion {
@@ -53,8 +53,8 @@ PositionMatrix world_positions_all_frames(const Clip& clip, int threads = 1);
 // rows of `positions` (already values.rows() x 3 * points; other rows are left as they are),
 // with the numbers of world_positions_all_frames, the frames shared among `workers` when given.
 // Throws std::invalid_argument on a shape or frame out of range.
-void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatrix& values, std::span<const int> frames,
-                               PositionMatrix& positions, extract::WorkerPool* workers = nullptr);
+void world_positions_of_frames(const Clip& skeleton, const base::ChannelMatrix& values, std::span<const int> frames,
+                               PositionMatrix& positions, base::WorkerPool* workers = nullptr);
 
 // World positions of the linear reconstruction (extract::reconstruct, Interpolation::Linear) of
 // `original` (the clip's own channels, frames x channel_count) from `keys`, at the frames strictly
@@ -72,8 +72,8 @@ void world_positions_of_frames(const Clip& skeleton, const extract::ChannelMatri
 // translations are the reconstruction's values bit for bit. `keyscope extract` and the viewer both measure with this function.
 // Throws std::invalid_argument on a shape, key set or segment out of range.
 inline constexpr int kTrigReseed = 32;
-void linear_reconstruction_positions(const Clip& skeleton, const extract::ChannelMatrix& original,
-                                     const extract::KeySet& keys, std::span<const int> segments,
-                                     PositionMatrix& positions, extract::WorkerPool* workers = nullptr);
+void linear_reconstruction_positions(const Clip& skeleton, const base::ChannelMatrix& original,
+                                     const base::KeySet& keys, std::span<const int> segments,
+                                     PositionMatrix& positions, base::WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::motion

@@ -1,14 +1,14 @@
 #pragma once
 // The paper's two comparisons (its Figure 3), at a given key count.
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/settings.hpp"
 
 namespace keyscope::extract {
 
 // `count` frames spread evenly: round(i * (N - 1) / (count - 1)), i = 0 .. count-1. The count
 // is clamped to [min(2, N), N]; the first and last frame are always keys.
-KeySet uniform_keys(int frames, int count);
+base::KeySet uniform_keys(int frames, int count);
 
 // Curve saliency (Bulut and Capin 2007), as read in docs/paper-readings.md: every rotation channel
 // is a motion curve y(t); its curvature |y''| / (1 + y'^2)^(3/2) (degrees, frames) averaged over
@@ -19,9 +19,9 @@ KeySet uniform_keys(int frames, int count);
 // first and last frame and the highest local maxima of the saliency, no two closer than
 // N / (2 * count) frames; if the maxima run out, the middles of the widest gaps. Exactly `count`
 // keys (clamped to [min(2, N), N]).
-KeySet saliency_keys(const MotionData& motion, const Settings& settings, int count);
+base::KeySet saliency_keys(const base::MotionData& motion, const Settings& settings, int count);
 
 // The summed saliency curve saliency_keys works from (what a viewer would plot).
-std::vector<double> curve_saliency(const MotionData& motion, const Settings& settings);
+std::vector<double> curve_saliency(const base::MotionData& motion, const Settings& settings);
 
 }  // namespace keyscope::extract

@@ -3,18 +3,18 @@
 // rotation channels (the channels Eq. 7 sums over, paper-notes.md section 8) and the asked key
 // count (key_count <= 0: the paper's floor(N/25) + 2, as the baselines take).
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/settings.hpp"
 
 namespace keyscope::extract {
 
 // "optimal": the exact minimum of Eq. 7's sum for the count (optimal.hpp).
-KeySet optimal_method(const MotionData& motion, const Settings& settings, int key_count);
+base::KeySet optimal_method(const base::MotionData& motion, const Settings& settings, int key_count);
 // "minimax": the smallest largest channel error for the count, greedy (max_error.hpp).
-KeySet minimax_method(const MotionData& motion, const Settings& settings, int key_count);
+base::KeySet minimax_method(const base::MotionData& motion, const Settings& settings, int key_count);
 // "simplify": curve simplification, Lim and Thalmann 2001 (simplify.hpp).
-KeySet simplify_method(const MotionData& motion, const Settings& settings, int key_count);
+base::KeySet simplify_method(const base::MotionData& motion, const Settings& settings, int key_count);
 // "kmeans": frames nearest k-means centres plus the end frames (kmeans.hpp).
-KeySet kmeans_method(const MotionData& motion, const Settings& settings, int key_count);
+base::KeySet kmeans_method(const base::MotionData& motion, const Settings& settings, int key_count);
 
 }  // namespace keyscope::extract

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract {
 
@@ -17,9 +17,9 @@ class ChordCost {
   // the Eq. 7 objective, or a positions matrix (frames x 3P) with every column for world joint
   // positions. Constant columns are dropped (they add 0 everywhere). Each column is centred on its mean first: the chord residual does not change under
   // a per-column shift, and the prefix sums lose less to cancellation.
-  ChordCost(const ChannelMatrix& values, const std::vector<int>& columns);
+  ChordCost(const base::ChannelMatrix& values, const std::vector<int>& columns);
   // Every column of `values`.
-  explicit ChordCost(const ChannelMatrix& values);
+  explicit ChordCost(const base::ChannelMatrix& values);
 
   int frame_count() const { return frames_; }
   int column_count() const { return columns_; }
@@ -34,7 +34,7 @@ class ChordCost {
   // one call per pair.
   // `workspace` keeps the buffers between calls (no allocation per block).
   struct BlockWorkspace {
-    ChannelMatrix ends, prefixes;
+    base::ChannelMatrix ends, prefixes;
     Eigen::MatrixXd start_end, prefix_end;
   };
   void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const;
@@ -55,11 +55,11 @@ class ChordCost {
 
   // The squared error of the whole clip reconstructed linearly from `keys` (which must hold the
   // first and last frame): the sum of its segments.
-  double key_set(const KeySet& keys) const;
+  double key_set(const base::KeySet& keys) const;
 
   // The same sum computed directly, frame by frame (O(N D)): the reference the prefix-sum
   // formula is tested against.
-  double key_set_direct(const KeySet& keys) const;
+  double key_set_direct(const base::KeySet& keys) const;
 
   // Row t of the centred values (for per-frame error measures).
   const double* row(int t) const { return centred_.data() + static_cast<long>(t) * columns_; }
@@ -69,11 +69,11 @@ class ChordCost {
 
   int frames_ = 0;
   int columns_ = 0;
-  ChannelMatrix centred_;    // frames x columns
-  ChannelMatrix sum_x_;      // (frames+1) x columns: sum over u < t of x[u]
-  ChannelMatrix sum_tx_;     // (frames+1) x columns: sum over u < t of u * x[u]
-  std::vector<double> sum_xx_;  // frames+1: sum over u < t of |x[u]|^2
-  ChannelMatrix sum_xx_column_; // (frames+1) x columns: sum over u < t of x[u]^2 per column
+  base::ChannelMatrix centred_;        // frames x columns
+  base::ChannelMatrix sum_x_;          // (frames+1) x columns: sum over u < t of x[u]
+  base::ChannelMatrix sum_tx_;         // (frames+1) x columns: sum over u < t of u * x[u]
+  std::vector<double> sum_xx_;         // frames+1: sum over u < t of |x[u]|^2
+  base::ChannelMatrix sum_xx_column_;  // (frames+1) x columns: sum over u < t of x[u]^2 per column
   Eigen::VectorXd own_sx_;      // x[t] . sum_x_[t+1]
   Eigen::VectorXd own_stx_;     // x[t] . sum_tx_[t+1]
   Eigen::VectorXd own_xx_;      // |x[t]|^2

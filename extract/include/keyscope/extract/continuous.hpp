@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract {
 
@@ -41,6 +41,7 @@ struct AngleContinuity {
 // 180), a linear interpolation of the filtered angles is the same rotation whichever form frame 0
 // has: the key-frames, Eq. 7 and the position errors of a clip do not depend on how the file
 // wrote its angles.
-AngleContinuity make_angles_continuous(Eigen::Ref<ChannelMatrix> channels, const std::vector<JointChannels>& joints);
+AngleContinuity make_angles_continuous(Eigen::Ref<base::ChannelMatrix> channels,
+                                       const std::vector<base::JointChannels>& joints);
 
 }  // namespace keyscope::extract

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/rotation.hpp"
 #include "keyscope/extract/settings.hpp"
 
@@ -17,13 +17,13 @@ namespace keyscope::extract {
 // channels weighs the number of joints in its subtree (itself included, counting joints of the
 // MotionData, not end sites), normalised so the weights sum to 1. Joints without rotation
 // channels weigh 0. The root of a 31-joint CMU skeleton weighs 31/sum, a finger tip 1/sum.
-std::vector<double> hierarchy_weights(const MotionData& motion);
-std::vector<double> equal_weights(const MotionData& motion);
+std::vector<double> hierarchy_weights(const base::MotionData& motion);
+std::vector<double> equal_weights(const base::MotionData& motion);
 
 // The weights `settings` asks for, one per joint (MotionData::joints order), summing to 1 over
 // the joints with rotation channels (all 0 if every weight is 0). Throws std::invalid_argument
 // naming a custom-weight joint that the clip does not have.
-std::vector<double> joint_weights(const MotionData& motion, const Settings& settings);
+std::vector<double> joint_weights(const base::MotionData& motion, const Settings& settings);
 
 // Wrap an angle difference (degrees) to (-180, 180]. Inline: every Eq. 1 term goes through it.
 double wrap_degrees_slow(double difference);
@@ -77,16 +77,16 @@ class FrameFeatures {
     int count;   // its rotation channels (1..3); 4 under FrameMetric::Rotation
   };
 
-  FrameFeatures(const MotionData& motion, AngleDifference difference, int first_frame = 0,
+  FrameFeatures(const base::MotionData& motion, AngleDifference difference, int first_frame = 0,
                 FrameMetric metric = FrameMetric::Euler);
 
-  const ChannelMatrix& values() const { return values_; }      // frames x R
+  const base::ChannelMatrix& values() const { return values_; }  // frames x R
   // Channel column of each feature (Rotation: a joint's four features all name its first
   // rotation column).
   const std::vector<int>& columns() const { return columns_; }
   const std::vector<Group>& groups() const { return groups_; }  // joints with rotation channels
   // (frames - 1) x groups: row i holds every joint's norm between frames i and i + 1.
-  const ChannelMatrix& adjacent_norms() const { return adjacent_norms_; }
+  const base::ChannelMatrix& adjacent_norms() const { return adjacent_norms_; }
   // How feature differences are taken (Rotation: Raw, quaternion components are not angles).
   AngleDifference angle_difference() const { return wrap_ ? AngleDifference::Wrapped : AngleDifference::Raw; }
   FrameMetric metric() const { return metric_; }
@@ -95,13 +95,13 @@ class FrameFeatures {
   // Whether these are the features of `motion` from `first_frame` under `metric` and (Euler
   // only: the rotation features do not depend on it) `difference` (same shape; the values are
   // the caller's to keep in step).
-  bool describes(const MotionData& motion, AngleDifference difference, int first_frame, FrameMetric metric) const;
+  bool describes(const base::MotionData& motion, AngleDifference difference, int first_frame, FrameMetric metric) const;
 
  private:
-  ChannelMatrix values_;
+  base::ChannelMatrix values_;
   std::vector<int> columns_;
   std::vector<Group> groups_;
-  ChannelMatrix adjacent_norms_;
+  base::ChannelMatrix adjacent_norms_;
   int first_frame_ = 0;
   int source_frames_ = 0;
   int source_channels_ = 0;
@@ -114,12 +114,12 @@ class FrameFeatures {
 // pipeline (Dif, distances to class centres, Eq. 4 and Eq. 5) goes through this one class.
 class FrameDistance {
  public:
-  FrameDistance(const MotionData& motion, std::vector<double> weights, AngleDifference difference,
+  FrameDistance(const base::MotionData& motion, std::vector<double> weights, AngleDifference difference,
                 FrameMetric metric = FrameMetric::Euler);
   // On features computed before (weights.size() must be the clip's joint count).
   FrameDistance(std::shared_ptr<const FrameFeatures> features, std::vector<double> weights);
 
-  const ChannelMatrix& features() const { return features_->values(); }
+  const base::ChannelMatrix& features() const { return features_->values(); }
   const std::vector<int>& columns() const { return features_->columns(); }  // channel column of each feature
   int dimension() const { return static_cast<int>(features_->columns().size()); }
   const std::vector<double>& weights() const { return weights_; }

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
-#include "keyscope/extract/parallel.hpp"
+#include "keyscope/base/motion_data.hpp"
+#include "keyscope/base/parallel.hpp"
 
 namespace keyscope::extract {
 
@@ -23,12 +23,12 @@ struct ChannelError {
 // out (paper-notes.md section 8). The difference is the raw channel difference, as printed.
 // With `workers`, the frames are shared among its threads and the sums taken in frame order
 // after: the same numbers bit for bit (parallel.hpp); likewise for the other two.
-ChannelError rotation_channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
-                                    WorkerPool* workers = nullptr);
+ChannelError rotation_channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                                    base::WorkerPool* workers = nullptr);
 
 // Eq. 7 over any chosen columns (sorted, in range).
-ChannelError channel_error(const MotionData& original, const ChannelMatrix& reconstructed,
-                           const std::vector<int>& columns, WorkerPool* workers = nullptr);
+ChannelError channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                           const std::vector<int>& columns, base::WorkerPool* workers = nullptr);
 
 struct PositionError {
   // Euclidean distance between original and reconstructed world position of each point, in the
@@ -47,8 +47,8 @@ struct PositionError {
 // World joint position error from position matrices (frames x 3*points, x y z of each point in
 // turn), as forward kinematics gives them; extract/ does no kinematics itself. Throws
 // std::invalid_argument when the shapes differ or the column count is not a multiple of 3.
-PositionError position_error(const ChannelMatrix& original_positions,
-                             const ChannelMatrix& reconstructed_positions, double units_to_cm = 1.0,
-                             WorkerPool* workers = nullptr);
+PositionError position_error(const base::ChannelMatrix& original_positions,
+                             const base::ChannelMatrix& reconstructed_positions, double units_to_cm = 1.0,
+                             base::WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::extract

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract {
 
@@ -34,13 +34,13 @@ struct Glitch {
 
 // Every glitch of every joint with rotation channels, by joint then frame. O(frames x joints).
 // A frame with a non-finite angle of the joint is never part of a glitch.
-std::vector<Glitch> find_glitches(const MotionData& motion, const GlitchRule& rule = {});
+std::vector<Glitch> find_glitches(const base::MotionData& motion, const GlitchRule& rule = {});
 
 // Each glitch's frames of its joint's rotation channels replaced by the straight line from the
 // frame before it to the frame after it (channels continuous in time, as the Euler filter makes
 // them): what the joint would have done without the marker error. Glitches out of range of
 // `channels` are ignored.
-void bridge_glitches(ChannelMatrix& channels, const std::vector<JointChannels>& joints,
+void bridge_glitches(base::ChannelMatrix& channels, const std::vector<base::JointChannels>& joints,
                      const std::vector<Glitch>& glitches);
 
 }  // namespace keyscope::extract

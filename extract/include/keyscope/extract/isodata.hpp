@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
+#include "keyscope/base/motion_data.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/distance.hpp"
-#include "keyscope/extract/motion_data.hpp"
-#include "keyscope/extract/parallel.hpp"
 #include "keyscope/extract/settings.hpp"
 #include "keyscope/extract/threshold.hpp"
 #include "keyscope/extract/tpose.hpp"  // leading_tpose_frames, for Settings::skip_leading_frames
@@ -61,8 +61,8 @@ struct ExtractionResult {
   bool reached_expected_count = false; // the loop ended because the count reached K
   std::vector<int> cluster;            // final cluster of every frame, clusters ordered by first frame
   std::vector<ClusterSummary> clusters;
-  ChannelMatrix centres;               // clusters x feature_columns.size()
-  KeySet keys;                         // nearest frame to each centre, plus first and last frame
+  base::ChannelMatrix centres;         // clusters x feature_columns.size()
+  base::KeySet keys;                   // nearest frame to each centre, plus first and last frame
 };
 
 // Where the final cluster count came from: the split and merge rules (the loop; Rules), or the
@@ -76,25 +76,25 @@ std::string_view to_string(CountSource source);
 // lists every problem) or a custom weight names a joint the clip lacks. Deterministic; per
 // iteration O(N * R) for runs (R = rotation channels), O(N * R * W) in pose space (W the
 // candidate window in frames, Settings::pose_window_seconds).
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings);
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings);
 // The same on Eq. 1 features computed before (isodata_features of this clip and these settings;
 // others, or null, are computed afresh): a weight change then costs no pass over the channels.
 // With `workers`, the per-cluster and per-pair pieces (statistics, dispersions, merge distances,
 // key search) are shared among its threads: the same result, bit for bit (parallel.hpp).
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
-                                 std::shared_ptr<const FrameFeatures> features, WorkerPool* workers = nullptr);
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
+                                 std::shared_ptr<const FrameFeatures> features, base::WorkerPool* workers = nullptr);
 // The features extract_isodata uses for a clip under these settings: its angle differences,
 // from the first frame after Settings::skip_leading_frames, Settings::bridged_glitches bridged.
 // They do not depend on the weights.
-std::shared_ptr<const FrameFeatures> isodata_features(const MotionData& motion, const Settings& settings);
+std::shared_ptr<const FrameFeatures> isodata_features(const base::MotionData& motion, const Settings& settings);
 
 // Pose space, one reassignment: from the cluster of every frame (0 .. centres.rows() - 1, every
 // cluster non-empty) and the centres, the new cluster of every frame.
 using PoseReassignment = std::function<std::vector<int>(
-    const FrameDistance& distance, const std::vector<int>& cluster, const ChannelMatrix& centres)>;
+    const FrameDistance& distance, const std::vector<int>& cluster, const base::ChannelMatrix& centres)>;
 // The pipeline with `reassignment` in place of nearest_centre_in_window (tests put the
 // exhaustive reassignment of classic ISODATA here as the window's oracle).
-ExtractionResult extract_isodata(const MotionData& motion, const Settings& settings,
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
                                  const PoseReassignment& reassignment);
 
 // The reassignment the pipeline uses (§6 reading, docs/paper-readings.md §6): every frame f to
@@ -102,7 +102,7 @@ ExtractionResult extract_isodata(const MotionData& motion, const Settings& setti
 // f-W .. f+W, found with a sliding window of per-cluster member counts: O(N * W * R) in all.
 // `window_frames` >= N - 1 makes every cluster a candidate, the exhaustive reassignment.
 std::vector<int> nearest_centre_in_window(const FrameDistance& distance, const std::vector<int>& cluster,
-                                          const ChannelMatrix& centres, int window_frames);
+                                          const base::ChannelMatrix& centres, int window_frames);
 // W in frames for a clip: Settings::pose_window_seconds / frame_time rounded, in [1, frames]
 // (a frame time that is not > 0 counts as the reference rate's).
 int pose_window_frames(int frames, double frame_time, const Settings& settings);

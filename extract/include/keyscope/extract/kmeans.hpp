@@ -14,6 +14,6 @@ struct KMeansOptions {
   int max_iterations = 50;  // Lloyd iterations (stops earlier when no frame changes cluster)
 };
 
-KeySet kmeans_keys(const ChordCost& values, const KMeansOptions& options);
+base::KeySet kmeans_keys(const ChordCost& values, const KMeansOptions& options);
 
 }  // namespace keyscope::extract

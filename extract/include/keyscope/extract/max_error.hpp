@@ -31,24 +31,24 @@ using SegmentMaxError = std::function<double(int i, int j, double stop_above)>;
 SegmentMaxError channel_max_error(const ChordCost& values);
 
 // Linear chord of a positions matrix (frames x 3P): the largest Euclidean distance of any point.
-SegmentMaxError point_max_error(const ChannelMatrix& positions);
+SegmentMaxError point_max_error(const base::ChannelMatrix& positions);
 
 // The fewest keys so that every segment's largest error is <= tolerance (exact). `bounds` holds
 // the same values the error measures (rotation channels, or the positions matrix): every column
 // of a segment within the tolerance is within it of the chord, which gives the stopping rule.
 // First and last frame included; 0 frames give {}, 1 frame {0}. Among sets of the fewest keys,
 // the one whose keys come earliest (breadth-first order): deterministic.
-KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance);
+base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance);
 
 // The greedy (not always the fewest): from each key, the farthest end found by doubling and
 // bisecting that is within the tolerance.
-KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance);
+base::KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance);
 
 // The largest error of a key set (the max over its segments).
-double key_set_max_error(const SegmentMaxError& error, const KeySet& keys);
+double key_set_max_error(const SegmentMaxError& error, const base::KeySet& keys);
 
 struct MinimaxResult {
-  KeySet keys;
+  base::KeySet keys;
   double max_error = 0.0;  // key_set_max_error(keys)
 };
 

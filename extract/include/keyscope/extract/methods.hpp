@@ -6,14 +6,14 @@
 #include <span>
 #include <string_view>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/settings.hpp"
 
 namespace keyscope::extract {
 
 // key_count <= 0 asks for the method's own count (ISODATA: what it finds; the others: the paper's
 // floor(N/25) + 2). A method that cannot honour a count (ISODATA) ignores it.
-using KeyMethodFunction = KeySet (*)(const MotionData& motion, const Settings& settings, int key_count);
+using KeyMethodFunction = base::KeySet (*)(const base::MotionData& motion, const Settings& settings, int key_count);
 
 struct KeyMethod {
   std::string_view name;
@@ -25,10 +25,10 @@ struct KeyMethod {
 std::span<const KeyMethod> key_methods();
 const KeyMethod* find_key_method(std::string_view name);  // nullptr when unknown
 // Throws std::invalid_argument for an unknown name (listing the known ones).
-KeySet select_keys(std::string_view name, const MotionData& motion, const Settings& settings,
+base::KeySet select_keys(std::string_view name, const base::MotionData& motion, const Settings& settings,
                    int key_count);
 
 // The count a baseline takes for key_count <= 0, clamped to the clip: K + 2.
-int default_key_count(const MotionData& motion, const Settings& settings, int key_count);
+int default_key_count(const base::MotionData& motion, const Settings& settings, int key_count);
 
 }  // namespace keyscope::extract

@@ -58,7 +58,7 @@ struct OptimalStats {
 };
 
 struct OptimalResult {
-  KeySet keys;
+  base::KeySet keys;
   double cost = 0.0;  // ChordCost::key_set(keys)
   OptimalStats stats;
 };

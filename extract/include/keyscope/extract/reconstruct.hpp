@@ -5,8 +5,8 @@
 
 #include <string_view>
 
-#include "keyscope/extract/motion_data.hpp"
-#include "keyscope/extract/parallel.hpp"
+#include "keyscope/base/motion_data.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/words.hpp"
 
 namespace keyscope::extract {
@@ -30,16 +30,16 @@ bool parse_interpolation(std::string_view text, Interpolation& out);
 
 // Checks that keys are sorted, unique, inside [0, frame_count) and non-empty when frame_count > 0.
 // Throws std::invalid_argument with what is wrong.
-void check_key_set(const KeySet& keys, int frame_count);
+void check_key_set(const base::KeySet& keys, int frame_count);
 
 // The full-rate reconstruction from the key frames: a frames x channels matrix. Rows at the keys
 // are copied from the original exactly. Frames before the first key or after the last one hold
 // that key's values. An empty clip gives an empty matrix.
-ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys,
+base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeySet& keys,
                           Interpolation interpolation = Interpolation::Linear);
 // The same with the segments between keys shared among `workers` (each segment's rows are its
 // own): the same matrix bit for bit (the viewer's weight change).
-ChannelMatrix reconstruct(const MotionData& motion, const KeySet& keys, Interpolation interpolation,
-                          WorkerPool* workers);
+base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeySet& keys, Interpolation interpolation,
+                          base::WorkerPool* workers);
 
 }  // namespace keyscope::extract

@@ -11,17 +11,17 @@
 #include <cmath>
 #include <numbers>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract {
 
 // R = R(order[0], a[0]) * R(order[1], a[1]) * ... for the first `count` axes (0..3), angles in
 // degrees: BVH's composition of a joint's rotation channels in the order its CHANNELS line lists.
-Eigen::Quaterniond euler_quaternion(const std::array<Axis, 3>& order, int count, const double* degrees);
+Eigen::Quaterniond euler_quaternion(const std::array<base::Axis, 3>& order, int count, const double* degrees);
 
 // The rotation of `joint` in one frame's row of channel values (MotionData::channels layout).
 // Identity for a joint without rotation channels.
-Eigen::Quaterniond joint_quaternion(const JointChannels& joint, const double* frame_row);
+Eigen::Quaterniond joint_quaternion(const base::JointChannels& joint, const double* frame_row);
 
 // The angle of the relative rotation a^-1 b, in degrees, in [0, 180]; exact for small angles
 // (from the chord of the unit quaternions, not acos of their dot product).

@@ -16,6 +16,6 @@ struct SimplifyOptions {
 
 // Keys sorted, first and last frame included. With neither limit set, returns every frame that
 // is not exactly on its chord.
-KeySet simplify_keys(const ChordCost& cost, const SimplifyOptions& options);
+base::KeySet simplify_keys(const ChordCost& cost, const SimplifyOptions& options);
 
 }  // namespace keyscope::extract

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/words.hpp"
 
 namespace keyscope::extract {
@@ -21,11 +21,12 @@ namespace keyscope::extract {
 // tenth of the changes: the T-pose step moves the whole body, while a later marker glitch or a
 // fast kick moves one limb and must not hide it. The test uses the data alone, not Eq. 1's
 // weights: whether frame 0 is a T-pose does not depend on them.
-bool first_frame_is_tpose(const Eigen::Ref<const ChannelMatrix>& channels, const std::vector<int>& rotation_columns);
+bool first_frame_is_tpose(const Eigen::Ref<const base::ChannelMatrix>& channels,
+                          const std::vector<int>& rotation_columns);
 
 // 1 when first_frame_is_tpose holds for the clip's rotation channels, else 0: the value for
 // Settings::skip_leading_frames under `--tpose auto`.
-int leading_tpose_frames(const MotionData& motion);
+int leading_tpose_frames(const base::MotionData& motion);
 
 // What becomes of frame 0 (`--tpose`), as Settings::skip_leading_frames.
 enum class LeadingTPose {
@@ -37,6 +38,6 @@ template <> std::span<const std::string_view> words<LeadingTPose>();  // words.h
 std::string_view to_string(LeadingTPose v);
 
 // Settings::skip_leading_frames for the clip under `handling`.
-int leading_frames_to_skip(const MotionData& motion, LeadingTPose handling);
+int leading_frames_to_skip(const base::MotionData& motion, LeadingTPose handling);
 
 }  // namespace keyscope::extract

@@ -1,8 +1,8 @@
-#include "keyscope/extract/motion_data.hpp"
+#include "keyscope/base/motion_data.hpp"
 
 #include <algorithm>
 
-namespace keyscope::extract {
+namespace keyscope::base {
 
 std::vector<int> MotionData::rotation_columns() const {
   std::vector<int> columns;
@@ -13,4 +13,4 @@ std::vector<int> MotionData::rotation_columns() const {
   return columns;
 }
 
-}  // namespace keyscope::extract
+}  // namespace keyscope::base

@@ -1,10 +1,10 @@
-#include "keyscope/extract/parallel.hpp"
+#include "keyscope/base/parallel.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <exception>
 
-namespace keyscope::extract {
+namespace keyscope::base {
 namespace {
 
 // How long an idle worker, and the caller waiting for the last chunks, poll before they sleep
@@ -124,4 +124,4 @@ void for_each_block(WorkerPool* pool, std::size_t n, std::size_t min_chunk,
   }
 }
 
-}  // namespace keyscope::extract
+}  // namespace keyscope::base

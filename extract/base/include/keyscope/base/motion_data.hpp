@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace keyscope::extract {
+namespace keyscope::base {
 
 // One row per frame, one column per channel, in the file's channel order. Row-major so that a
 // frame is contiguous: Eq. 1 and every per-frame distance walks one row at a time.
@@ -47,4 +47,4 @@ struct MotionData {
   std::vector<int> rotation_columns() const;
 };
 
-}  // namespace keyscope::extract
+}  // namespace keyscope::base

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-namespace keyscope::extract {
+namespace keyscope::base {
 
 class WorkerPool {
  public:
@@ -60,4 +60,4 @@ class WorkerPool {
 void for_each_block(WorkerPool* pool, std::size_t n, std::size_t min_chunk,
                     const std::function<void(std::size_t, std::size_t)>& body);
 
-}  // namespace keyscope::extract
+}  // namespace keyscope::base
