@@ -65,14 +65,14 @@ std::string position_channels_text(const motion::Clip& clip) {
 // What KeyScope's analysis sees of the clip beyond its header: the Euler filter's report (the
 // clip is filtered, as every command reads it) and the marker glitches.
 struct Analysis {
-  extract::AngleContinuity continuity;
+  base::AngleContinuity continuity;
   std::vector<extract::Glitch> glitches;
 };
 
 Analysis analyse(const motion::Clip& clip) {
   Analysis analysis;
   // The Euler filter ran in apply_motion_options (unless --euler-filter off: nothing removed).
-  analysis.continuity = clip.angle_filter.value_or(extract::AngleContinuity{});
+  analysis.continuity = clip.angle_filter.value_or(base::AngleContinuity{});
   analysis.glitches = motion::find_glitches(clip);
   return analysis;
 }

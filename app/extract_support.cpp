@@ -293,7 +293,7 @@ nlohmann::json run_json(const PreparedClip& prepared, const MethodRun& run) {
                         {"joint", prepared.motion.joints[static_cast<std::size_t>(g.joint)].name},
                         {"size_degrees", g.size_degrees}});
   json["glitches"] = glitches;
-  const extract::AngleContinuity filter = prepared.clip->angle_filter.value_or(extract::AngleContinuity{});
+  const base::AngleContinuity filter = prepared.clip->angle_filter.value_or(base::AngleContinuity{});
   json["continuous_angles"] = {{"filtered", prepared.clip->angle_filter.has_value()},
                                {"wraps_removed", filter.wraps},
                                {"flips_removed", filter.flips},

@@ -1,6 +1,6 @@
 # keyscope_motion: the motion model (BVH reading and writing, skeleton, forward kinematics) and
 # the atomic file writer every output goes through. No GL: tools and tests use motion without a
-# context. May link keyscope_extract only.
+# context. Needs keyscope_base only (the channel matrix, the joint layout, the worker pool).
 add_library(keyscope_motion
   src/motion/version.cpp
   src/motion/clip.cpp
@@ -13,7 +13,11 @@ add_library(keyscope_motion
 )
 target_include_directories(keyscope_motion PUBLIC include)
 find_package(Threads REQUIRED)
-target_link_libraries(keyscope_motion PUBLIC keyscope_extract Eigen3::Eigen
+# keyscope_extract only for clip_analysis' three calls into the key-frame library
+# (first_frame_is_tpose, make_angles_continuous(Clip&), find_glitches(const Clip&), whose header
+# returns extract::Glitch): they are to move to an analysis library in app/, and this link with
+# them. Nothing else in engine/ includes keyscope/extract/.
+target_link_libraries(keyscope_motion PUBLIC keyscope_base Eigen3::Eigen keyscope_extract
   PRIVATE FastFloat::fast_float Threads::Threads keyscope_warnings)
 
 # keyscope_render (the GL renderer) is added here by the viewer work; it may link

@@ -96,9 +96,9 @@ void keep_nearest_the_file(Eigen::Ref<base::ChannelMatrix> channels, const std::
 
 }  // namespace
 
-AngleContinuity make_angles_continuous(Eigen::Ref<base::ChannelMatrix> channels,
-                                       const std::vector<base::JointChannels>& joints) {
-  AngleContinuity report;
+base::AngleContinuity make_angles_continuous(Eigen::Ref<base::ChannelMatrix> channels,
+                                             const std::vector<base::JointChannels>& joints) {
+  base::AngleContinuity report;
   const Eigen::Index frames = channels.rows();
   for (const base::JointChannels& joint : joints) {
     const int count = joint.rotation_count;

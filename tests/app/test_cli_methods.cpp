@@ -260,7 +260,7 @@ TEST(CliReduce, KeyFramesReadBackWithTheirFrameNumbers) {
   // reduce writes the continuous angles (the Euler filter every command reads a clip with): the
   // filtered clip's numbers at the keys, the file's poses.
   keyscope::motion::Clip continuous = *original.clip;
-  const keyscope::extract::AngleContinuity filtered = keyscope::motion::make_angles_continuous(continuous);
+  const keyscope::base::AngleContinuity filtered = keyscope::motion::make_angles_continuous(continuous);
   EXPECT_GT(filtered.wraps + filtered.flips, 0);  // 01_03 has both: the comparison below is not the file's
   const nlohmann::json keys = read_json(dir / "keys.keys.json");
   ASSERT_EQ(keys["keys"].size(), 40u);

@@ -58,7 +58,7 @@ TEST(Continuity, WrapsAreRemovedAndThePosesKept) {
   const base::MotionData truth = smooth_turn(50);
   base::MotionData written = truth;
   for (int f = 0; f < 50; ++f) written.channels(f, 0) = wrap180(truth.channels(f, 0));  // 179 -> -179
-  const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
+  const base::AngleContinuity report = make_angles_continuous(written.channels, written.joints);
   EXPECT_EQ(report.wraps, 1);
   EXPECT_EQ(report.flips, 0);
   EXPECT_GT(report.changed_values, 0);
@@ -80,7 +80,7 @@ TEST(Continuity, FlipsAreRemovedWhicheverFormTheFileWrites) {
     if (f % 2 == 1) t = equivalent_triple(t);
     for (int k = 0; k < 3; ++k) written.channels(f, k) = wrap180(t[static_cast<std::size_t>(k)]);
   }
-  const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
+  const base::AngleContinuity report = make_angles_continuous(written.channels, written.joints);
   EXPECT_EQ(report.flips, 40);  // every frame switched form from the one before
   for (int f = 0; f < 41; ++f) {
     EXPECT_LT(rotation_angle_degrees(rotation_at(truth, f), rotation_at(written, f)), 1e-9) << f;
@@ -101,7 +101,7 @@ TEST(Continuity, FlipsAreRemovedWhicheverFormTheFileWrites) {
 TEST(Continuity, AContinuousFileKeepsItsNumbersBitForBit) {
   const base::MotionData truth = smooth_turn(30);
   base::MotionData written = truth;
-  const AngleContinuity report = make_angles_continuous(written.channels, written.joints);
+  const base::AngleContinuity report = make_angles_continuous(written.channels, written.joints);
   EXPECT_EQ(report.wraps, 0);
   EXPECT_EQ(report.flips, 0);
   EXPECT_EQ(report.changed_values, 0);

@@ -1,3 +1,5 @@
+# keyscope_extract: the T-pose, Euler filter and glitch calls of clip_analysis and the
+# reconstructions the forward kinematics are checked on.
 keyscope_add_test(test_motion
   SOURCES
     test_cmu_clips.cpp
@@ -6,7 +8,7 @@ keyscope_add_test(test_motion
     test_forward_kinematics.cpp
     test_position_channels.cpp
     test_writer_and_model.cpp
-  LIBS keyscope_motion FastFloat::fast_float)
+  LIBS keyscope_motion keyscope_extract FastFloat::fast_float)
 
 # The Bandai Namco clips (CC BY-NC 4.0): a shared corpus beside the repository, read where it is
 # and never copied in. The tests that use them skip, saying so, when the folder is absent (a

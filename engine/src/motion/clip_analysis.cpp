@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "keyscope/extract/continuous.hpp"
+#include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/tpose.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
@@ -85,7 +87,7 @@ bool first_frame_is_tpose(const Clip& clip) {
   return extract::first_frame_is_tpose(clip.motion(), rotation_columns);
 }
 
-extract::AngleContinuity make_angles_continuous(Clip& clip) {
+base::AngleContinuity make_angles_continuous(Clip& clip) {
   // The joint layout without copying the channels: to_motion_data of a clip with no frames.
   Clip layout;
   layout.joints = clip.joints;

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "keyscope/base/angle_continuity.hpp"
 #include "keyscope/base/motion_data.hpp"
-#include "keyscope/extract/continuous.hpp"
 
 namespace keyscope::motion {
 
@@ -80,7 +80,7 @@ struct Clip {
   std::vector<double> values;
   // What the Euler filter removed when it ran on these values (motion::make_angles_continuous,
   // which the commands and the viewer run right after reading); empty when it has not run.
-  std::optional<extract::AngleContinuity> angle_filter;
+  std::optional<base::AngleContinuity> angle_filter;
 
   std::span<const double> frame(int frame_index) const {
     return {values.data() + static_cast<std::size_t>(frame_index) * channel_count,
@@ -114,7 +114,7 @@ struct Clip {
   std::string column_label(int column) const;
 };
 
-// The extraction input (keyscope::extract::MotionData) for a clip: the channel matrix copied,
+// The extraction input (keyscope::base::MotionData) for a clip: the channel matrix copied,
 // one JointChannels per ROOT/JOINT (end sites excluded, parents re-indexed to that list), with
 // rotation_column/position_column/rotation_order/rotation_count filled from the channels.
 base::MotionData to_motion_data(const Clip& clip);

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "keyscope/extract/continuous.hpp"
+#include "keyscope/base/angle_continuity.hpp"
 #include "keyscope/extract/glitches.hpp"
 #include "keyscope/motion/clip.hpp"
 
@@ -57,7 +57,7 @@ bool first_frame_is_tpose(const Clip& clip);
 // joint's triples continuous in time, the poses the same. The commands and the viewer run it
 // right after reading a clip, so that interpolation, Eq. 7, every method, `reduce` and the
 // viewer see continuous angles; the report says how many wraps and flips it removed.
-extract::AngleContinuity make_angles_continuous(Clip& clip);
+base::AngleContinuity make_angles_continuous(Clip& clip);
 
 // Marker glitches of the clip (extract::find_glitches); Glitch::joint indexes the clip's
 // ROOTs and JOINTs without end sites (to_motion_data's order): joint_index_of_motion_joint maps

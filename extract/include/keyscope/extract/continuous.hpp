@@ -11,20 +11,10 @@
 
 #include <vector>
 
+#include "keyscope/base/angle_continuity.hpp"
 #include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract {
-
-// What the filter removed.
-struct AngleContinuity {
-  // (frame, channel) pairs where the channel's value jumped by whole turns from the previous
-  // frame (a +-360 wrap), flips aside.
-  long long wraps = 0;
-  // (frame, joint) pairs where a three-channel joint's triple switched between the two forms
-  // of its rotation from the previous frame.
-  long long flips = 0;
-  long long changed_values = 0;  // channel values the filter rewrote (0: the file was continuous)
-};
 
 // In place on `channels` (frames x channels, the layout `joints` describes). Every frame after
 // the first of a joint with three rotation channels takes, among the triples of its rotation in
@@ -41,7 +31,7 @@ struct AngleContinuity {
 // 180), a linear interpolation of the filtered angles is the same rotation whichever form frame 0
 // has: the key-frames, Eq. 7 and the position errors of a clip do not depend on how the file
 // wrote its angles.
-AngleContinuity make_angles_continuous(Eigen::Ref<base::ChannelMatrix> channels,
-                                       const std::vector<base::JointChannels>& joints);
+base::AngleContinuity make_angles_continuous(Eigen::Ref<base::ChannelMatrix> channels,
+                                             const std::vector<base::JointChannels>& joints);
 
 }  // namespace keyscope::extract
