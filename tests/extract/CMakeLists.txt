@@ -1,5 +1,5 @@
 keyscope_add_test(test_extract
-  SOURCES test_motion_data.cpp test_reconstruct.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp test_tpose.cpp test_settings.cpp test_baselines.cpp test_rotation.cpp test_continuity.cpp
+  SOURCES test_reconstruct.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp test_tpose.cpp test_settings.cpp test_baselines.cpp test_rotation.cpp test_continuity.cpp
   LIBS keyscope_extract)
 
 keyscope_add_test(test_methods
@@ -21,9 +21,10 @@ keyscope_add_test(test_pose_window
   SOURCES test_pose_window.cpp
   LIBS keyscope_motion keyscope_extract)
 
-# WorkerPool and ISODATA on it: N threads bit for bit one thread, on the CMU clips.
-keyscope_add_test(test_parallel
-  SOURCES test_parallel.cpp
+# ISODATA, the errors and the reconstruction on a WorkerPool: N threads bit for bit one
+# thread, on the CMU clips (the pool's own tests: tests/base).
+keyscope_add_test(test_workers_cmu
+  SOURCES test_workers_cmu.cpp
   LIBS keyscope_motion keyscope_extract)
 
 # Eq. 1's rotation reading on the CMU clips, and on the Bandai Namco clips when this folder is

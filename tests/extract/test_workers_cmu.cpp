@@ -1,11 +1,10 @@
-// WorkerPool (base/parallel.hpp) and ISODATA on it: every index once, failures passed on,
-// and the pipeline's whole result on N threads bit for bit the one-thread result on the real
-// CMU clips, in both cluster spaces and with the dynamic thresholds.
+// The extraction's pieces on a WorkerPool (base/parallel.hpp; the pool's own tests are in
+// tests/base): the pipeline's whole result on N threads bit for bit the one-thread result on
+// the real CMU clips, in both cluster spaces and with the dynamic thresholds, and likewise the
+// errors and the reconstruction.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstring>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,44 +20,6 @@ namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
-
-TEST(WorkerPool, VisitsEveryIndexOnceForAnySizeAndThreadCount) {
-  for (int threads : {1, 2, 3, 5}) {
-    kb::WorkerPool pool(threads);
-    EXPECT_EQ(pool.threads(), threads);
-    for (std::size_t n : {0u, 1u, 7u, 64u, 1000u, 4511u}) {
-      for (std::size_t min_chunk : {1u, 16u}) {
-        std::vector<std::atomic<int>> visits(n);
-        pool.for_each(n, min_chunk, [&](std::size_t begin, std::size_t end) {
-          ASSERT_LE(begin, end);
-          ASSERT_LE(end, n);
-          for (std::size_t i = begin; i < end; ++i) visits[i].fetch_add(1);
-        });
-        for (std::size_t i = 0; i < n; ++i)
-          ASSERT_EQ(visits[i].load(), 1) << "index " << i << " of " << n << ", " << threads << " threads";
-      }
-    }
-  }
-}
-
-TEST(WorkerPool, PassesOnTheFirstFailureAndStaysUsable) {
-  kb::WorkerPool pool(2);
-  EXPECT_THROW(pool.for_each(1000, 1,
-                             [](std::size_t begin, std::size_t end) {
-                               if (begin <= 500 && 500 < end) throw std::runtime_error("chunk of 500");
-                             }),
-               std::runtime_error);
-  std::atomic<std::size_t> total{0};
-  pool.for_each(1000, 1, [&](std::size_t begin, std::size_t end) { total += end - begin; });
-  EXPECT_EQ(total.load(), 1000u);
-}
-
-TEST(WorkerPool, WithoutAPoolTheCallerRunsTheWholeRange) {
-  std::vector<std::pair<std::size_t, std::size_t>> calls;
-  kb::for_each_block(nullptr, 10, 1, [&](std::size_t begin, std::size_t end) { calls.emplace_back(begin, end); });
-  ASSERT_EQ(calls.size(), 1u);
-  EXPECT_EQ(calls[0], std::make_pair(std::size_t{0}, std::size_t{10}));
-}
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
