@@ -8,6 +8,10 @@ add_library(keyscope_extract
   src/distance.cpp
   src/threshold.cpp
   src/isodata.cpp
+  src/initial_classes.cpp
+  src/cluster_statistics.cpp
+  src/row_pool.cpp
+  src/pose_window.cpp
   src/tpose.cpp
   src/rotation.cpp
   src/continuous.cpp

@@ -1,3 +1,9 @@
+// ISODATA as the paper runs it (§4, §5): the iteration loop, the split rule (1) and the merge
+// rule (2), the band step after the loop, the key-frames (§7), and the pipeline around them
+// (Eq. 1-6, validation, skipped frames). The mechanism they run on, a cluster's statistics,
+// their row pool, step 3's initial classes and pose space's window, is in isodata_detail.hpp.
+// Over 600 lines on purpose: the loop and the rules are the methods of one class that share its
+// state (the clusters, O_s and O_c, the scratch rows), and the pipeline is what calls it.
 #include "keyscope/extract/isodata.hpp"
 
 #include <algorithm>
@@ -8,46 +14,16 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "isodata_detail.hpp"
 #include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/distance.hpp"
 
 namespace keyscope::extract {
 namespace {
 
-// One cluster. Its members are the run [first, last) of consecutive frames (always in
-// ClusterSpace::Runs, and in pose space until frames move) or, when `members` is not empty, that
-// sorted list (first = its front, last = its back + 1). A run costs no allocation: the synthetic
-// hour-long clip starts with about one class per frame, and a frame list per cluster made malloc
-// and page faults the bulk of the time there.
-struct Cluster {
-  int first = 0;
-  int last = 0;
-  std::vector<int> members;  // empty for a run
-  int slot = -1;             // row of the statistics pool (Isodata::pool_); -1: none (one frame)
-  double dispersion = 0.0;   // mean Eq. 1 distance of the members to the centre (lazy)
-  bool dispersion_valid = false;
-  double max_std = 0.0;      // largest per-feature standard deviation ("along each axis")
-  int widest = 0;            // the feature of max_std
-  bool stale = true;         // statistics to recompute (new or changed members)
-
-  bool is_run() const { return members.empty(); }
-  int size() const { return is_run() ? last - first : static_cast<int>(members.size()); }
-  // `frames` sorted; stored as a run when they are consecutive.
-  void assign(std::vector<int> frames) {
-    first = frames.empty() ? 0 : frames.front();
-    last = frames.empty() ? 0 : frames.back() + 1;
-    if (last - first == static_cast<int>(frames.size())) frames.clear();
-    members = std::move(frames);
-  }
-  template <typename Visit>
-  void for_each_frame(Visit&& visit) const {
-    if (is_run()) {
-      for (int f = first; f < last; ++f) visit(f);
-    } else {
-      for (int f : members) visit(f);
-    }
-  }
-};
+using detail::Cluster;
+using detail::ClusterStatistics;
+using detail::PoseReassignment;
 
 // Frame-rate factor of §4: this clip's frames expressed as frames at the reference rate.
 double rate_factor(double frame_time, const Settings& settings) {
@@ -62,7 +38,8 @@ class Isodata {
           const PoseReassignment* reassignment, base::WorkerPool* workers)
       : distance_(distance), settings_(settings), result_(result), reassignment_(reassignment), workers_(workers),
         dims_(distance.dimension()), frames_(result.frame_count),
-        window_frames_(pose_window_frames(result.frame_count, result.frame_time, settings)) {}
+        window_frames_(detail::pose_window_frames(result.frame_count, result.frame_time, settings)),
+        statistics_(distance, result.frame_count) {}
 
   void run(const std::vector<int>& initial_class) {
     // The initial classes are runs of frames in order (step 3).
@@ -124,100 +101,7 @@ class Isodata {
                                                   : std::max(1, count() / 2);
   }
 
-  // The statistics of a cluster as one row [sum | sum2 | centre] of R values each: per feature
-  // the sum and the sum of squares over the members (so that a merge updates centre and spread in
-  // O(R) without a pass over the frames) and the centre. A single frame has no stored row: its
-  // row is the accumulation over its one frame, (0 + x) and (0 + x^2), bit for bit what a stored
-  // row would hold (fill_row). The others keep theirs in a pool that recycles the rows of merged
-  // and split clusters: every stored row belongs to a cluster of two or more frames (one more for
-  // a moment inside absorb), so N/2 + 1 rows suffice, one allocation whose pages are touched only
-  // as rows are used, instead of three vectors per cluster.
-  static constexpr int kImplicitFrames = 1;
-
-  int acquire_slot() {
-    if (!free_slots_.empty()) {
-      const int slot = free_slots_.back();
-      free_slots_.pop_back();
-      return slot;
-    }
-    const auto stride = static_cast<std::size_t>(3 * dims_);
-    if (slot_count_ == slot_capacity_) {  // first use (or, defensively, more than the bound)
-      const std::size_t capacity = std::max(slot_capacity_ * 2, static_cast<std::size_t>(frames_ / (kImplicitFrames + 1) + 2));
-      auto grown = std::make_unique_for_overwrite<double[]>(capacity * stride);
-      if (slot_count_ > 0) std::copy_n(pool_.get(), slot_count_ * stride, grown.get());
-      pool_ = std::move(grown);
-      slot_capacity_ = capacity;
-    }
-    return static_cast<int>(slot_count_++);
-  }
-  void release_slot(Cluster& cluster) {
-    if (cluster.slot >= 0) free_slots_.push_back(cluster.slot);
-    cluster.slot = -1;
-  }
-  using Vector = Eigen::Map<Eigen::VectorXd>;
-  using ConstVector = Eigen::Map<const Eigen::VectorXd>;
-  double* slot_data(int slot) const {
-    return pool_.get() + static_cast<std::size_t>(slot) * static_cast<std::size_t>(3 * dims_);
-  }
-
-  // The statistics of `cluster` from its members, into `row` (3R values).
-  void fill_row(const Cluster& cluster, double* row) const {
-    Vector s(row, dims_), s2(row + dims_, dims_), mean(row + 2 * dims_, dims_);
-    s.setZero();
-    s2.setZero();
-    cluster.for_each_frame([&](int f) {
-      const ConstVector x(distance_.row(f), dims_);
-      s += x;
-      s2 += x.cwiseAbs2();
-    });
-    mean = s / static_cast<double>(cluster.size());
-  }
-  // The row of `cluster`: its pool row, or computed into `scratch` (3R values) when it has none.
-  const double* stats(const Cluster& cluster, double* scratch) const {
-    if (cluster.slot >= 0) return slot_data(cluster.slot);
-    fill_row(cluster, scratch);
-    return scratch;
-  }
-  const double* centre(const Cluster& cluster, double* scratch) const {
-    return stats(cluster, scratch) + 2 * dims_;
-  }
-
-  // Largest per-feature standard deviation and its feature, from a row. (Eq. 1, rotation
-  // reading: per quaternion component, in the features' degree-like scale, FrameFeatures.)
-  void spread(Cluster& cluster, const double* row) const {
-    const auto n = static_cast<double>(cluster.size());
-    cluster.max_std = 0.0;
-    cluster.widest = 0;
-    // The square root only where the variance grows past the largest seen so far: sqrt is
-    // correctly rounded, so monotonic, and a variance no larger than that one cannot have a
-    // larger root. The same max_std and widest (first feature of the largest root) as taking
-    // every root, with a few roots per cluster instead of R (this runs at every merge).
-    double largest_variance = 0.0;
-    for (int k = 0; k < dims_; ++k) {
-      const double mean = row[2 * dims_ + k];
-      const double variance = std::max(0.0, row[dims_ + k] / n - mean * mean);
-      if (!(variance > largest_variance)) continue;
-      largest_variance = variance;
-      const double sd = std::sqrt(variance);
-      if (sd > cluster.max_std) {
-        cluster.max_std = sd;
-        cluster.widest = k;
-      }
-    }
-    cluster.dispersion_valid = false;
-  }
-
-  // The mean Eq. 1 distance of the members to the centre; `scratch` (3R values) for a cluster
-  // without a stored row. The features are time-unwrapped (FrameDistance), so plain means (the
-  // centres, update_all) are right across +-180. (Eq. 1, rotation reading: the features are
-  // sign-continuous quaternions and the centre is their plain mean, which the distance reads as
-  // the normalised mean: no renormalising here.)
-  double mean_distance(const Cluster& cluster, double* scratch) const {
-    double total = 0.0;
-    const double* c = centre(cluster, scratch);
-    cluster.for_each_frame([&](int f) { total += distance_(distance_.row(f), c); });
-    return total / static_cast<double>(cluster.size());
-  }
+  const double* centre(const Cluster& cluster, double* scratch) const { return statistics_.centre(cluster, scratch); }
 
   void update_all() {
     // Clusters in order of their first frame. Runs stay in order through merges and splits (a
@@ -231,19 +115,13 @@ class Isodata {
     std::vector<Cluster*> stale;
     for (Cluster& cluster : clusters_)
       if (cluster.stale) {
-        if (cluster.size() <= kImplicitFrames) release_slot(cluster);
-        else if (cluster.slot < 0) cluster.slot = acquire_slot();
+        statistics_.place(cluster);
         stale.push_back(&cluster);
         cluster.stale = false;
       }
     base::for_each_block(workers_, stale.size(), 8, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
-      for (std::size_t i = begin; i < end; ++i) {
-        Cluster& cluster = *stale[i];
-        double* row = cluster.slot >= 0 ? slot_data(cluster.slot) : scratch.data();
-        fill_row(cluster, row);
-        spread(cluster, row);
-      }
+      for (std::size_t i = begin; i < end; ++i) statistics_.recompute(*stale[i], scratch.data());
     });
   }
 
@@ -255,7 +133,7 @@ class Isodata {
     base::for_each_block(workers_, todo.size(), 8, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
       for (std::size_t i = begin; i < end; ++i) {
-        todo[i]->dispersion = mean_distance(*todo[i], scratch.data());
+        todo[i]->dispersion = statistics_.mean_distance(*todo[i], scratch.data());
         todo[i]->dispersion_valid = true;
       }
     });
@@ -274,10 +152,10 @@ class Isodata {
     }
     const std::vector<int> next = reassignment_ != nullptr
                                       ? (*reassignment_)(distance_, label, centres)
-                                      : nearest_centre_in_window(distance_, label, centres, window_frames_);
+                                      : detail::nearest_centre_in_window(distance_, label, centres, window_frames_);
     std::vector<std::vector<int>> members(clusters_.size());
     for (int f = 0; f < frames_; ++f) members[static_cast<std::size_t>(next[static_cast<std::size_t>(f)])].push_back(f);
-    for (Cluster& cluster : clusters_) release_slot(cluster);
+    for (Cluster& cluster : clusters_) statistics_.release(cluster);
     clusters_.clear();
     for (std::vector<int>& frames : members)
       if (!frames.empty()) {
@@ -309,7 +187,7 @@ class Isodata {
     // (§5 leaves the how open). One pass of running sums: O(n * R). (Eq. 1, rotation reading:
     // of the scaled quaternion components, each weighed by its joint's w_t as an Euler angle is.)
     const std::vector<double>& w = distance_.feature_weights();
-    const double* row = stats(cluster, scratch_a_.data());
+    const double* row = statistics_.stats(cluster, scratch_a_.data());
     const double* total = row;
     const double* total2 = row + dims_;
     Eigen::VectorXd left = Eigen::VectorXd::Zero(dims_), left2 = Eigen::VectorXd::Zero(dims_);
@@ -403,7 +281,7 @@ class Isodata {
         next.push_back(std::move(clusters_[c]));
         continue;
       }
-      release_slot(clusters_[c]);
+      statistics_.release(clusters_[c]);
       auto& [first, second] = halves[static_cast<std::size_t>(split_into[c])];
       next.push_back(std::move(first));
       next.push_back(std::move(second));
@@ -439,31 +317,10 @@ class Isodata {
   // Cluster `from` joins `into` (which comes first in frame order): members, sums, centre, spread.
   void absorb(Cluster& into, Cluster& from) {
     const int size = into.size() + from.size();
-    if (size > kImplicitFrames) {
-      if (into.slot < 0) {  // its row becomes a stored one
-        const int slot = acquire_slot();
-        fill_row(into, slot_data(slot));
-        into.slot = slot;
-      }
-      const double* from_row = stats(from, scratch_b_.data());
-      double* row = slot_data(into.slot);
-      Vector(row, dims_) += ConstVector(from_row, dims_);
-      Vector(row + dims_, dims_) += ConstVector(from_row + dims_, dims_);
-      Vector(row + 2 * dims_, dims_) = Vector(row, dims_) / static_cast<double>(size);
-    }
-    if (into.is_run() && from.is_run() && into.last == from.first) {
-      into.last = from.last;
-    } else {
-      std::vector<int> merged;
-      merged.reserve(static_cast<std::size_t>(size));
-      into.for_each_frame([&](int f) { merged.push_back(f); });
-      const std::size_t middle = merged.size();
-      from.for_each_frame([&](int f) { merged.push_back(f); });
-      std::inplace_merge(merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(middle), merged.end());
-      into.assign(std::move(merged));
-    }
-    spread(into, stats(into, scratch_a_.data()));
-    release_slot(from);
+    statistics_.merge(into, from, size, scratch_b_.data());
+    into.add_members(from);
+    statistics_.spread(into, statistics_.stats(into, scratch_a_.data()));
+    statistics_.release(from);
     from.first = from.last = 0;  // empty: dropped by merge_step
     from.members.clear();
   }
@@ -613,11 +470,8 @@ class Isodata {
   const int dims_;
   const int frames_;
   const int window_frames_;  // W of the pose-space window, frames
+  ClusterStatistics statistics_;
   std::vector<Cluster> clusters_;
-  std::unique_ptr<double[]> pool_;  // statistics rows, see acquire_slot
-  std::size_t slot_capacity_ = 0;
-  std::size_t slot_count_ = 0;      // rows handed out so far
-  std::vector<int> free_slots_;     // rows of merged or split clusters, for reuse
   // Rows of single frames (two at a time: a pair's distance).
   mutable std::vector<double> scratch_a_ = std::vector<double>(static_cast<std::size_t>(3 * dims_));
   mutable std::vector<double> scratch_b_ = std::vector<double>(static_cast<std::size_t>(3 * dims_));
@@ -643,155 +497,12 @@ int expected_cluster_count(int frames, double frame_time, const Settings& settin
   return std::max(1, static_cast<int>(std::floor(scaled / settings.frames_per_cluster)));
 }
 
-int pose_window_frames(int frames, double frame_time, const Settings& settings) {
-  if (frames <= 0) return 1;
-  const double seconds_per_frame = (std::isfinite(frame_time) && frame_time > 0.0)
-                                       ? frame_time
-                                       : 1.0 / settings.reference_rate_hz;
-  const double window = std::round(settings.pose_window_seconds / seconds_per_frame);
-  if (!(window < static_cast<double>(frames))) return frames;  // also +inf (and NaN)
-  return std::max(1, static_cast<int>(window));
-}
-
-// §6 reading (paper-notes.md §6, docs/paper-readings.md §6): classic ISODATA gives every frame to
-// its nearest centre over all clusters, N x clusters distances per iteration, and the count
-// (~K = N/25) grows with N. Here frame f chooses only among the clusters that have a member in
-// frames f-W .. f+W (its own cluster is always one): at most 2W + 1 candidates, found by sliding
-// the window along the frames with a member count per cluster and the list of clusters whose
-// count is > 0. Ties: the lower cluster index, as in the exhaustive scan, so with W >= N - 1 the
-// result is exactly the exhaustive one. Poses repeated further apart than W stay in separate
-// clusters (the merge rule joins only clusters adjacent in frame order).
-std::vector<int> nearest_centre_in_window(const FrameDistance& distance, const std::vector<int>& cluster,
-                                          const base::ChannelMatrix& centres, int window_frames) {
-  const int n = static_cast<int>(cluster.size());
-  const int window = std::clamp(window_frames, 0, std::max(0, n));
-  const auto clusters = static_cast<std::size_t>(centres.rows());
-  std::vector<int> in_window(clusters, 0);  // members of each cluster among the window's frames
-  std::vector<int> position(clusters, -1);  // index in `active`, -1: no member in the window
-  std::vector<int> active;                  // clusters with in_window > 0 (unordered)
-  const auto enter = [&](int c) {
-    const auto i = static_cast<std::size_t>(c);
-    if (in_window[i]++ == 0) {
-      position[i] = static_cast<int>(active.size());
-      active.push_back(c);
-    }
-  };
-  const auto leave = [&](int c) {
-    const auto i = static_cast<std::size_t>(c);
-    if (--in_window[i] == 0) {
-      const int moved = active.back();
-      active[static_cast<std::size_t>(position[i])] = moved;
-      position[static_cast<std::size_t>(moved)] = position[i];
-      active.pop_back();
-      position[i] = -1;
-    }
-  };
-  std::vector<int> next(cluster.size());
-  int entered = 0;  // frames [0, entered) have entered the window
-  int left = 0;     // frames [0, left) have left it
-  for (int f = 0; f < n; ++f) {
-    while (entered < n && entered - f <= window) enter(cluster[static_cast<std::size_t>(entered++)]);
-    while (f - left > window) leave(cluster[static_cast<std::size_t>(left++)]);
-    int best = -1;
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (const int c : active) {
-      const double d = distance(distance.row(f), centres.row(c).data());
-      if (d < best_distance || (d == best_distance && best >= 0 && c < best)) {
-        best_distance = d;
-        best = c;
-      }
-    }
-    // No finite distance at all (only for non-finite features): the frame stays where it is.
-    next[static_cast<std::size_t>(f)] = best >= 0 ? best : cluster[static_cast<std::size_t>(f)];
-  }
-  return next;
-}
-
 int paper_key_count(int frames, double frame_time, const Settings& settings) {
   if (frames <= 0) return 0;
   return std::min(frames, expected_cluster_count(frames, frame_time, settings) + 2);
 }
 
 namespace {
-
-// Step 3's centre scan (§3): a frame starts a class when its distance to the running mean of the
-// current class (time-unwrapped features, see FrameDistance, so a class across a +-180 crossing
-// keeps its centre between its frames) is >= D_T and > 0.
-struct ScanState {
-  Eigen::VectorXd sum;
-  Eigen::VectorXd centre;
-  int members = 0;
-};
-
-// A class starting at `frame`: sum x, one member, centre x / 1 (= x, bit for bit).
-ScanState class_at(const FrameDistance& distance, int frame) {
-  ScanState state;
-  state.sum = Eigen::Map<const Eigen::VectorXd>(distance.row(frame), distance.dimension());
-  state.members = 1;
-  state.centre = state.sum / static_cast<double>(state.members);
-  return state;
-}
-
-// The scan over frames [begin, end) from `state`, each frame's start (1) or not (0) written to
-// `starts`. With `stop_on_agreement`, `starts` holds on entry a scan of these frames from a
-// guessed state, and the scan stops at the first frame where both start a class: the state after
-// a start is the same whatever came before, so from there on the guess is the scan. Returns that
-// frame, or `end`.
-int centre_scan(const FrameDistance& distance, double D_T, int begin, int end, ScanState& state,
-                std::vector<char>& starts, bool stop_on_agreement) {
-  const int dims = distance.dimension();
-  for (int f = begin; f < end; ++f) {
-    const Eigen::Map<const Eigen::VectorXd> x(distance.row(f), dims);
-    const double d = dims > 0 ? distance(x.data(), state.centre.data()) : 0.0;
-    const bool start = d >= D_T && d > 0.0;
-    if (start) {
-      state.sum = x;
-      state.members = 1;
-    } else {
-      state.sum += x;
-      ++state.members;
-    }
-    state.centre = state.sum / static_cast<double>(state.members);
-    const bool guessed = starts[static_cast<std::size_t>(f)] != 0;
-    starts[static_cast<std::size_t>(f)] = start ? 1 : 0;
-    if (stop_on_agreement && start && guessed) return f;
-  }
-  return end;
-}
-
-// Which frames start a class (frame 0 always). The scan is sequential, but a class start resets
-// it: with workers, the frames are cut into one block per thread and each block after the first
-// is scanned at once from the guess "a class starts at its first frame". The true scan then
-// runs on from each block's start only until it and the guess start a class at the same frame
-// (usually within a class or two); the guess is the true scan from there. On one thread: the
-// plain scan. The same starts either way, bit for bit the same arithmetic.
-std::vector<char> centre_scan_starts(const FrameDistance& distance, double D_T, base::WorkerPool* workers) {
-  const int n = static_cast<int>(distance.features().rows());
-  std::vector<char> starts(static_cast<std::size_t>(n), 0);
-  if (n == 0) return starts;
-  const int threads = workers != nullptr ? workers->threads() : 1;
-  const int blocks = std::clamp(n / 1024, 1, threads);  // short clips: not worth a hand-over
-  std::vector<int> block_first(static_cast<std::size_t>(blocks) + 1);
-  for (int b = 0; b <= blocks; ++b)
-    block_first[static_cast<std::size_t>(b)] = static_cast<int>(static_cast<long long>(n) * b / blocks);
-  std::vector<ScanState> block_end(static_cast<std::size_t>(blocks));
-  base::for_each_block(workers, static_cast<std::size_t>(blocks), 1, [&](std::size_t first, std::size_t last) {
-    for (std::size_t b = first; b < last; ++b) {
-      const int begin = block_first[b];
-      ScanState state = class_at(distance, begin);
-      starts[static_cast<std::size_t>(begin)] = 1;
-      centre_scan(distance, D_T, begin + 1, block_first[b + 1], state, starts, false);
-      block_end[b] = std::move(state);
-    }
-  });
-  ScanState state = std::move(block_end[0]);  // block 0 started from the true state
-  for (int b = 1; b < blocks; ++b) {
-    const int end = block_first[static_cast<std::size_t>(b) + 1];
-    if (centre_scan(distance, D_T, block_first[static_cast<std::size_t>(b)], end, state, starts, true) < end)
-      state = std::move(block_end[static_cast<std::size_t>(b)]);  // agreed: the guess's end is the truth
-  }
-  return starts;
-}
 
 // The pipeline on the frames [features->first_frame(), N) of `motion`, with frame indices counted
 // from that frame.
@@ -824,24 +535,9 @@ ExtractionResult extract_on(const base::MotionData& motion, const Settings& sett
     result.O_s = distance.unweighted(distance.row(i), distance.row(i + 1));  // Eq. 4
   }
 
-  // Step 3: initial classes by one scan in frame order (§3). A distance of 0 never starts a
-  // class, so a constant clip (D_T = 0) is one class rather than N.
-  result.initial_class.assign(static_cast<std::size_t>(n), 0);
-  int label = 0;
-  if (settings.initial_classes == InitialClasses::AdjacentCut) {
-    for (int f = 1; f < n; ++f) {
-      const double d = result.dif[static_cast<std::size_t>(f - 1)];
-      if (d >= D_T && d > 0.0) ++label;
-      result.initial_class[static_cast<std::size_t>(f)] = label;
-    }
-  } else {
-    const std::vector<char> starts = centre_scan_starts(distance, D_T, workers);
-    for (int f = 1; f < n; ++f) {
-      if (starts[static_cast<std::size_t>(f)] != 0) ++label;
-      result.initial_class[static_cast<std::size_t>(f)] = label;
-    }
-  }
-  result.initial_class_count = label + 1;
+  // Step 3: initial classes by one scan in frame order (§3).
+  result.initial_class = detail::initial_classes(distance, result.dif, D_T, settings.initial_classes, workers);
+  result.initial_class_count = result.initial_class.back() + 1;
 
   Isodata isodata(distance, settings, result, reassignment, workers);
   isodata.run(result.initial_class);
@@ -928,13 +624,16 @@ ExtractionResult extract_isodata(const base::MotionData& motion, const Settings&
 }
 
 ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
-                                 const PoseReassignment& reassignment) {
-  return extract(motion, settings, nullptr, reassignment ? &reassignment : nullptr, nullptr);
-}
-
-ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
                                  std::shared_ptr<const FrameFeatures> features, base::WorkerPool* workers) {
   return extract(motion, settings, std::move(features), nullptr, workers);
 }
 
+namespace detail {
+
+ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
+                                 const PoseReassignment& reassignment) {
+  return extract(motion, settings, nullptr, reassignment ? &reassignment : nullptr, nullptr);
+}
+
+}  // namespace detail
 }  // namespace keyscope::extract

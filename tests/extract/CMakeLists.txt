@@ -1,3 +1,7 @@
+# ISODATA's mechanism (row pool, cluster statistics, initial classes, pose window) is reached
+# through extract/src/isodata_detail.hpp, not a public header.
+set(keyscope_extract_private_headers ${KEYSCOPE_SOURCE_DIR}/extract/src)
+
 keyscope_add_test(test_extract
   SOURCES test_reconstruct.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp test_tpose.cpp test_settings.cpp test_baselines.cpp test_rotation.cpp test_continuity.cpp
   LIBS keyscope_extract)
@@ -20,6 +24,7 @@ keyscope_add_test(test_methods_cmu
 keyscope_add_test(test_pose_window
   SOURCES test_pose_window.cpp
   LIBS keyscope_motion keyscope_extract)
+target_include_directories(test_pose_window PRIVATE ${keyscope_extract_private_headers})
 
 # ISODATA, the errors and the reconstruction on a WorkerPool: N threads bit for bit one
 # thread, on the CMU clips (the pool's own tests: tests/base).

@@ -12,12 +12,14 @@
 #include <string>
 
 #include "cmu_motion.hpp"
+#include "isodata_detail.hpp"
 #include "keyscope/extract/distance.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "synthetic.hpp"
 
 namespace kb = keyscope::base;
+namespace kd = keyscope::extract::detail;
 namespace ke = keyscope::extract;
 
 namespace {
@@ -133,7 +135,7 @@ TEST(PoseWindow, SlidingWindowEqualsBruteForceOnRandomLabels) {
     kb::ChannelMatrix centres(clusters, distance.dimension());
     for (int c = 0; c < clusters; ++c) centres.row(c) = distance.features().row((c * 37) % 400);
     for (int window : {0, 1, 2, 7, 25, 120, 399, 400, 100000}) {
-      const std::vector<int> next = ke::nearest_centre_in_window(distance, label, centres, window);
+      const std::vector<int> next = kd::nearest_centre_in_window(distance, label, centres, window);
       EXPECT_EQ(next, brute_force_window(distance, label, centres, window))
           << clusters << " clusters, W = " << window;
       if (window >= 399) {
@@ -155,26 +157,26 @@ TEST(PoseWindow, TiesGoToTheLowerCandidateAndFarClustersAreNoCandidates) {
   const std::vector<int> label{0, 0, 0, 1, 1, 1, 2, 2, 2};
   kb::ChannelMatrix centres(3, distance.dimension());
   for (int c = 0; c < 3; ++c) centres.row(c) = distance.features().row(0);
-  EXPECT_EQ(ke::nearest_centre_in_window(distance, label, centres, 1),
+  EXPECT_EQ(kd::nearest_centre_in_window(distance, label, centres, 1),
             (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 2, 2}));
   // All clusters as candidates: everything to cluster 0, as the exhaustive scan does.
-  EXPECT_EQ(ke::nearest_centre_in_window(distance, label, centres, 8), std::vector<int>(9, 0));
+  EXPECT_EQ(kd::nearest_centre_in_window(distance, label, centres, 8), std::vector<int>(9, 0));
   EXPECT_EQ(exhaustive_reassignment(distance, label, centres), std::vector<int>(9, 0));
 }
 
 TEST(PoseWindow, WindowInFramesFromSeconds) {
   ke::Settings settings;
   settings.pose_window_seconds = 0.5;
-  EXPECT_EQ(ke::pose_window_frames(10000, 1.0 / 120.0, settings), 60);
-  EXPECT_EQ(ke::pose_window_frames(10000, 1.0 / 100.0, settings), 50);
-  EXPECT_EQ(ke::pose_window_frames(10000, 0.0, settings), 60);  // no frame time: the reference rate
-  EXPECT_EQ(ke::pose_window_frames(40, 1.0 / 120.0, settings), 40);  // at most the clip
+  EXPECT_EQ(kd::pose_window_frames(10000, 1.0 / 120.0, settings), 60);
+  EXPECT_EQ(kd::pose_window_frames(10000, 1.0 / 100.0, settings), 50);
+  EXPECT_EQ(kd::pose_window_frames(10000, 0.0, settings), 60);  // no frame time: the reference rate
+  EXPECT_EQ(kd::pose_window_frames(40, 1.0 / 120.0, settings), 40);  // at most the clip
   settings.pose_window_seconds = 0.001;
-  EXPECT_EQ(ke::pose_window_frames(10000, 1.0 / 120.0, settings), 1);  // at least the neighbours
+  EXPECT_EQ(kd::pose_window_frames(10000, 1.0 / 120.0, settings), 1);  // at least the neighbours
   settings.pose_window_seconds = kInfinity;
-  EXPECT_EQ(ke::pose_window_frames(10000, 1.0 / 120.0, settings), 10000);
+  EXPECT_EQ(kd::pose_window_frames(10000, 1.0 / 120.0, settings), 10000);
   settings.pose_window_seconds = 1e300;
-  EXPECT_EQ(ke::pose_window_frames(10000, 1.0 / 120.0, settings), 10000);
+  EXPECT_EQ(kd::pose_window_frames(10000, 1.0 / 120.0, settings), 10000);
 }
 
 TEST(PoseWindow, ValidationNamesBadWindows) {
@@ -190,30 +192,30 @@ TEST(PoseWindow, ValidationNamesBadWindows) {
 }
 
 TEST(PoseWindow, AsLongAsTheClipItIsClassicIsodataOnSyntheticClips) {
-  const ke::PoseReassignment oracle = exhaustive_reassignment;
+  const kd::PoseReassignment oracle = exhaustive_reassignment;
   for (const kb::MotionData& motion :
        {ke::synthetic::wavy_clip(3000, 8), ke::synthetic::pose_clip(6, 60, 30).motion,
         sequence_clip({0, 1, 0, 2, 0, 1}, 80, 20)}) {
     const double clip_seconds = motion.frame_count() * motion.frame_time;
     for (double window : {clip_seconds, kInfinity}) {
       const ke::ExtractionResult windowed = ke::extract_isodata(motion, pose_settings(window));
-      const ke::ExtractionResult classic = ke::extract_isodata(motion, pose_settings(window), oracle);
+      const ke::ExtractionResult classic = kd::extract_isodata(motion, pose_settings(window), oracle);
       expect_same_clustering(windowed, classic);
     }
     // Not vacuous: the reassignment ran (the pipeline called the oracle) ...
     int calls = 0;
-    const ke::PoseReassignment counting = [&](const ke::FrameDistance& d, const std::vector<int>& c,
+    const kd::PoseReassignment counting = [&](const ke::FrameDistance& d, const std::vector<int>& c,
                                               const kb::ChannelMatrix& centres) {
       ++calls;
       return exhaustive_reassignment(d, c, centres);
     };
-    (void)ke::extract_isodata(motion, pose_settings(kInfinity), counting);
+    (void)kd::extract_isodata(motion, pose_settings(kInfinity), counting);
     EXPECT_GT(calls, 0);
   }
   // ... and a window shorter than the clip's repetitions gives another clustering.
   const kb::MotionData repeated = sequence_clip({0, 1, 0, 2, 0, 1}, 80, 20);
   EXPECT_NE(ke::extract_isodata(repeated, pose_settings(0.5)).cluster,
-            ke::extract_isodata(repeated, pose_settings(kInfinity), oracle).cluster);
+            kd::extract_isodata(repeated, pose_settings(kInfinity), oracle).cluster);
 }
 
 TEST(PoseWindow, RunsModeIgnoresTheWindow) {
@@ -222,12 +224,12 @@ TEST(PoseWindow, RunsModeIgnoresTheWindow) {
   a.pose_window_seconds = 0.01;
   b.pose_window_seconds = kInfinity;
   int calls = 0;
-  const ke::PoseReassignment counting = [&](const ke::FrameDistance& d, const std::vector<int>& c,
+  const kd::PoseReassignment counting = [&](const ke::FrameDistance& d, const std::vector<int>& c,
                                             const kb::ChannelMatrix& centres) {
     ++calls;
     return exhaustive_reassignment(d, c, centres);
   };
-  const ke::ExtractionResult first = ke::extract_isodata(motion, a, counting);
+  const ke::ExtractionResult first = kd::extract_isodata(motion, a, counting);
   EXPECT_EQ(calls, 0);
   expect_same_clustering(first, ke::extract_isodata(motion, b));
 }
@@ -277,8 +279,8 @@ TEST_P(CmuPoseWindowShort, AsLongAsTheClipItIsClassicIsodata) {
   ASSERT_GT(motion.frame_count(), 1000);
   ke::Settings settings = pose_settings(kInfinity);
   settings.skip_leading_frames = ke::leading_tpose_frames(motion);
-  const ke::PoseReassignment oracle = exhaustive_reassignment;
-  const ke::ExtractionResult classic = ke::extract_isodata(motion, settings, oracle);
+  const kd::PoseReassignment oracle = exhaustive_reassignment;
+  const ke::ExtractionResult classic = kd::extract_isodata(motion, settings, oracle);
   settings.pose_window_seconds = motion.frame_count() * motion.frame_time;  // W = N frames
   expect_same_clustering(ke::extract_isodata(motion, settings), classic);
 }

@@ -2,7 +2,6 @@
 // The paper's pipeline: Eq. 1 distances, Eq. 2 threshold, step 3 initial classes, ISODATA with the
 // parameters of Eq. 3-6 and the split/merge rules, key-frames nearest the final centres.
 
-#include <functional>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -87,25 +86,8 @@ ExtractionResult extract_isodata(const base::MotionData& motion, const Settings&
 // from the first frame after Settings::skip_leading_frames, Settings::bridged_glitches bridged.
 // They do not depend on the weights.
 std::shared_ptr<const FrameFeatures> isodata_features(const base::MotionData& motion, const Settings& settings);
-
-// Pose space, one reassignment: from the cluster of every frame (0 .. centres.rows() - 1, every
-// cluster non-empty) and the centres, the new cluster of every frame.
-using PoseReassignment = std::function<std::vector<int>(
-    const FrameDistance& distance, const std::vector<int>& cluster, const base::ChannelMatrix& centres)>;
-// The pipeline with `reassignment` in place of nearest_centre_in_window (tests put the
-// exhaustive reassignment of classic ISODATA here as the window's oracle).
-ExtractionResult extract_isodata(const base::MotionData& motion, const Settings& settings,
-                                 const PoseReassignment& reassignment);
-
-// The reassignment the pipeline uses (§6 reading, docs/paper-readings.md §6): every frame f to
-// the nearest centre (Eq. 1; ties: the lower cluster) among the clusters with a member in frames
-// f-W .. f+W, found with a sliding window of per-cluster member counts: O(N * W * R) in all.
-// `window_frames` >= N - 1 makes every cluster a candidate, the exhaustive reassignment.
-std::vector<int> nearest_centre_in_window(const FrameDistance& distance, const std::vector<int>& cluster,
-                                          const base::ChannelMatrix& centres, int window_frames);
-// W in frames for a clip: Settings::pose_window_seconds / frame_time rounded, in [1, frames]
-// (a frame time that is not > 0 counts as the reference rate's).
-int pose_window_frames(int frames, double frame_time, const Settings& settings);
+// The mechanism behind these (a cluster's statistics, step 3's initial classes, pose space's
+// window) and the tests' hook for pose space's reassignment: extract/src/isodata_detail.hpp.
 
 // K of Eq. 3 for a clip (>= 1 when frames > 0), with the rate scaling of the settings.
 int expected_cluster_count(int frames, double frame_time, const Settings& settings);
