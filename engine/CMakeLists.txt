@@ -6,6 +6,7 @@ add_library(keyscope_motion
   src/motion/clip.cpp
   src/motion/diagnostic.cpp
   src/motion/bvh_reader.cpp
+  src/motion/bvh_text.cpp
   src/motion/bvh_writer.cpp
   src/motion/forward_kinematics.cpp
   src/motion/clip_analysis.cpp

@@ -8,7 +8,10 @@ keyscope_add_test(test_motion
     test_forward_kinematics.cpp
     test_position_channels.cpp
     test_writer_and_model.cpp
+    test_bvh_text.cpp
   LIBS keyscope_motion keyscope_extract FastFloat::fast_float)
+# The reader's lexical pieces are reached through engine/src/motion/bvh_text.hpp, not a public header.
+target_include_directories(test_motion PRIVATE ${KEYSCOPE_SOURCE_DIR}/engine/src/motion)
 
 # The Bandai Namco clips (CC BY-NC 4.0): a shared corpus beside the repository, read where it is
 # and never copied in. The tests that use them skip, saying so, when the folder is absent (a

@@ -1,6 +1,6 @@
+// The BVH reader: the hierarchy and the motion rows, every error with its line and column. The
+// lexical pieces it is made of (byte classes, keywords, numbers) are in bvh_text.hpp.
 #include "keyscope/motion/bvh_reader.hpp"
-
-#include <fast_float/fast_float.h>
 
 #include <algorithm>
 #include <charconv>
@@ -11,117 +11,26 @@
 #include <string>
 #include <system_error>
 
+#include "bvh_text.hpp"
+
 namespace keyscope::motion {
 namespace {
 
 // Thrown inside the reader once the error is recorded; never leaves read_bvh.
 struct StopReading {};
 
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
-bool is_line_end(char c) { return c == '\n' || c == '\r'; }
-bool is_space(char c) { return is_blank(c) || is_line_end(c); }
-// Bytes that have no business in a text file: NUL and the other C0 controls except tab, LF and
-// CR, and DEL. Bytes >= 0x80 (UTF-8) are fine in names.
-bool is_control(char c) {
-  const auto byte = static_cast<unsigned char>(c);
-  return (byte < 0x20 && c != '\t' && c != '\n' && c != '\r') || byte == 0x7f;
-}
-
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (lower(a[i]) != lower(b[i])) return false;
-  return true;
-}
-
-bool starts_with_ignoring_case(std::string_view text, std::string_view prefix) {
-  return text.size() >= prefix.size() && equals_ignoring_case(text.substr(0, prefix.size()), prefix);
-}
-
-// How a token is shown in a message: quoted, control bytes escaped, long tokens cut.
-std::string quote_token(std::string_view token) {
-  constexpr std::size_t kMaxShown = 40;
-  std::string text = "\"";
-  for (std::size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
-    const auto byte = static_cast<unsigned char>(token[i]);
-    if (byte < 0x20 || byte == 0x7f) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      text += "\\x";
-      text += kHex[byte >> 4];
-      text += kHex[byte & 0xf];
-    } else {
-      text += token[i];
-    }
-  }
-  if (token.size() > kMaxShown) text += "...";
-  text += '"';
-  return text;
-}
-
-std::string found(std::string_view token) {
-  return token.empty() ? std::string("end of file") : quote_token(token);
-}
-
-std::optional<ChannelType> channel_from_name(std::string_view name) {
-  static constexpr ChannelType kAll[] = {ChannelType::Xposition, ChannelType::Yposition,
-                                         ChannelType::Zposition, ChannelType::Xrotation,
-                                         ChannelType::Yrotation, ChannelType::Zrotation};
-  for (ChannelType type : kAll)
-    if (equals_ignoring_case(name, channel_type_name(type))) return type;
-  return std::nullopt;
-}
-
-// Parses the whole of `token` as a double (fast_float: locale-independent, correctly rounded).
-// nullopt when the token is not entirely one number; hex floats are not numbers here.
-// A leading '+' is accepted (some exporters print it); std::from_chars would refuse it.
-std::optional<double> whole_token_number(std::string_view token) {
-  double value = 0;
-  if (token.size() >= 2 && token[0] == '+' && token[1] != '-' && token[1] != '+') token.remove_prefix(1);
-  const char* first = token.data();
-  const char* last = token.data() + token.size();
-  const auto result = fast_float::from_chars(first, last, value);
-  if (result.ec != std::errc() || result.ptr != last || token.empty()) return std::nullopt;
-  return value;
-}
-
-// Clinger's fast path for the plain decimals motion rows are made of ("-17.3198", "0",
-// ".0083333"): with at most 15 significant digits the digits form an integer below 2^53 and
-// 10^fraction (fraction <= 22) is exact, so one IEEE division gives the correctly rounded value,
-// the same double fast_float returns (tests/motion compares the two on every value of the CMU
-// files). Returns the end of the number, or nullptr to leave the token to fast_float
-// (exponents, long mantissas, anything unusual).
-const char* parse_plain_decimal(const char* cursor, const char* end, double& value) {
-  static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  const bool negative = cursor != end && *cursor == '-';
-  if (negative) ++cursor;
-  std::uint64_t digits_value = 0;  // unsigned: wraps harmlessly on absurdly long runs
-  int digit_count = 0;
-  int fraction_digits = 0;
-  while (cursor != end && static_cast<unsigned>(*cursor - '0') < 10) {
-    digits_value = digits_value * 10 + static_cast<unsigned>(*cursor - '0');
-    ++digit_count;
-    ++cursor;
-  }
-  if (cursor != end && *cursor == '.') {
-    ++cursor;
-    while (cursor != end && static_cast<unsigned>(*cursor - '0') < 10) {
-      digits_value = digits_value * 10 + static_cast<unsigned>(*cursor - '0');
-      ++digit_count;
-      ++fraction_digits;
-      ++cursor;
-    }
-  }
-  if (digit_count == 0 || digit_count > 15 || fraction_digits > 22) return nullptr;
-  if (cursor != end && (*cursor == 'e' || *cursor == 'E')) return nullptr;
-  double result = static_cast<double>(digits_value);
-  if (fraction_digits > 0) result /= kPowersOfTen[fraction_digits];
-  value = negative ? -result : result;
-  return cursor;
-}
+using detail::channel_from_name;
+using detail::equals_ignoring_case;
+using detail::found;
+using detail::is_blank;
+using detail::is_control;
+using detail::is_line_end;
+using detail::is_space;
+using detail::parse_number;
+using detail::parse_plain_decimal;
+using detail::quote_token;
+using detail::starts_with_ignoring_case;
+using detail::whole_token_number;
 
 struct Token {
   std::string_view text;  // empty at end of input
@@ -552,9 +461,8 @@ class Reader {
         if (*cursor_ == '+' && cursor_ + 1 != end_ && cursor_[1] != '-' && cursor_[1] != '+') ++cursor_;
         const char* number_end = parse_plain_decimal(cursor_, end_, out[column]);
         if (number_end == nullptr) {  // the general case; a plain decimal is always finite
-          const auto parsed = fast_float::from_chars(cursor_, end_, out[column]);
-          if (parsed.ec != std::errc()) fail_number(column, rows);
-          number_end = parsed.ptr;
+          number_end = parse_number(cursor_, end_, out[column]);
+          if (number_end == nullptr) fail_number(column, rows);
           if (!std::isfinite(out[column]) && (number_end == end_ || is_space(*number_end)))
             fail(BvhErrorCode::NonFiniteNumber, line_, column_of(cursor_),
                  "expected a finite number, found " + quote_token(std::string_view(cursor_, static_cast<std::size_t>(number_end - cursor_))),
