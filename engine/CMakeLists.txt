@@ -70,6 +70,8 @@ if(KEYSCOPE_BUILD_VIEWER)
     src/render/shaders.cpp
     src/render/shader_program.cpp
     src/render/skeleton_renderer.cpp
+    src/render/skeleton_instances.cpp
+    src/render/instance_meshes.cpp
     src/render/image.cpp
     src/render/image_compare.cpp
     src/render/motion_pose.cpp

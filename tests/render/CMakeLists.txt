@@ -12,11 +12,13 @@ target_compile_definitions(keyscope_test_golden PRIVATE
   KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # Without GL: PNG reading and writing, the image comparison, the golden helper, the camera,
-# the renderer's instanced meshes, the present's box, the sky/ground split.
+# the renderer's instanced meshes and instances, the present's box, the sky/ground split.
 keyscope_add_test(test_render_image
   SOURCES test_image.cpp test_image_compare.cpp test_golden.cpp test_camera.cpp test_instance_meshes.cpp
-    test_present_box.cpp test_sky_ground_split.cpp
+    test_present_box.cpp test_sky_ground_split.cpp test_skeleton_instances.cpp
   LIBS keyscope_render keyscope_test_golden)
+# The renderer's instances are reached through engine/src/render/skeleton_instances.hpp.
+target_include_directories(test_render_image PRIVATE ${KEYSCOPE_SOURCE_DIR}/engine/src/render)
 
 # Through OSMesa: the loader, the offscreen context, ImGui's backend, the skeleton renderer and
 # the screenshot tests (suites Screenshot*).

@@ -1,9 +1,11 @@
+// The GL side of the 3-D viewport (skeleton_renderer.hpp): the renderer's buffers, programs and
+// framebuffers, the shadow mask, and the frame's passes (sky, ground, shadow, bones and joints).
+// What the passes draw is built without GL in skeleton_instances.cpp.
 #include "keyscope/render/skeleton_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,66 +16,16 @@
 #include "keyscope/render/gl.hpp"
 #include "keyscope/render/shaders.hpp"
 #include "shader_program.hpp"
+#include "skeleton_instances.hpp"
 
 namespace keyscope::render {
 
 namespace {
 
-// One bone (tube mesh) or joint (sphere impostor, start == end), matching skeleton.vert's and
-// joint.vert's i_* attributes.
-struct Instance {
-  glm::vec4 start;  // centre in metres, radius
-  glm::vec4 end;
-  glm::vec4 color;  // linear RGB, opacity
-};
-static_assert(sizeof(Instance) == 48);
+using detail::Instance;
 
-// Bones whose projected radius is below this many pixels get the coarse tube (8 sides, not
-// 14): on a tube that thin the shading of the two looks the same.
-constexpr float kCoarseBelowPixels = 5.0f;
 // Shadows fall along this direction (towards the light), fixed in the world.
 const glm::vec3 kShadowLight = glm::normalize(glm::vec3(0.22f, 1.0f, 0.14f));
-
-// The inverse of skeleton.frag's output curve (gamma 2), so a colour given is the colour a lit
-// surface facing the light shows.
-glm::vec3 srgb_to_linear(const glm::vec3& c) {
-  const glm::vec3 clamped = glm::clamp(c, 0.0f, 1.0f);
-  return clamped * clamped;
-}
-
-}  // namespace
-
-namespace detail {
-
-// In skeleton.vert's vertex format. Triangles are counter-clockwise seen from outside in the
-// vertex shader's right-handed frame (u, v, w): culling GL_BACK drops the far half.
-InstanceMesh bone_tube_mesh(int segments) {
-  InstanceMesh mesh;
-  const int sides = std::clamp(segments, 3, 64);
-  for (const float cap : {0.0f, 1.0f}) {
-    for (int segment = 0; segment < sides; ++segment) {
-      const float azimuth = 2.0f * std::numbers::pi_v<float> * static_cast<float>(segment) / static_cast<float>(sides);
-      mesh.vertices.emplace_back(std::cos(azimuth), std::sin(azimuth), 0.0f, cap);
-    }
-  }
-  for (int segment = 0; segment < sides; ++segment) {
-    const auto a = static_cast<unsigned short>(segment);  // start rim
-    const auto b = static_cast<unsigned short>((segment + 1) % sides);
-    const auto c = static_cast<unsigned short>(a + sides);  // end rim
-    const auto d = static_cast<unsigned short>(b + sides);
-    mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
-  }
-  return mesh;
-}
-
-glm::vec3 unit_position(const glm::vec4& vertex) {
-  const float radial = std::sqrt(std::max(0.0f, 1.0f - vertex.z * vertex.z));
-  return {vertex.x * radial, vertex.y * radial, vertex.z};
-}
-
-}  // namespace detail
-
-namespace {
 
 void set_instance_attributes(GLuint buffer, std::size_t first_instance, bool with_mesh_vertex) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
@@ -142,37 +94,21 @@ struct SkeletonRenderer::Impl {
   GLuint color_texture = 0;
   GLuint color_depth = 0;
 
-  // Reused every frame: no allocation once the skeletons have been seen.
-  // Bones (tubes) and joints (sphere impostors), opaque ones and ghosts; in the instance buffer in the
-  // order opaque bones, opaque joints, ghost bones, ghost joints.
-  struct Group {
-    std::vector<Instance> bones;  // after split_by_size: the fine_bones large ones first
-    std::vector<Instance> joints;
-    std::size_t fine_bones = 0;
-    std::size_t size() const { return bones.size() + joints.size(); }
-    bool empty() const { return size() == 0; }
-  };
-  Group opaque;
-  Group ghosts;
-  std::vector<Instance> casters;
-  std::vector<Bounds> figure_bounds;     // each skeleton's, in metres: where it can draw
-  std::vector<std::size_t> caster_ends;  // casters of each skeleton: [previous end, end)
+  // Reused every frame: no allocation once the skeletons have been seen. In the instance buffer
+  // in the order opaque bones, opaque joints, ghost bones, ghost joints (`all`).
+  detail::SkeletonInstances instances;
   std::vector<glm::vec4> shadow_areas;   // footprints on the ground (xz min, xz max) shadow_apply covers
   std::vector<Instance> all;
-  std::vector<glm::vec3> scaled;
-  std::vector<float> joint_radius;
 
   Impl(const std::filesystem::path& dir, const RendererOptions& opts);
   ~Impl();
   void ensure_msaa(int width, int height);
   void ensure_texture(int width, int height);
-  void add_skeleton(const SkeletonDraw& draw, float metres_per_unit);
   void draw(GLuint target, const Viewport& viewport, const OrbitCamera& camera, const SceneOptions& scene,
             std::span<const SkeletonDraw> skeletons);
   void draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect);
   void draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset, std::size_t count);
-  void draw_group(std::size_t first, const Group& group);
-  void split_by_size(const glm::mat4& view, float pixels_per_unit_at_depth_1);
+  void draw_group(std::size_t first, const detail::InstanceGroup& group);
 };
 
 SkeletonRenderer::Impl::Impl(const std::filesystem::path& dir, const RendererOptions& opts) : options(opts) {
@@ -310,65 +246,6 @@ void SkeletonRenderer::Impl::ensure_texture(int width, int height) {
   }
 }
 
-void SkeletonRenderer::Impl::add_skeleton(const SkeletonDraw& draw, float metres_per_unit) {
-  const std::size_t count = std::min(draw.joints.size(), draw.parents.size());
-  if (count == 0) return;
-  scaled.resize(count);
-  for (std::size_t j = 0; j < count; ++j) scaled[j] = (draw.joints[j] + draw.offset) * metres_per_unit;
-
-  // Radii from the longest bone, which stays the same in every frame (bones are rigid): the
-  // figure keeps its thickness when it crouches. Short bones (fingers) get thinner ones.
-  float longest = 0.0f;
-  for (std::size_t j = 0; j < count; ++j) {
-    const int parent = draw.parents[j];
-    if (parent >= 0 && static_cast<std::size_t>(parent) < count) {
-      longest = std::max(longest, glm::distance(scaled[j], scaled[static_cast<std::size_t>(parent)]));
-    }
-  }
-  if (longest <= 0.0f) longest = 0.3f;
-  const float base = 0.1f * longest * std::max(draw.thickness, 0.05f);
-  constexpr float kTaper = 0.62f;
-
-  const float opacity = std::clamp(draw.opacity, 0.0f, 1.0f);
-  Group& out = opacity < 0.999f ? ghosts : opaque;
-  const bool has_colors = draw.bone_colors.size() >= count;
-  const glm::vec4 default_bone(srgb_to_linear(draw.bone_color), opacity);
-  const glm::vec4 default_joint(srgb_to_linear(draw.joint_color), opacity);
-
-  joint_radius.assign(count, 0.0f);
-  const std::size_t first = out.bones.size();
-  for (std::size_t j = 0; j < count; ++j) {
-    const int parent = draw.parents[j];
-    if (parent < 0 || static_cast<std::size_t>(parent) >= count) continue;
-    const auto p = static_cast<std::size_t>(parent);
-    const float length = glm::distance(scaled[j], scaled[p]);
-    if (length < 1e-5f) continue;  // zero-length bones (CMU's hip joints) are just a joint
-    const float start_radius = std::min(base, 0.32f * length);
-    const float end_radius = start_radius * kTaper;
-    joint_radius[p] = std::max(joint_radius[p], start_radius);
-    joint_radius[j] = std::max(joint_radius[j], end_radius);
-    const glm::vec4 color = has_colors ? glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity) : default_bone;
-    out.bones.push_back({glm::vec4(scaled[p], start_radius), glm::vec4(scaled[j], end_radius), color});
-  }
-  // Bones cast the shadow; the joints' spheres hardly add to it and would double its cost.
-  if (draw.cast_shadow && out.bones.size() > first) {
-    casters.insert(casters.end(), out.bones.begin() + static_cast<std::ptrdiff_t>(first), out.bones.end());
-    caster_ends.push_back(casters.size());
-  }
-  // The figure's bounds: its joint spheres, which hold every bone's end spheres (1.3 times their
-  // radius at least), so the tapered cones between them too.
-  Bounds bounds;
-  for (std::size_t j = 0; j < count; ++j) {
-    const float radius = std::max(joint_radius[j] * 1.3f, base * 0.45f);
-    glm::vec4 color = default_joint;
-    if (draw.joints_follow_bone_colors && has_colors) color = glm::vec4(srgb_to_linear(draw.bone_colors[j]), opacity);
-    out.joints.push_back({glm::vec4(scaled[j], radius), glm::vec4(scaled[j], radius), color});
-    bounds.add(scaled[j] - radius);
-    bounds.add(scaled[j] + radius);
-  }
-  figure_bounds.push_back(bounds);
-}
-
 void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_count, std::size_t index_offset,
                                             std::size_t count) {
   if (count == 0) return;
@@ -381,7 +258,7 @@ void SkeletonRenderer::Impl::draw_instances(std::size_t first, GLsizei index_cou
 // programs' uniforms are set for the frame. Joints first: they write their depth from the
 // fragment shader, so nothing drawn before them is hidden early; the bones can be, and their
 // ends inside the joint spheres are rejected by the early depth test instead of shaded.
-void SkeletonRenderer::Impl::draw_group(std::size_t first, const Group& group) {
+void SkeletonRenderer::Impl::draw_group(std::size_t first, const detail::InstanceGroup& group) {
   if (!group.joints.empty()) {
     joint.use();
     glBindVertexArray(joint_vao);
@@ -397,23 +274,6 @@ void SkeletonRenderer::Impl::draw_group(std::size_t first, const Group& group) {
   }
 }
 
-// Puts the bones that are thick on screen first (std::partition: no allocation, the same
-// order for the same input).
-void SkeletonRenderer::Impl::split_by_size(const glm::mat4& view, float pixels_per_unit_at_depth_1) {
-  const auto depth = [&view](const glm::vec4& point) {
-    return -(view * glm::vec4(glm::vec3(point), 1.0f)).z;  // along the view direction
-  };
-  const auto thick = [&](const Instance& bone) {
-    const float nearest = std::min(depth(bone.start), depth(bone.end));
-    if (nearest <= 1e-3f) return true;
-    return std::max(bone.start.w, bone.end.w) * pixels_per_unit_at_depth_1 / nearest >= kCoarseBelowPixels;
-  };
-  for (Group* group : {&opaque, &ghosts}) {
-    const auto thick_end = std::partition(group->bones.begin(), group->bones.end(), thick);
-    group->fine_bones = static_cast<std::size_t>(thick_end - group->bones.begin());
-  }
-}
-
 void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::vec4& rect) {
   // Each skeleton's footprint: the union of its bones' quads in the mask (shadow.vert: the
   // projected bone, reaching radius + softness further, past which shadow.frag's amount is 0),
@@ -421,7 +281,8 @@ void SkeletonRenderer::Impl::draw_shadow_mask(const SceneOptions& scene, glm::ve
   shadow_areas.clear();
   Bounds all_footprints;
   std::size_t begin = 0;
-  for (const std::size_t end : caster_ends) {
+  const std::vector<Instance>& casters = instances.casters;
+  for (const std::size_t end : instances.caster_ends) {
     Bounds footprint;
     for (std::size_t i = begin; i < end; ++i) {
       const Instance& bone = casters[i];
@@ -494,15 +355,9 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
                                   const SceneOptions& scene, std::span<const SkeletonDraw> skeletons) {
   const int width = viewport.width;
   const int height = viewport.height;
-  for (Group* group : {&opaque, &ghosts}) {
-    group->bones.clear();
-    group->joints.clear();
-  }
-  casters.clear();
-  caster_ends.clear();
-  figure_bounds.clear();
+  instances.clear();
   const float metres_per_unit = scene.metres_per_unit > 0.0f ? scene.metres_per_unit : 1.0f;
-  for (const SkeletonDraw& draw : skeletons) add_skeleton(draw, metres_per_unit);
+  for (const SkeletonDraw& draw : skeletons) instances.add_skeleton(draw, metres_per_unit);
 
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const glm::mat4 projection = camera.projection(aspect);
@@ -510,9 +365,9 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   const glm::mat4 view_proj = projection * view;
   const glm::vec3 eye = camera.eye();
   // A radius r at depth d covers r * projection[1][1] * height / 2 / d pixels.
-  split_by_size(view, projection[1][1] * 0.5f * static_cast<float>(height));
+  instances.split_by_size(view, projection[1][1] * 0.5f * static_cast<float>(height));
   all.clear();
-  for (const Group* group : {&opaque, &ghosts}) {
+  for (const detail::InstanceGroup* group : {&instances.opaque, &instances.ghosts}) {
     all.insert(all.end(), group->bones.begin(), group->bones.end());
     all.insert(all.end(), group->joints.begin(), group->joints.end());
   }
@@ -522,7 +377,7 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   glm::vec4 shadow_rect(0.0f);
-  const bool shadows = scene.shadows && !caster_ends.empty();
+  const bool shadows = scene.shadows && !instances.caster_ends.empty();
   if (shadows) draw_shadow_mask(scene, shadow_rect);
 
   upload(instance_buffer, instance_capacity, all.data(), all.size() * sizeof(Instance));
@@ -614,7 +469,7 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
   if (!all.empty()) {
     glDepthMask(GL_TRUE);
     glClearDepth(1.0);
-    for (const Bounds& bounds : figure_bounds) {
+    for (const Bounds& bounds : instances.figure_bounds) {
       const glm::ivec4 rect = detail::screen_rect_of_box(view_proj, bounds, width, height, 2);
       if (rect.x >= rect.z || rect.y >= rect.w) continue;
       glScissor(x + rect.x, y + rect.y, rect.z - rect.x, rect.w - rect.y);
@@ -637,6 +492,8 @@ void SkeletonRenderer::Impl::draw(GLuint target, const Viewport& viewport, const
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
+    const detail::InstanceGroup& opaque = instances.opaque;
+    const detail::InstanceGroup& ghosts = instances.ghosts;
     draw_group(0, opaque);
     if (!ghosts.empty()) {
       // See-through ghosts: a depth-only pass first, so each ghost shows its nearest surface
