@@ -3,14 +3,15 @@
 set(keyscope_extract_private_headers ${KEYSCOPE_SOURCE_DIR}/extract/src)
 
 keyscope_add_test(test_extract
-  SOURCES test_reconstruct.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp
+  SOURCES test_reconstruct.cpp test_error.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp
     test_initial_classes.cpp test_cluster_statistics.cpp test_row_pool.cpp test_tpose.cpp test_settings.cpp
-    test_baselines.cpp test_rotation.cpp test_continuity.cpp
+    test_baselines.cpp test_rotation.cpp test_continuous.cpp test_glitches.cpp
   LIBS keyscope_extract)
 target_include_directories(test_extract PRIVATE ${keyscope_extract_private_headers})
 
+# The methods beyond the paper, each file after its source, and side by side (test_methods.cpp).
 keyscope_add_test(test_methods
-  SOURCES test_methods.cpp
+  SOURCES test_methods.cpp test_chord_cost.cpp test_optimal.cpp test_max_error.cpp
   LIBS keyscope_extract)
 
 # The pipeline on the real CMU clips: needs the motion layer's reader.

@@ -1,6 +1,7 @@
 #pragma once
 // Synthetic clips with known answers for the extraction tests and the benchmark.
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -26,6 +27,22 @@ inline base::MotionData chain_skeleton(int joints, int frames, double frame_time
     joint.rotation_count = 3;
     motion.joints.push_back(joint);
   }
+  return motion;
+}
+
+// One joint with three rotation channels in ZXY order (columns 0, 1, 2 = Z, X, Y as listed).
+inline base::MotionData one_joint(int frames, int rotation_count = 3) {
+  base::MotionData motion;
+  motion.channels = base::ChannelMatrix::Zero(frames, rotation_count);
+  base::JointChannels joint;
+  joint.name = "joint";
+  const std::array<base::Axis, 3> zxy{base::Axis::Z, base::Axis::X, base::Axis::Y};
+  for (int k = 0; k < rotation_count; ++k) {
+    joint.rotation_order[static_cast<std::size_t>(k)] = zxy[static_cast<std::size_t>(k)];
+    joint.rotation_column[static_cast<std::size_t>(zxy[static_cast<std::size_t>(k)])] = k;
+  }
+  joint.rotation_count = rotation_count;
+  motion.joints.push_back(joint);
   return motion;
 }
 

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "keyscope/extract/baselines.hpp"
-#include "keyscope/extract/methods.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "synthetic.hpp"
 
@@ -49,22 +48,4 @@ TEST(Saliency, KeysGoWhereTheCurveBends) {
   ASSERT_EQ(keys.size(), 4u);
   EXPECT_NEAR(keys[1], 100, 3);
   EXPECT_NEAR(keys[2], 250, 3);
-}
-
-TEST(Methods, RegistryByNameAndExactCounts) {
-  const ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(4, 50, 20);
-  ASSERT_NE(ke::find_key_method("isodata"), nullptr);
-  EXPECT_EQ(ke::find_key_method("nope"), nullptr);
-  EXPECT_THROW(ke::select_keys("nope", clip.motion, {}, 5), std::invalid_argument);
-  for (const ke::KeyMethod& method : ke::key_methods()) {
-    const kb::KeySet keys = ke::select_keys(method.name, clip.motion, {}, 9);
-    EXPECT_NO_THROW(ke::check_key_set(keys, clip.motion.frame_count()));
-    if (method.honours_key_count) {
-      EXPECT_EQ(keys.size(), 9u) << method.name;
-    }
-    const kb::KeySet own = ke::select_keys(method.name, clip.motion, {}, 0);
-    if (method.honours_key_count) {
-      EXPECT_EQ(static_cast<int>(own.size()), clip.motion.frame_count() / 25 + 2) << method.name;
-    }
-  }
 }
