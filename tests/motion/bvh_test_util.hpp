@@ -1,14 +1,34 @@
 #pragma once
-// Small helpers for the motion tests: read inline BVH text, replace line endings.
+// Small helpers for the motion tests: read inline BVH text or a CMU clip, replace line endings.
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <string_view>
 
 #include "keyscope/motion/bvh_reader.hpp"
 
 namespace keyscope::motion::testing {
+
+// A clip of Debian's assimp-testmodels (KEYSCOPE_CMU_DIR), its path, its bytes, read (a clip
+// that does not read fails the test and gives an empty clip).
+inline std::string cmu_path(const std::string& name) { return std::string(KEYSCOPE_CMU_DIR) + "/" + name; }
+
+inline std::string file_text(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+inline Clip read_cmu(const std::string& name) {
+  BvhReadResult result = read_bvh_file(cmu_path(name));
+  EXPECT_TRUE(result.ok()) << (result.error ? result.error->to_string() : "");
+  return result.ok() ? std::move(*result.clip) : Clip{};
+}
 
 // Reads `text`; fails the test (with the diagnostic) when it does not read.
 inline Clip read_ok(std::string_view text, std::size_t expected_warnings = 0) {

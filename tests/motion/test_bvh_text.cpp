@@ -1,16 +1,19 @@
 // The BVH reader's lexical pieces (engine/src/motion/bvh_text.hpp): byte classes, keywords in
 // any case, tokens quoted for messages, channel names, whole-token numbers, the plain-decimal
-// fast path against fast_float, bit for bit, on generated decimals, and the general path.
+// fast path against fast_float, bit for bit, on generated decimals and on the real files, and
+// the general path.
 #include <gtest/gtest.h>
 
 #include <fast_float/fast_float.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
 #include <system_error>
 
+#include "bvh_test_util.hpp"
 #include "bvh_text.hpp"
 
 namespace km = keyscope::motion;
@@ -121,5 +124,40 @@ TEST(BvhText, GeneralNumbersGoToFastFloat) {
   EXPECT_EQ(kd::parse_number(word.data(), word.data() + word.size(), value), nullptr);
   EXPECT_EQ(value, 7.0);
 }
+
+using km::testing::cmu_path;
+using km::testing::file_text;
+using km::testing::read_cmu;
+using km::Clip;
+
+class CmuDecimals : public ::testing::TestWithParam<const char*> {};
+
+// The reader's own decimal fast path must give the same doubles as fast_float on every value
+// of the real files (the writer's round trip, test_bvh_writer.cpp, would not notice if both sides
+// agreed on a wrong one).
+TEST_P(CmuDecimals, ReaderValuesEqualFastFloatOnEveryToken) {
+  const std::string text = file_text(cmu_path(GetParam()));
+  const Clip clip = read_cmu(GetParam());
+  std::size_t at = text.find("Frame Time:");
+  at = text.find('\n', at) + 1;
+  std::size_t index = 0;
+  const char* cursor = text.data() + at;
+  const char* end = text.data() + text.size();
+  while (cursor < end && index < clip.values.size()) {
+    while (cursor < end && std::isspace(static_cast<unsigned char>(*cursor))) ++cursor;
+    if (cursor == end) break;
+    double expected = 0;
+    const auto parsed = fast_float::from_chars(cursor, end, expected);
+    ASSERT_EQ(parsed.ec, std::errc());
+    ASSERT_EQ(clip.values[index], expected) << "value " << index << ": " << std::string(cursor, parsed.ptr);
+    ASSERT_EQ(std::signbit(clip.values[index]), std::signbit(expected));
+    cursor = parsed.ptr;
+    ++index;
+  }
+  EXPECT_EQ(index, clip.values.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(RealClips, CmuDecimals, ::testing::Values("01_01.bvh", "01_03.bvh", "Boxing_Toes.bvh"),
+                         km::testing::real_clip_test_name);
 
 }  // namespace

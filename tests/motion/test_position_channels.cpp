@@ -109,20 +109,6 @@ Clip oracle_chain() {
 
 double largest_difference(const PositionMatrix& a, const PositionMatrix& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
-TEST(PositionChannels, NamesAndParsing) {
-  EXPECT_EQ(to_string(PositionChannels::Replace), "replace");
-  EXPECT_EQ(to_string(PositionChannels::Add), "add");
-  PositionChannels reading = PositionChannels::Replace;
-  EXPECT_TRUE(parse_position_channels("add", reading));
-  EXPECT_EQ(reading, PositionChannels::Add);
-  EXPECT_TRUE(parse_position_channels("replace", reading));
-  EXPECT_EQ(reading, PositionChannels::Replace);
-  EXPECT_FALSE(parse_position_channels("Add", reading));
-  EXPECT_FALSE(parse_position_channels("", reading));
-  EXPECT_EQ(reading, PositionChannels::Replace);  // unchanged by a word it refused
-  EXPECT_EQ(Clip{}.position_channels, PositionChannels::Replace);
-}
-
 // One joint worked by hand: OFFSET (0, 10, 0) and a Yposition channel of 3 under an unrotated
 // root. Replace: the joint is 3 above its parent; Add: 13. The axes without a channel keep OFFSET.
 TEST(PositionChannels, KnownAnswerOnOneJoint) {

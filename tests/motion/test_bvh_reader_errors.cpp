@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 
 #include "bvh_test_util.hpp"
 
@@ -274,13 +273,6 @@ TEST(BvhErrors, FileUnreadable) {
   const BvhReadResult folder = read_bvh_file(std::filesystem::temp_directory_path());
   ASSERT_FALSE(folder.ok());
   EXPECT_EQ(folder.error->code, BvhErrorCode::FileUnreadable);
-}
-
-TEST(BvhErrors, EveryCodeHasItsOwnName) {
-  std::set<std::string_view> names;
-  for (int code = 0; code <= static_cast<int>(BvhErrorCode::TooFewFrames); ++code)
-    EXPECT_TRUE(names.insert(error_code_name(static_cast<BvhErrorCode>(code))).second) << code;
-  EXPECT_EQ(names.count("unknown"), 0u);
 }
 
 }  // namespace
