@@ -12,26 +12,27 @@ target_compile_definitions(keyscope_test_golden PRIVATE
   KEYSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # Without GL: PNG reading and writing, the image comparison, the golden helper, the camera,
-# the renderer's instanced meshes and instances, the present's box, the sky/ground split.
+# the renderer's instanced meshes and instances, the present's box, the sky/ground split, the
+# pose from a clip, where the shaders are.
 keyscope_add_test(test_render_image
   SOURCES test_image.cpp test_image_compare.cpp test_golden.cpp test_camera.cpp test_instance_meshes.cpp
-    test_present_box.cpp test_sky_ground_split.cpp test_skeleton_instances.cpp
+    test_present_box.cpp test_scene_math.cpp test_skeleton_instances.cpp test_motion_pose.cpp test_shaders.cpp
   LIBS keyscope_render keyscope_test_golden)
 # The renderer's instances are reached through engine/src/render/skeleton_instances.hpp.
 target_include_directories(test_render_image PRIVATE ${KEYSCOPE_SOURCE_DIR}/engine/src/render)
 
-# Through OSMesa: the loader, the offscreen context, ImGui's backend, the skeleton renderer and
-# the screenshot tests (suites Screenshot*).
+# Through OSMesa: the offscreen context, the loader, the read-back, ImGui's backend, the skeleton
+# renderer and the screenshot tests (suites Screenshot*).
 keyscope_add_test(test_render_gl
-  SOURCES synthetic_figure.cpp test_offscreen.cpp test_imgui_offscreen.cpp test_skeleton_renderer.cpp
-    test_cmu_screenshots.cpp test_shader_program.cpp
+  SOURCES synthetic_figure.cpp test_offscreen_context.cpp test_gl.cpp test_readback.cpp test_imgui_backend.cpp
+    test_skeleton_renderer.cpp test_cmu_screenshots.cpp test_shader_program.cpp
   LIBS keyscope_render keyscope_test_golden)
 
 # The GLFW window path, under Xvfb (package xvfb, scripts/packages.txt): one ctest entry running
 # the whole executable on a virtual display of its own (with_xvfb.sh: Xvfb picks a free display
 # number, so parallel tests never race for one as xvfb-run -a can).
 find_program(KEYSCOPE_XVFB Xvfb REQUIRED)
-add_executable(test_render_window synthetic_figure.cpp test_window.cpp)
+add_executable(test_render_window synthetic_figure.cpp test_window_context.cpp)
 target_link_libraries(test_render_window PRIVATE keyscope_render keyscope_test_golden GTest::gtest GTest::gtest_main
   keyscope_warnings)
 target_compile_definitions(test_render_window PRIVATE

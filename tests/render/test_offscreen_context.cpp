@@ -1,5 +1,5 @@
-// The OSMesa context and the one GL table: a 3.3+ core context, functions from OSMesa's own
-// libraries (not libGL's), pixels read back the right way up.
+// The OSMesa context: a 3.3+ core context, functions from OSMesa's own libraries (not libGL's),
+// pixels read back the right way up, resizes and bad sizes.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -75,15 +75,6 @@ TEST(OffscreenContext, RejectsBadSizes) {
   EXPECT_THROW(OffscreenContext(0, 10), std::runtime_error);
   EXPECT_THROW(OffscreenContext(10, -1), std::runtime_error);
   EXPECT_THROW(OffscreenContext(100000, 10), std::runtime_error);
-}
-
-TEST(GlLoader, RejectsAGetProcAddressThatFindsNothing) {
-  OffscreenContext context(8, 8);
-  const auto nothing = [](const char*) -> GlProc { return nullptr; };
-  EXPECT_THROW(load_gl(nothing), std::runtime_error);
-  // The table of the context is still in place after a failed load.
-  EXPECT_TRUE(gl_loaded());
-  EXPECT_NE(gl_table.glClear_, nullptr);
 }
 
 }  // namespace
