@@ -53,7 +53,7 @@ void register_reduce(CLI::App& app) {
     const analysis::Run run = analysis::run(*clip, request);
     try {
       if (command->resample) {
-        const extract::ChannelMatrix reconstruction = extract::reconstruct(clip->motion, run.keys, run.interpolation);
+        const base::ChannelMatrix reconstruction = extract::reconstruct(clip->motion, run.keys, run.interpolation);
         motion::write_bvh_file(command->out, clip->clip_with_channels(reconstruction));
       } else {
         motion::write_bvh_file(command->out, clip->clip_with_channels(clip->motion.channels), run.keys);

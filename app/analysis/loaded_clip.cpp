@@ -35,7 +35,7 @@ void apply_reading(motion::Clip& clip, const MotionReading& reading) {
   if (reading.euler_filter) motion::make_angles_continuous(clip);
 }
 
-motion::Clip LoadedClip::clip_with_channels(const extract::ChannelMatrix& channels) const {
+motion::Clip LoadedClip::clip_with_channels(const base::ChannelMatrix& channels) const {
   motion::Clip clip = skeleton;
   clip.frame_count = static_cast<int>(channels.rows());
   clip.values.assign(channels.data(), channels.data() + channels.size());
@@ -79,8 +79,8 @@ std::shared_ptr<LoadedClip> read_clip(const std::string& path, const MotionReadi
   return load_clip(std::move(*read.clip), reading, path, std::move(read.warnings));
 }
 
-motion::PositionMatrix positions_of(const LoadedClip& clip, const extract::ChannelMatrix& channels,
-                                    extract::WorkerPool* workers) {
+motion::PositionMatrix positions_of(const LoadedClip& clip, const base::ChannelMatrix& channels,
+                                    base::WorkerPool* workers) {
   motion::PositionMatrix out(channels.rows(), clip.positions.cols());
   std::vector<int> frames(static_cast<std::size_t>(channels.rows()));
   std::iota(frames.begin(), frames.end(), 0);

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "keyscope/base/motion_data.hpp"
 #include "keyscope/extract/glitches.hpp"
-#include "keyscope/extract/motion_data.hpp"
 #include "keyscope/motion/clip.hpp"
 #include "keyscope/motion/diagnostic.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
-namespace keyscope::extract {
+namespace keyscope::base {
 class WorkerPool;
 }
 
@@ -39,7 +39,7 @@ struct LoadedClip {
   // Joints, frame time, the position-channel reading and the Euler filter's report; no frames
   // (frame_count 0, values empty): the channels are motion.channels.
   motion::Clip skeleton;
-  extract::MotionData motion;          // the extraction library's input
+  base::MotionData motion;             // the extraction library's input
   motion::PositionMatrix positions;    // world positions of every point (joints, end sites)
   double units_to_cm = 1.0;            // from the reader's units guess
   std::string unit_name = "cm";
@@ -57,13 +57,13 @@ struct LoadedClip {
   Eigen::Vector3f bounds_max = Eigen::Vector3f::Zero();
   // Threads for the runs a person waits for (the viewer's weight change); null (the calling
   // thread alone) unless the loader gives the clip some: the commands run clips side by side.
-  std::shared_ptr<extract::WorkerPool> workers;
+  std::shared_ptr<base::WorkerPool> workers;
 
   int frame_count() const { return motion.frame_count(); }
   int point_count() const { return static_cast<int>(point_names.size()); }
   bool has_skeleton() const { return !skeleton.joints.empty(); }
   // The skeleton with `channels` as its frames (the writer's input).
-  motion::Clip clip_with_channels(const extract::ChannelMatrix& channels) const;
+  motion::Clip clip_with_channels(const base::ChannelMatrix& channels) const;
 };
 
 // A clip already read: the reading applied, then every cache above filled. `path` names it in
@@ -78,7 +78,7 @@ std::shared_ptr<LoadedClip> read_clip(const std::string& path, const MotionReadi
 void measure_bounds(const motion::PositionMatrix& positions, Eigen::Vector3f& box_min, Eigen::Vector3f& box_max);
 
 // The world positions of a channel matrix of the clip's layout (a reconstruction's), every frame.
-motion::PositionMatrix positions_of(const LoadedClip& clip, const extract::ChannelMatrix& channels,
-                                    extract::WorkerPool* workers = nullptr);
+motion::PositionMatrix positions_of(const LoadedClip& clip, const base::ChannelMatrix& channels,
+                                    base::WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::analysis

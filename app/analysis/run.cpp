@@ -7,10 +7,10 @@
 #include <utility>
 
 #include "errors.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/max_error.hpp"
 #include "keyscope/extract/methods.hpp"
-#include "keyscope/extract/parallel.hpp"
 
 namespace keyscope::analysis {
 namespace {
@@ -21,7 +21,7 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-extract::WorkerPool* workers_for(const LoadedClip& clip, const RunOptions& options) {
+base::WorkerPool* workers_for(const LoadedClip& clip, const RunOptions& options) {
   return options.use_clip_workers ? clip.workers.get() : nullptr;
 }
 
@@ -58,15 +58,15 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   const extract::Settings settings = validated_settings(clip, request);
   if (request.max_error) {
     const auto start = Clock::now();
-    extract::KeySet keys = budget_keys(clip, request, *request.max_error);
+    base::KeySet keys = budget_keys(clip, request, *request.max_error);
     return measure(clip, request, "budget", std::move(keys), ms_since(start), previous, options);
   }
   const extract::KeyMethod* method = extract::find_key_method(request.method);
   if (method == nullptr) throw InputError("unknown method \"" + request.method + "\" (known: " + known_methods() + ")");
-  extract::WorkerPool* workers = workers_for(clip, options);
+  base::WorkerPool* workers = workers_for(clip, options);
   std::optional<extract::ExtractionResult> isodata;
   std::shared_ptr<const extract::FrameFeatures> features;
-  extract::KeySet keys;
+  base::KeySet keys;
   auto start = Clock::now();
   try {
     if (request.method == "isodata") {
@@ -92,7 +92,7 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   return measured;
 }
 
-Run measure(const LoadedClip& clip, const Request& request, std::string method, extract::KeySet keys, double time_ms,
+Run measure(const LoadedClip& clip, const Request& request, std::string method, base::KeySet keys, double time_ms,
             const Run* previous, const RunOptions& options) {
   Run run;
   run.method = std::move(method);
@@ -102,8 +102,8 @@ Run measure(const LoadedClip& clip, const Request& request, std::string method, 
   run.interpolation = request.interpolation;
   if (clip.frame_count() == 0) return run;
   const auto start = Clock::now();
-  extract::WorkerPool* workers = workers_for(clip, options);
-  const extract::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, run.keys, run.interpolation, workers);
+  base::WorkerPool* workers = workers_for(clip, options);
+  const base::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, run.keys, run.interpolation, workers);
   run.eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers);
   motion::PositionMatrix positions =
       reconstruction_positions(clip, run.keys, rebuilt, run.interpolation, previous, workers);
@@ -113,10 +113,10 @@ Run measure(const LoadedClip& clip, const Request& request, std::string method, 
   return run;
 }
 
-motion::PositionMatrix reconstruction_positions(const LoadedClip& clip, const extract::KeySet& keys,
-                                                const extract::ChannelMatrix& rebuilt,
+motion::PositionMatrix reconstruction_positions(const LoadedClip& clip, const base::KeySet& keys,
+                                                const base::ChannelMatrix& rebuilt,
                                                 extract::Interpolation interpolation, const Run* previous,
-                                                extract::WorkerPool* workers) {
+                                                base::WorkerPool* workers) {
   const int frames = static_cast<int>(rebuilt.rows());
   const motion::PositionMatrix& original = clip.positions;
   motion::PositionMatrix out(frames, original.cols());
@@ -131,7 +131,7 @@ motion::PositionMatrix reconstruction_positions(const LoadedClip& clip, const ex
   const bool reuse = previous != nullptr && previous->interpolation == interpolation &&
                      previous->reconstruction.rows() == frames && previous->reconstruction.cols() == out.cols();
   if (reuse) {
-    const extract::KeySet& old_keys = previous->keys;
+    const base::KeySet& old_keys = previous->keys;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
       const auto it = std::lower_bound(old_keys.begin(), old_keys.end(), keys[i]);
       if (it == old_keys.end() || *it != keys[i] || it + 1 == old_keys.end() || *(it + 1) != keys[i + 1]) continue;
@@ -163,9 +163,9 @@ namespace {
 
 // Per frame, the largest error of the clip's own reconstruction from `keys`, in the tolerance's
 // unit (cm or degrees).
-std::vector<double> frame_errors(const LoadedClip& clip, const Request& request, const extract::KeySet& keys,
+std::vector<double> frame_errors(const LoadedClip& clip, const Request& request, const base::KeySet& keys,
                                  const Tolerance& tolerance) {
-  const extract::ChannelMatrix reconstruction = extract::reconstruct(clip.motion, keys, request.interpolation);
+  const base::ChannelMatrix reconstruction = extract::reconstruct(clip.motion, keys, request.interpolation);
   const int n = clip.frame_count();
   std::vector<double> worst(static_cast<std::size_t>(n), 0.0);
   if (tolerance.kind == Tolerance::Kind::Position) {
@@ -182,15 +182,15 @@ std::vector<double> frame_errors(const LoadedClip& clip, const Request& request,
 
 }  // namespace
 
-extract::KeySet budget_keys(const LoadedClip& clip, const Request& request, const Tolerance& tolerance) {
-  const extract::MotionData& motion = clip.motion;
+base::KeySet budget_keys(const LoadedClip& clip, const Request& request, const Tolerance& tolerance) {
+  const base::MotionData& motion = clip.motion;
   const int n = motion.frame_count();
   if (n <= 2) {
-    extract::KeySet all;
+    base::KeySet all;
     for (int t = 0; t < n; ++t) all.push_back(t);
     return all;
   }
-  extract::KeySet keys;
+  base::KeySet keys;
   if (tolerance.kind == Tolerance::Kind::Position) {
     // In the clip's units: the chord between the keys' world positions.
     const double limit = tolerance.value / clip.units_to_cm;
@@ -205,7 +205,7 @@ extract::KeySet budget_keys(const LoadedClip& clip, const Request& request, cons
   // reconstruction still breaks the tolerance, at the worst frame of each bad segment.
   for (int round = 0; round < n; ++round) {
     const std::vector<double> worst = frame_errors(clip, request, keys, tolerance);
-    extract::KeySet added;
+    base::KeySet added;
     for (std::size_t k = 1; k < keys.size(); ++k) {
       int bad = -1;
       for (int t = keys[k - 1] + 1; t < keys[k]; ++t)

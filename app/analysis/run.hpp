@@ -18,7 +18,7 @@ namespace keyscope::analysis {
 
 struct Run {
   std::string method;  // the request's method, or "budget"
-  extract::KeySet keys;
+  base::KeySet keys;
   double time_ms = 0.0;  // the key selection alone
   std::optional<extract::ExtractionResult> isodata;  // the pipeline's full result (isodata only)
   extract::ChannelError eq7;                         // Eq. 7 over the rotation channels
@@ -50,7 +50,7 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous = nu
 
 // The measurement of given keys (Eq. 7, position error; the reconstruction when asked), as
 // run() ends with it, for keys chosen elsewhere.
-Run measure(const LoadedClip& clip, const Request& request, std::string method, extract::KeySet keys, double time_ms,
+Run measure(const LoadedClip& clip, const Request& request, std::string method, base::KeySet keys, double time_ms,
             const Run* previous = nullptr, const RunOptions& options = {});
 
 // The budget's keys: the fewest (exact breadth-first search, max_error.hpp) so that the largest
@@ -58,15 +58,15 @@ Run measure(const LoadedClip& clip, const Request& request, std::string method, 
 // reconstruction stays within the tolerance; then, while the clip's own reconstruction still
 // exceeds it somewhere, a key at the worst frame of each such segment. The result meets the
 // tolerance by the measure run() reports.
-extract::KeySet budget_keys(const LoadedClip& clip, const Request& request, const Tolerance& tolerance);
+base::KeySet budget_keys(const LoadedClip& clip, const Request& request, const Tolerance& tolerance);
 
 // The world positions of the reconstruction `rebuilt` of the clip from `keys`: linear, the keys'
 // rows copied and every segment by motion::linear_reconstruction_positions (no sincos per
 // frame); slerp, forward kinematics of `rebuilt`. With `previous`, the segments it already holds
 // are copied from it.
-motion::PositionMatrix reconstruction_positions(const LoadedClip& clip, const extract::KeySet& keys,
-                                                const extract::ChannelMatrix& rebuilt,
+motion::PositionMatrix reconstruction_positions(const LoadedClip& clip, const base::KeySet& keys,
+                                                const base::ChannelMatrix& rebuilt,
                                                 extract::Interpolation interpolation, const Run* previous = nullptr,
-                                                extract::WorkerPool* workers = nullptr);
+                                                base::WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::analysis

@@ -67,7 +67,7 @@ nlohmann::json to_json(const LoadedClip& clip, const Run& run) {
                         {"joint", clip.motion.joints[static_cast<std::size_t>(g.joint)].name},
                         {"size_degrees", g.size_degrees}});
   json["glitches"] = glitches;
-  const extract::AngleContinuity filter = clip.skeleton.angle_filter.value_or(extract::AngleContinuity{});
+  const base::AngleContinuity filter = clip.skeleton.angle_filter.value_or(base::AngleContinuity{});
   json["continuous_angles"] = {{"filtered", clip.skeleton.angle_filter.has_value()},
                                {"wraps_removed", filter.wraps},
                                {"flips_removed", filter.flips},

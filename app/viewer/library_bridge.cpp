@@ -5,8 +5,8 @@
 #include <thread>
 
 #include "analysis/errors.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/methods.hpp"
-#include "keyscope/extract/parallel.hpp"
 #include "weight_presets.hpp"
 
 namespace keyscope::viewer {
@@ -91,7 +91,7 @@ ClipLoader clip_file_loader(const analysis::MotionReading& reading) {
   return [reading](const std::string& path) -> LoadResult {
     try {
       std::shared_ptr<LoadedClip> clip = analysis::read_clip(path, reading);
-      clip->workers = std::make_shared<extract::WorkerPool>(
+      clip->workers = std::make_shared<base::WorkerPool>(
           static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
       return {std::move(clip), ""};
     } catch (const analysis::InputError& error) {

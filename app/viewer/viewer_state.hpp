@@ -69,7 +69,7 @@ struct ClusterRow {
 // Everything the panels show of one extraction, in the viewer's own terms.
 struct ExtractionView {
   std::string method;
-  extract::KeySet keys;
+  base::KeySet keys;
   std::vector<int> cluster_of_frame;  // empty for methods without clusters
   std::vector<ClusterRow> clusters;
   std::vector<double> dispersion_curve;  // Eq. 2 over T; empty for methods without it
@@ -166,8 +166,8 @@ class ViewerState {
   // --- the extraction result ---------------------------------------------------------------
   const ExtractionView& extraction() const { return extraction_; }
   // Keys present now and absent before the last change, and the reverse (the timeline marks them).
-  const extract::KeySet& added_keys() const { return added_keys_; }
-  const extract::KeySet& removed_keys() const { return removed_keys_; }
+  const base::KeySet& added_keys() const { return added_keys_; }
+  const base::KeySet& removed_keys() const { return removed_keys_; }
   // How many extractions have run (each change of settings runs one at once).
   int extraction_count() const { return extraction_count_; }
 
@@ -190,8 +190,8 @@ class ViewerState {
   ExtractionRequest request_;
   WeightPreset preset_ = WeightPreset::Hierarchy;
   ExtractionView extraction_;
-  extract::KeySet added_keys_;
-  extract::KeySet removed_keys_;
+  base::KeySet added_keys_;
+  base::KeySet removed_keys_;
   int extraction_count_ = 0;
   int selected_cluster_ = -1;
   std::vector<MethodComparison> comparison_;
@@ -201,10 +201,10 @@ class ViewerState {
 };
 
 // Sorted set differences (a \ b) of two sorted key sets.
-extract::KeySet key_difference(const extract::KeySet& a, const extract::KeySet& b);
+base::KeySet key_difference(const base::KeySet& a, const base::KeySet& b);
 
 // The first joint (file order) whose rotation changes during the clip, -1 if none: the slider
 // the benchmarks move (CMU's LHipJoint, joint 1, never turns, so its weight moves no key).
-int first_turning_joint(const extract::MotionData& motion);
+int first_turning_joint(const base::MotionData& motion);
 
 }  // namespace keyscope::viewer

@@ -13,9 +13,10 @@
 #include "analysis/loaded_clip.hpp"
 #include "analysis/run.hpp"
 #include "analysis/run_json.hpp"
-#include "keyscope/extract/parallel.hpp"
+#include "keyscope/base/parallel.hpp"
 
 namespace ka = keyscope::analysis;
+namespace kb = keyscope::base;
 namespace kx = keyscope::extract;
 namespace fs = std::filesystem;
 
@@ -34,7 +35,7 @@ fs::path scratch(const std::string& name, const std::string& text) {
   return path;
 }
 
-bool same_bits(const Eigen::Ref<const kx::ChannelMatrix>& a, const Eigen::Ref<const kx::ChannelMatrix>& b) {
+bool same_bits(const Eigen::Ref<const kb::ChannelMatrix>& a, const Eigen::Ref<const kb::ChannelMatrix>& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
          std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
 }
@@ -74,7 +75,7 @@ TEST(AnalysisClip, HoldsTheChannelsOnceAndGivesThemBackWhole) {
 // linear or slerp.
 TEST(AnalysisRun, ARunThatBorrowsFromThePreviousIsBitForBitAFreshOne) {
   auto clip = std::make_shared<ka::LoadedClip>(*clip_0101());
-  clip->workers = std::make_shared<kx::WorkerPool>(3);
+  clip->workers = std::make_shared<kb::WorkerPool>(3);
   for (const kx::Interpolation interpolation : {kx::Interpolation::Linear, kx::Interpolation::Slerp}) {
     for (const bool workers : {false, true}) {
       const ka::RunOptions options{.use_clip_workers = workers, .keep_reconstruction = true};

@@ -28,6 +28,7 @@
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 
+namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
 
 namespace {
@@ -68,7 +69,7 @@ std::vector<double> eq2_within_curve(std::vector<double> values) {
 }
 
 // Picture 1's property on one clip under one reading.
-void expect_picture_1(const ke::MotionData& motion, const std::vector<ke::Glitch>& glitches, const Reading& reading,
+void expect_picture_1(const kb::MotionData& motion, const std::vector<ke::Glitch>& glitches, const Reading& reading,
                       const std::string& clip) {
   ke::Settings settings = reading.settings;
   settings.skip_leading_frames = ke::leading_frames_to_skip(motion, ke::LeadingTPose::Auto);  // --tpose auto
@@ -116,7 +117,7 @@ void expect_picture_1(const ke::MotionData& motion, const std::vector<ke::Glitch
 // figures of docs/paper-readings.md are of this reading; on the file's own numbers two Bandai
 // Namco walk-turn clips put T at 1 (a gimbal-lock swing of Euler triples as the largest step).
 struct Prepared {
-  ke::MotionData motion;
+  kb::MotionData motion;
   std::vector<ke::Glitch> glitches;
 };
 
