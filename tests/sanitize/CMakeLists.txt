@@ -18,7 +18,7 @@ set_tests_properties(sanitizer_suppresses_only_mesa PROPERTIES
 # ...and they are real: without the suppressions the same run reports leaks in libOSMesa.
 add_test(NAME sanitizer_reports_mesa_without_suppressions COMMAND leak_probe)
 set_tests_properties(sanitizer_reports_mesa_without_suppressions PROPERTIES
-  ENVIRONMENT "${asan};LSAN_OPTIONS=suppressions=/dev/null"
+  ENVIRONMENT "${asan};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/no_suppressions.supp"
   PASS_REGULAR_EXPRESSION "LeakSanitizer: detected memory leaks.*libOSMesa\\.so")
 # A leak in our code, in the same process as Mesa's, is still reported with the suppressions
 # on (its size and the leaking function), and the run fails.
