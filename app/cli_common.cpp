@@ -2,12 +2,24 @@
 
 #include <iostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "analysis/errors.hpp"
 
 namespace keyscope::cli {
+
+namespace {
+
+// --position-channels' words, motion::to_string's (the model's one list of them).
+std::vector<std::string> position_channel_words() {
+  return {std::string(motion::to_string(motion::PositionChannels::Replace)),
+          std::string(motion::to_string(motion::PositionChannels::Add))};
+}
+
+}  // namespace
 
 void add_motion_options(CLI::App& command, MotionOptions& options) {
   command
@@ -17,8 +29,8 @@ void add_motion_options(CLI::App& command, MotionOptions& options) {
                   "reading, e.g. Bandai Namco or Mixamo files with six channels on every joint) or add "
                   "(a displacement added to OFFSET); the same for files whose OFFSET is 0 on those axes, "
                   "like the CMU clips (docs/motion-model.md)")
-      ->check(CLI::IsMember({"replace", "add"}))
-      ->default_str("replace");
+      ->check(CLI::IsMember(position_channel_words()))
+      ->default_str(std::string(motion::to_string(motion::PositionChannels::Replace)));
   command
       .add_option("--euler-filter", options.euler_filter,
                   "on (default): make every joint's Euler angles continuous in time right after reading (no "
@@ -32,8 +44,8 @@ void add_motion_options(CLI::App& command, MotionOptions& options) {
 analysis::MotionReading reading_of(const MotionOptions& options) {
   analysis::MotionReading reading;
   if (!motion::parse_position_channels(options.position_channels, reading.position_channels))
-    throw analysis::InputError("--position-channels: expected replace or add, found \"" + options.position_channels +
-                               "\"");
+    throw analysis::InputError("--position-channels: expected " + position_channel_words()[0] + " or " +
+                               position_channel_words()[1] + ", found \"" + options.position_channels + "\"");
   if (options.euler_filter != "on" && options.euler_filter != "off")
     throw analysis::InputError("--euler-filter: expected on or off, found \"" + options.euler_filter + "\"");
   reading.euler_filter = options.euler_filter == "on";

@@ -12,6 +12,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "analysis/clip_checks.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 
@@ -64,17 +65,17 @@ std::string position_channels_text(const motion::Clip& clip) {
 
 // What KeyScope's analysis sees of the clip beyond its header: the Euler filter's report (the
 // clip is filtered, as every command reads it) and the marker glitches.
-struct Analysis {
+struct ClipFindings {
   base::AngleContinuity continuity;
   std::vector<extract::Glitch> glitches;
 };
 
-Analysis analyse(const motion::Clip& clip) {
-  Analysis analysis;
+ClipFindings analyse(const motion::Clip& clip) {
+  ClipFindings findings;
   // The Euler filter ran in apply_motion_options (unless --euler-filter off: nothing removed).
-  analysis.continuity = clip.angle_filter.value_or(base::AngleContinuity{});
-  analysis.glitches = motion::find_glitches(clip);
-  return analysis;
+  findings.continuity = clip.angle_filter.value_or(base::AngleContinuity{});
+  findings.glitches = analysis::find_glitches(clip);
+  return findings;
 }
 
 std::string glitch_joint_name(const motion::Clip& clip, const extract::Glitch& glitch) {
@@ -83,7 +84,7 @@ std::string glitch_joint_name(const motion::Clip& clip, const extract::Glitch& g
 }
 
 nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings,
-                         const Analysis& analysis) {
+                         const ClipFindings& findings) {
   const motion::UnitsGuess units = motion::guess_units(clip);
   const motion::PositionChannelUse use = motion::position_channel_use(clip);
   nlohmann::json joints = nlohmann::json::array();
@@ -107,9 +108,9 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
                             {"column", warning.column},
                             {"message", warning.message},
                             {"text", warning.to_string("warning")}});
-  const bool tpose = motion::first_frame_is_tpose(clip);
+  const bool tpose = analysis::first_frame_is_tpose(clip);
   nlohmann::json glitches = nlohmann::json::array();
-  for (const extract::Glitch& g : analysis.glitches)
+  for (const extract::Glitch& g : findings.glitches)
     glitches.push_back({{"frame", g.first_frame},
                         {"frames", g.frames},
                         {"joint", glitch_joint_name(clip, g)},
@@ -129,9 +130,9 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
           {"tpose_frame", tpose ? nlohmann::json(0) : nlohmann::json(nullptr)},
           {"continuous_angles",
            {{"filtered", clip.angle_filter.has_value()},
-            {"wraps_removed", analysis.continuity.wraps},
-            {"flips_removed", analysis.continuity.flips},
-            {"values_changed", analysis.continuity.changed_values}}},
+            {"wraps_removed", findings.continuity.wraps},
+            {"flips_removed", findings.continuity.flips},
+            {"values_changed", findings.continuity.changed_values}}},
           {"glitches", glitches},
           {"position_channels",
            {{"reading", std::string(motion::to_string(clip.position_channels))},
@@ -142,7 +143,7 @@ nlohmann::json info_json(const motion::Clip& clip, const std::vector<motion::Bvh
           {"joints", joints}};
 }
 
-void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings, const Analysis& analysis) {
+void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>& warnings, const ClipFindings& findings) {
   const motion::UnitsGuess units = motion::guess_units(clip);
   std::cout << clip.source_name << '\n'
             << "  frames:      " << clip.frame_count << '\n'
@@ -154,17 +155,17 @@ void print_text(const motion::Clip& clip, const std::vector<motion::BvhWarning>&
             << "  height:      " << fixed(units.skeleton_height, 3) << " file units; units guess: "
             << motion::unit_name(units.unit) << " (" << fixed(units.height_in_meters, 2) << " m)\n"
             << "  T-pose frame: "
-            << (motion::first_frame_is_tpose(clip) ? "0 (the cgspeed conversion's extra pose; kept)" : "none") << '\n'
+            << (analysis::first_frame_is_tpose(clip) ? "0 (the cgspeed conversion's extra pose; kept)" : "none") << '\n'
             << "  position channels: " << position_channels_text(clip) << '\n'
             << "  angles:      "
-            << (clip.angle_filter ? std::to_string(analysis.continuity.wraps) + " wraps and " +
-                                        std::to_string(analysis.continuity.flips) +
+            << (clip.angle_filter ? std::to_string(findings.continuity.wraps) + " wraps and " +
+                                        std::to_string(findings.continuity.flips) +
                                         " flips removed (the Euler filter: continuous in time, the same poses)"
                                   : std::string("as the file writes them (--euler-filter off)"))
             << '\n'
-            << "  glitches:    " << analysis.glitches.size()
-            << (analysis.glitches.empty() ? "" : " (joint jumps away and back within 3 frames; bridged by the extraction)") << '\n';
-  for (const extract::Glitch& g : analysis.glitches)
+            << "  glitches:    " << findings.glitches.size()
+            << (findings.glitches.empty() ? "" : " (joint jumps away and back within 3 frames; bridged by the extraction)") << '\n';
+  for (const extract::Glitch& g : findings.glitches)
     std::cout << "    frame " << g.first_frame << (g.frames > 1 ? "-" + std::to_string(g.first_frame + g.frames - 1) : "")
               << "  " << glitch_joint_name(clip, g) << "  " << fixed(g.size_degrees, 1) << " deg\n";
   std::cout << "  warnings:    " << warnings.size() << '\n';
@@ -210,12 +211,12 @@ void register_info(CLI::App& app) {
       throw Exit{2};
     }
     apply_motion_options(*result.clip, options->motion);
-    const Analysis analysis = analyse(*result.clip);
+    const ClipFindings findings = analyse(*result.clip);
     if (options->json) {
-      std::cout << info_json(*result.clip, result.warnings, analysis).dump(2) << '\n';
+      std::cout << info_json(*result.clip, result.warnings, findings).dump(2) << '\n';
     } else {
       for (const motion::BvhWarning& warning : result.warnings) std::cerr << warning.to_string("warning") << '\n';
-      print_text(*result.clip, result.warnings, analysis);
+      print_text(*result.clip, result.warnings, findings);
     }
   });
 }

@@ -14,11 +14,9 @@ add_library(keyscope_motion
 )
 target_include_directories(keyscope_motion PUBLIC include)
 find_package(Threads REQUIRED)
-# keyscope_extract only for clip_analysis' three calls into the key-frame library
-# (first_frame_is_tpose, make_angles_continuous(Clip&), find_glitches(const Clip&), whose header
-# returns extract::Glitch): they are to move to an analysis library in app/, and this link with
-# them. Nothing else in engine/ includes keyscope/extract/.
-target_link_libraries(keyscope_motion PUBLIC keyscope_base Eigen3::Eigen keyscope_extract
+# Nothing in engine/ includes keyscope/extract/: the checks that need the key-frame library on a
+# whole Clip (T-pose, Euler filter, glitches) are app/analysis/clip_checks.
+target_link_libraries(keyscope_motion PUBLIC keyscope_base Eigen3::Eigen
   PRIVATE FastFloat::fast_float Threads::Threads keyscope_warnings)
 
 # keyscope_render (the GL renderer) is added here by the viewer work; it may link

@@ -3,6 +3,7 @@
 # (analysis::to_json). No CLI11, no GL, no ImGui: it throws typed errors (errors.hpp), and only
 # the commands turn them into exit codes.
 add_library(keyscope_analysis STATIC
+  clip_checks.cpp
   loaded_clip.cpp
   request.cpp
   run.cpp

@@ -9,6 +9,7 @@
 #include "errors.hpp"
 #include "keyscope/extract/tpose.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
+#include "clip_checks.hpp"
 #include "keyscope/motion/clip_analysis.hpp"
 
 namespace keyscope::analysis {
@@ -32,7 +33,7 @@ void measure_bounds(const motion::PositionMatrix& p, Eigen::Vector3f& box_min, E
 
 void apply_reading(motion::Clip& clip, const MotionReading& reading) {
   clip.position_channels = reading.position_channels;
-  if (reading.euler_filter) motion::make_angles_continuous(clip);
+  if (reading.euler_filter) make_angles_continuous(clip);
 }
 
 motion::Clip LoadedClip::clip_with_channels(const base::ChannelMatrix& channels) const {

@@ -7,6 +7,7 @@
 #include "analysis/errors.hpp"
 #include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/methods.hpp"
+#include "method_comparison.hpp"
 #include "weight_presets.hpp"
 
 namespace keyscope::viewer {
@@ -51,38 +52,6 @@ ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& r
     view.error = error.what();
     return view;
   }
-}
-
-// Every registry method at one count, measured as `keyscope compare` measures, and each one's
-// total squared error over the optimum's.
-std::vector<MethodComparison> compare_methods(const LoadedClip& clip, const ExtractionRequest& request, int key_count) {
-  analysis::Request base = analysis_request(clip, request);
-  base.max_error.reset();
-  base.keys = key_count;
-  std::vector<MethodComparison> rows;
-  double optimal = 0.0;
-  for (const extract::KeyMethod& method : extract::key_methods()) {
-    MethodComparison row;
-    row.method = std::string(method.name);
-    try {
-      base.method = row.method;
-      const analysis::Run run = analysis::run(clip, base, nullptr, {.use_clip_workers = true});
-      row.keys = static_cast<int>(run.keys.size());
-      row.eq7 = run.eq7.eq7;
-      row.sum_squared = run.eq7.sum_squared;
-      row.position_mean_cm = run.position.mean_cm();
-      row.position_max_cm = run.position.max_cm();
-      row.time_ms = run.time_ms;
-      if (row.method == "optimal") optimal = row.sum_squared;
-    } catch (const std::exception& e) {
-      row.error = e.what();
-    }
-    rows.push_back(std::move(row));
-  }
-  for (MethodComparison& row : rows)
-    if (row.error.empty())
-      row.ratio_to_optimal = optimal > 0.0 ? row.sum_squared / optimal : (row.sum_squared == 0.0 ? 1.0 : 0.0);
-  return rows;
 }
 
 }  // namespace
@@ -139,7 +108,7 @@ Extractor library_extractor() {
   for (const extract::KeyMethod& method : extract::key_methods()) extractor.methods.emplace_back(method.name);
   extractor.run = run_extraction;
   extractor.preset_weights = preset_weights;
-  extractor.compare = compare_methods;
+  extractor.compare = compare_methods_at;
   return extractor;
 }
 

@@ -7,6 +7,9 @@ keyscope_add_test(test_viewer_state
 keyscope_add_test(test_analysis
   SOURCES test_analysis.cpp
   LIBS keyscope_analysis)
+keyscope_add_test(test_clip_checks
+  SOURCES test_clip_checks.cpp
+  LIBS keyscope_analysis)
 
 # `keyscope extract`, `compare`, `table` end to end on the CMU clips (runs the built binary).
 keyscope_add_test(test_cli_extract
@@ -25,7 +28,7 @@ endif()
 # batch, reduce and compare end to end (runs the built keyscope executable).
 keyscope_add_test(test_cli_methods
   SOURCES test_cli_methods.cpp test_cli_compare.cpp
-  LIBS keyscope_motion nlohmann_json::nlohmann_json)
+  LIBS keyscope_analysis nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_methods keyscope)
 
 # The same state on the real reader and extraction library (CMU clips).
@@ -148,5 +151,5 @@ add_dependencies(test_cmd_info keyscope)
 # triples, wraps), glitches and fast kicks, and the second studio's clips when ../shared is there.
 keyscope_add_test(test_real_data
   SOURCES test_real_data.cpp
-  LIBS keyscope_motion nlohmann_json::nlohmann_json)
+  LIBS keyscope_motion keyscope_extract nlohmann_json::nlohmann_json)
 add_dependencies(test_real_data keyscope)

@@ -16,7 +16,7 @@
 
 #include "cli_run.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
-#include "keyscope/motion/clip_analysis.hpp"
+#include "analysis/clip_checks.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace fs = std::filesystem;
@@ -260,7 +260,7 @@ TEST(CliReduce, KeyFramesReadBackWithTheirFrameNumbers) {
   // reduce writes the continuous angles (the Euler filter every command reads a clip with): the
   // filtered clip's numbers at the keys, the file's poses.
   keyscope::motion::Clip continuous = *original.clip;
-  const keyscope::base::AngleContinuity filtered = keyscope::motion::make_angles_continuous(continuous);
+  const keyscope::base::AngleContinuity filtered = keyscope::analysis::make_angles_continuous(continuous);
   EXPECT_GT(filtered.wraps + filtered.flips, 0);  // 01_03 has both: the comparison below is not the file's
   const nlohmann::json keys = read_json(dir / "keys.keys.json");
   ASSERT_EQ(keys["keys"].size(), 40u);
@@ -291,7 +291,7 @@ TEST(CliReduce, ResampledClipIsFullRateAndExactAtTheKeys) {
   EXPECT_EQ(info["method"], "budget");
   EXPECT_LE(info["error"]["position_max_cm"].get<double>(), 2.0);
   keyscope::motion::Clip continuous = *original.clip;  // reduce writes the continuous angles
-  keyscope::motion::make_angles_continuous(continuous);
+  keyscope::analysis::make_angles_continuous(continuous);
   for (const auto& key : info["keys"]) {
     for (int c = 0; c < original.clip->channel_count; ++c)
       EXPECT_NEAR(full.clip->value(key.get<int>(), c), continuous.value(key.get<int>(), c), 1e-4);

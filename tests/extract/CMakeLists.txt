@@ -23,7 +23,7 @@ keyscope_add_test(test_extract_cmu
 # The same methods on the real CMU clips (read with the motion layer's reader).
 keyscope_add_test(test_methods_cmu
   SOURCES test_methods_cmu.cpp
-  LIBS keyscope_extract keyscope_motion)
+  LIBS keyscope_extract keyscope_analysis)
 
 # Pose-space ISODATA's temporal candidate window, against the exhaustive oracle (synthetic and CMU).
 keyscope_add_test(test_pose_window
@@ -48,4 +48,4 @@ keyscope_add_test(test_rotation_distance
 # otherwise).
 keyscope_add_test(test_threshold_real_clips
   SOURCES test_threshold_real_clips.cpp
-  LIBS keyscope_motion keyscope_extract)
+  LIBS keyscope_analysis)

@@ -12,7 +12,7 @@
 #include "keyscope/extract/optimal.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
-#include "keyscope/motion/clip_analysis.hpp"
+#include "analysis/clip_checks.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace kb = keyscope::base;
@@ -30,7 +30,7 @@ km::Clip load(const std::string& name, bool filtered = true) {
     ADD_FAILURE() << result.error->to_string();
     return {};
   }
-  if (filtered) km::make_angles_continuous(*result.clip);
+  if (filtered) keyscope::analysis::make_angles_continuous(*result.clip);
   return std::move(*result.clip);
 }
 

@@ -26,7 +26,7 @@
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/tpose.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
-#include "keyscope/motion/clip_analysis.hpp"
+#include "analysis/clip_checks.hpp"
 
 namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
@@ -127,7 +127,7 @@ Prepared read_as_the_commands_do(const std::filesystem::path& path) {
     ADD_FAILURE() << path << ": " << read.error->to_string();
     return {};
   }
-  keyscope::motion::make_angles_continuous(*read.clip);
+  keyscope::analysis::make_angles_continuous(*read.clip);
   Prepared prepared{keyscope::motion::to_motion_data(*read.clip), {}};
   prepared.glitches = ke::find_glitches(prepared.motion);
   return prepared;

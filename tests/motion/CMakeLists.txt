@@ -1,5 +1,4 @@
-# keyscope_extract: the T-pose, Euler filter and glitch calls of clip_analysis and the
-# reconstructions the forward kinematics are checked on.
+# keyscope_extract: the reconstructions the forward kinematics are checked on.
 keyscope_add_test(test_motion
   SOURCES
     test_cmu_clips.cpp

@@ -1,4 +1,4 @@
-// What clip_analysis guesses about a clip: the length unit and the cgspeed T-pose frame.
+// What clip_analysis guesses about a clip: the length unit.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -32,17 +32,6 @@ TEST(ClipAnalysis, UnitsGuessOnScaledSkeletons) {
   EXPECT_EQ(guess_units(skeleton_of_height(68)).unit, LengthUnit::Inches);
   EXPECT_EQ(guess_units(skeleton_of_height(30)).unit, LengthUnit::CmuUnits);
   EXPECT_DOUBLE_EQ(guess_units(skeleton_of_height(30)).skeleton_height, 30.0);
-}
-
-TEST(ClipAnalysis, CgspeedTPoseFrame) {
-  EXPECT_TRUE(first_frame_is_tpose(read_cmu("01_01.bvh")));
-  EXPECT_TRUE(first_frame_is_tpose(read_cmu("01_03.bvh")));
-  EXPECT_FALSE(first_frame_is_tpose(read_cmu("Boxing_Toes.bvh")));
-  // The same clip without its first frame has no T-pose.
-  Clip clip = read_cmu("01_01.bvh");
-  clip.values.erase(clip.values.begin(), clip.values.begin() + clip.channel_count);
-  --clip.frame_count;
-  EXPECT_FALSE(first_frame_is_tpose(clip));
 }
 
 }  // namespace

@@ -6,9 +6,6 @@
 #include <limits>
 #include <vector>
 
-#include "keyscope/extract/continuous.hpp"
-#include "keyscope/extract/glitches.hpp"
-#include "keyscope/extract/tpose.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
 
 namespace keyscope::motion {
@@ -78,27 +75,6 @@ PositionChannelUse position_channel_use(const Clip& clip) {
   }
   return use;
 }
-
-bool first_frame_is_tpose(const Clip& clip) {
-  std::vector<int> rotation_columns;
-  for (const Joint& joint : clip.joints)
-    for (std::size_t c = 0; c < joint.channels.size(); ++c)
-      if (is_rotation(joint.channels[c])) rotation_columns.push_back(joint.first_column + static_cast<int>(c));
-  return extract::first_frame_is_tpose(clip.motion(), rotation_columns);
-}
-
-base::AngleContinuity make_angles_continuous(Clip& clip) {
-  // The joint layout without copying the channels: to_motion_data of a clip with no frames.
-  Clip layout;
-  layout.joints = clip.joints;
-  layout.channel_count = clip.channel_count;
-  const base::MotionData motion = to_motion_data(layout);
-  Eigen::Map<base::ChannelMatrix> values(clip.values.data(), clip.frame_count, clip.channel_count);
-  clip.angle_filter = extract::make_angles_continuous(values, motion.joints);
-  return *clip.angle_filter;
-}
-
-std::vector<extract::Glitch> find_glitches(const Clip& clip) { return extract::find_glitches(to_motion_data(clip)); }
 
 int joint_index_of_motion_joint(const Clip& clip, int motion_joint) {
   int seen = 0;

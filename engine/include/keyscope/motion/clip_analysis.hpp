@@ -1,13 +1,10 @@
 #pragma once
-// What can be guessed about a clip beyond what the file states: its length unit, and whether
-// frame 0 is the extra T-pose that the cgspeed conversion of the CMU database puts first; how the
-// position channels are used.
+// What can be guessed about a clip beyond what the file states: its length unit and how the
+// position channels are used. (The checks that need the key-frame library, the T-pose frame,
+// the Euler filter and marker glitches, are analysis::clip_checks.hpp in app/.)
 
 #include <string_view>
-#include <vector>
 
-#include "keyscope/base/angle_continuity.hpp"
-#include "keyscope/extract/glitches.hpp"
 #include "keyscope/motion/clip.hpp"
 
 namespace keyscope::motion {
@@ -48,21 +45,8 @@ struct PositionChannelUse {
 };
 PositionChannelUse position_channel_use(const Clip& clip);
 
-// True when frame 0 looks like the cgspeed conversion's added T-pose: extract::first_frame_is_tpose
-// (the one implementation, also behind `--tpose auto`) on the clip's rotation channels. The
-// reader keeps the frame (the paper's frame counts include it); callers may skip it.
-bool first_frame_is_tpose(const Clip& clip);
-
-// The Euler filter (extract::make_angles_continuous) on the clip's own values, in place: every
-// joint's triples continuous in time, the poses the same. The commands and the viewer run it
-// right after reading a clip, so that interpolation, Eq. 7, every method, `reduce` and the
-// viewer see continuous angles; the report says how many wraps and flips it removed.
-base::AngleContinuity make_angles_continuous(Clip& clip);
-
-// Marker glitches of the clip (extract::find_glitches); Glitch::joint indexes the clip's
-// ROOTs and JOINTs without end sites (to_motion_data's order): joint_index_of_motion_joint maps
-// it to Clip::joints.
-std::vector<extract::Glitch> find_glitches(const Clip& clip);
+// The clip's ROOTs and JOINTs without end sites are numbered in to_motion_data's order (the
+// order of extract::Glitch::joint, for example): this maps such a number to Clip::joints.
 int joint_index_of_motion_joint(const Clip& clip, int motion_joint);
 
 }  // namespace keyscope::motion
