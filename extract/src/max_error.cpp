@@ -76,10 +76,20 @@ int farthest_within(const SegmentMaxError& error, int from, int last, double tol
 
 }  // namespace
 
-base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance) {
+base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance,
+                         const base::KeySet& pinned) {
   const int n = bounds.frame_count();
   if (n <= 0) return {};
   if (n == 1) return {0};
+  // The farthest end a segment from each start may reach: the first pin after it (n - 1: none).
+  std::vector<int> farthest_end(static_cast<size_t>(n), n - 1);
+  {
+    std::vector<char> is_pin(static_cast<size_t>(n), 0);
+    for (const int p : pinned)
+      if (p > 0 && p < n - 1) is_pin[static_cast<size_t>(p)] = 1;
+    for (int i = n - 2; i >= 0; --i)
+      farthest_end[static_cast<size_t>(i)] = is_pin[static_cast<size_t>(i + 1)] ? i + 1 : farthest_end[static_cast<size_t>(i + 1)];
+  }
   // Breadth-first over key frames: dist[j] = fewest segments from frame 0 to a key at j.
   std::vector<int> parent(n, -1);
   std::vector<char> reached(n, 0);
@@ -99,7 +109,7 @@ base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, 
       }
   for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
     const int i = queue[head];
-    for (int j = i + 1; j < n; ++j) {
+    for (int j = i + 1; j <= farthest_end[static_cast<size_t>(i)]; ++j) {
       // Frame j - 1 just joined the interior (frames i+1 .. j-1): if a window of the interior
       // ending there fits no line within the tolerance, no chord from i to j or beyond does.
       if (j >= i + 2 && first_bad_window[static_cast<size_t>(j - 1)] <= j - 1 - i) break;

@@ -55,6 +55,23 @@ base::KeySet select_keys(std::string_view name, const base::MotionData& motion, 
   return method->select(motion, settings, key_count);
 }
 
+bool forces_pins(std::string_view name) { return name == "optimal"; }
+
+base::KeySet with_pins(const base::KeySet& keys, const base::KeySet& pinned) {
+  base::KeySet merged = keys;
+  merged.insert(merged.end(), pinned.begin(), pinned.end());
+  std::sort(merged.begin(), merged.end());
+  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+  return merged;
+}
+
+base::KeySet select_keys(std::string_view name, const base::MotionData& motion, const Settings& settings,
+                         int key_count, const base::KeySet& pinned) {
+  if (pinned.empty()) return select_keys(name, motion, settings, key_count);
+  if (name == "optimal") return optimal_method(motion, settings, key_count, pinned);
+  return with_pins(select_keys(name, motion, settings, key_count), pinned);
+}
+
 int default_key_count(const base::MotionData& motion, const Settings& settings, int key_count) {
   const int frames = motion.frame_count();
   const int count = key_count > 0 ? key_count : paper_key_count(frames, motion.frame_time, settings);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "keyscope/extract/simplify.hpp"
@@ -12,8 +13,30 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-int clamp_count(int key_count, int frames) {
-  return frames == 0 ? 0 : std::clamp(key_count, std::min(2, frames), frames);
+int clamp_count(int key_count, int frames, int forced = 0) {
+  return frames == 0 ? 0 : std::clamp(std::max(key_count, forced), std::min(2, frames), frames);
+}
+
+// Per end frame j, the lowest start a segment ending there may have: the last forced key before
+// j (a segment from further back would jump over it, and its key set would lack that key).
+// Empty without pins (every start allowed). Non-decreasing in j.
+std::vector<int> lowest_starts(const base::KeySet& forced, int frames) {
+  if (forced.size() <= 2) return {};
+  std::vector<int> lowest(static_cast<size_t>(frames), 0);
+  size_t next = 0;  // forced[next] is the first forced key >= j
+  for (int j = 0; j < frames; ++j) {
+    while (next < forced.size() && forced[next] < j) ++next;
+    lowest[static_cast<size_t>(j)] = next > 0 ? forced[next - 1] : 0;
+  }
+  return lowest;
+}
+
+int lowest_start(const std::vector<int>& lowest, int j) {
+  return lowest.empty() ? 0 : lowest[static_cast<size_t>(j)];
+}
+
+bool is_forced(const base::KeySet& forced, int frame) {
+  return std::binary_search(forced.begin(), forced.end(), frame);
 }
 
 base::KeySet evenly_spaced(int frames, int count) {
@@ -34,12 +57,14 @@ struct SegmentSet {
 // Facts 1 and 2 of optimal.hpp: every segment of cost <= bound, and no other whose interior
 // line fit is above it. reach(j) never decreases with j (a longer interior fits no better), so
 // two pointers find every reach in O(N) line fits.
-SegmentSet segments_within(const ChordCost& cost, double bound, int max_length = 0) {
+// With pins, `lowest` (lowest_starts) raises each end's first start past the pins before it.
+SegmentSet segments_within(const ChordCost& cost, double bound, int max_length = 0,
+                           const std::vector<int>& lowest = {}) {
   const int n = cost.frame_count();
   std::vector<int> first(static_cast<size_t>(n), 0);
   for (int j = 1, reach = 0; j < n; ++j) {
     while (reach < j - 1 && cost.interior_line_fit(reach, j) > bound) ++reach;
-    first[j] = max_length > 0 ? std::max(reach, j - max_length) : reach;
+    first[j] = std::max(max_length > 0 ? std::max(reach, j - max_length) : reach, lowest_start(lowest, j));
   }
   SegmentSet set;
   set.offset.assign(static_cast<size_t>(n) + 1, 0);
@@ -166,11 +191,13 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
 // key whose removal adds the least cost (joining its two segments). Only an upper bound (fact 1):
 // when no price gives exactly K keys, the set just above K is close to the optimum, and a close
 // bound lets the Lagrangian filter below drop most segments.
-base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count) {
+// Forced keys are never dropped (the result may then keep more than `key_count`).
+base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count, const base::KeySet& forced = {}) {
   while (static_cast<int>(keys.size()) > key_count && keys.size() > 2) {
-    size_t drop = 1;
+    size_t drop = 0;
     double least = kInfinity;
     for (size_t k = 1; k + 1 < keys.size(); ++k) {
+      if (is_forced(forced, keys[k])) continue;
       const double added = cost.segment(keys[k - 1], keys[k + 1]) - cost.segment(keys[k - 1], keys[k]) -
                            cost.segment(keys[k], keys[k + 1]);
       if (added < least) {
@@ -178,9 +205,20 @@ base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count)
         drop = k;
       }
     }
+    if (drop == 0) break;  // only forced keys left inside
     keys.erase(keys.begin() + static_cast<long>(drop));
   }
   return keys;
+}
+
+// A feasible set for fact 1 under pins: `keys` with the forced keys added, trimmed back to
+// `key_count`. Empty when it cannot be brought to that count.
+base::KeySet holding_forced(const ChordCost& cost, const base::KeySet& keys, const base::KeySet& forced,
+                            int key_count) {
+  base::KeySet merged;
+  std::set_union(keys.begin(), keys.end(), forced.begin(), forced.end(), std::back_inserter(merged));
+  merged = trimmed_to(cost, std::move(merged), key_count, forced);
+  return static_cast<int>(merged.size()) == key_count ? merged : base::KeySet{};
 }
 
 // Fact 4 (optimal.hpp): the priced values G of a programme run on segments no longer than `cap`
@@ -200,8 +238,11 @@ struct Segment {
   double cost;
 };
 
+// With pins, only the starts i >= lowest_start(j) are segments of the graph: the others are
+// skipped (a range's bound stays valid for the part of it that is left).
 std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Priced& priced,
-                                              double price, int cap, std::int64_t& checked) {
+                                              double price, int cap, std::int64_t& checked,
+                                              const std::vector<int>& lowest = {}) {
   const int n = cost.frame_count();
   std::vector<Segment> relaxing;
   // Range minima of G over aligned power-of-two ranges: node k covers [lo, hi] of its level.
@@ -218,12 +259,13 @@ std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Price
   for (int j = cap + 1; j < n; ++j) {
     const double target = priced.value[j];
     const double tolerance = 1e-9 * std::max(1.0, std::abs(target));
-    const int last_start = j - cap - 1;  // starts 0 .. last_start
+    const int last_start = j - cap - 1;  // starts first_start .. last_start
+    const int first_start = lowest_start(lowest, j);
     stack.assign(1, Node{1, 0, leaves - 1});
     while (!stack.empty()) {
       const Node node = stack.back();
       stack.pop_back();
-      if (node.lo > last_start) continue;
+      if (node.lo > last_start || node.hi < first_start) continue;
       if (node.lo == node.hi) {  // one start: the test of a plain scan
         const int i = node.lo;
         const double fit = cost.interior_line_fit(i, j);
@@ -316,22 +358,36 @@ base::KeySet layered(const SegmentSet& set, int frames, int key_count) {
 
 }  // namespace
 
-OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count) {
+base::KeySet forced_keys(const base::KeySet& pinned, int frames) {
+  base::KeySet forced;
+  if (frames <= 0) return forced;
+  forced.push_back(0);
+  for (const int p : pinned)
+    if (p > 0 && p < frames) forced.push_back(p);
+  forced.push_back(frames - 1);
+  std::sort(forced.begin(), forced.end());
+  forced.erase(std::unique(forced.begin(), forced.end()), forced.end());
+  return forced;
+}
+
+OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count, const base::KeySet& pinned) {
   const int n = cost.frame_count();
   OptimalResult result;
-  key_count = clamp_count(key_count, n);
+  const base::KeySet forced = forced_keys(pinned, n);
+  key_count = clamp_count(key_count, n, static_cast<int>(forced.size()));
   if (n <= 2 || key_count == n) {
     for (int f = 0; f < n && static_cast<int>(result.keys.size()) < key_count; ++f)
       result.keys.push_back(f);
     result.cost = 0.0;
     return result;
   }
-  // Every segment, no pruning.
+  // Every segment that jumps over no forced key, no pruning.
+  const std::vector<int> lowest = lowest_starts(forced, n);
   SegmentSet all;
   all.offset.assign(static_cast<size_t>(n) + 1, 0);
   for (int j = 0; j < n; ++j) {
     all.offset[j] = all.size();
-    for (int i = 0; i < j; ++i) {
+    for (int i = j > 0 ? lowest_start(lowest, j) : 0; i < j; ++i) {
       all.start.push_back(i);
       all.cost.push_back(cost.segment(i, j));
     }
@@ -347,18 +403,30 @@ OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count) {
 OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options) {
   const int n = cost.frame_count();
   OptimalResult result;
-  key_count = clamp_count(key_count, n);
-  if (n <= 2 || key_count == n) return optimal_keys_plain(cost, key_count);
+  const base::KeySet forced = forced_keys(options.pinned, n);
+  key_count = clamp_count(key_count, n, static_cast<int>(forced.size()));
+  if (n <= 2 || key_count == n) return optimal_keys_plain(cost, key_count, options.pinned);
+  if (key_count == static_cast<int>(forced.size())) {  // the pins leave nothing to choose
+    result.keys = forced;
+    result.cost = cost.key_set(result.keys);
+    return result;
+  }
   const int segments = key_count - 1;
+  // Pins: the graph of segments that jump over none (optimal.hpp), empty without pins.
+  const std::vector<int> lowest = lowest_starts(forced, n);
+  const bool pinned = !lowest.empty();
 
-  // Fact 1: a feasible key set bounds the optimum.
+  // Fact 1: a feasible key set bounds the optimum (with pins: one that holds them).
   base::KeySet best = simplify_keys(cost, SimplifyOptions{key_count, 0.0});
-  double upper = cost.key_set(best);
-  const base::KeySet uniform = evenly_spaced(n, key_count);
-  if (const double u = cost.key_set(uniform); u < upper) {
+  if (pinned) best = holding_forced(cost, best, forced, key_count);
+  double upper = best.empty() ? kInfinity : cost.key_set(best);
+  base::KeySet uniform = evenly_spaced(n, key_count);
+  if (pinned) uniform = holding_forced(cost, uniform, forced, key_count);
+  if (const double u = uniform.empty() ? kInfinity : cost.key_set(uniform); u < upper) {
     upper = u;
     best = uniform;
   }
+  if (best.empty()) return optimal_keys_plain(cost, key_count, options.pinned);  // never: K >= the forced count
   // A closer bound from the same programme on short segments only (any key set it finds is
   // feasible for the whole problem): the full segment set below shrinks with the bound.
   // Fact 4 makes it the answer when no longer segment would improve it at the same price.
@@ -368,7 +436,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   double gap_price = -1.0;
   if (options.lagrangian) {
     const int cap = std::max(8, 4 * (n - 1) / segments);
-    SegmentSet graph = segments_within(cost, kInfinity, cap);
+    SegmentSet graph = segments_within(cost, kInfinity, cap, lowest);
     double hint = -1.0;
     gap_price = -1.0;
     for (int round = 0; round < 20; ++round) {
@@ -379,7 +447,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
         // A duality gap at this count: the full programme decides, with the closest bound the
         // priced sets give.
         if (!search.too_many.empty())
-          if (const base::KeySet trimmed = trimmed_to(cost, search.too_many, key_count);
+          if (const base::KeySet trimmed = trimmed_to(cost, search.too_many, key_count, forced);
               static_cast<int>(trimmed.size()) == key_count && cost.key_set(trimmed) < upper) {
             upper = cost.key_set(trimmed);
             best = trimmed;
@@ -394,7 +462,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
       Priced priced;
       priced_forward(graph, n, search.price, priced);
       std::vector<Segment> relaxing =
-          long_segments_that_relax(cost, priced, search.price, cap, result.stats.verified_segments);
+          long_segments_that_relax(cost, priced, search.price, cap, result.stats.verified_segments, lowest);
       if (relaxing.empty()) {
         result.keys = search.keys;
         result.cost = cost.key_set(result.keys);
@@ -412,7 +480,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   result.stats.upper_bound = upper;
   // A hair of slack so that rounding in the O(D) formulas never drops a segment of the optimum.
   const double slack = 1e-9 * upper + 1e-12;
-  const SegmentSet candidates = segments_within(cost, upper + slack);
+  const SegmentSet candidates = segments_within(cost, upper + slack, 0, lowest);
   result.stats.candidate_segments = candidates.size();
 
   SegmentSet filtered;
@@ -460,7 +528,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   if (result.keys.empty()) {
     // Rounding in the pruning bound (values of large magnitude) removed every path, even the
     // optimum's: the unpruned programme is exact (fuzz_extract found a key set with frame -1 here).
-    OptimalResult plain = optimal_keys_plain(cost, key_count);
+    OptimalResult plain = optimal_keys_plain(cost, key_count, options.pinned);
     plain.stats = result.stats;
     return plain;
   }

@@ -44,7 +44,7 @@ TEST(Optimal, MatchesBruteForceOnSmallClips) {
     for (int k = 2; k <= 7; ++k) {
       const double brute = brute_force_optimum(cost, k);
       for (bool lagrangian : {true, false}) {
-        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian, {}});
         expect_valid_key_set(fast.keys, 14, k);
         EXPECT_LE(relative(fast.cost, brute), 1e-9) << "seed " << seed << " k " << k;
       }
@@ -63,7 +63,7 @@ TEST(Optimal, MatchesThePlainProgrammeOnLargerClips) {
     for (int k : {3, 8, 22, 40, 90}) {
       const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
       for (bool lagrangian : {true, false}) {
-        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian, {}});
         expect_valid_key_set(fast.keys, 500, k);
         EXPECT_LE(relative(fast.cost, plain.cost), 1e-9) << "seed " << seed << " k " << k;
         EXPECT_LE(fast.cost, fast.stats.upper_bound * (1 + 1e-12));

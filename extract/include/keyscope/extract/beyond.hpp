@@ -10,6 +10,9 @@ namespace keyscope::extract {
 
 // "optimal": the exact minimum of Eq. 7's sum for the count (optimal.hpp).
 base::KeySet optimal_method(const base::MotionData& motion, const Settings& settings, int key_count);
+// The same with forced keys (optimal.hpp: the optimum among the key sets that hold `pinned`).
+base::KeySet optimal_method(const base::MotionData& motion, const Settings& settings, int key_count,
+                            const base::KeySet& pinned);
 // "minimax": the smallest largest channel error for the count, greedy (max_error.hpp).
 base::KeySet minimax_method(const base::MotionData& motion, const Settings& settings, int key_count);
 // "simplify": curve simplification, Lim and Thalmann 2001 (simplify.hpp).

@@ -38,7 +38,13 @@ SegmentMaxError point_max_error(const base::ChannelMatrix& positions);
 // of a segment within the tolerance is within it of the chord, which gives the stopping rule.
 // First and last frame included; 0 frames give {}, 1 frame {0}. Among sets of the fewest keys,
 // the one whose keys come earliest (breadth-first order): deterministic.
-base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance);
+// `pinned` frames (forced keys, in any order; outside the clip ignored) are in the result, and it
+// is the fewest keys among the sets that hold them: the search's segments jump over no pin (a
+// set holds pin p exactly when none of its segments (i, j) has i < p < j), so each start tries
+// the ends up to the next pin only. The stopping rule is a property of a segment's interior and
+// stays a valid reason to stop; breadth-first search finds the fewest segments in any graph.
+base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance,
+                         const base::KeySet& pinned = {});
 
 // The greedy (not always the fewest): from each key, the farthest end found by doubling and
 // bisecting that is within the tolerance.

@@ -28,6 +28,18 @@ const KeyMethod* find_key_method(std::string_view name);  // nullptr when unknow
 base::KeySet select_keys(std::string_view name, const base::MotionData& motion, const Settings& settings,
                    int key_count);
 
+// The method's keys holding every `pinned` frame (forced keys; in any order, duplicates allowed;
+// the caller refuses frames outside the clip). A method that forces_pins keeps them as
+// constraints of its search: "optimal" is then the exact optimum among the key sets that hold
+// them, at the asked count (raised to the pins and the two ends when below). Every other method
+// returns its own keys with the pins added, so it may return more keys than asked.
+base::KeySet select_keys(std::string_view name, const base::MotionData& motion, const Settings& settings,
+                         int key_count, const base::KeySet& pinned);
+bool forces_pins(std::string_view name);
+
+// Sorted union of a key set and pinned frames (in any order, duplicates allowed).
+base::KeySet with_pins(const base::KeySet& keys, const base::KeySet& pinned);
+
 // The count a baseline takes for key_count <= 0, clamped to the clip: K + 2.
 int default_key_count(const base::MotionData& motion, const Settings& settings, int key_count);
 

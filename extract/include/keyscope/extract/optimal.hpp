@@ -33,6 +33,16 @@
 //      smallest G of all, ran about 265 line fits per frame on 01_03). With fact 3 this
 //      certifies the capped answer. Any segment that does relax is added to the capped set and
 //      the priced programme re-run (column generation) until none does.
+//
+// Pinned frames (forced keys, `--pin`): a key set holds a frame p exactly when none of its
+// segments (i, j) has i < p < j, so the optimum among sets that hold the pins is the same
+// programme over the segments that jump over no pin: each end j keeps only the starts
+// i >= the last pin before j. The four facts hold over that smaller graph unchanged: fact 1
+// needs a feasible set, so its bound is taken from sets that hold the pins (the simplified and
+// the uniform set with the pins added, trimmed back to K without dropping one); fact 2 only
+// raises each end's first start, which stays non-decreasing in j; facts 3 and 4 are statements
+// about shortest paths in whatever graph the programme runs on, and the relaxation search of
+// fact 4 scans only the starts that graph has.
 
 #include <cstdint>
 
@@ -44,6 +54,9 @@ struct OptimalOptions {
   // Try the Lagrangian certificate first (fact 3). Off: always run the layered programme over
   // the pruned segments (tests use it to exercise that path).
   bool lagrangian = true;
+  // Frames every key set must hold (forced keys): in any order, duplicates and the end frames
+  // allowed, frames outside the clip ignored. The count then includes them.
+  base::KeySet pinned;
 };
 
 struct OptimalStats {
@@ -63,8 +76,13 @@ struct OptimalResult {
   OptimalStats stats;
 };
 
-// key_count is clamped to [min(2, N), N]; an empty clip gives an empty key set.
+// key_count is clamped to [min(2, N), N], and raised to the forced keys' count (the pins and
+// the two ends) when it is below it; an empty clip gives an empty key set.
 OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options = {});
-OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count);
+OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count, const base::KeySet& pinned = {});
+
+// The forced keys of a clip of `frames` frames: the pins inside it, sorted and unique, with the
+// first and last frame.
+base::KeySet forced_keys(const base::KeySet& pinned, int frames);
 
 }  // namespace keyscope::extract
