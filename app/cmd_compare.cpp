@@ -109,6 +109,9 @@ nlohmann::json method_json(const analysis::LoadedClip& clip, const analysis::Run
   const nlohmann::json full = analysis::to_json(clip, run);
   nlohmann::json one;
   for (const char* field : {"method", "keys", "key_count", "compression", "time_ms", "error"}) one[field] = full[field];
+  // With --pin: which keys are pinned and how (analysis::to_json writes them only then).
+  for (const char* field : {"pinned", "key_count_asked", "pin_mode"})
+    if (full.contains(field)) one[field] = full[field];
   one["ratio_to_optimal"] = ratio_json(run.eq7.sum_squared, optimal_sum_squared);
   const double position_sum = run.keys.empty() ? 0.0 : position_chord.key_set(run.keys);
   one["position_chord_sum_squared"] = position_sum;
@@ -280,7 +283,7 @@ void register_compare(CLI::App& app) {
       for (const extract::KeyMethod& method : extract::key_methods())
         if (method.honours_key_count) block.runs.push_back(run_at(clip, request, std::string(method.name), block.key_count));
       block.optimal_sum_squared = optimal_run(block).eq7.sum_squared;
-      const extract::OptimalResult positions = extract::optimal_keys(position_chord, block.key_count);
+      const extract::OptimalResult positions = extract::optimal_keys(position_chord, block.key_count, {.pinned = request.pinned});
       block.optimal_position_sum_squared = positions.cost;
       block.optimal_position_keys = positions.keys;
     }
@@ -295,7 +298,7 @@ void register_compare(CLI::App& app) {
       isodata_position_floor = same_count->optimal_position_sum_squared;
     } else {
       isodata_floor = run_at(clip, request, "optimal", isodata_count).eq7.sum_squared;
-      isodata_position_floor = extract::optimal_keys(position_chord, isodata_count).cost;
+      isodata_position_floor = extract::optimal_keys(position_chord, isodata_count, {.pinned = request.pinned}).cost;
     }
 
     nlohmann::json json;

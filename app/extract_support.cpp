@@ -1,5 +1,7 @@
 #include "extract_support.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -38,6 +40,22 @@ std::string number_text(double value) {
 }
 
 }  // namespace
+
+bool parse_pins(const std::string& text, base::KeySet& out) {
+  out.clear();
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    int frame = -1;
+    const char* first = text.data() + begin;
+    const char* last = text.data() + end;
+    const auto [stop, error] = std::from_chars(first, last, frame);
+    if (first == last || error != std::errc() || stop != last || frame < 0) return false;
+    out.push_back(frame);
+    if (end == text.size()) return true;
+    begin = end + 1;
+  }
+}
 
 void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--weights", options.weights,
@@ -96,6 +114,17 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
   command.add_option("--iterations", options.iterations, "I, iterations (0: Eq. 6, floor(N/2K))")
       ->check(CLI::NonNegativeNumber)->default_str("0");
   command.add_flag("--no-band", options.no_band, "do not bring the final cluster count into [K/2, 2K]");
+  command.add_option("--pin", options.pin,
+                     "FRAMES kept as keys by every method, e.g. 0,120,350 (0-based; repeats are merged): the exact "
+                     "optimum and --max-error keep them as forced keys of their search (the count includes them), "
+                     "the other methods add them to their own keys; the JSON lists them as \"pinned\"")
+      ->type_name("FRAMES")
+      ->check([](const std::string& text) {
+        base::KeySet frames;
+        return parse_pins(text, frames) ? std::string()
+                                        : "expected frame numbers 0 or more separated by commas (0,120,350), found \"" +
+                                              text + "\"";
+      });
 }
 
 analysis::Request request_from(const ExtractOptions& options, const analysis::LoadedClip& clip) {
@@ -120,6 +149,9 @@ analysis::Request request_from(const ExtractOptions& options, const analysis::Lo
   request.tpose = parsed<extract::LeadingTPose>(options.tpose);
   request.glitches = parsed<extract::GlitchHandling>(options.glitches);
   request.interpolation = parsed<extract::Interpolation>(options.interp);
+  // A frame past the clip's end is refused by analysis::run, which knows the frames it runs on.
+  if (!options.pin.empty() && !parse_pins(options.pin, request.pinned))
+    throw analysis::InputError("--pin " + options.pin + ": expected frame numbers separated by commas");
   return request;
 }
 

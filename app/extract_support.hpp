@@ -33,7 +33,11 @@ struct ExtractOptions {
   int max_merges = 0;                  // L (0: half the count)
   int iterations = 0;                  // I (0: Eq. 6)
   bool no_band = false;
+  std::string pin;  // --pin: frames kept as keys, "0,120,350" (empty: none)
 };
+
+// "0,120,350" as frames; false for anything but whole numbers >= 0 separated by commas.
+bool parse_pins(const std::string& text, base::KeySet& out);
 
 // Adds the options above to a command (all with --help text and checked values).
 void add_extract_options(CLI::App& command, ExtractOptions& options);

@@ -35,6 +35,11 @@ struct Request {
   int keys = 0;
   // When set, replaces method and count: the fewest keys within the budget (method "budget").
   std::optional<Tolerance> max_error;
+  // Frames every method keeps as keys (`--pin`; sorted or not, duplicates allowed, each in the
+  // clip: run() refuses others). The exact optimum and the budget keep them as forced keys of
+  // their search (the fewest / best key sets that hold them); every other method gets them
+  // added to its own keys (extract::select_keys).
+  base::KeySet pinned;
   // The pipeline's settings. skip_leading_frames and bridged_glitches are not read from here:
   // they follow from `tpose` and `glitches` on the clip (settings_for).
   extract::Settings settings;

@@ -52,14 +52,28 @@ std::string known_methods() {
   return known;
 }
 
+// The request's pins, sorted and unique; InputError for a frame outside the clip.
+base::KeySet checked_pins(const LoadedClip& clip, const Request& request) {
+  const base::KeySet pins = extract::with_pins({}, request.pinned);
+  const int frames = clip.frame_count();
+  for (const int pin : pins)
+    if (pin < 0 || pin >= frames)
+      throw InputError(clip.path + ": --pin " + std::to_string(pin) + ": the clip has frames 0 to " +
+                       std::to_string(frames - 1));
+  return pins;
+}
+
 }  // namespace
 
 Run run(const LoadedClip& clip, const Request& request, const Run* previous, const RunOptions& options) {
   const extract::Settings settings = validated_settings(clip, request);
+  const base::KeySet pins = checked_pins(clip, request);
   if (request.max_error) {
     const auto start = Clock::now();
     base::KeySet keys = budget_keys(clip, request, *request.max_error);
-    return measure(clip, request, "budget", std::move(keys), ms_since(start), previous, options);
+    Run measured = measure(clip, request, "budget", std::move(keys), ms_since(start), previous, options);
+    measured.pinned = pins;
+    return measured;
   }
   const extract::KeyMethod* method = extract::find_key_method(request.method);
   if (method == nullptr) throw InputError("unknown method \"" + request.method + "\" (known: " + known_methods() + ")");
@@ -67,12 +81,13 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   std::optional<extract::ExtractionResult> isodata;
   std::shared_ptr<const extract::FrameFeatures> features;
   base::KeySet keys;
+  int asked = 0;
   auto start = Clock::now();
   try {
     if (request.method == "isodata") {
       features = features_for(clip, settings, previous);
       isodata = extract::extract_isodata(clip.motion, settings, features, workers);
-      keys = isodata->keys;
+      keys = pins.empty() ? isodata->keys : extract::with_pins(isodata->keys, pins);
     } else {
       // A fixed-count method without a count takes the count ISODATA finds with these settings.
       int count = request.keys;
@@ -81,7 +96,9 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
         count = static_cast<int>(extract::extract_isodata(clip.motion, settings, features, workers).keys.size());
       }
       start = Clock::now();  // the method alone
-      keys = extract::select_keys(request.method, clip.motion, settings, count);
+      keys = pins.empty() ? extract::select_keys(request.method, clip.motion, settings, count)
+                          : extract::select_keys(request.method, clip.motion, settings, count, pins);
+      asked = extract::default_key_count(clip.motion, settings, count);
     }
   } catch (const std::invalid_argument& error) {
     throw InputError(clip.path + ": " + error.what());
@@ -89,6 +106,8 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   Run measured = measure(clip, request, request.method, std::move(keys), ms_since(start), previous, options);
   measured.isodata = std::move(isodata);
   measured.features = std::move(features);
+  measured.pinned = pins;
+  if (!pins.empty()) measured.key_count_asked = asked;
   return measured;
 }
 
@@ -195,10 +214,10 @@ base::KeySet budget_keys(const LoadedClip& clip, const Request& request, const T
     // In the clip's units: the chord between the keys' world positions.
     const double limit = tolerance.value / clip.units_to_cm;
     const extract::ChordCost bounds(clip.positions);
-    keys = extract::budget_keys(extract::point_max_error(clip.positions), bounds, limit);
+    keys = extract::budget_keys(extract::point_max_error(clip.positions), bounds, limit, request.pinned);
   } else {
     const extract::ChordCost channels(motion.channels, motion.rotation_columns());
-    keys = extract::budget_keys(extract::channel_max_error(channels), channels, tolerance.value);
+    keys = extract::budget_keys(extract::channel_max_error(channels), channels, tolerance.value, request.pinned);
   }
   // The chord of world positions is not the clip's reconstruction (forward kinematics of
   // interpolated angles bends between keys; slerp differs from linear angles): repair where that

@@ -19,6 +19,10 @@ namespace keyscope::analysis {
 struct Run {
   std::string method;  // the request's method, or "budget"
   base::KeySet keys;
+  // The request's pins, sorted and unique (empty without), and the count the method was asked
+  // for before they were added (0: the method chose its count, ISODATA and the budget).
+  base::KeySet pinned;
+  int key_count_asked = 0;
   double time_ms = 0.0;  // the key selection alone
   std::optional<extract::ExtractionResult> isodata;  // the pipeline's full result (isodata only)
   extract::ChannelError eq7;                         // Eq. 7 over the rotation channels
@@ -41,7 +45,7 @@ struct RunOptions {
   bool keep_reconstruction = false;
 };
 
-// Runs the request on the clip. `previous` (a run on the same clip, or null) lends what does not
+// Runs the request on the clip (with its pins: Request::pinned). `previous` (a run on the same clip, or null) lends what does not
 // change: the features when only the weights moved, and the reconstruction of every segment
 // whose two keys stay neighbours (same interpolation), so a weight change that moves a few keys
 // recomputes a few segments. The result is bit for bit that of a run without `previous`.
@@ -55,7 +59,7 @@ Run measure(const LoadedClip& clip, const Request& request, std::string method, 
 
 // The budget's keys: the fewest (exact breadth-first search, max_error.hpp) so that the largest
 // joint position error (Position) or the largest rotation channel error (Channel) of the chord
-// reconstruction stays within the tolerance; then, while the clip's own reconstruction still
+// reconstruction stays within the tolerance (among the sets that hold the request's pins); then, while the clip's own reconstruction still
 // exceeds it somewhere, a key at the worst frame of each such segment. The result meets the
 // tolerance by the measure run() reports.
 base::KeySet budget_keys(const LoadedClip& clip, const Request& request, const Tolerance& tolerance);

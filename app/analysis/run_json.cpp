@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "keyscope/extract/methods.hpp"
 #include "keyscope/extract/words.hpp"
 
 namespace keyscope::analysis {
@@ -30,6 +31,15 @@ nlohmann::json to_json(const LoadedClip& clip, const Run& run) {
                             ? static_cast<double>(run.keys.size()) / clip.motion.frame_count()
                             : 0.0;
   json["time_ms"] = run.time_ms;
+  // Pinned keys (`--pin`), only when there are some: without them the output is what it was.
+  // "forced": the exact optimum or budget among the key sets that hold them (key_count is then
+  // the asked count, or the budget's fewest); "added": the method's own keys with the pins added
+  // (key_count may exceed key_count_asked).
+  if (!run.pinned.empty()) {
+    json["pinned"] = run.pinned;
+    json["key_count_asked"] = run.key_count_asked > 0 ? nlohmann::json(run.key_count_asked) : nlohmann::json(nullptr);
+    json["pin_mode"] = run.method == "budget" || extract::forces_pins(run.method) ? "forced" : "added";
+  }
   json["error"] = {
       {"eq7", finite_or_null(run.eq7.eq7)},
       {"eq7_channels",

@@ -10,7 +10,7 @@ keyscope_add_test(test_analysis
 
 # `keyscope extract`, `compare`, `table` end to end on the CMU clips (runs the built binary).
 keyscope_add_test(test_cli_extract
-  SOURCES test_cli_extract.cpp
+  SOURCES test_cli_extract.cpp test_cli_pins.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_extract keyscope)
 
