@@ -37,14 +37,34 @@ ExtractionView view_of(const LoadedClip& clip, std::shared_ptr<const analysis::R
   return view;
 }
 
+// The run with the user's removed keys taken out (KeyEdits::removed: an exclusion applied to
+// every run's keys, the ends kept) and measured again; the method's own details stay.
+analysis::Run without_removed(const LoadedClip& clip, const analysis::Request& request, analysis::Run run,
+                              const base::KeySet& removed, const analysis::Run* previous,
+                              const analysis::RunOptions& options) {
+  base::KeySet keys;
+  const int last = clip.frame_count() - 1;
+  for (const int key : run.keys)
+    if (key == 0 || key == last || !std::binary_search(removed.begin(), removed.end(), key)) keys.push_back(key);
+  if (keys == run.keys) return run;
+  analysis::Run measured = analysis::measure(clip, request, run.method, std::move(keys), run.time_ms, previous, options);
+  measured.isodata = std::move(run.isodata);
+  measured.features = std::move(run.features);
+  measured.pinned = std::move(run.pinned);
+  measured.key_count_asked = run.key_count_asked;
+  return measured;
+}
+
 ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& request,
                               const ExtractionView* previous) {
   try {
     // Every core, and the previous run's features and segments: a person waits for this.
     const analysis::RunOptions options{.use_clip_workers = true, .keep_reconstruction = true};
     const analysis::Run* before = previous != nullptr ? previous->run.get() : nullptr;
-    return view_of(clip, std::make_shared<const analysis::Run>(
-                             analysis::run(clip, analysis_request(clip, request), before, options)));
+    const analysis::Request asked = analysis_request(clip, request);
+    analysis::Run run = analysis::run(clip, asked, before, options);
+    if (!request.edits.removed.empty()) run = without_removed(clip, asked, std::move(run), request.edits.removed, before, options);
+    return view_of(clip, std::make_shared<const analysis::Run>(std::move(run)));
   } catch (const std::exception& error) {
     ExtractionView view;
     view.method = request.method;
@@ -106,6 +126,7 @@ analysis::Request analysis_request(const LoadedClip& clip, const ExtractionReque
   analysis::Request out;
   out.method = request.method;
   out.keys = request.keys;
+  out.pinned = request.edits.forced();  // KeyEdits: pinned and added keys are forced keys of the run
   if (request.max_error > 0.0) {
     analysis::Tolerance tolerance;
     tolerance.kind = request.max_error_degrees ? analysis::Tolerance::Kind::Channel : analysis::Tolerance::Kind::Position;

@@ -28,6 +28,9 @@ inline constexpr ImGuiWindowFlags kPictureWindowFlags = ImGuiWindowFlags_NoBackg
 inline constexpr ImU32 kAccent = IM_COL32(66, 150, 250, 255);
 inline constexpr ImU32 kAdded = IM_COL32(90, 220, 120, 255);
 inline constexpr ImU32 kRemoved = IM_COL32(240, 80, 80, 255);
+// Keys the user edited on the timeline (KeyEdits): pinned found keys, and keys added by hand.
+inline constexpr ImU32 kPinnedKey = IM_COL32(255, 215, 64, 255);
+inline constexpr ImU32 kHandAddedKey = IM_COL32(80, 200, 255, 255);
 inline constexpr ImU32 kCursor = IM_COL32(255, 255, 255, 230);
 inline constexpr ImU32 kErrorCurve = IM_COL32(250, 170, 60, 255);
 inline constexpr ImU32 kTrack = IM_COL32(30, 32, 36, 255);

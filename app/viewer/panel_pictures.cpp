@@ -191,6 +191,7 @@ RgbaPicture rasterize_timeline(const TimelinePictureInput& in) {
   }
   for (const auto& key : in.keys)
     canvas.triangle(key.x, in.key_top, key.x - 4 * s, in.key_bottom, key.x + 4 * s, in.key_bottom, key.colour);
+  for (const auto& key : in.edited) canvas.disc(key.x, in.key_top + 2.5f * s, 2.5f * s, key.colour);
   for (float left : in.added_left)
     canvas.fill_rect(left, in.added_top, left + 5 * s, in.added_top + 5 * s, in.added_colour);
   return canvas.take_picture();

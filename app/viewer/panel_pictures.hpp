@@ -88,6 +88,8 @@ struct TimelinePictureInput {
   };
   std::vector<KeyMarker> keys;
   float key_top = 0, key_bottom = 0;
+  // Keys the user edited (pinned, added): a disc of 2.5 units radius on the marker's apex each.
+  std::vector<KeyMarker> edited;
   // Keys the last change removed (a red cross each, in the row between diff_y0 and diff_y1) and
   // added (a green square of 5 units each, its top left corner at (added_left[i], added_top)).
   std::vector<float> removed_x;
@@ -105,7 +107,8 @@ struct TimelinePictureInput {
 };
 
 // Draws the layer, bottom to top: background, grid, curve, glitch bars, strip, removed crosses,
-// key markers, added squares (the order the panel drew them in as ImGui primitives).
+// key markers, edited keys' discs, added squares (the order the panel drew them in as ImGui
+// primitives, the discs after).
 RgbaPicture rasterize_timeline(const TimelinePictureInput& input);
 
 // What the threshold panel plots, in the picture's pixels: its rounded track (over the panel's

@@ -43,6 +43,19 @@ float TimelineGeometry::x_of_frame(int frame) const {
   return x0 + (static_cast<float>(frame) + 0.5f) * width / static_cast<float>(std::max(frames, 1));
 }
 
+int key_marker_at(const TimelineGeometry& tl, const base::KeySet& keys, float x) {
+  int best = -1;
+  float best_d = 6.0f;
+  for (const int key : keys) {
+    const float d = std::fabs(tl.x_of_frame(key) - x);
+    if (d <= best_d) {
+      best_d = d;
+      best = key;
+    }
+  }
+  return best;
+}
+
 int TimelineGeometry::frame_at(float x) const {
   if (frames <= 0 || width <= 0) return 0;
   return std::clamp(static_cast<int>(std::floor((x - x0) / width * static_cast<float>(frames))), 0, frames - 1);
@@ -145,7 +158,18 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   auto key_cluster = [&](int key) {
     return key < static_cast<int>(x.cluster_of_frame.size()) ? x.cluster_of_frame[key] : -1;
   };
-  for (int key : x.keys) in.keys.push_back({px(tl.x_of_frame(key)), rgba8(to_u32(cluster_colour(key_cluster(key))))});
+  // Edited keys (pinned, added by hand) in their own colour, with a disc on the apex.
+  const KeyEdits& edits = state.edits();
+  const auto edit_colour = [&](int key) -> ImU32 {
+    if (std::binary_search(edits.added.begin(), edits.added.end(), key)) return kHandAddedKey;
+    if (std::binary_search(edits.pinned.begin(), edits.pinned.end(), key)) return kPinnedKey;
+    return 0;
+  };
+  for (int key : x.keys) {
+    const ImU32 edited = edit_colour(key);
+    in.keys.push_back({px(tl.x_of_frame(key)), rgba8(edited != 0 ? edited : to_u32(cluster_colour(key_cluster(key))))});
+    if (edited != 0) in.edited.push_back({px(tl.x_of_frame(key)), rgba8(edited)});
+  }
   in.key_top = py(y_keys + 2);
   in.key_bottom = py(y_keys + key_h - 3);
   for (int key : state.removed_keys()) in.removed_x.push_back(px(tl.x_of_frame(key) + 0.5f));
@@ -188,32 +212,36 @@ void draw_timeline(ViewerState& state, UiState& ui, const PixelRect& r) {
   // ImGui floors the mouse to its pixel's corner; the pixel's centre is where the user points
   // (else a click lands half a pixel left: on the key left of the marker under it).
   const ImVec2 mouse(ImGui::GetIO().MousePos.x + 0.5f, ImGui::GetIO().MousePos.y + 0.5f);
+  // The click that pinned or unpinned a marker (ui.cpp, before the panels) jumps to it too.
   if (clicked) {
     ui.requests.timeline_key_grab = false;
-    if (mouse.y >= y_keys && mouse.y < y_diff) {
-      int best = -1;
-      float best_d = 6.0f;
-      for (std::size_t i = 0; i < x.keys.size(); ++i) {
-        const float d = std::fabs(tl.x_of_frame(x.keys[i]) - mouse.x);
-        if (d <= best_d) {
-          best_d = d;
-          best = static_cast<int>(i);
-        }
-      }
-      if (best >= 0) {
-        state.jump_to_key(best);
-        ui.requests.timeline_key_grab = true;
-      }
+    const int key = ui.requests.timeline_pinned_frame >= 0
+                        ? ui.requests.timeline_pinned_frame
+                        : (mouse.y >= y_keys && mouse.y < y_diff ? key_marker_at(tl, x.keys, mouse.x) : -1);
+    if (key >= 0) {
+      state.playback().seek(key);
+      ui.requests.timeline_key_grab = true;
     }
   }
   if (active && !ui.requests.timeline_key_grab) state.playback().seek(tl.frame_at(mouse.x));
   if (!active) ui.requests.timeline_key_grab = false;
   if (ImGui::IsItemHovered()) {
     const int hover = tl.frame_at(mouse.x);
-    ImGui::SetTooltip("frame %d  (%.3f s)%s", hover, hover * clip->motion.frame_time,
+    // Over the key row: what the marker is (the legend of the edited keys' colours) and the keys.
+    std::string marker;
+    if (mouse.y >= y_keys && mouse.y < y_diff) {
+      const int key = key_marker_at(tl, x.keys, mouse.x);
+      const ImU32 edited = key >= 0 ? edit_colour(key) : 0;
+      if (key >= 0)
+        marker = "\nkey " + std::to_string(key) +
+                 (edited == kHandAddedKey ? ": added by hand (cyan)" : edited == kPinnedKey ? ": pinned (gold)" : ": found");
+      marker += "\nclick a key: pin/unpin  K: add at playhead  Delete: remove  Ctrl+Z/Ctrl+Shift+Z: undo/redo";
+    }
+    ImGui::SetTooltip("frame %d  (%.3f s)%s%s", hover, hover * clip->motion.frame_time,
                       hover < static_cast<int>(x.frame_error_cm.size())
                           ? (std::string("  error ") + std::to_string(x.frame_error_cm[hover]).substr(0, 5) + " cm").c_str()
-                          : "");
+                          : "",
+                      marker.c_str());
   }
   ImGui::End();
 }

@@ -1,8 +1,10 @@
 #include "ui.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the hovered window at the start of a frame, before any panel
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "panel_common.hpp"
@@ -23,6 +25,34 @@ void handle_keys(ViewerState& state) {
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_End), false)) p.last();
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp))) state.jump_to_adjacent_key(-1);
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown))) state.jump_to_adjacent_key(1);
+  // Key edits and their undo: before any panel draws, so that the whole frame shows the edit.
+  // 'K' is GLFW_KEY_K: the GLFW backend indexes KeysDown by GLFW's key codes, which are ASCII.
+  if (ImGui::IsKeyPressed('K', false) && !io.KeyCtrl) state.add_key_at_playhead();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) state.remove_key_at_playhead();
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
+    if (io.KeyShift) state.redo();
+    else state.undo();
+  }
+}
+
+// A click on a key marker pins or unpins that key. It is found here, from the timeline the last
+// frame drew, rather than in the timeline panel (drawn after the others), so that every panel of
+// this frame shows the edited run.
+void handle_key_marker_click(ViewerState& state, UiState& ui) {
+  ui.requests.timeline_pinned_frame = -1;
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left) || g.HoveredWindow == nullptr ||
+      std::strcmp(g.HoveredWindow->Name, "Timeline") != 0 || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+    return;
+  const TimelineGeometry& tl = ui.caches.timeline;
+  const ImVec2 mouse(ImGui::GetIO().MousePos.x + 0.5f, ImGui::GetIO().MousePos.y + 0.5f);  // as the panel reads it
+  if (tl.frames == 0 || mouse.y < tl.y_keys || mouse.y >= tl.y_diff || mouse.x < tl.x0 ||
+      mouse.x >= tl.x0 + tl.width)
+    return;
+  const int key = key_marker_at(tl, state.extraction().keys, mouse.x);
+  if (key < 0) return;
+  state.toggle_pin(key);
+  ui.requests.timeline_pinned_frame = key;
 }
 
 }  // namespace
@@ -61,6 +91,7 @@ PixelRect draw_ui(ViewerState& state, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
   const Layout layout = compute_layout(io.DisplaySize.x, io.DisplaySize.y);
   handle_keys(state);
+  handle_key_marker_click(state, ui);
   draw_toolbar(state, ui, layout.toolbar, layout.toolbar_rows);
   draw_weights_panel(state, layout.weights);
   draw_method_panel(state, ui, layout.method);

@@ -46,6 +46,9 @@ struct TimelineGeometry {
   int frame_at(float x) const;        // the frame whose column holds x, clamped to the clip
 };
 
+// The key whose marker is under x (the nearest within 6 units of its centre), -1 for none.
+int key_marker_at(const TimelineGeometry& timeline, const base::KeySet& keys, float x);
+
 // What the user arranged and keeps from one frame to the next (not the model's: ViewerState).
 struct UiPreferences {
   std::string path_field;  // what the toolbar's path field holds
@@ -75,6 +78,9 @@ struct UiRequests {
   // The press on the timeline started on a key marker: it holds that key until released,
   // instead of scrubbing.
   bool timeline_key_grab = false;
+  // The key marker this frame's click pinned or unpinned (before the panels drew, so that all of
+  // them show the edit): the timeline seeks there and holds it. -1: none.
+  int timeline_pinned_frame = -1;
   std::string message;  // the last action's outcome (export, screenshot), in the status line
   bool message_is_error = false;
 };

@@ -21,6 +21,30 @@ base::KeySet key_difference(const base::KeySet& a, const base::KeySet& b) {
   return out;
 }
 
+namespace {
+
+bool contains(const base::KeySet& keys, int frame) { return std::binary_search(keys.begin(), keys.end(), frame); }
+
+bool erase(base::KeySet& keys, int frame) {
+  const auto it = std::lower_bound(keys.begin(), keys.end(), frame);
+  if (it == keys.end() || *it != frame) return false;
+  keys.erase(it);
+  return true;
+}
+
+void insert(base::KeySet& keys, int frame) {
+  const auto it = std::lower_bound(keys.begin(), keys.end(), frame);
+  if (it == keys.end() || *it != frame) keys.insert(it, frame);
+}
+
+}  // namespace
+
+base::KeySet KeyEdits::forced() const {
+  base::KeySet out;
+  std::set_union(pinned.begin(), pinned.end(), added.begin(), added.end(), std::back_inserter(out));
+  return out;
+}
+
 int first_turning_joint(const base::MotionData& motion) {
   for (std::size_t j = 0; j < motion.joints.size(); ++j)
     for (int column : motion.joints[j].rotation_column)
@@ -62,6 +86,11 @@ void ViewerState::set_clip(std::shared_ptr<const LoadedClip> clip) {
   request_.joint_weights = extractor_.preset_weights
                                ? extractor_.preset_weights(*clip_, preset_)
                                : std::vector<double>(clip_->motion.joints.size(), 1.0);
+  // Key edits and their history are frames of the old clip: they mean nothing here.
+  request_.edits = {};
+  undo_.clear();
+  redo_.clear();
+  drag_joint_ = -1;
   // A new clip has no "previous" key set: nothing is marked added or removed.
   extraction_ = {};
   rerun_extraction();
@@ -109,10 +138,12 @@ void ViewerState::set_cluster_space(extract::ClusterSpace space) {
   rerun_extraction();
 }
 
-void ViewerState::set_joint_weight(int joint, double weight) {
+void ViewerState::set_joint_weight(int joint, double weight, bool continues_drag) {
   if (joint < 0 || joint >= static_cast<int>(request_.joint_weights.size())) return;
   weight = std::clamp(weight, 0.0, 1.0);
   if (request_.joint_weights[joint] == weight) return;
+  if (!continues_drag || drag_joint_ != joint) push_undo();
+  drag_joint_ = continues_drag ? joint : -1;
   request_.joint_weights[joint] = weight;
   preset_ = WeightPreset::Custom;
   request_.weight_preset = preset_;
@@ -125,6 +156,7 @@ void ViewerState::apply_weight_preset(WeightPreset preset) {
                                     ? extractor_.preset_weights(*clip_, preset)
                                     : std::vector<double>(clip_->motion.joints.size(), 1.0);
   const bool same = weights == request_.joint_weights && preset == request_.weight_preset;
+  if (!same) push_undo();
   preset_ = preset;
   request_.weight_preset = preset;
   if (same) return;
@@ -152,7 +184,94 @@ void ViewerState::compare_methods() {
 
 std::string ViewerState::export_json() const {
   if (!clip_ || !extraction_.run) return {};
-  return analysis::json_text(analysis::to_json(*clip_, *extraction_.run));
+  nlohmann::json json = analysis::to_json(*clip_, *extraction_.run);
+  // "pinned" (the forced keys) comes from the run, as `extract --pin` writes it; what was added
+  // and removed by hand has no flag of its own and only the viewer says it.
+  if (!request_.edits.added.empty()) json["added"] = request_.edits.added;
+  if (!request_.edits.removed.empty()) json["removed"] = request_.edits.removed;
+  return analysis::json_text(json);
+}
+
+ViewerState::UndoStep ViewerState::current_step() const {
+  return {request_.joint_weights, preset_, request_.edits};
+}
+
+void ViewerState::push_undo() {
+  undo_.push_back(current_step());
+  redo_.clear();
+  drag_joint_ = -1;
+}
+
+void ViewerState::restore(const UndoStep& step) {
+  request_.joint_weights = step.joint_weights;
+  preset_ = step.preset;
+  request_.weight_preset = step.preset;
+  request_.edits = step.edits;
+  drag_joint_ = -1;
+  rerun_extraction();
+}
+
+void ViewerState::undo() {
+  if (undo_.empty()) return;
+  redo_.push_back(current_step());
+  const UndoStep step = std::move(undo_.back());
+  undo_.pop_back();
+  restore(step);
+}
+
+void ViewerState::redo() {
+  if (redo_.empty()) return;
+  undo_.push_back(current_step());
+  const UndoStep step = std::move(redo_.back());
+  redo_.pop_back();
+  restore(step);
+}
+
+void ViewerState::set_edits(KeyEdits edits) {
+  if (edits == request_.edits) return;
+  push_undo();
+  request_.edits = std::move(edits);
+  rerun_extraction();
+}
+
+void ViewerState::toggle_pin(int frame) {
+  KeyEdits edits = request_.edits;
+  if (erase(edits.added, frame) || erase(edits.pinned, frame)) {
+    // taken back
+  } else if (contains(extraction_.keys, frame)) {
+    insert(edits.pinned, frame);
+  } else {
+    return;
+  }
+  set_edits(std::move(edits));
+}
+
+void ViewerState::add_key_at_playhead() {
+  if (!clip_) return;
+  const int frame = playback_.frame();
+  KeyEdits edits = request_.edits;
+  if (erase(edits.removed, frame)) {
+    // the found key comes back
+  } else if (contains(extraction_.keys, frame)) {
+    if (contains(edits.pinned, frame) || contains(edits.added, frame)) return;
+    insert(edits.pinned, frame);
+  } else {
+    insert(edits.added, frame);
+  }
+  set_edits(std::move(edits));
+}
+
+void ViewerState::remove_key_at_playhead() {
+  if (!clip_) return;
+  const int frame = playback_.frame();
+  if (frame <= 0 || frame >= clip_->frame_count() - 1) return;  // the ends stay keys
+  KeyEdits edits = request_.edits;
+  if (!erase(edits.added, frame)) {
+    if (!contains(extraction_.keys, frame)) return;
+    erase(edits.pinned, frame);
+    insert(edits.removed, frame);
+  }
+  set_edits(std::move(edits));
 }
 
 void ViewerState::select_cluster(int cluster) {

@@ -38,6 +38,21 @@ using ClipLoader = std::function<LoadResult(const std::string& path)>;
 
 enum class WeightPreset { Hierarchy, Equal, NoFingersAndThumbs, Custom };
 
+// The user's edits of the key set (a click on a key marker, K, Delete). They outlive re-runs of
+// the method (a weight change, another method): pinned and added frames are forced keys of every
+// run (`keyscope extract --pin`: the optimum and the budget keep them as constraints, the other
+// methods add them), removed frames are taken out of every run's keys (an exclusion; the first
+// and last frame cannot be removed: every reconstruction needs them).
+struct KeyEdits {
+  base::KeySet pinned;   // keys the method found that the user pinned
+  base::KeySet added;    // frames the user made keys that were none
+  base::KeySet removed;  // keys the method found that the user removed
+  bool empty() const { return pinned.empty() && added.empty() && removed.empty(); }
+  // The forced keys of a run: pinned and added, sorted.
+  base::KeySet forced() const;
+  bool operator==(const KeyEdits&) const = default;
+};
+
 // What the method panel sets. The method names are the extraction library's (Extractor::methods).
 struct ExtractionRequest {
   std::string method = "isodata";
@@ -56,6 +71,7 @@ struct ExtractionRequest {
   extract::FrameMetric distance = extract::Settings{}.distance;  // Eq. 1's per-joint term
   extract::ClusterSpace cluster_space = extract::Settings{}.cluster_space;  // paper-readings.md §6
   std::vector<double> joint_weights; // one per motion.joints entry
+  KeyEdits edits;                    // the user's key edits, applied to every run
 };
 
 struct ClusterRow {
@@ -143,7 +159,10 @@ class ViewerState {
   void set_angle_difference(extract::AngleDifference difference);
   void set_distance(extract::FrameMetric distance);
   void set_cluster_space(extract::ClusterSpace space);
-  void set_joint_weight(int joint, double weight);  // clamped to [0, 1]
+  // Clamped to [0, 1]. Each change is one undo step, except that the changes of one slider drag
+  // (`continues_drag`, until end_weight_drag) are one together.
+  void set_joint_weight(int joint, double weight, bool continues_drag = false);
+  void end_weight_drag() { drag_joint_ = -1; }
   void apply_weight_preset(WeightPreset preset);
   WeightPreset weight_preset() const { return preset_; }
   // The error budget: value > 0 (cm, or degrees) picks the fewest keys that meet it; 0 goes back
@@ -160,8 +179,30 @@ class ViewerState {
   double comparison_ms() const { return comparison_ms_; }
 
   // The current key-frames as `keyscope extract --json` writes them (analysis::to_json of the
-  // run shown: the same bytes but time_ms; "" without a run).
+  // run shown: the same bytes but time_ms; "" without a run). With key edits the keys are the
+  // edited set: "pinned" lists the forced keys (pinned and added) as `extract --pin` does, so a
+  // pin-only edit gives the bytes of `keyscope extract --json --pin ...`; "added" and "removed"
+  // say which keys were added and removed by hand (only when there are some).
   std::string export_json() const;
+
+  // --- key edits and undo -------------------------------------------------------------------
+  // The user's edits (KeyEdits: they hold across re-runs). Every edit re-runs the extraction at
+  // once, so the reconstruction, the error curve and the figures follow in the same frame.
+  const KeyEdits& edits() const { return request_.edits; }
+  // A click on the marker of key `frame`: pins a found key, unpins a pinned one, takes back an
+  // added one. No effect on a frame that is no key.
+  void toggle_pin(int frame);
+  // K: a key at the playhead. A removed key comes back; a frame that is no key becomes an added
+  // key; a found key becomes pinned.
+  void add_key_at_playhead();
+  // Delete: the key at the playhead goes. An added key is taken back; a found (or pinned) key is
+  // removed (an exclusion). The first and last frame stay.
+  void remove_key_at_playhead();
+  // Undo and redo of key edits and weight changes (sliders and presets), one step each.
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+  void undo();
+  void redo();
 
   // --- the extraction result ---------------------------------------------------------------
   const ExtractionView& extraction() const { return extraction_; }
@@ -180,6 +221,16 @@ class ViewerState {
 
  private:
   void rerun_extraction();
+  // What an undo step restores: the weights and the key edits.
+  struct UndoStep {
+    std::vector<double> joint_weights;
+    WeightPreset preset = WeightPreset::Hierarchy;
+    KeyEdits edits;
+  };
+  UndoStep current_step() const;
+  void push_undo();  // before an undoable change
+  void restore(const UndoStep& step);
+  void set_edits(KeyEdits edits);  // one undo step, then a re-run
 
   ClipLoader loader_;
   Extractor extractor_;
@@ -198,6 +249,9 @@ class ViewerState {
   int comparison_keys_ = 0;
   int comparison_extraction_ = -1;
   double comparison_ms_ = 0.0;
+  std::vector<UndoStep> undo_;
+  std::vector<UndoStep> redo_;
+  int drag_joint_ = -1;  // the joint whose slider drag is one undo step so far (-1: none)
 };
 
 // Sorted set differences (a \ b) of two sorted key sets.

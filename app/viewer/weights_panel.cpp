@@ -61,8 +61,10 @@ void draw_weights(ViewerState& state, float bottom_margin) {
                          ? static_cast<float>(state.request().joint_weights[j])
                          : 0.0f;
       ImGui::SetNextItemWidth(-1);
+      // One drag of the slider is one undo step (ViewerState::set_joint_weight).
       if (ImGui::SliderFloat("##w", &weight, 0.0f, 1.0f, "%.2f"))
-        state.set_joint_weight(static_cast<int>(j), weight);
+        state.set_joint_weight(static_cast<int>(j), weight, ImGui::IsItemActive());
+      if (ImGui::IsItemDeactivated()) state.end_weight_drag();
       ImGui::PopID();
     }
   }

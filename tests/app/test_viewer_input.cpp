@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "keyscope/extract/isodata.hpp"
+#include "panel_text.hpp"
 #include "ui_driver.hpp"
 #include "viewer/dropped_files.hpp"
 #include "viewer/library_bridge.hpp"
@@ -705,4 +706,149 @@ TEST_F(ViewerInput, AFileDroppedWhileTypingInThePathFieldReplacesTheText) {
   EXPECT_EQ(ui.prefs.path_field, kClip0103);
   EXPECT_TRUE(state.load_error().empty()) << state.load_error();
   EXPECT_EQ(state.clip()->path, kClip0103);
+}
+
+// --- key editing: a click on a marker pins it, K adds, Delete removes, Ctrl+Z undoes ----------
+
+namespace {
+
+using KeySet = keyscope::base::KeySet;
+
+bool has_key(const kv::ViewerState& state, int frame) {
+  const auto& keys = state.extraction().keys;
+  return std::binary_search(keys.begin(), keys.end(), frame);
+}
+
+// A key whose marker has no neighbour within 12 px (a click on it can only mean it).
+int lone_key(const kv::ViewerState& state, const kv::TimelineGeometry& tl) {
+  const auto& keys = state.extraction().keys;
+  for (std::size_t i = keys.size() / 3; i + 1 < keys.size(); ++i)
+    if (tl.x_of_frame(keys[i]) - tl.x_of_frame(keys[i - 1]) > 12.0f && tl.x_of_frame(keys[i + 1]) - tl.x_of_frame(keys[i]) > 12.0f)
+      return keys[i];
+  return -1;
+}
+
+// A frame that is no key, half-way between two keys at least 10 frames apart.
+int frame_between_keys(const kv::ViewerState& state) {
+  const auto& keys = state.extraction().keys;
+  for (std::size_t i = keys.size() / 2; i + 1 < keys.size(); ++i)
+    if (keys[i + 1] - keys[i] >= 10) return (keys[i] + keys[i + 1]) / 2;
+  return -1;
+}
+
+}  // namespace
+
+TEST_F(ViewerInput, AClickOnAKeyMarkerPinsItAndASecondClickUnpinsIt) {
+  const kv::TimelineGeometry& tl = ui.caches.timeline;
+  const int key = lone_key(state, tl);
+  ASSERT_GE(key, 0);
+  const KeySet before = state.extraction().keys;
+  const int runs = state.extraction_count();
+  playback().seek(0);
+  driver->click(ImVec2(tl.x_of_frame(key), key_row_y()));
+  EXPECT_EQ(state.edits().pinned, (KeySet{key}));
+  EXPECT_EQ(state.frame(), key) << "the click still jumps to the key";
+  EXPECT_EQ(state.extraction_count(), runs + 1) << "a pin re-runs the method with it forced";
+  ASSERT_TRUE(state.extraction().run);
+  EXPECT_EQ(state.extraction().run->pinned, (KeySet{key}));
+  EXPECT_EQ(state.extraction().keys, before) << "ISODATA's keys with one of them pinned";
+  // A click on the error curve is no edit; a second click on the marker unpins it.
+  driver->click(ImVec2(tl.x_of_frame(key), curve_row_y()));
+  EXPECT_EQ(state.edits().pinned, (KeySet{key}));
+  driver->click(ImVec2(tl.x_of_frame(key), key_row_y()));
+  EXPECT_TRUE(state.edits().empty());
+  EXPECT_TRUE(state.extraction().run->pinned.empty());
+}
+
+TEST_F(ViewerInput, KAddsAKeyAtThePlayheadAndDeleteRemovesItInTheSameFrame) {
+  const int frame = frame_between_keys(state);
+  ASSERT_GE(frame, 0);
+  const kv::ExtractionView before = state.extraction();
+  playback().seek(frame);
+  ASSERT_GT(before.frame_error_cm[frame], 0.0);
+  // The frame K is pressed in already shows the new key set in the panels drawn before the
+  // timeline (the method panel's count) and in the reconstruction (exact at a key).
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeysDown[GLFW_KEY_K] = true;
+  driver->frame();
+  io.KeysDown[GLFW_KEY_K] = false;
+  EXPECT_EQ(state.edits().added, (KeySet{frame}));
+  EXPECT_TRUE(has_key(state, frame));
+  EXPECT_EQ(state.extraction().keys.size(), before.keys.size() + 1);
+  EXPECT_EQ(state.extraction().frame_error_cm[frame], 0.0);
+  const std::vector<std::string> method = keyscope::test::printed_lines(kMethodPanel);
+  EXPECT_NE(std::find(method.begin(), method.end(), "key-frames " + std::to_string(before.keys.size() + 1)),
+            method.end())
+      << "the method panel of the same frame shows the added key";
+  driver->frame();
+  // Delete takes the added key back: the keys are ISODATA's again.
+  driver->press_key(GLFW_KEY_DELETE);
+  EXPECT_TRUE(state.edits().empty());
+  EXPECT_EQ(state.extraction().keys, before.keys);
+  EXPECT_EQ(state.extraction().eq7, before.eq7);
+  // Delete on a found key removes it (an exclusion); K on it brings it back.
+  const int found = before.keys[before.keys.size() / 2];
+  playback().seek(found);
+  driver->press_key(GLFW_KEY_DELETE);
+  EXPECT_EQ(state.edits().removed, (KeySet{found}));
+  EXPECT_FALSE(has_key(state, found));
+  EXPECT_EQ(state.extraction().keys.size(), before.keys.size() - 1);
+  EXPECT_GT(state.extraction().frame_error_cm[found], 0.0);
+  driver->press_key(GLFW_KEY_K);
+  EXPECT_TRUE(state.edits().empty());
+  EXPECT_EQ(state.extraction().keys, before.keys);
+  // K on a found key pins it; the ends cannot be removed.
+  driver->press_key(GLFW_KEY_K);
+  EXPECT_EQ(state.edits().pinned, (KeySet{found}));
+  playback().seek(0);
+  driver->press_key(GLFW_KEY_DELETE);
+  EXPECT_TRUE(has_key(state, 0));
+  EXPECT_EQ(state.edits().removed, KeySet{});
+}
+
+TEST_F(ViewerInput, UndoAndRedoCoverKeyEditsAndWeightChanges) {
+  const kv::ExtractionView original = state.extraction();
+  const std::vector<double> hierarchy = state.request().joint_weights;
+  const int frame = frame_between_keys(state);
+  ASSERT_GE(frame, 0);
+  playback().seek(frame);
+  driver->press_key(GLFW_KEY_K);                                // 1: a key added
+  driver->click(widget_centre(kWeightsPanel, {"Equal"}));        // 2: a preset
+  const auto slider = driver->find(weight_slider_id(2), layout.weights);
+  ASSERT_TRUE(slider);
+  // 3: one drag of a slider over several frames: one step.
+  driver->drag(ImVec2(slider->Min.x, slider->GetCenter().y), ImVec2(slider->Max.x - 20, slider->GetCenter().y), 5);
+  const std::vector<double> dragged = state.request().joint_weights;
+  const KeySet dragged_keys = state.extraction().keys;
+  ASSERT_EQ(state.weight_preset(), kv::WeightPreset::Custom);
+  EXPECT_TRUE(has_key(state, frame)) << "the added key outlives the re-runs";
+
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true);  // the drag
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Equal);
+  EXPECT_EQ(state.edits().added, (KeySet{frame}));
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true);  // the preset
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Hierarchy);
+  EXPECT_EQ(state.request().joint_weights, hierarchy);
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true);  // the key
+  EXPECT_TRUE(state.edits().empty());
+  EXPECT_EQ(state.extraction().keys, original.keys);
+  EXPECT_EQ(state.extraction().eq7, original.eq7);
+  EXPECT_FALSE(state.can_undo());
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true);  // nothing left: no change
+  EXPECT_EQ(state.extraction().keys, original.keys);
+
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true, /*shift=*/true);
+  EXPECT_EQ(state.edits().added, (KeySet{frame}));
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true, /*shift=*/true);
+  EXPECT_EQ(state.weight_preset(), kv::WeightPreset::Equal);
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true, /*shift=*/true);
+  EXPECT_EQ(state.request().joint_weights, dragged);
+  EXPECT_EQ(state.extraction().keys, dragged_keys);
+  EXPECT_FALSE(state.can_redo());
+  // A new edit after an undo drops what could be redone.
+  driver->press_key(GLFW_KEY_Z, /*ctrl=*/true);
+  playback().seek(0);
+  driver->press_key(GLFW_KEY_K);  // frame 0 is a key: pinned
+  EXPECT_EQ(state.edits().pinned, (KeySet{0}));
+  EXPECT_FALSE(state.can_redo());
 }

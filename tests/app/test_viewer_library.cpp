@@ -368,3 +368,47 @@ TEST(ViewerLibrary, ClipLoaderReadsThePositionChannelsAsTheOptionsSay) {
   EXPECT_TRUE(keyscope::analysis::positions_of(*added.clip, frames) == added.clip->positions);
   EXPECT_FALSE(keyscope::analysis::positions_of(*replaced.clip, frames) == added.clip->positions);
 }
+
+// Key edits: a pin-only edit exports the bytes of `keyscope extract --pin`; keys added by hand
+// are forced keys too ("pinned" lists them) and "added" says which.
+TEST(ViewerLibrary, AnEditedKeySetExportsWhatExtractPinWrites) {
+  const std::string path = keyscope::test::cmu("01_01.bvh");
+  kv::ViewerState state(kv::load_clip_file, kv::library_extractor());
+  ASSERT_TRUE(state.open(path));
+  const auto keys = state.extraction().keys;
+  ASSERT_GE(keys.size(), 10u);
+  state.toggle_pin(keys[3]);
+  state.toggle_pin(keys[8]);
+  const std::string pins = std::to_string(keys[3]) + "," + std::to_string(keys[8]);
+  EXPECT_EQ(without_time(state.export_json()), without_time(extract_json_text(path + " --pin " + pins)))
+      << "a pin-only edit: the bytes differ";
+
+  // The optimum with a key added by hand: `--method optimal --pin` with that frame.
+  state.set_method("optimal");
+  int frame = -1;
+  for (std::size_t i = 0; i + 1 < state.extraction().keys.size() && frame < 0; ++i)
+    if (state.extraction().keys[i + 1] - state.extraction().keys[i] > 20)
+      frame = (state.extraction().keys[i] + state.extraction().keys[i + 1]) / 2;
+  ASSERT_GE(frame, 0);
+  state.playback().seek(frame);
+  state.add_key_at_playhead();
+  nlohmann::json exported = nlohmann::json::parse(state.export_json());
+  EXPECT_EQ(exported["added"], nlohmann::json({frame}));
+  EXPECT_FALSE(exported.contains("removed"));
+  exported.erase("added");
+  nlohmann::json written = extract_json(path + " --method optimal --pin " + pins + "," + std::to_string(frame));
+  exported["time_ms"] = 0.0;
+  written["time_ms"] = 0.0;
+  EXPECT_EQ(exported, written);
+  EXPECT_EQ(written["pin_mode"], "forced");
+
+  // A removed key: out of the keys and listed; the figures are the edited set's.
+  const int removed = state.extraction().keys[5];
+  state.playback().seek(removed);
+  state.remove_key_at_playhead();
+  exported = nlohmann::json::parse(state.export_json());
+  EXPECT_EQ(exported["removed"], nlohmann::json({removed}));
+  EXPECT_EQ(exported["keys"], state.extraction().keys);
+  EXPECT_EQ(exported["key_count"], state.extraction().keys.size());
+  EXPECT_FALSE(std::binary_search(state.extraction().keys.begin(), state.extraction().keys.end(), removed));
+}

@@ -258,6 +258,33 @@ TEST(ScreenshotViewer, TimelineMarksKeysAddedAndRemovedByAWeightChange) {
       << shot.text.at("##toolbar").at(0);
 }
 
+// Keys edited by hand: two pinned (gold, a disc on the tip) and one added (cyan), apart from the
+// found keys (cluster colours). The figures are those of `keyscope extract --pin` on the three.
+TEST(ScreenshotViewer, TimelineMarksPinnedAndAddedKeys) {
+  std::string pins;
+  const Shot shot = render_state(kClip0101, 1500, true, [&](kv::ViewerState& state, kv::UiState&) {
+    const auto keys = state.extraction().keys;
+    ASSERT_GE(keys.size(), 20u);
+    state.toggle_pin(keys[6]);
+    state.toggle_pin(keys[14]);
+    const int added = (keys[10] + keys[11]) / 2;
+    ASSERT_GT(keys[11] - keys[10], 2);
+    state.playback().seek(added);
+    state.add_key_at_playhead();
+    state.playback().seek(1500);
+    ASSERT_EQ(state.edits().pinned.size(), 2u);
+    ASSERT_EQ(state.edits().added.size(), 1u);
+    const auto forced = state.edits().forced();
+    for (const int f : forced) pins += (pins.empty() ? "" : ",") + std::to_string(f);
+  });
+  EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.timeline), "viewer_timeline_key_edits", kUiTolerance);
+  const nlohmann::json x = keyscope_json("extract " + kClip0101 + " --pin " + pins + " --json -");
+  ASSERT_FALSE(x.is_discarded());
+  const auto& method = shot.text.at("Method and settings");
+  EXPECT_TRUE(printed(method, words("key-frames %d", x["key_count"].get<int>())));
+  EXPECT_TRUE(printed(method, words("E (Eq. 7) %.4f", x["error"]["eq7"].get<double>())));
+}
+
 TEST(ScreenshotViewer, ABadFileShowsItsErrorAndKeepsTheClip) {
   std::string load_error;
   const Shot shot = render_state(kClip0101, 0, true, [&](kv::ViewerState& state, kv::UiState&) {

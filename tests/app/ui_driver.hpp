@@ -122,13 +122,15 @@ class UiDriver {
 
   // --- keyboard -------------------------------------------------------------------------------
   // A key's press and release, one frame each (glfw_key: GLFW_KEY_*, as the window delivers it).
-  void press_key(int glfw_key, bool ctrl = false) {
+  void press_key(int glfw_key, bool ctrl = false, bool shift = false) {
     ImGuiIO& io = ImGui::GetIO();
     io.KeyCtrl = ctrl;
+    io.KeyShift = shift;
     io.KeysDown[glfw_key] = true;
     frame();
     io.KeysDown[glfw_key] = false;
     io.KeyCtrl = false;
+    io.KeyShift = false;
     frame();
   }
   // Characters as the GLFW backend's char callback adds them, in one frame.
