@@ -361,6 +361,11 @@ int run_viewer(const ViewOptions& options) {
 void register_view(CLI::App& app) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* view = app.add_subcommand("view", "Open the viewer window on a BVH clip");
+  view->footer(
+      "Keys: Space play/pause, Left/Right step, Home/End first/last frame, PageUp/PageDown previous/next key.\n"
+      "Key editing: click a key marker on the timeline to pin or unpin it, K adds a key at the playhead,\n"
+      "Delete removes the key there, Ctrl+Z / Ctrl+Shift+Z undo and redo key edits and weight changes\n"
+      "(docs/viewer.md).");
   view->add_option("file", options->file, "BVH file to open (later: drop one on the window or type its path in the field; of several dropped at once, the first that loads opens)");
   view->add_option("--bench-frames", options->bench_frames,
                    "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")
