@@ -13,7 +13,7 @@ keyscope_add_test(test_clip_checks
 
 # `keyscope extract`, `compare`, `table` end to end on the CMU clips (runs the built binary).
 keyscope_add_test(test_cli_extract
-  SOURCES test_cli_extract.cpp
+  SOURCES test_cli_extract.cpp test_cli_pins.cpp
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_extract keyscope)
 
