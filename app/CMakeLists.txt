@@ -1,6 +1,8 @@
 # The analysis core (app/analysis): a clip loaded once, one run of a request, its JSON. The CLI
 # commands and the viewer both run it.
 add_subdirectory(analysis)
+# A clip and its keys as a glTF 2.0 model (app/gltf), for `keyscope export`. No GL.
+add_subdirectory(gltf)
 
 # What the commands share: their options (CLI11) and the requests they describe, loading and
 # writing files with messages on stderr, the one line a bad option prints (cli_errors.hpp).
@@ -94,9 +96,10 @@ add_executable(keyscope
   cmd_table.cpp
   cmd_batch.cpp
   cmd_reduce.cpp
+  cmd_export.cpp
   ${keyscope_viewer_commands}
 )
-target_link_libraries(keyscope PRIVATE keyscope_cli_support keyscope_viewer_state keyscope_motion keyscope_extract
+target_link_libraries(keyscope PRIVATE keyscope_cli_support keyscope_gltf keyscope_viewer_state keyscope_motion keyscope_extract
   CLI11::CLI11 nlohmann_json::nlohmann_json keyscope_warnings)
 if(TARGET keyscope_render)
   target_link_libraries(keyscope PRIVATE keyscope_viewer_gl keyscope_plot)

@@ -16,6 +16,7 @@ void register_compare(CLI::App& app);
 void register_table(CLI::App& app);
 void register_batch(CLI::App& app);
 void register_reduce(CLI::App& app);
+void register_export(CLI::App& app);  // cmd_export.cpp: the keys as a glTF 2.0 animation
 void register_view(CLI::App& app);    // cmd_view.cpp: the viewer window (and `keyscope FILE.bvh`)
 void register_render(CLI::App& app);  // cmd_render.cpp: the viewer drawn offscreen to a PNG
 }  // namespace keyscope::cli

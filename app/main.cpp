@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   keyscope::cli::register_table(app);
   keyscope::cli::register_batch(app);
   keyscope::cli::register_reduce(app);
+  keyscope::cli::register_export(app);
 #ifdef KEYSCOPE_HAS_VIEWER
   keyscope::cli::register_view(app);
   keyscope::cli::register_render(app);
