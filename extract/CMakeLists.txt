@@ -17,6 +17,7 @@ add_library(keyscope_extract
   src/continuous.cpp
   src/glitches.cpp
   src/reconstruct.cpp
+  src/cubic.cpp
   src/error.cpp
   src/baselines.cpp
   src/methods.cpp

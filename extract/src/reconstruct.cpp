@@ -1,5 +1,7 @@
 #include "keyscope/extract/reconstruct.hpp"
 
+#include "keyscope/extract/cubic.hpp"
+
 #include <Eigen/Geometry>
 
 #include <array>
@@ -81,11 +83,46 @@ std::array<double, 3> euler_nearest(const Eigen::Quaterniond& q, const base::Joi
   return best;
 }
 
+// Rows a+1 .. b-1 of the cubic reconstruction, over the linear one already in `out`: segment k
+// of each joint's curve (cubic.hpp) at every frame, rotations back to Euler angles nearest the
+// linear values, position channels as they are.
+void evaluate_cubic_segment(const base::MotionData& motion, const std::vector<JointCurve>& curves, std::size_t k, int a,
+                            int b, base::ChannelMatrix& out) {
+  const auto first = static_cast<Eigen::Index>(k);
+  const int length = b - a;
+  for (const JointCurve& curve : curves) {
+    const base::JointChannels& joint = motion.joints[static_cast<std::size_t>(curve.joint)];
+    for (int f = a + 1; f < b; ++f) {
+      const std::array<double, 4> h = hermite_basis(static_cast<double>(f - a) / length);
+      if (curve.rotation.rows() > 0) {
+        const Eigen::RowVector4d q = h[0] * curve.rotation.row(first) + h[1] * length * curve.rotation_out.row(first) +
+                                     h[2] * curve.rotation.row(first + 1) + h[3] * length * curve.rotation_in.row(first + 1);
+        const Eigen::Quaterniond rotation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+        std::array<int, 3> columns{};
+        std::array<double, 3> reference{};
+        for (std::size_t i = 0; i < 3; ++i) {
+          columns[i] = joint.rotation_column[static_cast<std::size_t>(axis_index(joint.rotation_order[i]))];
+          reference[i] = out(f, columns[i]);
+        }
+        const std::array<double, 3> angles = euler_nearest(rotation, joint, reference);
+        for (std::size_t i = 0; i < 3; ++i) out(f, columns[i]) = angles[i];
+      }
+      if (curve.translation.rows() > 0)
+        for (int axis = 0; axis < 3; ++axis) {
+          const int column = joint.position_column[static_cast<std::size_t>(axis)];
+          if (column < 0) continue;
+          out(f, column) = h[0] * curve.translation(first, axis) + h[1] * length * curve.translation_out(first, axis) +
+                           h[2] * curve.translation(first + 1, axis) + h[3] * length * curve.translation_in(first + 1, axis);
+        }
+    }
+  }
+}
+
 }  // namespace
 
 template <>
 std::span<const std::string_view> words<Interpolation>() {
-  static constexpr std::string_view list[] = {"linear", "slerp"};
+  static constexpr std::string_view list[] = {"linear", "slerp", "cubic"};
   return list;
 }
 
@@ -117,7 +154,7 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
   base::ChannelMatrix out(original.rows(), original.cols());
   if (frames == 0) return out;
 
-  // Linear reconstruction of every channel first; slerp then replaces the rotation channels of
+  // Linear reconstruction of every channel first; slerp and cubic then replace the channels of
   // the joints it handles and uses the linear values as the reference for the Euler branch.
   for (int f = 0; f < keys.front(); ++f) out.row(f) = original.row(keys.front());
   for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
@@ -130,6 +167,8 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
         columns[i] = joint.rotation_column[static_cast<std::size_t>(axis_index(joint.rotation_order[i]))];
       slerp_joints.push_back(columns);
     }
+  std::vector<JointCurve> curves;
+  if (interpolation == Interpolation::Cubic) curves = cubic_curves(motion, keys);
   // Segment k (keys k and k + 1) writes rows keys[k] .. keys[k + 1] - 1 only: any thread.
   base::for_each_block(workers, keys.size() - 1, 8, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
@@ -140,6 +179,7 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
         const double t = static_cast<double>(f - a) / static_cast<double>(b - a);
         out.row(f) = original.row(a) + t * (original.row(b) - original.row(a));  // exact on constant channels
       }
+      if (b - a >= 2 && !curves.empty()) evaluate_cubic_segment(motion, curves, k, a, b, out);
       if (b - a < 2 || slerp_joints.empty()) continue;
       std::size_t j = 0;
       for (const base::JointChannels& joint : motion.joints) {

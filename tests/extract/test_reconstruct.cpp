@@ -53,10 +53,10 @@ TEST(Reconstruct, RejectsBadKeySets) {
   EXPECT_EQ(ke::reconstruct(empty, {}).rows(), 0);
 }
 
-TEST(Reconstruct, BothInterpolationsAreExactAtEveryKey) {
+TEST(Reconstruct, EveryInterpolationIsExactAtEveryKey) {
   ke::synthetic::PoseClip clip = ke::synthetic::pose_clip(4, 12, 9);
   const kb::KeySet keys{0, 7, 19, 30, 44, clip.motion.frame_count() - 1};
-  for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp}) {
+  for (ke::Interpolation interpolation : {ke::Interpolation::Linear, ke::Interpolation::Slerp, ke::Interpolation::Cubic}) {
     const kb::ChannelMatrix out = ke::reconstruct(clip.motion, keys, interpolation);
     ASSERT_TRUE(out.allFinite());
     for (int key : keys) EXPECT_EQ(out.row(key), clip.motion.channels.row(key)) << key;
@@ -99,10 +99,12 @@ TEST(Reconstruct, AWrapIsTheLongWayForLinearOnTheFilesNumbersOnlyAndNeverForSler
 }
 
 TEST(Reconstruct, InterpolationWordsParseBack) {
-  ke::testing::expect_words_round_trip({ke::Interpolation::Linear, ke::Interpolation::Slerp});
+  ke::testing::expect_words_round_trip({ke::Interpolation::Linear, ke::Interpolation::Slerp, ke::Interpolation::Cubic});
   ke::Interpolation interpolation = ke::Interpolation::Linear;
   EXPECT_TRUE(ke::parse_interpolation("slerp", interpolation));
   EXPECT_EQ(interpolation, ke::Interpolation::Slerp);
-  EXPECT_FALSE(ke::parse_interpolation("cubic", interpolation));
+  EXPECT_FALSE(ke::parse_interpolation("bezier", interpolation));
   EXPECT_EQ(interpolation, ke::Interpolation::Slerp);
+  EXPECT_TRUE(ke::parse_interpolation("cubic", interpolation));
+  EXPECT_EQ(interpolation, ke::Interpolation::Cubic);
 }

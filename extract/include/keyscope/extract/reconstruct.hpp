@@ -21,11 +21,17 @@ enum class Interpolation {
   // stay comparable with the original. Position channels (root translation) stay linear.
   // Joints with fewer than three rotation channels fall back to linear.
   Slerp,
+  // The curve of glTF's CUBICSPLINE sampler (cubic.hpp): per segment a cubic Hermite on each
+  // joint's quaternion components (normalised after evaluation) and on its position channels,
+  // with tangents fitted by least squares to the frames between the keys. Rotations go back to
+  // Euler angles as slerp's do (the triple nearest the linear reconstruction). Rotation channels
+  // of joints with fewer than three of them stay linear.
+  Cubic,
 };
 
 template <> std::span<const std::string_view> words<Interpolation>();  // words.hpp
 std::string_view to_string(Interpolation interpolation);
-// "linear" or "slerp"; returns false for anything else. The same as parse(text, out).
+// "linear", "slerp" or "cubic"; returns false for anything else. The same as parse(text, out).
 bool parse_interpolation(std::string_view text, Interpolation& out);
 
 // Checks that keys are sorted, unique, inside [0, frame_count) and non-empty when frame_count > 0.
