@@ -49,8 +49,9 @@ void register_export(CLI::App& app) {
   add_extract_options(*sub, command->options);
   sub->get_option("--interp")
       ->description(
-          "the keys' interpolation: slerp (the default here; sampler LINEAR: quaternion slerp, linear "
-          "translations). linear (Euler angles one by one) has no glTF sampler and is refused");
+          "the keys' interpolation and glTF sampler: slerp (the default here; sampler LINEAR: quaternion slerp, "
+          "linear translations) or cubic (sampler CUBICSPLINE with the fitted tangents). linear (Euler angles one "
+          "by one) has no glTF sampler and is refused");
   sub->callback([command] {
     // Refused before anything is read: the answer depends on the flag alone.
     extract::Interpolation interpolation{};
@@ -85,9 +86,10 @@ void register_export(CLI::App& app) {
       std::cerr << "error: " << command->out << ": " << error.what() << "\n";
       throw Exit{1};
     }
-    std::printf("%s: %zu nodes, %zu key-frames of %d (method %s, %s, sampler LINEAR), %.4g m per file unit\n",
+    std::printf("%s: %zu nodes, %zu key-frames of %d (method %s, %s, sampler %s), %.4g m per file unit\n",
                 command->out.c_str(), model.nodes.size(), run.keys.size(), clip->frame_count(), run.method.c_str(),
-                std::string(extract::to_string(run.interpolation)).c_str(), settings.metres_per_unit);
+                std::string(extract::to_string(run.interpolation)).c_str(), gltf::sampler_name(run.interpolation),
+                settings.metres_per_unit);
   });
 }
 

@@ -6,11 +6,14 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "keyscope/extract/cubic.hpp"
 #include "keyscope/extract/rotation.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
@@ -105,6 +108,26 @@ std::vector<float> translations_at(const motion::Joint& joint, motion::PositionC
   return out;
 }
 
+// A CUBICSPLINE sampler's output: per key its in-tangent, value and out-tangent (glTF's order).
+// `values` and the tangents are keys x N; the tangents, per frame in KeyScope, are per second in
+// glTF (t_d in the specification's Hermite is the segment's length in seconds): divided by the
+// frame time. `offset` is added to the values, everything is multiplied by `scale`.
+template <int N>
+std::vector<float> cubic_output(const Eigen::Matrix<double, Eigen::Dynamic, N>& values,
+                                const Eigen::Matrix<double, Eigen::Dynamic, N>& in,
+                                const Eigen::Matrix<double, Eigen::Dynamic, N>& out, double frame_time,
+                                const Eigen::Matrix<double, 1, N>& offset, double scale) {
+  std::vector<float> result;
+  result.reserve(static_cast<std::size_t>(values.rows()) * 3 * N);
+  const double tangent_scale = scale / frame_time;
+  for (Eigen::Index k = 0; k < values.rows(); ++k) {
+    for (int c = 0; c < N; ++c) result.push_back(static_cast<float>(in(k, c) * tangent_scale));
+    for (int c = 0; c < N; ++c) result.push_back(static_cast<float>((values(k, c) + offset[c]) * scale));
+    for (int c = 0; c < N; ++c) result.push_back(static_cast<float>(out(k, c) * tangent_scale));
+  }
+  return result;
+}
+
 std::vector<float> times_of(const std::vector<int>& frames, double frame_time) {
   std::vector<float> out;
   out.reserve(frames.size());
@@ -148,9 +171,13 @@ void check_exportable(extract::Interpolation interpolation) {
     throw UnsupportedInterpolation(
         "--interp linear (Euler angles interpolated one by one) has no glTF sampler; export with --interp slerp "
         "(sampler LINEAR) or --interp cubic (sampler CUBICSPLINE)");
-  if (interpolation != extract::Interpolation::Slerp)
+  if (interpolation != extract::Interpolation::Slerp && interpolation != extract::Interpolation::Cubic)
     throw UnsupportedInterpolation("--interp " + std::string(extract::to_string(interpolation)) +
-                                   " is not exported yet; export with --interp slerp (sampler LINEAR)");
+                                   " is not exported; export with --interp slerp or --interp cubic");
+}
+
+const char* sampler_name(extract::Interpolation interpolation) {
+  return interpolation == extract::Interpolation::Cubic ? "CUBICSPLINE" : "LINEAR";
 }
 
 tinygltf::Model build_model(const analysis::LoadedClip& clip, const base::KeySet& keys, const ExportSettings& settings) {
@@ -200,13 +227,25 @@ tinygltf::Model build_model(const analysis::LoadedClip& clip, const base::KeySet
   animation.name = settings.animation_name.empty() ? std::string("keys") : settings.animation_name;
   const int key_times = buffer.add(times_of(keys, clip.motion.frame_time), TINYGLTF_TYPE_SCALAR, true);
   int frame_times = -1;  // made when a joint needs it
+  const bool cubic = settings.interpolation == extract::Interpolation::Cubic;
+  // Cubic: the curves KeyScope reconstructs with, one per joint in joint order.
+  const std::vector<extract::JointCurve> curves =
+      cubic ? extract::cubic_curves(clip.motion, keys) : std::vector<extract::JointCurve>{};
+  const double frame_time = clip.motion.frame_time;
   for (std::size_t j = 0; j < clip.motion.joints.size(); ++j) {
     const base::JointChannels& channels = clip.motion.joints[j];
     // The point (node) of motion joint j: joints and end sites interleave in file order.
     const auto point = std::find(clip.point_joint.begin(), clip.point_joint.end(), static_cast<int>(j));
     const int node = static_cast<int>(point - clip.point_joint.begin());
     if (channels.has_rotation()) {
-      if (slerp_capable(channels)) {
+      if (cubic && extract::has_rotation_curve(channels)) {
+        const extract::JointCurve& curve = curves[j];
+        add_channel(animation, key_times,
+                    buffer.add(cubic_output<4>(curve.rotation, curve.rotation_in, curve.rotation_out, frame_time,
+                                               Eigen::Matrix<double, 1, 4>::Zero(), 1.0),
+                               TINYGLTF_TYPE_VEC4, false),
+                    "CUBICSPLINE", node, "rotation");
+      } else if (!cubic && slerp_capable(channels)) {
         add_channel(animation, key_times, buffer.add(rotations_at(channels, rebuilt, keys), TINYGLTF_TYPE_VEC4, false),
                     "LINEAR", node, "rotation");
       } else {
@@ -219,6 +258,18 @@ tinygltf::Model build_model(const analysis::LoadedClip& clip, const base::KeySet
     }
     if (has_position_channels(channels)) {
       const motion::Joint& joint = skeleton.joints[static_cast<std::size_t>(node)];
+      if (cubic) {
+        // The curve holds the position channels (0 on an axis without one); the rest of the
+        // translation is the part of OFFSET the clip's reading keeps, constant in time.
+        const extract::JointCurve& curve = curves[j];
+        const Eigen::Matrix<double, 1, 3> kept = motion::kept_offset(joint, skeleton.position_channels).transpose();
+        add_channel(animation, key_times,
+                    buffer.add(cubic_output<3>(curve.translation, curve.translation_in, curve.translation_out,
+                                               frame_time, kept, scale),
+                               TINYGLTF_TYPE_VEC3, false),
+                    "CUBICSPLINE", node, "translation");
+        continue;
+      }
       add_channel(animation, key_times,
                   buffer.add(translations_at(joint, skeleton.position_channels, rebuilt, keys, scale),
                              TINYGLTF_TYPE_VEC3, false),

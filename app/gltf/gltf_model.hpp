@@ -14,6 +14,10 @@
 //   lerp for translations, KeyScope's slerp reconstruction). A joint slerp cannot take (fewer than
 //   three rotation channels: KeyScope interpolates its Euler angles linearly) gets its rotation at
 //   every frame, so that the file still plays KeyScope's reconstruction.
+// - `--interp cubic`: sampler CUBICSPLINE at the key-frames with extract::cubic_curves' values
+//   and tangents (per second in glTF: per frame / Frame Time; translations in metres), the curve
+//   KeyScope's cubic reconstruction evaluates. A joint without a rotation curve (fewer than three
+//   rotation channels) gets its rotation at every frame, LINEAR, as under slerp.
 // - `--interp linear` (Euler-linear) has no glTF sampler: refused (UnsupportedInterpolation).
 // - Lengths in metres: file units times `metres_per_unit` (the clip's units guess, or --scale).
 
@@ -45,6 +49,8 @@ struct ExportSettings {
 // Throws UnsupportedInterpolation, with a one-line message naming what is exported instead, for an
 // interpolation that has no glTF sampler.
 void check_exportable(extract::Interpolation interpolation);
+// "LINEAR" (slerp) or "CUBICSPLINE" (cubic): the sampler of the key-frames.
+const char* sampler_name(extract::Interpolation interpolation);
 
 // The clip's units guess as metres per file unit (LoadedClip::units_to_cm / 100).
 double guessed_metres_per_unit(const analysis::LoadedClip& clip);
