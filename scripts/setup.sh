@@ -5,9 +5,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mapfile -t packages < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' scripts/packages.txt)
+# Installed: dpkg has the package, or an installed package provides it (nodesource's nodejs
+# provides npm and conflicts with Debian's: asking apt for npm there would replace that nodejs).
+installed() {
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed" && return 0
+  dpkg-query -W -f='${Status}|${Provides}\n' 2>/dev/null | grep '^install ok installed|' |
+    grep -Eq "(\||, )$1( \(|,|\$)"
+}
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 if ((${#missing[@]})); then
   sudo_cmd=()
@@ -16,6 +23,10 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
   "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# The glTF export's outside checks (tests/gltf): the Khronos validator and three.js, the versions
+# tests/gltf/js/package-lock.json pins, into tests/gltf/js/node_modules (git ignores it).
+npm ci --prefix tests/gltf/js --no-audit --no-fund
 
 build_dir=${KEYSCOPE_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release ${KEYSCOPE_CMAKE_ARGS:-}

@@ -50,7 +50,7 @@ function(keyscope_add_test name)
 endfunction()
 
 # One folder per layer; each adds its own tests.
-foreach(dir base extract motion render app corpus sanitize)
+foreach(dir base extract motion render app gltf corpus sanitize)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
