@@ -50,7 +50,7 @@ std::vector<BadInvocation> bad_invocations() {
       {"ExtractTwoFiles", "extract " + kClip + " " + kClip, "unknown option or extra argument: " + kClip},
       {"ExtractNoFile", "extract", "keyscope extract: FILE is required"},
       {"ExtractWordWithoutValue", "extract " + kClip + " --interp", "--interp: the value is missing"},
-      {"ExtractUnknownWord", "extract " + kClip + " --interp cubic", "--interp: expected one of linear, slerp, found \"cubic\""},
+      {"ExtractUnknownWord", "extract " + kClip + " --interp hermite", "--interp: expected one of linear, slerp, cubic, found \"hermite\""},
       {"ExtractIterationsNegative", "extract " + kClip + " --iterations -1", "--iterations: expected a whole number 0 or more"},
       {"ExtractMergesWord", "extract " + kClip + " --max-merges many", "--max-merges: expected a whole number 0 or more"},
       {"ExtractPoseWindowZero", "extract " + kClip + " --clusters pose --pose-window 0",
@@ -84,6 +84,10 @@ std::vector<BadInvocation> bad_invocations() {
       {"ReduceKeysZero", "reduce " + kClip + " --out " + kFolder + "/never.bvh --keys 0", "--keys: expected a whole number 1 or more"},
       {"ReduceBudgetAndCount", "reduce " + kClip + " --out " + kFolder + "/never.bvh --keys 5 --max-error 2cm",
        "--keys and --max-error do not go together"},
+      {"ExportNoOut", "export " + kClip, "keyscope export: --out is required"},
+      {"ExportScaleZero", "export " + kClip + " --out " + kFolder + "/never.glb --scale 0", "keyscope export: --scale: expected a number greater than 0, found \"0\""},
+      {"ExportLinear", "export " + kClip + " --out " + kFolder + "/never.glb --interp linear",
+       "--interp linear (Euler angles interpolated one by one) has no glTF sampler; export with --interp slerp", false},
       {"RootUnknownOption", "--no-such-option", "keyscope: unknown option or extra argument: --no-such-option"},
   };
 #ifdef KEYSCOPE_HAS_VIEWER
