@@ -3,7 +3,9 @@
 // above the optimum's floor, and the error budget in degrees and in joint positions.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/error.hpp"
@@ -11,9 +13,11 @@
 #include "keyscope/extract/methods.hpp"
 #include "keyscope/extract/optimal.hpp"
 #include "keyscope/extract/reconstruct.hpp"
-#include "keyscope/motion/bvh_reader.hpp"
 #include "analysis/clip_checks.hpp"
+#include "../bandai_namco.hpp"
+#include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/forward_kinematics.hpp"
+#include "kmeans_reference.hpp"
 
 namespace kb = keyscope::base;
 namespace ke = keyscope::extract;
@@ -130,6 +134,30 @@ TEST_P(MethodsOnCmu, ErrorBudgetsHoldAndLoseTheirToleranceWithOneKeyFewer) {
     ASSERT_GT(keys.size(), 2u);
     EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
     EXPECT_GT(ke::minimax_keys(error, n, static_cast<int>(keys.size()) - 1).max_error, tolerance);
+  }
+}
+
+TEST_P(MethodsOnCmu, KMeansGivesThePlainLloydKeys) {
+  // Hamerly's bounds skip frames; the keys are those of every distance in every iteration.
+  const kb::MotionData motion = km::to_motion_data(load(GetParam()));
+  const ke::ChordCost cost(motion.channels, motion.rotation_columns());
+  for (const int keys : {12, motion.frame_count() / 25 + 2}) {
+    const ke::KMeansOptions options{keys, 50};
+    EXPECT_EQ(ke::kmeans_keys(cost, options), ke::testing::plain_lloyd_kmeans_keys(cost, options)) << keys;
+  }
+}
+
+TEST(MethodsOnBandaiNamco, KMeansGivesThePlainLloydKeys) {
+  const std::vector<std::filesystem::path> clips = keyscope::test::bandai_namco_clips();
+  SKIP_WITHOUT_BANDAI_NAMCO(clips);
+  for (const std::filesystem::path& path : clips) {
+    km::BvhReadResult read = km::read_bvh_file(path.string());
+    ASSERT_TRUE(read.ok()) << path;
+    keyscope::analysis::make_angles_continuous(*read.clip);
+    const kb::MotionData motion = km::to_motion_data(*read.clip);
+    const ke::ChordCost cost(motion.channels, motion.rotation_columns());
+    const ke::KMeansOptions options{motion.frame_count() / 25 + 2, 50};
+    EXPECT_EQ(ke::kmeans_keys(cost, options), ke::testing::plain_lloyd_kmeans_keys(cost, options)) << path;
   }
 }
 
