@@ -8,8 +8,12 @@
 
 namespace keyscope::extract {
 
-ChannelError channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
-                           const std::vector<int>& columns, base::WorkerPool* workers) {
+namespace {
+
+// Eq. 7 over `columns`; a frame whose reuse flag is set takes previous->per_frame's term.
+ChannelError channel_error_reusing(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                                   const std::vector<int>& columns, const ChannelError* previous,
+                                   const std::vector<char>* reuse, base::WorkerPool* workers) {
   if (reconstructed.rows() != original.channels.rows() ||
       reconstructed.cols() != original.channels.cols())
     throw std::invalid_argument("reconstruction has " + std::to_string(reconstructed.rows()) + "x" +
@@ -27,6 +31,10 @@ ChannelError channel_error(const base::MotionData& original, const base::Channel
   // Each frame's sum on any thread, then the total in frame order.
   base::for_each_block(workers, static_cast<std::size_t>(frames), 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
+      if (reuse != nullptr && (*reuse)[f]) {
+        error.per_frame[f] = previous->per_frame[f];
+        continue;
+      }
       const double* q = original.channels.row(static_cast<Eigen::Index>(f)).data();
       const double* r = reconstructed.row(static_cast<Eigen::Index>(f)).data();
       double sum = 0.0;
@@ -40,6 +48,24 @@ ChannelError channel_error(const base::MotionData& original, const base::Channel
                   ? std::log10(error.sum_squared / static_cast<double>(frames))
                   : -std::numeric_limits<double>::infinity();
   return error;
+}
+
+}  // namespace
+
+ChannelError channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                           const std::vector<int>& columns, base::WorkerPool* workers) {
+  return channel_error_reusing(original, reconstructed, columns, nullptr, nullptr, workers);
+}
+
+ChannelError rotation_channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                                    const ChannelError& previous, const std::vector<char>& reuse,
+                                    base::WorkerPool* workers) {
+  const auto frames = static_cast<std::size_t>(original.frame_count());
+  if (previous.per_frame.size() != frames || reuse.size() != frames)
+    throw std::invalid_argument("the error to reuse covers " + std::to_string(previous.per_frame.size()) +
+                                " frames and the reuse flags " + std::to_string(reuse.size()) + ", the clip " +
+                                std::to_string(frames));
+  return channel_error_reusing(original, reconstructed, original.rotation_columns(), &previous, &reuse, workers);
 }
 
 ChannelError rotation_channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,

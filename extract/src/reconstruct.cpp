@@ -116,11 +116,19 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
   const base::ChannelMatrix& original = motion.channels;
   base::ChannelMatrix out(original.rows(), original.cols());
   if (frames == 0) return out;
-
-  // Linear reconstruction of every channel first; slerp then replaces the rotation channels of
-  // the joints it handles and uses the linear values as the reference for the Euler branch.
   for (int f = 0; f < keys.front(); ++f) out.row(f) = original.row(keys.front());
   for (int f = keys.back(); f < frames; ++f) out.row(f) = original.row(keys.back());
+  std::vector<int> every(keys.size() - 1);
+  for (std::size_t k = 0; k < every.size(); ++k) every[k] = static_cast<int>(k);
+  reconstruct_segments(motion, keys, interpolation, every, out, workers);
+  return out;
+}
+
+void reconstruct_segments(const base::MotionData& motion, const base::KeySet& keys, Interpolation interpolation,
+                          std::span<const int> segments, base::ChannelMatrix& out, base::WorkerPool* workers) {
+  const base::ChannelMatrix& original = motion.channels;
+  // Linear reconstruction of every channel first; slerp then replaces the rotation channels of
+  // the joints it handles and uses the linear values as the reference for the Euler branch.
   std::vector<std::array<int, 3>> slerp_joints;  // the columns of each joint slerp handles, in its rotation order
   if (interpolation == Interpolation::Slerp)
     for (const base::JointChannels& joint : motion.joints) {
@@ -131,8 +139,9 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
       slerp_joints.push_back(columns);
     }
   // Segment k (keys k and k + 1) writes rows keys[k] .. keys[k + 1] - 1 only: any thread.
-  base::for_each_block(workers, keys.size() - 1, 8, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
+  base::for_each_block(workers, segments.size(), 8, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      const auto k = static_cast<std::size_t>(segments[s]);
       const int a = keys[k];
       const int b = keys[k + 1];
       out.row(a) = original.row(a);
@@ -158,7 +167,6 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
       }
     }
   });
-  return out;
 }
 
 }  // namespace keyscope::extract

@@ -30,6 +30,15 @@ ChannelError rotation_channel_error(const base::MotionData& original, const base
 ChannelError channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
                            const std::vector<int>& columns, base::WorkerPool* workers = nullptr);
 
+// Eq. 7 as rotation_channel_error, with the frames f where reuse[f] is set taken from
+// previous.per_frame (an error of the same clip and columns whose reconstruction is this one's
+// at those frames; their rows of `reconstructed` are never read). The same numbers bit for bit:
+// a frame's term is its own, the sum is taken in frame order either way. Throws
+// std::invalid_argument when `previous` or `reuse` does not cover every frame.
+ChannelError rotation_channel_error(const base::MotionData& original, const base::ChannelMatrix& reconstructed,
+                                    const ChannelError& previous, const std::vector<char>& reuse,
+                                    base::WorkerPool* workers = nullptr);
+
 struct PositionError {
   // Euclidean distance between original and reconstructed world position of each point, in the
   // clip's units (the *_cm fields multiply by units_to_cm).

@@ -3,6 +3,7 @@
 // Stable API: the "methods" work (optimal DP, minimax, curve simplification, k-means) builds on
 // these functions; extend, do not change.
 
+#include <span>
 #include <string_view>
 
 #include "keyscope/base/motion_data.hpp"
@@ -41,5 +42,12 @@ base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeyS
 // own): the same matrix bit for bit (the viewer's weight change).
 base::ChannelMatrix reconstruct(const base::MotionData& motion, const base::KeySet& keys, Interpolation interpolation,
                           base::WorkerPool* workers);
+// The rows of the listed segments alone (segment k: rows keys[k] .. keys[k + 1] - 1), written
+// into `out` (frames x channels); every other row is left as it is. reconstruct()'s rows bit for
+// bit (it runs this on every segment): a weight change that moves a few keys rebuilds a few
+// segments. The keys are checked by the caller (check_key_set).
+void reconstruct_segments(const base::MotionData& motion, const base::KeySet& keys, Interpolation interpolation,
+                          std::span<const int> segments, base::ChannelMatrix& out,
+                          base::WorkerPool* workers = nullptr);
 
 }  // namespace keyscope::extract
