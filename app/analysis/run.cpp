@@ -11,6 +11,7 @@
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/max_error.hpp"
 #include "keyscope/extract/methods.hpp"
+#include "keyscope/extract/reconstruct.hpp"
 
 namespace keyscope::analysis {
 namespace {
@@ -23,6 +24,13 @@ double ms_since(Clock::time_point start) {
 
 base::WorkerPool* workers_for(const LoadedClip& clip, const RunOptions& options) {
   return options.use_clip_workers ? clip.workers.get() : nullptr;
+}
+
+// Between two stages of a run: stops a cancelled one, reports how far it got (a rough share of
+// the run's time on a long clip: the key selection about half, the follow-up the rest).
+void checkpoint(const RunOptions& options, double done) {
+  if (options.cancelled != nullptr && options.cancelled->load(std::memory_order_relaxed)) throw RunCancelled();
+  if (options.progress != nullptr) options.progress->store(done, std::memory_order_relaxed);
 }
 
 extract::Settings validated_settings(const LoadedClip& clip, const Request& request) {
@@ -46,6 +54,50 @@ std::shared_ptr<const extract::FrameFeatures> features_for(const LoadedClip& cli
   return extract::isodata_features(clip.motion, settings);
 }
 
+// The segments of `keys` (segment i: keys i and i + 1) whose two keys were neighbours among
+// `old_keys` too: a reconstructed frame depends on its two keys alone, so theirs stay.
+std::vector<int> segments_kept(const base::KeySet& keys, const base::KeySet& old_keys) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    const auto it = std::lower_bound(old_keys.begin(), old_keys.end(), keys[i]);
+    const bool stays = it != old_keys.end() && *it == keys[i] && it + 1 != old_keys.end() && *(it + 1) == keys[i + 1];
+    if (stays) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+// With a previous run of the same clip and reconstruction that kept its reconstruction: per
+// frame, whether it lies inside a segment kept from it (then its reconstruction and its Eq. 7
+// term are the previous run's). Nothing otherwise: the follow-up is computed in full.
+std::optional<std::vector<char>> frames_kept(const LoadedClip& clip, const Run& run, const Run* previous) {
+  const int frames = clip.frame_count();
+  if (previous == nullptr || previous->interpolation != run.interpolation ||
+      previous->reconstruction.rows() != frames || previous->reconstruction.cols() != clip.positions.cols() ||
+      previous->eq7.per_frame.size() != static_cast<std::size_t>(frames) ||
+      previous->eq7.columns != clip.motion.rotation_columns())
+    return std::nullopt;
+  extract::check_key_set(run.keys, frames);
+  std::vector<char> kept(static_cast<std::size_t>(frames), 0);
+  for (const int i : segments_kept(run.keys, previous->keys))
+    std::fill(kept.begin() + run.keys[i] + 1, kept.begin() + run.keys[i + 1], 1);
+  return kept;
+}
+
+// extract::reconstruct's rows at every frame `kept` does not flag: the rows before the first key
+// and from the last on (that key's values), the key rows, and the segments not kept.
+void rebuilt_around_kept(const LoadedClip& clip, const base::KeySet& keys, const std::vector<char>& kept,
+                         extract::Interpolation interpolation, base::ChannelMatrix& rebuilt, base::WorkerPool* workers) {
+  const base::ChannelMatrix& original = clip.motion.channels;
+  const int frames = clip.frame_count();
+  for (int f = 0; f < keys.front(); ++f) rebuilt.row(f) = original.row(keys.front());
+  for (int f = keys.back(); f < frames; ++f) rebuilt.row(f) = original.row(keys.back());
+  for (const int key : keys) rebuilt.row(key) = original.row(key);
+  std::vector<int> todo;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+    if (keys[i + 1] - keys[i] > 1 && !kept[static_cast<std::size_t>(keys[i] + 1)]) todo.push_back(static_cast<int>(i));
+  extract::reconstruct_segments(clip.motion, keys, interpolation, todo, rebuilt, workers);
+}
+
 std::string known_methods() {
   std::string known;
   for (const extract::KeyMethod& m : extract::key_methods()) known += (known.empty() ? "" : ", ") + std::string(m.name);
@@ -59,6 +111,7 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   if (request.max_error) {
     const auto start = Clock::now();
     base::KeySet keys = budget_keys(clip, request, *request.max_error);
+    checkpoint(options, 0.5);
     return measure(clip, request, "budget", std::move(keys), ms_since(start), previous, options);
   }
   const extract::KeyMethod* method = extract::find_key_method(request.method);
@@ -71,6 +124,7 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   try {
     if (request.method == "isodata") {
       features = features_for(clip, settings, previous);
+      checkpoint(options, 0.2);
       isodata = extract::extract_isodata(clip.motion, settings, features, workers);
       keys = isodata->keys;
     } else {
@@ -78,6 +132,7 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
       int count = request.keys;
       if (count <= 0 && method->honours_key_count) {
         features = features_for(clip, settings, previous);
+        checkpoint(options, 0.1);
         count = static_cast<int>(extract::extract_isodata(clip.motion, settings, features, workers).keys.size());
       }
       start = Clock::now();  // the method alone
@@ -86,6 +141,7 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
   } catch (const std::invalid_argument& error) {
     throw InputError(clip.path + ": " + error.what());
   }
+  checkpoint(options, 0.5);
   Run measured = measure(clip, request, request.method, std::move(keys), ms_since(start), previous, options);
   measured.isodata = std::move(isodata);
   measured.features = std::move(features);
@@ -103,10 +159,24 @@ Run measure(const LoadedClip& clip, const Request& request, std::string method, 
   if (clip.frame_count() == 0) return run;
   const auto start = Clock::now();
   base::WorkerPool* workers = workers_for(clip, options);
-  const base::ChannelMatrix rebuilt = extract::reconstruct(clip.motion, run.keys, run.interpolation, workers);
-  run.eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers);
+  base::ChannelMatrix rebuilt;
+  if (const std::optional<std::vector<char>> kept = frames_kept(clip, run, previous)) {
+    // A weight change: the segments whose keys stay keep their reconstruction and their terms
+    // of Eq. 7; only the others are rebuilt (the rows of the kept ones are never read: their
+    // positions are the previous run's too, reconstruction_positions).
+    rebuilt.resize(clip.motion.channels.rows(), clip.motion.channels.cols());
+    rebuilt_around_kept(clip, run.keys, *kept, run.interpolation, rebuilt, workers);
+    checkpoint(options, 0.6);
+    run.eq7 = extract::rotation_channel_error(clip.motion, rebuilt, previous->eq7, *kept, workers);
+  } else {
+    rebuilt = extract::reconstruct(clip.motion, run.keys, run.interpolation, workers);
+    checkpoint(options, 0.6);
+    run.eq7 = extract::rotation_channel_error(clip.motion, rebuilt, workers);
+  }
+  checkpoint(options, 0.65);
   motion::PositionMatrix positions =
       reconstruction_positions(clip, run.keys, rebuilt, run.interpolation, previous, workers);
+  checkpoint(options, 0.85);
   run.position = extract::position_error(clip.positions, positions, clip.units_to_cm, workers);
   if (options.keep_reconstruction) run.reconstruction = std::move(positions);
   run.follow_up_ms = ms_since(start);

@@ -3,8 +3,10 @@
 // details, Eq. 7, the world joint position error and the reconstruction. `keyscope extract`,
 // `compare`, `table`, `batch`, `reduce` and the viewer all run this, so their numbers are one.
 
+#include <atomic>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,17 @@ struct RunOptions {
   // commands, which run clips or methods side by side. The numbers are the same either way.
   bool use_clip_workers = false;
   bool keep_reconstruction = false;
+  // A run in the background (the viewer's, on a long clip): read between the run's stages; once
+  // set, run() and measure() stop there by throwing RunCancelled.
+  const std::atomic<bool>* cancelled = nullptr;
+  // Raised at each stage to the share of the run done so far, 0 to 1 (the viewer's progress).
+  std::atomic<double>* progress = nullptr;
+};
+
+// What run() and measure() throw when RunOptions::cancelled was set during the run.
+class RunCancelled : public std::runtime_error {
+ public:
+  RunCancelled() : std::runtime_error("run cancelled") {}
 };
 
 // Runs the request on the clip. `previous` (a run on the same clip, or null) lends what does not

@@ -46,7 +46,22 @@ void expect_same_run(const ka::Run& a, const ka::Run& b, const std::string& what
   EXPECT_EQ(std::memcmp(&a.position.mean, &b.position.mean, sizeof(double)), 0) << what;
   EXPECT_EQ(std::memcmp(&a.position.max, &b.position.max, sizeof(double)), 0) << what;
   EXPECT_EQ(a.position.per_frame_mean, b.position.per_frame_mean) << what;
+  EXPECT_EQ(a.position.per_frame_max, b.position.per_frame_max) << what;
+  EXPECT_EQ(a.position.per_joint_mean, b.position.per_joint_mean) << what;
+  EXPECT_EQ(a.position.per_joint_max, b.position.per_joint_max) << what;
+  EXPECT_EQ(std::memcmp(&a.eq7.sum_squared, &b.eq7.sum_squared, sizeof(double)), 0) << what;
+  EXPECT_EQ(a.eq7.per_frame, b.eq7.per_frame) << what;
+  EXPECT_EQ(a.eq7.columns, b.eq7.columns) << what;
   EXPECT_TRUE(same_bits(a.reconstruction, b.reconstruction)) << what;
+}
+
+// How many segments of `keys` (two neighbouring keys) are neighbours in `old_keys` too.
+int segments_in_common(const kb::KeySet& keys, const kb::KeySet& old_keys) {
+  int common = 0;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+    for (std::size_t j = 0; j + 1 < old_keys.size(); ++j)
+      if (old_keys[j] == keys[i] && old_keys[j + 1] == keys[i + 1]) ++common;
+  return common;
 }
 
 }  // namespace
@@ -88,6 +103,9 @@ TEST(AnalysisRun, ARunThatBorrowsFromThePreviousIsBitForBitAFreshOne) {
       const ka::Run fresh = ka::run(*clip, request, nullptr, {.keep_reconstruction = true});
       const std::string what = std::string(kx::to_string(interpolation)) + (workers ? ", pool" : ", one thread");
       ASSERT_NE(borrowed.keys, first.keys) << what << ": the weights must move keys for this to test anything";
+      // And keep some segments: those are the ones whose reconstruction and errors are lent.
+      ASSERT_GT(segments_in_common(borrowed.keys, first.keys), 0) << what;
+      ASSERT_LT(segments_in_common(borrowed.keys, first.keys), static_cast<int>(borrowed.keys.size()) - 1) << what;
       EXPECT_EQ(borrowed.features, first.features) << what << ": only the weights moved, the features are lent";
       expect_same_run(borrowed, fresh, what);
       nlohmann::json a = ka::to_json(*clip, borrowed), b = ka::to_json(*clip, fresh);
