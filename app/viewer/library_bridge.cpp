@@ -37,11 +37,15 @@ ExtractionView view_of(const LoadedClip& clip, std::shared_ptr<const analysis::R
   return view;
 }
 
-ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& request,
-                              const ExtractionView* previous) {
+ExtractionView run_extraction_controlled(const LoadedClip& clip, const ExtractionRequest& request,
+                                         const ExtractionView* previous, RunControl* control) {
   try {
     // Every core, and the previous run's features and segments: a person waits for this.
-    const analysis::RunOptions options{.use_clip_workers = true, .keep_reconstruction = true};
+    analysis::RunOptions options{.use_clip_workers = true, .keep_reconstruction = true};
+    if (control != nullptr) {
+      options.cancelled = &control->cancelled;
+      options.progress = &control->progress;
+    }
     const analysis::Run* before = previous != nullptr ? previous->run.get() : nullptr;
     return view_of(clip, std::make_shared<const analysis::Run>(
                              analysis::run(clip, analysis_request(clip, request), before, options)));
@@ -51,6 +55,11 @@ ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& r
     view.error = error.what();
     return view;
   }
+}
+
+ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& request,
+                              const ExtractionView* previous) {
+  return run_extraction_controlled(clip, request, previous, nullptr);
 }
 
 // Every registry method at one count, measured as `keyscope compare` measures, and each one's
@@ -138,6 +147,10 @@ Extractor library_extractor() {
   // The library's registry, in its order ("isodata" first: the paper's method is the default).
   for (const extract::KeyMethod& method : extract::key_methods()) extractor.methods.emplace_back(method.name);
   extractor.run = run_extraction;
+  extractor.run_controlled = [](const LoadedClip& clip, const ExtractionRequest& request,
+                                const ExtractionView* previous, RunControl& control) {
+    return run_extraction_controlled(clip, request, previous, &control);
+  };
   extractor.preset_weights = preset_weights;
   extractor.compare = compare_methods;
   return extractor;

@@ -17,6 +17,15 @@ void draw_status(ViewerState& state, UiState& ui, const PixelRect& r) {
   } else {
     ImGui::TextDisabled("no clip: type a path above or drop a .bvh file on the window");
   }
+  if (state.run_pending()) {
+    // A run in the background: the panels show the previous result until it lands. Its share
+    // done once it has taken longer than a frame.
+    ImGui::SameLine(0, 16);
+    if (state.run_elapsed_ms() > 16.0)
+      ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1), "extracting... %.0f%%", 100.0 * state.run_progress());
+    else
+      ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1), "extracting...");
+  }
   if (clip && !clip->glitches.empty()) {
     // The orange bars on the timeline; the list on hover (frame, joint, size).
     ImGui::SameLine(0, 16);

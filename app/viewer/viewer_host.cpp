@@ -116,6 +116,7 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   if (!threshold_texture_) threshold_texture_ = std::make_unique<PictureTexture>();
   auto t = Clock::now();
   ImGui::NewFrame();
+  state_.poll_runs();  // a background run's result, whole, before anything is drawn
   state_.playback().advance(dt_seconds);
   const PixelRect viewport = draw_ui(state_, ui_);
   ImGui::Render();

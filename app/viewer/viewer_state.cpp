@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <iterator>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <utility>
 
 #include "analysis/run_json.hpp"
@@ -30,10 +35,107 @@ int first_turning_joint(const base::MotionData& motion) {
   return -1;
 }
 
-ViewerState::ViewerState(ClipLoader loader, Extractor extractor)
-    : loader_(std::move(loader)), extractor_(std::move(extractor)) {
+// The state's run thread: one run at a time, the newest change's. Posting a run replaces one
+// not yet started and cancels the one going; each result comes back tagged with its change's
+// number, and the state shows only the newest change's (so a slow old run that ends after a
+// newer one is dropped). Started at the first post: a state that never runs in the background
+// has no thread.
+class RunThread {
+ public:
+  using Job = std::function<ExtractionView(RunControl&)>;
+
+  ~RunThread() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+      pending_.reset();
+      if (running_control_) running_control_->cancelled = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  void post(int number, Job job) {
+    {
+      std::lock_guard lock(mutex_);
+      if (running_control_) running_control_->cancelled = true;
+      pending_.emplace(number, std::move(job));
+      if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+    }
+    wake_.notify_all();
+  }
+
+  // Waits until run `number` is done or `ms` passed; true when its result is there.
+  bool wait_for(int number, double ms) {
+    std::unique_lock lock(mutex_);
+    const auto done = [&] { return result_ && result_->first == number; };
+    if (std::isinf(ms)) {
+      finished_.wait(lock, done);
+      return true;
+    }
+    return finished_.wait_for(lock, std::chrono::duration<double, std::milli>(ms), done);
+  }
+
+  // Run `number`'s result, once it is done; any older result is dropped on the way.
+  std::optional<ExtractionView> take(int number) {
+    std::lock_guard lock(mutex_);
+    if (!result_ || result_->first != number) return std::nullopt;
+    std::optional<ExtractionView> out(std::move(result_->second));
+    result_.reset();
+    return out;
+  }
+
+  bool idle() {
+    std::lock_guard lock(mutex_);
+    return !pending_ && !running_control_;
+  }
+
+  double progress() {
+    std::lock_guard lock(mutex_);
+    return running_control_ ? running_control_->progress.load() : 0.0;
+  }
+
+ private:
+  void loop() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return stopping_ || pending_; });
+      if (stopping_) return;
+      auto [number, job] = std::move(*pending_);
+      pending_.reset();
+      running_control_ = std::make_shared<RunControl>();
+      const std::shared_ptr<RunControl> control = running_control_;
+      lock.unlock();
+      ExtractionView view = job(*control);
+      job = nullptr;  // what it holds (the clip, the previous run) goes on this thread, unlocked
+      lock.lock();
+      running_control_.reset();
+      if (!control->cancelled) result_.emplace(number, std::move(view));
+      finished_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable finished_;
+  std::optional<std::pair<int, Job>> pending_;
+  std::shared_ptr<RunControl> running_control_;  // of the run going, null when none
+  std::optional<std::pair<int, ExtractionView>> result_;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+ViewerState::ViewerState(ClipLoader loader, Extractor extractor, RunScheduling scheduling)
+    : loader_(std::move(loader)),
+      extractor_(std::move(extractor)),
+      scheduling_(scheduling),
+      runs_(std::make_unique<RunThread>()) {
   if (!extractor_.methods.empty()) request_.method = extractor_.methods.front();
 }
+
+ViewerState::~ViewerState() = default;
+ViewerState::ViewerState(ViewerState&&) noexcept = default;
+ViewerState& ViewerState::operator=(ViewerState&&) noexcept = default;
 
 bool ViewerState::open(const std::string& path) {
   LoadResult result = loader_ ? loader_(path) : LoadResult{nullptr, path + ": no loader"};
@@ -64,9 +166,10 @@ void ViewerState::set_clip(std::shared_ptr<const LoadedClip> clip) {
                                : std::vector<double>(clip_->motion.joints.size(), 1.0);
   // A new clip has no "previous" key set: nothing is marked added or removed.
   extraction_ = {};
-  rerun_extraction();
+  shown_of_this_clip_ = false;
   added_keys_.clear();
   removed_keys_.clear();
+  rerun_extraction();
 }
 
 void ViewerState::set_method(const std::string& method) {
@@ -142,6 +245,8 @@ void ViewerState::set_error_budget(double value, bool degrees) {
 
 void ViewerState::compare_methods() {
   if (!clip_ || !extractor_.compare) return;
+  // At the count of the newest change, and never beside a run on the clip's threads.
+  finish_runs();
   const int count = static_cast<int>(extraction_.keys.size());
   const auto start = std::chrono::steady_clock::now();
   comparison_ = extractor_.compare(*clip_, request_, count);
@@ -180,10 +285,77 @@ void ViewerState::jump_to_adjacent_key(int direction) {
 
 void ViewerState::rerun_extraction() {
   if (!clip_ || !extractor_.run) return;
-  const bool have_previous = extraction_count_ > 0 && extraction_.run != nullptr;
-  ExtractionView next = extractor_.run(*clip_, request_, have_previous ? &extraction_ : nullptr);
-  added_keys_ = key_difference(next.keys, extraction_.keys);
-  removed_keys_ = key_difference(extraction_.keys, next.keys);
+  // The shown result lends what does not change (its run is immutable, shared with the thread).
+  std::shared_ptr<const ExtractionView> previous;
+  if (extraction_count_ > 0 && extraction_.run != nullptr) {
+    auto lent = std::make_shared<ExtractionView>();
+    lent->method = extraction_.method;
+    lent->keys = extraction_.keys;
+    lent->run = extraction_.run;
+    previous = std::move(lent);
+  }
+  const int number = ++requested_run_;
+  run_pending_ = true;
+  run_started_ = std::chrono::steady_clock::now();
+  const double wait = clip_->frame_count() < scheduling_.long_clip_frames ? scheduling_.wait_ms
+                                                                          : scheduling_.long_wait_ms;
+  if (std::isinf(wait) && runs_->idle()) {
+    // Nothing in the background to wait for: run here (no thread, no hand-over).
+    RunControl control;
+    ExtractionView next = extractor_.run_controlled
+                              ? extractor_.run_controlled(*clip_, request_, previous.get(), control)
+                              : extractor_.run(*clip_, request_, previous.get());
+    run_pending_ = false;
+    last_run_wall_ms_ = run_elapsed_ms();
+    show(std::move(next));
+    return;
+  }
+  // The job owns copies of everything it reads: the clip may be replaced, the request changed,
+  // the state even destroyed (which cancels and joins first) while it runs.
+  runs_->post(number, [run = extractor_.run, run_controlled = extractor_.run_controlled, clip = clip_,
+                       request = request_, previous](RunControl& control) {
+    try {
+      return run_controlled ? run_controlled(*clip, request, previous.get(), control)
+                            : run(*clip, request, previous.get());
+    } catch (const std::exception& error) {  // not to end the thread: shown as the run's error
+      ExtractionView failed;
+      failed.method = request.method;
+      failed.error = error.what();
+      return failed;
+    }
+  });
+  if (wait > 0.0) runs_->wait_for(number, wait);
+  poll_runs();
+}
+
+bool ViewerState::poll_runs() {
+  if (!run_pending_) return false;
+  std::optional<ExtractionView> next = runs_->take(requested_run_);
+  if (!next) return false;
+  run_pending_ = false;
+  last_run_wall_ms_ = run_elapsed_ms();
+  show(std::move(*next));
+  return true;
+}
+
+void ViewerState::finish_runs() {
+  if (!run_pending_) return;
+  runs_->wait_for(requested_run_, std::numeric_limits<double>::infinity());
+  poll_runs();
+}
+
+double ViewerState::run_progress() const { return run_pending_ ? runs_->progress() : 0.0; }
+
+double ViewerState::run_elapsed_ms() const {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - run_started_).count();
+}
+
+void ViewerState::show(ExtractionView next) {
+  if (shown_of_this_clip_) {
+    added_keys_ = key_difference(next.keys, extraction_.keys);
+    removed_keys_ = key_difference(extraction_.keys, next.keys);
+  }
+  shown_of_this_clip_ = true;
   extraction_ = std::move(next);
   ++extraction_count_;
   if (selected_cluster_ >= static_cast<int>(extraction_.clusters.size())) selected_cluster_ = -1;

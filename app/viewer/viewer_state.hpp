@@ -9,7 +9,10 @@
 
 #include <Eigen/Core>
 
+#include <atomic>
+#include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,19 +106,50 @@ struct MethodComparison {
   std::string error;              // the method refused the input
 };
 
+// One run's cancellation and progress, shared by the state and the thread that runs it.
+struct RunControl {
+  std::atomic<bool> cancelled{false};  // a newer change (or the state's end) superseded the run
+  std::atomic<double> progress{0.0};   // share of the run done, 0 to 1
+};
+
 struct Extractor {
   std::vector<std::string> methods;  // every method the library has, first is the default
   // `previous` is the result shown until now (nullptr for a new clip): what does not change
-  // between the two (the reconstruction of a segment whose two keys stay) may be reused.
+  // between the two (the reconstruction of a segment whose two keys stay) may be reused. It holds
+  // the shown result's method, keys and run (not its per-frame curves). Called on the state's
+  // run thread when the state runs in the background (RunScheduling), so it must not touch
+  // anything but its arguments and what it owns.
   std::function<ExtractionView(const LoadedClip&, const ExtractionRequest&, const ExtractionView* previous)> run;
+  // The same run, stopping early once control.cancelled is set (its result is dropped anyway)
+  // and raising control.progress. Empty: `run` serves, uncancelled.
+  std::function<ExtractionView(const LoadedClip&, const ExtractionRequest&, const ExtractionView* previous,
+                               RunControl& control)>
+      run_controlled;
   std::function<std::vector<double>(const LoadedClip&, WeightPreset)> preset_weights;
   // Every method at `key_count` keys (with the request's settings), in the library's order.
   std::function<std::vector<MethodComparison>(const LoadedClip&, const ExtractionRequest&, int key_count)> compare;
 };
 
+// When a change's run happens. Every change starts a run on the state's own run thread (one run
+// at a time: the clip's worker pool is not reentrant); the frame of the change then waits for
+// it at most wait_ms on a clip under long_clip_frames frames, long_wait_ms on a longer one. A
+// run that is not done by then lands in a later frame (poll_runs), and the panels keep the
+// result shown until then. Infinite waits (the default: `keyscope render`, the tests on the
+// library) run on the calling thread, every result in place when the change returns.
+struct RunScheduling {
+  int long_clip_frames = 5000;
+  double wait_ms = std::numeric_limits<double>::infinity();
+  double long_wait_ms = std::numeric_limits<double>::infinity();
+};
+
+class RunThread;
+
 class ViewerState {
  public:
-  ViewerState(ClipLoader loader, Extractor extractor);
+  ViewerState(ClipLoader loader, Extractor extractor, RunScheduling scheduling = {});
+  ~ViewerState();  // cancels a run still going and waits for its thread
+  ViewerState(ViewerState&&) noexcept;  // the run thread goes along (its runs own their inputs)
+  ViewerState& operator=(ViewerState&&) noexcept;
 
   // --- the clip ----------------------------------------------------------------------------
   // Loads a file. On failure the current clip, its extraction and playback stay as they were and
@@ -168,8 +202,23 @@ class ViewerState {
   // Keys present now and absent before the last change, and the reverse (the timeline marks them).
   const base::KeySet& added_keys() const { return added_keys_; }
   const base::KeySet& removed_keys() const { return removed_keys_; }
-  // How many extractions have run (each change of settings runs one at once).
+  // How many extraction results have been shown (each change of settings runs one; a superseded
+  // run is never shown).
   int extraction_count() const { return extraction_count_; }
+
+  // --- runs in the background (RunScheduling) -------------------------------------------------
+  // Called once a frame, before the panels: swaps in the newest change's result once its run is
+  // done, whole (keys, curves, reconstruction together). True when it swapped one in.
+  bool poll_runs();
+  // Waits for the newest change's run and swaps it in (a comparison, a screenshot, the end of
+  // a scripted run need the result of every change made).
+  void finish_runs();
+  // Whether a change's result is still to come; how far its run is (0 to 1) and for how long.
+  bool run_pending() const { return run_pending_; }
+  double run_progress() const;
+  double run_elapsed_ms() const;
+  // The last result swapped in: its run's time from the change to the result in place, in ms.
+  double last_run_wall_ms() const { return last_run_wall_ms_; }
 
   // --- selection ---------------------------------------------------------------------------
   int selected_cluster() const { return selected_cluster_; }
@@ -180,9 +229,12 @@ class ViewerState {
 
  private:
   void rerun_extraction();
+  // Shows `next`, marking the keys it adds and removes against the result shown until now.
+  void show(ExtractionView next);
 
   ClipLoader loader_;
   Extractor extractor_;
+  RunScheduling scheduling_;
   std::shared_ptr<const LoadedClip> clip_;
   std::string load_error_;
   std::string load_error_path_;
@@ -198,6 +250,12 @@ class ViewerState {
   int comparison_keys_ = 0;
   int comparison_extraction_ = -1;
   double comparison_ms_ = 0.0;
+  int requested_run_ = 0;       // the newest change's run (the only one whose result is shown)
+  bool run_pending_ = false;    // its result is not shown yet
+  bool shown_of_this_clip_ = false;  // a result of the current clip is shown (else no key diff)
+  std::chrono::steady_clock::time_point run_started_;
+  double last_run_wall_ms_ = 0.0;
+  std::unique_ptr<RunThread> runs_;  // last: its thread ends before the rest goes
 };
 
 // Sorted set differences (a \ b) of two sorted key sets.

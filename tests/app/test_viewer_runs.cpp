@@ -1,0 +1,304 @@
+// The viewer state's runs in the background (RunScheduling) against a test double whose runs
+// wait at a gate the test opens: the newest change's result alone is shown, whole; an older run
+// is cancelled and its result dropped even when it ends later; a load or the state's end during
+// a run. Built and run under ThreadSanitizer too (scripts/test.sh).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "viewer/viewer_state.hpp"
+
+namespace kv = keyscope::viewer;
+using keyscope::base::KeySet;
+
+namespace {
+
+std::shared_ptr<const kv::LoadedClip> make_clip(const std::string& path, int frames, int joints) {
+  auto clip = std::make_shared<kv::LoadedClip>();
+  clip->path = path;
+  clip->name = path;
+  clip->motion.channels = keyscope::base::ChannelMatrix::Zero(frames, 3 * joints);
+  for (int j = 0; j < joints; ++j) {
+    keyscope::base::JointChannels joint;
+    joint.name = "joint" + std::to_string(j);
+    joint.parent = j - 1;
+    joint.rotation_column = {3 * j, 3 * j + 1, 3 * j + 2};
+    joint.rotation_count = 3;
+    clip->motion.joints.push_back(joint);
+  }
+  clip->positions = kv::PositionMatrix::Zero(frames, 3 * joints);
+  return clip;
+}
+
+kv::LoadResult fake_load(const std::string& path) {
+  if (path == "a.bvh") return {make_clip(path, 40, 3), ""};
+  if (path == "b.bvh") return {make_clip(path, 60, 4), ""};
+  return {nullptr, path + ": no such file"};
+}
+
+// Keys every `step` frames and the last one, `step` from joint 0's weight (every 10 above one
+// half, every 15 at or below).
+KeySet keys_every(int frames, int step) {
+  KeySet keys;
+  for (int f = 0; f < frames; f += step) keys.push_back(f);
+  if (keys.back() != frames - 1) keys.push_back(frames - 1);
+  return keys;
+}
+
+// Runs that start, then wait until the test releases them (in order) or, when they heed it,
+// until they are cancelled. Shared by the test and the state's run thread.
+struct Gate {
+  std::mutex mutex;
+  std::condition_variable changed;
+  int started = 0;
+  int released = 0;  // runs 0 .. released-1 may end
+  int ended = 0;
+  int cancelled_seen = 0;   // runs that found themselves cancelled
+  bool heed_cancel = true;  // false: a slow run that ends anyway, its result late
+  std::vector<double> weights;  // joint 0's weight of each run, in start order
+
+  void release(int runs) {
+    std::lock_guard lock(mutex);
+    released += runs;
+    changed.notify_all();
+  }
+  // Waits until `runs` runs have started (or ended); false after 10 s.
+  bool wait_started(int runs) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, std::chrono::seconds(10), [&] { return started >= runs; });
+  }
+  bool wait_ended(int runs) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, std::chrono::seconds(10), [&] { return ended >= runs; });
+  }
+};
+
+kv::Extractor gated_extractor(const std::shared_ptr<Gate>& gate) {
+  kv::Extractor extractor;
+  extractor.methods = {"isodata", "uniform"};
+  extractor.run = [](const kv::LoadedClip&, const kv::ExtractionRequest&, const kv::ExtractionView*) {
+    ADD_FAILURE() << "the state runs the cancellable form when there is one";
+    return kv::ExtractionView{};
+  };
+  extractor.run_controlled = [gate](const kv::LoadedClip& clip, const kv::ExtractionRequest& request,
+                                    const kv::ExtractionView*, kv::RunControl& control) {
+    std::unique_lock lock(gate->mutex);
+    const int mine = gate->started++;
+    gate->weights.push_back(request.joint_weights.at(0));
+    gate->changed.notify_all();
+    // The cancel flag is the state's: look at it every millisecond.
+    while (gate->released <= mine && !(gate->heed_cancel && control.cancelled))
+      gate->changed.wait_for(lock, std::chrono::milliseconds(1));
+    if (control.cancelled) ++gate->cancelled_seen;
+    ++gate->ended;
+    gate->changed.notify_all();
+    kv::ExtractionView view;
+    view.method = request.method;
+    view.keys = keys_every(clip.frame_count(), request.joint_weights.at(0) > 0.5 ? 10 : 15);
+    view.time_ms = mine;  // which run this is
+    return view;
+  };
+  extractor.preset_weights = [](const kv::LoadedClip& clip, kv::WeightPreset) {
+    return std::vector<double>(clip.motion.joints.size(), 1.0);
+  };
+  return extractor;
+}
+
+// Never waits in the frame of a change, whatever the clip's length.
+kv::RunScheduling in_the_background() {
+  kv::RunScheduling scheduling;
+  scheduling.wait_ms = 0.0;
+  scheduling.long_wait_ms = 0.0;
+  return scheduling;
+}
+
+// Polls as the window does once a frame until a result is swapped in; false after 10 s.
+bool poll_until_shown(kv::ViewerState& state) {
+  for (int i = 0; i < 10000; ++i) {
+    if (state.poll_runs()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(ViewerRuns, AChangeReturnsAtOnceAndItsResultIsShownWholeWhenItsRunEnds) {
+  auto gate = std::make_shared<Gate>();
+  kv::ViewerState state(fake_load, gated_extractor(gate), in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  // The clip plays at once; no result yet.
+  EXPECT_EQ(state.playback().frame_count(), 40);
+  EXPECT_TRUE(state.run_pending());
+  EXPECT_TRUE(state.extraction().keys.empty());
+  EXPECT_EQ(state.extraction_count(), 0);
+  ASSERT_TRUE(gate->wait_started(1));
+  EXPECT_FALSE(state.poll_runs());  // still running: nothing swapped in
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  EXPECT_FALSE(state.run_pending());
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  EXPECT_EQ(state.extraction_count(), 1);
+  EXPECT_TRUE(state.added_keys().empty());  // a new clip's first result marks nothing
+  EXPECT_GE(state.last_run_wall_ms(), 0.0);
+
+  state.set_joint_weight(0, 0.2);
+  EXPECT_TRUE(state.run_pending());
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));  // the shown result stays until then
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 15));
+  EXPECT_EQ(state.added_keys(), (KeySet{15}));
+  EXPECT_EQ(state.removed_keys(), (KeySet{10, 20}));
+  EXPECT_EQ(state.extraction_count(), 2);
+}
+
+TEST(ViewerRuns, ASlowOldRunThatEndsAfterANewerChangeIsDropped) {
+  auto gate = std::make_shared<Gate>();
+  gate->heed_cancel = false;  // the old run goes on to its end
+  kv::ViewerState state(fake_load, gated_extractor(gate), in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+
+  state.set_joint_weight(0, 0.2);  // run 1: slow
+  ASSERT_TRUE(gate->wait_started(2));
+  state.set_joint_weight(0, 0.9);  // run 2: supersedes it
+  gate->release(1);                // run 1 ends now, after the newer change
+  ASSERT_TRUE(gate->wait_ended(2));
+  for (int frame = 0; frame < 20; ++frame) {
+    EXPECT_FALSE(state.poll_runs()) << "run 1's result must never be shown";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  EXPECT_EQ(state.extraction_count(), 1);
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  EXPECT_DOUBLE_EQ(state.extraction().time_ms, 2.0);  // run 2's result
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  EXPECT_EQ(state.extraction_count(), 2);
+  EXPECT_FALSE(state.run_pending());
+  std::lock_guard lock(gate->mutex);
+  EXPECT_EQ(gate->weights, (std::vector<double>{1.0, 0.2, 0.9}));
+}
+
+TEST(ViewerRuns, ANewerChangeCancelsTheRunGoingAndReplacesOneNotStarted) {
+  auto gate = std::make_shared<Gate>();
+  gate->heed_cancel = false;  // until both changes are made: run 1 cannot end between them
+  kv::ViewerState state(fake_load, gated_extractor(gate), in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+
+  state.set_joint_weight(0, 0.2);  // run 1 starts and waits
+  ASSERT_TRUE(gate->wait_started(2));
+  state.set_joint_weight(0, 0.3);  // cancels run 1; waits its turn
+  state.set_joint_weight(0, 0.9);  // replaces it before it starts
+  {
+    std::lock_guard lock(gate->mutex);
+    gate->heed_cancel = true;
+  }
+  ASSERT_TRUE(gate->wait_ended(2));
+  {
+    std::lock_guard lock(gate->mutex);
+    EXPECT_EQ(gate->cancelled_seen, 1);  // run 1 stopped without being released
+  }
+  ASSERT_TRUE(gate->wait_started(3));
+  gate->release(10);
+  ASSERT_TRUE(poll_until_shown(state));
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  EXPECT_EQ(state.extraction_count(), 2);
+  std::lock_guard lock(gate->mutex);
+  EXPECT_EQ(gate->weights, (std::vector<double>{1.0, 0.2, 0.9}));  // 0.3 never ran
+}
+
+TEST(ViewerRuns, ALoadDuringARunShowsTheNewClipsResultOnly) {
+  auto gate = std::make_shared<Gate>();
+  gate->heed_cancel = false;
+  kv::ViewerState state(fake_load, gated_extractor(gate), in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  state.set_joint_weight(0, 0.2);
+  ASSERT_TRUE(gate->wait_started(2));
+
+  ASSERT_TRUE(state.open("b.bvh"));  // while a.bvh's run goes on
+  EXPECT_EQ(state.clip()->path, "b.bvh");
+  EXPECT_TRUE(state.extraction().keys.empty());  // a.bvh's keys are not shown over b.bvh
+  gate->release(1);
+  ASSERT_TRUE(gate->wait_ended(2));
+  EXPECT_FALSE(state.poll_runs());  // a.bvh's late result is dropped
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  EXPECT_EQ(state.extraction().keys, keys_every(60, 10));
+  EXPECT_TRUE(state.added_keys().empty());
+  EXPECT_TRUE(state.removed_keys().empty());
+}
+
+TEST(ViewerRuns, TheStatesEndDuringARunCancelsItAndWaitsForIt) {
+  auto gate = std::make_shared<Gate>();
+  {
+    kv::ViewerState state(fake_load, gated_extractor(gate), in_the_background());
+    ASSERT_TRUE(state.open("a.bvh"));
+    ASSERT_TRUE(gate->wait_started(1));
+  }  // never released: the end must cancel it, or this hangs
+  std::lock_guard lock(gate->mutex);
+  EXPECT_EQ(gate->ended, 1);
+  EXPECT_EQ(gate->cancelled_seen, 1);
+}
+
+TEST(ViewerRuns, AShortClipWaitsInTheFrameOfTheChangeALongOneDoesNot) {
+  auto gate = std::make_shared<Gate>();
+  gate->release(2);  // a.bvh's two runs end at once, b.bvh's waits
+  kv::RunScheduling scheduling;
+  scheduling.long_clip_frames = 50;  // a.bvh (40 frames) is short, b.bvh (60) long
+  scheduling.wait_ms = 10000.0;      // bounded, yet far longer than these runs
+  scheduling.long_wait_ms = 0.0;
+  kv::ViewerState state(fake_load, gated_extractor(gate), scheduling);
+  ASSERT_TRUE(state.open("a.bvh"));
+  EXPECT_FALSE(state.run_pending());
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  state.set_joint_weight(0, 0.2);
+  EXPECT_FALSE(state.run_pending());  // in the same frame
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 15));
+
+  ASSERT_TRUE(state.open("b.bvh"));
+  EXPECT_TRUE(state.run_pending());  // b.bvh's run is not waited for
+  EXPECT_TRUE(state.extraction().keys.empty());
+  gate->release(1);
+  state.finish_runs();
+  EXPECT_FALSE(state.run_pending());
+  EXPECT_EQ(state.extraction().keys, keys_every(60, 10));
+}
+
+TEST(ViewerRuns, TheComparisonWaitsForTheNewestChangesRun) {
+  auto gate = std::make_shared<Gate>();
+  kv::Extractor extractor = gated_extractor(gate);
+  auto compared_at = std::make_shared<int>(-1);
+  extractor.compare = [compared_at](const kv::LoadedClip&, const kv::ExtractionRequest&, int count) {
+    *compared_at = count;
+    kv::MethodComparison row;
+    row.method = "isodata";
+    row.keys = count;
+    return std::vector<kv::MethodComparison>{row};
+  };
+  kv::ViewerState state(fake_load, extractor, in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  state.set_joint_weight(0, 0.2);
+  std::thread opener([&] {
+    gate->wait_started(2);
+    gate->release(1);
+  });
+  state.compare_methods();
+  opener.join();
+  EXPECT_EQ(*compared_at, static_cast<int>(keys_every(40, 15).size()));
+  EXPECT_TRUE(state.comparison_current());
+}
