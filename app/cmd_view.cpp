@@ -88,6 +88,11 @@ void keep_big_blocks_in_the_heap() {
 #endif
 }
 
+// How long the frame of a change waits for its run on a clip under RunScheduling's
+// long_clip_frames: room for 01_03's weight-change run (a 4-6 ms state update on the quiet
+// machine, performance.md) while the whole frame stays within 16 ms.
+constexpr double kSameFrameWaitMs = 9.0;
+
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -103,13 +108,21 @@ struct FrameFigures {
   double redrawn_pixels = 0.0;
 };
 
-// A frame that moved a weight slider: the frame's figures and its state update's (settings,
-// extraction, reconstruction, errors), the extraction's and the follow-up's as the state times them.
+// A frame that moved a weight slider: the frame's figures and its state update's (the settings,
+// the run's start, and the run itself where it lands in this frame).
 struct WeightChangeFigures {
   FrameFigures frame;
   double update_ms = 0.0;
+};
+
+// A weight change's run, once its result is shown: the extraction's and the follow-up's time
+// as the run times them, and the wall time from the change to the result in place.
+struct RunFigures {
   double extraction_ms = 0.0;
   double follow_up_ms = 0.0;
+  double wall_ms = 0.0;
+  bool same_frame = false;  // landed in the frame of the change
+  double landing_frame_ms = 0.0;  // the whole frame that swapped the result in
 };
 
 // The --bench-frames report: playing frames and weight-change frames apart (frame 0, which
@@ -118,6 +131,7 @@ class BenchReport {
  public:
   void add_playing(const FrameFigures& figures) { playing_.push_back(figures); }
   void add_weight_change(const WeightChangeFigures& figures) { weight_changes_.push_back(figures); }
+  void add_run(const RunFigures& figures) { runs_.push_back(figures); }
 
   // `setting`: what the first line names after the frame count (renderer, present mode).
   void print(std::ostream& out, const std::string& clip, int width, int height, const std::string& setting) const {
@@ -129,20 +143,29 @@ class BenchReport {
       const auto part = [](double FrameFigures::*field) {
         return [field](const WeightChangeFigures& w) { return w.frame.*field; };
       };
-      const auto update = [](double WeightChangeFigures::*field) {
-        return [field](const WeightChangeFigures& w) { return w.*field; };
-      };
       const auto& w = weight_changes_;
       out << "weight-change frames (" << w.size() << "): median " << median_of(w, part(&FrameFigures::frame_ms))
-          << " ms, slowest " << slowest_of(w, part(&FrameFigures::frame_ms))
-          << " ms; medians: extraction " << median_of(w, update(&WeightChangeFigures::extraction_ms))
-          << " ms, reconstruction + FK + errors " << median_of(w, update(&WeightChangeFigures::follow_up_ms))
-          << " ms, whole state update " << median_of(w, update(&WeightChangeFigures::update_ms)) << " ms, panels "
+          << " ms, slowest " << slowest_of(w, part(&FrameFigures::frame_ms)) << " ms; medians: state update "
+          << median_of(w, &WeightChangeFigures::update_ms) << " ms, panels "
           << median_of(w, part(&FrameFigures::panels_ms)) << " ms, 3D viewport "
           << median_of(w, part(&FrameFigures::viewport_ms)) << " ms, ImGui draw "
           << median_of(w, part(&FrameFigures::imgui_ms)) << " ms, present "
           << median_of(w, part(&FrameFigures::present_ms)) << " ms (panel pixels redrawn "
           << median_of(w, part(&FrameFigures::redrawn_pixels)) << ")\n";
+      const auto& r = runs_;
+      const auto same_frame = std::count_if(r.begin(), r.end(), [](const RunFigures& f) { return f.same_frame; });
+      out << "weight-change runs (" << r.size() << " shown, " << same_frame << " in the frame of the change): "
+          << "median " << median_of(r, &RunFigures::wall_ms) << " ms, slowest " << slowest_of(r, &RunFigures::wall_ms)
+          << " ms from the change to the new keys; medians: extraction " << median_of(r, &RunFigures::extraction_ms)
+          << " ms, reconstruction + FK + errors " << median_of(r, &RunFigures::follow_up_ms)
+          << " ms; the frames that swapped the results in: median " << median_of(r, &RunFigures::landing_frame_ms)
+          << " ms, slowest " << slowest_of(r, &RunFigures::landing_frame_ms) << " ms\n";
+    }
+    {
+      std::vector<double> every = column(playing_, &FrameFigures::frame_ms);
+      for (const WeightChangeFigures& f : weight_changes_) every.push_back(f.frame.frame_ms);
+      out << "slowest frame, weight changes included: "
+          << (every.empty() ? 0.0 : *std::max_element(every.begin(), every.end())) << " ms\n";
     }
     const auto& p = playing_;
     out << "  medians: panels and state " << median_of(p, &FrameFigures::panels_ms) << " ms, 3D viewport "
@@ -171,6 +194,7 @@ class BenchReport {
 
   std::vector<FrameFigures> playing_;
   std::vector<WeightChangeFigures> weight_changes_;
+  std::vector<RunFigures> runs_;
 };
 
 // What a scripted run (--frames, --bench-frames) does to the state before its frames: the
@@ -195,10 +219,19 @@ class Script {
     const bool weight_frame = change_weight(index, state, figures);
     if (options_.frames > 0 && index == 0) state.playback().set_playing(true);
     if (!options_.screenshot.empty() && frames_ > 0 && index == frames_ - 1) {
+      state.finish_runs();  // the picture of every change made, however long its run took
       ui.prefs.screenshot_path = options_.screenshot;
       ui.requests.want_screenshot = true;
     }
     return weight_frame;
+  }
+
+  // After a frame of `frame_ms`: the figures of the benchmark's run once its result is shown.
+  void after_frame(const viewer::ViewerState& state, BenchReport& report, double frame_ms) {
+    if (!awaiting_run_ || state.run_pending()) return;
+    awaiting_run_ = false;
+    report.add_run({state.extraction().time_ms, state.extraction().follow_up_ms, state.last_run_wall_ms(),
+                    landed_in_change_frame_, frame_ms});
   }
 
  private:
@@ -213,21 +246,27 @@ class Script {
   }
 
   // The benchmark moves the slider of the first joint that turns every `weight_stride_` frames
-  // (half-way when there is one change): that frame re-runs the extraction, the reconstruction
-  // and the error curve, and is reported on its own. The slider goes down and up again in
-  // turns, so every change moves keys.
+  // (half-way when there is one change), each change once the previous one's keys are shown
+  // (a long clip's run takes longer than the stride): that frame starts the run, and is reported
+  // on its own; so is the run. The slider goes down and up again in turns, so every change
+  // moves keys.
   bool change_weight(int index, viewer::ViewerState& state, WeightChangeFigures& figures) {
-    const bool due = weight_stride_ > 0 && index > 0 && index % weight_stride_ == 0 &&
-                     weight_changes_done_ < weight_changes_ && state.has_clip();
-    const int joint = due ? viewer::first_turning_joint(state.clip()->motion) : -1;
-    if (joint < 0) return false;
-    const double weight = state.request().joint_weights[static_cast<std::size_t>(joint)];
+    const bool due = weight_stride_ > 0 && index > 0 && index >= next_change_ &&
+                     weight_changes_done_ < weight_changes_ && state.has_clip() && !state.run_pending();
+    if (!due) return false;
+    if (turning_clip_ != state.clip()) {  // a scan of every channel: once per clip, not per change
+      turning_clip_ = state.clip();
+      turning_joint_ = viewer::first_turning_joint(state.clip()->motion);
+    }
+    if (turning_joint_ < 0) return false;
+    const double weight = state.request().joint_weights[static_cast<std::size_t>(turning_joint_)];
     const auto start = std::chrono::steady_clock::now();
-    state.set_joint_weight(joint, weight_changes_done_ % 2 == 0 ? weight * 0.5 : weight * 2.0);
+    state.set_joint_weight(turning_joint_, weight_changes_done_ % 2 == 0 ? weight * 0.5 : weight * 2.0);
     figures.update_ms = ms_since(start);
-    figures.extraction_ms = state.extraction().time_ms;
-    figures.follow_up_ms = state.extraction().follow_up_ms;
     ++weight_changes_done_;
+    next_change_ = index + weight_stride_;
+    awaiting_run_ = true;
+    landed_in_change_frame_ = !state.run_pending();
     return true;
   }
 
@@ -237,6 +276,11 @@ class Script {
   const int weight_changes_;
   const int weight_stride_;
   int weight_changes_done_ = 0;
+  int next_change_ = weight_stride_;
+  const viewer::LoadedClip* turning_clip_ = nullptr;
+  int turning_joint_ = -1;
+  bool awaiting_run_ = false;
+  bool landed_in_change_frame_ = false;
 };
 
 // Hands the frame (fb_width x fb_height) to the window: with regions, the boxes the host changed
@@ -284,7 +328,14 @@ int run_viewer(const ViewOptions& options) {
   keep_big_blocks_in_the_heap();
   Script script(options);
 
-  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor());
+  // A change's result lands in its own frame on a short clip (or a run in the background
+  // still landing in the next frame or so when it takes longer); a long clip's never holds a
+  // frame up: its keys appear when the run ends.
+  viewer::RunScheduling scheduling;
+  scheduling.wait_ms = kSameFrameWaitMs;
+  scheduling.long_wait_ms = 0.0;
+  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor(),
+                            scheduling);
   if (!options.file.empty() && !state.open(options.file)) {
     std::cerr << state.load_error() << "\n";  // the window shows it too, and stays open
     // Scripted runs (tests, benchmarks) must not show a window over a clip that is not there.
@@ -339,6 +390,7 @@ int run_viewer(const ViewOptions& options) {
       } else if (frame_index > 0) {  // frame 0 builds fonts and caches
         report.add_playing(figures);
       }
+      script.after_frame(state, report, figures.frame_ms);
     }
     ++frame_index;
     if (script.done(frame_index)) break;
@@ -366,8 +418,9 @@ void register_view(CLI::App& app) {
                    "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")
       ->check(CLI::PositiveNumber);
   view->add_option("--bench-weight-changes", options->bench_weight_changes,
-                   "With --bench-frames: move a joint-weight slider this many times, evenly spread (default 1); "
-                   "those frames are reported apart")
+                   "With --bench-frames: move a joint-weight slider this many times, evenly spread (default 1), "
+                   "each once the previous change's keys are shown; those frames and their runs (time to the new "
+                   "keys, extraction, follow-up) are reported apart, then the slowest frame of all")
       ->check(CLI::NonNegativeNumber);
   view->add_option("--frames", options->frames, "Play N frames of the UI, then exit (scripted runs, smoke test)")
       ->check(CLI::PositiveNumber);
