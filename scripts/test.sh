@@ -9,6 +9,9 @@
 #   given to every test in LSAN_OPTIONS by tests/CMakeLists.txt), and window tests keep Mesa's
 #   DRI driver loaded to the end (tests/sanitize/keep_gl_driver_loaded.sh). Nothing of our code
 #   is suppressed: tests/sanitize/ checks a deliberate leak of ours is still reported and fails.
+# - the threaded tests built with ThreadSanitizer (build-tsan/, g++ -O1): the viewer state's runs
+#   in the background (test_viewer_state: ordering, cancellation, a load or the end during a run)
+#   and the worker pool (test_base). Only those two targets are built; any report fails.
 # - every fuzzer for a short fixed time plus a replay of the corpus (build-fuzz/, clang).
 # KEYSCOPE_QUICK=1 stops after the first ctest (for local runs).
 set -euo pipefail
@@ -25,6 +28,15 @@ cmake --build build-sanitize --parallel "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)"
 echo "test: sanitizer build and suite took $((SECONDS - started)) s"
+
+started=$SECONDS
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
+  -DKEYSCOPE_TSAN=ON -DKEYSCOPE_BUILD_VIEWER=ON -DKEYSCOPE_BUILD_BENCH=OFF >/dev/null
+cmake --build build-tsan --parallel "$(nproc)" --target test_viewer_state test_base
+for test in build-tsan/tests/app/test_viewer_state build-tsan/tests/base/test_base; do
+  TSAN_OPTIONS=halt_on_error=1:abort_on_error=1:second_deadlock_stack=1 "$test"
+done
+echo "test: thread sanitizer build and tests took $((SECONDS - started)) s"
 
 started=$SECONDS
 scripts/fuzz.sh --seconds "${KEYSCOPE_FUZZ_SECONDS:-25}"
