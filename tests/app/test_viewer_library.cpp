@@ -368,3 +368,26 @@ TEST(ViewerLibrary, ClipLoaderReadsThePositionChannelsAsTheOptionsSay) {
   EXPECT_TRUE(keyscope::analysis::positions_of(*added.clip, frames) == added.clip->positions);
   EXPECT_FALSE(keyscope::analysis::positions_of(*replaced.clip, frames) == added.clip->positions);
 }
+
+// The window's runs go to the state's run thread on the clip's pool, and a change may cancel the
+// one before: the result shown at the end is the one a run in the frame gives, bit for bit.
+TEST(ViewerLibrary, ARunInTheBackgroundShowsWhatARunInTheFrameShows) {
+  kv::RunScheduling background;
+  background.wait_ms = 0.0;
+  background.long_wait_ms = 0.0;
+  kv::ViewerState in_frame(kv::load_clip_file, kv::library_extractor());
+  kv::ViewerState behind(kv::load_clip_file, kv::library_extractor(), background);
+  ASSERT_TRUE(in_frame.open(kClip0101));
+  ASSERT_TRUE(behind.open(kClip0101));
+  behind.finish_runs();
+  EXPECT_EQ(without_time(behind.export_json()), without_time(in_frame.export_json()));
+  const int joint = kv::first_turning_joint(in_frame.clip()->motion);
+  ASSERT_GE(joint, 0);
+  in_frame.set_joint_weight(joint, 0.25);
+  behind.set_joint_weight(joint, 0.5);  // superseded at once, or shown and then replaced
+  behind.set_joint_weight(joint, 0.25);
+  behind.finish_runs();
+  EXPECT_FALSE(behind.run_pending());
+  EXPECT_EQ(behind.extraction().keys, in_frame.extraction().keys);
+  EXPECT_EQ(without_time(behind.export_json()), without_time(in_frame.export_json()));
+}
