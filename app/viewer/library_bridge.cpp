@@ -56,11 +56,15 @@ analysis::Run without_removed(const LoadedClip& clip, const analysis::Request& r
   return measured;
 }
 
-ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& request,
-                              const ExtractionView* previous) {
+ExtractionView run_extraction_controlled(const LoadedClip& clip, const ExtractionRequest& request,
+                                         const ExtractionView* previous, RunControl* control) {
   try {
     // Every core, and the previous run's features and segments: a person waits for this.
-    const analysis::RunOptions options{.use_clip_workers = true, .keep_reconstruction = true};
+    analysis::RunOptions options{.use_clip_workers = true, .keep_reconstruction = true};
+    if (control != nullptr) {
+      options.cancelled = &control->cancelled;
+      options.progress = &control->progress;
+    }
     const analysis::Run* before = previous != nullptr ? previous->run.get() : nullptr;
     const analysis::Request asked = analysis_request(clip, request);
     analysis::Run run = analysis::run(clip, asked, before, options);
@@ -72,6 +76,11 @@ ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& r
     view.error = error.what();
     return view;
   }
+}
+
+ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& request,
+                              const ExtractionView* previous) {
+  return run_extraction_controlled(clip, request, previous, nullptr);
 }
 
 }  // namespace
@@ -128,6 +137,10 @@ Extractor library_extractor() {
   // The library's registry, in its order ("isodata" first: the paper's method is the default).
   for (const extract::KeyMethod& method : extract::key_methods()) extractor.methods.emplace_back(method.name);
   extractor.run = run_extraction;
+  extractor.run_controlled = [](const LoadedClip& clip, const ExtractionRequest& request,
+                                const ExtractionView* previous, RunControl& control) {
+    return run_extraction_controlled(clip, request, previous, &control);
+  };
   extractor.preset_weights = preset_weights;
   extractor.compare = compare_methods_at;
   return extractor;

@@ -275,7 +275,10 @@ TEST(ScreenshotViewer, TimelineMarksPinnedAndAddedKeys) {
     ASSERT_EQ(state.edits().pinned.size(), 2u);
     ASSERT_EQ(state.edits().added.size(), 1u);
     const auto forced = state.edits().forced();
-    for (const int f : forced) pins += (pins.empty() ? "" : ",") + std::to_string(f);
+    for (const int f : forced) {
+      if (!pins.empty()) pins += ',';
+      pins += std::to_string(f);
+    }
   });
   EXPECT_MATCHES_GOLDEN(crop(shot.picture, shot.layout.timeline), "viewer_timeline_key_edits", kUiTolerance);
   const nlohmann::json x = keyscope_json("extract " + kClip0101 + " --pin " + pins + " --json -");
