@@ -18,6 +18,7 @@ add_library(keyscope_extract
   src/glitches.cpp
   src/reconstruct.cpp
   src/cubic.cpp
+  src/cubic_cost.cpp
   src/error.cpp
   src/baselines.cpp
   src/methods.cpp

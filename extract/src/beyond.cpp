@@ -14,6 +14,12 @@ base::KeySet optimal_method(const base::MotionData& motion, const Settings& sett
   return optimal_keys(cost, default_key_count(motion, settings, key_count)).keys;
 }
 
+base::KeySet optimal_cubic_keys(const base::MotionData& motion, const Settings& settings, int key_count,
+                                const CubicWeights& weights) {
+  const CubicCost cost(cubic_cost_values(motion, weights));
+  return optimal_keys(cost, default_key_count(motion, settings, key_count)).keys;
+}
+
 base::KeySet minimax_method(const base::MotionData& motion, const Settings& settings, int key_count) {
   const ChordCost cost(motion.channels, motion.rotation_columns());
   return minimax_keys(channel_max_error(cost), motion.frame_count(),

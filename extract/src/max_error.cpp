@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "keyscope/extract/cubic.hpp"
+
 namespace keyscope::extract {
 
 SegmentMaxError channel_max_error(const ChordCost& values) {
@@ -76,27 +78,18 @@ int farthest_within(const SegmentMaxError& error, int from, int last, double tol
 
 }  // namespace
 
-base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance) {
-  const int n = bounds.frame_count();
-  if (n <= 0) return {};
-  if (n == 1) return {0};
+namespace {
+
+// The breadth-first search of budget_keys with its stopping rule given: first_bad_window[e] is
+// the length of a window of frames ending at e that lies in the interior of no segment within
+// the tolerance (n + 1: none known).
+base::KeySet budget_keys_with_windows(const SegmentMaxError& error, int n, const std::vector<int>& first_bad_window,
+                                      double tolerance) {
   // Breadth-first over key frames: dist[j] = fewest segments from frame 0 to a key at j.
   std::vector<int> parent(n, -1);
   std::vector<char> reached(n, 0);
   std::vector<int> queue{0};
   reached[0] = 1;
-  const double allowed = tolerance * tolerance;
-  // The stopping rule: a window of frames [e - length + 1, e] (length 4, 8, 16, ...) in which
-  // some column fits no line within the tolerance lies in the interior of no chord within it.
-  // It depends on the window's last frame e, not on the key the chord starts from, so each
-  // frame's shortest such window is found once: first_bad_window[e] (a length; n + 1: none).
-  std::vector<int> first_bad_window(static_cast<size_t>(n), n + 1);
-  for (int e = 0; e < n; ++e)
-    for (int length = 4; length <= e + 1; length *= 2)
-      if (bounds.largest_column_line_fit(e - length + 1, e) > length * allowed * (1 + 1e-9) + bounds.rounding()) {
-        first_bad_window[static_cast<size_t>(e)] = length;
-        break;
-      }
   for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
     const int i = queue[head];
     for (int j = i + 1; j < n; ++j) {
@@ -115,6 +108,96 @@ base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, 
   for (int j = n - 1; j >= 0; j = parent[j]) keys.push_back(j);
   std::reverse(keys.begin(), keys.end());
   return keys;
+}
+
+}  // namespace
+
+base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance) {
+  const int n = bounds.frame_count();
+  if (n <= 0) return {};
+  if (n == 1) return {0};
+  const double allowed = tolerance * tolerance;
+  // The stopping rule: a window of frames [e - length + 1, e] (length 4, 8, 16, ...) in which
+  // some column fits no line within the tolerance lies in the interior of no chord within it.
+  // It depends on the window's last frame e, not on the key the chord starts from, so each
+  // frame's shortest such window is found once: first_bad_window[e] (a length; n + 1: none).
+  std::vector<int> first_bad_window(static_cast<size_t>(n), n + 1);
+  for (int e = 0; e < n; ++e)
+    for (int length = 4; length <= e + 1; length *= 2)
+      if (bounds.largest_column_line_fit(e - length + 1, e) > length * allowed * (1 + 1e-9) + bounds.rounding()) {
+        first_bad_window[static_cast<size_t>(e)] = length;
+        break;
+      }
+  return budget_keys_with_windows(error, n, first_bad_window, tolerance);
+}
+
+base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, double tolerance) {
+  const int n = bounds.frame_count();
+  if (n <= 0) return {};
+  if (n == 1) return {0};
+  // The same rule for cubics: an aligned block of frames in which some column fits no cubic
+  // within the tolerance lies in the interior of no Hermite segment within it.
+  return budget_keys_with_windows(error, n, bounds.bad_window_lengths(tolerance), tolerance);
+}
+
+namespace {
+
+// The fitted Hermite (cubic.hpp) of `columns` columns of row-major `values` over segment (i, j),
+// frame by frame: calls visit(u, residuals of that frame) until it returns false.
+template <typename Visit>
+void hermite_residuals(const double* values, int stride, int columns, int i, int j, Eigen::ArrayXd& out_tangent,
+                       Eigen::ArrayXd& in_tangent, Eigen::ArrayXd& residual, Visit&& visit) {
+  const int length = j - i;
+  out_tangent.resize(columns);
+  in_tangent.resize(columns);
+  residual.resize(columns);
+  const double* start = values + static_cast<long>(i) * stride;
+  const double* end = values + static_cast<long>(j) * stride;
+  for (int c = 0; c < columns; ++c) {
+    const std::array<double, 2> tangents = fit_hermite_tangents(start + c, stride, length);
+    out_tangent[c] = tangents[0];
+    in_tangent[c] = tangents[1];
+  }
+  for (int u = i + 1; u < j; ++u) {
+    const std::array<double, 4> h = hermite_basis(static_cast<double>(u - i) / length);
+    const double* at = values + static_cast<long>(u) * stride;
+    for (int c = 0; c < columns; ++c)
+      residual[c] = at[c] - (h[0] * start[c] + h[1] * length * out_tangent[c] + h[2] * end[c] +
+                             h[3] * length * in_tangent[c]);
+    if (!visit(u, residual)) return;
+  }
+}
+
+}  // namespace
+
+SegmentMaxError cubic_channel_max_error(const CubicCost& values) {
+  return [&values](int i, int j, double stop_above) {
+    const int d = values.column_count();
+    if (d == 0 || j - i <= 2) return 0.0;  // one interior frame: the tangents fit it
+    Eigen::ArrayXd out, in, residual;
+    double worst = 0.0;
+    hermite_residuals(values.row(0), d, d, i, j, out, in, residual, [&](int, const Eigen::ArrayXd& r) {
+      worst = std::max(worst, r.abs().maxCoeff());
+      return worst <= stop_above;
+    });
+    return worst;
+  };
+}
+
+SegmentMaxError cubic_point_max_error(const base::ChannelMatrix& positions) {
+  return [&positions](int i, int j, double stop_above) {
+    const int columns = static_cast<int>(positions.cols());
+    if (columns == 0 || j - i <= 2) return 0.0;
+    const double stop_squared = stop_above * stop_above;
+    Eigen::ArrayXd out, in, residual;
+    double worst = 0.0;
+    hermite_residuals(positions.data(), columns, columns, i, j, out, in, residual, [&](int, const Eigen::ArrayXd& r) {
+      for (int p = 0; p + 2 < columns; p += 3)
+        worst = std::max(worst, r[p] * r[p] + r[p + 1] * r[p + 1] + r[p + 2] * r[p + 2]);
+      return worst <= stop_squared;
+    });
+    return std::sqrt(worst);
+  };
 }
 
 base::KeySet budget_keys_greedy(const SegmentMaxError& error, int frame_count, double tolerance) {

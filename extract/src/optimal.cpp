@@ -34,11 +34,11 @@ struct SegmentSet {
 // Facts 1 and 2 of optimal.hpp: every segment of cost <= bound, and no other whose interior
 // line fit is above it. reach(j) never decreases with j (a longer interior fits no better), so
 // two pointers find every reach in O(N) line fits.
-SegmentSet segments_within(const ChordCost& cost, double bound, int max_length = 0) {
+SegmentSet segments_within(const SegmentCost& cost, double bound, int max_length = 0) {
   const int n = cost.frame_count();
   std::vector<int> first(static_cast<size_t>(n), 0);
   for (int j = 1, reach = 0; j < n; ++j) {
-    while (reach < j - 1 && cost.interior_line_fit(reach, j) > bound) ++reach;
+    while (reach < j - 1 && cost.segment_lower_bound(reach, j) > bound) ++reach;
     first[j] = max_length > 0 ? std::max(reach, j - max_length) : reach;
   }
   SegmentSet set;
@@ -166,7 +166,7 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
 // key whose removal adds the least cost (joining its two segments). Only an upper bound (fact 1):
 // when no price gives exactly K keys, the set just above K is close to the optimum, and a close
 // bound lets the Lagrangian filter below drop most segments.
-base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count) {
+base::KeySet trimmed_to(const SegmentCost& cost, base::KeySet keys, int key_count) {
   while (static_cast<int>(keys.size()) > key_count && keys.size() > 2) {
     size_t drop = 1;
     double least = kInfinity;
@@ -200,7 +200,7 @@ struct Segment {
   double cost;
 };
 
-std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Priced& priced,
+std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Priced& priced,
                                               double price, int cap, std::int64_t& checked) {
   const int n = cost.frame_count();
   std::vector<Segment> relaxing;
@@ -226,7 +226,7 @@ std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Price
       if (node.lo > last_start) continue;
       if (node.lo == node.hi) {  // one start: the test of a plain scan
         const int i = node.lo;
-        const double fit = cost.interior_line_fit(i, j);
+        const double fit = cost.segment_lower_bound(i, j);
         if (priced.value[i] + fit + price >= target) continue;
         ++checked;
         const double c = cost.segment(i, j);
@@ -234,7 +234,7 @@ std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Price
         continue;
       }
       // A range wholly among the starts: skip it when the bound proves no start relaxes.
-      if (node.hi <= last_start && range_min[node.index] + cost.interior_line_fit(node.hi, j) + price >= target)
+      if (node.hi <= last_start && range_min[node.index] + cost.segment_lower_bound(node.hi, j) + price >= target)
         continue;
       const int mid = (node.lo + node.hi) / 2;
       stack.push_back({2 * node.index, node.lo, mid});
@@ -316,7 +316,7 @@ base::KeySet layered(const SegmentSet& set, int frames, int key_count) {
 
 }  // namespace
 
-OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count) {
+OptimalResult optimal_keys_plain(const SegmentCost& cost, int key_count) {
   const int n = cost.frame_count();
   OptimalResult result;
   key_count = clamp_count(key_count, n);
@@ -344,7 +344,7 @@ OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count) {
   return result;
 }
 
-OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options) {
+OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const OptimalOptions& options) {
   const int n = cost.frame_count();
   OptimalResult result;
   key_count = clamp_count(key_count, n);
@@ -352,7 +352,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   const int segments = key_count - 1;
 
   // Fact 1: a feasible key set bounds the optimum.
-  base::KeySet best = simplify_keys(cost, SimplifyOptions{key_count, 0.0});
+  base::KeySet best = simplify_keys(cost.chord(), SimplifyOptions{key_count, 0.0});
   double upper = cost.key_set(best);
   const base::KeySet uniform = evenly_spaced(n, key_count);
   if (const double u = cost.key_set(uniform); u < upper) {

@@ -11,7 +11,7 @@ target_include_directories(test_extract PRIVATE ${keyscope_extract_private_heade
 
 # The methods beyond the paper, each file after its source, and side by side (test_methods.cpp).
 keyscope_add_test(test_methods
-  SOURCES test_methods.cpp test_chord_cost.cpp test_optimal.cpp test_max_error.cpp test_simplify.cpp
+  SOURCES test_methods.cpp test_chord_cost.cpp test_optimal.cpp test_max_error.cpp test_simplify.cpp test_cubic_cost.cpp
     test_kmeans.cpp test_beyond.cpp
   LIBS keyscope_extract)
 

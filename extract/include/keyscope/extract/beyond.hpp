@@ -4,12 +4,18 @@
 // count (key_count <= 0: the paper's floor(N/25) + 2, as the baselines take).
 
 #include "keyscope/base/motion_data.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
 #include "keyscope/extract/settings.hpp"
 
 namespace keyscope::extract {
 
 // "optimal": the exact minimum of Eq. 7's sum for the count (optimal.hpp).
 base::KeySet optimal_method(const base::MotionData& motion, const Settings& settings, int key_count);
+// The optimum under the cubic reconstruction (`--method optimal --interp cubic`): the exact
+// minimum, for the count, of the fitted cubic's weighted squared residual (cubic_cost.hpp) on
+// the joints' quaternion components and position channels. key_count <= 0: the paper's count.
+base::KeySet optimal_cubic_keys(const base::MotionData& motion, const Settings& settings, int key_count,
+                                const CubicWeights& weights = {});
 // "minimax": the smallest largest channel error for the count, greedy (max_error.hpp).
 base::KeySet minimax_method(const base::MotionData& motion, const Settings& settings, int key_count);
 // "simplify": curve simplification, Lim and Thalmann 2001 (simplify.hpp).

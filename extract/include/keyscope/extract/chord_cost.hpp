@@ -8,10 +8,11 @@
 #include <vector>
 
 #include "keyscope/base/motion_data.hpp"
+#include "keyscope/extract/segment_cost.hpp"
 
 namespace keyscope::extract {
 
-class ChordCost {
+class ChordCost : public SegmentCost {
  public:
   // `values` is frames x columns-in-use: pass MotionData::channels with rotation_columns() for
   // the Eq. 7 objective, or a positions matrix (frames x 3P) with every column for world joint
@@ -21,29 +22,28 @@ class ChordCost {
   // Every column of `values`.
   explicit ChordCost(const base::ChannelMatrix& values);
 
-  int frame_count() const { return frames_; }
+  int frame_count() const override { return frames_; }
   int column_count() const { return columns_; }
 
   // Sum over frames t in (i, j) and columns c of (x[t][c] - chord_ij(t)[c])^2, where chord_ij is
   // the straight line from x[i] to x[j]. 0 when j <= i + 1. O(D) from prefix sums of x, t*x and
   // |x|^2; clamped at 0 against rounding.
-  double segment(int i, int j) const;
+  double segment(int i, int j) const override;
 
   // segment(i, j) for every start i in [first, j1 - 1) and end j in [j0, j1): out(i - first,
   // j - j0), 0 where j <= i + 1. The same values in matrix products, several times faster than
   // one call per pair.
   // `workspace` keeps the buffers between calls (no allocation per block).
-  struct BlockWorkspace {
-    base::ChannelMatrix ends, prefixes;
-    Eigen::MatrixXd start_end, prefix_end;
-  };
-  void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const;
+  void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const override;
 
   // A lower bound of segment(i, j) that never decreases as the segment grows (i down or j up):
   // the least-squares line fit of the interior frames (i, j), per column. The chord is one line
   // through those frames, so its residual is at least the best line's; and the best line for a
   // larger frame set, restricted to a subset, is one line for that subset. O(D).
   double interior_line_fit(int i, int j) const;
+  // The optimum's pruning bound (segment_cost.hpp): the interior line fit.
+  double segment_lower_bound(int i, int j) const override { return interior_line_fit(i, j); }
+  const ChordCost& chord() const override { return *this; }
 
   // The largest, over columns, of one column's least-squares line fit residual over frames
   // [first, last]. If some line is within tau of every frame of a column (as a chord within a
@@ -55,7 +55,7 @@ class ChordCost {
 
   // The squared error of the whole clip reconstructed linearly from `keys` (which must hold the
   // first and last frame): the sum of its segments.
-  double key_set(const base::KeySet& keys) const;
+  double key_set(const base::KeySet& keys) const override;
 
   // The same sum computed directly, frame by frame (O(N D)): the reference the prefix-sum
   // formula is tested against.

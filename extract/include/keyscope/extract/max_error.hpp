@@ -16,6 +16,7 @@
 #include <functional>
 
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
 
 namespace keyscope::extract {
 
@@ -39,6 +40,18 @@ SegmentMaxError point_max_error(const base::ChannelMatrix& positions);
 // First and last frame included; 0 frames give {}, 1 frame {0}. Among sets of the fewest keys,
 // the one whose keys come earliest (breadth-first order): deterministic.
 base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance);
+
+// The same for the cubic reconstruction (cubic.hpp): `error` measures the fitted Hermite
+// (cubic_channel_max_error, cubic_point_max_error) and `bounds` holds the same values; the
+// stopping rule is an aligned block of frames that some column fits with no cubic within the
+// tolerance (CubicCost::bad_window_lengths). Exact for that measure, as above.
+base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, double tolerance);
+
+// The fitted cubic Hermite per column (cubic.hpp's tangents) instead of the chord: the largest
+// absolute difference of any column of `values` (its centred rows), and the largest Euclidean
+// distance of any point of a positions matrix (frames x 3P).
+SegmentMaxError cubic_channel_max_error(const CubicCost& values);
+SegmentMaxError cubic_point_max_error(const base::ChannelMatrix& positions);
 
 // The greedy (not always the fewest): from each key, the farthest end found by doubling and
 // bisecting that is within the tolerance.

@@ -37,6 +37,7 @@
 #include <cstdint>
 
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/segment_cost.hpp"
 
 namespace keyscope::extract {
 
@@ -64,7 +65,9 @@ struct OptimalResult {
 };
 
 // key_count is clamped to [min(2, N), N]; an empty clip gives an empty key set.
-OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options = {});
-OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count);
+// Any SegmentCost: the chord (Eq. 7, linear reconstruction) or the fitted cubic (cubic_cost.hpp);
+// the facts above hold for either with its segment_lower_bound in place of the line fit.
+OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const OptimalOptions& options = {});
+OptimalResult optimal_keys_plain(const SegmentCost& cost, int key_count);
 
 }  // namespace keyscope::extract

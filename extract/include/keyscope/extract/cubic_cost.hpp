@@ -1,0 +1,94 @@
+#pragma once
+// The segment cost of the cubic reconstruction (cubic.hpp), for the exact optimum and the error
+// budget: the squared residual, over the frames strictly between two keys and over a set of
+// columns, of the cubic Hermite through the two keys whose two tangents are fitted to those
+// frames by least squares, per column. This is the fitted cost the optimum minimises under
+// `--interp cubic` (docs/cubic.md says what the columns are and how they are weighted).
+//
+// Precision: the fit needs sums of t^m x over the segment (m up to 3). Prefix sums of t^3 x over
+// thousands of frames would cancel to nothing for short segments, so every sum here is taken in
+// segment-local time: per start, running sums over k = 1, 2, ... of k^m (x[i+k] - x[i]), and for
+// the lower bound, moments of aligned blocks about their own first frame, merged pairwise.
+
+#include <vector>
+
+#include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/segment_cost.hpp"
+
+namespace keyscope::extract {
+
+// The weight of each joint's components in the cubic cost: the squared residual of each of its
+// quaternion's four components is multiplied by rotation[j], that of each position channel by
+// translation[j]. An empty vector means 1 for every joint.
+struct CubicWeights {
+  std::vector<double> rotation;
+  std::vector<double> translation;
+};
+
+// The columns the cubic reconstruction fits (cubic.hpp), frames x columns: for each joint with a
+// rotation curve its sign-continuous quaternion (x, y, z, w), then for each joint its position
+// channels (x, y, z order, the ones it has), each scaled by the square root of its weight.
+base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights = {});
+
+class CubicCost : public SegmentCost {
+ public:
+  // Every column of `values` (frames x columns, already weighted: the cost is the plain sum of
+  // the columns' residuals); constant columns are dropped (every curve fits them).
+  explicit CubicCost(const base::ChannelMatrix& values);
+
+  int frame_count() const override { return frames_; }
+  int column_count() const { return columns_; }
+
+  // O((j - i) D): the running sums of one start, as segment_block takes them (the same values).
+  double segment(int i, int j) const override;
+  void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const override;
+
+  // The sum, over the largest aligned power-of-two blocks of frames that tile the interior
+  // (i, j), of each block's least-squares cubic polynomial residual (summed over the columns).
+  // A lower bound: the fitted Hermite is one cubic on the whole interior, whose residual is at
+  // least the best cubic's, which is at least the sum of the best cubics of disjoint parts. It
+  // never decreases as the segment grows: each block of the smaller tiling lies inside one block
+  // of the larger, and a block's best cubic residual is at least that of the parts it holds.
+  // O(log N).
+  double segment_lower_bound(int i, int j) const override;
+
+  const ChordCost& chord() const override { return chord_; }
+
+  // The same sum computed directly: each column's tangents by fit_hermite_tangents, the
+  // residual frame by frame (O(N D)): the reference the running sums are tested against.
+  double key_set_direct(const base::KeySet& keys) const;
+
+  // For the error budget: per frame e, the length of an aligned block of frames ending at e in
+  // which some column has a least-squares cubic residual above length * tolerance^2 (so no cubic,
+  // and no Hermite segment, is within the tolerance of all of them); frame_count() + 1: none.
+  // The shortest such block is reported.
+  std::vector<int> bad_window_lengths(double tolerance) const;
+
+  // Row t of the centred values.
+  const double* row(int t) const { return centred_.data() + static_cast<long>(t) * columns_; }
+
+ private:
+  struct Level {
+    int size = 0;                  // frames per block (a power of two)
+    std::vector<double> sum_fit;   // per block: the residual summed over the columns
+    std::vector<double> max_fit;   // per block: the largest column's residual
+  };
+  void build_levels();
+
+  int frames_ = 0;
+  int columns_ = 0;
+  base::ChannelMatrix centred_;  // frames x columns
+  ChordCost chord_;
+  std::vector<Level> levels_;    // block sizes 8, 16, 32, ...
+  // Per segment length L: the 2 x 2 normal matrix of the Hermite's tangent terms, inverted, and
+  // the coefficients that turn the running sums into the tangent terms' right-hand sides.
+  struct LengthTerms {
+    double inv_uu = 0.0, inv_uv = 0.0, inv_vv = 0.0;
+    double u_z2 = 0.0, u_z3 = 0.0, u_d = 0.0;  // b_u = Z1 + u_z2 Z2 + u_z3 Z3 + u_d d
+    double v_z2 = 0.0, v_z3 = 0.0, v_d = 0.0;  // b_v = v_z2 Z2 + v_z3 Z3 + v_d d
+    double r_z1 = 0.0, r_d = 0.0;              // |r|^2 = |z|^2 + r_z1 d.Z1 + r_d |d|^2
+  };
+  std::vector<LengthTerms> terms_;
+};
+
+}  // namespace keyscope::extract

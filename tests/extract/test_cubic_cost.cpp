@@ -1,0 +1,181 @@
+// The cubic segment cost (extract/cubic_cost.hpp): against the direct fit, as a bound, under the
+// exact optimum and the error budget (against brute force and the plain programme).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "keyscope/extract/cubic.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
+#include "keyscope/extract/max_error.hpp"
+#include "keyscope/extract/optimal.hpp"
+#include "keyscope/extract/reconstruct.hpp"
+#include "random_motion.hpp"
+#include "synthetic.hpp"
+
+namespace kb = keyscope::base;
+namespace ke = keyscope::extract;
+
+namespace {
+
+using keyscope::testing::expect_valid_key_set;
+using keyscope::testing::random_motion;
+using keyscope::testing::relative;
+
+// The best key set by trying every one.
+double brute_force_optimum(const ke::CubicCost& cost, int key_count) {
+  const int n = cost.frame_count();
+  std::vector<int> choose(n - 2, 0);
+  std::fill(choose.begin(), choose.begin() + (key_count - 2), 1);
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    kb::KeySet keys{0};
+    for (int t = 0; t < n - 2; ++t)
+      if (choose[t]) keys.push_back(t + 1);
+    keys.push_back(n - 1);
+    best = std::min(best, cost.key_set_direct(keys));
+  } while (std::prev_permutation(choose.begin(), choose.end()));
+  return best;
+}
+
+// Columns that are a cubic Hermite per segment between `knots`, tangents breaking there.
+kb::ChannelMatrix piecewise_hermite(int frames, int columns, const std::vector<int>& knots) {
+  kb::ChannelMatrix m(frames, columns);
+  for (int c = 0; c < columns; ++c)
+    for (std::size_t knot = 0; knot + 1 < knots.size(); ++knot) {
+      const std::size_t k = knot;
+      const double kd = static_cast<double>(knot);
+      const double a = 10.0 * std::sin(1.7 * kd + c), b = 10.0 * std::sin(1.7 * (kd + 1) + c);
+      const double out = std::cos(0.9 * kd + 2.0 * c), in = -std::sin(1.3 * kd - c);
+      for (int f = knots[k]; f <= knots[k + 1]; ++f)
+        m(f, c) = ke::hermite_value(a, out, b, in, f - knots[k], knots[k + 1] - knots[k]);
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST(CubicCost, SegmentsMatchTheDirectFitAndTheBlocksMatchTheSegments) {
+  // Long enough that prefix sums of t^3 x would have cancelled to nothing on short segments.
+  const kb::ChannelMatrix m = random_motion(4600, 6, 3);
+  const ke::CubicCost cost(m);
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{
+           {0, 3}, {10, 14}, {4500, 4507}, {4200, 4599}, {3000, 3100}, {0, 4599}, {4590, 4598}}) {
+    const double direct = cost.key_set_direct({i, j});
+    EXPECT_LE(std::abs(cost.segment(i, j) - direct), 1e-10 * std::max(1.0, direct)) << i << " " << j;
+  }
+  EXPECT_EQ(cost.segment(5, 7), 0.0);  // one interior frame: the tangents fit it
+  Eigen::MatrixXd block;
+  ke::SegmentCost::BlockWorkspace workspace;
+  cost.segment_block(4400, 4450, 4482, block, workspace);
+  for (int i = 4400; i < 4481; ++i)
+    for (int j = 4450; j < 4482; ++j)
+      EXPECT_EQ(block(i - 4400, j - 4450), j <= i + 1 ? 0.0 : cost.segment(i, j)) << i << " " << j;
+}
+
+TEST(CubicCost, TheLowerBoundIsBelowTheCostAndNeverShrinksAsTheSegmentGrows) {
+  const kb::ChannelMatrix m = random_motion(700, 5, 11);
+  const ke::CubicCost cost(m);
+  int positive = 0;
+  for (int j = 2; j < 700; j += 7)
+    for (int i = j - 2; i >= 0; i -= 3) {
+      const double bound = cost.segment_lower_bound(i, j);
+      EXPECT_LE(bound, cost.segment(i, j) * (1 + 1e-12) + 1e-12) << i << " " << j;
+      if (i >= 3) {
+        EXPECT_LE(bound, cost.segment_lower_bound(i - 3, j) * (1 + 1e-12));
+      }
+      if (j + 5 < 700) {
+        EXPECT_LE(bound, cost.segment_lower_bound(i, j + 5) * (1 + 1e-12));
+      }
+      positive += bound > 0.0 ? 1 : 0;
+    }
+  EXPECT_GT(positive, 1000);  // not a bound that is always 0
+}
+
+TEST(CubicCost, OptimumMatchesBruteForceOnSmallClips) {
+  for (unsigned seed = 0; seed < 5; ++seed) {
+    const kb::ChannelMatrix m = random_motion(15, 4, 40 + seed);
+    const ke::CubicCost cost(m);
+    for (int k = 2; k <= 6; ++k) {
+      const double brute = brute_force_optimum(cost, k);
+      for (bool lagrangian : {true, false}) {
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        expect_valid_key_set(fast.keys, 15, k);
+        EXPECT_LE(relative(fast.cost, brute), 1e-9) << "seed " << seed << " k " << k;
+      }
+      EXPECT_LE(relative(ke::optimal_keys_plain(cost, k).cost, brute), 1e-9);
+    }
+  }
+}
+
+TEST(CubicCost, OptimumMatchesThePlainProgrammeOnLargerClips) {
+  int certified = 0;
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    const kb::ChannelMatrix m = random_motion(260, 8, 200 + seed);
+    const ke::CubicCost cost(m);
+    for (int k : {3, 9, 25, 50}) {
+      const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
+      for (bool lagrangian : {true, false}) {
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        expect_valid_key_set(fast.keys, 260, k);
+        EXPECT_LE(relative(fast.cost, plain.cost), 1e-9) << "seed " << seed << " k " << k;
+        if (lagrangian && fast.stats.certified_by_lagrangian) ++certified;
+      }
+    }
+  }
+  EXPECT_GT(certified, 0);
+}
+
+TEST(CubicCost, OptimumFindsTheKnotsOfAPiecewiseHermiteClip) {
+  const std::vector<int> knots{0, 23, 61, 62, 110, 149};
+  const ke::CubicCost cost(piecewise_hermite(150, 4, knots));
+  const ke::OptimalResult best = ke::optimal_keys(cost, 6);
+  EXPECT_EQ(best.keys, kb::KeySet(knots.begin(), knots.end()));
+  EXPECT_LT(best.cost, 1e-9);  // rounding only
+}
+
+TEST(CubicCost, ValuesAreTheWeightedQuaternionsAndPositions) {
+  kb::MotionData motion = ke::synthetic::chain_skeleton(2, 20);
+  for (int f = 0; f < 20; ++f)
+    for (int c = 0; c < motion.channel_count(); ++c) motion.channels(f, c) = 3.0 * f + 10 * c;
+  const auto quaternions = ke::continuous_quaternions(motion);
+  const kb::ChannelMatrix values = ke::cubic_cost_values(motion, {{4.0, 9.0}, {0.25, 7.0}});
+  ASSERT_EQ(values.cols(), 4 + 4 + 3);
+  EXPECT_LT((values.leftCols<4>() - 2.0 * quaternions[0]).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((values.middleCols<4>(4) - 3.0 * quaternions[1]).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((values.rightCols<3>() - 0.5 * motion.channels.leftCols<3>()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(CubicCost, TheBudgetHasTheFewestKeysOfTheExhaustiveSearch) {
+  for (unsigned seed = 0; seed < 4; ++seed) {
+    const kb::ChannelMatrix m = random_motion(90, 3, 500 + seed);
+    const ke::CubicCost cost(m);
+    const ke::SegmentMaxError error = ke::cubic_channel_max_error(cost);
+    for (double tolerance : {0.3, 1.0, 3.0}) {
+      // Fewest segments from frame 0 to each frame over every segment within the tolerance.
+      std::vector<int> fewest(90, 1 << 20);
+      fewest[0] = 0;
+      for (int j = 1; j < 90; ++j)
+        for (int i = 0; i < j; ++i)
+          if (fewest[i] + 1 < fewest[j] && error(i, j, std::numeric_limits<double>::infinity()) <= tolerance)
+            fewest[j] = fewest[i] + 1;
+      const kb::KeySet keys = ke::budget_keys(error, cost, tolerance);
+      EXPECT_EQ(static_cast<int>(keys.size()), fewest[89] + 1) << "seed " << seed << " tolerance " << tolerance;
+      EXPECT_LE(ke::key_set_max_error(error, keys), tolerance);
+    }
+  }
+}
+
+TEST(CubicCost, TheCubicErrorIsTheReconstructionsOnPositionChannels) {
+  // The root's position channels of the cubic reconstruction against cubic_point_max_error.
+  kb::MotionData motion = ke::synthetic::chain_skeleton(1, 50);
+  motion.channels.leftCols<3>() = random_motion(50, 3, 9);
+  const kb::ChannelMatrix out = ke::reconstruct(motion, {0, 21, 49}, ke::Interpolation::Cubic);
+  const kb::ChannelMatrix positions = motion.channels.leftCols<3>();
+  const ke::SegmentMaxError error = ke::cubic_point_max_error(positions);
+  double worst = 0.0;
+  for (int f = 0; f < 21; ++f) worst = std::max(worst, (out.row(f).head<3>() - positions.row(f)).norm());
+  EXPECT_NEAR(error(0, 21, std::numeric_limits<double>::infinity()), worst, 1e-9);
+}
