@@ -31,22 +31,12 @@ base::ChannelMatrix varying_part(const base::ChannelMatrix& values) {
 }
 
 // One start's running sums over its interior frames k = 1, 2, ...: Z_m = sum k^m (x[i+k] - x[i])
-// for m = 1..3 and |z|^2, per column; the tangent terms of the fit follow from them at any end
-// (the Hermite's residual is that of the chord, r = z - s d with d = x[j] - x[i], minus its
-// projection on the two tangent terms u = L h10(s), v = L h11(s)).
-struct Running {
-  explicit Running(int columns)
-      : z1(Eigen::ArrayXd::Zero(columns)), z2(Eigen::ArrayXd::Zero(columns)), z3(Eigen::ArrayXd::Zero(columns)),
-        z(columns), d(columns), bu(columns), bv(columns) {}
-  void reset() {
-    z1.setZero();
-    z2.setZero();
-    z3.setZero();
-    zz = 0.0;
-  }
-  Eigen::ArrayXd z1, z2, z3, z, d, bu, bv;
-  double zz = 0.0;
-};
+// for m = 1..3 and |z|^2 summed over the columns; the tangent terms of the fit follow from them at
+// any end (the Hermite's residual is that of the chord, r = z - s d with d = x[j] - x[i], minus
+// its projection on the two tangent terms u = L h10(s), v = L h11(s)). Stored in one row:
+// [Z1 | Z2 | Z3 | |z|^2], 3 D + 1 values.
+using Sums = Eigen::Map<Eigen::ArrayXd>;
+using ConstSums = Eigen::Map<const Eigen::ArrayXd>;
 
 }  // namespace
 
@@ -71,6 +61,30 @@ base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const Cubi
     for (int column : motion.joints[j].position_column)
       if (column >= 0) values.col(next++) = weight(weights.translation, j) * motion.channels.col(column);
   return values;
+}
+
+CubicWeights subtree_weights(const base::MotionData& motion, const base::ChannelMatrix& positions,
+                             const std::vector<int>& point_parents, const std::vector<int>& point_joint) {
+  CubicWeights weights;
+  weights.rotation.assign(motion.joints.size(), 0.0);
+  weights.translation.assign(motion.joints.size(), 0.0);
+  const int points = static_cast<int>(point_parents.size());
+  const int frames = static_cast<int>(positions.rows());
+  if (positions.cols() < 3L * points) return weights;
+  for (int q = 0; q < points; ++q) {
+    if (point_joint[static_cast<std::size_t>(q)] >= 0)
+      weights.translation[static_cast<std::size_t>(point_joint[static_cast<std::size_t>(q)])] += 1.0;
+    for (int a = point_parents[static_cast<std::size_t>(q)]; a >= 0; a = point_parents[static_cast<std::size_t>(a)]) {
+      const int joint = point_joint[static_cast<std::size_t>(a)];
+      if (joint < 0) continue;
+      weights.translation[static_cast<std::size_t>(joint)] += 1.0;
+      double squared = 0.0;
+      for (int f = 0; f < frames; ++f)
+        squared += (positions.row(f).segment<3>(3 * q) - positions.row(f).segment<3>(3 * a)).squaredNorm();
+      weights.rotation[static_cast<std::size_t>(joint)] += 4.0 * squared / std::max(1, frames);
+    }
+  }
+  return weights;
 }
 
 CubicCost::CubicCost(const base::ChannelMatrix& values)
@@ -113,60 +127,261 @@ CubicCost::CubicCost(const base::ChannelMatrix& values)
     t.r_d = static_cast<double>(p[2]);
   }
   build_levels();
+  build_prefixes();
+  build_chunks();
+}
+
+void CubicCost::build_prefixes() {
+  const std::size_t stride = static_cast<std::size_t>(columns_);
+  for (auto& prefix : prefix_) prefix.assign((static_cast<std::size_t>(frames_) + 1) * stride, 0.0L);
+  long double total = 0.0L;
+  for (int t = 0; t < frames_; ++t) {
+    const long double u = t;
+    const std::size_t here = static_cast<std::size_t>(t) * stride, next = here + stride;
+    for (int c = 0; c < columns_; ++c) {
+      const long double x = centred_(t, c);
+      long double power = x;
+      for (int m = 0; m < 4; ++m) {
+        prefix_[m][next + c] = prefix_[m][here + c] + power;
+        power *= u;
+      }
+      prefix_[4][next + c] = prefix_[4][here + c] + x * x;
+      total += x * x;
+    }
+  }
+  // The sums above are within a few units of N * 2^-64 of their magnitudes; what cancels in a
+  // segment's residual is at most of the clip's total square: 1e-12 of it is far above that.
+  bound_margin_ = 1e-12 * static_cast<double>(total);
+  whiten_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 10>{});
+  std::array<long double, 7> power_sums{};  // sum over w = 0 .. n-1 of w^k
+  for (int n = 1; n <= frames_; ++n) {
+    const long double w = n - 1;
+    long double wp = 1.0L;
+    for (long double& sum : power_sums) {
+      sum += wp;
+      wp *= w;
+    }
+    if (n < 5) continue;  // four frames or fewer: a cubic through each, residual 0
+    long double g[4][4];
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) g[a][b] = power_sums[static_cast<std::size_t>(a + b)] / std::pow(static_cast<long double>(n), a + b);
+    // Cholesky g = L L', then L^-1 (lower triangular), row by row.
+    long double l[4][4] = {};
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b <= a; ++b) {
+        long double sum = g[a][b];
+        for (int k = 0; k < b; ++k) sum -= l[a][k] * l[b][k];
+        l[a][b] = a == b ? std::sqrt(sum) : sum / l[b][b];
+      }
+    long double inv[4][4] = {};
+    for (int a = 0; a < 4; ++a) {
+      inv[a][a] = 1.0L / l[a][a];
+      for (int b = 0; b < a; ++b) {
+        long double sum = 0.0L;
+        for (int k = b; k < a; ++k) sum += l[a][k] * inv[k][b];
+        inv[a][b] = -sum / l[a][a];
+      }
+    }
+    std::array<double, 10>& out = whiten_[static_cast<std::size_t>(n)];
+    int e = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b <= a; ++b) out[static_cast<std::size_t>(e++)] = static_cast<double>(inv[a][b]);
+  }
+}
+
+void CubicCost::build_chunks() {
+  // Moments about each chunk's first frame o: local(g, w) = sum over u in [o, o + w) of
+  // (u - o)^m x[u]; cumulative(g) = sum over the chunks before g of u^m x[u] (about frame 0, for
+  // the whole chunks of a long interior); squares(t) = sum over u < t of x[u]^2.
+  const int chunks = frames_ / kChunk + 1;
+  for (auto& local : chunk_local_) local.setZero(static_cast<Eigen::Index>(chunks) * (kChunk + 1), columns_);
+  for (auto& cumulative : chunk_cumulative_) cumulative.setZero(chunks + 1, columns_);
+  squares_.setZero(frames_ + 1, columns_);
+  for (int t = 0; t < frames_; ++t) {
+    const int g = t / kChunk, w = t % kChunk;
+    const Eigen::Index at = static_cast<Eigen::Index>(g) * (kChunk + 1) + w;
+    const auto x = centred_.row(t).array();
+    double local_power = 1.0;
+    for (int m = 0; m < 4; ++m) {
+      chunk_local_[m].row(at + 1) = chunk_local_[m].row(at).array() + local_power * x;
+      local_power *= w;
+    }
+    squares_.row(t + 1) = squares_.row(t).array() + x.square();
+  }
+  for (int g = 0; g < chunks; ++g) {
+    const int size = std::min(kChunk, frames_ - g * kChunk);
+    const double o = static_cast<double>(g) * kChunk;
+    const Eigen::Index end = static_cast<Eigen::Index>(g) * (kChunk + 1) + std::max(size, 0);
+    // The chunk's total about frame 0: sum (w + o)^m x = sum_r C(m, r) o^(m-r) local_r.
+    const auto l0 = chunk_local_[0].row(end).array(), l1 = chunk_local_[1].row(end).array();
+    const auto l2 = chunk_local_[2].row(end).array(), l3 = chunk_local_[3].row(end).array();
+    chunk_cumulative_[0].row(g + 1) = chunk_cumulative_[0].row(g).array() + l0;
+    chunk_cumulative_[1].row(g + 1) = chunk_cumulative_[1].row(g).array() + l1 + o * l0;
+    chunk_cumulative_[2].row(g + 1) = chunk_cumulative_[2].row(g).array() + l2 + 2 * o * l1 + o * o * l0;
+    chunk_cumulative_[3].row(g + 1) =
+        chunk_cumulative_[3].row(g).array() + l3 + 3 * o * l2 + 3 * o * o * l1 + o * o * o * l0;
+  }
+}
+
+double CubicCost::segment_lower_bound(int i, int j) const {
+  const int first = i + 1;
+  const int n = j - first;  // interior frames [first, j)
+  if (n < 5 || columns_ == 0) return 0.0;
+  // The interior's moments about its first frame, from at most three parts: the rest of the
+  // first chunk, the whole chunks between (about frame 0: only for interiors longer than a
+  // chunk, so the shift loses at most (N / kChunk)^3 of the 53 bits), the start of the last.
+  thread_local Eigen::ArrayXd m0, m1, m2, m3;
+  m0.setZero(columns_);
+  m1.setZero(columns_);
+  m2.setZero(columns_);
+  m3.setZero(columns_);
+  const auto add = [&](const auto& a0, const auto& a1, const auto& a2, const auto& a3, double origin) {
+    const double delta = origin - first;  // sum (u - first)^m x = sum_r C(m, r) delta^(m-r) a_r
+    m0 += a0;
+    m1 += a1 + delta * a0;
+    m2 += a2 + 2 * delta * a1 + delta * delta * a0;
+    m3 += a3 + 3 * delta * a2 + 3 * delta * delta * a1 + delta * delta * delta * a0;
+  };
+  const auto local = [&](int m, int g, int w) { return chunk_local_[m].row(static_cast<Eigen::Index>(g) * (kChunk + 1) + w).array(); };
+  const int g1 = first / kChunk, g2 = (j - 1) / kChunk;
+  const int w1 = first - g1 * kChunk;
+  if (g1 == g2) {
+    const int w2 = j - g1 * kChunk;
+    add(local(0, g1, w2) - local(0, g1, w1), local(1, g1, w2) - local(1, g1, w1), local(2, g1, w2) - local(2, g1, w1),
+        local(3, g1, w2) - local(3, g1, w1), static_cast<double>(g1) * kChunk);
+  } else {
+    add(local(0, g1, kChunk) - local(0, g1, w1), local(1, g1, kChunk) - local(1, g1, w1),
+        local(2, g1, kChunk) - local(2, g1, w1), local(3, g1, kChunk) - local(3, g1, w1),
+        static_cast<double>(g1) * kChunk);
+    if (g2 > g1 + 1) {
+      const auto whole = [&](int m) {
+        return chunk_cumulative_[m].row(g2).array() - chunk_cumulative_[m].row(g1 + 1).array();
+      };
+      add(whole(0), whole(1), whole(2), whole(3), 0.0);
+    }
+    const int w2 = j - g2 * kChunk;
+    add(local(0, g2, w2), local(1, g2, w2), local(2, g2, w2), local(3, g2, w2), static_cast<double>(g2) * kChunk);
+  }
+  const std::array<double, 10>& wh = whiten_[static_cast<std::size_t>(n)];
+  const double s1 = 1.0 / n, s2 = s1 * s1, s3 = s2 * s1;
+  const auto y1 = wh[1] * m0 + (wh[2] * s1) * m1;
+  const auto y2 = wh[3] * m0 + (wh[4] * s1) * m1 + (wh[5] * s2) * m2;
+  const auto y3 = wh[6] * m0 + (wh[7] * s1) * m1 + (wh[8] * s2) * m2 + (wh[9] * s3) * m3;
+  const double q = (squares_.row(j).array() - squares_.row(first).array()).sum();
+  const double projection = wh[0] * wh[0] * m0.square().sum() + y1.square().sum() + y2.square().sum() + y3.square().sum();
+  return std::max(0.0, q - projection - bound_margin_);
 }
 
 namespace {
 
 // The fitted Hermite's residual of start i at end j, from its running sums over k = 1..j-i-1.
-double evaluate(const base::ChannelMatrix& x, int columns, int i, int j, const auto& t, Running& run) {
-  const RowMap xi(x.data() + static_cast<long>(i) * columns, columns);
-  const RowMap xj(x.data() + static_cast<long>(j) * columns, columns);
-  run.d = xj - xi;
-  run.bu = run.z1 + t.u_z2 * run.z2 + t.u_z3 * run.z3 + t.u_d * run.d;
-  run.bv = t.v_z2 * run.z2 + t.v_z3 * run.z3 + t.v_d * run.d;
-  const double chord = run.zz + t.r_z1 * (run.d * run.z1).sum() + t.r_d * run.d.square().sum();
-  const double projection = t.inv_uu * run.bu.square().sum() + 2.0 * t.inv_uv * (run.bu * run.bv).sum() +
-                            t.inv_vv * run.bv.square().sum();
+template <typename Terms>
+double evaluate(const base::ChannelMatrix& x, int columns, int i, int j, const Terms& t, const double* sums) {
+  const ConstSums xi(x.data() + static_cast<long>(i) * columns, columns);
+  const ConstSums xj(x.data() + static_cast<long>(j) * columns, columns);
+  const ConstSums z1(sums, columns), z2(sums + columns, columns), z3(sums + 2 * columns, columns);
+  const double zz = sums[3 * columns];
+  const auto d = xj - xi;
+  // Expressions only: each sum below is one vectorised pass over the columns.
+  const auto bu = z1 + t.u_z2 * z2 + t.u_z3 * z3 + t.u_d * d;
+  const auto bv = t.v_z2 * z2 + t.v_z3 * z3 + t.v_d * d;
+  const double chord = zz + t.r_z1 * (d * z1).sum() + t.r_d * d.square().sum();
+  const double projection =
+      t.inv_uu * bu.square().sum() + 2.0 * t.inv_uv * (bu * bv).sum() + t.inv_vv * bv.square().sum();
   return std::max(0.0, chord - projection);
 }
 
 // Frame i + k joins start i's interior.
-void accumulate(const base::ChannelMatrix& x, int columns, int i, int k, Running& run) {
-  const RowMap xi(x.data() + static_cast<long>(i) * columns, columns);
-  const RowMap xk(x.data() + static_cast<long>(i + k) * columns, columns);
+void accumulate(const base::ChannelMatrix& x, int columns, int i, int k, double* sums) {
+  const ConstSums xi(x.data() + static_cast<long>(i) * columns, columns);
+  const ConstSums xk(x.data() + static_cast<long>(i + k) * columns, columns);
+  Sums z1(sums, columns), z2(sums + columns, columns), z3(sums + 2 * columns, columns);
   const double kd = k;
-  run.z = xk - xi;
-  run.z1 += kd * run.z;
-  run.z2 += (kd * kd) * run.z;
-  run.z3 += (kd * kd * kd) * run.z;
-  run.zz += run.z.square().sum();
+  const auto z = xk - xi;
+  z1 += kd * z;
+  z2 += (kd * kd) * z;
+  z3 += (kd * kd * kd) * z;
+  sums[3 * columns] += z.square().sum();
 }
 
 }  // namespace
 
 double CubicCost::segment(int i, int j) const {
   if (j - i <= 2 || columns_ == 0) return 0.0;  // one interior frame: the two tangents fit it
-  Running run(columns_);
-  for (int k = 1; k < j - i; ++k) accumulate(centred_, columns_, i, k, run);
-  return evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], run);
+  if (j - i > kLongSegment) return long_segment(i, j);
+  std::vector<double> sums(3 * static_cast<std::size_t>(columns_) + 1, 0.0);
+  for (int k = 1; k < j - i; ++k) accumulate(centred_, columns_, i, k, sums.data());
+  return evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums.data());
 }
 
-void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& /*workspace*/) const {
+double CubicCost::long_segment(int i, int j) const {
+  // The running sums of segment() from the prefix sums: Z_m = R_m - x_i S_m with
+  // R_m = sum over the interior of (u - i)^m x[u] and S_m = sum of k^m over k = 1 .. L-1, and
+  // |z|^2 = sum x^2 - 2 x_i sum x + (L - 1) x_i^2.
+  const int length = j - i;
+  const LengthTerms& t = terms_[static_cast<std::size_t>(length)];
+  const std::size_t stride = static_cast<std::size_t>(columns_);
+  const std::size_t lo = static_cast<std::size_t>(i + 1) * stride, hi = static_cast<std::size_t>(j) * stride;
+  const long double o = i;
+  const long double k = length - 1;
+  const long double s1 = k * (k + 1) / 2, s2 = k * (k + 1) * (2 * k + 1) / 6, s3 = s1 * s1;
+  long double chord = 0.0L, uu = 0.0L, uv = 0.0L, vv = 0.0L;
+  for (int c = 0; c < columns_; ++c) {
+    const long double d0 = prefix_[0][hi + c] - prefix_[0][lo + c];
+    const long double d1 = prefix_[1][hi + c] - prefix_[1][lo + c];
+    const long double d2 = prefix_[2][hi + c] - prefix_[2][lo + c];
+    const long double d3 = prefix_[3][hi + c] - prefix_[3][lo + c];
+    const long double q = prefix_[4][hi + c] - prefix_[4][lo + c];
+    const long double xi = centred_(i, c);
+    const long double d = static_cast<long double>(centred_(j, c)) - xi;
+    const long double z1 = d1 - o * d0 - xi * s1;
+    const long double z2 = d2 - 2 * o * d1 + o * o * d0 - xi * s2;
+    const long double z3 = d3 - 3 * o * d2 + 3 * o * o * d1 - o * o * o * d0 - xi * s3;
+    const long double zz = q - 2 * xi * d0 + k * xi * xi;
+    const long double bu = z1 + t.u_z2 * z2 + t.u_z3 * z3 + t.u_d * d;
+    const long double bv = t.v_z2 * z2 + t.v_z3 * z3 + t.v_d * d;
+    chord += zz + t.r_z1 * d * z1 + t.r_d * d * d;
+    uu += bu * bu;
+    uv += bu * bv;
+    vv += bv * bv;
+  }
+  return std::max(0.0, static_cast<double>(chord - (t.inv_uu * uu + 2.0L * t.inv_uv * uv + t.inv_vv * vv)));
+}
+
+void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const {
   const int m = j1 - 1 - first;  // starts first .. j1-2
   const int b = j1 - j0;         // ends j0 .. j1-1
   if (m <= 0 || b <= 0) return;
   if (out.rows() < m || out.cols() != b) out.resize(std::max<Eigen::Index>(m, 2 * out.rows()), b);
-  Running run(columns_);
+  out.topRows(m).setZero();
+  if (columns_ == 0) return;
+  // Each start's sums are kept between calls (blocks come with increasing ends), in a slot of its
+  // own: start i in slot i mod slots. The sums are the same operations in the same order as
+  // segment()'s, so the values are the same bit for bit.
+  const int width = 3 * columns_ + 1;
+  const int slots = static_cast<int>(workspace.running.rows());
+  if (slots < m || workspace.running.cols() != width) {
+    const int grown = std::max(m, 2 * slots);
+    workspace.running.resize(grown, width);
+    workspace.running_start.assign(static_cast<std::size_t>(grown), -1);
+    workspace.running_count.assign(static_cast<std::size_t>(grown), 0);
+  }
+  const int capacity = static_cast<int>(workspace.running.rows());
   for (int r = 0; r < m; ++r) {
     const int i = first + r;
-    run.reset();
-    for (int col = 0; col < b; ++col) out(r, col) = 0.0;
-    if (columns_ == 0) continue;
+    const auto slot = static_cast<std::size_t>(i % capacity);
+    double* sums = workspace.running.row(static_cast<Eigen::Index>(slot)).data();
+    int& summed = workspace.running_count[slot];
+    const int needed_first = std::max(j0, i + 3) - i - 1;  // frames the first end needs
+    if (workspace.running_start[slot] != i || summed > needed_first) {
+      workspace.running_start[slot] = i;
+      summed = 0;
+      std::fill(sums, sums + width, 0.0);
+    }
     // The running sums grow by one frame per end: end j needs k = 1 .. j - i - 1.
-    int summed = 0;
     for (int j = std::max(j0, i + 3); j < j1; ++j) {
-      while (summed < j - i - 1) accumulate(centred_, columns_, i, ++summed, run);
-      out(r, j - j0) = evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], run);
+      while (summed < j - i - 1) accumulate(centred_, columns_, i, ++summed, sums);
+      out(r, j - j0) = evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums);
     }
   }
 }
@@ -267,7 +482,7 @@ void CubicCost::build_levels() {
   }
 }
 
-double CubicCost::segment_lower_bound(int i, int j) const {
+double CubicCost::block_lower_bound(int i, int j) const {
   // The interior [i + 1, j) tiled greedily from the left by the largest aligned power-of-two
   // block that starts there and fits.
   int lo = i + 1;

@@ -17,6 +17,7 @@
 
 #include "keyscope/extract/baselines.hpp"
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
 #include "keyscope/extract/kmeans.hpp"
 #include "keyscope/extract/max_error.hpp"
 #include "keyscope/extract/methods.hpp"
@@ -81,6 +82,39 @@ void BM_OptimalFast_01_03(benchmark::State& state) {
 // 0: the paper's count (182); 92 and 362 are 2% and 8% of the frames; 200 is a count no price
 // gives (a duality gap: the slower layered path of optimal.hpp's fact 3).
 BENCHMARK(BM_OptimalFast_01_03)->Arg(0)->Arg(92)->Arg(200)->Arg(362)->Unit(benchmark::kMillisecond);
+
+// The optimum under the cubic reconstruction (`--method optimal --interp cubic`): the fitted
+// Hermite's cost on the quaternion components and the root position, weighted by the extent of
+// the points each joint moves (cubic_cost.hpp). Target: within 3x of BM_OptimalFast_01_03.
+const ke::CubicCost& cubic_cost_01_03() {
+  static const ke::CubicCost cost = [] {
+    const km::Clip& clip = clip_01_03();
+    std::vector<int> parents, joints;
+    int motion_joint = 0;
+    for (const km::Joint& joint : clip.joints) {
+      parents.push_back(joint.parent);
+      joints.push_back(joint.is_end_site ? -1 : motion_joint++);
+    }
+    const ke::CubicWeights weights = ke::subtree_weights(motion_01_03(), positions_01_03(), parents, joints);
+    return ke::CubicCost(ke::cubic_cost_values(motion_01_03(), weights));
+  }();
+  return cost;
+}
+
+void BM_OptimalCubic_01_03(benchmark::State& state) {
+  const ke::CubicCost& cost = cubic_cost_01_03();
+  const int keys = state.range(0) > 0 ? static_cast<int>(state.range(0)) : paper_count(cost.frame_count());
+  for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost, keys));
+  state.counters["keys"] = keys;
+}
+BENCHMARK(BM_OptimalCubic_01_03)->Arg(0)->Arg(92)->Arg(200)->Arg(362)->Unit(benchmark::kMillisecond);
+
+// The cost's own set-up (quaternions, weights' blocks), which the CLI pays once per run.
+void BM_CubicCostSetup_01_03(benchmark::State& state) {
+  const ke::CubicWeights weights;
+  for (auto _ : state) benchmark::DoNotOptimize(ke::CubicCost(ke::cubic_cost_values(motion_01_03(), weights)));
+}
+BENCHMARK(BM_CubicCostSetup_01_03)->Unit(benchmark::kMillisecond);
 
 void BM_OptimalFast_Prefix1500(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost_prefix(), paper_count(1500)));

@@ -71,27 +71,42 @@ TEST(CubicCost, SegmentsMatchTheDirectFitAndTheBlocksMatchTheSegments) {
   ke::SegmentCost::BlockWorkspace workspace;
   cost.segment_block(4400, 4450, 4482, block, workspace);
   for (int i = 4400; i < 4481; ++i)
-    for (int j = 4450; j < 4482; ++j)
-      EXPECT_EQ(block(i - 4400, j - 4450), j <= i + 1 ? 0.0 : cost.segment(i, j)) << i << " " << j;
+    for (int j = 4450; j < 4482; ++j) {
+      const double expected = j <= i + 1 ? 0.0 : cost.segment(i, j);
+      if (j - i <= ke::CubicCost::kLongSegment) {
+        EXPECT_EQ(block(i - 4400, j - 4450), expected) << i << " " << j;
+      } else {  // segment() takes long segments from prefix sums instead
+        EXPECT_LE(std::abs(block(i - 4400, j - 4450) - expected), 1e-8 * std::max(1.0, expected)) << i << " " << j;
+      }
+    }
 }
 
-TEST(CubicCost, TheLowerBoundIsBelowTheCostAndNeverShrinksAsTheSegmentGrows) {
-  const kb::ChannelMatrix m = random_motion(700, 5, 11);
+TEST(CubicCost, BothLowerBoundsAreBelowTheCostAndNeverShrinkAsTheSegmentGrows) {
+  // Far from frame 0 too, where prefix sums of u^3 x would lose the most.
+  const kb::ChannelMatrix m = random_motion(4600, 5, 11);
   const ke::CubicCost cost(m);
-  int positive = 0;
-  for (int j = 2; j < 700; j += 7)
-    for (int i = j - 2; i >= 0; i -= 3) {
-      const double bound = cost.segment_lower_bound(i, j);
-      EXPECT_LE(bound, cost.segment(i, j) * (1 + 1e-12) + 1e-12) << i << " " << j;
-      if (i >= 3) {
-        EXPECT_LE(bound, cost.segment_lower_bound(i - 3, j) * (1 + 1e-12));
+  int positive = 0, tighter = 0;
+  for (int j = 2; j < 4600; j += 37)
+    for (int i = j - 2; i >= std::max(0, j - 900); i -= 13) {
+      const double fit = cost.segment_lower_bound(i, j);
+      const double blocks = cost.block_lower_bound(i, j);
+      const double segment = cost.segment(i, j);
+      EXPECT_LE(fit, segment * (1 + 1e-12)) << i << " " << j;
+      EXPECT_LE(blocks, segment * (1 + 1e-12)) << i << " " << j;
+      EXPECT_LE(blocks, fit * (1 + 1e-9) + 1e-9) << i << " " << j;  // the whole fits no better than its parts
+      if (i >= 13) {
+        EXPECT_LE(fit, cost.segment_lower_bound(i - 13, j) * (1 + 1e-12)) << i << " " << j;
+        EXPECT_LE(blocks, cost.block_lower_bound(i - 13, j) * (1 + 1e-12)) << i << " " << j;
       }
-      if (j + 5 < 700) {
-        EXPECT_LE(bound, cost.segment_lower_bound(i, j + 5) * (1 + 1e-12));
+      if (j + 5 < 4600) {
+        EXPECT_LE(fit, cost.segment_lower_bound(i, j + 5) * (1 + 1e-12)) << i << " " << j;
+        EXPECT_LE(blocks, cost.block_lower_bound(i, j + 5) * (1 + 1e-12)) << i << " " << j;
       }
-      positive += bound > 0.0 ? 1 : 0;
+      positive += blocks > 0.0 ? 1 : 0;
+      tighter += fit > 0.5 * segment ? 1 : 0;
     }
-  EXPECT_GT(positive, 1000);  // not a bound that is always 0
+  EXPECT_GT(positive, 1000);  // not bounds that are always 0
+  EXPECT_GT(tighter, 1000);   // and the fit is close to the cost on long segments
 }
 
 TEST(CubicCost, OptimumMatchesBruteForceOnSmallClips) {

@@ -10,6 +10,7 @@
 // segment-local time: per start, running sums over k = 1, 2, ... of k^m (x[i+k] - x[i]), and for
 // the lower bound, moments of aligned blocks about their own first frame, merged pairwise.
 
+#include <array>
 #include <vector>
 
 #include "keyscope/extract/chord_cost.hpp"
@@ -30,6 +31,16 @@ struct CubicWeights {
 // channels (x, y, z order, the ones it has), each scaled by the square root of its weight.
 base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights = {});
 
+// Weights under which the cost tracks the squared world position error of the skeleton's points
+// (joints and end sites): a small rotation error of angle e at a joint moves a point at distance
+// r below it by about r e, and e is about twice the quaternion's change, so each quaternion
+// component of joint j weighs 4 sum_q r_q^2 over the points q strictly below it (r_q averaged
+// over the frames), and each position channel the number of points it moves (the joint's and
+// those below). `positions`: frames x 3P world positions; `point_parents` the parent point of each
+// point (-1 for a root), `point_joint` the MotionData joint of each point (-1 for an end site).
+CubicWeights subtree_weights(const base::MotionData& motion, const base::ChannelMatrix& positions,
+                             const std::vector<int>& point_parents, const std::vector<int>& point_joint);
+
 class CubicCost : public SegmentCost {
  public:
   // Every column of `values` (frames x columns, already weighted: the cost is the plain sum of
@@ -39,18 +50,27 @@ class CubicCost : public SegmentCost {
   int frame_count() const override { return frames_; }
   int column_count() const { return columns_; }
 
-  // O((j - i) D): the running sums of one start, as segment_block takes them (the same values).
+  // Up to kLongSegment frames, O((j - i) D): the running sums of one start, as segment_block
+  // takes them (the same values). Longer, O(D): the same sums from long double prefix sums,
+  // which lose at most (N / L)^3 of their 64 bits to the shift to segment-local time.
+  static constexpr int kLongSegment = 48;
   double segment(int i, int j) const override;
   void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const override;
 
-  // The sum, over the largest aligned power-of-two blocks of frames that tile the interior
-  // (i, j), of each block's least-squares cubic polynomial residual (summed over the columns).
-  // A lower bound: the fitted Hermite is one cubic on the whole interior, whose residual is at
-  // least the best cubic's, which is at least the sum of the best cubics of disjoint parts. It
-  // never decreases as the segment grows: each block of the smaller tiling lies inside one block
-  // of the larger, and a block's best cubic residual is at least that of the parts it holds.
-  // O(log N).
+  // The least-squares cubic polynomial residual of the interior frames (i, j), summed over the
+  // columns, less a rounding margin fixed for the clip. A lower bound: the fitted Hermite is one
+  // cubic on the interior. It never decreases as the segment grows: the best cubic of a larger
+  // frame set is one cubic on the smaller. O(D), from sums of u^m x[u] (m <= 3) about the first
+  // frame of each chunk of kChunk frames and over whole chunks, shifted to the interior's first
+  // frame; the margin is far above what that shift loses.
   double segment_lower_bound(int i, int j) const override;
+  // The sum, over the largest aligned power-of-two blocks of frames that tile the interior
+  // (i, j), of each block's least-squares cubic residual (over the columns): another lower bound
+  // (the best cubic of the whole is at least the sum of the best cubics of disjoint parts) that
+  // never decreases as the segment grows (each block of the smaller tiling lies inside one of
+  // the larger). Weak on long segments (it misses the fit across block edges); O(log N), exact
+  // sums in block-local time. The budget's stopping rule reads the same blocks.
+  double block_lower_bound(int i, int j) const;
 
   const ChordCost& chord() const override { return chord_; }
 
@@ -89,6 +109,17 @@ class CubicCost : public SegmentCost {
     double r_z1 = 0.0, r_d = 0.0;              // |r|^2 = |z|^2 + r_z1 d.Z1 + r_d |d|^2
   };
   std::vector<LengthTerms> terms_;
+  // segment_lower_bound's sums: prefix_[m](t, c) = sum over u < t of u^m x[u][c] (m = 0..3) and
+  // prefix_[4] the same of x^2; whiten_[n] the inverse Cholesky factor of the Gram matrix of
+  // (1, tau, tau^2, tau^3), tau = w / n, over w = 0 .. n-1 (lower triangle, row-major).
+  std::vector<long double> prefix_[5];
+  std::vector<std::array<double, 10>> whiten_;
+  double bound_margin_ = 0.0;
+  void build_prefixes();
+  static constexpr int kChunk = 256;
+  base::ChannelMatrix chunk_local_[4], chunk_cumulative_[4], squares_;
+  void build_chunks();
+  double long_segment(int i, int j) const;
 };
 
 }  // namespace keyscope::extract

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "keyscope/base/motion_data.hpp"
 
 namespace keyscope::extract {
@@ -28,6 +30,11 @@ class SegmentCost {
   struct BlockWorkspace {
     base::ChannelMatrix ends, prefixes;
     Eigen::MatrixXd start_end, prefix_end;
+    // A cost that sums per start (the cubic) keeps each start's sums here between blocks of
+    // increasing ends: running.row(slot) for start running_start[slot], over running_count[slot]
+    // interior frames.
+    base::ChannelMatrix running;
+    std::vector<int> running_start, running_count;
   };
   virtual void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const = 0;
 
