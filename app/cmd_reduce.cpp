@@ -42,7 +42,8 @@ void register_reduce(CLI::App& app) {
   sub->add_option("FILE", command->path, "BVH file")->required();
   sub->add_option("--out", command->out, "the BVH to write (written atomically)")->required();
   sub->add_flag("--resample", command->resample,
-                "write the full-rate reconstruction from the key-frames instead of the key-frames alone");
+                "write the full-rate reconstruction from the key-frames instead of the key-frames alone: BVH has "
+                "no curves, so every frame is resampled from the --interp reconstruction (linear, slerp or cubic)");
   add_key_choice_options(*sub, command->choice);
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);

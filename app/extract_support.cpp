@@ -53,7 +53,8 @@ void add_extract_options(CLI::App& command, ExtractOptions& options) {
                (std::filesystem::exists(text, error) ? "not a file" : "no such file") + ")";
       })
       ->default_str(options.weights);
-  command.add_option("--interp", options.interp, "reconstruction: linear (the paper) or slerp (per-joint quaternions, linear root position)")
+  command.add_option("--interp", options.interp, "reconstruction: linear (the paper), slerp (per-joint quaternions, linear root position) or cubic "
+                  "(glTF's CUBICSPLINE: Hermite curves on quaternions and positions, tangents fitted per segment)")
       ->check(CLI::IsMember(word_list<extract::Interpolation>()))->default_str(options.interp);
   command.add_option("--angles", options.angles, "Eq. 1 angle differences: wrapped to (-180,180] or raw")
       ->check(CLI::IsMember(word_list<extract::AngleDifference>()))->default_str(options.angles);

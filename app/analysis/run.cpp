@@ -8,7 +8,9 @@
 
 #include "errors.hpp"
 #include "keyscope/base/parallel.hpp"
+#include "keyscope/extract/beyond.hpp"
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
 #include "keyscope/extract/max_error.hpp"
 #include "keyscope/extract/methods.hpp"
 
@@ -46,6 +48,12 @@ std::shared_ptr<const extract::FrameFeatures> features_for(const LoadedClip& cli
   return extract::isodata_features(clip.motion, settings);
 }
 
+// The optimum under cubic reconstruction weighs each joint by the extent of what it moves, so
+// that its cost tracks the world position error (extract::subtree_weights).
+extract::CubicWeights cubic_weights(const LoadedClip& clip) {
+  return extract::subtree_weights(clip.motion, clip.positions, clip.point_parents, clip.point_joint);
+}
+
 std::string known_methods() {
   std::string known;
   for (const extract::KeyMethod& m : extract::key_methods()) known += (known.empty() ? "" : ", ") + std::string(m.name);
@@ -81,7 +89,10 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
         count = static_cast<int>(extract::extract_isodata(clip.motion, settings, features, workers).keys.size());
       }
       start = Clock::now();  // the method alone
-      keys = extract::select_keys(request.method, clip.motion, settings, count);
+      if (request.method == "optimal" && request.interpolation == extract::Interpolation::Cubic)
+        keys = extract::optimal_cubic_keys(clip.motion, settings, count, cubic_weights(clip));
+      else
+        keys = extract::select_keys(request.method, clip.motion, settings, count);
     }
   } catch (const std::invalid_argument& error) {
     throw InputError(clip.path + ": " + error.what());
@@ -191,7 +202,23 @@ base::KeySet budget_keys(const LoadedClip& clip, const Request& request, const T
     return all;
   }
   base::KeySet keys;
-  if (tolerance.kind == Tolerance::Kind::Position) {
+  if (request.interpolation == extract::Interpolation::Cubic) {
+    // The fitted Hermite of the world positions (or of the rotation channels), as exact as the
+    // chord's budget for that measure; the repair below then holds the clip's own cubic
+    // reconstruction to the tolerance.
+    if (tolerance.kind == Tolerance::Kind::Position) {
+      const extract::CubicCost bounds(clip.positions);
+      keys = extract::budget_keys(extract::cubic_point_max_error(clip.positions), bounds,
+                                  tolerance.value / clip.units_to_cm);
+    } else {
+      base::ChannelMatrix rotations(n, static_cast<Eigen::Index>(motion.rotation_columns().size()));
+      const std::vector<int> columns = motion.rotation_columns();
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        rotations.col(static_cast<Eigen::Index>(c)) = motion.channels.col(columns[c]);
+      const extract::CubicCost channels(rotations);
+      keys = extract::budget_keys(extract::cubic_channel_max_error(channels), channels, tolerance.value);
+    }
+  } else if (tolerance.kind == Tolerance::Kind::Position) {
     // In the clip's units: the chord between the keys' world positions.
     const double limit = tolerance.value / clip.units_to_cm;
     const extract::ChordCost bounds(clip.positions);

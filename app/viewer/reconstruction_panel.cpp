@@ -4,6 +4,10 @@
 
 #include <imgui.h>
 
+#include <span>
+#include <string>
+#include <string_view>
+
 #include "panel_common.hpp"
 
 namespace keyscope::viewer {
@@ -18,11 +22,15 @@ void draw_reconstruction(ViewerState& state, UiState& ui) {
   ImGui::SameLine();
   ImGui::RadioButton("overlaid", &view, static_cast<int>(ReconstructionView::Overlay));
   ui.prefs.scene.reconstruction_view = static_cast<ReconstructionView>(view);
-  int interp = state.request().interpolation == extract::Interpolation::Slerp ? 1 : 0;
-  bool changed = ImGui::RadioButton("linear", &interp, 0);
-  ImGui::SameLine();
-  changed |= ImGui::RadioButton("slerp", &interp, 1);
-  if (changed) state.set_interpolation(interp == 1 ? extract::Interpolation::Slerp : extract::Interpolation::Linear);
+  // One button per word of extract's interpolations (words.hpp), in their order.
+  int interp = static_cast<int>(state.request().interpolation);
+  bool changed = false;
+  const std::span<const std::string_view> names = extract::words<extract::Interpolation>();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) ImGui::SameLine();
+    changed |= ImGui::RadioButton(std::string(names[i]).c_str(), &interp, static_cast<int>(i));
+  }
+  if (changed) state.set_interpolation(static_cast<extract::Interpolation>(interp));
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("red at (cm)", &ui.prefs.scene.error_full_scale_cm, 1.0f, 50.0f, "%.0f");
   // The colour ramp of the bones.

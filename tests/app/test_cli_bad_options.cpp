@@ -50,7 +50,7 @@ std::vector<BadInvocation> bad_invocations() {
       {"ExtractTwoFiles", "extract " + kClip + " " + kClip, "unknown option or extra argument: " + kClip},
       {"ExtractNoFile", "extract", "keyscope extract: FILE is required"},
       {"ExtractWordWithoutValue", "extract " + kClip + " --interp", "--interp: the value is missing"},
-      {"ExtractUnknownWord", "extract " + kClip + " --interp cubic", "--interp: expected one of linear, slerp, found \"cubic\""},
+      {"ExtractUnknownWord", "extract " + kClip + " --interp bezier", "--interp: expected one of linear, slerp, cubic, found \"bezier\""},
       {"ExtractIterationsNegative", "extract " + kClip + " --iterations -1", "--iterations: expected a whole number 0 or more"},
       {"ExtractMergesWord", "extract " + kClip + " --max-merges many", "--max-merges: expected a whole number 0 or more"},
       {"ExtractPoseWindowZero", "extract " + kClip + " --clusters pose --pose-window 0",

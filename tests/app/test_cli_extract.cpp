@@ -85,7 +85,7 @@ TEST(CliExtract, BadInputAndBadOptionsExitTwo) {
   EXPECT_NE(bad.out.find(broken.string() + ":4:"), std::string::npos) << bad.out;
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --method nope").code, 2);
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --keys -3").code, 2);
-  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --interp cubic").code, 2);
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --interp bezier").code, 2);
   EXPECT_EQ(keyscope("extract").code, 2);
   EXPECT_EQ(keyscope("compare " + cmu("01_01.bvh") + " --dispersion nope").code, 2);
   EXPECT_EQ(keyscope("table").code, 2);

@@ -629,6 +629,9 @@ TEST_F(ViewerInput, TheReconstructionViewAndInterpolation) {
   EXPECT_EQ(state.request().interpolation, Interpolation::Slerp);
   ASSERT_NE(state.extraction().run, nullptr);
   EXPECT_EQ(state.extraction().run->interpolation, Interpolation::Slerp) << "the reconstruction was remade";
+  driver->click(widget_centre("Reconstruction", {"cubic"}));
+  EXPECT_EQ(state.request().interpolation, Interpolation::Cubic);
+  EXPECT_EQ(state.extraction().run->interpolation, Interpolation::Cubic);
   driver->click(widget_centre("Reconstruction", {"linear"}));
   EXPECT_EQ(state.extraction().run->interpolation, Interpolation::Linear);
 }
