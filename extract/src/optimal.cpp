@@ -58,12 +58,12 @@ struct SegmentSet {
 // line fit is above it. reach(j) never decreases with j (a longer interior fits no better), so
 // two pointers find every reach in O(N) line fits.
 // With pins, `lowest` (lowest_starts) raises each end's first start past the pins before it.
-SegmentSet segments_within(const ChordCost& cost, double bound, int max_length = 0,
+SegmentSet segments_within(const SegmentCost& cost, double bound, int max_length = 0,
                            const std::vector<int>& lowest = {}) {
   const int n = cost.frame_count();
   std::vector<int> first(static_cast<size_t>(n), 0);
   for (int j = 1, reach = 0; j < n; ++j) {
-    while (reach < j - 1 && cost.interior_line_fit(reach, j) > bound) ++reach;
+    while (reach < j - 1 && cost.segment_lower_bound(reach, j) > bound) ++reach;
     first[j] = std::max(max_length > 0 ? std::max(reach, j - max_length) : reach, lowest_start(lowest, j));
   }
   SegmentSet set;
@@ -192,7 +192,7 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
 // when no price gives exactly K keys, the set just above K is close to the optimum, and a close
 // bound lets the Lagrangian filter below drop most segments.
 // Forced keys are never dropped (the result may then keep more than `key_count`).
-base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count, const base::KeySet& forced = {}) {
+base::KeySet trimmed_to(const SegmentCost& cost, base::KeySet keys, int key_count, const base::KeySet& forced = {}) {
   while (static_cast<int>(keys.size()) > key_count && keys.size() > 2) {
     size_t drop = 0;
     double least = kInfinity;
@@ -213,7 +213,7 @@ base::KeySet trimmed_to(const ChordCost& cost, base::KeySet keys, int key_count,
 
 // A feasible set for fact 1 under pins: `keys` with the forced keys added, trimmed back to
 // `key_count`. Empty when it cannot be brought to that count.
-base::KeySet holding_forced(const ChordCost& cost, const base::KeySet& keys, const base::KeySet& forced,
+base::KeySet holding_forced(const SegmentCost& cost, const base::KeySet& keys, const base::KeySet& forced,
                             int key_count) {
   base::KeySet merged;
   std::set_union(keys.begin(), keys.end(), forced.begin(), forced.end(), std::back_inserter(merged));
@@ -240,7 +240,7 @@ struct Segment {
 
 // With pins, only the starts i >= lowest_start(j) are segments of the graph: the others are
 // skipped (a range's bound stays valid for the part of it that is left).
-std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Priced& priced,
+std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Priced& priced,
                                               double price, int cap, std::int64_t& checked,
                                               const std::vector<int>& lowest = {}) {
   const int n = cost.frame_count();
@@ -268,7 +268,7 @@ std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Price
       if (node.lo > last_start || node.hi < first_start) continue;
       if (node.lo == node.hi) {  // one start: the test of a plain scan
         const int i = node.lo;
-        const double fit = cost.interior_line_fit(i, j);
+        const double fit = cost.segment_lower_bound(i, j);
         if (priced.value[i] + fit + price >= target) continue;
         ++checked;
         const double c = cost.segment(i, j);
@@ -276,7 +276,7 @@ std::vector<Segment> long_segments_that_relax(const ChordCost& cost, const Price
         continue;
       }
       // A range wholly among the starts: skip it when the bound proves no start relaxes.
-      if (node.hi <= last_start && range_min[node.index] + cost.interior_line_fit(node.hi, j) + price >= target)
+      if (node.hi <= last_start && range_min[node.index] + cost.segment_lower_bound(node.hi, j) + price >= target)
         continue;
       const int mid = (node.lo + node.hi) / 2;
       stack.push_back({2 * node.index, node.lo, mid});
@@ -370,7 +370,7 @@ base::KeySet forced_keys(const base::KeySet& pinned, int frames) {
   return forced;
 }
 
-OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count, const base::KeySet& pinned) {
+OptimalResult optimal_keys_plain(const SegmentCost& cost, int key_count, const base::KeySet& pinned) {
   const int n = cost.frame_count();
   OptimalResult result;
   const base::KeySet forced = forced_keys(pinned, n);
@@ -400,7 +400,7 @@ OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count, const bas
   return result;
 }
 
-OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options) {
+OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const OptimalOptions& options) {
   const int n = cost.frame_count();
   OptimalResult result;
   const base::KeySet forced = forced_keys(options.pinned, n);
@@ -417,7 +417,7 @@ OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOp
   const bool pinned = !lowest.empty();
 
   // Fact 1: a feasible key set bounds the optimum (with pins: one that holds them).
-  base::KeySet best = simplify_keys(cost, SimplifyOptions{key_count, 0.0});
+  base::KeySet best = simplify_keys(cost.chord(), SimplifyOptions{key_count, 0.0});
   if (pinned) best = holding_forced(cost, best, forced, key_count);
   double upper = best.empty() ? kInfinity : cost.key_set(best);
   base::KeySet uniform = evenly_spaced(n, key_count);

@@ -16,6 +16,7 @@
 #include <functional>
 
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
 
 namespace keyscope::extract {
 
@@ -45,6 +46,19 @@ SegmentMaxError point_max_error(const base::ChannelMatrix& positions);
 // stays a valid reason to stop; breadth-first search finds the fewest segments in any graph.
 base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, double tolerance,
                          const base::KeySet& pinned = {});
+
+// The same for the cubic reconstruction (cubic.hpp): `error` measures the fitted Hermite
+// (cubic_channel_max_error, cubic_point_max_error) and `bounds` holds the same values; the
+// stopping rule is an aligned block of frames that some column fits with no cubic within the
+// tolerance (CubicCost::bad_window_lengths). Exact for that measure, as above.
+base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, double tolerance,
+                         const base::KeySet& pinned = {});
+
+// The fitted cubic Hermite per column (cubic.hpp's tangents) instead of the chord: the largest
+// absolute difference of any column of `values` (its centred rows), and the largest Euclidean
+// distance of any point of a positions matrix (frames x 3P).
+SegmentMaxError cubic_channel_max_error(const CubicCost& values);
+SegmentMaxError cubic_point_max_error(const base::ChannelMatrix& positions);
 
 // The greedy (not always the fewest): from each key, the farthest end found by doubling and
 // bisecting that is within the tolerance.

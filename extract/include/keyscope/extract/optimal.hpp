@@ -47,6 +47,7 @@
 #include <cstdint>
 
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/segment_cost.hpp"
 
 namespace keyscope::extract {
 
@@ -78,11 +79,14 @@ struct OptimalResult {
 
 // key_count is clamped to [min(2, N), N], and raised to the forced keys' count (the pins and
 // the two ends) when it is below it; an empty clip gives an empty key set.
-OptimalResult optimal_keys(const ChordCost& cost, int key_count, const OptimalOptions& options = {});
-OptimalResult optimal_keys_plain(const ChordCost& cost, int key_count, const base::KeySet& pinned = {});
+// Any SegmentCost: the chord (Eq. 7, linear reconstruction) or the fitted cubic (cubic_cost.hpp);
+// the facts above hold for either with its segment_lower_bound in place of the line fit.
+OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const OptimalOptions& options = {});
+OptimalResult optimal_keys_plain(const SegmentCost& cost, int key_count, const base::KeySet& pinned = {});
 
 // The forced keys of a clip of `frames` frames: the pins inside it, sorted and unique, with the
 // first and last frame.
 base::KeySet forced_keys(const base::KeySet& pinned, int frames);
+
 
 }  // namespace keyscope::extract
