@@ -24,6 +24,7 @@ add_library(keyscope_viewer_state STATIC
   viewer/scene.cpp
   viewer/library_bridge.cpp
   viewer/method_comparison.cpp
+  viewer/run_view.cpp
   viewer/weight_presets.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

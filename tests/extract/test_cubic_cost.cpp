@@ -116,7 +116,7 @@ TEST(CubicCost, OptimumMatchesBruteForceOnSmallClips) {
     for (int k = 2; k <= 6; ++k) {
       const double brute = brute_force_optimum(cost, k);
       for (bool lagrangian : {true, false}) {
-        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {.lagrangian = lagrangian, .pinned = {}});
         expect_valid_key_set(fast.keys, 15, k);
         EXPECT_LE(relative(fast.cost, brute), 1e-9) << "seed " << seed << " k " << k;
       }
@@ -133,7 +133,7 @@ TEST(CubicCost, OptimumMatchesThePlainProgrammeOnLargerClips) {
     for (int k : {3, 9, 25, 50}) {
       const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k);
       for (bool lagrangian : {true, false}) {
-        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {lagrangian});
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {.lagrangian = lagrangian, .pinned = {}});
         expect_valid_key_set(fast.keys, 260, k);
         EXPECT_LE(relative(fast.cost, plain.cost), 1e-9) << "seed " << seed << " k " << k;
         if (lagrangian && fast.stats.certified_by_lagrangian) ++certified;
@@ -141,6 +141,25 @@ TEST(CubicCost, OptimumMatchesThePlainProgrammeOnLargerClips) {
     }
   }
   EXPECT_GT(certified, 0);
+}
+
+TEST(CubicCost, PinnedOptimumMatchesThePlainProgrammeAndHoldsThePins) {
+  // Forced keys under the cubic cost: the same pruned graph (no segment jumps over a pin).
+  const kb::KeySet pins{37, 150, 151};
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    const ke::CubicCost cost(random_motion(260, 8, 300 + seed));
+    for (int k : {9, 25, 50}) {
+      const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k, pins);
+      for (bool lagrangian : {true, false}) {
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {.lagrangian = lagrangian, .pinned = pins});
+        expect_valid_key_set(fast.keys, 260, k);
+        for (const int pin : pins)
+          EXPECT_TRUE(std::binary_search(fast.keys.begin(), fast.keys.end(), pin)) << pin << " seed " << seed;
+        EXPECT_LE(relative(fast.cost, plain.cost), 1e-9) << "seed " << seed << " k " << k;
+      }
+      EXPECT_GE(plain.cost, ke::optimal_keys_plain(cost, k).cost * (1 - 1e-12));  // pins never help
+    }
+  }
 }
 
 TEST(CubicCost, OptimumFindsTheKnotsOfAPiecewiseHermiteClip) {
