@@ -7,10 +7,14 @@ cd "$(dirname "$0")/.."
 mapfile -t packages < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' scripts/packages.txt)
 # Installed: dpkg has the package, or an installed package provides it (nodesource's nodejs
 # provides npm and conflicts with Debian's: asking apt for npm there would replace that nodejs).
+# (Each listing is read whole before grep looks at it: with pipefail, grep -q leaving early would
+# fail the pipeline by SIGPIPE.)
+provided=$(dpkg-query -W -f='${Status}|${Provides}\n' 2>/dev/null | grep '^install ok installed|' || true)
 installed() {
-  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed" && return 0
-  dpkg-query -W -f='${Status}|${Provides}\n' 2>/dev/null | grep '^install ok installed|' |
-    grep -Eq "(\||, )$1( \(|,|\$)"
+  local status
+  status=$(dpkg-query -W -f='${Status}' "$1" 2>/dev/null || true)
+  [[ $status == "install ok installed" ]] && return 0
+  grep -Eq "(\||, )$1( \(|,|\$)" <<<"$provided"
 }
 missing=()
 for p in "${packages[@]}"; do
