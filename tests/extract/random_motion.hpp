@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -61,5 +62,24 @@ inline void expect_valid_key_set(const base::KeySet& keys, int frames, int count
 }
 
 inline double relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
+
+// The smallest total cost of a key set of `key_count` keys (the ends included), by trying every
+// one of the C(N-2, K-2) sets: the oracle of the optimum under any segment cost (ChordCost,
+// CubicCost) that has key_set_direct.
+template <typename Cost>
+double brute_force_optimum(const Cost& cost, int key_count) {
+  const int n = cost.frame_count();
+  std::vector<int> choose(n - 2, 0);
+  std::fill(choose.begin(), choose.begin() + (key_count - 2), 1);
+  double best = std::numeric_limits<double>::infinity();
+  do {
+    base::KeySet keys{0};
+    for (int t = 0; t < n - 2; ++t)
+      if (choose[t]) keys.push_back(t + 1);
+    keys.push_back(n - 1);
+    best = std::min(best, cost.key_set_direct(keys));
+  } while (std::prev_permutation(choose.begin(), choose.end()));
+  return best;
+}
 
 }  // namespace keyscope::testing

@@ -20,25 +20,10 @@ namespace ke = keyscope::extract;
 
 namespace {
 
+using keyscope::testing::brute_force_optimum;
 using keyscope::testing::expect_valid_key_set;
 using keyscope::testing::random_motion;
 using keyscope::testing::relative;
-
-// The best key set by trying every one.
-double brute_force_optimum(const ke::CubicCost& cost, int key_count) {
-  const int n = cost.frame_count();
-  std::vector<int> choose(n - 2, 0);
-  std::fill(choose.begin(), choose.begin() + (key_count - 2), 1);
-  double best = std::numeric_limits<double>::infinity();
-  do {
-    kb::KeySet keys{0};
-    for (int t = 0; t < n - 2; ++t)
-      if (choose[t]) keys.push_back(t + 1);
-    keys.push_back(n - 1);
-    best = std::min(best, cost.key_set_direct(keys));
-  } while (std::prev_permutation(choose.begin(), choose.end()));
-  return best;
-}
 
 // Columns that are a cubic Hermite per segment between `knots`, tangents breaking there.
 kb::ChannelMatrix piecewise_hermite(int frames, int columns, const std::vector<int>& knots) {
