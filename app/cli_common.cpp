@@ -71,4 +71,16 @@ void write_file_or_exit(const std::filesystem::path& path, std::string_view byte
   }
 }
 
+void write_or_exit(const std::filesystem::path& path, const std::function<void()>& write) {
+  try {
+    write();
+  } catch (const io::FileWriteError& error) {
+    std::cerr << "error: " << error.what() << '\n';  // it names the file
+    throw Exit{1};
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << path.string() << ": " << error.what() << '\n';
+    throw Exit{1};
+  }
+}
+
 }  // namespace keyscope::cli

@@ -4,6 +4,7 @@
 // options of how a clip's motion is read.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -46,5 +47,8 @@ std::shared_ptr<analysis::LoadedClip> read_clip(const std::string& path, const M
 // Writes `bytes` to `path` through keyscope::io::write_file_atomic (the old file stays whole
 // if the write fails). A failure goes to stderr and ends the command with Exit{1}.
 void write_file_or_exit(const std::filesystem::path& path, std::string_view bytes);
+// Runs `write`, a writer of `path` that goes through write_file_atomic (the BVH and glTF
+// writers): a failure goes to stderr, naming the file, and ends the command with Exit{1}.
+void write_or_exit(const std::filesystem::path& path, const std::function<void()>& write);
 
 }  // namespace keyscope::cli

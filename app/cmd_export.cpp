@@ -8,6 +8,7 @@
 
 #include "analysis/errors.hpp"
 #include "analysis/run.hpp"
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "extract_support.hpp"
 #include "gltf/gltf_model.hpp"
@@ -77,15 +78,7 @@ void register_export(CLI::App& app) {
     } catch (const std::invalid_argument& error) {
       throw analysis::InputError(command->path + ": " + error.what());
     }
-    try {
-      gltf::write_model(command->out, model);
-    } catch (const io::FileWriteError& error) {
-      std::cerr << "error: " << error.what() << "\n";  // it names the file
-      throw Exit{1};
-    } catch (const std::exception& error) {
-      std::cerr << "error: " << command->out << ": " << error.what() << "\n";
-      throw Exit{1};
-    }
+    write_or_exit(command->out, [&] { gltf::write_model(command->out, model); });
     std::printf("%s: %zu nodes, %zu key-frames of %d (method %s, %s, sampler %s), %.4g m per file unit\n",
                 command->out.c_str(), model.nodes.size(), run.keys.size(), clip->frame_count(), run.method.c_str(),
                 std::string(extract::to_string(run.interpolation)).c_str(), gltf::sampler_name(run.interpolation),

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "analysis/run.hpp"
 #include "analysis/run_json.hpp"
+#include "cli_common.hpp"
 #include "extract_support.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/motion/bvh_writer.hpp"
@@ -52,20 +53,14 @@ void register_reduce(CLI::App& app) {
     analysis::Request request = request_from(command->options, *clip);
     apply_choice(request, command->choice);
     const analysis::Run run = analysis::run(*clip, request);
-    try {
+    write_or_exit(command->out, [&] {
       if (command->resample) {
         const base::ChannelMatrix reconstruction = extract::reconstruct(clip->motion, run.keys, run.interpolation);
         motion::write_bvh_file(command->out, clip->clip_with_channels(reconstruction));
       } else {
         motion::write_bvh_file(command->out, clip->clip_with_channels(clip->motion.channels), run.keys);
       }
-    } catch (const io::FileWriteError& error) {
-      std::cerr << "error: " << error.what() << "\n";  // it names the file
-      throw Exit{1};
-    } catch (const std::exception& error) {
-      std::cerr << "error: " << command->out << ": " << error.what() << "\n";
-      throw Exit{1};
-    }
+    });
     nlohmann::json json = analysis::to_json(*clip, run);
     json["error"].erase("per_frame_eq7");
     json["error"].erase("per_frame_position_mean");
