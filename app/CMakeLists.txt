@@ -21,6 +21,7 @@ target_link_libraries(keyscope_cli_support PUBLIC keyscope_analysis keyscope_mot
 add_library(keyscope_viewer_state STATIC
   viewer/playback.cpp
   viewer/viewer_state.cpp
+  viewer/key_export.cpp
   viewer/scene.cpp
   viewer/library_bridge.cpp
   viewer/method_comparison.cpp
@@ -28,7 +29,7 @@ add_library(keyscope_viewer_state STATIC
   viewer/weight_presets.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(keyscope_viewer_state PUBLIC keyscope_analysis keyscope_motion keyscope_extract
+target_link_libraries(keyscope_viewer_state PUBLIC keyscope_analysis keyscope_gltf keyscope_motion keyscope_extract
   keyscope_render_scene PRIVATE keyscope_warnings)
 
 # What the host's partial redraws rest on, without GL: pixel boxes and their merging, the

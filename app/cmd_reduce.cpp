@@ -1,18 +1,17 @@
 // `keyscope reduce FILE.bvh [--method M] [--keys N | --max-error TOL] --out OUT.bvh [--resample]`:
 // a BVH of only the key-frames, with their original frame numbers in OUT.keys.json beside it;
 // or, with --resample, the full-rate reconstruction from those keys as a BVH any tool opens.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
 #include "analysis/run.hpp"
+#include "analysis/run_bvh.hpp"
 #include "analysis/run_json.hpp"
 #include "cli_common.hpp"
 #include "extract_support.hpp"
 #include "keyscope/io/atomic_file.hpp"
-#include "keyscope/motion/bvh_writer.hpp"
 #include "methods_support.hpp"
 
 namespace keyscope::cli {
@@ -26,13 +25,6 @@ struct ReduceCommand {
   MotionOptions motion;
   ExtractOptions options;
 };
-
-// OUT.bvh -> OUT.keys.json (any other name: NAME.keys.json).
-std::string keys_json_path(const std::string& out) {
-  std::filesystem::path path(out);
-  if (path.extension() == ".bvh" || path.extension() == ".BVH") path.replace_extension();
-  return path.string() + ".keys.json";
-}
 
 }  // namespace
 
@@ -53,23 +45,17 @@ void register_reduce(CLI::App& app) {
     analysis::Request request = request_from(command->options, *clip);
     apply_choice(request, command->choice);
     const analysis::Run run = analysis::run(*clip, request);
-    write_or_exit(command->out, [&] {
-      if (command->resample) {
-        const base::ChannelMatrix reconstruction = extract::reconstruct(clip->motion, run.keys, run.interpolation);
-        motion::write_bvh_file(command->out, clip->clip_with_channels(reconstruction));
-      } else {
-        motion::write_bvh_file(command->out, clip->clip_with_channels(clip->motion.channels), run.keys);
-      }
-    });
+    const analysis::BvhContent content =
+        command->resample ? analysis::BvhContent::Resampled : analysis::BvhContent::KeyFramesOnly;
+    write_or_exit(command->out, [&] { analysis::write_run_bvh(command->out, *clip, run, content); });
     nlohmann::json json = analysis::to_json(*clip, run);
     json["error"].erase("per_frame_eq7");
     json["error"].erase("per_frame_position_mean");
     json["source"] = command->path;
     json["bvh"] = command->out;
-    json["content"] = command->resample ? "resampled: every frame reconstructed from the keys"
-                                        : "key-frames only: BVH frame k is source frame keys[k]";
+    json["content"] = analysis::content_words(content);
     if (!command->choice.max_error.empty()) json["max_error"] = command->choice.max_error;
-    const std::string beside = keys_json_path(command->out);
+    const std::string beside = analysis::keys_json_path(command->out);
     write_json(beside, json);
     std::cout << command->out << ": " << (command->resample ? clip->frame_count() : static_cast<int>(run.keys.size()))
               << " frames (" << run.keys.size() << " key-frames of " << clip->frame_count() << ", method "

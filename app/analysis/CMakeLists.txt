@@ -7,6 +7,7 @@ add_library(keyscope_analysis STATIC
   loaded_clip.cpp
   request.cpp
   run.cpp
+  run_bvh.cpp
   run_json.cpp
 )
 target_include_directories(keyscope_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

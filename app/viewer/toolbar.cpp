@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "key_export.hpp"
 #include "panel_common.hpp"
 
 namespace keyscope::viewer {
@@ -61,7 +62,15 @@ void draw_toolbar(ViewerState& state, UiState& ui, const PixelRect& r, int rows)
   ImGui::SameLine();
   ImGui::SetNextItemWidth(130.0f);
   ImGui::InputText("##export", &ui.prefs.export_path);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The extension picks the format: .json the key list, .gltf/.glb a glTF animation with the "
+                      "keys as keys, .bvh a BVH (key-frames only, or every frame resampled)");
   ImGui::SameLine();
+  // BVH has no curves: it holds the key-frames alone or the reconstruction at every frame.
+  if (export_format(ui.prefs.export_path) == ExportFormat::Bvh) {
+    ImGui::Checkbox("resample", &ui.prefs.export_resample);
+    ImGui::SameLine();
+  }
   if (ImGui::Button("Screenshot")) ui.requests.want_screenshot = true;
   if (!has) ImGui::EndDisabled();
   ImGui::End();

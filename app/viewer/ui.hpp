@@ -52,7 +52,10 @@ int key_marker_at(const TimelineGeometry& timeline, const base::KeySet& keys, fl
 // What the user arranged and keeps from one frame to the next (not the model's: ViewerState).
 struct UiPreferences {
   std::string path_field;  // what the toolbar's path field holds
+  // "Export keys" writes by this path's extension (key_export.hpp): .json, .gltf/.glb or .bvh;
+  // a .bvh holds the key-frames alone, or with export_resample every frame reconstructed.
   std::string export_path = "keyframes.json";
+  bool export_resample = false;
   std::string screenshot_path = "keyscope-screenshot.png";
   SceneOptions scene;
   render::OrbitCamera camera;  // the engine's: metres, radians

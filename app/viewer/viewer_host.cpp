@@ -10,12 +10,12 @@
 #include <stdexcept>
 #include <vector>
 
-#include "keyscope/io/atomic_file.hpp"
 #include "keyscope/render/camera.hpp"
 #include "keyscope/render/gl.hpp"
 #include "keyscope/render/imgui_backend.hpp"
 #include "keyscope/render/readback.hpp"
 #include "keyscope/render/skeleton_renderer.hpp"
+#include "key_export.hpp"
 #include "panel_layer.hpp"
 #include "picture_texture.hpp"
 #include "scene.hpp"
@@ -281,10 +281,7 @@ void ViewerHost::handle_requests(int width, int height) {
   if (ui_.requests.want_export) {
     ui_.requests.want_export = false;
     try {
-      const std::string json = state_.export_json();
-      if (json.empty()) throw std::runtime_error("no key-frames to export");
-      io::write_file_atomic(ui_.prefs.export_path, json);
-      ui_.requests.message = std::to_string(state_.extraction().keys.size()) + " key-frames saved to " + ui_.prefs.export_path;
+      ui_.requests.message = export_keys(state_, ui_.prefs.export_path, ui_.prefs.export_resample);
       ui_.requests.message_is_error = false;
     } catch (const std::exception& e) {
       ui_.requests.message = e.what();

@@ -289,12 +289,17 @@ void ViewerState::compare_methods() {
 
 std::string ViewerState::export_json() const {
   if (!clip_ || !extraction_.run) return {};
+  return analysis::json_text(export_document());
+}
+
+nlohmann::json ViewerState::export_document() const {
+  if (!clip_ || !extraction_.run) return nullptr;
   nlohmann::json json = analysis::to_json(*clip_, *extraction_.run);
   // "pinned" (the forced keys) comes from the run, as `extract --pin` writes it; what was added
   // and removed by hand has no flag of its own and only the viewer says it.
   if (!request_.edits.added.empty()) json["added"] = request_.edits.added;
   if (!request_.edits.removed.empty()) json["removed"] = request_.edits.removed;
-  return analysis::json_text(json);
+  return json;
 }
 
 ViewerState::UndoStep ViewerState::current_step() const {

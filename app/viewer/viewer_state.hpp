@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/loaded_clip.hpp"
 #include "analysis/request.hpp"
 #include "analysis/run.hpp"
@@ -218,6 +220,8 @@ class ViewerState {
   // pin-only edit gives the bytes of `keyscope extract --json --pin ...`; "added" and "removed"
   // say which keys were added and removed by hand (only when there are some).
   std::string export_json() const;
+  // The same as a JSON document (null without a run), for exports that add to it.
+  nlohmann::json export_document() const;
 
   // --- key edits and undo -------------------------------------------------------------------
   // The user's edits (KeyEdits: they hold across re-runs). Every edit re-runs the extraction at

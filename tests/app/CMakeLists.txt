@@ -33,9 +33,10 @@ add_dependencies(test_cli_methods keyscope)
 
 # The same state on the real reader and extraction library (CMU clips).
 keyscope_add_test(test_viewer_library
-  SOURCES test_viewer_library.cpp
+  SOURCES test_viewer_library.cpp test_viewer_export.cpp
   LIBS keyscope_viewer_state nlohmann_json::nlohmann_json)
-# The export and the error budget are checked against the built keyscope's extract and batch.
+# The exports and the error budget are checked against the built keyscope's extract, export,
+# reduce and batch.
 add_dependencies(test_viewer_library keyscope)
 
 # The viewer's input: the real panels driven through ImGui's input (mouse, keys through the GLFW

@@ -644,6 +644,22 @@ TEST_F(ViewerInput, ExportAndScreenshotButtonsAskTheHost) {
   EXPECT_TRUE(ui.requests.want_screenshot);
 }
 
+// The export path's extension picks the format; a BVH (no curves) offers to resample every frame.
+TEST_F(ViewerInput, ABvhExportPathOffersToResample) {
+  const auto resample_shown = [&] {
+    driver->frame();
+    return driver->find(UiDriver::id_of("##toolbar", {"resample"}), UiDriver::rect_of("##toolbar")).has_value();
+  };
+  EXPECT_FALSE(resample_shown()) << "the default path is JSON";
+  ui.prefs.export_path = "reduced.BVH";
+  ASSERT_TRUE(resample_shown());
+  EXPECT_FALSE(ui.prefs.export_resample);
+  driver->click(centre(toolbar_widget("resample")));
+  EXPECT_TRUE(ui.prefs.export_resample);
+  ui.prefs.export_path = "clip.glb";
+  EXPECT_FALSE(resample_shown());
+}
+
 TEST_F(ViewerInput, TheLoadErrorIsDismissedFromTheStatusLine) {
   EXPECT_FALSE(state.open("/no/such/clip.bvh"));
   driver->frame();
