@@ -101,6 +101,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 // and its parts as the host times them, in ms, and the panel pixels it redrew.
 struct FrameFigures {
   double frame_ms = 0.0;
+  double swap_ms = 0.0;  // a background run's result put in place
   double panels_ms = 0.0;
   double viewport_ms = 0.0;
   double imgui_ms = 0.0;
@@ -122,7 +123,7 @@ struct RunFigures {
   double follow_up_ms = 0.0;
   double wall_ms = 0.0;
   bool same_frame = false;  // landed in the frame of the change
-  double landing_frame_ms = 0.0;  // the whole frame that swapped the result in
+  FrameFigures landing;     // the frame that swapped the result in
 };
 
 // The --bench-frames report: playing frames and weight-change frames apart (frame 0, which
@@ -158,8 +159,19 @@ class BenchReport {
           << "median " << median_of(r, &RunFigures::wall_ms) << " ms, slowest " << slowest_of(r, &RunFigures::wall_ms)
           << " ms from the change to the new keys; medians: extraction " << median_of(r, &RunFigures::extraction_ms)
           << " ms, reconstruction + FK + errors " << median_of(r, &RunFigures::follow_up_ms)
-          << " ms; the frames that swapped the results in: median " << median_of(r, &RunFigures::landing_frame_ms)
-          << " ms, slowest " << slowest_of(r, &RunFigures::landing_frame_ms) << " ms\n";
+          << " ms\n";
+      const auto landing = [](double FrameFigures::*field) {
+        return [field](const RunFigures& f) { return f.landing.*field; };
+      };
+      out << "frames that swapped the results in (" << r.size() << "): median "
+          << median_of(r, landing(&FrameFigures::frame_ms)) << " ms, slowest "
+          << slowest_of(r, landing(&FrameFigures::frame_ms)) << " ms; medians: swap "
+          << median_of(r, landing(&FrameFigures::swap_ms)) << " ms, panels "
+          << median_of(r, landing(&FrameFigures::panels_ms)) << " ms, 3D viewport "
+          << median_of(r, landing(&FrameFigures::viewport_ms)) << " ms, ImGui draw "
+          << median_of(r, landing(&FrameFigures::imgui_ms)) << " ms, present "
+          << median_of(r, landing(&FrameFigures::present_ms)) << " ms (panel pixels redrawn "
+          << median_of(r, landing(&FrameFigures::redrawn_pixels)) << ")\n";
     }
     {
       std::vector<double> every = column(playing_, &FrameFigures::frame_ms);
@@ -226,12 +238,12 @@ class Script {
     return weight_frame;
   }
 
-  // After a frame of `frame_ms`: the figures of the benchmark's run once its result is shown.
-  void after_frame(const viewer::ViewerState& state, BenchReport& report, double frame_ms) {
+  // After a frame: the figures of the benchmark's run once its result is shown.
+  void after_frame(const viewer::ViewerState& state, BenchReport& report, const FrameFigures& frame) {
     if (!awaiting_run_ || state.run_pending()) return;
     awaiting_run_ = false;
     report.add_run({state.extraction().time_ms, state.extraction().follow_up_ms, state.last_run_wall_ms(),
-                    landed_in_change_frame_, frame_ms});
+                    landed_in_change_frame_, frame});
   }
 
  private:
@@ -304,7 +316,7 @@ double present_frame(render::WindowContext& window, const viewer::ViewerHost& ho
 
 FrameFigures host_figures(const viewer::ViewerHost& host, double frame_ms, double present_ms) {
   const viewer::ViewerHost::FrameTimes& times = host.last_frame_times();
-  return {frame_ms, times.panels_ms, times.viewport_ms, times.imgui_draw_ms, present_ms,
+  return {frame_ms, times.swap_ms, times.panels_ms, times.viewport_ms, times.imgui_draw_ms, present_ms,
           static_cast<double>(host.last_redrawn_pixels())};
 }
 
@@ -390,7 +402,7 @@ int run_viewer(const ViewOptions& options) {
       } else if (frame_index > 0) {  // frame 0 builds fonts and caches
         report.add_playing(figures);
       }
-      script.after_frame(state, report, figures.frame_ms);
+      script.after_frame(state, report, figures);
     }
     ++frame_index;
     if (script.done(frame_index)) break;

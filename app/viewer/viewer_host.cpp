@@ -115,8 +115,10 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   if (!timeline_texture_) timeline_texture_ = std::make_unique<PictureTexture>();
   if (!threshold_texture_) threshold_texture_ = std::make_unique<PictureTexture>();
   auto t = Clock::now();
-  ImGui::NewFrame();
   state_.poll_runs();  // a background run's result, whole, before anything is drawn
+  times_.swap_ms = ms_since(t);
+  t = Clock::now();
+  ImGui::NewFrame();
   state_.playback().advance(dt_seconds);
   const PixelRect viewport = draw_ui(state_, ui_);
   ImGui::Render();

@@ -51,8 +51,10 @@ class ViewerHost {
   void handle_requests(int width, int height);
 
   // Where the last frame's time went (CPU side; the GL work of llvmpipe is counted where the
-  // host waits for it): panels (ImGui code), 3D viewport, ImGui's draw data.
+  // host waits for it): a background run's result swapped in, panels (ImGui code), 3D viewport,
+  // ImGui's draw data.
   struct FrameTimes {
+    double swap_ms = 0.0;
     double panels_ms = 0.0;
     double viewport_ms = 0.0;
     double imgui_draw_ms = 0.0;

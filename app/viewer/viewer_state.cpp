@@ -119,12 +119,34 @@ class RunThread {
     return running_control_ ? running_control_->progress.load() : 0.0;
   }
 
+  // A result taken off the screen, freed on this thread: a long clip's run holds hundreds of
+  // megabytes (the reconstruction's positions), whose pages take milliseconds to give back, time
+  // the frame that swaps the next result in does not have. Without the thread (no run in the
+  // background yet) it is freed here.
+  void discard(ExtractionView old) {
+    {
+      std::lock_guard lock(mutex_);
+      if (thread_.joinable() && !stopping_) {
+        trash_.push_back(std::move(old));
+      }
+    }
+    wake_.notify_all();
+  }
+
  private:
   void loop() {
     std::unique_lock lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [&] { return stopping_ || pending_; });
+      wake_.wait(lock, [&] { return stopping_ || pending_ || !trash_.empty(); });
       if (stopping_) return;
+      if (!trash_.empty()) {
+        std::vector<ExtractionView> freed = std::move(trash_);
+        trash_.clear();
+        lock.unlock();
+        freed.clear();
+        lock.lock();
+        continue;
+      }
       auto [number, job] = std::move(*pending_);
       pending_.reset();
       running_control_ = std::make_shared<RunControl>();
@@ -145,6 +167,7 @@ class RunThread {
   std::optional<std::pair<int, Job>> pending_;
   std::shared_ptr<RunControl> running_control_;  // of the run going, null when none
   std::optional<std::pair<int, ExtractionView>> result_;
+  std::vector<ExtractionView> trash_;  // results to free on the thread (discard)
   bool stopping_ = false;
   std::thread thread_;
 };
@@ -480,7 +503,8 @@ void ViewerState::show(ExtractionView next) {
     removed_keys_ = key_difference(extraction_.keys, next.keys);
   }
   shown_of_this_clip_ = true;
-  extraction_ = std::move(next);
+  ExtractionView old = std::exchange(extraction_, std::move(next));
+  runs_->discard(std::move(old));
   ++extraction_count_;
   if (selected_cluster_ >= static_cast<int>(extraction_.clusters.size())) selected_cluster_ = -1;
 }

@@ -302,3 +302,43 @@ TEST(ViewerRuns, TheComparisonWaitsForTheNewestChangesRun) {
   EXPECT_EQ(*compared_at, static_cast<int>(keys_every(40, 15).size()));
   EXPECT_TRUE(state.comparison_current());
 }
+
+// A long clip's result holds hundreds of megabytes; the one a newer result replaces is freed on
+// the run thread, not in the frame that swaps the newer one in.
+TEST(ViewerRuns, AReplacedResultIsFreedOffTheFramesThread) {
+  struct Freed {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<std::thread::id> threads;  // where each result's run was freed
+  };
+  auto gate = std::make_shared<Gate>();
+  auto freed = std::make_shared<Freed>();
+  kv::Extractor extractor = gated_extractor(gate);
+  extractor.run_controlled = [inner = extractor.run_controlled, freed](
+                                 const kv::LoadedClip& clip, const kv::ExtractionRequest& request,
+                                 const kv::ExtractionView* previous, kv::RunControl& control) {
+    kv::ExtractionView view = inner(clip, request, previous, control);
+    view.run = std::shared_ptr<const keyscope::analysis::Run>(new keyscope::analysis::Run,
+                                                               [freed](const keyscope::analysis::Run* run) {
+                                                                 delete run;
+                                                                 std::lock_guard lock(freed->mutex);
+                                                                 freed->threads.push_back(std::this_thread::get_id());
+                                                                 freed->changed.notify_all();
+                                                               });
+    return view;
+  };
+  kv::ViewerState state(fake_load, std::move(extractor), in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  state.set_joint_weight(0, 0.2);
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 15));
+  ASSERT_NE(state.extraction().run, nullptr) << "the shown result keeps its run";
+  std::unique_lock lock(freed->mutex);
+  ASSERT_TRUE(freed->changed.wait_for(lock, std::chrono::seconds(10), [&] { return !freed->threads.empty(); }))
+      << "the replaced result was never freed";
+  EXPECT_EQ(freed->threads.size(), 1u);
+  EXPECT_NE(freed->threads.front(), std::this_thread::get_id());
+}

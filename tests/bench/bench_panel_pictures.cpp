@@ -13,7 +13,8 @@ namespace {
 namespace kv = keyscope::viewer;
 
 // A weight change's picture: `shift` moves the keys and the curve as a new extraction would.
-kv::TimelinePictureInput weight_change_input(int shift) {
+// The counts are 01_03's (183 keys, 100 added and removed, 180 cluster runs) unless given.
+kv::TimelinePictureInput weight_change_input(int shift, int keys = 183, int changes = 100, int runs = 180) {
   kv::TimelinePictureInput in;
   in.width = 1200;
   in.height = 141;
@@ -28,15 +29,15 @@ kv::TimelinePictureInput weight_change_input(int shift) {
     const double t = static_cast<double>(c + static_cast<std::size_t>(shift)) * 0.05;
     in.curve_y[c] = static_cast<float>(75.0 - 60.0 * std::fabs(std::sin(t) * std::sin(0.13 * t)));
   }
-  for (int k = 0; k < 180; ++k)
-    in.strip.push_back({static_cast<float>(k * 1200 / 180), static_cast<float>((k + 1) * 1200 / 180),
+  for (int k = 0; k < runs; ++k)
+    in.strip.push_back({static_cast<float>(k * 1200 / runs), static_cast<float>((k + 1) * 1200 / runs),
                         {static_cast<std::uint8_t>(40 * (k % 6)), 120, 200, 255}});
   in.strip_y0 = 125;
   in.strip_y1 = 137;
-  for (int k = 0; k < 183; ++k) in.keys.push_back({static_cast<float>((k * 6563 + shift * 7) % 1200) + 0.3f, {200, 120, 90, 255}});
+  for (int k = 0; k < keys; ++k) in.keys.push_back({static_cast<float>((k * 6563 + shift * 7) % 1200) + 0.3f, {200, 120, 90, 255}});
   in.key_top = 80;
   in.key_bottom = 93;
-  for (int k = 0; k < 100; ++k) {
+  for (int k = 0; k < changes; ++k) {
     in.removed_x.push_back(static_cast<float>((k * 4217 + shift * 11) % 1200) + 0.5f);
     in.added_left.push_back(static_cast<float>((k * 3319 + shift * 13) % 1200));
   }
@@ -53,6 +54,14 @@ void BM_RasterizeTimelinePicture(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(kv::rasterize_timeline(in));
 }
 BENCHMARK(BM_RasterizeTimelinePicture)->Unit(benchmark::kMillisecond);
+
+// The frame that swaps a weight change's result in on the 100k-frame clip
+// (scripts/make-long-clip.sh): 4001 keys, 2940 of them added and as many removed, 1200 runs.
+void BM_RasterizeTimelinePicture_LongClip(benchmark::State& state) {
+  const kv::TimelinePictureInput in = weight_change_input(0, 4001, 2940, 1200);
+  for (auto _ : state) benchmark::DoNotOptimize(kv::rasterize_timeline(in));
+}
+BENCHMARK(BM_RasterizeTimelinePicture_LongClip)->Unit(benchmark::kMillisecond);
 
 // What a weight-change frame pays: a new input rasterized and compared tile by tile.
 void BM_UpdateTimelinePictureOnAWeightChange(benchmark::State& state) {
