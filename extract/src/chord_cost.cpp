@@ -90,24 +90,32 @@ void ChordCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out,
     if (matrix.rows() < rows || matrix.cols() != cols) matrix.resize(std::max(rows, 2 * matrix.rows()), cols);
   };
   reserve(out, m, b);
-  reserve(workspace.ends, 3 * b, columns_);
-  reserve(workspace.prefixes, 2 * m, columns_);
-  reserve(workspace.start_end, m, 3 * b);
-  reserve(workspace.prefix_end, 2 * m, b);
-  // segment(i, j) expanded into five dot products per pair, all taken in two matrix products:
-  //   x_i.SX[j], x_i.STX[j], x_i.x_j       (the starts against three rows of each end)
-  //   SX[i+1].x_j, STX[i+1].x_j            (the prefix rows of each start against the ends)
-  // with SX, STX the prefix sums of x and t*x; the terms of one frame alone are precomputed.
-  auto ends = workspace.ends.topRows(3 * b);
-  ends.topRows(b) = sum_x_.middleRows(j0, b);
-  ends.middleRows(b, b) = sum_tx_.middleRows(j0, b);
+  reserve(workspace.ends, 2 * b, columns_);
+  reserve(workspace.prefixes, m, columns_);
+  reserve(workspace.start_end, m, 2 * b);
+  reserve(workspace.prefix_end, m, b);
+  // segment(i, j) needs five dot products per pair (x_i and the prefix rows SX[i+1], STX[i+1] of
+  // each start against x_j, SX[j], STX[j] of each end), but they enter the cross term
+  // sum x_u . chord(u) only as
+  //   h cross = x_i . W_j + V_i . x_j + (terms of one frame alone),
+  //   W_j = j SX[j] - STX[j] = sum over u < j of (j - u) x[u],
+  //   V_i = i SX[i+1] - STX[i+1] = -(sum over u <= i of (u - i) x[u]),
+  // so three products per pair are enough: x_i . W_j and x_i . x_j in one matrix product, V_i . x_j
+  // in another (SX, STX: the prefix sums of x and t*x).
+  auto ends = workspace.ends.topRows(2 * b);
+  for (int col = 0; col < b; ++col) {
+    const int j = j0 + col;
+    ends.row(col) = static_cast<double>(j) * sum_x_.row(j) - sum_tx_.row(j);
+  }
   ends.bottomRows(b) = centred_.middleRows(j0, b);
-  auto start_end = workspace.start_end.topLeftCorner(m, 3 * b);
+  auto start_end = workspace.start_end.topLeftCorner(m, 2 * b);
   start_end.noalias() = centred_.middleRows(first, m) * ends.transpose();
-  auto prefixes = workspace.prefixes.topRows(2 * m);
-  prefixes.topRows(m) = sum_x_.middleRows(first + 1, m);
-  prefixes.bottomRows(m) = sum_tx_.middleRows(first + 1, m);
-  auto prefix_end = workspace.prefix_end.topLeftCorner(2 * m, b);
+  auto prefixes = workspace.prefixes.topRows(m);
+  for (int r = 0; r < m; ++r) {
+    const int i = first + r;
+    prefixes.row(r) = static_cast<double>(i) * sum_x_.row(i + 1) - sum_tx_.row(i + 1);
+  }
+  auto prefix_end = workspace.prefix_end.topLeftCorner(m, b);
   prefix_end.noalias() = prefixes * centred_.middleRows(j0, b).transpose();
   for (int col = 0; col < b; ++col) {
     const int j = j0 + col;
@@ -119,13 +127,11 @@ void ChordCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out,
       const int h = j - i;
       if (h <= 1) break;  // starts past j - 2 give 0 (and past j, nothing)
       const double hd = static_cast<double>(h);
-      const double xi_sxj = start_end(r, col);
-      const double xi_stxj = start_end(r, b + col);
-      const double xi_xj = start_end(r, 2 * b + col);
-      const double xi_sx = xi_sxj - own_sx_[i];                                  // x_i . sx
-      const double d_sx = (e_j - prefix_end(r, col)) - xi_sx;                    // d . sx
-      const double d_stx = (c_j - prefix_end(m + r, col)) - (xi_stxj - own_stx_[i]);  // d . stx
-      const double cross = xi_sx + (d_stx - static_cast<double>(i) * d_sx) / hd;
+      const double xi_xj = start_end(r, b + col);
+      // h cross = x_i.W_j + V_i.x_j + x_j.STX[j] - i x_j.SX[j] + x_i.STX[i+1] - j x_i.SX[i+1]
+      const double cross = (start_end(r, col) + prefix_end(r, col) + c_j - static_cast<double>(i) * e_j +
+                            own_stx_[i] - static_cast<double>(j) * own_sx_[i]) /
+                           hd;
       const double d_sq = n_j - 2.0 * xi_xj + own_xx_[i];
       const double sxx = sum_xx_[j] - sum_xx_[i + 1];
       const double value =
@@ -148,6 +154,22 @@ double ChordCost::interior_line_fit(int i, int j) const {
   const auto cov = sum_tx_.row(j) - sum_tx_.row(first) - (static_cast<double>(first) + mean_tau) * sx;
   const double sxx = sum_xx_[j] - sum_xx_[first];
   return std::max(0.0, sxx - sx.squaredNorm() / nd - cov.squaredNorm() / var_tau);
+}
+
+double ChordCost::end_anchored_line_fit(int i, int j) const {
+  const int first = i + 1;
+  const int n = j - i - 1;  // interior frames u = first .. j-1
+  if (n <= 1) return 0.0;
+  const double nd = static_cast<double>(n);
+  // y_u = x_u - x_j, w_u = u - j (-n .. -1): residual sum |y|^2 - |sum w y|^2 / sum w^2.
+  const RowMap xj(row(j), columns_);
+  const auto sx = sum_x_.row(j) - sum_x_.row(first);
+  const auto stx = sum_tx_.row(j) - sum_tx_.row(first);
+  const double sum_w = -nd * (nd + 1.0) / 2.0;
+  const double sum_ww = nd * (nd + 1.0) * (2.0 * nd + 1.0) / 6.0;
+  const auto wy = stx - static_cast<double>(j) * sx - sum_w * xj;
+  const double yy = (sum_xx_[j] - sum_xx_[first]) - 2.0 * xj.dot(sx) + nd * xj.squaredNorm();
+  return std::max(0.0, yy - wy.squaredNorm() / sum_ww);
 }
 
 double ChordCost::largest_column_line_fit(int first, int last) const {

@@ -143,9 +143,18 @@ std::vector<double> priced_backward(const SegmentSet& set, int frames, double pr
   return value;
 }
 
-// Fact 3: bisect the price for a best priced key set with exactly `segments` segments. The
+// Fact 3: search the price for a best priced key set with exactly `segments` segments. The
 // smallest optimal count never increases with the price. Returns its keys (empty when no price
 // tried gives that count) and the price with the best Lagrangian lower bound.
+//
+// The best priced value is a concave, piecewise linear function of the price (the lower envelope
+// of one line f + price c per key set, f its cost, c its segment count). The search keeps the
+// best sets on both sides of the count, with more segments at a price `low` and with fewer at
+// `high`, and tries next where their two lines cross (a secant step on the envelope, which
+// lands on the next envelope vertex in between): a few passes where halving the bracket takes
+// 15 to 50. When the set found where they cross lies on both lines, the envelope has no vertex
+// between them: no price gives the count (a duality gap), and the crossing is the best bound.
+// A step that would not shrink the bracket halves it instead.
 base::KeySet trace(const std::vector<int>& parent, int last);
 
 struct PriceSearch {
@@ -162,15 +171,48 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
   Priced priced;
   double low = 0.0;
   double high = upper * (1.0 + 1e-9) + 1.0;  // above it, no path beats the UB set's count
+  // The lines of the best sets at `low` and `high` (cost, segment count). At price 0 every frame a
+  // key costs 0, the least there is: its line supports the envelope there.
+  double low_cost = 0.0, high_cost = 0.0;
+  int low_count = frames - 1, high_count = -1;  // -1: no set at `high` yet
   double best_dual = -kInfinity;
+  // Aiming stops for good once an aimed try leaves the bracket's counts as far apart as before
+  // (near a gap it would bounce between the two sides): the crossings then finish.
+  bool aiming = true;
   for (int iteration = 0; iteration < 100; ++iteration) {
-    // The first try is the hint (the price that worked before segments were added), if any.
-    const double price = iteration == 0 ? (hint >= 0.0 ? hint : high) : 0.5 * (low + high);
+    const int count_gap = high_count >= 0 ? low_count - high_count : frames;
+    bool aimed = false;
+    // The first try is the hint (the price that worked before segments were added), if any, then
+    // the bracket's top, then the crossings.
+    double price = high;
+    bool crossing = false;
+    if (iteration == 0 && hint >= 0.0) {
+      price = hint;
+    } else if (high_count >= 0) {
+      price = 0.5 * (low + high);
+      const double cross =
+          low_count > high_count ? (high_cost - low_cost) / static_cast<double>(low_count - high_count) : -1.0;
+      // Far from the count, the price at which a count is best follows a power of the count
+      // closely (a straight line in log-log): aim at the count on that line first.
+      const double aim = aiming && low > 0.0 && low_count - high_count > 2
+                             ? std::exp(std::log(low) + std::log(high / low) *
+                                                           std::log(static_cast<double>(low_count) / segments) /
+                                                           std::log(static_cast<double>(low_count) / high_count))
+                             : -1.0;
+      if (aim > low && aim < high) {
+        price = aim;
+        aimed = true;
+      } else if (cross > low && cross < high) {
+        price = cross;
+        crossing = true;
+      }
+    }
     priced_forward(set, frames, price, priced);
     search.iterations = iteration + 1;
     if (priced.value[frames - 1] == kInfinity) return search;  // no path at all
     const int count = priced.count[frames - 1];
-    const double dual = priced.value[frames - 1] - price * segments;  // <= the optimum
+    const double value = priced.value[frames - 1];
+    const double dual = value - price * segments;  // <= the optimum
     if (dual > best_dual) {
       best_dual = dual;
       search.best_price = price;
@@ -181,7 +223,24 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
       return search;
     }
     if (count > segments && (search.too_many.empty() || price > low)) search.too_many = trace(priced.parent, frames - 1);
-    if (iteration > 0 || hint >= 0.0) (count > segments ? low : high) = price;
+    const double cost_here = value - price * static_cast<double>(count);
+    if (count > segments) {
+      if (price > low || iteration == 0) {
+        low = std::max(low, price);
+        low_cost = cost_here;
+        low_count = count;
+      }
+    } else if (price <= high) {
+      high = price;
+      high_cost = cost_here;
+      high_count = count;
+    }
+    if (aimed && high_count >= 0 && low_count - high_count >= count_gap) aiming = false;
+    if (crossing) {
+      // The set found at the crossing on the other side's line as well: both are best there.
+      const double other = count > segments ? high_cost + price * high_count : low_cost + price * low_count;
+      if (other <= value + 1e-12 * std::abs(value)) break;
+    }
     if (high - low <= 1e-12 * high) break;
   }
   return search;
@@ -224,14 +283,18 @@ base::KeySet holding_forced(const SegmentCost& cost, const base::KeySet& keys, c
 // Fact 4 (optimal.hpp): the priced values G of a programme run on segments no longer than `cap`
 // are the priced values over every segment when no longer segment (i, j) relaxes them,
 // G(i) + c(i, j) + price >= G(j): G then solves the Bellman equations of the whole graph, whose
-// solution on a DAG is unique. The starts i <= j - cap - 1 of each end j are searched over a
-// tree of frame ranges: for every start i in a range [a, b], G(i) >= min G over [a, b] and
-// c(i, j) >= LS(i, j) >= LS(b, j) (the interior line fit, a lower bound of the chord cost that
-// never decreases as the segment grows, fact 2), so a range with min G + LS(b, j) + price >=
-// G(j) holds no relaxing start and is skipped after one O(D) line fit. Only ranges that fail it
-// are split, down to single starts, which are tested as before (line fit, then the full cost).
-// The segments found are exactly those of a scan over every start; the tree only skips starts
-// that the bound proves cannot relax.
+// solution on a DAG is unique. The starts i <= j - cap - 1 of each end j are searched by
+// halving ranges of frames, the first being all of them: for every start i in a range [a, b],
+// G(i) >= min G over [a, b] (a sparse table gives it for any range in O(1)) and
+// c(i, j) >= A(i, j) >= A(b, j), A the end-anchored bound (for the chord, the least-squares fit
+// of the interior by lines through x[j]: at least the interior line fit of fact 2, and about
+// twice it on long segments; it never decreases as the start moves back), so a range with
+// min G + A(b, j) + price >= G(j) holds no relaxing start and is skipped after one O(D) fit.
+// Only ranges that fail it are split, down to single starts, which are tested as before (the
+// bound, then the full cost). The segments found are exactly those of a scan over every start;
+// the halving only skips starts that the bound proves cannot relax. On 01_03 at 182 keys the
+// anchored fit leaves about 5,000 long segments to cost out in full where the free line fit
+// over aligned power-of-two ranges left 45,000, and about half the range fits.
 struct Segment {
   int start;
   int end;
@@ -245,42 +308,49 @@ std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Pri
                                               const std::vector<int>& lowest = {}) {
   const int n = cost.frame_count();
   std::vector<Segment> relaxing;
-  // Range minima of G over aligned power-of-two ranges: node k covers [lo, hi] of its level.
-  int leaves = 1;
-  while (leaves < n) leaves *= 2;
-  std::vector<double> range_min(2 * static_cast<size_t>(leaves), kInfinity);
-  for (int t = 0; t < n; ++t) range_min[static_cast<size_t>(leaves + t)] = priced.value[t];
-  for (int k = leaves - 1; k >= 1; --k) range_min[k] = std::min(range_min[2 * k], range_min[2 * k + 1]);
-
-  struct Node {
-    int index, lo, hi;
+  // Range minima of G: level k holds min G over [t, t + 2^k), so any range is two lookups.
+  std::vector<std::vector<double>> range_min(1, priced.value);
+  for (int width = 1; 2 * width <= n; width *= 2) {
+    const std::vector<double>& below = range_min.back();
+    std::vector<double> level(static_cast<size_t>(n - 2 * width + 1));
+    for (size_t t = 0; t < level.size(); ++t) level[t] = std::min(below[t], below[t + static_cast<size_t>(width)]);
+    range_min.push_back(std::move(level));
+  }
+  const auto min_over = [&](int lo, int hi) {  // min G over [lo, hi]
+    int k = 0;
+    while ((2 << k) <= hi - lo + 1) ++k;
+    return std::min(range_min[static_cast<size_t>(k)][static_cast<size_t>(lo)],
+                    range_min[static_cast<size_t>(k)][static_cast<size_t>(hi - (1 << k) + 1)]);
   };
-  std::vector<Node> stack;
+
+  struct Range {
+    int lo, hi;
+  };
+  std::vector<Range> stack;
   for (int j = cap + 1; j < n; ++j) {
     const double target = priced.value[j];
     const double tolerance = 1e-9 * std::max(1.0, std::abs(target));
     const int last_start = j - cap - 1;  // starts first_start .. last_start
     const int first_start = lowest_start(lowest, j);
-    stack.assign(1, Node{1, 0, leaves - 1});
+    if (first_start > last_start) continue;
+    stack.assign(1, Range{first_start, last_start});
     while (!stack.empty()) {
-      const Node node = stack.back();
+      const Range range = stack.back();
       stack.pop_back();
-      if (node.lo > last_start || node.hi < first_start) continue;
-      if (node.lo == node.hi) {  // one start: the test of a plain scan
-        const int i = node.lo;
-        const double fit = cost.segment_lower_bound(i, j);
+      if (range.lo == range.hi) {  // one start: the test of a plain scan
+        const int i = range.lo;
+        const double fit = cost.end_anchored_lower_bound(i, j);
         if (priced.value[i] + fit + price >= target) continue;
         ++checked;
         const double c = cost.segment(i, j);
         if (priced.value[i] + c + price < target - tolerance) relaxing.push_back({i, j, c});
         continue;
       }
-      // A range wholly among the starts: skip it when the bound proves no start relaxes.
-      if (node.hi <= last_start && range_min[node.index] + cost.segment_lower_bound(node.hi, j) + price >= target)
-        continue;
-      const int mid = (node.lo + node.hi) / 2;
-      stack.push_back({2 * node.index, node.lo, mid});
-      stack.push_back({2 * node.index + 1, mid + 1, node.hi});
+      // Skip the range when the bound proves no start in it relaxes.
+      if (min_over(range.lo, range.hi) + cost.end_anchored_lower_bound(range.hi, j) + price >= target) continue;
+      const int mid = (range.lo + range.hi) / 2;
+      stack.push_back({range.lo, mid});
+      stack.push_back({mid + 1, range.hi});
     }
   }
   return relaxing;

@@ -48,6 +48,41 @@ TEST(ChordCost, ColumnsSelectAndLineFitIsAMonotoneLowerBound) {
   EXPECT_THROW(ke::ChordCost(m, {9}), std::invalid_argument);
 }
 
+// The bound the optimum's check of long segments prunes with (optimal.cpp, fact 4): the fit of the
+// interior by lines through the end frame, against that fit taken directly (per column, the
+// least-squares slope through x[j]); below the chord, above the free line fit, and growing as
+// the start moves back.
+TEST(ChordCost, EndAnchoredFitIsAMonotoneLowerBoundAboveTheLineFit) {
+  const kb::ChannelMatrix m = random_motion(260, 6, 21);
+  const ke::ChordCost cost(m);
+  const double scale = cost.segment(0, 259);
+  for (int j : {3, 40, 130, 259}) {
+    double previous = 0.0;
+    for (int i = j - 2; i >= 0; --i) {
+      const double anchored = cost.end_anchored_line_fit(i, j);
+      double direct = 0.0;  // the same fit, column by column, on the centred rows
+      for (int c = 0; c < cost.column_count(); ++c) {
+        double sum_wy = 0.0, sum_ww = 0.0;
+        for (int u = i + 1; u < j; ++u) {
+          const double w = u - j, y = cost.row(u)[c] - cost.row(j)[c];
+          sum_wy += w * y;
+          sum_ww += w * w;
+        }
+        const double slope = sum_wy / sum_ww;
+        for (int u = i + 1; u < j; ++u) {
+          const double r = cost.row(u)[c] - cost.row(j)[c] - slope * (u - j);
+          direct += r * r;
+        }
+      }
+      EXPECT_NEAR(anchored, direct, 1e-10 * scale) << i << " " << j;
+      EXPECT_LE(anchored, cost.segment(i, j) + 1e-10 * scale) << i << " " << j;
+      EXPECT_GE(anchored, cost.interior_line_fit(i, j) - 1e-10 * scale) << i << " " << j;
+      EXPECT_GE(anchored, previous - 1e-10 * scale) << i << " " << j;
+      previous = anchored;
+    }
+  }
+}
+
 TEST(ChordCost, BlockFormulaMatchesOnePairAtATime) {
   const kb::ChannelMatrix m = random_motion(300, 7, 12);
   const ke::ChordCost cost(m);

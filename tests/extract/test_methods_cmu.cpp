@@ -3,6 +3,7 @@
 // above the optimum's floor, and the error budget in degrees and in joint positions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -74,6 +75,23 @@ TEST_P(MethodsOnCmu, FastOptimumEqualsThePlainProgrammeAndEq7) {
   // every clip and its answer checked against the plain programme above.
   EXPECT_GT(repaired, 0) << GetParam();
   EXPECT_GT(gaps, 0) << GetParam();  // and so is the gap path (trimmed bound, Lagrangian filter)
+}
+
+// The fast optimum with pins against the plain programme on a shorter prefix of each clip (the
+// pinned graph's price search and long-segment check on real motion, repairs included).
+TEST_P(MethodsOnCmu, PinnedFastOptimumEqualsThePlainProgramme) {
+  const km::Clip clip = load(GetParam(), false);
+  ASSERT_GT(clip.frame_count, 600);
+  const kb::MotionData motion = prefix(km::to_motion_data(clip), 600);
+  const ke::ChordCost cost(motion.channels, motion.rotation_columns());
+  for (const kb::KeySet& pins : {kb::KeySet{300}, kb::KeySet{5, 211, 212, 590}}) {
+    for (int k : {9, 26, 40}) {
+      const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k, pins);
+      const ke::OptimalResult fast = ke::optimal_keys(cost, k, {true, pins});
+      EXPECT_NEAR(fast.cost, plain.cost, 1e-9 * plain.cost) << GetParam() << " k " << k;
+      for (int pin : pins) EXPECT_TRUE(std::binary_search(fast.keys.begin(), fast.keys.end(), pin)) << pin;
+    }
+  }
 }
 
 // As the commands read the clip: the optimum is the minimum of Eq. 7 on continuous angles.

@@ -96,6 +96,33 @@ TEST(PinnedOptimal, MatchesThePlainProgrammeOnLargerClips) {
   EXPECT_GT(certified, 0);  // the certificate path runs on the pinned graph too
 }
 
+// The price search (aimed and secant steps, the gap test at a crossing) and the halving search
+// for long segments with the end-anchored bound, on many counts of random walks, with and
+// without pins: the fast optimum's cost is the plain programme's every time, and both the
+// certificate (with repairs) and the gap path are taken.
+TEST(PinnedOptimal, PriceSearchAndLongSegmentCheckMatchThePlainProgrammeOnRandomWalks) {
+  int certified = 0, repaired = 0, gaps = 0;
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    const kb::ChannelMatrix m = random_motion(500, 5, 300 + seed);
+    const ke::ChordCost cost(m);
+    for (const kb::KeySet& pins : {kb::KeySet{}, kb::KeySet{180}, kb::KeySet{2, 61, 62, 300}}) {
+      for (int k = 8; k <= 60; k += 4) {
+        const ke::OptimalResult plain = ke::optimal_keys_plain(cost, k, pins);
+        const ke::OptimalResult fast = ke::optimal_keys(cost, k, {true, pins});
+        expect_valid_key_set(fast.keys, 500, k);
+        EXPECT_TRUE(holds(fast.keys, pins)) << "seed " << seed << " k " << k;
+        EXPECT_LE(relative(fast.cost, plain.cost), 1e-9) << "seed " << seed << " k " << k;
+        certified += fast.stats.certified_by_lagrangian;
+        repaired += fast.stats.repair_rounds > 0;
+        gaps += !fast.stats.certified_by_lagrangian;
+      }
+    }
+  }
+  EXPECT_GT(certified, 0);
+  EXPECT_GT(repaired, 0);
+  EXPECT_GT(gaps, 0);
+}
+
 TEST(PinnedOptimal, APinOfTheOptimumChangesNothingAndTheCountCoversThePins) {
   const kb::ChannelMatrix m = random_motion(300, 6, 77);
   const ke::ChordCost cost(m);

@@ -45,6 +45,14 @@ class ChordCost : public SegmentCost {
   double segment_lower_bound(int i, int j) const override { return interior_line_fit(i, j); }
   const ChordCost& chord() const override { return *this; }
 
+  // A lower bound of segment(i, j) that never decreases as the start moves back (i down, j
+  // fixed): the least-squares fit of the interior frames (i, j) by a line through x[j], per
+  // column. The chord is one such line; the best one for more frames, restricted to fewer, is
+  // another. At least the interior line fit (a line constrained to pass through x[j]), and on
+  // long segments about twice it. O(D).
+  double end_anchored_line_fit(int i, int j) const;
+  double end_anchored_lower_bound(int i, int j) const override { return end_anchored_line_fit(i, j); }
+
   // The largest, over columns, of one column's least-squares line fit residual over frames
   // [first, last]. If some line is within tau of every frame of a column (as a chord within a
   // max-error tolerance is), this is <= (last - first + 1) tau^2 for every such window. O(D).

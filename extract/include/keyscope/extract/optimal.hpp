@@ -16,7 +16,10 @@
 //      i >= reach(j), and reach() is found with two pointers;
 //   3. Lagrangian relaxation over the key count: for a price lambda per segment, the best key
 //      set of any size is found in one pass; if it has exactly K keys it is optimal for K (no
-//      K-key set can cost less, or it would beat it at the same price). When no price gives
+//      K-key set can cost less, or it would beat it at the same price). The price is searched
+//      on the concave envelope of the priced values (optimal.cpp, search_price: steps aimed
+//      along a power law of the count, then secant steps; about 5 passes at the paper's
+//      count, where halving took 16). When no price gives
 //      exactly K (the cost is not convex in K there), the bound UB is first tightened with the
 //      priced set just above K trimmed to K keys (drop the cheapest keys to remove), and the
 //      best price found on the short segments is kept (any price gives a valid bound), then the
@@ -27,10 +30,12 @@
 //      the mean key spacing. Its priced values G are those of the whole problem when no longer
 //      segment (i, j) relaxes them (G(i) + c(i,j) + lambda >= G(j)): they then solve the
 //      Bellman equations of the full graph, which have one solution. The check searches each
-//      j's starts over a tree of frame ranges and skips a range [a, b] when min G over it plus
-//      the interior line fit of (b, j) (fact 2: no start in the range has a smaller one) already
-//      reaches G(j) (the old scan, which stopped only when the fit passed G(j) minus the
-//      smallest G of all, ran about 265 line fits per frame on 01_03). With fact 3 this
+//      j's starts by halving ranges of frames and skips a range [a, b] when min G over it plus
+//      the end-anchored bound of (b, j) (segment_cost.hpp: for the chord, the fit of the
+//      interior by lines through x[j], which the chord is one of and which no start in the
+//      range has smaller) already reaches G(j) (the old scan, which stopped only when the
+//      interior line fit passed G(j) minus the smallest G of all, ran about 265 line fits per
+//      frame on 01_03; the anchored fit needs about 11 per frame and check). With fact 3 this
 //      certifies the capped answer. Any segment that does relax is added to the capped set and
 //      the priced programme re-run (column generation) until none does.
 //

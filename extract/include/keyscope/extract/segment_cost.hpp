@@ -41,6 +41,10 @@ class SegmentCost {
   // A lower bound of segment(i, j) that never decreases as the segment grows (i down or j up):
   // the pruning facts of optimal.hpp rest on it.
   virtual double segment_lower_bound(int i, int j) const = 0;
+  // A lower bound of segment(i, j) that never decreases as the start moves back (i down, j
+  // fixed), at least segment_lower_bound(i, j): what the optimum's check of long segments (fact 4
+  // of optimal.hpp) prunes ranges of starts with. By default segment_lower_bound itself.
+  virtual double end_anchored_lower_bound(int i, int j) const { return segment_lower_bound(i, j); }
 
   // The chord cost of the same values: what curve simplification (simplify.hpp) walks to give
   // the optimum its first feasible key set.
