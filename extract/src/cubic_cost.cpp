@@ -275,32 +275,49 @@ double CubicCost::segment_lower_bound(int i, int j) const {
 namespace {
 
 // The fitted Hermite's residual of start i at end j, from its running sums over k = 1..j-i-1.
+// The chord d and the two tangent terms are evaluated once into `scratch` (three aligned arrays
+// of length D) rather than once per sum that reads them: the same values (each is the same
+// expression per column), and the sums over them reduce in the same order (Eigen starts the
+// packets of an aligned array at its first element, as it does for an expression).
+struct Scratch {
+  Eigen::ArrayXd d, bu, bv;
+};
 template <typename Terms>
-double evaluate(const base::ChannelMatrix& x, int columns, int i, int j, const Terms& t, const double* sums) {
+double evaluate(const base::ChannelMatrix& x, int columns, int i, int j, const Terms& t, const double* sums,
+                Scratch& scratch) {
   const ConstSums xi(x.data() + static_cast<long>(i) * columns, columns);
   const ConstSums xj(x.data() + static_cast<long>(j) * columns, columns);
   const ConstSums z1(sums, columns), z2(sums + columns, columns), z3(sums + 2 * columns, columns);
   const double zz = sums[3 * columns];
-  const auto d = xj - xi;
-  // Expressions only: each sum below is one vectorised pass over the columns.
-  const auto bu = z1 + t.u_z2 * z2 + t.u_z3 * z3 + t.u_d * d;
-  const auto bv = t.v_z2 * z2 + t.v_z3 * z3 + t.v_d * d;
+  Eigen::ArrayXd& d = scratch.d;
+  Eigen::ArrayXd& bu = scratch.bu;
+  Eigen::ArrayXd& bv = scratch.bv;
+  d = xj - xi;
+  bu = z1 + t.u_z2 * z2 + t.u_z3 * z3 + t.u_d * d;
+  bv = t.v_z2 * z2 + t.v_z3 * z3 + t.v_d * d;
   const double chord = zz + t.r_z1 * (d * z1).sum() + t.r_d * d.square().sum();
   const double projection =
       t.inv_uu * bu.square().sum() + 2.0 * t.inv_uv * (bu * bv).sum() + t.inv_vv * bv.square().sum();
   return std::max(0.0, chord - projection);
 }
 
-// Frame i + k joins start i's interior.
-void accumulate(const base::ChannelMatrix& x, int columns, int i, int k, double* sums) {
+// Frame i + k joins start i's interior. The step z is taken once into `scratch.d` and the three
+// sums updated in one pass over it: the same values as one pass per sum.
+void accumulate(const base::ChannelMatrix& x, int columns, int i, int k, double* sums, Scratch& scratch) {
   const ConstSums xi(x.data() + static_cast<long>(i) * columns, columns);
   const ConstSums xk(x.data() + static_cast<long>(i + k) * columns, columns);
-  Sums z1(sums, columns), z2(sums + columns, columns), z3(sums + 2 * columns, columns);
   const double kd = k;
-  const auto z = xk - xi;
-  z1 += kd * z;
-  z2 += (kd * kd) * z;
-  z3 += (kd * kd * kd) * z;
+  const double k2 = kd * kd, k3 = kd * kd * kd;
+  Eigen::ArrayXd& z = scratch.d;
+  z = xk - xi;
+  double* z1 = sums;
+  double* z2 = sums + columns;
+  double* z3 = sums + 2 * columns;
+  for (int c = 0; c < columns; ++c) {
+    z1[c] += kd * z[c];
+    z2[c] += k2 * z[c];
+    z3[c] += k3 * z[c];
+  }
   sums[3 * columns] += z.square().sum();
 }
 
@@ -310,8 +327,9 @@ double CubicCost::segment(int i, int j) const {
   if (j - i <= 2 || columns_ == 0) return 0.0;  // one interior frame: the two tangents fit it
   if (j - i > kLongSegment) return long_segment(i, j);
   std::vector<double> sums(3 * static_cast<std::size_t>(columns_) + 1, 0.0);
-  for (int k = 1; k < j - i; ++k) accumulate(centred_, columns_, i, k, sums.data());
-  return evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums.data());
+  Scratch scratch;
+  for (int k = 1; k < j - i; ++k) accumulate(centred_, columns_, i, k, sums.data(), scratch);
+  return evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums.data(), scratch);
 }
 
 double CubicCost::long_segment(int i, int j) const {
@@ -367,6 +385,7 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
     workspace.running_count.assign(static_cast<std::size_t>(grown), 0);
   }
   const int capacity = static_cast<int>(workspace.running.rows());
+  Scratch scratch;
   for (int r = 0; r < m; ++r) {
     const int i = first + r;
     const auto slot = static_cast<std::size_t>(i % capacity);
@@ -380,8 +399,8 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
     }
     // The running sums grow by one frame per end: end j needs k = 1 .. j - i - 1.
     for (int j = std::max(j0, i + 3); j < j1; ++j) {
-      while (summed < j - i - 1) accumulate(centred_, columns_, i, ++summed, sums);
-      out(r, j - j0) = evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums);
+      while (summed < j - i - 1) accumulate(centred_, columns_, i, ++summed, sums, scratch);
+      out(r, j - j0) = evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums, scratch);
     }
   }
 }
