@@ -41,6 +41,14 @@ void ClusterStatistics::place(Cluster& cluster) {
 }
 
 void ClusterStatistics::recompute(Cluster& cluster, double* scratch) const {
+  if (cluster.slot < 0 && cluster.size() == 1) {
+    // What spread gives one frame, whatever its values: each variance x^2 / 1 - x * x is 0 (or
+    // NaN, which max(0, .) makes 0), so no spread; no row to fill (most initial classes).
+    cluster.max_std = 0.0;
+    cluster.widest = 0;
+    cluster.dispersion_valid = false;
+    return;
+  }
   double* row = cluster.slot >= 0 ? pool_.row(cluster.slot) : scratch;
   fill_row(cluster, row);
   spread(cluster, row);
@@ -75,6 +83,13 @@ void ClusterStatistics::fill_row(const Cluster& cluster, double* row) const {
     s2 += x.cwiseAbs2();
   });
   mean = s / static_cast<double>(cluster.size());
+}
+
+const double* ClusterStatistics::single_frame_centre(int frame, double* centre) const {
+  const double* x = distance_.row(frame);
+  // fill_row's sum over one member, 0 + x, over a count of 1 (exact): never -0.
+  for (int k = 0; k < dims_; ++k) centre[k] = 0.0 + x[k];
+  return centre;
 }
 
 void ClusterStatistics::spread(Cluster& cluster, const double* row) const {

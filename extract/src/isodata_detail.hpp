@@ -117,7 +117,13 @@ class ClusterStatistics {
     fill_row(cluster, scratch);
     return scratch;
   }
-  const double* centre(const Cluster& cluster, double* scratch) const { return stats(cluster, scratch) + 2 * dims_; }
+  // The centre of `cluster` (a single frame's into `scratch`, 3R values, without its sums: the
+  // gaps of every merge step ask for the centres of the single frames).
+  const double* centre(const Cluster& cluster, double* scratch) const {
+    if (cluster.slot >= 0) return pool_.row(cluster.slot) + 2 * dims_;
+    if (cluster.size() == 1) return single_frame_centre(cluster.first, scratch + 2 * dims_);
+    return stats(cluster, scratch) + 2 * dims_;
+  }
 
   // Gives a stale cluster a stored row when it is large enough, takes it back when not. One
   // cluster at a time, in cluster order (rows are handed out in that order).
@@ -134,6 +140,8 @@ class ClusterStatistics {
 
   // The statistics of `cluster` from its members, into `row` (3R values).
   void fill_row(const Cluster& cluster, double* row) const;
+  // The centre fill_row gives the single frame `frame`, (0 + x) / 1, into `centre` (R values).
+  const double* single_frame_centre(int frame, double* centre) const;
   // max_std and widest from a row (Eq. 1, rotation reading: per quaternion component, in the
   // features' degree-like scale, FrameFeatures). Invalidates the dispersion.
   void spread(Cluster& cluster, const double* row) const;
