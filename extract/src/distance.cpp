@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace keyscope::extract {
 namespace {
 
@@ -126,6 +130,19 @@ FrameFeatures::FrameFeatures(const base::MotionData& motion, AngleDifference dif
   }
   const Eigen::Index frames = motion.channels.rows() - first_frame_;
   values_.resize(frames, static_cast<Eigen::Index>(columns_.size()));
+  adjacent_norms_.resize(std::max<Eigen::Index>(frames - 1, 0), static_cast<Eigen::Index>(groups_.size()));
+  // Each joint's norm between frames f - 1 and f, once both rows are final (Euler: the squared
+  // norms, then their roots two at a time).
+  const auto adjacent_norms_to = [&](Eigen::Index f) {
+    double* norms = adjacent_norms_.row(f - 1).data();
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const double* a = values_.row(f - 1).data() + groups_[g].offset;
+      const double* b = values_.row(f).data() + groups_[g].offset;
+      norms[g] = metric_ == FrameMetric::Rotation ? rotation_group_norm(a, b)
+                                                   : joint_squared_norm(a, b, groups_[g].count, wrap_);
+    }
+    if (metric_ != FrameMetric::Rotation) square_roots(norms, groups_.size());
+  };
   if (metric_ == FrameMetric::Rotation) {
     // Eq. 1, rotation reading: each joint's rotation composed from its channels as BVH does
     // (euler_quaternion, the values sanitised as the Euler features' are), scaled by
@@ -154,32 +171,30 @@ FrameFeatures::FrameFeatures(const base::MotionData& motion, AngleDifference dif
         Eigen::Map<Eigen::Vector4d> stored(values_.row(f).data() + group.offset);
         stored = v;
       }
+    for (Eigen::Index f = 1; f < frames; ++f) adjacent_norms_to(f);
   } else {
     // A non-finite channel value (which a reader should have refused) counts as 0, and huge
     // ones are brought into range (wrapped: the same angle within one turn, exactly, by fmod;
     // raw: clamped to +-1e15 degrees), so that no sum of squares overflows and no NaN reaches
     // the sort of Eq. 2 or the cluster statistics.
-    for (Eigen::Index f = 0; f < frames; ++f)
+    // With wrapped differences, every angle is then unwrapped along time (each step taken as its
+    // wrapped value). Every wrapped difference stays the same (the values change by whole turns
+    // only), and the mean of a run of frames is then the mean of a continuous curve: cluster
+    // centres across a +-180 crossing (CMU's Euler flips) come out between their frames.
+    // One pass, frame by frame: a frame's unwrapping and norms read only the previous frame's
+    // final row, still in cache (three passes over the clip's features were a fifth of the time
+    // of ISODATA on 01_01).
+    for (Eigen::Index f = 0; f < frames; ++f) {
+      double* row = values_.row(f).data();
       for (std::size_t c = 0; c < columns_.size(); ++c)
-        values_(f, static_cast<Eigen::Index>(c)) = sanitised_angle(motion.channels(first_frame_ + f, columns_[c]), wrap_);
-  }
-  // With wrapped differences, unwrap every angle along time (each step taken as its wrapped
-  // value). Every wrapped difference stays the same (the values change by whole turns only), and
-  // the mean of a run of frames is then the mean of a continuous curve: cluster centres across a
-  // +-180 crossing (CMU's Euler flips) come out between their frames.
-  if (wrap_)
-    for (Eigen::Index f = 1; f < values_.rows(); ++f)
-      for (Eigen::Index c = 0; c < values_.cols(); ++c)
-        values_(f, c) = values_(f - 1, c) + wrap_degrees(values_(f, c) - values_(f - 1, c));
-
-  adjacent_norms_.resize(std::max<Eigen::Index>(frames - 1, 0), static_cast<Eigen::Index>(groups_.size()));
-  for (Eigen::Index f = 0; f + 1 < frames; ++f)
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
-      const double* a = values_.row(f).data() + groups_[g].offset;
-      const double* b = values_.row(f + 1).data() + groups_[g].offset;
-      adjacent_norms_(f, static_cast<Eigen::Index>(g)) =
-          metric_ == FrameMetric::Rotation ? rotation_group_norm(a, b) : joint_norm(a, b, groups_[g].count, wrap_);
+        row[c] = sanitised_angle(motion.channels(first_frame_ + f, columns_[c]), wrap_);
+      if (f == 0) continue;
+      const double* previous = values_.row(f - 1).data();
+      if (wrap_)
+        for (std::size_t c = 0; c < columns_.size(); ++c) row[c] = previous[c] + wrap_degrees(row[c] - previous[c]);
+      adjacent_norms_to(f);
     }
+  }
 }
 
 bool FrameFeatures::describes(const base::MotionData& motion, AngleDifference difference, int first_frame,
@@ -212,8 +227,39 @@ void FrameDistance::weigh() {
   for (const FrameFeatures::Group& group : features_->groups()) {
     const double weight = weights_[static_cast<std::size_t>(group.joint)];
     weighted_groups_.push_back({group.offset, group.count, weight});
+    if (weight != 0.0) nonzero_groups_.push_back({group.offset, group.count, weight});
     for (int k = 0; k < group.count; ++k) feature_weights_.push_back(weight);
   }
+}
+
+void square_roots(double* values, std::size_t count) {
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  for (; k + 2 <= count; k += 2) _mm_storeu_pd(values + k, _mm_sqrt_pd(_mm_loadu_pd(values + k)));
+#endif
+  for (; k < count; ++k) values[k] = std::sqrt(values[k]);
+}
+
+double FrameDistance::euler_sum(const double* a, const double* b, bool weighted) const {
+  // Eq. 1 over the joints that count (weighted: those of w_t != 0) in three passes: their
+  // squared norms into a block on the stack, the block's roots two at a time, then the sum of
+  // w_t * norm in joint order (the same products added in the same order as one loop). In one
+  // loop the roots were one at a time and the running total lived across the rare calls of the
+  // norm (a wrap's fmod, sqrt's errno path), which clobber every SSE register, so the compiler
+  // kept it in memory: a store and a reload per joint on the sum's chain.
+  const std::vector<WeightedGroup>& groups = weighted ? nonzero_groups_ : weighted_groups_;
+  constexpr std::size_t kBlock = 64;
+  double norms[kBlock];
+  double total = 0.0;
+  for (std::size_t begin = 0; begin < groups.size(); begin += kBlock) {
+    const std::size_t count = std::min(kBlock, groups.size() - begin);
+    const WeightedGroup* block = groups.data() + begin;
+    for (std::size_t g = 0; g < count; ++g)
+      norms[g] = joint_squared_norm(a + block[g].offset, b + block[g].offset, block[g].count, wrap_);
+    square_roots(norms, count);
+    for (std::size_t g = 0; g < count; ++g) total += (weighted ? block[g].weight : 1.0) * norms[g];
+  }
+  return total;
 }
 
 double FrameDistance::rotation_sum(const double* a, const double* b, bool weighted) const {

@@ -31,26 +31,33 @@ inline double wrap_degrees(double difference) {
   return (difference > -180.0 && difference <= 180.0) ? difference : wrap_degrees_slow(difference);
 }
 
-// || a_t - b_t || of one joint's `count` features (1..3), differences wrapped or raw: the one
-// norm of Eq. 1, for the kept adjacent norms and for every distance alike. The Euler triple is
-// unrolled (the same sum, in the same order, as the loop): this is ISODATA's inner loop.
-inline double joint_norm(const double* a, const double* b, int count, bool wrap) {
+// || a_t - b_t ||^2 of one joint's `count` features (1..3), differences wrapped or raw. The Euler
+// triple is unrolled (the same sum, in the same order, as the loop): this is ISODATA's inner loop.
+inline double joint_squared_norm(const double* a, const double* b, int count, bool wrap) {
   const auto difference = [wrap](double x, double y) { return wrap ? wrap_degrees(x - y) : x - y; };
-  double squared;
   if (count == 3) {
     const double d0 = difference(a[0], b[0]);
     const double d1 = difference(a[1], b[1]);
     const double d2 = difference(a[2], b[2]);
-    squared = d0 * d0 + d1 * d1 + d2 * d2;
-  } else {
-    squared = 0.0;
-    for (int k = 0; k < count; ++k) {
-      const double d = difference(a[k], b[k]);
-      squared += d * d;
-    }
+    return d0 * d0 + d1 * d1 + d2 * d2;
   }
-  return std::sqrt(squared);
+  double squared = 0.0;
+  for (int k = 0; k < count; ++k) {
+    const double d = difference(a[k], b[k]);
+    squared += d * d;
+  }
+  return squared;
 }
+
+// || a_t - b_t ||: the one norm of Eq. 1, for the kept adjacent norms and for every distance alike.
+inline double joint_norm(const double* a, const double* b, int count, bool wrap) {
+  return std::sqrt(joint_squared_norm(a, b, count, wrap));
+}
+
+// Every value of values[0 .. count) replaced by its square root, two at a time where SSE2 is
+// there: the same correctly rounded roots as std::sqrt, at twice the rate (the roots bound
+// Eq. 1's throughput).
+void square_roots(double* values, std::size_t count);
 
 // Eq. 1, rotation reading: a joint's term, the angle (degrees) of the relative rotation of two
 // of its quaternion features (4 values each, any non-zero length: a cluster centre is a plain
@@ -153,22 +160,19 @@ class FrameDistance {
   };
   void weigh();
   double sum(const double* a, const double* b, bool weighted) const {
-    // One predictable branch per distance, the rotation sum out of line: the Euler loop below
-    // is inlined into ISODATA's loops as it was.
+    // One predictable branch per distance; both sums out of line (distance.cpp).
     if (rotation_) [[unlikely]] return rotation_sum(a, b, weighted);
-    double total = 0.0;
-    for (const WeightedGroup& group : weighted_groups_) {
-      if (weighted && group.weight == 0.0) continue;
-      total += (weighted ? group.weight : 1.0) * joint_norm(a + group.offset, b + group.offset, group.count, wrap_);
-    }
-    return total;
+    return euler_sum(a, b, weighted);
   }
+  // Eq. 1 on Euler features: per joint w_t * || F_a,t - F_b,t ||.
+  double euler_sum(const double* a, const double* b, bool weighted) const;
   // Eq. 1, rotation reading: the same weights on each joint's relative rotation angle.
   double rotation_sum(const double* a, const double* b, bool weighted) const;
 
   std::shared_ptr<const FrameFeatures> features_;
   std::vector<double> weights_;        // per joint, as given
   std::vector<WeightedGroup> weighted_groups_;  // the features' groups with their w_t
+  std::vector<WeightedGroup> nonzero_groups_;   // those of w_t != 0, the terms of operator()
   std::vector<double> feature_weights_;
   bool wrap_ = true;  // the features' setting, kept here: the hot loop reads no pointer for it
   bool rotation_ = false;  // FrameMetric::Rotation, likewise
