@@ -1,8 +1,10 @@
 #include "keyscope/extract/max_error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "keyscope/extract/cubic.hpp"
 
@@ -144,14 +146,243 @@ base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, 
   return budget_keys_with_windows(error, n, first_bad_window, tolerance, pinned);
 }
 
+namespace {
+
+// The checks of the cubic budget for one start i at a time, on the columns of a CubicCost (a
+// column's residual is at most the error measure: the channel measure is the largest column,
+// the point measure a Euclidean norm, at least any of its coordinates; the centring CubicCost
+// does changes no residual, since a cubic Hermite reproduces constants). Every check is a
+// necessary condition for a segment within the tolerance t, so the search that uses them
+// measures a subset of the segments the plain search measures and finds the same keys.
+//
+// Rounding: a check fires only when its computed value exceeds what it bounds by 1e-9 of t
+// plus 1e-9 of the size of the terms it was computed from (and 1e-12 of the largest value):
+// the values differ from exact ones, and from the error measure's own, by far less (sums of a
+// few terms, or of at most N, in double), so a check fires only where the measure would exceed t.
+class CubicStartChecks {
+ public:
+  CubicStartChecks(const CubicCost& values, double tolerance)
+      : values_(values), columns_(values.column_count()), tolerance_(tolerance) {
+    for (Eigen::ArrayXd* sums : {&z1_, &z2_, &z3_}) sums->setZero(columns_);
+    for (int t = 0; t < values.frame_count() && columns_ > 0; ++t)
+      value_scale_ = std::max(value_scale_, row(t).abs().maxCoeff());
+  }
+
+  void start(int key) {
+    key_ = key;
+    count_ = 0;
+    for (Eigen::ArrayXd* sums : {&z1_, &z2_, &z3_}) sums->setZero();
+  }
+
+  // Frame key + count + 1 joins the interior: running sums over w = 1, 2, ... of w^m z with
+  // z = x[key + w] - x[key] (m = 1..3), in segment-local time as CubicCost's are.
+  void add_frame() {
+    ++count_;
+    const double w = count_;
+    const auto z = row(key_ + count_) - row(key_);
+    z1_ += w * z;
+    z2_ += (w * w) * z;
+    z3_ += (w * w * w) * z;
+  }
+
+  // The stopping rule at frame e = key + count (every frame key + 1 .. e is in the interior):
+  // true when no segment from the key to an end beyond e is within t.
+  //
+  // Proof. The fourth divided difference over five frames u_0 < ... < u_4, with weights
+  // a_k = 1 / prod_{m != k} (u_k - u_m), vanishes on every cubic polynomial. For a segment
+  // (key, j), j > e, within t, each column's fitted Hermite H is a cubic in the frame number
+  // with H(key) = x[key] (it interpolates its keys) and |x - H| <= t at every interior frame. So
+  // |sum a_k x[u_k]| = |sum a_k (x - H)[u_k]| <= t * sum of |a_k| over the frames that are not
+  // the key. If some column breaks that for frames inside key .. e, no such segment exists; and
+  // those frames stay inside every later segment, so the start stops (a longer set of frames
+  // may satisfy the bound again: the rule needs no monotone fit, only that the frames found stay
+  // inside). Two sets are read at each e: the key and four frames spread up to e (the curve is
+  // pinned at the key, so its weight is free), and five frames spread over key + 1 .. e. This is
+  // the aligned-block rule's reason (no cubic within t of a set of frames) at every length and
+  // position the two sets take, with the largest deviation instead of the mean square.
+  bool no_segment_beyond() const {
+    const int n = count_;
+    if (n < 4 || columns_ == 0) return false;  // a cubic through the key fits four more frames
+    const int i = key_, e = key_ + n;
+    if (difference_exceeds({i, i + n / 4, i + n / 2, i + 3 * n / 4, e}, true, false)) return true;
+    if (n < 5) return false;
+    const int h = (n - 1) / 4;
+    return difference_exceeds({e - 4 * h, e - 3 * h, e - 2 * h, e - h, e}, false, false);
+  }
+
+  // Whether segment (key, key + count + 1) (its interior: the summed frames) is certainly not
+  // within t, by two checks, each O(columns):
+  //  - the fitted Hermite itself at the `probes` frames inside the segment: its tangents from the
+  //    running sums (the same least-squares fit cubic.hpp's fit_hermite_tangents makes), its
+  //    residual at a probe frame above t in some column is a frame the measure finds above t;
+  //  - the divided difference over the two keys and three frames spread between them (the
+  //    Hermite interpolates both keys, so only the three interior weights count, as above).
+  // The probes are the frames where earlier measured segments were worst: a frame the curves
+  // cannot follow (a marker's jitter, a sharp turn) stays the worst of the segments over it.
+  bool segment_fails(const std::vector<int>& probes) {
+    const int length = count_ + 1;
+    if (length < 4 || columns_ == 0) return false;  // two tangents fit two interior frames
+    fit_segment();
+    for (const int frame : probes)
+      if (frame > key_ && frame < key_ + length && residual_exceeds(frame - key_)) return true;
+    const int i = key_;
+    return difference_exceeds({i, i + length / 4, i + length / 2, i + 3 * length / 4, i + length}, true, true);
+  }
+
+  // The frame where the fitted Hermite of segment (key, key + count + 1) is worst (its largest
+  // column residual), after segment_fails fitted it.
+  int worst_frame() const {
+    const int length = count_ + 1;
+    int worst = key_ + 1;
+    double largest = -1.0;
+    for (int w = 1; w < length; ++w) {
+      const double r = residual(w).abs().maxCoeff();
+      if (r > largest) {
+        largest = r;
+        worst = key_ + w;
+      }
+    }
+    return worst;
+  }
+
+ private:
+  using Row = Eigen::Map<const Eigen::ArrayXd>;
+  Row row(int t) const { return Row(values_.row(t), columns_); }
+
+  bool difference_exceeds(const std::array<int, 5>& u, bool first_is_key, bool last_is_key) const {
+    std::array<double, 5> a{};
+    double allowance = 0.0, total = 0.0;
+    for (int k = 0; k < 5; ++k) {
+      double product = 1.0;
+      for (int m = 0; m < 5; ++m)
+        if (m != k) product *= static_cast<double>(u[k] - u[m]);
+      a[k] = 1.0 / product;
+      total += std::abs(a[k]);
+      if (!(k == 0 && first_is_key) && !(k == 4 && last_is_key)) allowance += std::abs(a[k]);
+    }
+    const auto combination =
+        a[0] * row(u[0]) + a[1] * row(u[1]) + a[2] * row(u[2]) + a[3] * row(u[3]) + a[4] * row(u[4]);
+    return combination.abs().maxCoeff() > allowance * tolerance_ * (1 + 1e-9) + 1e-12 * total * value_scale_;
+  }
+
+  // The tangents of segment (key, key + L), L = count + 1, as offsets from the chord's slope
+  // (cubic.hpp): with u = L h10(s), v = L h11(s), s = w / L and the chord's residual
+  // r = z - w d (d the chord's step per frame), the 2 x 2 normal equations in the sums of u u,
+  // u v, v v, and of r u = Z1 - 2 Z2 / L + Z3 / L^2 - d sum w u, r v = Z3 / L^2 - Z2 / L - d sum w v.
+  void fit_segment() {
+    const int length = count_ + 1;
+    const SegmentTerms& t = segment_terms(length);
+    const double inverse = 1.0 / length;
+    step_ = (row(key_ + length) - row(key_)) * inverse;
+    const auto ru = z1_ - (2 * inverse) * z2_ + (inverse * inverse) * z3_ - t.wu * step_;
+    const auto rv = (inverse * inverse) * z3_ - inverse * z2_ - t.wv * step_;
+    out_ = (t.vv * ru - t.uv * rv) / t.det;
+    in_ = (t.uu * rv - t.uv * ru) / t.det;
+  }
+
+  // The fitted Hermite's residual at frame key + w, every column.
+  const Eigen::ArrayXd& residual(int w) const {
+    const int length = count_ + 1;
+    const double s = static_cast<double>(w) / length;
+    const double u = length * s * (1.0 - s) * (1.0 - s);
+    const double v = -length * s * s * (1.0 - s);
+    residual_ = row(key_ + w) - row(key_) - static_cast<double>(w) * step_ - u * out_ - v * in_;
+    return residual_;
+  }
+
+  bool residual_exceeds(int w) const {
+    const int length = count_ + 1;
+    const double s = static_cast<double>(w) / length;
+    const double u = length * s * (1.0 - s) * (1.0 - s);
+    const double v = -length * s * s * (1.0 - s);
+    const auto size = (row(key_ + w) - row(key_)).abs() + static_cast<double>(w) * step_.abs() +
+                      std::abs(u) * out_.abs() + std::abs(v) * in_.abs();
+    return (residual(w).abs() - 1e-9 * size).maxCoeff() > tolerance_ * (1 + 1e-9) + 1e-12 * value_scale_;
+  }
+
+  // For a segment of length L (w = 1 .. L - 1): the sums of u u, u v, v v, w u, w v.
+  struct SegmentTerms {
+    bool ready = false;
+    double uu = 0, uv = 0, vv = 0, det = 0, wu = 0, wv = 0;
+  };
+
+  const SegmentTerms& segment_terms(int length) {
+    if (static_cast<int>(segment_.size()) <= length) segment_.resize(static_cast<std::size_t>(2 * length));
+    SegmentTerms& t = segment_[static_cast<std::size_t>(length)];
+    if (!t.ready) {
+      for (int w = 1; w < length; ++w) {
+        const double s = static_cast<double>(w) / length;
+        const double u = length * s * (1.0 - s) * (1.0 - s);
+        const double v = -length * s * s * (1.0 - s);
+        t.uu += u * u;
+        t.uv += u * v;
+        t.vv += v * v;
+        t.wu += w * u;
+        t.wv += w * v;
+      }
+      t.det = t.uu * t.vv - t.uv * t.uv;
+      t.ready = true;
+    }
+    return t;
+  }
+
+  const CubicCost& values_;
+  const int columns_;
+  const double tolerance_;
+  double value_scale_ = 0.0;
+  int key_ = 0, count_ = 0;
+  Eigen::ArrayXd z1_, z2_, z3_, step_, out_, in_;
+  mutable Eigen::ArrayXd residual_;
+  std::vector<SegmentTerms> segment_;
+};
+
+}  // namespace
+
 base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, double tolerance,
                          const base::KeySet& pinned) {
   const int n = bounds.frame_count();
   if (n <= 0) return {};
   if (n == 1) return {0};
-  // The same rule for cubics: an aligned block of frames in which some column fits no cubic
-  // within the tolerance lies in the interior of no Hermite segment within it.
-  return budget_keys_with_windows(error, n, bounds.bad_window_lengths(tolerance), tolerance, pinned);
+  // Two stopping rules: the aligned-block one (an aligned block of frames in which some column
+  // fits no cubic within the tolerance lies in the interior of no Hermite segment within it,
+  // CubicCost::bad_window_lengths), and CubicStartChecks's differences; and one check that
+  // leaves a segment unmeasured. The search is budget_keys_with_windows's, in the same order.
+  const std::vector<int> first_bad_window = bounds.bad_window_lengths(tolerance);
+  const std::vector<int> farthest_end = farthest_ends(n, pinned);
+  CubicStartChecks checks(bounds, tolerance);
+  constexpr std::size_t kProbes = 4;  // the frames of the last measured segments that failed
+  std::vector<int> probes;
+  std::vector<int> parent(n, -1);
+  std::vector<char> reached(n, 0);
+  std::vector<int> queue{0};
+  reached[0] = 1;
+  for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
+    const int i = queue[head];
+    checks.start(i);
+    for (int j = i + 1; j <= farthest_end[static_cast<size_t>(i)]; ++j) {
+      if (j >= i + 2) {
+        if (first_bad_window[static_cast<size_t>(j - 1)] <= j - 1 - i) break;
+        checks.add_frame();  // frame j - 1 joins the interior
+        if (checks.no_segment_beyond()) break;
+      }
+      if (reached[j]) continue;
+      if (j > i + 1 && checks.segment_fails(probes)) continue;
+      if (j == i + 1 || error(i, j, tolerance) <= tolerance) {
+        reached[j] = 1;
+        parent[j] = i;
+        queue.push_back(j);
+      } else if (j >= i + 4) {
+        const int frame = checks.worst_frame();
+        probes.erase(std::remove(probes.begin(), probes.end(), frame), probes.end());
+        probes.insert(probes.begin(), frame);
+        if (probes.size() > kProbes) probes.pop_back();
+      }
+    }
+  }
+  base::KeySet keys;
+  for (int j = n - 1; j >= 0; j = parent[j]) keys.push_back(j);
+  std::reverse(keys.begin(), keys.end());
+  return keys;
 }
 
 namespace {

@@ -14,6 +14,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "keyscope/extract/baselines.hpp"
 #include "keyscope/extract/chord_cost.hpp"
@@ -202,6 +203,35 @@ void BM_BudgetExact1cm_01_03(benchmark::State& state) {
   state.counters["keys"] = static_cast<double>(keys.size());
 }
 BENCHMARK(BM_BudgetExact1cm_01_03)->Unit(benchmark::kMillisecond);
+
+// The same two budgets under the cubic reconstruction (`--max-error 1cm --interp cubic`, `2deg`):
+// the fitted Hermite of the world positions and of the rotation channels, the cost built as the
+// CLI builds it. Target: within 3x of BM_BudgetExact1cm_01_03 and BM_BudgetExactDeg_01_03/2.
+void BM_BudgetCubic1cm_01_03(benchmark::State& state) {
+  const km::PositionMatrix& positions = positions_01_03();
+  const ke::CubicCost bounds(positions);
+  const ke::SegmentMaxError error = ke::cubic_point_max_error(positions);
+  const double limit = one_cm_in_units();
+  kb::KeySet keys;
+  for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys(error, bounds, limit));
+  state.counters["keys"] = static_cast<double>(keys.size());
+}
+BENCHMARK(BM_BudgetCubic1cm_01_03)->Unit(benchmark::kMillisecond);
+
+void BM_BudgetCubicDeg_01_03(benchmark::State& state) {
+  const kb::MotionData& motion = motion_01_03();
+  const std::vector<int> columns = motion.rotation_columns();
+  kb::ChannelMatrix rotations(motion.frame_count(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    rotations.col(static_cast<Eigen::Index>(c)) = motion.channels.col(columns[c]);
+  const ke::CubicCost cost(rotations);
+  const ke::SegmentMaxError error = ke::cubic_channel_max_error(cost);
+  const double degrees = static_cast<double>(state.range(0));
+  kb::KeySet keys;
+  for (auto _ : state) benchmark::DoNotOptimize(keys = ke::budget_keys(error, cost, degrees));
+  state.counters["keys"] = static_cast<double>(keys.size());
+}
+BENCHMARK(BM_BudgetCubicDeg_01_03)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // --- every registry method as the CLI runs it ----------------------------------------------
 

@@ -25,6 +25,11 @@ keyscope_add_test(test_methods_cmu
   SOURCES test_methods_cmu.cpp
   LIBS keyscope_extract keyscope_analysis)
 
+# The cubic error budget against the search of every segment (random walks and CMU prefixes).
+keyscope_add_test(test_cubic_budget
+  SOURCES test_cubic_budget.cpp
+  LIBS keyscope_extract keyscope_motion)
+
 # Pose-space ISODATA's temporal candidate window, against the exhaustive oracle (synthetic and CMU).
 keyscope_add_test(test_pose_window
   SOURCES test_pose_window.cpp
