@@ -217,29 +217,40 @@ class CubicStartChecks {
   //    residual at a probe frame above t in some column is a frame the measure finds above t;
   //  - the divided difference over the two keys and three frames spread between them (the
   //    Hermite interpolates both keys, so only the three interior weights count, as above).
-  // The probes are the frames where earlier measured segments were worst: a frame the curves
-  // cannot follow (a marker's jitter, a sharp turn) stays the worst of the segments over it.
-  bool segment_fails(const std::vector<int>& probes) {
+  // The probes are the frames (and columns) where earlier failed segments were worst: a frame the
+  // curves cannot follow (a marker's jitter, a sharp turn) stays the worst of the segments over it.
+  // A probe is read in its own column first (O(1)), then in every column.
+  struct Probe {
+    int frame = 0, column = 0;
+  };
+  bool segment_fails(const std::vector<Probe>& probes) {
     const int length = count_ + 1;
     if (length < 4 || columns_ == 0) return false;  // two tangents fit two interior frames
+    for (const Probe& probe : probes)
+      if (probe.frame > key_ && probe.frame < key_ + length && column_exceeds(probe.frame - key_, probe.column))
+        return true;
     fit_segment();
-    for (const int frame : probes)
-      if (frame > key_ && frame < key_ + length && residual_exceeds(frame - key_)) return true;
+    for (const Probe& probe : probes)
+      if (probe.frame > key_ && probe.frame < key_ + length && residual_exceeds(probe.frame - key_)) return true;
     const int i = key_;
     return difference_exceeds({i, i + length / 4, i + length / 2, i + 3 * length / 4, i + length}, true, true);
   }
 
+  // Whether the fitted Hermite breaks the tolerance at the probe's frame, in any column.
+  bool probe_exceeds(const Probe& probe) const { return residual_exceeds(probe.frame - key_); }
+
   // The frame where the fitted Hermite of segment (key, key + count + 1) is worst (its largest
   // column residual), after segment_fails fitted it.
-  int worst_frame() const {
+  Probe worst_frame() const {
     const int length = count_ + 1;
-    int worst = key_ + 1;
+    Probe worst{key_ + 1, 0};
     double largest = -1.0;
     for (int w = 1; w < length; ++w) {
-      const double r = residual(w).abs().maxCoeff();
+      Eigen::Index column = 0;
+      const double r = residual(w).abs().maxCoeff(&column);
       if (r > largest) {
         largest = r;
-        worst = key_ + w;
+        worst = {key_ + w, static_cast<int>(column)};
       }
     }
     return worst;
@@ -288,6 +299,26 @@ class CubicStartChecks {
     const double v = -length * s * s * (1.0 - s);
     residual_ = row(key_ + w) - row(key_) - static_cast<double>(w) * step_ - u * out_ - v * in_;
     return residual_;
+  }
+
+  // residual_exceeds in column c alone, the tangents of that column only (the same operations).
+  bool column_exceeds(int w, int c) {
+    const int length = count_ + 1;
+    const SegmentTerms& t = segment_terms(length);
+    const double inverse = 1.0 / length;
+    const double* first = values_.row(key_);
+    const double step = (values_.row(key_ + length)[c] - first[c]) * inverse;
+    const double ru = z1_[c] - (2 * inverse) * z2_[c] + (inverse * inverse) * z3_[c] - t.wu * step;
+    const double rv = (inverse * inverse) * z3_[c] - inverse * z2_[c] - t.wv * step;
+    const double out = (t.vv * ru - t.uv * rv) / t.det;
+    const double in = (t.uu * rv - t.uv * ru) / t.det;
+    const double s = static_cast<double>(w) / length;
+    const double u = length * s * (1.0 - s) * (1.0 - s);
+    const double v = -length * s * s * (1.0 - s);
+    const double z = values_.row(key_ + w)[c] - first[c];
+    const double r = z - static_cast<double>(w) * step - u * out - v * in;
+    const double size = std::abs(z) + w * std::abs(step) + std::abs(u) * std::abs(out) + std::abs(v) * std::abs(in);
+    return std::abs(r) - 1e-9 * size > tolerance_ * (1 + 1e-9) + 1e-12 * value_scale_;
   }
 
   bool residual_exceeds(int w) const {
@@ -350,8 +381,9 @@ base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, 
   const std::vector<int> first_bad_window = bounds.bad_window_lengths(tolerance);
   const std::vector<int> farthest_end = farthest_ends(n, pinned);
   CubicStartChecks checks(bounds, tolerance);
-  constexpr std::size_t kProbes = 4;  // the frames of the last measured segments that failed
-  std::vector<int> probes;
+  constexpr int kStopEvery = 4;
+  constexpr std::size_t kProbes = 4;  // the worst frames of the last segments that failed
+  std::vector<CubicStartChecks::Probe> probes;
   std::vector<int> parent(n, -1);
   std::vector<char> reached(n, 0);
   std::vector<int> queue{0};
@@ -363,19 +395,29 @@ base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, 
       if (j >= i + 2) {
         if (first_bad_window[static_cast<size_t>(j - 1)] <= j - 1 - i) break;
         checks.add_frame();  // frame j - 1 joins the interior
-        if (checks.no_segment_beyond()) break;
+        // Read every kStopEvery frames: it costs as much as the rest of a frame's work, and a
+        // start then runs at most kStopEvery - 1 frames past its first stop.
+        if ((j - i) % kStopEvery == 0 && checks.no_segment_beyond()) break;
       }
       if (reached[j]) continue;
       if (j > i + 1 && checks.segment_fails(probes)) continue;
+      // Past the probes: the fitted Hermite's worst frame (a probe for the segments after), and
+      // if it breaks the tolerance there beyond rounding, that is the measure's answer too.
+      if (j >= i + 4) {
+        const CubicStartChecks::Probe worst = checks.worst_frame();
+        if (checks.probe_exceeds(worst)) {
+          probes.erase(std::remove_if(probes.begin(), probes.end(),
+                                      [&](const CubicStartChecks::Probe& p) { return p.frame == worst.frame; }),
+                       probes.end());
+          probes.insert(probes.begin(), worst);
+          if (probes.size() > kProbes) probes.pop_back();
+          continue;
+        }
+      }
       if (j == i + 1 || error(i, j, tolerance) <= tolerance) {
         reached[j] = 1;
         parent[j] = i;
         queue.push_back(j);
-      } else if (j >= i + 4) {
-        const int frame = checks.worst_frame();
-        probes.erase(std::remove(probes.begin(), probes.end(), frame), probes.end());
-        probes.insert(probes.begin(), frame);
-        if (probes.size() > kProbes) probes.pop_back();
       }
     }
   }

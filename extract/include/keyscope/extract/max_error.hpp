@@ -49,8 +49,14 @@ base::KeySet budget_keys(const SegmentMaxError& error, const ChordCost& bounds, 
 
 // The same for the cubic reconstruction (cubic.hpp): `error` measures the fitted Hermite
 // (cubic_channel_max_error, cubic_point_max_error) and `bounds` holds the same values; the
-// stopping rule is an aligned block of frames that some column fits with no cubic within the
-// tolerance (CubicCost::bad_window_lengths). Exact for that measure, as above.
+// stopping rules are an aligned block of frames that some column fits with no cubic within the
+// tolerance (CubicCost::bad_window_lengths) and a fourth divided difference over the start's
+// key and the frames up to an end, or over the interior, above what a cubic within the
+// tolerance allows; a segment whose fitted Hermite (the same least-squares tangents, from
+// running sums) breaks the tolerance beyond rounding, at a frame where earlier failed segments
+// were worst or at its own worst frame, is not measured. Each is a necessary condition for a
+// segment within the tolerance (proofs in max_error.cpp), so the result is exact for that
+// measure, as above.
 base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, double tolerance,
                          const base::KeySet& pinned = {});
 
