@@ -93,35 +93,49 @@ std::vector<int> farthest_ends(int n, const base::KeySet& pinned) {
   return farthest_end;
 }
 
+// The breadth-first search over key frames that both budgets run (the chord's and the cubic's):
+// a key reached from frame 0 in the fewest segments, and the key before it on that path.
+struct KeyFrameSearch {
+  explicit KeyFrameSearch(int n) : parent(static_cast<size_t>(n), -1), reached(static_cast<size_t>(n), 0), queue{0} {
+    reached[0] = 1;
+  }
+  bool done() const { return reached.back() != 0; }
+  // A segment from key i to frame j within the tolerance: j is a key one segment after i.
+  void reach(int i, int j) {
+    reached[static_cast<size_t>(j)] = 1;
+    parent[static_cast<size_t>(j)] = i;
+    queue.push_back(j);
+  }
+  // The path back from the last frame, in order.
+  base::KeySet keys() const {
+    base::KeySet path;
+    for (int j = static_cast<int>(parent.size()) - 1; j >= 0; j = parent[static_cast<size_t>(j)]) path.push_back(j);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+  std::vector<int> parent;
+  std::vector<char> reached;
+  std::vector<int> queue;  // keys in the order reached; the search's frontier from `head` on
+};
+
 // The breadth-first search of budget_keys with its stopping rule given: first_bad_window[e] is
 // the length of a window of frames ending at e that lies in the interior of no segment within
 // the tolerance (n + 1: none known). No segment jumps over a pin.
 base::KeySet budget_keys_with_windows(const SegmentMaxError& error, int n, const std::vector<int>& first_bad_window,
                                       double tolerance, const base::KeySet& pinned) {
   const std::vector<int> farthest_end = farthest_ends(n, pinned);
-  // Breadth-first over key frames: dist[j] = fewest segments from frame 0 to a key at j.
-  std::vector<int> parent(n, -1);
-  std::vector<char> reached(n, 0);
-  std::vector<int> queue{0};
-  reached[0] = 1;
-  for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
-    const int i = queue[head];
+  KeyFrameSearch search(n);
+  for (size_t head = 0; head < search.queue.size() && !search.done(); ++head) {
+    const int i = search.queue[head];
     for (int j = i + 1; j <= farthest_end[static_cast<size_t>(i)]; ++j) {
       // Frame j - 1 just joined the interior (frames i+1 .. j-1): if a window of the interior
       // ending there fits no line within the tolerance, no chord from i to j or beyond does.
       if (j >= i + 2 && first_bad_window[static_cast<size_t>(j - 1)] <= j - 1 - i) break;
-      if (reached[j]) continue;
-      if (j == i + 1 || error(i, j, tolerance) <= tolerance) {
-        reached[j] = 1;
-        parent[j] = i;
-        queue.push_back(j);
-      }
+      if (search.reached[static_cast<size_t>(j)]) continue;
+      if (j == i + 1 || error(i, j, tolerance) <= tolerance) search.reach(i, j);
     }
   }
-  base::KeySet keys;
-  for (int j = n - 1; j >= 0; j = parent[j]) keys.push_back(j);
-  std::reverse(keys.begin(), keys.end());
-  return keys;
+  return search.keys();
 }
 
 }  // namespace
@@ -384,12 +398,9 @@ base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, 
   constexpr int kStopEvery = 4;
   constexpr std::size_t kProbes = 4;  // the worst frames of the last segments that failed
   std::vector<CubicStartChecks::Probe> probes;
-  std::vector<int> parent(n, -1);
-  std::vector<char> reached(n, 0);
-  std::vector<int> queue{0};
-  reached[0] = 1;
-  for (size_t head = 0; head < queue.size() && !reached[n - 1]; ++head) {
-    const int i = queue[head];
+  KeyFrameSearch search(n);
+  for (size_t head = 0; head < search.queue.size() && !search.done(); ++head) {
+    const int i = search.queue[head];
     checks.start(i);
     for (int j = i + 1; j <= farthest_end[static_cast<size_t>(i)]; ++j) {
       if (j >= i + 2) {
@@ -399,7 +410,7 @@ base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, 
         // start then runs at most kStopEvery - 1 frames past its first stop.
         if ((j - i) % kStopEvery == 0 && checks.no_segment_beyond()) break;
       }
-      if (reached[j]) continue;
+      if (search.reached[static_cast<size_t>(j)]) continue;
       if (j > i + 1 && checks.segment_fails(probes)) continue;
       // Past the probes: the fitted Hermite's worst frame (a probe for the segments after), and
       // if it breaks the tolerance there beyond rounding, that is the measure's answer too.
@@ -414,17 +425,10 @@ base::KeySet budget_keys(const SegmentMaxError& error, const CubicCost& bounds, 
           continue;
         }
       }
-      if (j == i + 1 || error(i, j, tolerance) <= tolerance) {
-        reached[j] = 1;
-        parent[j] = i;
-        queue.push_back(j);
-      }
+      if (j == i + 1 || error(i, j, tolerance) <= tolerance) search.reach(i, j);
     }
   }
-  base::KeySet keys;
-  for (int j = n - 1; j >= 0; j = parent[j]) keys.push_back(j);
-  std::reverse(keys.begin(), keys.end());
-  return keys;
+  return search.keys();
 }
 
 namespace {
