@@ -27,6 +27,7 @@ struct ExportCommand {
   KeyChoice choice;
   MotionOptions motion;
   ExtractOptions options;
+  int threads = 0;  // --threads (0: every core)
 };
 
 }  // namespace
@@ -48,6 +49,7 @@ void register_export(CLI::App& app) {
   add_key_choice_options(*sub, command->choice);
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
+  add_threads_option(*sub, command->threads);
   sub->get_option("--interp")
       ->description(
           "the keys' interpolation and glTF sampler: slerp (the default here; sampler LINEAR: quaternion slerp, "
@@ -63,14 +65,15 @@ void register_export(CLI::App& app) {
         throw analysis::InputError(error.what());
       }
     }
-    const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    const std::shared_ptr<analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    const analysis::RunOptions run_options = threads_for(*clip, command->threads);
     analysis::Request request = request_from(command->options, *clip);
     apply_choice(request, command->choice);
     gltf::ExportSettings settings;
     settings.interpolation = request.interpolation;
     settings.metres_per_unit = command->scale > 0.0 ? command->scale : gltf::guessed_metres_per_unit(*clip);
     settings.generator = std::string("KeyScope ") + version();
-    const analysis::Run run = analysis::run(*clip, request);
+    const analysis::Run run = analysis::run(*clip, request, nullptr, run_options);
     settings.animation_name = run.method;
     tinygltf::Model model;
     try {

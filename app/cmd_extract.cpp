@@ -23,6 +23,7 @@ struct ExtractCommand {
   std::string json;
   MotionOptions motion;
   ExtractOptions options;
+  int threads = 0;  // --threads (0: every core)
 };
 
 void print_summary(const analysis::LoadedClip& clip, const analysis::Run& run) {
@@ -56,11 +57,13 @@ void register_extract(CLI::App& app) {
   sub->add_option("--json", command->json, "write the full result as JSON to PATH, or - for stdout");
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
+  add_threads_option(*sub, command->threads);
   sub->callback([command] {
-    const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    const std::shared_ptr<analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    const analysis::RunOptions run_options = threads_for(*clip, command->threads);
     analysis::Request request = request_from(command->options, *clip);
     apply_choice(request, command->choice);
-    const analysis::Run run = analysis::run(*clip, request);
+    const analysis::Run run = analysis::run(*clip, request, nullptr, run_options);
     const nlohmann::json json = analysis::to_json(*clip, run);
     if (command->json == "-") {
       write_json("-", json);

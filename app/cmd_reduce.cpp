@@ -24,6 +24,7 @@ struct ReduceCommand {
   KeyChoice choice;
   MotionOptions motion;
   ExtractOptions options;
+  int threads = 0;  // --threads (0: every core)
 };
 
 }  // namespace
@@ -40,11 +41,13 @@ void register_reduce(CLI::App& app) {
   add_key_choice_options(*sub, command->choice);
   add_motion_options(*sub, command->motion);
   add_extract_options(*sub, command->options);
+  add_threads_option(*sub, command->threads);
   sub->callback([command] {
-    const std::shared_ptr<const analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    const std::shared_ptr<analysis::LoadedClip> clip = read_clip(command->path, command->motion);
+    const analysis::RunOptions run_options = threads_for(*clip, command->threads);
     analysis::Request request = request_from(command->options, *clip);
     apply_choice(request, command->choice);
-    const analysis::Run run = analysis::run(*clip, request);
+    const analysis::Run run = analysis::run(*clip, request, nullptr, run_options);
     const analysis::BvhContent content =
         command->resample ? analysis::BvhContent::Resampled : analysis::BvhContent::KeyFramesOnly;
     write_or_exit(command->out, [&] { analysis::write_run_bvh(command->out, *clip, run, content); });

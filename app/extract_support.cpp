@@ -9,9 +9,11 @@
 #include <span>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 #include "analysis/errors.hpp"
 #include "analysis/run_json.hpp"
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/words.hpp"
 
 namespace keyscope::cli {
@@ -55,6 +57,19 @@ bool parse_pins(const std::string& text, base::KeySet& out) {
     if (end == text.size()) return true;
     begin = end + 1;
   }
+}
+
+void add_threads_option(CLI::App& command, int& threads) {
+  command
+      .add_option("--threads", threads,
+                  "threads for the run: 0 (default) for every core, 1 for one; the results are the same for any count")
+      ->check(CLI::NonNegativeNumber);
+}
+
+analysis::RunOptions threads_for(analysis::LoadedClip& clip, int threads) {
+  const int count = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (count > 1) clip.workers = std::make_shared<base::WorkerPool>(count);
+  return {.use_clip_workers = count > 1};
 }
 
 void add_extract_options(CLI::App& command, ExtractOptions& options) {

@@ -9,6 +9,7 @@
 
 #include "analysis/loaded_clip.hpp"
 #include "analysis/request.hpp"
+#include "analysis/run.hpp"
 #include "cli_common.hpp"
 #include "keyscope/extract/glitches.hpp"
 #include "keyscope/extract/settings.hpp"
@@ -45,6 +46,12 @@ void add_extract_options(CLI::App& command, ExtractOptions& options);
 // The request the options describe for a clip (a weights FILE is read here, against the clip's
 // joints). Throws analysis::InputError for a weights file that does not read.
 analysis::Request request_from(const ExtractOptions& options, const analysis::LoadedClip& clip);
+
+// `--threads N` for the commands that make one run (extract, export, reduce): the run's threads,
+// 0 (the default) for every core. The results are the same bit for bit for any count.
+void add_threads_option(CLI::App& command, int& threads);
+// Gives the clip a worker pool of that many threads (none for 1) and the run options that use it.
+analysis::RunOptions threads_for(analysis::LoadedClip& clip, int threads);
 
 // Writes JSON (analysis::json_text) to `path` atomically, or to stdout for "-".
 void write_json(const std::string& path, const nlohmann::json& json);

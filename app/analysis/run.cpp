@@ -160,7 +160,9 @@ Run run(const LoadedClip& clip, const Request& request, const Run* previous, con
       }
       start = Clock::now();  // the method alone
       if (request.method == "optimal" && request.interpolation == extract::Interpolation::Cubic)
-        keys = extract::optimal_cubic_keys(clip.motion, settings, count, cubic_weights(clip), pins);
+        keys = extract::optimal_cubic_keys(clip.motion, settings, count, cubic_weights(clip), pins, workers);
+      else if (request.method == "optimal")  // the registry's entry, with the run's threads
+        keys = extract::optimal_method(clip.motion, settings, count, pins, workers);
       else
         keys = pins.empty() ? extract::select_keys(request.method, clip.motion, settings, count)
                             : extract::select_keys(request.method, clip.motion, settings, count, pins);

@@ -15,18 +15,20 @@ base::KeySet optimal_method(const base::MotionData& motion, const Settings& sett
 }
 
 base::KeySet optimal_method(const base::MotionData& motion, const Settings& settings, int key_count,
-                            const base::KeySet& pinned) {
+                            const base::KeySet& pinned, base::WorkerPool* workers) {
   const ChordCost cost(motion.channels, motion.rotation_columns());
   OptimalOptions options;
   options.pinned = pinned;
+  options.workers = workers;
   return optimal_keys(cost, default_key_count(motion, settings, key_count), options).keys;
 }
 
 base::KeySet optimal_cubic_keys(const base::MotionData& motion, const Settings& settings, int key_count,
-                                const CubicWeights& weights, const base::KeySet& pinned) {
+                                const CubicWeights& weights, const base::KeySet& pinned, base::WorkerPool* workers) {
   const CubicCost cost(cubic_cost_values(motion, weights));
   OptimalOptions options;
   options.pinned = pinned;
+  options.workers = workers;
   return optimal_keys(cost, default_key_count(motion, settings, key_count), options).keys;
 }
 

@@ -129,6 +129,7 @@ CubicCost::CubicCost(const base::ChannelMatrix& values)
   build_levels();
   build_prefixes();
   build_chunks();
+  build_anchored_terms();
 }
 
 void CubicCost::build_prefixes() {
@@ -162,9 +163,13 @@ void CubicCost::build_prefixes() {
       wp *= w;
     }
     if (n < 5) continue;  // four frames or fewer: a cubic through each, residual 0
+    // n^k by products (powl was a tenth of a short clip's set-up).
+    std::array<long double, 7> n_power{};
+    n_power[0] = 1.0L;
+    for (std::size_t k = 1; k < n_power.size(); ++k) n_power[k] = n_power[k - 1] * n;
     long double g[4][4];
     for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b) g[a][b] = power_sums[static_cast<std::size_t>(a + b)] / std::pow(static_cast<long double>(n), a + b);
+      for (int b = 0; b < 4; ++b) g[a][b] = power_sums[static_cast<std::size_t>(a + b)] / n_power[static_cast<std::size_t>(a + b)];
     // Cholesky g = L L', then L^-1 (lower triangular), row by row.
     long double l[4][4] = {};
     for (int a = 0; a < 4; ++a)
@@ -187,6 +192,70 @@ void CubicCost::build_prefixes() {
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b <= a; ++b) out[static_cast<std::size_t>(e++)] = static_cast<double>(inv[a][b]);
   }
+}
+
+void CubicCost::build_anchored_terms() {
+  // Per interior length n: sum over w < n of (w / n)^r (r = 0..3), and the inverse Cholesky
+  // factor of the Gram matrix of (t, t^2, t^3), t = w / n - 1, over w = 0 .. n-1.
+  power_sums_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 4>{});
+  anchored_whiten_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 6>{});
+  std::array<long double, 7> raw{};  // sum over w = 0 .. n-1 of w^k
+  for (int n = 1; n <= frames_; ++n) {
+    const long double w = n - 1;
+    long double wp = 1.0L;
+    for (long double& sum : raw) {
+      sum += wp;
+      wp *= w;
+    }
+    const long double ln = n;
+    // sum (w / n)^k, then the moments of t = w / n - 1: sum t^k = sum_r C(k, r) (-1)^(k-r) p_r.
+    std::array<long double, 7> p{};
+    long double ln_power = 1.0L;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      p[k] = raw[k] / ln_power;
+      ln_power *= ln;
+    }
+    for (int r = 0; r < 4; ++r) power_sums_[static_cast<std::size_t>(n)][static_cast<std::size_t>(r)] = static_cast<double>(p[static_cast<std::size_t>(r)]);
+    if (n < 4) continue;
+    std::array<long double, 7> t{};
+    for (int k = 0; k < 7; ++k) {
+      long double binomial = 1.0L, sum = 0.0L;
+      for (int r = k; r >= 0; --r) {  // C(k, r) (-1)^(k - r) p_r
+        sum += ((k - r) % 2 == 0 ? 1.0L : -1.0L) * binomial * p[static_cast<std::size_t>(r)];
+        binomial = binomial * r / (k - r + 1);
+      }
+      t[static_cast<std::size_t>(k)] = sum;
+    }
+    long double g[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) g[a][b] = t[static_cast<std::size_t>(a + b + 2)];
+    long double l[3][3] = {};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b <= a; ++b) {
+        long double sum = g[a][b];
+        for (int k = 0; k < b; ++k) sum -= l[a][k] * l[b][k];
+        l[a][b] = a == b ? std::sqrt(sum) : sum / l[b][b];
+      }
+    long double inv[3][3] = {};
+    for (int a = 0; a < 3; ++a) {
+      inv[a][a] = 1.0L / l[a][a];
+      for (int b = 0; b < a; ++b) {
+        long double sum = 0.0L;
+        for (int k = b; k < a; ++k) sum += l[a][k] * inv[k][b];
+        inv[a][b] = -sum / l[a][a];
+      }
+    }
+    std::array<double, 6>& out = anchored_whiten_[static_cast<std::size_t>(n)];
+    int e = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b <= a; ++b) out[static_cast<std::size_t>(e++)] = static_cast<double>(inv[a][b]);
+  }
+  // The anchored residual adds |x[j]|^2 n and 2 x[j] . sum x to the interior's square: its
+  // rounding is within a few units of 2^-52 of the largest square any n frames and x[j] make,
+  // which 1e-12 of n + 1 times the largest frame's square (over the clip) bounds.
+  double largest = 0.0;
+  for (int f = 0; f < frames_; ++f) largest = std::max(largest, RowMap(row(f), columns_).square().sum());
+  anchored_margin_ = bound_margin_ + 1e-12 * (frames_ + 1.0) * largest;
 }
 
 void CubicCost::build_chunks() {
@@ -223,14 +292,15 @@ void CubicCost::build_chunks() {
   }
 }
 
-double CubicCost::segment_lower_bound(int i, int j) const {
+void CubicCost::interior_moments(int i, int j, InteriorMoments& out) const {
   const int first = i + 1;
-  const int n = j - first;  // interior frames [first, j)
-  if (n < 5 || columns_ == 0) return 0.0;
   // The interior's moments about its first frame, from at most three parts: the rest of the
   // first chunk, the whole chunks between (about frame 0: only for interiors longer than a
   // chunk, so the shift loses at most (N / kChunk)^3 of the 53 bits), the start of the last.
-  thread_local Eigen::ArrayXd m0, m1, m2, m3;
+  Eigen::ArrayXd& m0 = out.m[0];
+  Eigen::ArrayXd& m1 = out.m[1];
+  Eigen::ArrayXd& m2 = out.m[2];
+  Eigen::ArrayXd& m3 = out.m[3];
   m0.setZero(columns_);
   m1.setZero(columns_);
   m2.setZero(columns_);
@@ -262,14 +332,60 @@ double CubicCost::segment_lower_bound(int i, int j) const {
     const int w2 = j - g2 * kChunk;
     add(local(0, g2, w2), local(1, g2, w2), local(2, g2, w2), local(3, g2, w2), static_cast<double>(g2) * kChunk);
   }
+  out.squares = squares_.row(j).array() - squares_.row(first).array();
+}
+
+double CubicCost::free_fit(const InteriorMoments& moments, int n) const {
+  const Eigen::ArrayXd& m0 = moments.m[0];
+  const Eigen::ArrayXd& m1 = moments.m[1];
+  const Eigen::ArrayXd& m2 = moments.m[2];
+  const Eigen::ArrayXd& m3 = moments.m[3];
   const std::array<double, 10>& wh = whiten_[static_cast<std::size_t>(n)];
   const double s1 = 1.0 / n, s2 = s1 * s1, s3 = s2 * s1;
   const auto y1 = wh[1] * m0 + (wh[2] * s1) * m1;
   const auto y2 = wh[3] * m0 + (wh[4] * s1) * m1 + (wh[5] * s2) * m2;
   const auto y3 = wh[6] * m0 + (wh[7] * s1) * m1 + (wh[8] * s2) * m2 + (wh[9] * s3) * m3;
-  const double q = (squares_.row(j).array() - squares_.row(first).array()).sum();
+  const double q = moments.squares.sum();
   const double projection = wh[0] * wh[0] * m0.square().sum() + y1.square().sum() + y2.square().sum() + y3.square().sum();
   return std::max(0.0, q - projection - bound_margin_);
+}
+
+double CubicCost::segment_lower_bound(int i, int j) const {
+  const int n = j - (i + 1);  // interior frames [i + 1, j)
+  if (n < 5 || columns_ == 0) return 0.0;
+  thread_local InteriorMoments moments;
+  interior_moments(i, j, moments);
+  return free_fit(moments, n);
+}
+
+double CubicCost::end_anchored_lower_bound(int i, int j) const {
+  // The least-squares fit of the interior by cubics through x[j]: the fitted Hermite is one, and
+  // a start further back only adds frames to fit under the same constraint, so the bound never
+  // decreases as i moves back. With y = x - x[j] and t = w / n - 1 (w = u - first, so t = 0 at
+  // j), the fit is over the basis (t, t^2, t^3): residual = |y|^2 - |W mu|^2, mu_a = sum t^a y,
+  // W the inverse Cholesky factor of their Gram matrix (anchored_whiten_[n]).
+  const int n = j - (i + 1);
+  if (n < 5 || columns_ == 0) return 0.0;  // four frames or fewer: a cubic through x[j] fits them
+  thread_local InteriorMoments moments;
+  thread_local Eigen::ArrayXd nu0, nu1, nu2, nu3;
+  interior_moments(i, j, moments);
+  const std::array<double, 4>& sums = power_sums_[static_cast<std::size_t>(n)];  // sum w^r / n^r
+  const ConstSums xj(row(j), columns_);
+  const double s1 = 1.0 / n, s2 = s1 * s1, s3 = s2 * s1;
+  // Normalised moments of y about the first frame: nu_r = sum (w / n)^r (x - x[j]).
+  nu0 = moments.m[0] - sums[0] * xj;
+  nu1 = s1 * moments.m[1] - sums[1] * xj;
+  nu2 = s2 * moments.m[2] - sums[2] * xj;
+  nu3 = s3 * moments.m[3] - sums[3] * xj;
+  const auto mu1 = nu1 - nu0;
+  const auto mu2 = nu2 - 2.0 * nu1 + nu0;
+  const auto mu3 = nu3 - 3.0 * nu2 + 3.0 * nu1 - nu0;
+  const std::array<double, 6>& wh = anchored_whiten_[static_cast<std::size_t>(n)];
+  const double squares = moments.squares.sum() - 2.0 * (xj * moments.m[0]).sum() + n * xj.square().sum();
+  const double projection = (wh[0] * mu1).square().sum() + (wh[1] * mu1 + wh[2] * mu2).square().sum() +
+                            (wh[3] * mu1 + wh[4] * mu2 + wh[5] * mu3).square().sum();
+  // At least the free fit mathematically; the max keeps it so under rounding as well.
+  return std::max(free_fit(moments, n), squares - projection - anchored_margin_);
 }
 
 namespace {

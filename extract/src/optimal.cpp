@@ -5,6 +5,7 @@
 #include <iterator>
 #include <limits>
 
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/simplify.hpp"
 
 namespace keyscope::extract {
@@ -59,7 +60,7 @@ struct SegmentSet {
 // two pointers find every reach in O(N) line fits.
 // With pins, `lowest` (lowest_starts) raises each end's first start past the pins before it.
 SegmentSet segments_within(const SegmentCost& cost, double bound, int max_length = 0,
-                           const std::vector<int>& lowest = {}) {
+                           const std::vector<int>& lowest = {}, base::WorkerPool* workers = nullptr) {
   const int n = cost.frame_count();
   std::vector<int> first(static_cast<size_t>(n), 0);
   for (int j = 1, reach = 0; j < n; ++j) {
@@ -68,31 +69,68 @@ SegmentSet segments_within(const SegmentCost& cost, double bound, int max_length
   }
   SegmentSet set;
   set.offset.assign(static_cast<size_t>(n) + 1, 0);
-  // Ends in blocks, so that the costs come from a few large matrix products.
+  if (n <= 1) return set;
+  // Ends in blocks, so that the costs come from a few large matrix products. The blocks are cut
+  // into runs of consecutive blocks, each run costed on its own (a worker's, with a workspace of
+  // its own: a cost that keeps running sums across blocks starts them afresh at a run's first
+  // block, with the same values) and the runs' segments joined in order: the same set, bit for
+  // bit, for any thread count.
   constexpr int kBlock = 32;
-  Eigen::MatrixXd block;
-  ChordCost::BlockWorkspace workspace;
-  // Reserve for the segments up to the reach (an upper bound on what is kept).
-  std::int64_t scanned = 0;
-  for (int j = 1; j < n; ++j) scanned += j - first[j];
-  set.start.reserve(static_cast<size_t>(scanned));
-  set.cost.reserve(static_cast<size_t>(scanned));
-  for (int j0 = 1; j0 < n; j0 += kBlock) {
-    const int j1 = std::min(n, j0 + kBlock);
-    const int block_first = first[j0];  // first[] never decreases
-    cost.segment_block(block_first, j0, j1, block, workspace);
-    for (int j = j0; j < j1; ++j) {
-      set.offset[j] = set.size();
-      for (int i = first[j]; i < j; ++i) {
-        const double c = i + 1 >= j ? 0.0 : block(i - block_first, j - j0);
-        if (c <= bound) {
-          set.start.push_back(i);
-          set.cost.push_back(c);
+  const int blocks = (n - 1 + kBlock - 1) / kBlock;
+  const int threads = workers == nullptr ? 1 : workers->threads();
+  const int runs = std::min(blocks, threads == 1 ? 1 : 8 * threads);
+  struct Run {
+    std::vector<int> start;
+    std::vector<double> cost;
+    std::vector<std::int64_t> count;  // per end of the run: segments kept
+  };
+  std::vector<Run> kept(static_cast<size_t>(runs));
+  base::for_each_block(workers, static_cast<size_t>(runs), 1, [&](size_t run_begin, size_t run_end) {
+    Eigen::MatrixXd block;
+    SegmentCost::BlockWorkspace workspace;
+    for (size_t r = run_begin; r < run_end; ++r) {
+      Run& run = kept[r];
+      const int j_begin = 1 + static_cast<int>(static_cast<std::int64_t>(blocks) * static_cast<std::int64_t>(r) / runs) * kBlock;
+      const int j_end = std::min(n, 1 + static_cast<int>(static_cast<std::int64_t>(blocks) * static_cast<std::int64_t>(r + 1) / runs) * kBlock);
+      std::int64_t scanned = 0;  // the segments up to the reach: an upper bound on what is kept
+      for (int j = j_begin; j < j_end; ++j) scanned += j - first[j];
+      run.start.reserve(static_cast<size_t>(scanned));
+      run.cost.reserve(static_cast<size_t>(scanned));
+      for (int j0 = j_begin; j0 < j_end; j0 += kBlock) {
+        const int j1 = std::min(j_end, j0 + kBlock);
+        const int block_first = first[j0];  // first[] never decreases
+        cost.segment_block(block_first, j0, j1, block, workspace);
+        for (int j = j0; j < j1; ++j) {
+          const size_t before = run.start.size();
+          for (int i = first[j]; i < j; ++i) {
+            const double c = i + 1 >= j ? 0.0 : block(i - block_first, j - j0);
+            if (c <= bound) {
+              run.start.push_back(i);
+              run.cost.push_back(c);
+            }
+          }
+          run.count.push_back(static_cast<std::int64_t>(run.start.size() - before));
         }
       }
     }
+  });
+  std::int64_t total = 0;
+  for (const Run& run : kept) total += static_cast<std::int64_t>(run.start.size());
+  set.start.reserve(static_cast<size_t>(total));
+  set.cost.reserve(static_cast<size_t>(total));
+  int j = 1;
+  std::int64_t offset = 0;
+  for (Run& run : kept) {
+    for (const std::int64_t count : run.count) {
+      set.offset[static_cast<size_t>(j++)] = offset;
+      offset += count;
+    }
+    set.start.insert(set.start.end(), run.start.begin(), run.start.end());
+    set.cost.insert(set.cost.end(), run.cost.begin(), run.cost.end());
+    std::vector<int>().swap(run.start);
+    std::vector<double>().swap(run.cost);
   }
-  set.offset[n] = set.size();
+  set.offset[static_cast<size_t>(n)] = set.size();
   return set;
 }
 
@@ -305,9 +343,9 @@ struct Segment {
 // skipped (a range's bound stays valid for the part of it that is left).
 std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Priced& priced,
                                               double price, int cap, std::int64_t& checked,
-                                              const std::vector<int>& lowest = {}) {
+                                              const std::vector<int>& lowest = {},
+                                              base::WorkerPool* workers = nullptr) {
   const int n = cost.frame_count();
-  std::vector<Segment> relaxing;
   // Range minima of G: level k holds min G over [t, t + 2^k), so any range is two lookups.
   std::vector<std::vector<double>> range_min(1, priced.value);
   for (int width = 1; 2 * width <= n; width *= 2) {
@@ -326,32 +364,55 @@ std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Pri
   struct Range {
     int lo, hi;
   };
-  std::vector<Range> stack;
-  for (int j = cap + 1; j < n; ++j) {
-    const double target = priced.value[j];
-    const double tolerance = 1e-9 * std::max(1.0, std::abs(target));
-    const int last_start = j - cap - 1;  // starts first_start .. last_start
-    const int first_start = lowest_start(lowest, j);
-    if (first_start > last_start) continue;
-    stack.assign(1, Range{first_start, last_start});
-    while (!stack.empty()) {
-      const Range range = stack.back();
-      stack.pop_back();
-      if (range.lo == range.hi) {  // one start: the test of a plain scan
-        const int i = range.lo;
-        const double fit = cost.end_anchored_lower_bound(i, j);
-        if (priced.value[i] + fit + price >= target) continue;
-        ++checked;
-        const double c = cost.segment(i, j);
-        if (priced.value[i] + c + price < target - tolerance) relaxing.push_back({i, j, c});
-        continue;
+  // Each end's search is independent of the others': ends in chunks, on the workers when there
+  // are some, each chunk's segments kept apart and joined in the order of the ends.
+  struct Found {
+    std::vector<Segment> relaxing;
+    std::int64_t checked = 0;
+  };
+  const int ends = std::max(0, n - (cap + 1));
+  const int chunks = std::min(ends, workers == nullptr || workers->threads() == 1 ? 1 : 8 * workers->threads());
+  std::vector<Found> found(static_cast<size_t>(chunks));
+  base::for_each_block(workers, static_cast<size_t>(chunks), 1, [&](size_t chunk_begin, size_t chunk_end) {
+    std::vector<Range> stack;
+    for (size_t chunk = chunk_begin; chunk < chunk_end; ++chunk) {
+      Found& out = found[chunk];
+      const int j_begin = cap + 1 + static_cast<int>(static_cast<std::int64_t>(ends) * static_cast<std::int64_t>(chunk) / chunks);
+      const int j_end = cap + 1 + static_cast<int>(static_cast<std::int64_t>(ends) * static_cast<std::int64_t>(chunk + 1) / chunks);
+      for (int j = j_begin; j < j_end; ++j) {
+        const double target = priced.value[j];
+        const double tolerance = 1e-9 * std::max(1.0, std::abs(target));
+        const int last_start = j - cap - 1;  // starts first_start .. last_start
+        const int first_start = lowest_start(lowest, j);
+        if (first_start > last_start) continue;
+        stack.assign(1, Range{first_start, last_start});
+        while (!stack.empty()) {
+          const Range range = stack.back();
+          stack.pop_back();
+          if (range.lo == range.hi) {  // one start: the test of a plain scan
+            const int i = range.lo;
+            if (priced.value[i] + cost.quick_lower_bound(i, j) + price >= target) continue;
+            if (priced.value[i] + cost.end_anchored_lower_bound(i, j) + price >= target) continue;
+            ++out.checked;
+            const double c = cost.segment(i, j);
+            if (priced.value[i] + c + price < target - tolerance) out.relaxing.push_back({i, j, c});
+            continue;
+          }
+          // Skip the range when a bound proves no start in it relaxes: the quick one first.
+          const double lowest_value = min_over(range.lo, range.hi);
+          if (lowest_value + cost.quick_lower_bound(range.hi, j) + price >= target) continue;
+          if (lowest_value + cost.end_anchored_lower_bound(range.hi, j) + price >= target) continue;
+          const int mid = (range.lo + range.hi) / 2;
+          stack.push_back({range.lo, mid});
+          stack.push_back({mid + 1, range.hi});
+        }
       }
-      // Skip the range when the bound proves no start in it relaxes.
-      if (min_over(range.lo, range.hi) + cost.end_anchored_lower_bound(range.hi, j) + price >= target) continue;
-      const int mid = (range.lo + range.hi) / 2;
-      stack.push_back({range.lo, mid});
-      stack.push_back({mid + 1, range.hi});
     }
+  });
+  std::vector<Segment> relaxing;
+  for (const Found& chunk : found) {
+    relaxing.insert(relaxing.end(), chunk.relaxing.begin(), chunk.relaxing.end());
+    checked += chunk.checked;
   }
   return relaxing;
 }
@@ -506,7 +567,7 @@ OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const Optimal
   double gap_price = -1.0;
   if (options.lagrangian) {
     const int cap = std::max(8, 4 * (n - 1) / segments);
-    SegmentSet graph = segments_within(cost, kInfinity, cap, lowest);
+    SegmentSet graph = segments_within(cost, kInfinity, cap, lowest, options.workers);
     double hint = -1.0;
     gap_price = -1.0;
     for (int round = 0; round < 20; ++round) {
@@ -532,7 +593,8 @@ OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const Optimal
       Priced priced;
       priced_forward(graph, n, search.price, priced);
       std::vector<Segment> relaxing =
-          long_segments_that_relax(cost, priced, search.price, cap, result.stats.verified_segments, lowest);
+          long_segments_that_relax(cost, priced, search.price, cap, result.stats.verified_segments, lowest,
+                                   options.workers);
       if (relaxing.empty()) {
         result.keys = search.keys;
         result.cost = cost.key_set(result.keys);
@@ -550,7 +612,7 @@ OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const Optimal
   result.stats.upper_bound = upper;
   // A hair of slack so that rounding in the O(D) formulas never drops a segment of the optimum.
   const double slack = 1e-9 * upper + 1e-12;
-  const SegmentSet candidates = segments_within(cost, upper + slack, 0, lowest);
+  const SegmentSet candidates = segments_within(cost, upper + slack, 0, lowest, options.workers);
   result.stats.candidate_segments = candidates.size();
 
   SegmentSet filtered;

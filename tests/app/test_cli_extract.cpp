@@ -51,6 +51,24 @@ TEST(CliExtract, JsonHasEveryNamedField) {
   EXPECT_GE(json["time_ms"].get<double>(), 0.0);
 }
 
+// `--threads`: the run's threads change no number. ISODATA, the optimum under the linear and the
+// cubic reconstruction (its segment costs and check run on the threads), with a pin, on one
+// thread and on three, give the same JSON but the time; a negative count is refused (exit 2).
+TEST(CliExtract, TheThreadCountChangesNoNumber) {
+  for (const std::string method : {"", " --method optimal", " --method optimal --interp cubic --pin 500"}) {
+    std::string outputs[2];
+    for (int t = 0; t < 2; ++t) {
+      const CliRun run = keyscope("extract " + cmu("01_01.bvh") + method + " --json - --threads " + (t == 0 ? "1" : "3"));
+      ASSERT_EQ(run.code, 0) << method;
+      nlohmann::json json = nlohmann::json::parse(run.out);
+      json.erase("time_ms");
+      outputs[t] = json.dump();
+    }
+    EXPECT_EQ(outputs[0], outputs[1]) << method;
+  }
+  EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --threads -2").code, 2);
+}
+
 TEST(CliExtract, BaselinesTakeIsodatasCountOrTheGivenOne) {
   const auto isodata = nlohmann::json::parse(keyscope("extract " + cmu("Boxing_Toes.bvh") + " --json -").out);
   const CliRun uniform = keyscope("extract " + cmu("Boxing_Toes.bvh") + " --method uniform --json -");

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/baselines.hpp"
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/cubic_cost.hpp"
@@ -109,6 +110,21 @@ void BM_OptimalCubic_01_03(benchmark::State& state) {
   state.counters["keys"] = keys;
 }
 BENCHMARK(BM_OptimalCubic_01_03)->Arg(0)->Arg(92)->Arg(200)->Arg(362)->Unit(benchmark::kMillisecond);
+
+// The same two optima on a worker pool of two threads (the CLI's and the viewer's: the clip's
+// pool), in real time: the segment costs and the check of long segments run on both threads.
+void optimal_on_two_threads(benchmark::State& state, const ke::SegmentCost& cost) {
+  kb::WorkerPool workers(2);
+  ke::OptimalOptions options;
+  options.workers = &workers;
+  const int keys = paper_count(cost.frame_count());
+  for (auto _ : state) benchmark::DoNotOptimize(ke::optimal_keys(cost, keys, options));
+  state.counters["keys"] = keys;
+}
+void BM_OptimalFastTwoThreads_01_03(benchmark::State& state) { optimal_on_two_threads(state, cost_01_03()); }
+BENCHMARK(BM_OptimalFastTwoThreads_01_03)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_OptimalCubicTwoThreads_01_03(benchmark::State& state) { optimal_on_two_threads(state, cubic_cost_01_03()); }
+BENCHMARK(BM_OptimalCubicTwoThreads_01_03)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The cost's own set-up (quaternions, weights' blocks), which the CLI pays once per run.
 void BM_CubicCostSetup_01_03(benchmark::State& state) {

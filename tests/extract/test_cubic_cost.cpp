@@ -2,6 +2,8 @@
 // exact optimum and the error budget (against brute force and the plain programme).
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -92,6 +94,45 @@ TEST(CubicCost, BothLowerBoundsAreBelowTheCostAndNeverShrinkAsTheSegmentGrows) {
     }
   EXPECT_GT(positive, 1000);  // not bounds that are always 0
   EXPECT_GT(tighter, 1000);   // and the fit is close to the cost on long segments
+}
+
+// The bound the optimum's check of long segments prunes with (optimal.cpp, fact 4): the fit of the
+// interior by cubics through the end frame, against that fit taken directly (per column, least
+// squares on (u - j), (u - j)^2, (u - j)^3 by a QR solve); below the cost, above the free cubic
+// fit, and growing as the start moves back. Far from frame 0 too, where the chunk moments shift
+// the most.
+TEST(CubicCost, EndAnchoredFitIsAMonotoneLowerBoundAboveTheFreeFit) {
+  const kb::ChannelMatrix m = random_motion(4600, 4, 29);
+  const ke::CubicCost cost(m);
+  const double scale = cost.segment(0, 4599);
+  int above_free = 0;
+  for (int j : {8, 70, 300, 2100, 4599}) {
+    double previous = 0.0;
+    for (int i = j - 2; i >= std::max(0, j - 700); i -= (j - i < 40 ? 1 : 7)) {
+      const double anchored = cost.end_anchored_lower_bound(i, j);
+      double direct = 0.0;
+      const int n = j - i - 1;
+      if (n >= 5)
+        for (int c = 0; c < cost.column_count(); ++c) {
+          Eigen::MatrixXd basis(n, 3);
+          Eigen::VectorXd y(n);
+          for (int u = i + 1; u < j; ++u) {
+            const double t = static_cast<double>(u - j) / n;
+            basis.row(u - i - 1) << t, t * t, t * t * t;
+            y(u - i - 1) = cost.row(u)[c] - cost.row(j)[c];
+          }
+          const Eigen::VectorXd a = basis.colPivHouseholderQr().solve(y);
+          direct += (y - basis * a).squaredNorm();
+        }
+      EXPECT_NEAR(anchored, direct, 1e-9 * scale) << i << " " << j;
+      EXPECT_LE(anchored, cost.segment(i, j) * (1 + 1e-12)) << i << " " << j;
+      EXPECT_GE(anchored, cost.segment_lower_bound(i, j)) << i << " " << j;
+      EXPECT_GE(anchored, previous) << i << " " << j;
+      above_free += anchored > 1.01 * cost.segment_lower_bound(i, j) ? 1 : 0;
+      previous = anchored;
+    }
+  }
+  EXPECT_GT(above_free, 200);  // a tighter bound than the free fit, not the same one
 }
 
 TEST(CubicCost, OptimumMatchesBruteForceOnSmallClips) {

@@ -5,7 +5,9 @@
 #include <limits>
 #include <vector>
 
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/chord_cost.hpp"
+#include "keyscope/extract/cubic_cost.hpp"
 #include "keyscope/extract/max_error.hpp"
 #include "keyscope/extract/optimal.hpp"
 #include "keyscope/extract/simplify.hpp"
@@ -57,6 +59,40 @@ TEST(Optimal, MatchesThePlainProgrammeOnLargerClips) {
     }
   }
   EXPECT_GT(certified, 0);  // the certificate path is exercised, not only the fallback
+}
+
+// The segment costs and the check of long segments run on the workers when there are some; the
+// answer, its cost and every statistic are the same bit for bit as on the calling thread alone,
+// for the chord and the cubic cost, on the certificate path and the layered one, with pins.
+TEST(Optimal, TheSameAnswerOnAnyThreadCount) {
+  const kb::ChannelMatrix m = random_motion(1600, 6, 77);
+  const ke::ChordCost chord(m);
+  const ke::CubicCost cubic(m);
+  kb::WorkerPool two(2), three(3);
+  int certified = 0, layered = 0;
+  for (const ke::SegmentCost* cost : {static_cast<const ke::SegmentCost*>(&chord), static_cast<const ke::SegmentCost*>(&cubic)})
+    for (int k : {12, 71, 205})
+      for (bool lagrangian : {true, false})
+        for (const kb::KeySet& pinned : {kb::KeySet{}, kb::KeySet{7, 900, 1201}}) {
+          if (!lagrangian && k != 71) continue;  // the layered programme is the slow one
+          ke::OptimalOptions options{lagrangian, pinned};
+          const ke::OptimalResult alone = ke::optimal_keys(*cost, k, options);
+          for (kb::WorkerPool* workers : {&two, &three}) {
+            options.workers = workers;
+            const ke::OptimalResult shared = ke::optimal_keys(*cost, k, options);
+            EXPECT_EQ(shared.keys, alone.keys) << k << " " << workers->threads();
+            EXPECT_EQ(shared.cost, alone.cost);
+            EXPECT_EQ(shared.stats.candidate_segments, alone.stats.candidate_segments);
+            EXPECT_EQ(shared.stats.layered_segments, alone.stats.layered_segments);
+            EXPECT_EQ(shared.stats.verified_segments, alone.stats.verified_segments);
+            EXPECT_EQ(shared.stats.repair_rounds, alone.stats.repair_rounds);
+            EXPECT_EQ(shared.stats.segment_cap, alone.stats.segment_cap);
+          }
+          certified += alone.stats.certified_by_lagrangian ? 1 : 0;
+          layered += alone.stats.layered_segments > 0 ? 1 : 0;
+        }
+  EXPECT_GT(certified, 0);  // both paths are exercised
+  EXPECT_GT(layered, 0);
 }
 
 TEST(Optimal, FindsTheCornersOfAPiecewiseLinearClip) {

@@ -64,6 +64,12 @@ class CubicCost : public SegmentCost {
   // frame of each chunk of kChunk frames and over whole chunks, shifted to the interior's first
   // frame; the margin is far above what that shift loses.
   double segment_lower_bound(int i, int j) const override;
+  // The least-squares residual of the interior frames (i, j) by cubics through x[j] (summed over
+  // the columns, less a rounding margin), and at least segment_lower_bound: a lower bound, since
+  // the fitted Hermite is such a cubic, that never decreases as the start moves back (more frames
+  // under the same constraint). O(D), from the same chunk moments. What the optimum's check of
+  // long segments prunes ranges of starts with (optimal.hpp, fact 4).
+  double end_anchored_lower_bound(int i, int j) const override;
   // The sum, over the largest aligned power-of-two blocks of frames that tile the interior
   // (i, j), of each block's least-squares cubic residual (over the columns): another lower bound
   // (the best cubic of the whole is at least the sum of the best cubics of disjoint parts) that
@@ -71,6 +77,7 @@ class CubicCost : public SegmentCost {
   // the larger). Weak on long segments (it misses the fit across block edges); O(log N), exact
   // sums in block-local time. The budget's stopping rule reads the same blocks.
   double block_lower_bound(int i, int j) const;
+  double quick_lower_bound(int i, int j) const override { return block_lower_bound(i, j); }
 
   const ChordCost& chord() const override { return chord_; }
 
@@ -120,6 +127,20 @@ class CubicCost : public SegmentCost {
   base::ChannelMatrix chunk_local_[4], chunk_cumulative_[4], squares_;
   void build_chunks();
   double long_segment(int i, int j) const;
+  // The interior (i, j)'s moments sum (u - i - 1)^m x[u] (m = 0..3) and its squares, per column.
+  struct InteriorMoments {
+    Eigen::ArrayXd m[4];
+    Eigen::ArrayXd squares;
+  };
+  void interior_moments(int i, int j, InteriorMoments& out) const;
+  double free_fit(const InteriorMoments& moments, int n) const;  // segment_lower_bound's value
+  // end_anchored_lower_bound's terms per interior length n: sum over w < n of (w / n)^r
+  // (r = 0..3), and the inverse Cholesky factor of the Gram matrix of (t, t^2, t^3) with
+  // t = w / n - 1 (lower triangle, row-major); its rounding margin.
+  std::vector<std::array<double, 4>> power_sums_;
+  std::vector<std::array<double, 6>> anchored_whiten_;
+  double anchored_margin_ = 0.0;
+  void build_anchored_terms();
 };
 
 }  // namespace keyscope::extract

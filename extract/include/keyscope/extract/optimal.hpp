@@ -26,14 +26,15 @@
 //      per-segment Lagrangian bound
 //      G(i) + c(i,j) + lambda + H(j) - lambda (K-1) <= UB drops segments that cannot be in a
 //      set better than UB, and the plain layered programme runs over the rest.
-//   4. the fast path before all that: the priced programme on segments of at most a few times
+//   4. the fast path before all that: the priced programme on segments of at most four times
 //      the mean key spacing. Its priced values G are those of the whole problem when no longer
 //      segment (i, j) relaxes them (G(i) + c(i,j) + lambda >= G(j)): they then solve the
 //      Bellman equations of the full graph, which have one solution. The check searches each
 //      j's starts by halving ranges of frames and skips a range [a, b] when min G over it plus
 //      the end-anchored bound of (b, j) (segment_cost.hpp: for the chord, the fit of the
 //      interior by lines through x[j], which the chord is one of and which no start in the
-//      range has smaller) already reaches G(j) (the old scan, which stopped only when the
+//      range has smaller; for the cubic, the fit by cubics through x[j], tried after the
+//      O(log N) sum of aligned blocks' cubic fits) already reaches G(j) (the old scan, which stopped only when the
 //      interior line fit passed G(j) minus the smallest G of all, ran about 265 line fits per
 //      frame on 01_03; the anchored fit needs about 11 per frame and check). With fact 3 this
 //      certifies the capped answer. Any segment that does relax is added to the capped set and
@@ -54,6 +55,10 @@
 #include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/segment_cost.hpp"
 
+namespace keyscope::base {
+class WorkerPool;
+}
+
 namespace keyscope::extract {
 
 struct OptimalOptions {
@@ -63,6 +68,10 @@ struct OptimalOptions {
   // Frames every key set must hold (forced keys): in any order, duplicates and the end frames
   // allowed, frames outside the clip ignored. The count then includes them.
   base::KeySet pinned;
+  // Threads for the segment costs and the check of long segments (fact 4), or none: the answer
+  // is the same bit for bit for any thread count (each piece is computed the same way on
+  // whatever thread, and the pieces are joined in frame order).
+  base::WorkerPool* workers = nullptr;
 };
 
 struct OptimalStats {

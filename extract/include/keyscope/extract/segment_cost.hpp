@@ -45,6 +45,9 @@ class SegmentCost {
   // fixed), at least segment_lower_bound(i, j): what the optimum's check of long segments (fact 4
   // of optimal.hpp) prunes ranges of starts with. By default segment_lower_bound itself.
   virtual double end_anchored_lower_bound(int i, int j) const { return segment_lower_bound(i, j); }
+  // A cheaper lower bound with the same property (never decreases as the start moves back), in
+  // O(log N) rather than O(D): the check tries it before end_anchored_lower_bound. By default 0.
+  virtual double quick_lower_bound(int /*i*/, int /*j*/) const { return 0.0; }
 
   // The chord cost of the same values: what curve simplification (simplify.hpp) walks to give
   // the optimum its first feasible key set.
