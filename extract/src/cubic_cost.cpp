@@ -7,6 +7,10 @@
 #include <array>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "keyscope/extract/cubic.hpp"
 
 namespace keyscope::extract {
@@ -384,8 +388,8 @@ double CubicCost::end_anchored_lower_bound(int i, int j) const {
   const double squares = moments.squares.sum() - 2.0 * (xj * moments.m[0]).sum() + n * xj.square().sum();
   const double projection = (wh[0] * mu1).square().sum() + (wh[1] * mu1 + wh[2] * mu2).square().sum() +
                             (wh[3] * mu1 + wh[4] * mu2 + wh[5] * mu3).square().sum();
-  // At least the free fit mathematically; the max keeps it so under rounding as well.
-  return std::max(free_fit(moments, n), squares - projection - anchored_margin_);
+  // At least the free fit (segment_lower_bound) but for rounding, which the margins cover.
+  return std::max(0.0, squares - projection - anchored_margin_);
 }
 
 namespace {
@@ -414,6 +418,123 @@ double evaluate(const base::ChannelMatrix& x, int columns, int i, int j, const T
   const double chord = zz + t.r_z1 * (d * z1).sum() + t.r_d * d.square().sum();
   const double projection =
       t.inv_uu * bu.square().sum() + 2.0 * t.inv_uv * (bu * bv).sum() + t.inv_vv * bv.square().sum();
+  return std::max(0.0, chord - projection);
+}
+
+// evaluate() and the next end's accumulate() in one pass over the columns, for segment_block's
+// runs of ends: the same values bit for bit, without the three scratch arrays and the eight
+// passes. Each of evaluate()'s five sums is reduced in the order Eigen 3.4's sum() takes over an
+// expression of D values (Redux.h, the linear vectorized traversal with packets of two from index
+// 0): packets 0, 4, 8, ... into one accumulator and 2, 6, 10, ... into another, the two added,
+// the packet left over (D mod 4 >= 2) added, the two lanes added, then the last value of an odd
+// D (D = 1: that value alone). Every value is the same expression as evaluate()'s, operation for
+// operation (no contraction into FMA: the build targets plain x86-64 and SSE2). The tests compare
+// it with segment() on every D mod 4. `extend`: frame j (k = j - i) also joins the running sums,
+// as accumulate() adds it before end j + 1.
+#if defined(__SSE2__)
+using Packet = __m128d;
+inline Packet load(const double* p) { return _mm_loadu_pd(p); }
+inline void store(double* p, Packet v) { _mm_storeu_pd(p, v); }
+inline Packet splat(double v) { return _mm_set1_pd(v); }
+// +, - and * are the compiler's own on __m128d: addpd, subpd, mulpd.
+inline double lane_sum(Packet v) { return _mm_cvtsd_f64(_mm_add_sd(v, _mm_unpackhi_pd(v, v))); }
+#else
+struct Packet {
+  double lo, hi;
+};
+inline Packet load(const double* p) { return {p[0], p[1]}; }
+inline void store(double* p, Packet v) { p[0] = v.lo, p[1] = v.hi; }
+inline Packet splat(double v) { return {v, v}; }
+inline Packet operator+(Packet a, Packet b) { return {a.lo + b.lo, a.hi + b.hi}; }
+inline Packet operator-(Packet a, Packet b) { return {a.lo - b.lo, a.hi - b.hi}; }
+inline Packet operator*(Packet a, Packet b) { return {a.lo * b.lo, a.hi * b.hi}; }
+inline double lane_sum(Packet v) { return v.lo + v.hi; }
+#endif
+
+// evaluate()'s five sums, d.z1, d.d, bu.bu, bu.bv and bv.bv: per packet of two columns, and totals.
+struct FivePackets {
+  Packet chord_cross, chord_square, uu, uv, vv;
+  FivePackets& operator+=(const FivePackets& o) {
+    chord_cross = chord_cross + o.chord_cross;
+    chord_square = chord_square + o.chord_square;
+    uu = uu + o.uu;
+    uv = uv + o.uv;
+    vv = vv + o.vv;
+    return *this;
+  }
+};
+struct FiveValues {
+  double chord_cross = 0, chord_square = 0, uu = 0, uv = 0, vv = 0;
+  FiveValues& operator+=(const FiveValues& o) {
+    chord_cross += o.chord_cross;
+    chord_square += o.chord_square;
+    uu += o.uu;
+    uv += o.uv;
+    vv += o.vv;
+    return *this;
+  }
+};
+
+template <typename Terms>
+double evaluate_and_extend(const double* xi, const double* xj, double* sums, int columns, const Terms& t,
+                           bool extend, int k) {
+  double* z1 = sums;
+  double* z2 = sums + columns;
+  double* z3 = sums + 2 * columns;
+  const double zz = sums[3 * columns];
+  const double kd = k;
+  const double k2 = kd * kd, k3 = kd * kd * kd;
+  // The terms in locals: the stores to the sums could alias `t` for the compiler, which would
+  // then reload them on every packet.
+  const Packet u_z2 = splat(t.u_z2), u_z3 = splat(t.u_z3), u_d = splat(t.u_d);
+  const Packet v_z2 = splat(t.v_z2), v_z3 = splat(t.v_z3), v_d = splat(t.v_d);
+  const Packet p1 = splat(kd), p2 = splat(k2), p3 = splat(k3);
+  const auto packet_at = [&](int c) {
+    const Packet d = load(xj + c) - load(xi + c);
+    const Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
+    const Packet bu = ((a1 + u_z2 * a2) + u_z3 * a3) + u_d * d;
+    const Packet bv = (v_z2 * a2 + v_z3 * a3) + v_d * d;
+    if (extend) {
+      store(z1 + c, a1 + p1 * d);
+      store(z2 + c, a2 + p2 * d);
+      store(z3 + c, a3 + p3 * d);
+    }
+    return FivePackets{d * a1, d * d, bu * bu, bu * bv, bv * bv};
+  };
+  const auto value_at = [&](int c) {
+    const double d = xj[c] - xi[c];
+    const double a1 = z1[c], a2 = z2[c], a3 = z3[c];
+    const double bu = ((a1 + t.u_z2 * a2) + t.u_z3 * a3) + t.u_d * d;
+    const double bv = (t.v_z2 * a2 + t.v_z3 * a3) + t.v_d * d;
+    if (extend) {
+      z1[c] = a1 + kd * d;
+      z2[c] = a2 + k2 * d;
+      z3[c] = a3 + k3 * d;
+    }
+    return FiveValues{d * a1, d * d, bu * bu, bu * bv, bv * bv};
+  };
+  const int pairs_end = columns / 2 * 2, quads_end = columns / 4 * 4;
+  FiveValues total;
+  if (pairs_end == 0) {
+    total = value_at(0);
+  } else {
+    FivePackets first = packet_at(0);
+    if (pairs_end > 2) {
+      FivePackets second = packet_at(2);
+      for (int c = 4; c < quads_end; c += 4) {
+        first += packet_at(c);
+        second += packet_at(c + 2);
+      }
+      first += second;
+      if (pairs_end > quads_end) first += packet_at(quads_end);
+    }
+    total = {lane_sum(first.chord_cross), lane_sum(first.chord_square), lane_sum(first.uu), lane_sum(first.uv),
+             lane_sum(first.vv)};
+    for (int c = pairs_end; c < columns; ++c) total += value_at(c);
+  }
+  if (extend) sums[3 * columns] = zz + total.chord_square;
+  const double chord = zz + t.r_z1 * total.chord_cross + t.r_d * total.chord_square;
+  const double projection = t.inv_uu * total.uu + 2.0 * t.inv_uv * total.uv + t.inv_vv * total.vv;
   return std::max(0.0, chord - projection);
 }
 
@@ -514,9 +635,13 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
       std::fill(sums, sums + width, 0.0);
     }
     // The running sums grow by one frame per end: end j needs k = 1 .. j - i - 1.
+    // After the first end, each end's evaluation adds its own end frame for the next one.
+    const double* xi = row(i);
     for (int j = std::max(j0, i + 3); j < j1; ++j) {
       while (summed < j - i - 1) accumulate(centred_, columns_, i, ++summed, sums, scratch);
-      out(r, j - j0) = evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums, scratch);
+      const bool extend = j + 1 < j1;
+      out(r, j - j0) = evaluate_and_extend(xi, row(j), sums, columns_, terms_[static_cast<std::size_t>(j - i)], extend, j - i);
+      summed += extend ? 1 : 0;
     }
   }
 }

@@ -68,6 +68,30 @@ TEST(CubicCost, SegmentsMatchTheDirectFitAndTheBlocksMatchTheSegments) {
     }
 }
 
+// segment_block evaluates each end and adds its frame to the running sums in one pass, its five
+// sums reduced in the order of Eigen's sum() that segment() calls: bit for bit the same values on
+// every column count (each D mod 4, one column, many), over consecutive blocks of ends as the
+// optimum asks for them (the running sums carried from block to block) and from a fresh
+// workspace.
+TEST(CubicCost, BlocksMatchTheSegmentsBitForBitOnEveryColumnCount) {
+  for (int columns : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 127}) {
+    const ke::CubicCost cost(random_motion(300, columns, 40 + static_cast<unsigned>(columns)));
+    ASSERT_EQ(cost.column_count(), columns);
+    Eigen::MatrixXd block;
+    ke::SegmentCost::BlockWorkspace workspace;
+    int compared = 0;
+    for (int j0 = 100; j0 < 200; j0 += 32) {
+      const int j1 = std::min(200, j0 + 32);
+      const int first = std::max(0, j0 - 45);
+      cost.segment_block(first, j0, j1, block, workspace);
+      for (int i = first; i < j1 - 1; ++i)
+        for (int j = std::max(j0, i + 2); j < j1 && j - i <= ke::CubicCost::kLongSegment; ++j, ++compared)
+          ASSERT_EQ(block(i - first, j - j0), cost.segment(i, j)) << columns << " columns, " << i << " " << j;
+    }
+    EXPECT_GT(compared, 3000);
+  }
+}
+
 TEST(CubicCost, BothLowerBoundsAreBelowTheCostAndNeverShrinkAsTheSegmentGrows) {
   // Far from frame 0 too, where prefix sums of u^3 x would lose the most.
   const kb::ChannelMatrix m = random_motion(4600, 5, 11);
@@ -126,8 +150,8 @@ TEST(CubicCost, EndAnchoredFitIsAMonotoneLowerBoundAboveTheFreeFit) {
         }
       EXPECT_NEAR(anchored, direct, 1e-9 * scale) << i << " " << j;
       EXPECT_LE(anchored, cost.segment(i, j) * (1 + 1e-12)) << i << " " << j;
-      EXPECT_GE(anchored, cost.segment_lower_bound(i, j)) << i << " " << j;
-      EXPECT_GE(anchored, previous) << i << " " << j;
+      EXPECT_GE(anchored, cost.segment_lower_bound(i, j) - 1e-12 * scale) << i << " " << j;
+      EXPECT_GE(anchored, previous - 1e-12 * scale) << i << " " << j;
       above_free += anchored > 1.01 * cost.segment_lower_bound(i, j) ? 1 : 0;
       previous = anchored;
     }

@@ -65,7 +65,7 @@ class CubicCost : public SegmentCost {
   // frame; the margin is far above what that shift loses.
   double segment_lower_bound(int i, int j) const override;
   // The least-squares residual of the interior frames (i, j) by cubics through x[j] (summed over
-  // the columns, less a rounding margin), and at least segment_lower_bound: a lower bound, since
+  // the columns, less a rounding margin), at least segment_lower_bound but for rounding: a lower bound, since
   // the fitted Hermite is such a cubic, that never decreases as the start moves back (more frames
   // under the same constraint). O(D), from the same chunk moments. What the optimum's check of
   // long segments prunes ranges of starts with (optimal.hpp, fact 4).
