@@ -27,6 +27,8 @@ add_library(keyscope_viewer_state STATIC
   viewer/method_comparison.cpp
   viewer/run_view.cpp
   viewer/weight_presets.cpp
+  viewer/panel_pictures.cpp
+  viewer/picture_inputs.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyscope_viewer_state PUBLIC keyscope_analysis keyscope_gltf keyscope_motion keyscope_extract
@@ -58,7 +60,6 @@ add_library(keyscope_viewer_ui STATIC
   viewer/timeline_panel.cpp
   viewer/status_bar.cpp
   viewer/viewport_panel.cpp
-  viewer/panel_pictures.cpp
   viewer/dropped_files.cpp
 )
 target_link_libraries(keyscope_viewer_ui PUBLIC keyscope_viewer_state PkgConfig::IMGUI

@@ -9,6 +9,7 @@
 #include <initializer_list>
 
 #include "panel_pictures.hpp"
+#include "picture_inputs.hpp"  // pixel_edge
 #include "scene.hpp"
 #include "ui.hpp"
 
@@ -52,10 +53,6 @@ inline float framebuffer_scale() {
   const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
   return scale > 0 ? scale : 1.0f;
 }
-
-// The first pixel whose centre lies at or after `units` (ImGui's fills take the pixels whose
-// centres they cover, so a picture from here to pixel_edge(end) covers what a fill covered).
-inline int pixel_edge(float units, float scale) { return static_cast<int>(std::ceil(units * scale - 0.5f)); }
 
 // Places a panel's picture for this frame with its top left corner at framebuffer pixel (left, top).
 template <typename Picture>

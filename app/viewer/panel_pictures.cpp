@@ -239,20 +239,27 @@ bool replace_picture(TiledPicture& tiles, RgbaPicture next) {
 
 namespace {
 template <typename Input, typename Rasterize>
-bool update_cached(CachedPicture<Input>& cache, const Input& input, Rasterize rasterize) {
+bool update_cached(CachedPicture<Input>& cache, const Input& input, const PreparedPicture<Input>* prepared,
+                   Rasterize rasterize) {
   if (cache.rasterized && input == cache.input) return false;
   cache.rasterized = true;
   cache.input = input;
+  if (prepared != nullptr && prepared->input == input) {
+    ++cache.install_count;
+    return replace_picture(cache.tiles, prepared->picture);
+  }
+  ++cache.rasterize_count;
   return replace_picture(cache.tiles, rasterize(input));
 }
 }  // namespace
 
-bool update_picture(TimelinePicture& cache, const TimelinePictureInput& input) {
-  return update_cached(cache, input, rasterize_timeline);
+bool update_picture(TimelinePicture& cache, const TimelinePictureInput& input, const PreparedTimelinePicture* prepared) {
+  return update_cached(cache, input, prepared, rasterize_timeline);
 }
 
-bool update_picture(ThresholdPicture& cache, const ThresholdPictureInput& input) {
-  return update_cached(cache, input, rasterize_threshold);
+bool update_picture(ThresholdPicture& cache, const ThresholdPictureInput& input,
+                    const PreparedThresholdPicture* prepared) {
+  return update_cached(cache, input, prepared, rasterize_threshold);
 }
 
 }  // namespace keyscope::viewer

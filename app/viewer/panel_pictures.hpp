@@ -158,13 +158,28 @@ struct CachedPicture {
   TiledPicture tiles;
   bool shown = false;    // placed by the last frame
   int left = 0, top = 0;  // its top left corner, framebuffer pixels
+  // How many pictures it rasterized itself, and how many prepared ones it installed instead.
+  std::uint64_t rasterize_count = 0, install_count = 0;
 };
 using TimelinePicture = CachedPicture<TimelinePictureInput>;
 using ThresholdPicture = CachedPicture<ThresholdPictureInput>;
 
-// Make the cache show the input: rasterized only when it differs from the cached input.
-// Return whether any pixel changed.
-bool update_picture(TimelinePicture& cache, const TimelinePictureInput& input);
-bool update_picture(ThresholdPicture& cache, const ThresholdPictureInput& input);
+// A picture rasterized ahead (off the frame that shows it), with the input it was rasterized
+// from. Immutable once made: a panel installs a copy.
+template <typename Input>
+struct PreparedPicture {
+  Input input;
+  RgbaPicture picture;
+};
+using PreparedTimelinePicture = PreparedPicture<TimelinePictureInput>;
+using PreparedThresholdPicture = PreparedPicture<ThresholdPictureInput>;
+
+// Make the cache show the input: nothing to do when it equals the cached input; else the
+// prepared picture when it was rasterized from an equal input (the same pixels, without the
+// rasterizing), else rasterized here. Return whether any pixel changed.
+bool update_picture(TimelinePicture& cache, const TimelinePictureInput& input,
+                    const PreparedTimelinePicture* prepared = nullptr);
+bool update_picture(ThresholdPicture& cache, const ThresholdPictureInput& input,
+                    const PreparedThresholdPicture* prepared = nullptr);
 
 }  // namespace keyscope::viewer

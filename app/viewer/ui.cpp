@@ -99,6 +99,9 @@ PixelRect draw_ui(ViewerState& state, UiState& ui) {
   draw_analysis_panel(state, ui, layout.clusters);
   draw_reconstruction_panel(state, ui, layout.reconstruction);
   draw_timeline(state, ui, layout.timeline);
+  // A run that ends in the background rasterizes its result's pictures for these layouts.
+  ui.caches.picture_layouts.selected_cluster = state.selected_cluster();
+  state.set_picture_layouts(ui.caches.picture_layouts);
   draw_status(state, ui, layout.status);
   handle_viewport_input(state, ui, layout.viewport);
   update_camera(state, ui, layout.viewport);

@@ -10,6 +10,7 @@
 #include "keyscope/render/camera.hpp"
 #include "scene.hpp"
 #include "panel_pictures.hpp"
+#include "picture_inputs.hpp"
 #include "viewer_state.hpp"
 
 namespace keyscope::viewer {
@@ -35,16 +36,7 @@ struct Layout {
 inline constexpr float kToolbarOneRowWidth = 1280.0f;
 Layout compute_layout(float display_width, float display_height);
 
-// Where the last frame drew the timeline's track, in pixels: its frame columns and its rows
-// (top to bottom: axis, error curve, key markers, added/removed keys, cluster strip). Drawing
-// and the mouse's hit tests both use it, so a click lands on the frame drawn under it.
-struct TimelineGeometry {
-  float x0 = 0, width = 0;  // frame f covers [x0 + f * width / frames, x0 + (f + 1) * width / frames)
-  float y_axis = 0, y_curve = 0, y_keys = 0, y_diff = 0, y_strip = 0, y_end = 0;
-  int frames = 0;
-  float x_of_frame(int frame) const;  // the centre of the frame's column
-  int frame_at(float x) const;        // the frame whose column holds x, clamped to the clip
-};
+// TimelineGeometry (picture_inputs.hpp): where the last frame drew the timeline's track.
 
 // The key whose marker is under x (the nearest within 6 units of its centre), -1 for none.
 int key_marker_at(const TimelineGeometry& timeline, const base::KeySet& keys, float x);
@@ -96,8 +88,7 @@ struct UiCaches {
   int timeline_extraction = -1;
   const void* timeline_clip = nullptr;
   float timeline_width = -1.0f;
-  std::vector<float> error_columns;  // the error curve (the worst frame of each column)
-  std::vector<int> cluster_columns;  // the cluster strip
+  TimelineColumns timeline_columns;  // the error curve's and the cluster strip's
   // The threshold panel's dispersion curve, one value per pixel column, and what it was made for.
   std::vector<float> curve_columns;
   float curve_width = -1.0f;
@@ -106,6 +97,8 @@ struct UiCaches {
   // where the panels placed them).
   TimelinePicture timeline_picture;
   ThresholdPicture threshold_picture;
+  // The layouts this frame drew them in (draw_ui hands them to the state for its runs).
+  PictureLayouts picture_layouts;
 };
 
 // View state that is not the model's, in three parts.

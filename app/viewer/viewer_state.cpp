@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "analysis/run_json.hpp"
+#include "picture_inputs.hpp"
 
 namespace keyscope::viewer {
 
@@ -62,11 +63,18 @@ int first_turning_joint(const base::MotionData& motion) {
 // The state's run thread: one run at a time, the newest change's. Posting a run replaces one
 // not yet started and cancels the one going; each result comes back tagged with its change's
 // number, and the state shows only the newest change's (so a slow old run that ends after a
-// newer one is dropped). Started at the first post: a state that never runs in the background
-// has no thread.
+// newer one is dropped). A run that is not cancelled then prepares its result's pictures for
+// the panels' latest layouts (set_layouts), off the frame that will swap it in. Started at the
+// first post: a state that never runs in the background has no thread.
 class RunThread {
  public:
   using Job = std::function<ExtractionView(RunControl&)>;
+  using Prepare = std::function<PreparedPictures(const ExtractionView&, const PictureLayouts&)>;
+  // A run's result and the pictures prepared with it (null: none).
+  struct Finished {
+    ExtractionView view;
+    std::shared_ptr<const PreparedPictures> pictures;
+  };
 
   ~RunThread() {
     {
@@ -79,11 +87,11 @@ class RunThread {
     if (thread_.joinable()) thread_.join();
   }
 
-  void post(int number, Job job) {
+  void post(int number, Job job, Prepare prepare) {
     {
       std::lock_guard lock(mutex_);
       if (running_control_) running_control_->cancelled = true;
-      pending_.emplace(number, std::move(job));
+      pending_.emplace(Posted{number, std::move(job), std::move(prepare)});
       if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
     }
     wake_.notify_all();
@@ -101,12 +109,18 @@ class RunThread {
   }
 
   // Run `number`'s result, once it is done; any older result is dropped on the way.
-  std::optional<ExtractionView> take(int number) {
+  std::optional<Finished> take(int number) {
     std::lock_guard lock(mutex_);
     if (!result_ || result_->first != number) return std::nullopt;
-    std::optional<ExtractionView> out(std::move(result_->second));
+    std::optional<Finished> out(std::move(result_->second));
     result_.reset();
     return out;
+  }
+
+  // The layouts the next runs prepare their pictures for.
+  void set_layouts(std::shared_ptr<const PictureLayouts> layouts) {
+    std::lock_guard lock(mutex_);
+    layouts_ = std::move(layouts);
   }
 
   bool idle() {
@@ -147,16 +161,29 @@ class RunThread {
         lock.lock();
         continue;
       }
-      auto [number, job] = std::move(*pending_);
+      Posted posted = std::move(*pending_);
       pending_.reset();
       running_control_ = std::make_shared<RunControl>();
       const std::shared_ptr<RunControl> control = running_control_;
       lock.unlock();
-      ExtractionView view = job(*control);
-      job = nullptr;  // what it holds (the clip, the previous run) goes on this thread, unlocked
+      ExtractionView view = posted.job(*control);
+      posted.job = nullptr;  // what it holds (the clip, the previous run) goes on this thread, unlocked
+      // The pictures for the layouts the panels drew in last, read when the run ends: the frame
+      // that swaps the result in is likely to draw the same (if not, its panels rasterize).
+      lock.lock();
+      const std::shared_ptr<const PictureLayouts> layouts = layouts_;
+      lock.unlock();
+      std::shared_ptr<const PreparedPictures> pictures;
+      if (posted.prepare && layouts && !control->cancelled) {
+        try {
+          pictures = std::make_shared<const PreparedPictures>(posted.prepare(view, *layouts));
+        } catch (const std::exception&) {  // none then: the panels rasterize in the frame
+        }
+      }
+      posted.prepare = nullptr;
       lock.lock();
       running_control_.reset();
-      if (!control->cancelled) result_.emplace(number, std::move(view));
+      if (!control->cancelled) result_.emplace(posted.number, Finished{std::move(view), std::move(pictures)});
       finished_.notify_all();
     }
   }
@@ -164,9 +191,15 @@ class RunThread {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable finished_;
-  std::optional<std::pair<int, Job>> pending_;
+  struct Posted {
+    int number = 0;
+    Job job;
+    Prepare prepare;  // empty: no pictures
+  };
+  std::optional<Posted> pending_;
   std::shared_ptr<RunControl> running_control_;  // of the run going, null when none
-  std::optional<std::pair<int, ExtractionView>> result_;
+  std::optional<std::pair<int, Finished>> result_;
+  std::shared_ptr<const PictureLayouts> layouts_;  // the panels' latest (set_layouts)
   std::vector<ExtractionView> trash_;  // results to free on the thread (discard)
   bool stopping_ = false;
   std::thread thread_;
@@ -470,6 +503,13 @@ void ViewerState::rerun_extraction() {
       failed.error = error.what();
       return failed;
     }
+  },
+  // Its pictures, marked against the keys shown now (the ones show() will diff against: no
+  // other result is shown before this change's).
+  [clip = clip_, edits = request_.edits,
+   shown = shown_of_this_clip_ ? std::optional<base::KeySet>(extraction_.keys) : std::nullopt](
+      const ExtractionView& next, const PictureLayouts& layouts) {
+    return prepare_pictures(layouts, *clip, next, edits, shown ? &*shown : nullptr);
   });
   if (wait > 0.0) runs_->wait_for(number, wait);
   poll_runs();
@@ -477,11 +517,12 @@ void ViewerState::rerun_extraction() {
 
 bool ViewerState::poll_runs() {
   if (!run_pending_) return false;
-  std::optional<ExtractionView> next = runs_->take(requested_run_);
+  std::optional<RunThread::Finished> next = runs_->take(requested_run_);
   if (!next) return false;
   run_pending_ = false;
   last_run_wall_ms_ = run_elapsed_ms();
-  show(std::move(*next));
+  show(std::move(next->view));
+  prepared_pictures_ = std::move(next->pictures);
   return true;
 }
 
@@ -489,6 +530,12 @@ void ViewerState::finish_runs() {
   if (!run_pending_) return;
   runs_->wait_for(requested_run_, std::numeric_limits<double>::infinity());
   poll_runs();
+}
+
+void ViewerState::set_picture_layouts(const PictureLayouts& layouts) {
+  if (picture_layouts_ && *picture_layouts_ == layouts) return;
+  picture_layouts_ = std::make_shared<const PictureLayouts>(layouts);
+  runs_->set_layouts(picture_layouts_);
 }
 
 double ViewerState::run_progress() const { return run_pending_ ? runs_->progress() : 0.0; }
@@ -505,6 +552,7 @@ void ViewerState::show(ExtractionView next) {
   shown_of_this_clip_ = true;
   ExtractionView old = std::exchange(extraction_, std::move(next));
   runs_->discard(std::move(old));
+  prepared_pictures_.reset();  // the old result's
   ++extraction_count_;
   if (selected_cluster_ >= static_cast<int>(extraction_.clusters.size())) selected_cluster_ = -1;
 }

@@ -161,6 +161,8 @@ struct RunScheduling {
 };
 
 class RunThread;
+struct PictureLayouts;    // picture_inputs.hpp
+struct PreparedPictures;  // picture_inputs.hpp
 
 class ViewerState {
  public:
@@ -265,6 +267,16 @@ class ViewerState {
   // The last result swapped in: its run's time from the change to the result in place, in ms.
   double last_run_wall_ms() const { return last_run_wall_ms_; }
 
+  // --- the panels' pictures, rasterized with a background run's result (picture_inputs.hpp) ---
+  // The layouts the panels drew their pictures in this frame (draw_ui hands them over): a run
+  // that ends on the run thread builds and rasterizes its result's pictures for the latest
+  // layouts there, so that the frame that swaps a long clip's result in need not.
+  void set_picture_layouts(const PictureLayouts& layouts);
+  // The pictures prepared with the result shown now; null when there are none (a result run on
+  // this thread, no layouts yet). Immutable: a panel whose input equals the prepared one
+  // installs a copy of its picture instead of rasterizing (the same pixels).
+  const PreparedPictures* prepared_pictures() const { return prepared_pictures_.get(); }
+
   // --- selection ---------------------------------------------------------------------------
   int selected_cluster() const { return selected_cluster_; }
   void select_cluster(int cluster);  // -1 clears; out of range clears
@@ -313,6 +325,8 @@ class ViewerState {
   bool shown_of_this_clip_ = false;  // a result of the current clip is shown (else no key diff)
   std::chrono::steady_clock::time_point run_started_;
   double last_run_wall_ms_ = 0.0;
+  std::shared_ptr<const PictureLayouts> picture_layouts_;      // as handed to the run thread
+  std::shared_ptr<const PreparedPictures> prepared_pictures_;  // with the result shown now
   std::unique_ptr<RunThread> runs_;  // last: its thread ends before the rest goes
 };
 

@@ -6,14 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ui_driver.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/panel_pictures.hpp"
+#include "viewer/picture_inputs.hpp"
 
 namespace kv = keyscope::viewer;
 using kv::Rgba8;
@@ -372,6 +375,126 @@ TEST_F(TimelinePanelPicture, WithoutAClipNoPictureIsShown) {
   driver.frame();
   EXPECT_FALSE(fresh.caches.timeline_picture.shown);
   EXPECT_FALSE(fresh.caches.threshold_picture.shown) << "no dispersion curve without a clip";
+}
+
+// The pictures' inputs are built without ImGui (on the run thread too): the cluster colours
+// convert to the bytes ImGui's own conversion gives, dimmed or not.
+TEST(PictureInputs, SceneColoursConvertAsImGuiConvertsThem) {
+  for (int cluster = -1; cluster < 12; ++cluster)
+    for (float alpha : {1.0f, 0.25f}) {
+      const kv::Rgba c = kv::cluster_colour(cluster);
+      const ImU32 imgui = ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3] * alpha));
+      const kv::Rgba8 expected{static_cast<std::uint8_t>(imgui & 0xFF), static_cast<std::uint8_t>((imgui >> 8) & 0xFF),
+                               static_cast<std::uint8_t>((imgui >> 16) & 0xFF),
+                               static_cast<std::uint8_t>((imgui >> 24) & 0xFF)};
+      EXPECT_EQ(kv::rgba8_of(c, alpha), expected) << cluster << " at " << alpha;
+    }
+}
+
+// --- the pictures a background run prepares, in the frame that swaps its result in ----------------
+
+class PreparedPanelPictures : public ::testing::Test {
+ protected:
+  static kv::RunScheduling in_the_background() {
+    kv::RunScheduling scheduling;
+    scheduling.wait_ms = 0.0;
+    scheduling.long_wait_ms = 0.0;
+    return scheduling;
+  }
+  void SetUp() override {
+    loaded = kv::load_clip_file(std::string(KEYSCOPE_CMU_DIR) + "/01_01.bvh");
+    ASSERT_TRUE(loaded.clip) << loaded.error;
+    ui.prefs.hide_timings = true;
+  }
+  // A weight change whose result is swapped in before any frame draws (its run prepared the
+  // pictures for the layouts of the frame before the change).
+  void change_weight_and_wait() {
+    const int joint = kv::first_turning_joint(state.clip()->motion);
+    ASSERT_GE(joint, 0);
+    state.set_joint_weight(joint, state.request().joint_weights[static_cast<std::size_t>(joint)] * 0.5);
+    state.finish_runs();
+    ASSERT_FALSE(state.run_pending());
+  }
+  // Each picture equals a rasterize of its input, done here.
+  void expect_directly_rasterized_pixels(const char* which) {
+    EXPECT_EQ(ui.caches.timeline_picture.tiles.picture, kv::rasterize_timeline(ui.caches.timeline_picture.input))
+        << which;
+    EXPECT_EQ(ui.caches.threshold_picture.tiles.picture, kv::rasterize_threshold(ui.caches.threshold_picture.input))
+        << which;
+  }
+  kv::LoadResult loaded;
+  kv::ViewerState state{kv::load_clip_file, kv::library_extractor(), in_the_background()};
+  kv::UiState ui;
+};
+
+TEST_F(PreparedPanelPictures, TheSwapFrameInstallsThePicturesItsRunRasterizedWhenTheLayoutStayed) {
+  keyscope::test::UiDriver driver(state, ui);  // its first frame hands the layouts over
+  state.set_clip(loaded.clip);
+  const kv::TimelinePicture& timeline = ui.caches.timeline_picture;
+  const kv::ThresholdPicture& threshold = ui.caches.threshold_picture;
+  // The window's frames: the result lands in one of them, whole (the ones before it draw the
+  // clip without a result).
+  bool swapped = false;
+  std::uint64_t counts_before[4] = {};
+  for (int i = 0; i < 20000 && !swapped; ++i) {
+    swapped = state.poll_runs();
+    counts_before[0] = timeline.install_count;
+    counts_before[1] = timeline.rasterize_count;
+    counts_before[2] = threshold.install_count;
+    counts_before[3] = threshold.rasterize_count;
+    driver.frame();
+    if (!swapped) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(swapped);
+  EXPECT_EQ(timeline.install_count, counts_before[0] + 1);
+  EXPECT_EQ(timeline.rasterize_count, counts_before[1]) << "the frame that swapped the result in rasterized the timeline";
+  EXPECT_EQ(threshold.install_count, counts_before[2] + 1);
+  EXPECT_EQ(threshold.rasterize_count, counts_before[3])
+      << "the frame that swapped the result in rasterized the threshold curve";
+  expect_directly_rasterized_pixels("the first result");
+
+  // A change that marks keys added and removed, with a cluster selected.
+  state.select_cluster(2);
+  driver.frame();
+  EXPECT_EQ(timeline.rasterize_count, counts_before[1] + 1) << "a selection is the frame's to draw";
+  const std::uint64_t installs = timeline.install_count, rasterized = timeline.rasterize_count;
+  const std::uint64_t threshold_installs = threshold.install_count, threshold_rasterized = threshold.rasterize_count;
+  change_weight_and_wait();
+  ASSERT_FALSE(state.added_keys().empty() && state.removed_keys().empty());
+  driver.frame();
+  EXPECT_EQ(timeline.install_count, installs + 1);
+  EXPECT_EQ(timeline.rasterize_count, rasterized);
+  EXPECT_EQ(threshold.install_count, threshold_installs + 1);
+  EXPECT_EQ(threshold.rasterize_count, threshold_rasterized);
+  EXPECT_FALSE(timeline.input.added_left.empty() && timeline.input.removed_x.empty());
+  expect_directly_rasterized_pixels("a weight change's result");
+}
+
+TEST_F(PreparedPanelPictures, ALayoutThatChangedMeanwhileIsRasterizedInTheSwapFrame) {
+  keyscope::test::UiDriver driver(state, ui);
+  state.set_clip(loaded.clip);
+  state.finish_runs();
+  driver.frame();
+  const kv::TimelinePicture& timeline = ui.caches.timeline_picture;
+  const kv::ThresholdPicture& threshold = ui.caches.threshold_picture;
+  ASSERT_EQ(timeline.rasterize_count + timeline.install_count, 1u);
+  // The run prepares for this layout; the frame that swaps its result in draws at twice the scale.
+  change_weight_and_wait();
+  const kv::PreparedPictures* prepared = state.prepared_pictures();
+  ASSERT_NE(prepared, nullptr);
+  ASSERT_TRUE(prepared->timeline && prepared->threshold);
+  const std::uint64_t installs = timeline.install_count, threshold_installs = threshold.install_count;
+  const std::uint64_t rasterized = timeline.rasterize_count, threshold_rasterized = threshold.rasterize_count;
+  ImGui::GetIO().DisplayFramebufferScale = ImVec2(2.0f, 2.0f);
+  driver.frame();
+  EXPECT_EQ(timeline.install_count, installs);
+  EXPECT_EQ(timeline.rasterize_count, rasterized + 1);
+  EXPECT_EQ(threshold.install_count, threshold_installs);
+  EXPECT_EQ(threshold.rasterize_count, threshold_rasterized + 1);
+  EXPECT_NE(timeline.input, prepared->timeline->input);
+  EXPECT_EQ(timeline.input.scale, 2.0f);
+  EXPECT_GT(timeline.tiles.picture.width, prepared->timeline->picture.width);
+  expect_directly_rasterized_pixels("a changed scale");
 }
 
 }  // namespace

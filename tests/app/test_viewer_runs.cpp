@@ -1,7 +1,8 @@
 // The viewer state's runs in the background (RunScheduling) against a test double whose runs
 // wait at a gate the test opens: the newest change's result alone is shown, whole; an older run
 // is cancelled and its result dropped even when it ends later; a load or the state's end during
-// a run. Built and run under ThreadSanitizer too (scripts/test.sh).
+// a run; the pictures a run rasterizes with its result. Built and run under ThreadSanitizer too
+// (scripts/test.sh).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "viewer/picture_inputs.hpp"
 #include "viewer/viewer_state.hpp"
 
 namespace kv = keyscope::viewer;
@@ -341,4 +343,129 @@ TEST(ViewerRuns, AReplacedResultIsFreedOffTheFramesThread) {
       << "the replaced result was never freed";
   EXPECT_EQ(freed->threads.size(), 1u);
   EXPECT_NE(freed->threads.front(), std::this_thread::get_id());
+}
+
+namespace {
+
+// The gated runs with what the panels' pictures show: an error per frame, clusters of ten
+// frames, a dispersion curve with its minimum.
+kv::Extractor gated_extractor_with_curves(const std::shared_ptr<Gate>& gate) {
+  kv::Extractor extractor = gated_extractor(gate);
+  extractor.run_controlled = [inner = extractor.run_controlled](const kv::LoadedClip& clip,
+                                                                const kv::ExtractionRequest& request,
+                                                                const kv::ExtractionView* previous,
+                                                                kv::RunControl& control) {
+    kv::ExtractionView view = inner(clip, request, previous, control);
+    for (int f = 0; f < clip.frame_count(); ++f) {
+      view.frame_error_cm.push_back(0.1 * (f % 7) * request.joint_weights.at(0));
+      view.cluster_of_frame.push_back(f / 10);
+    }
+    for (int c = 0; c * 10 < clip.frame_count(); ++c) view.clusters.push_back({c * 10, c * 10 + 9, 10, c * 10, 0.0});
+    for (int t = 1; t <= 30; ++t) view.dispersion_curve.push_back(1.0 + (t - 12) * (t - 12));
+    view.threshold_T = 12;
+    return view;
+  };
+  return extractor;
+}
+
+kv::PictureLayouts some_layouts() {
+  kv::PictureLayouts layouts;
+  kv::TimelineLayout timeline;
+  timeline.origin_x = 8;
+  timeline.origin_y = 500;
+  timeline.avail_x = 664;
+  timeline.avail_y = 130;
+  timeline.track = {30, 32, 36, 255};
+  timeline.grid = {50, 53, 60, 255};
+  timeline.curve = {250, 170, 60, 255};
+  timeline.removed = {240, 80, 80, 255};
+  timeline.added = {90, 220, 120, 255};
+  timeline.glitch = {255, 150, 40, 255};
+  timeline.pinned_key = {255, 215, 64, 255};
+  timeline.hand_added_key = {80, 200, 255, 255};
+  layouts.timeline = timeline;
+  kv::ThresholdLayout threshold;
+  threshold.x = 700;
+  threshold.y = 60;
+  threshold.width = 300;
+  threshold.height = 140;
+  threshold.panel_background = {27, 28, 32, 255};
+  threshold.track = {30, 32, 36, 255};
+  threshold.curve = {66, 150, 250, 255};
+  threshold.minimum = {250, 170, 60, 255};
+  layouts.threshold = threshold;
+  return layouts;
+}
+
+// The timeline's input as a panel builds it from the state for `layouts` in the frame after the
+// swap.
+kv::TimelinePictureInput timeline_input_of(const kv::ViewerState& state, const kv::PictureLayouts& layouts) {
+  const int frames = state.clip()->frame_count();
+  const kv::TimelineGeometry tl = kv::timeline_geometry(*layouts.timeline, frames);
+  return kv::timeline_picture_input(*layouts.timeline, frames, kv::timeline_columns(state.extraction(), frames, tl.width),
+                                    state.extraction(),
+                                    {state.edits(), state.added_keys(), state.removed_keys(), state.selected_cluster(),
+                                     state.clip()->glitches});
+}
+
+kv::ThresholdPictureInput threshold_input_of(const kv::ViewerState& state, const kv::PictureLayouts& layouts) {
+  return kv::threshold_picture_input(
+      *layouts.threshold, kv::threshold_columns(state.extraction().dispersion_curve, layouts.threshold->width),
+      state.extraction());
+}
+
+}  // namespace
+
+// A long clip's pictures take longer to rasterize than a frame has; a run in the background
+// rasterizes its result's for the layouts the panels last drew, and hands them over with it: the
+// very input the panels build from the state once it is shown, and the pixels a rasterize of
+// that input gives.
+TEST(ViewerRuns, ARunInTheBackgroundHandsOverItsResultsPicturesForTheLatestLayouts) {
+  auto gate = std::make_shared<Gate>();
+  kv::ViewerState state(fake_load, gated_extractor_with_curves(gate), in_the_background());
+  ASSERT_TRUE(state.open("a.bvh"));
+  ASSERT_TRUE(gate->wait_started(1));
+  // Handed over while the run goes (the run reads them when it ends).
+  const kv::PictureLayouts layouts = some_layouts();
+  state.set_picture_layouts(layouts);
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  const auto check = [&](const char* which) {
+    const kv::PreparedPictures* prepared = state.prepared_pictures();
+    ASSERT_NE(prepared, nullptr) << which;
+    ASSERT_TRUE(prepared->timeline.has_value()) << which;
+    ASSERT_TRUE(prepared->threshold.has_value()) << which;
+    EXPECT_EQ(prepared->timeline->input, timeline_input_of(state, layouts)) << which;
+    EXPECT_EQ(prepared->timeline->picture, kv::rasterize_timeline(prepared->timeline->input)) << which;
+    EXPECT_EQ(prepared->threshold->input, threshold_input_of(state, layouts)) << which;
+    EXPECT_EQ(prepared->threshold->picture, kv::rasterize_threshold(prepared->threshold->input)) << which;
+  };
+  check("the first result");
+  // A change marks the keys it adds and removes, and the selected cluster dims the others: the
+  // prepared picture shows both.
+  state.select_cluster(2);
+  kv::PictureLayouts selected = layouts;
+  selected.selected_cluster = 2;
+  state.set_picture_layouts(selected);
+  state.set_joint_weight(0, 0.2);
+  gate->release(1);
+  ASSERT_TRUE(poll_until_shown(state));
+  ASSERT_FALSE(state.added_keys().empty());
+  ASSERT_FALSE(state.removed_keys().empty());
+  EXPECT_EQ(state.selected_cluster(), 2);
+  check("a weight change's result");
+  EXPECT_FALSE(state.prepared_pictures()->timeline->input.added_left.empty());
+  EXPECT_FALSE(state.prepared_pictures()->timeline->input.removed_x.empty());
+}
+
+// A result run on the calling thread (no background, `keyscope render`) comes without pictures:
+// the panels rasterize them in that frame as before.
+TEST(ViewerRuns, AResultRunInPlaceComesWithoutPictures) {
+  auto gate = std::make_shared<Gate>();
+  gate->release(10);
+  kv::ViewerState in_place(fake_load, gated_extractor_with_curves(gate));
+  in_place.set_picture_layouts(some_layouts());
+  ASSERT_TRUE(in_place.open("a.bvh"));
+  EXPECT_FALSE(in_place.run_pending());
+  EXPECT_EQ(in_place.prepared_pictures(), nullptr);
 }
