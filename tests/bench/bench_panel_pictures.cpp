@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "viewer/panel_pictures.hpp"
 
@@ -62,6 +63,26 @@ void BM_RasterizeTimelinePicture_LongClip(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(kv::rasterize_timeline(in));
 }
 BENCHMARK(BM_RasterizeTimelinePicture_LongClip)->Unit(benchmark::kMillisecond);
+
+// The same frame when the run thread prepared the picture (ViewerState::prepared_pictures):
+// the panel's input compared with the prepared one, the picture copied and its tiles compared
+// with the one shown (two results in turn, each a weight change's).
+void BM_InstallPreparedTimelinePicture_LongClip(benchmark::State& state) {
+  std::vector<kv::PreparedTimelinePicture> prepared(2);
+  for (int i = 0; i < 2; ++i) {
+    prepared[i].input = weight_change_input(i, 4001, 2940, 1200);
+    prepared[i].picture = kv::rasterize_timeline(prepared[i].input);
+  }
+  kv::TimelinePicture cache;
+  kv::update_picture(cache, prepared[1].input);
+  int next = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kv::update_picture(cache, prepared[next].input, &prepared[next]));
+    next = 1 - next;
+  }
+  if (cache.rasterize_count != 1) state.SkipWithError("a prepared picture was rasterized again");
+}
+BENCHMARK(BM_InstallPreparedTimelinePicture_LongClip)->Unit(benchmark::kMillisecond);
 
 // What a weight-change frame pays: a new input rasterized and compared tile by tile.
 void BM_UpdateTimelinePictureOnAWeightChange(benchmark::State& state) {
