@@ -466,7 +466,12 @@ void register_view(CLI::App& app) {
   app.callback([root_file, root_motion, &app] {
     if (root_file->empty() || !app.get_subcommands().empty()) return;
     if (!std::filesystem::exists(*root_file)) {
-      std::cerr << "keyscope: \"" << *root_file << "\" is neither a command nor a file\n" << app.help();
+      // One line, as every other bad argument gets (cli_errors.hpp), naming what would have worked.
+      std::string commands;
+      for (const CLI::App* command : app.get_subcommands({}))
+        commands += (commands.empty() ? "" : ", ") + command->get_name();
+      std::cerr << "keyscope: \"" << *root_file << "\" is neither a command nor a file (commands: " << commands
+                << "; keyscope --help lists them)\n";
       throw Exit{2};
     }
     ViewOptions direct;

@@ -116,6 +116,16 @@ TEST(CliExtract, BadOptionPrintsOneLineAndExits2) {
                      "(keyscope extract --help lists the options)\n");  // what was wrong, where to read on
 }
 
+// A first word that is no command and no file: one line that names the commands, exit 2.
+TEST(CliExtract, AnUnknownCommandPrintsOneLineNamingTheCommands) {
+  const CliRun run = keyscope("nosuch", true);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+  EXPECT_EQ(run.out.rfind("keyscope: \"nosuch\" is neither a command nor a file (commands: ", 0), 0u) << run.out;
+  for (const char* command : {"extract", "compare", "batch", "reduce", "export", "view"})
+    EXPECT_NE(run.out.find(command), std::string::npos) << command;
+}
+
 TEST(CliExtract, WeightsFile) {
   const auto good = temp_file("good.weights", "# joint weight\nHips 4\nLeftUpLeg 0.5\n\n");
   EXPECT_EQ(keyscope("extract " + cmu("01_01.bvh") + " --weights " + good.string()).code, 0);
