@@ -42,6 +42,34 @@ base::ChannelMatrix varying_part(const base::ChannelMatrix& values) {
 using Sums = Eigen::Map<Eigen::ArrayXd>;
 using ConstSums = Eigen::Map<const Eigen::ArrayXd>;
 
+// The inverse of the Cholesky factor of a small Gram matrix g = L L' (lower triangular, row by
+// row), in long double, its lower triangle packed row-major into doubles.
+template <int N, std::size_t Packed>
+std::array<double, Packed> inverse_cholesky_factor(const long double (&g)[N][N]) {
+  static_assert(Packed == N * (N + 1) / 2);
+  long double l[N][N] = {};
+  for (int a = 0; a < N; ++a)
+    for (int b = 0; b <= a; ++b) {
+      long double sum = g[a][b];
+      for (int k = 0; k < b; ++k) sum -= l[a][k] * l[b][k];
+      l[a][b] = a == b ? std::sqrt(sum) : sum / l[b][b];
+    }
+  long double inv[N][N] = {};
+  for (int a = 0; a < N; ++a) {
+    inv[a][a] = 1.0L / l[a][a];
+    for (int b = 0; b < a; ++b) {
+      long double sum = 0.0L;
+      for (int k = b; k < a; ++k) sum += l[a][k] * inv[k][b];
+      inv[a][b] = -sum / l[a][a];
+    }
+  }
+  std::array<double, Packed> out{};
+  std::size_t e = 0;
+  for (int a = 0; a < N; ++a)
+    for (int b = 0; b <= a; ++b) out[e++] = static_cast<double>(inv[a][b]);
+  return out;
+}
+
 }  // namespace
 
 base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights) {
@@ -174,27 +202,7 @@ void CubicCost::build_prefixes() {
     long double g[4][4];
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) g[a][b] = power_sums[static_cast<std::size_t>(a + b)] / n_power[static_cast<std::size_t>(a + b)];
-    // Cholesky g = L L', then L^-1 (lower triangular), row by row.
-    long double l[4][4] = {};
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b <= a; ++b) {
-        long double sum = g[a][b];
-        for (int k = 0; k < b; ++k) sum -= l[a][k] * l[b][k];
-        l[a][b] = a == b ? std::sqrt(sum) : sum / l[b][b];
-      }
-    long double inv[4][4] = {};
-    for (int a = 0; a < 4; ++a) {
-      inv[a][a] = 1.0L / l[a][a];
-      for (int b = 0; b < a; ++b) {
-        long double sum = 0.0L;
-        for (int k = b; k < a; ++k) sum += l[a][k] * inv[k][b];
-        inv[a][b] = -sum / l[a][a];
-      }
-    }
-    std::array<double, 10>& out = whiten_[static_cast<std::size_t>(n)];
-    int e = 0;
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b <= a; ++b) out[static_cast<std::size_t>(e++)] = static_cast<double>(inv[a][b]);
+    whiten_[static_cast<std::size_t>(n)] = inverse_cholesky_factor<4, 10>(g);
   }
 }
 
@@ -233,26 +241,7 @@ void CubicCost::build_anchored_terms() {
     long double g[3][3];
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) g[a][b] = t[static_cast<std::size_t>(a + b + 2)];
-    long double l[3][3] = {};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b <= a; ++b) {
-        long double sum = g[a][b];
-        for (int k = 0; k < b; ++k) sum -= l[a][k] * l[b][k];
-        l[a][b] = a == b ? std::sqrt(sum) : sum / l[b][b];
-      }
-    long double inv[3][3] = {};
-    for (int a = 0; a < 3; ++a) {
-      inv[a][a] = 1.0L / l[a][a];
-      for (int b = 0; b < a; ++b) {
-        long double sum = 0.0L;
-        for (int k = b; k < a; ++k) sum += l[a][k] * inv[k][b];
-        inv[a][b] = -sum / l[a][a];
-      }
-    }
-    std::array<double, 6>& out = anchored_whiten_[static_cast<std::size_t>(n)];
-    int e = 0;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b <= a; ++b) out[static_cast<std::size_t>(e++)] = static_cast<double>(inv[a][b]);
+    anchored_whiten_[static_cast<std::size_t>(n)] = inverse_cholesky_factor<3, 6>(g);
   }
   // The anchored residual adds |x[j]|^2 n and 2 x[j] . sum x to the interior's square: its
   // rounding is within a few units of 2^-52 of the largest square any n frames and x[j] make,
