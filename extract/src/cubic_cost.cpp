@@ -42,6 +42,20 @@ base::ChannelMatrix varying_part(const base::ChannelMatrix& values) {
 using Sums = Eigen::Map<Eigen::ArrayXd>;
 using ConstSums = Eigen::Map<const Eigen::ArrayXd>;
 
+// Sums of the powers 0..6 of the values added so far, in long double: the Gram matrices of the
+// fits over n frames need sum over w < n of w^k.
+struct PowerSums {
+  std::array<long double, 7> sums{};
+  void add(long double value) {
+    long double power = 1.0L;
+    for (long double& sum : sums) {
+      sum += power;
+      power *= value;
+    }
+  }
+  long double operator[](std::size_t k) const { return sums[k]; }
+};
+
 // The inverse of the Cholesky factor of a small Gram matrix g = L L' (lower triangular, row by
 // row), in long double, its lower triangle packed row-major into doubles.
 template <int N, std::size_t Packed>
@@ -125,14 +139,9 @@ CubicCost::CubicCost(const base::ChannelMatrix& values)
   // Per length L >= 3 the sums over the interior k = 1..L-1 of s^m, s = k / L (m = 0..6), in
   // long double: the tangent terms' normal matrix combines them with alternating signs.
   terms_.assign(static_cast<std::size_t>(std::max(frames_, 0)) + 1, LengthTerms{});
-  std::array<long double, 7> power_sums{};  // sum over k = 1 .. L-1 of k^m
+  PowerSums power_sums;  // sum over k = 1 .. L-1 of k^m
   for (int length = 2; length <= frames_; ++length) {
-    const long double k = length - 1;
-    long double kp = 1.0L;
-    for (long double& sum : power_sums) {
-      sum += kp;
-      kp *= k;
-    }
+    power_sums.add(length - 1);
     if (length < 3) continue;
     const long double l = length;
     std::array<long double, 7> p{};
@@ -186,14 +195,9 @@ void CubicCost::build_prefixes() {
   // segment's residual is at most of the clip's total square: 1e-12 of it is far above that.
   bound_margin_ = 1e-12 * static_cast<double>(total);
   whiten_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 10>{});
-  std::array<long double, 7> power_sums{};  // sum over w = 0 .. n-1 of w^k
+  PowerSums power_sums;  // sum over w = 0 .. n-1 of w^k
   for (int n = 1; n <= frames_; ++n) {
-    const long double w = n - 1;
-    long double wp = 1.0L;
-    for (long double& sum : power_sums) {
-      sum += wp;
-      wp *= w;
-    }
+    power_sums.add(n - 1);
     if (n < 5) continue;  // four frames or fewer: a cubic through each, residual 0
     // n^k by products (powl was a tenth of a short clip's set-up).
     std::array<long double, 7> n_power{};
@@ -211,14 +215,9 @@ void CubicCost::build_anchored_terms() {
   // factor of the Gram matrix of (t, t^2, t^3), t = w / n - 1, over w = 0 .. n-1.
   power_sums_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 4>{});
   anchored_whiten_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 6>{});
-  std::array<long double, 7> raw{};  // sum over w = 0 .. n-1 of w^k
+  PowerSums raw;  // sum over w = 0 .. n-1 of w^k
   for (int n = 1; n <= frames_; ++n) {
-    const long double w = n - 1;
-    long double wp = 1.0L;
-    for (long double& sum : raw) {
-      sum += wp;
-      wp *= w;
-    }
+    raw.add(n - 1);
     const long double ln = n;
     // sum (w / n)^k, then the moments of t = w / n - 1: sum t^k = sum_r C(k, r) (-1)^(k-r) p_r.
     std::array<long double, 7> p{};
