@@ -100,6 +100,45 @@ double sanitised_angle(double value, bool wrap) {
   return feature;
 }
 
+// Eq. 1's per-feature differences of two rows, d[k] = a[k] - b[k], wrapped (wrap_degrees) when
+// `wrap`: the same values as taking wrap_degrees of each difference, with the range test for all
+// of them first (branch-free, so vectorisable) and the wrap's call only for a row that needs one
+// (after the time unwrapping, almost none do).
+void feature_differences(const double* a, const double* b, std::size_t count, bool wrap, double* d) {
+  std::size_t k = 0;
+  bool in_range = true;
+#if defined(__SSE2__)
+  // Two at a time: the same subtractions, and the range test as a mask (a NaN fails it).
+  const __m128d low = _mm_set1_pd(-180.0), high = _mm_set1_pd(180.0);
+  __m128d all_in = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  for (; k + 2 <= count; k += 2) {
+    const __m128d difference = _mm_sub_pd(_mm_loadu_pd(a + k), _mm_loadu_pd(b + k));
+    _mm_storeu_pd(d + k, difference);
+    all_in = _mm_and_pd(all_in, _mm_and_pd(_mm_cmpgt_pd(difference, low), _mm_cmple_pd(difference, high)));
+  }
+  in_range = _mm_movemask_pd(all_in) == 3;
+#endif
+  for (; k < count; ++k) {
+    d[k] = a[k] - b[k];
+    in_range &= (d[k] > -180.0) & (d[k] <= 180.0);
+  }
+  if (!wrap || in_range) return;
+  for (k = 0; k < count; ++k) d[k] = wrap_degrees(d[k]);
+}
+
+// || a_t - b_t ||^2 of one joint from its features' differences: joint_squared_norm's products,
+// added in the same order.
+double squared_norm_of_differences(const double* d, int count) {
+  if (count == 3) return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  double squared = 0.0;
+  for (int k = 0; k < count; ++k) squared += d[k] * d[k];
+  return squared;
+}
+
+// Differences of up to this many features go on the stack (CMU's skeletons have under 100);
+// wider rows take the joint-by-joint norm.
+constexpr std::size_t kDifferenceBlock = 512;
+
 }  // namespace
 
 FrameFeatures::FrameFeatures(const base::MotionData& motion, AngleDifference difference, int first_frame,
@@ -135,6 +174,14 @@ FrameFeatures::FrameFeatures(const base::MotionData& motion, AngleDifference dif
   // norms, then their roots two at a time).
   const auto adjacent_norms_to = [&](Eigen::Index f) {
     double* norms = adjacent_norms_.row(f - 1).data();
+    if (metric_ != FrameMetric::Rotation && columns_.size() <= kDifferenceBlock) {
+      double differences[kDifferenceBlock];
+      feature_differences(values_.row(f - 1).data(), values_.row(f).data(), columns_.size(), wrap_, differences);
+      for (std::size_t g = 0; g < groups_.size(); ++g)
+        norms[g] = squared_norm_of_differences(differences + groups_[g].offset, groups_[g].count);
+      square_roots(norms, groups_.size());
+      return;
+    }
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       const double* a = values_.row(f - 1).data() + groups_[g].offset;
       const double* b = values_.row(f).data() + groups_[g].offset;
@@ -184,14 +231,28 @@ FrameFeatures::FrameFeatures(const base::MotionData& motion, AngleDifference dif
     // One pass, frame by frame: a frame's unwrapping and norms read only the previous frame's
     // final row, still in cache (three passes over the clip's features were a fifth of the time
     // of ISODATA on 01_01).
+    // Both steps test a whole row first, branch-free, and take the per-value path (fmod, the
+    // wrap's call) only for a row that needs it: the same values, without a branch per value.
+    const double plain_limit = wrap_ ? 360.0 : 1e15;  // sanitised_angle keeps |value| below it
+    const std::size_t width = columns_.size();
+    std::vector<double> steps(width);
     for (Eigen::Index f = 0; f < frames; ++f) {
       double* row = values_.row(f).data();
-      for (std::size_t c = 0; c < columns_.size(); ++c)
-        row[c] = sanitised_angle(motion.channels(first_frame_ + f, columns_[c]), wrap_);
+      const double* channels = motion.channels.row(first_frame_ + f).data();
+      bool plain = true;
+      for (std::size_t c = 0; c < width; ++c) {
+        row[c] = channels[columns_[c]];
+        plain &= std::abs(row[c]) < plain_limit;  // false for NaN and infinities too
+      }
+      if (!plain)
+        for (std::size_t c = 0; c < width; ++c)
+          row[c] = sanitised_angle(motion.channels(first_frame_ + f, columns_[c]), wrap_);
       if (f == 0) continue;
       const double* previous = values_.row(f - 1).data();
-      if (wrap_)
-        for (std::size_t c = 0; c < columns_.size(); ++c) row[c] = previous[c] + wrap_degrees(row[c] - previous[c]);
+      if (wrap_) {
+        feature_differences(row, previous, width, true, steps.data());
+        for (std::size_t c = 0; c < width; ++c) row[c] = previous[c] + steps[c];
+      }
       adjacent_norms_to(f);
     }
   }
@@ -251,6 +312,22 @@ double FrameDistance::euler_sum(const double* a, const double* b, bool weighted)
   constexpr std::size_t kBlock = 64;
   double norms[kBlock];
   double total = 0.0;
+  const std::size_t width = feature_weights_.size();
+  if (width <= kDifferenceBlock) {
+    // Every feature's difference first (feature_differences: no branch per value), then the
+    // same three passes over the block's norms.
+    double differences[kDifferenceBlock];
+    feature_differences(a, b, width, wrap_, differences);
+    for (std::size_t begin = 0; begin < groups.size(); begin += kBlock) {
+      const std::size_t count = std::min(kBlock, groups.size() - begin);
+      const WeightedGroup* block = groups.data() + begin;
+      for (std::size_t g = 0; g < count; ++g)
+        norms[g] = squared_norm_of_differences(differences + block[g].offset, block[g].count);
+      square_roots(norms, count);
+      for (std::size_t g = 0; g < count; ++g) total += (weighted ? block[g].weight : 1.0) * norms[g];
+    }
+    return total;
+  }
   for (std::size_t begin = 0; begin < groups.size(); begin += kBlock) {
     const std::size_t count = std::min(kBlock, groups.size() - begin);
     const WeightedGroup* block = groups.data() + begin;
