@@ -116,14 +116,21 @@ SegmentSet segments_within(const SegmentCost& cost, double bound, int max_length
   });
   std::int64_t total = 0;
   for (const Run& run : kept) total += static_cast<std::int64_t>(run.start.size());
-  set.start.reserve(static_cast<size_t>(total));
-  set.cost.reserve(static_cast<size_t>(total));
+  if (kept.size() > 1) {
+    set.start.reserve(static_cast<size_t>(total));
+    set.cost.reserve(static_cast<size_t>(total));
+  }
   int j = 1;
   std::int64_t offset = 0;
   for (Run& run : kept) {
     for (const std::int64_t count : run.count) {
       set.offset[static_cast<size_t>(j++)] = offset;
       offset += count;
+    }
+    if (kept.size() == 1) {  // one thread: the run's vectors are the set's, no copy
+      set.start = std::move(run.start);
+      set.cost = std::move(run.cost);
+      break;
     }
     set.start.insert(set.start.end(), run.start.begin(), run.start.end());
     set.cost.insert(set.cost.end(), run.cost.begin(), run.cost.end());
