@@ -368,8 +368,12 @@ std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Pri
                     range_min[static_cast<size_t>(k)][static_cast<size_t>(hi - (1 << k) + 1)]);
   };
 
+  // A range's bounds at (hi, j), once computed: the right half of a split range has the same
+  // hi, so its bounds are its parent's (the same values, not computed again). NaN: not yet.
   struct Range {
     int lo, hi;
+    double quick = std::numeric_limits<double>::quiet_NaN();
+    double anchored = std::numeric_limits<double>::quiet_NaN();
   };
   // Each end's search is independent of the others': ends in chunks, on the workers when there
   // are some, each chunk's segments kept apart and joined in the order of the ends.
@@ -394,12 +398,20 @@ std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Pri
         if (first_start > last_start) continue;
         stack.assign(1, Range{first_start, last_start});
         while (!stack.empty()) {
-          const Range range = stack.back();
+          Range range = stack.back();
           stack.pop_back();
+          const auto quick = [&] {
+            if (std::isnan(range.quick)) range.quick = cost.quick_lower_bound(range.hi, j);
+            return range.quick;
+          };
+          const auto anchored = [&] {
+            if (std::isnan(range.anchored)) range.anchored = cost.end_anchored_lower_bound(range.hi, j);
+            return range.anchored;
+          };
           if (range.lo == range.hi) {  // one start: the test of a plain scan
             const int i = range.lo;
-            if (priced.value[i] + cost.quick_lower_bound(i, j) + price >= target) continue;
-            if (priced.value[i] + cost.end_anchored_lower_bound(i, j) + price >= target) continue;
+            if (priced.value[i] + quick() + price >= target) continue;
+            if (priced.value[i] + anchored() + price >= target) continue;
             ++out.checked;
             const double c = cost.segment(i, j);
             if (priced.value[i] + c + price < target - tolerance) out.relaxing.push_back({i, j, c});
@@ -407,11 +419,11 @@ std::vector<Segment> long_segments_that_relax(const SegmentCost& cost, const Pri
           }
           // Skip the range when a bound proves no start in it relaxes: the quick one first.
           const double lowest_value = min_over(range.lo, range.hi);
-          if (lowest_value + cost.quick_lower_bound(range.hi, j) + price >= target) continue;
-          if (lowest_value + cost.end_anchored_lower_bound(range.hi, j) + price >= target) continue;
+          if (lowest_value + quick() + price >= target) continue;
+          if (lowest_value + anchored() + price >= target) continue;
           const int mid = (range.lo + range.hi) / 2;
           stack.push_back({range.lo, mid});
-          stack.push_back({mid + 1, range.hi});
+          stack.push_back({mid + 1, range.hi, range.quick, range.anchored});
         }
       }
     }
