@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Whether two builds give the same results, bit for bit, on the Debian CMU clips: `extract --json`
-# under thirteen settings, `compare --json`, `batch` (every clip's JSON and summary.csv), `reduce`
+# under sixteen settings (three of them cubic), `compare --json`, `batch` (every clip's JSON and summary.csv), `reduce`
 # (the BVH bytes, keys only and resampled), `table`, `info` and two error messages. The wall times
 # (time_ms and the table's time column) are left out. For a change that must not move a number
 # (a refactoring): build the previous commit in a second folder, then
@@ -28,7 +28,9 @@ untimed() { jq -S 'walk(if type == "object" then del(.time_ms) else . end)'; }
 
 settings=("" "--method uniform" "--method optimal" "--method kmeans --keys 40" "--interp slerp"
   "--max-error 2cm" "--max-error 3deg" "--weights equal" "--distance rotation" "--clusters pose"
-  "--tpose keep --glitches keep" "--euler-filter off" "--method optimal --interp slerp --keys 30")
+  "--tpose keep --glitches keep" "--euler-filter off" "--method optimal --interp slerp --keys 30"
+  "--method optimal --interp cubic" "--method optimal --interp cubic --keys 40 --pin 100,900"
+  "--interp cubic --max-error 1cm")
 for clip in "${clips[@]}"; do
   file=$cmu/$clip.bvh
   for args in "${settings[@]}"; do

@@ -34,12 +34,7 @@ base::ChannelMatrix varying_part(const base::ChannelMatrix& values) {
   return out;
 }
 
-// One start's running sums over its interior frames k = 1, 2, ...: Z_m = sum k^m (x[i+k] - x[i])
-// for m = 1..3 and |z|^2 summed over the columns; the tangent terms of the fit follow from them at
-// any end (the Hermite's residual is that of the chord, r = z - s d with d = x[j] - x[i], minus
-// its projection on the two tangent terms u = L h10(s), v = L h11(s)). Stored in one row:
-// [Z1 | Z2 | Z3 | |z|^2], 3 D + 1 values.
-using Sums = Eigen::Map<Eigen::ArrayXd>;
+// A row of values, as an array.
 using ConstSums = Eigen::Map<const Eigen::ArrayXd>;
 
 // Sums of the powers 0..6 of the values added so far, in long double: the Gram matrices of the
@@ -166,6 +161,18 @@ CubicCost::CubicCost(const base::ChannelMatrix& values)
     t.v_d = static_cast<double>(l * (p[3] - p[4]));
     t.r_z1 = static_cast<double>(-2.0L / l);
     t.r_d = static_cast<double>(p[2]);
+    // The projection inv_uu bu.bu + 2 inv_uv bu.bv + inv_vv bv.bv with bu = U . (Z1, Z2, Z3, d)
+    // and bv = V . (Z1, Z2, Z3, d) is sum over a, b of Q_ab (w_a . w_b), Q = inv_uu U U' +
+    // inv_uv (U V' + V U') + inv_vv V V'; the chord adds r_z1 Z1.d + r_d d.d.
+    const long double iuu = vv / det, iuv = -uv / det, ivv = uu / det;
+    const long double u[4] = {1.0L, -2.0L / l, 1.0L / (l * l), -l * (p[2] - 2 * p[3] + p[4])};
+    const long double v[4] = {0.0L, -1.0L / l, 1.0L / (l * l), l * (p[3] - p[4])};
+    const auto q = [&](int a, int b) { return iuu * u[a] * u[b] + iuv * (u[a] * v[b] + v[a] * u[b]) + ivv * v[a] * v[b]; };
+    t.gram = {static_cast<double>(-q(0, 0)),         static_cast<double>(-2 * q(0, 1)),
+              static_cast<double>(-2 * q(0, 2)),     static_cast<double>(-q(1, 1)),
+              static_cast<double>(-2 * q(1, 2)),     static_cast<double>(-q(2, 2)),
+              static_cast<double>(-2.0L / l - 2 * q(0, 3)), static_cast<double>(-2 * q(1, 3)),
+              static_cast<double>(-2 * q(2, 3)),     static_cast<double>(p[2] - q(3, 3))};
   }
   build_levels();
   build_prefixes();
@@ -382,48 +389,22 @@ double CubicCost::end_anchored_lower_bound(int i, int j) const {
 
 namespace {
 
-// The fitted Hermite's residual of start i at end j, from its running sums over k = 1..j-i-1.
-// The chord d and the two tangent terms are evaluated once into `scratch` (three aligned arrays
-// of length D) rather than once per sum that reads them: the same values (each is the same
-// expression per column), and the sums over them reduce in the same order (Eigen starts the
-// packets of an aligned array at its first element, as it does for an expression).
-struct Scratch {
-  Eigen::ArrayXd d, bu, bv;
-};
-template <typename Terms>
-double evaluate(const base::ChannelMatrix& x, int columns, int i, int j, const Terms& t, const double* sums,
-                Scratch& scratch) {
-  const ConstSums xi(x.data() + static_cast<long>(i) * columns, columns);
-  const ConstSums xj(x.data() + static_cast<long>(j) * columns, columns);
-  const ConstSums z1(sums, columns), z2(sums + columns, columns), z3(sums + 2 * columns, columns);
-  const double zz = sums[3 * columns];
-  Eigen::ArrayXd& d = scratch.d;
-  Eigen::ArrayXd& bu = scratch.bu;
-  Eigen::ArrayXd& bv = scratch.bv;
-  d = xj - xi;
-  bu = z1 + t.u_z2 * z2 + t.u_z3 * z3 + t.u_d * d;
-  bv = t.v_z2 * z2 + t.v_z3 * z3 + t.v_d * d;
-  const double chord = zz + t.r_z1 * (d * z1).sum() + t.r_d * d.square().sum();
-  const double projection =
-      t.inv_uu * bu.square().sum() + 2.0 * t.inv_uv * (bu * bv).sum() + t.inv_vv * bv.square().sum();
-  return std::max(0.0, chord - projection);
-}
+// One start's running state over its interior frames k = 1, 2, ..., in one row of
+// 3 D + 7 values: the sums Z_m = sum k^m (x[i+k] - x[i]) (m = 1..3, D values each), then
+// |z|^2 summed over the columns and the six products Z_m . Z_n (m <= n) over the columns. The
+// residual at an end j (L = j - i, d = x[j] - x[i]) is a fixed combination, per L, of |z|^2,
+// those six, Z_m . d and d . d (LengthTerms::gram), so evaluating an end takes four products
+// over the columns, and adding frame j to the interior (k = L, step d) updates the six from the
+// same four: Z_m . Z_n grows by L^n Z_m . d + L^m Z_n . d + L^(m+n) d . d.
+constexpr int kStateScalars = 7;
+enum : int { kZZ = 0, kS11, kS12, kS13, kS22, kS23, kS33 };
 
-// evaluate() and the next end's accumulate() in one pass over the columns, for segment_block's
-// runs of ends: the same values bit for bit, without the three scratch arrays and the eight
-// passes. Each of evaluate()'s five sums is reduced in the order Eigen 3.4's sum() takes over an
-// expression of D values (Redux.h, the linear vectorized traversal with packets of two from index
-// 0): packets 0, 4, 8, ... into one accumulator and 2, 6, 10, ... into another, the two added,
-// the packet left over (D mod 4 >= 2) added, the two lanes added, then the last value of an odd
-// D (D = 1: that value alone). Every value is the same expression as evaluate()'s, operation for
-// operation (no contraction into FMA: the build targets plain x86-64 and SSE2). The tests compare
-// it with segment() on every D mod 4. `extend`: frame j (k = j - i) also joins the running sums,
-// as accumulate() adds it before end j + 1.
 #if defined(__SSE2__)
 using Packet = __m128d;
 inline Packet load(const double* p) { return _mm_loadu_pd(p); }
 inline void store(double* p, Packet v) { _mm_storeu_pd(p, v); }
 inline Packet splat(double v) { return _mm_set1_pd(v); }
+inline Packet zero() { return _mm_setzero_pd(); }
 // +, - and * are the compiler's own on __m128d: addpd, subpd, mulpd.
 inline double lane_sum(Packet v) { return _mm_cvtsd_f64(_mm_add_sd(v, _mm_unpackhi_pd(v, v))); }
 #else
@@ -433,117 +414,87 @@ struct Packet {
 inline Packet load(const double* p) { return {p[0], p[1]}; }
 inline void store(double* p, Packet v) { p[0] = v.lo, p[1] = v.hi; }
 inline Packet splat(double v) { return {v, v}; }
+inline Packet zero() { return {0.0, 0.0}; }
 inline Packet operator+(Packet a, Packet b) { return {a.lo + b.lo, a.hi + b.hi}; }
 inline Packet operator-(Packet a, Packet b) { return {a.lo - b.lo, a.hi - b.hi}; }
 inline Packet operator*(Packet a, Packet b) { return {a.lo * b.lo, a.hi * b.hi}; }
 inline double lane_sum(Packet v) { return v.lo + v.hi; }
 #endif
 
-// evaluate()'s five sums, d.z1, d.d, bu.bu, bu.bv and bv.bv: per packet of two columns, and totals.
-struct FivePackets {
-  Packet chord_cross, chord_square, uu, uv, vv;
-  FivePackets& operator+=(const FivePackets& o) {
-    chord_cross = chord_cross + o.chord_cross;
-    chord_square = chord_square + o.chord_square;
-    uu = uu + o.uu;
-    uv = uv + o.uv;
-    vv = vv + o.vv;
-    return *this;
-  }
-};
-struct FiveValues {
-  double chord_cross = 0, chord_square = 0, uu = 0, uv = 0, vv = 0;
-  FiveValues& operator+=(const FiveValues& o) {
-    chord_cross += o.chord_cross;
-    chord_square += o.chord_square;
-    uu += o.uu;
-    uv += o.uv;
-    vv += o.vv;
-    return *this;
-  }
+// Z_1 . d, Z_2 . d, Z_3 . d and d . d over the columns.
+struct StepProducts {
+  double z1d = 0, z2d = 0, z3d = 0, dd = 0;
 };
 
-template <typename Terms>
-double evaluate_and_extend(const double* xi, const double* xj, double* sums, int columns, const Terms& t,
-                           bool extend, int k) {
-  double* z1 = sums;
-  double* z2 = sums + columns;
-  double* z3 = sums + 2 * columns;
-  const double zz = sums[3 * columns];
+// The four products of the step d = x[i+k] - x[i] with the current sums, in one pass over the
+// columns (packets of two, two accumulators, then the odd column); with `extend`, the step also
+// joins the sums (Z_m += k^m d) in the same pass and the state's seven scalars are updated from
+// the products. segment() and segment_block() both go through it, so they give the same values
+// bit for bit.
+StepProducts step(const double* xi, const double* xk, double* state, int columns, int k, bool extend) {
+  double* z1 = state;
+  double* z2 = state + columns;
+  double* z3 = state + 2 * columns;
   const double kd = k;
-  const double k2 = kd * kd, k3 = kd * kd * kd;
-  // The terms in locals: the stores to the sums could alias `t` for the compiler, which would
-  // then reload them on every packet.
-  const Packet u_z2 = splat(t.u_z2), u_z3 = splat(t.u_z3), u_d = splat(t.u_d);
-  const Packet v_z2 = splat(t.v_z2), v_z3 = splat(t.v_z3), v_d = splat(t.v_d);
+  const double k2 = kd * kd, k3 = k2 * kd;
   const Packet p1 = splat(kd), p2 = splat(k2), p3 = splat(k3);
-  const auto packet_at = [&](int c) {
-    const Packet d = load(xj + c) - load(xi + c);
+  struct Acc {
+    Packet z1d = zero(), z2d = zero(), z3d = zero(), dd = zero();
+  } even, odd;
+  const auto packet_at = [&](int c, Acc& acc) {
+    const Packet d = load(xk + c) - load(xi + c);
     const Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
-    const Packet bu = ((a1 + u_z2 * a2) + u_z3 * a3) + u_d * d;
-    const Packet bv = (v_z2 * a2 + v_z3 * a3) + v_d * d;
+    acc.z1d = acc.z1d + a1 * d;
+    acc.z2d = acc.z2d + a2 * d;
+    acc.z3d = acc.z3d + a3 * d;
+    acc.dd = acc.dd + d * d;
     if (extend) {
       store(z1 + c, a1 + p1 * d);
       store(z2 + c, a2 + p2 * d);
       store(z3 + c, a3 + p3 * d);
     }
-    return FivePackets{d * a1, d * d, bu * bu, bu * bv, bv * bv};
-  };
-  const auto value_at = [&](int c) {
-    const double d = xj[c] - xi[c];
-    const double a1 = z1[c], a2 = z2[c], a3 = z3[c];
-    const double bu = ((a1 + t.u_z2 * a2) + t.u_z3 * a3) + t.u_d * d;
-    const double bv = (t.v_z2 * a2 + t.v_z3 * a3) + t.v_d * d;
-    if (extend) {
-      z1[c] = a1 + kd * d;
-      z2[c] = a2 + k2 * d;
-      z3[c] = a3 + k3 * d;
-    }
-    return FiveValues{d * a1, d * d, bu * bu, bu * bv, bv * bv};
   };
   const int pairs_end = columns / 2 * 2, quads_end = columns / 4 * 4;
-  FiveValues total;
-  if (pairs_end == 0) {
-    total = value_at(0);
-  } else {
-    FivePackets first = packet_at(0);
-    if (pairs_end > 2) {
-      FivePackets second = packet_at(2);
-      for (int c = 4; c < quads_end; c += 4) {
-        first += packet_at(c);
-        second += packet_at(c + 2);
-      }
-      first += second;
-      if (pairs_end > quads_end) first += packet_at(quads_end);
-    }
-    total = {lane_sum(first.chord_cross), lane_sum(first.chord_square), lane_sum(first.uu), lane_sum(first.uv),
-             lane_sum(first.vv)};
-    for (int c = pairs_end; c < columns; ++c) total += value_at(c);
+  for (int c = 0; c < quads_end; c += 4) {
+    packet_at(c, even);
+    packet_at(c + 2, odd);
   }
-  if (extend) sums[3 * columns] = zz + total.chord_square;
-  const double chord = zz + t.r_z1 * total.chord_cross + t.r_d * total.chord_square;
-  const double projection = t.inv_uu * total.uu + 2.0 * t.inv_uv * total.uv + t.inv_vv * total.vv;
-  return std::max(0.0, chord - projection);
+  if (pairs_end > quads_end) packet_at(quads_end, even);
+  StepProducts out{lane_sum(even.z1d + odd.z1d), lane_sum(even.z2d + odd.z2d), lane_sum(even.z3d + odd.z3d),
+                   lane_sum(even.dd + odd.dd)};
+  for (int c = pairs_end; c < columns; ++c) {
+    const double d = xk[c] - xi[c];
+    out.z1d += z1[c] * d;
+    out.z2d += z2[c] * d;
+    out.z3d += z3[c] * d;
+    out.dd += d * d;
+    if (extend) {
+      z1[c] += kd * d;
+      z2[c] += k2 * d;
+      z3[c] += k3 * d;
+    }
+  }
+  if (extend) {
+    double* s = state + 3 * columns;
+    const double k4 = k2 * k2, k5 = k4 * kd, k6 = k3 * k3;
+    s[kZZ] += out.dd;
+    s[kS11] += 2.0 * kd * out.z1d + k2 * out.dd;
+    s[kS12] += k2 * out.z1d + kd * out.z2d + k3 * out.dd;
+    s[kS13] += k3 * out.z1d + kd * out.z3d + k4 * out.dd;
+    s[kS22] += 2.0 * k2 * out.z2d + k4 * out.dd;
+    s[kS23] += k3 * out.z2d + k2 * out.z3d + k5 * out.dd;
+    s[kS33] += 2.0 * k3 * out.z3d + k6 * out.dd;
+  }
+  return out;
 }
 
-// Frame i + k joins start i's interior. The step z is taken once into `scratch.d` and the three
-// sums updated in one pass over it: the same values as one pass per sum.
-void accumulate(const base::ChannelMatrix& x, int columns, int i, int k, double* sums, Scratch& scratch) {
-  const ConstSums xi(x.data() + static_cast<long>(i) * columns, columns);
-  const ConstSums xk(x.data() + static_cast<long>(i + k) * columns, columns);
-  const double kd = k;
-  const double k2 = kd * kd, k3 = kd * kd * kd;
-  Eigen::ArrayXd& z = scratch.d;
-  z = xk - xi;
-  double* z1 = sums;
-  double* z2 = sums + columns;
-  double* z3 = sums + 2 * columns;
-  for (int c = 0; c < columns; ++c) {
-    z1[c] += kd * z[c];
-    z2[c] += k2 * z[c];
-    z3[c] += k3 * z[c];
-  }
-  sums[3 * columns] += z.square().sum();
+// The residual at the end of length L from the state before its end frame joins and that
+// frame's products.
+double residual(const double* scalars, const StepProducts& p, const std::array<double, 10>& g) {
+  const double value = scalars[kZZ] + g[0] * scalars[kS11] + g[1] * scalars[kS12] + g[2] * scalars[kS13] +
+                       g[3] * scalars[kS22] + g[4] * scalars[kS23] + g[5] * scalars[kS33] + g[6] * p.z1d +
+                       g[7] * p.z2d + g[8] * p.z3d + g[9] * p.dd;
+  return std::max(0.0, value);
 }
 
 }  // namespace
@@ -551,10 +502,11 @@ void accumulate(const base::ChannelMatrix& x, int columns, int i, int k, double*
 double CubicCost::segment(int i, int j) const {
   if (j - i <= 2 || columns_ == 0) return 0.0;  // one interior frame: the two tangents fit it
   if (j - i > kLongSegment) return long_segment(i, j);
-  std::vector<double> sums(3 * static_cast<std::size_t>(columns_) + 1, 0.0);
-  Scratch scratch;
-  for (int k = 1; k < j - i; ++k) accumulate(centred_, columns_, i, k, sums.data(), scratch);
-  return evaluate(centred_, columns_, i, j, terms_[static_cast<std::size_t>(j - i)], sums.data(), scratch);
+  std::vector<double> state(3 * static_cast<std::size_t>(columns_) + kStateScalars, 0.0);
+  const double* xi = row(i);
+  for (int k = 1; k < j - i; ++k) step(xi, row(i + k), state.data(), columns_, k, true);
+  const StepProducts last = step(xi, row(j), state.data(), columns_, j - i, false);
+  return residual(state.data() + 3 * columns_, last, terms_[static_cast<std::size_t>(j - i)].gram);
 }
 
 double CubicCost::long_segment(int i, int j) const {
@@ -598,10 +550,10 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
   if (out.rows() < m || out.cols() != b) out.resize(std::max<Eigen::Index>(m, 2 * out.rows()), b);
   out.topRows(m).setZero();
   if (columns_ == 0) return;
-  // Each start's sums are kept between calls (blocks come with increasing ends), in a slot of its
-  // own: start i in slot i mod slots. The sums are the same operations in the same order as
-  // segment()'s, so the values are the same bit for bit.
-  const int width = 3 * columns_ + 1;
+  // Each start's state is kept between calls (blocks come with increasing ends), in a slot of its
+  // own: start i in slot i mod slots. The steps are segment()'s, in the same order, so the values
+  // are the same bit for bit.
+  const int width = 3 * columns_ + kStateScalars;
   const int slots = static_cast<int>(workspace.running.rows());
   if (slots < m || workspace.running.cols() != width) {
     const int grown = std::max(m, 2 * slots);
@@ -610,25 +562,31 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
     workspace.running_count.assign(static_cast<std::size_t>(grown), 0);
   }
   const int capacity = static_cast<int>(workspace.running.rows());
-  Scratch scratch;
   for (int r = 0; r < m; ++r) {
     const int i = first + r;
     const auto slot = static_cast<std::size_t>(i % capacity);
-    double* sums = workspace.running.row(static_cast<Eigen::Index>(slot)).data();
+    double* state = workspace.running.row(static_cast<Eigen::Index>(slot)).data();
     int& summed = workspace.running_count[slot];
     const int needed_first = std::max(j0, i + 3) - i - 1;  // frames the first end needs
     if (workspace.running_start[slot] != i || summed > needed_first) {
       workspace.running_start[slot] = i;
       summed = 0;
-      std::fill(sums, sums + width, 0.0);
+      std::fill(state, state + width, 0.0);
     }
-    // The running sums grow by one frame per end: end j needs k = 1 .. j - i - 1.
-    // After the first end, each end's evaluation adds its own end frame for the next one.
+    // The interior grows by one frame per end: end j needs k = 1 .. j - i - 1. After the first
+    // end, each end's step adds its own frame for the next one.
     const double* xi = row(i);
     for (int j = std::max(j0, i + 3); j < j1; ++j) {
-      while (summed < j - i - 1) accumulate(centred_, columns_, i, ++summed, sums, scratch);
+      while (summed < j - i - 1) {
+        ++summed;
+        step(xi, row(i + summed), state, columns_, summed, true);
+      }
       const bool extend = j + 1 < j1;
-      out(r, j - j0) = evaluate_and_extend(xi, row(j), sums, columns_, terms_[static_cast<std::size_t>(j - i)], extend, j - i);
+      // The residual reads the scalars before the step updates them.
+      double scalars[kStateScalars];
+      std::copy(state + 3 * columns_, state + width, scalars);
+      const StepProducts products = step(xi, row(j), state, columns_, j - i, extend);
+      out(r, j - j0) = residual(scalars, products, terms_[static_cast<std::size_t>(j - i)].gram);
       summed += extend ? 1 : 0;
     }
   }

@@ -108,12 +108,17 @@ class CubicCost : public SegmentCost {
   ChordCost chord_;
   std::vector<Level> levels_;    // block sizes 8, 16, 32, ...
   // Per segment length L: the 2 x 2 normal matrix of the Hermite's tangent terms, inverted, and
-  // the coefficients that turn the running sums into the tangent terms' right-hand sides.
+  // the coefficients that turn the running sums into the tangent terms' right-hand sides (what
+  // long_segment evaluates per column), and the same residual in products over the columns.
   struct LengthTerms {
     double inv_uu = 0.0, inv_uv = 0.0, inv_vv = 0.0;
     double u_z2 = 0.0, u_z3 = 0.0, u_d = 0.0;  // b_u = Z1 + u_z2 Z2 + u_z3 Z3 + u_d d
     double v_z2 = 0.0, v_z3 = 0.0, v_d = 0.0;  // b_v = v_z2 Z2 + v_z3 Z3 + v_d d
     double r_z1 = 0.0, r_d = 0.0;              // |r|^2 = |z|^2 + r_z1 d.Z1 + r_d |d|^2
+    // The residual as |z|^2 plus these times (Z1.Z1, Z1.Z2, Z1.Z3, Z2.Z2, Z2.Z3, Z3.Z3, Z1.d,
+    // Z2.d, Z3.d, d.d), the products summed over the columns: |r|^2 less the projection on the
+    // tangent terms, expanded (what segment_block evaluates).
+    std::array<double, 10> gram{};
   };
   std::vector<LengthTerms> terms_;
   // segment_lower_bound's sums: prefix_[m](t, c) = sum over u < t of u^m x[u][c] (m = 0..3) and
