@@ -175,30 +175,16 @@ CubicCost::CubicCost(const base::ChannelMatrix& values)
               static_cast<double>(-2 * q(2, 3)),     static_cast<double>(p[2] - q(3, 3))};
   }
   build_levels();
-  build_prefixes();
+  build_whitening();
   build_chunks();
   build_anchored_terms();
 }
 
-void CubicCost::build_prefixes() {
-  const std::size_t stride = static_cast<std::size_t>(columns_);
-  for (auto& prefix : prefix_) prefix.assign((static_cast<std::size_t>(frames_) + 1) * stride, 0.0L);
+void CubicCost::build_whitening() {
   long double total = 0.0L;
-  for (int t = 0; t < frames_; ++t) {
-    const long double u = t;
-    const std::size_t here = static_cast<std::size_t>(t) * stride, next = here + stride;
-    for (int c = 0; c < columns_; ++c) {
-      const long double x = centred_(t, c);
-      long double power = x;
-      for (int m = 0; m < 4; ++m) {
-        prefix_[m][next + c] = prefix_[m][here + c] + power;
-        power *= u;
-      }
-      prefix_[4][next + c] = prefix_[4][here + c] + x * x;
-      total += x * x;
-    }
-  }
-  // The sums above are within a few units of N * 2^-64 of their magnitudes; what cancels in a
+  for (int t = 0; t < frames_; ++t) total += static_cast<long double>(RowMap(row(t), columns_).square().sum());
+  // The chunk moments are within a few units of 2^-53 of their magnitudes (the whole chunks of a
+  // long interior, about frame 0, lose at most (N / kChunk)^3 of that); what cancels in a
   // segment's residual is at most of the clip's total square: 1e-12 of it is far above that.
   bound_margin_ = 1e-12 * static_cast<double>(total);
   whiten_.assign(static_cast<std::size_t>(frames_) + 1, std::array<double, 10>{});
@@ -291,7 +277,7 @@ void CubicCost::build_chunks() {
   }
 }
 
-void CubicCost::interior_moments(int i, int j, InteriorMoments& out) const {
+void CubicCost::interior_moments(int i, int j, InteriorMoments& out, bool chunk_by_chunk) const {
   const int first = i + 1;
   // The interior's moments about its first frame, from at most three parts: the rest of the
   // first chunk, the whole chunks between (about frame 0: only for interiors longer than a
@@ -322,7 +308,13 @@ void CubicCost::interior_moments(int i, int j, InteriorMoments& out) const {
     add(local(0, g1, kChunk) - local(0, g1, w1), local(1, g1, kChunk) - local(1, g1, w1),
         local(2, g1, kChunk) - local(2, g1, w1), local(3, g1, kChunk) - local(3, g1, w1),
         static_cast<double>(g1) * kChunk);
-    if (g2 > g1 + 1) {
+    if (g2 > g1 + 1 && chunk_by_chunk) {
+      // Each whole chunk about its own first frame, shifted to the interior's: no cancellation
+      // beyond that of the direct sum.
+      for (int g = g1 + 1; g < g2; ++g)
+        add(local(0, g, kChunk), local(1, g, kChunk), local(2, g, kChunk), local(3, g, kChunk),
+            static_cast<double>(g) * kChunk);
+    } else if (g2 > g1 + 1) {
       const auto whole = [&](int m) {
         return chunk_cumulative_[m].row(g2).array() - chunk_cumulative_[m].row(g1 + 1).array();
       };
@@ -510,29 +502,26 @@ double CubicCost::segment(int i, int j) const {
 }
 
 double CubicCost::long_segment(int i, int j) const {
-  // The running sums of segment() from the prefix sums: Z_m = R_m - x_i S_m with
-  // R_m = sum over the interior of (u - i)^m x[u] and S_m = sum of k^m over k = 1 .. L-1, and
-  // |z|^2 = sum x^2 - 2 x_i sum x + (L - 1) x_i^2.
+  // The running sums of segment() from the interior's moments about its first frame i + 1 (the
+  // chunks one by one): with k = w + 1, Z_m = sum_r C(m, r) M_r - x_i S_m, S_m = sum of k^m over
+  // k = 1 .. L-1, and |z|^2 = sum x^2 - 2 x_i . M_0 + (L - 1) x_i^2; the rest in long double.
   const int length = j - i;
   const LengthTerms& t = terms_[static_cast<std::size_t>(length)];
-  const std::size_t stride = static_cast<std::size_t>(columns_);
-  const std::size_t lo = static_cast<std::size_t>(i + 1) * stride, hi = static_cast<std::size_t>(j) * stride;
-  const long double o = i;
+  thread_local InteriorMoments moments;
+  interior_moments(i, j, moments, true);
   const long double k = length - 1;
   const long double s1 = k * (k + 1) / 2, s2 = k * (k + 1) * (2 * k + 1) / 6, s3 = s1 * s1;
+  const double* xi_row = row(i);
+  const double* xj_row = row(j);
   long double chord = 0.0L, uu = 0.0L, uv = 0.0L, vv = 0.0L;
   for (int c = 0; c < columns_; ++c) {
-    const long double d0 = prefix_[0][hi + c] - prefix_[0][lo + c];
-    const long double d1 = prefix_[1][hi + c] - prefix_[1][lo + c];
-    const long double d2 = prefix_[2][hi + c] - prefix_[2][lo + c];
-    const long double d3 = prefix_[3][hi + c] - prefix_[3][lo + c];
-    const long double q = prefix_[4][hi + c] - prefix_[4][lo + c];
-    const long double xi = centred_(i, c);
-    const long double d = static_cast<long double>(centred_(j, c)) - xi;
-    const long double z1 = d1 - o * d0 - xi * s1;
-    const long double z2 = d2 - 2 * o * d1 + o * o * d0 - xi * s2;
-    const long double z3 = d3 - 3 * o * d2 + 3 * o * o * d1 - o * o * o * d0 - xi * s3;
-    const long double zz = q - 2 * xi * d0 + k * xi * xi;
+    const long double m0 = moments.m[0][c], m1 = moments.m[1][c], m2 = moments.m[2][c], m3 = moments.m[3][c];
+    const long double xi = xi_row[c];
+    const long double d = static_cast<long double>(xj_row[c]) - xi;
+    const long double z1 = m1 + m0 - xi * s1;
+    const long double z2 = m2 + 2 * m1 + m0 - xi * s2;
+    const long double z3 = m3 + 3 * m2 + 3 * m1 + m0 - xi * s3;
+    const long double zz = moments.squares[c] - 2 * xi * m0 + k * xi * xi;
     const long double bu = z1 + t.u_z2 * z2 + t.u_z3 * z3 + t.u_d * d;
     const long double bv = t.v_z2 * z2 + t.v_z3 * z3 + t.v_d * d;
     chord += zz + t.r_z1 * d * z1 + t.r_d * d * d;

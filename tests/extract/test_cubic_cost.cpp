@@ -212,12 +212,19 @@ TEST(CubicCost, PinnedOptimumMatchesThePlainProgrammeAndHoldsThePins) {
   }
 }
 
+// The knots are the one key set of that size with no residual: each piece is a Hermite, and a
+// segment over a knot fits only with at most two interior frames, which would take two keys where
+// the knot takes one. (Knots one frame apart, 61 and 62, would tie with 60 and 63, whose segment
+// fits its two interior frames exactly: rounding chose between them.)
 TEST(CubicCost, OptimumFindsTheKnotsOfAPiecewiseHermiteClip) {
-  const std::vector<int> knots{0, 23, 61, 62, 110, 149};
-  const ke::CubicCost cost(piecewise_hermite(150, 4, knots));
+  const std::vector<int> knots{0, 23, 61, 65, 110, 149};
+  const kb::ChannelMatrix values = piecewise_hermite(150, 4, knots);
+  const ke::CubicCost cost(values);
   const ke::OptimalResult best = ke::optimal_keys(cost, 6);
   EXPECT_EQ(best.keys, kb::KeySet(knots.begin(), knots.end()));
-  EXPECT_LT(best.cost, 1e-9);  // rounding only
+  // Rounding only: the residual comes from products of the running sums over the columns, whose
+  // cancellation leaves a few units of 1e-13 of the segments' squares (here about 3e4 in all).
+  EXPECT_LT(best.cost, 1e-12 * values.squaredNorm());
 }
 
 TEST(CubicCost, ValuesAreTheWeightedQuaternionsAndPositions) {

@@ -51,8 +51,9 @@ class CubicCost : public SegmentCost {
   int column_count() const { return columns_; }
 
   // Up to kLongSegment frames, O((j - i) D): the running sums of one start, as segment_block
-  // takes them (the same values). Longer, O(D): the same sums from long double prefix sums,
-  // which lose at most (N / L)^3 of their 64 bits to the shift to segment-local time.
+  // takes them (the same values). Longer, O((L / kChunk + 1) D): the same sums from the moments
+  // of the chunks of kChunk frames the interior covers, each about its own first frame, shifted
+  // to the interior's (no prefix sums over the clip, so nothing cancels with the clip's length).
   static constexpr int kLongSegment = 48;
   double segment(int i, int j) const override;
   void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const override;
@@ -121,13 +122,11 @@ class CubicCost : public SegmentCost {
     std::array<double, 10> gram{};
   };
   std::vector<LengthTerms> terms_;
-  // segment_lower_bound's sums: prefix_[m](t, c) = sum over u < t of u^m x[u][c] (m = 0..3) and
-  // prefix_[4] the same of x^2; whiten_[n] the inverse Cholesky factor of the Gram matrix of
-  // (1, tau, tau^2, tau^3), tau = w / n, over w = 0 .. n-1 (lower triangle, row-major).
-  std::vector<long double> prefix_[5];
+  // whiten_[n]: the inverse Cholesky factor of the Gram matrix of (1, tau, tau^2, tau^3),
+  // tau = w / n, over w = 0 .. n-1 (lower triangle, row-major), for segment_lower_bound.
   std::vector<std::array<double, 10>> whiten_;
   double bound_margin_ = 0.0;
-  void build_prefixes();
+  void build_whitening();
   static constexpr int kChunk = 256;
   base::ChannelMatrix chunk_local_[4], chunk_cumulative_[4], squares_;
   void build_chunks();
@@ -137,7 +136,9 @@ class CubicCost : public SegmentCost {
     Eigen::ArrayXd m[4];
     Eigen::ArrayXd squares;
   };
-  void interior_moments(int i, int j, InteriorMoments& out) const;
+  // `chunk_by_chunk`: the whole chunks between, each about its own first frame, rather than from
+  // the sums about frame 0 (long_segment's precision, O(D) per chunk rather than O(D)).
+  void interior_moments(int i, int j, InteriorMoments& out, bool chunk_by_chunk = false) const;
   double free_fit(const InteriorMoments& moments, int n) const;  // segment_lower_bound's value
   // end_anchored_lower_bound's terms per interior length n: sum over w < n of (w / n)^r
   // (r = 0..3), and the inverse Cholesky factor of the Gram matrix of (t, t^2, t^3) with
