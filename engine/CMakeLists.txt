@@ -36,7 +36,34 @@ target_link_libraries(keyscope_render_scene PUBLIC glm::glm PRIVATE keyscope_war
 if(KEYSCOPE_BUILD_VIEWER)
   find_package(glm REQUIRED CONFIG)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(OSMESA REQUIRED osmesa)
+  # libOSMesa is loaded at run time (dlopen in offscreen_context.cpp), not linked: it brings
+  # libLLVM, whose relocations cost every process tens of ms at start-up though only offscreen
+  # drawing needs it. dlopen takes the soname (what the runtime package installs, e.g.
+  # libOSMesa.so.8), read from the library pkg-config finds; its real file is the fallback.
+  find_library(KEYSCOPE_OSMESA_LIBRARY NAMES ${OSMESA_LIBRARIES} HINTS ${OSMESA_LIBRARY_DIRS}
+    DOC "libOSMesa.so that offscreen_context.cpp dlopens (by its soname)")
+  if(NOT KEYSCOPE_OSMESA_LIBRARY)
+    message(FATAL_ERROR "libOSMesa not found in ${OSMESA_LIBRARY_DIRS}: set KEYSCOPE_OSMESA_LIBRARY")
+  endif()
+  file(REAL_PATH ${KEYSCOPE_OSMESA_LIBRARY} KEYSCOPE_OSMESA_PATH)
+  set(KEYSCOPE_OSMESA_SONAME "")
+  if(CMAKE_OBJDUMP)
+    execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${KEYSCOPE_OSMESA_PATH} OUTPUT_VARIABLE osmesa_headers
+      ERROR_QUIET)
+    if(osmesa_headers MATCHES "SONAME +([^ \n]+)")
+      set(KEYSCOPE_OSMESA_SONAME ${CMAKE_MATCH_1})
+    endif()
+  endif()
+  if(NOT KEYSCOPE_OSMESA_SONAME)  # no objdump: cut libOSMesa.so.8.0.0 to libOSMesa.so.8
+    get_filename_component(osmesa_file ${KEYSCOPE_OSMESA_PATH} NAME)
+    string(REGEX REPLACE "^(.*\\.so\\.[0-9]+).*$" "\\1" KEYSCOPE_OSMESA_SONAME ${osmesa_file})
+  endif()
+  message(STATUS "OSMesa: ${KEYSCOPE_OSMESA_SONAME} (${KEYSCOPE_OSMESA_PATH}), loaded at run time")
+  # osmesa.h's include directories and flags without the library.
+  add_library(keyscope_osmesa_headers INTERFACE)
+  target_include_directories(keyscope_osmesa_headers INTERFACE ${OSMESA_INCLUDE_DIRS})
+  target_compile_options(keyscope_osmesa_headers INTERFACE ${OSMESA_CFLAGS_OTHER})
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -77,11 +104,13 @@ if(KEYSCOPE_BUILD_VIEWER)
   )
   target_include_directories(keyscope_render PUBLIC include)
   target_compile_definitions(keyscope_render PRIVATE
-    KEYSCOPE_SHADER_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}/shaders")
-  # No libGL and no direct gl* calls: GL comes only through the table (gl.hpp). libOSMesa is
-  # linked for its OSMesa* functions; GLFW loads libGL itself for a window.
+    KEYSCOPE_SHADER_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}/shaders"
+    KEYSCOPE_OSMESA_SONAME="${KEYSCOPE_OSMESA_SONAME}"
+    KEYSCOPE_OSMESA_PATH="${KEYSCOPE_OSMESA_PATH}")
+  # No libGL, no libOSMesa and no direct gl* calls: GL comes only through the table (gl.hpp).
+  # OffscreenContext dlopens libOSMesa; GLFW loads libGL itself for a window.
   target_link_libraries(keyscope_render
     PUBLIC keyscope_motion keyscope_render_scene keyscope_imgui_opengl3 PkgConfig::IMGUI PkgConfig::GLFW glm::glm
-    PRIVATE PkgConfig::OSMESA PkgConfig::STB ${CMAKE_DL_LIBS} keyscope_warnings)
+    PRIVATE keyscope_osmesa_headers PkgConfig::STB ${CMAKE_DL_LIBS} keyscope_warnings)
   install(DIRECTORY ${KEYSCOPE_SOURCE_DIR}/shaders/ DESTINATION share/keyscope/shaders)
 endif()
