@@ -25,6 +25,16 @@ if(TARGET keyscope_viewer_gl)  # the same condition that gives keyscope its view
   target_compile_definitions(test_cli_bad_options PRIVATE KEYSCOPE_HAS_VIEWER=1)
 endif()
 
+# libOSMesa and libLLVM are loaded only when something is drawn offscreen: `keyscope extract`,
+# `info` and `--help` never map them, `keyscope render` does (runs the built binary under
+# LD_DEBUG=libs).
+keyscope_add_test(test_cli_lazy_osmesa
+  SOURCES test_cli_lazy_osmesa.cpp)
+add_dependencies(test_cli_lazy_osmesa keyscope)
+if(TARGET keyscope_viewer_gl)  # the same condition that gives keyscope its render command
+  target_compile_definitions(test_cli_lazy_osmesa PRIVATE KEYSCOPE_HAS_VIEWER=1)
+endif()
+
 # batch, reduce and compare end to end (runs the built keyscope executable).
 keyscope_add_test(test_cli_methods
   SOURCES test_cli_methods.cpp test_cli_compare.cpp

@@ -28,6 +28,16 @@ keyscope_add_test(test_render_gl
     test_skeleton_renderer.cpp test_cmu_screenshots.cpp test_shader_program.cpp
   LIBS keyscope_render keyscope_test_golden)
 
+# Without libOSMesa: offscreen_context.cpp built again with a soname and a path that do not exist
+# (its object comes before libkeyscope_render's), so the constructor must throw, naming the
+# library and the loader's reason.
+keyscope_add_test(test_offscreen_no_osmesa
+  SOURCES test_offscreen_no_osmesa.cpp ${KEYSCOPE_SOURCE_DIR}/engine/src/render/offscreen_context.cpp
+  LIBS keyscope_render keyscope_osmesa_headers ${CMAKE_DL_LIBS})
+target_compile_definitions(test_offscreen_no_osmesa PRIVATE
+  KEYSCOPE_OSMESA_SONAME="libkeyscope_no_osmesa.so.0"
+  KEYSCOPE_OSMESA_PATH="/nonexistent/libkeyscope_no_osmesa.so.0")
+
 # The GLFW window path, under Xvfb (package xvfb, scripts/packages.txt): one ctest entry running
 # the whole executable on a virtual display of its own (with_xvfb.sh: Xvfb picks a free display
 # number, so parallel tests never race for one as xvfb-run -a can).
