@@ -129,7 +129,7 @@ CubicWeights subtree_weights(const base::MotionData& motion, const base::Channel
 }
 
 CubicCost::CubicCost(const base::ChannelMatrix& values)
-    : frames_(static_cast<int>(values.rows())), centred_(varying_part(values)), chord_(values) {
+    : frames_(static_cast<int>(values.rows())), centred_(varying_part(values)) {
   columns_ = static_cast<int>(centred_.cols());
   // Per length L >= 3 the sums over the interior k = 1..L-1 of s^m, s = k / L (m = 0..6), in
   // long double: the tangent terms' normal matrix combines them with alternating signs.

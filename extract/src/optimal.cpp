@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "keyscope/base/parallel.hpp"
-#include "keyscope/extract/simplify.hpp"
 
 namespace keyscope::extract {
 
@@ -567,7 +566,7 @@ OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const Optimal
   const bool pinned = !lowest.empty();
 
   // Fact 1: a feasible key set bounds the optimum (with pins: one that holds them).
-  base::KeySet best = simplify_keys(cost.chord(), SimplifyOptions{key_count, 0.0});
+  base::KeySet best = cost.quick_key_set(key_count);
   if (pinned) best = holding_forced(cost, best, forced, key_count);
   double upper = best.empty() ? kInfinity : cost.key_set(best);
   base::KeySet uniform = evenly_spaced(n, key_count);

@@ -13,7 +13,6 @@
 #include <array>
 #include <vector>
 
-#include "keyscope/extract/chord_cost.hpp"
 #include "keyscope/extract/segment_cost.hpp"
 
 namespace keyscope::extract {
@@ -80,7 +79,6 @@ class CubicCost : public SegmentCost {
   double block_lower_bound(int i, int j) const;
   double quick_lower_bound(int i, int j) const override { return block_lower_bound(i, j); }
 
-  const ChordCost& chord() const override { return chord_; }
 
   // The same sum computed directly: each column's tangents by fit_hermite_tangents, the
   // residual frame by frame (O(N D)): the reference the running sums are tested against.
@@ -106,7 +104,6 @@ class CubicCost : public SegmentCost {
   int frames_ = 0;
   int columns_ = 0;
   base::ChannelMatrix centred_;  // frames x columns
-  ChordCost chord_;
   std::vector<Level> levels_;    // block sizes 8, 16, 32, ...
   // Per segment length L: the 2 x 2 normal matrix of the Hermite's tangent terms, inverted, and
   // the coefficients that turn the running sums into the tangent terms' right-hand sides (what

@@ -9,8 +9,8 @@
 //   (about 20 s on a 4511-frame clip). The reference for the tests.
 // - optimal_keys: the same programme over a pruned segment set, exact by these three facts
 //   (each proved where the code uses it):
-//   1. a feasible key set of cost UB (curve simplification, uniform) bounds the optimum, so a
-//      segment whose own cost exceeds UB is in no optimal key set;
+//   1. a feasible key set of cost UB (curve simplification for the chord, the uniform set) bounds
+//      the optimum, so a segment whose own cost exceeds UB is in no optimal key set;
 //   2. a segment's cost is at least the least-squares line fit of its interior frames, which
 //      never decreases as the segment grows, so each end frame j needs only the starts
 //      i >= reach(j), and reach() is found with two pointers;
