@@ -10,6 +10,7 @@ add_library(keyscope_cli_support STATIC
   cli_common.cpp
   cli_errors.cpp
   extract_support.cpp
+  huge_pages.cpp
   methods_support.cpp
 )
 target_include_directories(keyscope_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,12 +5,19 @@
 #include "analysis/errors.hpp"
 #include "cli_errors.hpp"
 #include "commands.hpp"
+#include "huge_pages.hpp"
 #include "keyscope/motion/version.hpp"
 
 int main(int argc, char** argv) {
+  // First of all: the restart with huge pages (huge_pages.hpp) replaces this process.
+  keyscope::cli::restart_with_huge_pages(argv);
   CLI::App app{"KeyScope: find, inspect and judge key-frames in motion-capture data"};
   app.set_version_flag("--version", keyscope::version());
   app.require_subcommand(0, 1);
+  app.footer(
+      "Environment: KEYSCOPE_HUGE_PAGES=0 stops keyscope from starting itself again with glibc's "
+      "glibc.malloc.hugetlb=1 (transparent huge pages for the heap: fewer page faults on long clips, "
+      "the same results; docs/cli.md, \"Environment\").");
   // A bad option prints one line: the command, the option, what it takes and what it was given
   // (cli_errors.hpp). The whole usage is one --help away; printed after every mistake it buries it.
   app.failure_message([](const CLI::App* root, const CLI::Error& error) {

@@ -35,6 +35,13 @@ if(TARGET keyscope_viewer_gl)  # the same condition that gives keyscope its rend
   target_compile_definitions(test_cli_lazy_osmesa PRIVATE KEYSCOPE_HAS_VIEWER=1)
 endif()
 
+# keyscope starts itself again once with glibc's huge-page tunable (app/huge_pages.hpp): the
+# decision, the restart on the built binary (LD_DEBUG=libs), the same results without it.
+keyscope_add_test(test_huge_pages
+  SOURCES test_huge_pages.cpp
+  LIBS keyscope_cli_support)
+add_dependencies(test_huge_pages keyscope)
+
 # batch, reduce and compare end to end (runs the built keyscope executable).
 keyscope_add_test(test_cli_methods
   SOURCES test_cli_methods.cpp test_cli_compare.cpp
