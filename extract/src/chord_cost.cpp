@@ -44,10 +44,12 @@ base::KeySet ChordCost::quick_key_set(int key_count) const {
 
 void ChordCost::build() {
   if (frames_ > 0) centred_.rowwise() -= centred_.colwise().mean();
-  sum_x_.setZero(frames_ + 1, columns_);
-  sum_tx_.setZero(frames_ + 1, columns_);
+  // Row 0 is the empty sum; every other row is written below (no zeroing of the whole tables).
+  for (base::ChannelMatrix* sums : {&sum_x_, &sum_tx_, &sum_xx_column_}) {
+    sums->resize(frames_ + 1, columns_);
+    sums->row(0).setZero();
+  }
   sum_xx_.assign(static_cast<size_t>(frames_) + 1, 0.0);
-  sum_xx_column_.setZero(frames_ + 1, columns_);
   for (int t = 0; t < frames_; ++t) {
     sum_xx_column_.row(t + 1) = sum_xx_column_.row(t) + centred_.row(t).cwiseAbs2();
     sum_x_.row(t + 1) = sum_x_.row(t) + centred_.row(t);

@@ -248,9 +248,18 @@ void CubicCost::build_chunks() {
   // (u - o)^m x[u]; cumulative(g) = sum over the chunks before g of u^m x[u] (about frame 0, for
   // the whole chunks of a long interior); squares(t) = sum over u < t of x[u]^2.
   const int chunks = frames_ / kChunk + 1;
-  for (auto& local : chunk_local_) local.setZero(static_cast<Eigen::Index>(chunks) * (kChunk + 1), columns_);
+  // Every row is written below but each chunk's first (0, before any frame) and the rows past the
+  // last frame: only those are zeroed (zeroing the whole tables first was a tenth of a clip's set-up).
+  const Eigen::Index rows = static_cast<Eigen::Index>(chunks) * (kChunk + 1);
+  const Eigen::Index last_written = static_cast<Eigen::Index>(frames_ / kChunk) * (kChunk + 1) + frames_ % kChunk;
+  for (auto& local : chunk_local_) {
+    local.resize(rows, columns_);
+    for (int g = 0; g < chunks; ++g) local.row(static_cast<Eigen::Index>(g) * (kChunk + 1)).setZero();
+    local.bottomRows(rows - last_written - 1).setZero();
+  }
   for (auto& cumulative : chunk_cumulative_) cumulative.setZero(chunks + 1, columns_);
-  squares_.setZero(frames_ + 1, columns_);
+  squares_.resize(frames_ + 1, columns_);
+  squares_.row(0).setZero();
   for (int t = 0; t < frames_; ++t) {
     const int g = t / kChunk, w = t % kChunk;
     const Eigen::Index at = static_cast<Eigen::Index>(g) * (kChunk + 1) + w;
