@@ -25,7 +25,7 @@ base::KeySet optimal_method(const base::MotionData& motion, const Settings& sett
 
 base::KeySet optimal_cubic_keys(const base::MotionData& motion, const Settings& settings, int key_count,
                                 const CubicWeights& weights, const base::KeySet& pinned, base::WorkerPool* workers) {
-  const CubicCost cost(cubic_cost_values(motion, weights));
+  const CubicCost cost(cubic_cost_values(motion, weights, workers));
   OptimalOptions options;
   options.pinned = pinned;
   options.workers = workers;

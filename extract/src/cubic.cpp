@@ -1,5 +1,7 @@
 #include "keyscope/extract/cubic.hpp"
 
+#include "keyscope/base/parallel.hpp"
+
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/extract/rotation.hpp"
 
@@ -50,22 +52,25 @@ bool has_rotation_curve(const base::JointChannels& joint) {
   return true;
 }
 
-std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> continuous_quaternions(const base::MotionData& motion) {
+std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> continuous_quaternions(const base::MotionData& motion,
+                                                                          base::WorkerPool* workers) {
   const int frames = motion.frame_count();
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> out(motion.joints.size());
-  for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const base::JointChannels& joint = motion.joints[j];
-    if (!has_rotation_curve(joint)) continue;
-    Eigen::Matrix<double, Eigen::Dynamic, 4>& q = out[j];
-    q.resize(frames, 4);
-    for (int f = 0; f < frames; ++f) {
-      const Eigen::Quaterniond rotation = joint_quaternion(joint, motion.channels.row(f).data());
-      Eigen::RowVector4d c(rotation.x(), rotation.y(), rotation.z(), rotation.w());
-      // q and -q are one rotation; the curve needs the one that moves least from the last frame.
-      const bool flip = f == 0 ? c[3] < 0.0 : c.dot(q.row(f - 1)) < 0.0;
-      q.row(f) = flip ? Eigen::RowVector4d(-c) : c;
+  base::for_each_block(workers, motion.joints.size(), 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t j = begin; j < end; ++j) {
+      const base::JointChannels& joint = motion.joints[j];
+      if (!has_rotation_curve(joint)) continue;
+      Eigen::Matrix<double, Eigen::Dynamic, 4>& q = out[j];
+      q.resize(frames, 4);
+      for (int f = 0; f < frames; ++f) {
+        const Eigen::Quaterniond rotation = joint_quaternion(joint, motion.channels.row(f).data());
+        Eigen::RowVector4d c(rotation.x(), rotation.y(), rotation.z(), rotation.w());
+        // q and -q are one rotation; the curve needs the one that moves least from the last frame.
+        const bool flip = f == 0 ? c[3] < 0.0 : c.dot(q.row(f - 1)) < 0.0;
+        q.row(f) = flip ? Eigen::RowVector4d(-c) : c;
+      }
     }
-  }
+  });
   return out;
 }
 
@@ -94,30 +99,34 @@ void fit_curve(const Eigen::Matrix<double, Eigen::Dynamic, Columns, Eigen::RowMa
 
 }  // namespace
 
-std::vector<JointCurve> cubic_curves(const base::MotionData& motion, const base::KeySet& keys) {
+std::vector<JointCurve> cubic_curves(const base::MotionData& motion, const base::KeySet& keys,
+                                     base::WorkerPool* workers) {
   check_key_set(keys, motion.frame_count());
   const int frames = motion.frame_count();
-  const std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> quaternions = continuous_quaternions(motion);
+  const std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> quaternions = continuous_quaternions(motion, workers);
   std::vector<JointCurve> curves(motion.joints.size());
-  for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const base::JointChannels& joint = motion.joints[j];
-    JointCurve& curve = curves[j];
-    curve.joint = static_cast<int>(j);
-    if (has_rotation_curve(joint)) {
-      const Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> rows = quaternions[j];
-      fit_curve<4>(rows, keys, curve.rotation, curve.rotation_in, curve.rotation_out);
-    }
-    bool has_position = false;
-    for (int column : joint.position_column) has_position = has_position || column >= 0;
-    if (has_position) {
-      Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(frames, 3);
-      for (int axis = 0; axis < 3; ++axis) {
-        const int column = joint.position_column[static_cast<std::size_t>(axis)];
-        if (column >= 0) rows.col(axis) = motion.channels.col(column);
+  base::for_each_block(workers, motion.joints.size(), 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t j = begin; j < end; ++j) {
+      const base::JointChannels& joint = motion.joints[j];
+      JointCurve& curve = curves[j];
+      curve.joint = static_cast<int>(j);
+      if (has_rotation_curve(joint)) {
+        const Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> rows = quaternions[j];
+        fit_curve<4>(rows, keys, curve.rotation, curve.rotation_in, curve.rotation_out);
       }
-      fit_curve<3>(rows, keys, curve.translation, curve.translation_in, curve.translation_out);
+      bool has_position = false;
+      for (int column : joint.position_column) has_position = has_position || column >= 0;
+      if (has_position) {
+        Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> rows =
+            Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(frames, 3);
+        for (int axis = 0; axis < 3; ++axis) {
+          const int column = joint.position_column[static_cast<std::size_t>(axis)];
+          if (column >= 0) rows.col(axis) = motion.channels.col(column);
+        }
+        fit_curve<3>(rows, keys, curve.translation, curve.translation_in, curve.translation_out);
+      }
     }
-  }
+  });
   return curves;
 }
 

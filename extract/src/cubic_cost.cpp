@@ -81,11 +81,12 @@ std::array<double, Packed> inverse_cholesky_factor(const long double (&g)[N][N])
 
 }  // namespace
 
-base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights) {
+base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights,
+                                      base::WorkerPool* workers) {
   const auto weight = [](const std::vector<double>& list, std::size_t joint) {
     return joint < list.size() ? std::sqrt(std::max(0.0, list[joint])) : 1.0;
   };
-  const std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> quaternions = continuous_quaternions(motion);
+  const std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> quaternions = continuous_quaternions(motion, workers);
   int columns = 0;
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
     if (quaternions[j].rows() > 0) columns += 4;

@@ -176,7 +176,7 @@ void reconstruct_segments(const base::MotionData& motion, const base::KeySet& ke
       slerp_joints.push_back(columns);
     }
   std::vector<JointCurve> curves;
-  if (interpolation == Interpolation::Cubic) curves = cubic_curves(motion, keys);
+  if (interpolation == Interpolation::Cubic) curves = cubic_curves(motion, keys, workers);
   // Segment k (keys k and k + 1) writes rows keys[k] .. keys[k + 1] - 1 only: any thread.
   base::for_each_block(workers, segments.size(), 8, [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {

@@ -19,6 +19,10 @@
 
 #include "keyscope/base/motion_data.hpp"
 
+namespace keyscope::base {
+class WorkerPool;
+}
+
 namespace keyscope::extract {
 
 struct JointCurve {
@@ -33,8 +37,10 @@ struct JointCurve {
 };
 
 // One curve per joint of `motion`, in joint order. `keys` as reconstruct() takes them (sorted,
-// unique, inside the clip; throws std::invalid_argument otherwise).
-std::vector<JointCurve> cubic_curves(const base::MotionData& motion, const base::KeySet& keys);
+// unique, inside the clip; throws std::invalid_argument otherwise). `workers`: joints on its
+// threads (each joint's curve is computed the same way on any thread).
+std::vector<JointCurve> cubic_curves(const base::MotionData& motion, const base::KeySet& keys,
+                                     base::WorkerPool* workers = nullptr);
 
 // The cubic Hermite basis at s in [0, 1]: {h00, h10, h01, h11}, with
 // h00 = 2s^3 - 3s^2 + 1, h10 = s^3 - 2s^2 + s, h01 = -2s^3 + 3s^2, h11 = s^3 - s^2.
@@ -57,7 +63,9 @@ std::array<double, 2> fit_hermite_tangents(const double* samples, int stride, in
 // The rotation of every joint with three rotation channels at every frame, as quaternion
 // components (x, y, z, w) with the sign kept continuous along the frames (each frame's the one
 // nearer the previous frame's; frame 0 with w >= 0): frames x 4 per joint, empty for the others.
-std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> continuous_quaternions(const base::MotionData& motion);
+// `workers`: joints on its threads, the same values.
+std::vector<Eigen::Matrix<double, Eigen::Dynamic, 4>> continuous_quaternions(const base::MotionData& motion,
+                                                                          base::WorkerPool* workers = nullptr);
 
 // Whether cubic_curves gives `joint` a rotation curve (three distinct rotation axes, each with
 // a column).

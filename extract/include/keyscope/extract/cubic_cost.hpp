@@ -15,6 +15,10 @@
 
 #include "keyscope/extract/segment_cost.hpp"
 
+namespace keyscope::base {
+class WorkerPool;
+}
+
 namespace keyscope::extract {
 
 // The weight of each joint's components in the cubic cost: the squared residual of each of its
@@ -28,7 +32,9 @@ struct CubicWeights {
 // The columns the cubic reconstruction fits (cubic.hpp), frames x columns: for each joint with a
 // rotation curve its sign-continuous quaternion (x, y, z, w), then for each joint its position
 // channels (x, y, z order, the ones it has), each scaled by the square root of its weight.
-base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights = {});
+// `workers`: the quaternions' joints on its threads, the same values.
+base::ChannelMatrix cubic_cost_values(const base::MotionData& motion, const CubicWeights& weights = {},
+                                      base::WorkerPool* workers = nullptr);
 
 // Weights under which the cost tracks the squared world position error of the skeleton's points
 // (joints and end sites): a small rotation error of angle e at a joint moves a point at distance
