@@ -428,11 +428,60 @@ struct StepProducts {
   double z1d = 0, z2d = 0, z3d = 0, dd = 0;
 };
 
-// The four products of the step d = x[i+k] - x[i] with the current sums, in one pass over the
-// columns (packets of two, two accumulators, then the odd column); with `extend`, the step also
-// joins the sums (Z_m += k^m d) in the same pass and the state's seven scalars are updated from
-// the products. segment() and segment_block() both go through it, so they give the same values
-// bit for bit.
+// The state's seven scalars after the step of frame k (its products p) joins the sums.
+void add_to_scalars(double* s, const StepProducts& p, int k) {
+  const double kd = k;
+  const double k2 = kd * kd, k3 = k2 * kd, k4 = k2 * k2, k5 = k4 * kd, k6 = k3 * k3;
+  s[kZZ] += p.dd;
+  s[kS11] += 2.0 * kd * p.z1d + k2 * p.dd;
+  s[kS12] += k2 * p.z1d + kd * p.z2d + k3 * p.dd;
+  s[kS13] += k3 * p.z1d + kd * p.z3d + k4 * p.dd;
+  s[kS22] += 2.0 * k2 * p.z2d + k4 * p.dd;
+  s[kS23] += k3 * p.z2d + k2 * p.z3d + k5 * p.dd;
+  s[kS33] += 2.0 * k3 * p.z3d + k6 * p.dd;
+}
+
+// One step's four products, accumulated packet by packet in column order (one accumulator per
+// product), then the odd column.
+struct Accumulators {
+  Packet z1d = zero(), z2d = zero(), z3d = zero(), dd = zero();
+  StepProducts total() const { return {lane_sum(z1d), lane_sum(z2d), lane_sum(z3d), lane_sum(dd)}; }
+};
+
+// The step d = x[k] - x[i] (row xk) on the sums z = (Z1 | Z2 | Z3): its products with z, and with
+// `extend` the step joining them (Z_m += k^m d) in the same pass.
+inline void step_packet(const double* xi, const double* xk, double* z1, double* z2, double* z3, int c, Packet p1,
+                        Packet p2, Packet p3, bool extend, Accumulators& acc) {
+  const Packet d = load(xk + c) - load(xi + c);
+  const Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
+  acc.z1d = acc.z1d + a1 * d;
+  acc.z2d = acc.z2d + a2 * d;
+  acc.z3d = acc.z3d + a3 * d;
+  acc.dd = acc.dd + d * d;
+  if (extend) {
+    store(z1 + c, a1 + p1 * d);
+    store(z2 + c, a2 + p2 * d);
+    store(z3 + c, a3 + p3 * d);
+  }
+}
+inline void step_value(const double* xi, const double* xk, double* z1, double* z2, double* z3, int c, double k1,
+                       double k2, double k3, bool extend, StepProducts& out) {
+  const double d = xk[c] - xi[c];
+  out.z1d += z1[c] * d;
+  out.z2d += z2[c] * d;
+  out.z3d += z3[c] * d;
+  out.dd += d * d;
+  if (extend) {
+    z1[c] += k1 * d;
+    z2[c] += k2 * d;
+    z3[c] += k3 * d;
+  }
+}
+
+// The four products of the step of frame k (row xk) with the current sums in one pass over the
+// columns; with `extend`, the step also joins the sums and the state's scalars. segment() and
+// segment_block() both take their steps through here or through two_steps, which gives the same
+// values as two calls, so they agree bit for bit.
 StepProducts step(const double* xi, const double* xk, double* state, int columns, int k, bool extend) {
   double* z1 = state;
   double* z2 = state + columns;
@@ -440,52 +489,57 @@ StepProducts step(const double* xi, const double* xk, double* state, int columns
   const double kd = k;
   const double k2 = kd * kd, k3 = k2 * kd;
   const Packet p1 = splat(kd), p2 = splat(k2), p3 = splat(k3);
-  struct Acc {
-    Packet z1d = zero(), z2d = zero(), z3d = zero(), dd = zero();
-  } even, odd;
-  const auto packet_at = [&](int c, Acc& acc) {
-    const Packet d = load(xk + c) - load(xi + c);
-    const Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
-    acc.z1d = acc.z1d + a1 * d;
-    acc.z2d = acc.z2d + a2 * d;
-    acc.z3d = acc.z3d + a3 * d;
-    acc.dd = acc.dd + d * d;
-    if (extend) {
-      store(z1 + c, a1 + p1 * d);
-      store(z2 + c, a2 + p2 * d);
-      store(z3 + c, a3 + p3 * d);
+  Accumulators acc;
+  const int pairs_end = columns / 2 * 2;
+  for (int c = 0; c < pairs_end; c += 2) step_packet(xi, xk, z1, z2, z3, c, p1, p2, p3, extend, acc);
+  StepProducts out = acc.total();
+  for (int c = pairs_end; c < columns; ++c) step_value(xi, xk, z1, z2, z3, c, kd, k2, k3, extend, out);
+  if (extend) add_to_scalars(state + 3 * columns, out, k);
+  return out;
+}
+
+// step(xi, xa, state, k, true) then step(xi, xb, state, k + 1, extend_second) in one pass over the
+// sums (each packet of the sums loaded and stored once for both), the same values; the scalars are
+// not touched (the residuals between read them: the caller adds the products).
+std::array<StepProducts, 2> two_steps(const double* xi, const double* xa, const double* xb, double* state, int columns,
+                                      int k, bool extend_second) {
+  double* z1 = state;
+  double* z2 = state + columns;
+  double* z3 = state + 2 * columns;
+  const double ka = k, kb = k + 1.0;
+  const double ka2 = ka * ka, ka3 = ka2 * ka, kb2 = kb * kb, kb3 = kb2 * kb;
+  const Packet pa1 = splat(ka), pa2 = splat(ka2), pa3 = splat(ka3);
+  const Packet pb1 = splat(kb), pb2 = splat(kb2), pb3 = splat(kb3);
+  Accumulators first, second;
+  const int pairs_end = columns / 2 * 2;
+  for (int c = 0; c < pairs_end; c += 2) {
+    const Packet da = load(xa + c) - load(xi + c);
+    Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
+    first.z1d = first.z1d + a1 * da;
+    first.z2d = first.z2d + a2 * da;
+    first.z3d = first.z3d + a3 * da;
+    first.dd = first.dd + da * da;
+    a1 = a1 + pa1 * da;
+    a2 = a2 + pa2 * da;
+    a3 = a3 + pa3 * da;
+    const Packet db = load(xb + c) - load(xi + c);
+    second.z1d = second.z1d + a1 * db;
+    second.z2d = second.z2d + a2 * db;
+    second.z3d = second.z3d + a3 * db;
+    second.dd = second.dd + db * db;
+    if (extend_second) {
+      a1 = a1 + pb1 * db;
+      a2 = a2 + pb2 * db;
+      a3 = a3 + pb3 * db;
     }
-  };
-  const int pairs_end = columns / 2 * 2, quads_end = columns / 4 * 4;
-  for (int c = 0; c < quads_end; c += 4) {
-    packet_at(c, even);
-    packet_at(c + 2, odd);
+    store(z1 + c, a1);
+    store(z2 + c, a2);
+    store(z3 + c, a3);
   }
-  if (pairs_end > quads_end) packet_at(quads_end, even);
-  StepProducts out{lane_sum(even.z1d + odd.z1d), lane_sum(even.z2d + odd.z2d), lane_sum(even.z3d + odd.z3d),
-                   lane_sum(even.dd + odd.dd)};
+  std::array<StepProducts, 2> out{first.total(), second.total()};
   for (int c = pairs_end; c < columns; ++c) {
-    const double d = xk[c] - xi[c];
-    out.z1d += z1[c] * d;
-    out.z2d += z2[c] * d;
-    out.z3d += z3[c] * d;
-    out.dd += d * d;
-    if (extend) {
-      z1[c] += kd * d;
-      z2[c] += k2 * d;
-      z3[c] += k3 * d;
-    }
-  }
-  if (extend) {
-    double* s = state + 3 * columns;
-    const double k4 = k2 * k2, k5 = k4 * kd, k6 = k3 * k3;
-    s[kZZ] += out.dd;
-    s[kS11] += 2.0 * kd * out.z1d + k2 * out.dd;
-    s[kS12] += k2 * out.z1d + kd * out.z2d + k3 * out.dd;
-    s[kS13] += k3 * out.z1d + kd * out.z3d + k4 * out.dd;
-    s[kS22] += 2.0 * k2 * out.z2d + k4 * out.dd;
-    s[kS23] += k3 * out.z2d + k2 * out.z3d + k5 * out.dd;
-    s[kS33] += 2.0 * k3 * out.z3d + k6 * out.dd;
+    step_value(xi, xa, z1, z2, z3, c, ka, ka2, ka3, true, out[0]);
+    step_value(xi, xb, z1, z2, z3, c, kb, kb2, kb3, extend_second, out[1]);
   }
   return out;
 }
@@ -575,18 +629,27 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
     // The interior grows by one frame per end: end j needs k = 1 .. j - i - 1. After the first
     // end, each end's step adds its own frame for the next one.
     const double* xi = row(i);
-    for (int j = std::max(j0, i + 3); j < j1; ++j) {
+    double* scalars = state + 3 * columns_;
+    for (int j = std::max(j0, i + 3); j < j1;) {
       while (summed < j - i - 1) {
         ++summed;
         step(xi, row(i + summed), state, columns_, summed, true);
       }
-      const bool extend = j + 1 < j1;
-      // The residual reads the scalars before the step updates them.
-      double scalars[kStateScalars];
-      std::copy(state + 3 * columns_, state + width, scalars);
-      const StepProducts products = step(xi, row(j), state, columns_, j - i, extend);
-      out(r, j - j0) = residual(scalars, products, terms_[static_cast<std::size_t>(j - i)].gram);
-      summed += extend ? 1 : 0;
+      const int length = j - i;
+      if (j + 1 < j1) {  // two ends in one pass: frame j joins, then frame j + 1 if a later end needs it
+        const bool extend_second = j + 2 < j1;
+        const std::array<StepProducts, 2> products = two_steps(xi, row(j), row(j + 1), state, columns_, length, extend_second);
+        out(r, j - j0) = residual(scalars, products[0], terms_[static_cast<std::size_t>(length)].gram);
+        add_to_scalars(scalars, products[0], length);
+        out(r, j + 1 - j0) = residual(scalars, products[1], terms_[static_cast<std::size_t>(length + 1)].gram);
+        if (extend_second) add_to_scalars(scalars, products[1], length + 1);
+        summed += extend_second ? 2 : 1;
+        j += 2;
+        continue;
+      }
+      const StepProducts products = step(xi, row(j), state, columns_, length, false);  // the block's last end
+      out(r, j - j0) = residual(scalars, products, terms_[static_cast<std::size_t>(length)].gram);
+      ++j;
     }
   }
 }
