@@ -5,6 +5,10 @@
 #include <iterator>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "keyscope/base/parallel.hpp"
 
 namespace keyscope::extract {
@@ -147,6 +151,78 @@ struct Priced {
   std::vector<int> parent;
 };
 
+// The best start of end j among its segments [e0, e1): the smallest value G(i) + c + price, of
+// those the fewest segments, of those the first in the set's order (a scan that takes a start
+// only when it is strictly better).
+struct BestStart {
+  double value = kInfinity;
+  int count = 0;
+  int parent = -1;
+};
+
+BestStart scan_starts(const SegmentSet& set, const Priced& out, double price, std::int64_t e0, std::int64_t e1) {
+  BestStart best;
+  for (std::int64_t e = e0; e < e1; ++e) {
+    const int i = set.start[e];
+    const double v = out.value[i] + set.cost[e] + price;
+    const int c = out.count[i] + 1;
+    if (v < best.value || (v == best.value && c < best.count)) best = {v, c, i};
+  }
+  return best;
+}
+
+#if defined(__SSE2__)
+// scan_starts when the starts are consecutive frames (the capped graph's): two starts per packet,
+// each lane keeping its own best by the same rule, then the lanes and the odd start merged by
+// (value, count, start): the same start as the scan, since a lane's best is the first of its
+// starts with the lane's smallest (value, count) and the merge takes the smallest start among
+// equal ones.
+BestStart scan_consecutive_starts(const SegmentSet& set, const Priced& out, double price, std::int64_t e0,
+                                  std::int64_t e1) {
+  const int first = set.start[e0];
+  const std::int64_t n = e1 - e0;
+  const __m128d price2 = _mm_set1_pd(price), one = _mm_set1_pd(1.0);
+  __m128d best_value = _mm_set1_pd(kInfinity), best_count = _mm_setzero_pd();
+  __m128d best_start = _mm_set1_pd(-1.0);
+  __m128d start = _mm_setr_pd(first, first + 1.0);
+  const __m128d two = _mm_set1_pd(2.0);
+  std::int64_t k = 0;
+  for (; k + 2 <= n; k += 2) {
+    const int i = first + static_cast<int>(k);
+    const __m128d v = _mm_add_pd(_mm_add_pd(_mm_loadu_pd(out.value.data() + i), _mm_loadu_pd(set.cost.data() + e0 + k)), price2);
+    const __m128d c = _mm_add_pd(
+        _mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(out.count.data() + i))), one);
+    const __m128d better = _mm_or_pd(_mm_cmplt_pd(v, best_value),
+                                     _mm_and_pd(_mm_cmpeq_pd(v, best_value), _mm_cmplt_pd(c, best_count)));
+    best_value = _mm_or_pd(_mm_and_pd(better, v), _mm_andnot_pd(better, best_value));
+    best_count = _mm_or_pd(_mm_and_pd(better, c), _mm_andnot_pd(better, best_count));
+    best_start = _mm_or_pd(_mm_and_pd(better, start), _mm_andnot_pd(better, best_start));
+    start = _mm_add_pd(start, two);
+  }
+  double values[2], counts[2], starts[2];
+  _mm_storeu_pd(values, best_value);
+  _mm_storeu_pd(counts, best_count);
+  _mm_storeu_pd(starts, best_start);
+  BestStart best;
+  // Lane candidates, then the odd start: take the smallest (value, count, start).
+  const auto take = [&](double v, int c, int parent) {
+    if (parent < 0) return;  // the lane never took a start: as the scan, nothing better than (inf, 0)
+    const bool better = v < best.value || (v == best.value && c < best.count) ||
+                        (v == best.value && c == best.count && parent < best.parent);
+    if (better) best = {v, c, parent};
+  };
+  take(values[0], static_cast<int>(counts[0]), static_cast<int>(starts[0]));
+  take(values[1], static_cast<int>(counts[1]), static_cast<int>(starts[1]));
+  if (k < n) {
+    const int i = first + static_cast<int>(k);
+    const double v = out.value[i] + set.cost[e0 + k] + price;
+    const int c = out.count[i] + 1;
+    if (v < best.value || (v == best.value && c < best.count)) best = {v, c, i};
+  }
+  return best;
+}
+#endif
+
 // Forward pass. Ties go to the fewer segments, so the count is the smallest optimal one.
 void priced_forward(const SegmentSet& set, int frames, double price, Priced& out) {
   out.value.assign(frames, kInfinity);
@@ -154,22 +230,17 @@ void priced_forward(const SegmentSet& set, int frames, double price, Priced& out
   out.parent.assign(frames, -1);
   out.value[0] = 0.0;
   for (int j = 1; j < frames; ++j) {
-    double best = kInfinity;
-    int best_count = 0;
-    int best_parent = -1;
-    for (std::int64_t e = set.offset[j]; e < set.offset[j + 1]; ++e) {
-      const int i = set.start[e];
-      const double v = out.value[i] + set.cost[e] + price;
-      const int c = out.count[i] + 1;
-      if (v < best || (v == best && c < best_count)) {
-        best = v;
-        best_count = c;
-        best_parent = i;
-      }
-    }
-    out.value[j] = best;
-    out.count[j] = best_count;
-    out.parent[j] = best_parent;
+    const std::int64_t e0 = set.offset[j], e1 = set.offset[j + 1];
+#if defined(__SSE2__)
+    // Sorted and unique, so consecutive exactly when the last is first + count - 1.
+    const bool consecutive = e1 - e0 >= 4 && set.start[e1 - 1] - set.start[e0] == e1 - e0 - 1;
+    const BestStart best = consecutive ? scan_consecutive_starts(set, out, price, e0, e1) : scan_starts(set, out, price, e0, e1);
+#else
+    const BestStart best = scan_starts(set, out, price, e0, e1);
+#endif
+    out.value[j] = best.value;
+    out.count[j] = best.count;
+    out.parent[j] = best.parent;
   }
 }
 
