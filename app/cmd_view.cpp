@@ -346,6 +346,7 @@ int run_viewer(const ViewOptions& options) {
   viewer::RunScheduling scheduling;
   scheduling.wait_ms = kSameFrameWaitMs;
   scheduling.long_wait_ms = 0.0;
+  scheduling.warm_up = true;
   viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor(),
                             scheduling);
   if (!options.file.empty() && !state.open(options.file)) {

@@ -463,17 +463,19 @@ void ViewerState::jump_to_adjacent_key(int direction) {
   }
 }
 
+std::shared_ptr<const ExtractionView> ViewerState::lent_previous() const {
+  // The shown result lends what does not change (its run is immutable, shared with the thread).
+  if (extraction_count_ == 0 || extraction_.run == nullptr) return nullptr;
+  auto lent = std::make_shared<ExtractionView>();
+  lent->method = extraction_.method;
+  lent->keys = extraction_.keys;
+  lent->run = extraction_.run;
+  return lent;
+}
+
 void ViewerState::rerun_extraction() {
   if (!clip_ || !extractor_.run) return;
-  // The shown result lends what does not change (its run is immutable, shared with the thread).
-  std::shared_ptr<const ExtractionView> previous;
-  if (extraction_count_ > 0 && extraction_.run != nullptr) {
-    auto lent = std::make_shared<ExtractionView>();
-    lent->method = extraction_.method;
-    lent->keys = extraction_.keys;
-    lent->run = extraction_.run;
-    previous = std::move(lent);
-  }
+  std::shared_ptr<const ExtractionView> previous = lent_previous();
   const int number = ++requested_run_;
   run_pending_ = true;
   run_started_ = std::chrono::steady_clock::now();
@@ -549,12 +551,34 @@ void ViewerState::show(ExtractionView next) {
     added_keys_ = key_difference(next.keys, extraction_.keys);
     removed_keys_ = key_difference(extraction_.keys, next.keys);
   }
+  const bool first_of_clip = !shown_of_this_clip_;
   shown_of_this_clip_ = true;
   ExtractionView old = std::exchange(extraction_, std::move(next));
   runs_->discard(std::move(old));
   prepared_pictures_.reset();  // the old result's
   ++extraction_count_;
   if (selected_cluster_ >= static_cast<int>(extraction_.clusters.size())) selected_cluster_ = -1;
+  if (first_of_clip) warm_up_runs();
+}
+
+void ViewerState::warm_up_runs() {
+  // Only where a change's frame waits for its run (a short clip, a finite wait: the window's
+  // scheduling); a long clip's run would only hold the thread up (its keys never land in the
+  // frame of the change anyway).
+  if (!scheduling_.warm_up || !clip_ || !extractor_.run || clip_->frame_count() >= scheduling_.long_clip_frames ||
+      std::isinf(scheduling_.wait_ms))
+    return;
+  // Number 0: no change has it (the first is 1), so its result is never taken; the job returns
+  // an empty view, its real result freed on the run thread, where the next run reuses the memory.
+  runs_->post(0, [run = extractor_.run, run_controlled = extractor_.run_controlled, clip = clip_, request = request_,
+                  previous = lent_previous()](RunControl& control) {
+    try {  // cancelled (it stops early) by the first change, whose run then starts at once
+      ExtractionView warm = run_controlled ? run_controlled(*clip, request, previous.get(), control)
+                                           : run(*clip, request, previous.get());
+    } catch (const std::exception&) {  // the same request's error shows when a change runs it
+    }
+    return ExtractionView{};
+  }, nullptr);
 }
 
 }  // namespace keyscope::viewer

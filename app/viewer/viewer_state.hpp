@@ -158,6 +158,12 @@ struct RunScheduling {
   int long_clip_frames = 5000;
   double wait_ms = std::numeric_limits<double>::infinity();
   double long_wait_ms = std::numeric_limits<double>::infinity();
+  // Once a clip's first result is shown, run the same request again on the run thread and drop
+  // its result (never shown, never counted): the thread's buffers (the second result a change
+  // builds next to the shown one, its scratch) are then allocated and touched before the first
+  // change needs them. Without it the first weight change's run on 01_03 took 14-18 ms, the
+  // later ones 5. A newer change supersedes it like any run. The window sets it.
+  bool warm_up = false;
 };
 
 class RunThread;
@@ -323,6 +329,8 @@ class ViewerState {
   int requested_run_ = 0;       // the newest change's run (the only one whose result is shown)
   bool run_pending_ = false;    // its result is not shown yet
   bool shown_of_this_clip_ = false;  // a result of the current clip is shown (else no key diff)
+  void warm_up_runs();
+  std::shared_ptr<const ExtractionView> lent_previous() const;
   std::chrono::steady_clock::time_point run_started_;
   double last_run_wall_ms_ = 0.0;
   std::shared_ptr<const PictureLayouts> picture_layouts_;      // as handed to the run thread

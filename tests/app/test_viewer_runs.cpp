@@ -279,6 +279,52 @@ TEST(ViewerRuns, AShortClipWaitsInTheFrameOfTheChangeALongOneDoesNot) {
   EXPECT_EQ(state.extraction().keys, keys_every(60, 10));
 }
 
+// The warm-up (RunScheduling::warm_up): once a short clip's first result is shown, the same
+// request runs once more on the run thread; its result is never shown nor counted, a change
+// cancels it when it is still going, and a long clip gets none.
+TEST(ViewerRuns, TheWarmUpRunIsNeverShownAndTheFirstChangeSupersedesIt) {
+  auto gate = std::make_shared<Gate>();
+  gate->release(1);  // the load's run ends, the warm-up waits at the gate
+  kv::RunScheduling scheduling = in_the_background();
+  scheduling.long_clip_frames = 50;  // a.bvh (40 frames) is short, b.bvh (60) long
+  scheduling.warm_up = true;
+  kv::ViewerState state(fake_load, gated_extractor(gate), scheduling);
+  ASSERT_TRUE(state.open("a.bvh"));
+  state.finish_runs();
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  EXPECT_EQ(state.extraction_count(), 1);
+  ASSERT_TRUE(gate->wait_started(2));  // the warm-up: the same request again
+  EXPECT_FALSE(state.run_pending());
+  EXPECT_FALSE(state.poll_runs());
+  // The first change cancels it (the gated run heeds the flag) and its own run is shown.
+  state.set_joint_weight(0, 0.2);
+  ASSERT_TRUE(gate->wait_ended(2));
+  gate->release(2);  // the change's run (start 2) may end
+  state.finish_runs();
+  EXPECT_EQ(gate->cancelled_seen, 1);
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 15));
+  EXPECT_EQ(state.extraction_count(), 2);
+  {
+    std::lock_guard lock(gate->mutex);
+    EXPECT_EQ(gate->weights, (std::vector<double>{1.0, 1.0, 0.2}));
+  }
+  // A warm-up that ends is dropped as well: the shown result and the count stay.
+  gate->release(10);
+  ASSERT_TRUE(state.open("a.bvh"));
+  state.finish_runs();
+  ASSERT_TRUE(gate->wait_ended(5));  // the load's run and its warm-up
+  EXPECT_FALSE(state.poll_runs());
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
+  EXPECT_EQ(state.extraction_count(), 3);
+  // A long clip: no warm-up after its first result.
+  ASSERT_TRUE(state.open("b.bvh"));
+  state.finish_runs();
+  EXPECT_EQ(state.extraction().keys, keys_every(60, 10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::lock_guard lock(gate->mutex);
+  EXPECT_EQ(gate->started, 6);
+}
+
 TEST(ViewerRuns, TheComparisonWaitsForTheNewestChangesRun) {
   auto gate = std::make_shared<Gate>();
   kv::Extractor extractor = gated_extractor(gate);
