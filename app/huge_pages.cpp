@@ -15,8 +15,9 @@ constexpr const char* kTunable = "glibc.malloc.hugetlb";
 
 std::optional<std::string> huge_page_tunables(const HugePageInputs& inputs) {
 #ifndef __GLIBC__
-  if (true) return std::nullopt;  // the tunable is glibc's
-#endif
+  (void)inputs;
+  return std::nullopt;  // the tunable is glibc's
+#else
   const std::string existing = inputs.tunables != nullptr ? inputs.tunables : "";
   if (existing.find(kTunable) != std::string::npos) return std::nullopt;  // set: started with it
   if (inputs.switch_value != nullptr && std::strcmp(inputs.switch_value, "0") == 0) return std::nullopt;
@@ -24,6 +25,7 @@ std::optional<std::string> huge_page_tunables(const HugePageInputs& inputs) {
   if (inputs.thp_mode.find("[never]") != std::string::npos) return std::nullopt;
   // 1: madvise(MADV_HUGEPAGE) on what malloc maps, which the kernel's "madvise" mode honours.
   return existing.empty() ? std::string(kTunable) + "=1" : existing + ":" + kTunable + "=1";
+#endif
 }
 
 void restart_with_huge_pages(char** argv) {
@@ -43,11 +45,6 @@ void restart_with_huge_pages(char** argv) {
   } else {
     unsetenv("GLIBC_TUNABLES");
   }
-}
-
-bool huge_pages_requested() {
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  return tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb=1") != nullptr;
 }
 
 }  // namespace keyscope::cli

@@ -29,7 +29,4 @@ std::optional<std::string> huge_page_tunables(const HugePageInputs& inputs);
 // the exec fails, and then the process goes on as it is).
 void restart_with_huge_pages(char** argv);
 
-// Whether glibc's malloc of this process was started with huge pages (the tunable is set).
-bool huge_pages_requested();
-
 }  // namespace keyscope::cli
