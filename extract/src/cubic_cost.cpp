@@ -448,20 +448,30 @@ struct Accumulators {
   StepProducts total() const { return {lane_sum(z1d), lane_sum(z2d), lane_sum(z3d), lane_sum(dd)}; }
 };
 
-// The step d = x[k] - x[i] (row xk) on the sums z = (Z1 | Z2 | Z3): its products with z, and with
-// `extend` the step joining them (Z_m += k^m d) in the same pass.
-inline void step_packet(const double* xi, const double* xk, double* z1, double* z2, double* z3, int c, Packet p1,
-                        Packet p2, Packet p3, bool extend, Accumulators& acc) {
-  const Packet d = load(xk + c) - load(xi + c);
-  const Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
+// One packet of a step d on the sums (a1, a2, a3) held in registers: the four products, then,
+// with `extend`, the step joined (a_m += k^m d, p_m = k^m).
+inline void step_in_registers(Packet d, Packet& a1, Packet& a2, Packet& a3, Packet p1, Packet p2, Packet p3,
+                              bool extend, Accumulators& acc) {
   acc.z1d = acc.z1d + a1 * d;
   acc.z2d = acc.z2d + a2 * d;
   acc.z3d = acc.z3d + a3 * d;
   acc.dd = acc.dd + d * d;
   if (extend) {
-    store(z1 + c, a1 + p1 * d);
-    store(z2 + c, a2 + p2 * d);
-    store(z3 + c, a3 + p3 * d);
+    a1 = a1 + p1 * d;
+    a2 = a2 + p2 * d;
+    a3 = a3 + p3 * d;
+  }
+}
+
+// The step d = x[k] - x[i] (row xk) on the sums z = (Z1 | Z2 | Z3) at columns c, c + 1.
+inline void step_packet(const double* xi, const double* xk, double* z1, double* z2, double* z3, int c, Packet p1,
+                        Packet p2, Packet p3, bool extend, Accumulators& acc) {
+  Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
+  step_in_registers(load(xk + c) - load(xi + c), a1, a2, a3, p1, p2, p3, extend, acc);
+  if (extend) {
+    store(z1 + c, a1);
+    store(z2 + c, a2);
+    store(z3 + c, a3);
   }
 }
 inline void step_value(const double* xi, const double* xk, double* z1, double* z2, double* z3, int c, double k1,
@@ -513,25 +523,9 @@ std::array<StepProducts, 2> two_steps(const double* xi, const double* xa, const 
   Accumulators first, second;
   const int pairs_end = columns / 2 * 2;
   for (int c = 0; c < pairs_end; c += 2) {
-    const Packet da = load(xa + c) - load(xi + c);
     Packet a1 = load(z1 + c), a2 = load(z2 + c), a3 = load(z3 + c);
-    first.z1d = first.z1d + a1 * da;
-    first.z2d = first.z2d + a2 * da;
-    first.z3d = first.z3d + a3 * da;
-    first.dd = first.dd + da * da;
-    a1 = a1 + pa1 * da;
-    a2 = a2 + pa2 * da;
-    a3 = a3 + pa3 * da;
-    const Packet db = load(xb + c) - load(xi + c);
-    second.z1d = second.z1d + a1 * db;
-    second.z2d = second.z2d + a2 * db;
-    second.z3d = second.z3d + a3 * db;
-    second.dd = second.dd + db * db;
-    if (extend_second) {
-      a1 = a1 + pb1 * db;
-      a2 = a2 + pb2 * db;
-      a3 = a3 + pb3 * db;
-    }
+    step_in_registers(load(xa + c) - load(xi + c), a1, a2, a3, pa1, pa2, pa3, true, first);
+    step_in_registers(load(xb + c) - load(xi + c), a1, a2, a3, pb1, pb2, pb3, extend_second, second);
     store(z1 + c, a1);
     store(z2 + c, a2);
     store(z3 + c, a3);
