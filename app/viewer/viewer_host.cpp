@@ -118,6 +118,7 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   state_.poll_runs();  // a background run's result, whole, before anything is drawn
   times_.swap_ms = ms_since(t);
   t = Clock::now();
+  lay_out_unseen_once();
   ImGui::NewFrame();
   state_.playback().advance(dt_seconds);
   const PixelRect viewport = draw_ui(state_, ui_);
@@ -147,6 +148,20 @@ void ViewerHost::frame(int width, int height, double dt_seconds) {
   draw_imgui(width, height, viewport, scale);
   if (profile_gl_) glFinish();
   times_.imgui_draw_ms = ms_since(t);
+}
+
+// ImGui decides a panel's scroll bar (and so the width its rows reflow to) from the size of the
+// panel's content in the frame before. The first frame of a clip has no frame before, so the
+// second would redraw most of the panels at new widths: a slow frame (about 6-12 ms of ImGui's
+// draw on llvmpipe at 1280x720) in the middle of playing. One pass unseen first (no draw, no
+// playback step) gives the first frame drawn its settled layout.
+void ViewerHost::lay_out_unseen_once() {
+  if (laid_out_ && laid_out_clip_ == state_.clip()) return;
+  laid_out_ = true;
+  laid_out_clip_ = state_.clip();
+  ImGui::NewFrame();
+  draw_ui(state_, ui_);
+  ImGui::EndFrame();
 }
 
 long long ViewerHost::last_redrawn_pixels() const {

@@ -96,6 +96,9 @@ class ViewerHost {
   bool platform_ = false;
   bool profile_gl_ = false;
   FrameTimes times_;
+  void lay_out_unseen_once();
+  bool laid_out_ = false;
+  const LoadedClip* laid_out_clip_ = nullptr;
   std::unique_ptr<PanelLayer> layer_;
   // The panels' pictures (panel_pictures.hpp): uploaded as they change, copied into the
   // framebuffer under ImGui's lists, their changed tiles part of the frame's damage.

@@ -148,6 +148,29 @@ TEST_F(PersistentFramebuffer, EveryKindOfChangeGivesAFreshHostsPicture) {
   expect_fresh_picture("preset");
 }
 
+// The first frame of a clip is drawn in its settled layout (ViewerHost::lay_out_unseen_once): the
+// frame after it redraws no panel, where it used to redraw most of them at their scroll bars'
+// new widths. The same after opening another clip, whose weights panel has other rows.
+TEST(PersistentFramebufferFirstFrames, TheFrameAfterAClipsFirstRedrawsNoPanel) {
+  keyscope::render::OffscreenContext context{kWidth, kHeight};
+  kv::ViewerState state{kv::load_clip_file, kv::library_extractor()};
+  ASSERT_TRUE(state.open(kClip0101)) << state.load_error();
+  kv::UiState ui;
+  ui.prefs.hide_timings = true;
+  kv::ViewerHost host(state, ui);
+  host.set_persistent_framebuffer(true);
+  host.frame(kWidth, kHeight, 0.0);
+  EXPECT_GT(host.last_redrawn_pixels(), kWidth * kHeight / 2) << "the first frame draws every panel";
+  host.frame(kWidth, kHeight, 0.0);
+  EXPECT_EQ(host.last_redrawn_pixels(), 0) << "the second frame of a clip redrew panels";
+
+  ASSERT_TRUE(state.open(std::string(KEYSCOPE_CMU_DIR) + "/Boxing_Toes.bvh")) << state.load_error();
+  host.frame(kWidth, kHeight, 0.0);
+  EXPECT_GT(host.last_redrawn_pixels(), 0) << "a new clip's first frame redraws its panels";
+  host.frame(kWidth, kHeight, 0.0);
+  EXPECT_EQ(host.last_redrawn_pixels(), 0) << "the second frame of the new clip redrew panels";
+}
+
 // A viewport that moves (another window size: a new layout) redraws the whole picture.
 TEST_F(PersistentFramebuffer, ANewSizeDrawsEverything) {
   host->frame(kWidth - 100, kHeight - 60, 0.0);
