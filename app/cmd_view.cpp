@@ -13,6 +13,7 @@
 #include <memory>
 #include <iostream>
 #include <ostream>
+#include <sstream>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -22,6 +23,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "keyscope/io/atomic_file.hpp"
 #include "keyscope/render/window_context.hpp"
 #include "viewer/dropped_files.hpp"
 #include "viewer/library_bridge.hpp"
@@ -39,6 +41,7 @@ struct ViewOptions {
   int frames = 0;
   std::string then_open;
   std::string screenshot;
+  std::string bench_frame_log;
   int width = 1280;
   int height = 720;
   std::string present = "auto";
@@ -209,6 +212,32 @@ class BenchReport {
   std::vector<RunFigures> runs_;
 };
 
+// --bench-frame-log: every frame of the benchmark on a line of its own, frame 0 included, to
+// find where the slowest ones go (the report gives medians and the slowest only).
+class FrameLog {
+ public:
+  void add(int index, const char* kind, const FrameFigures& f, bool run_pending) {
+    text_ << index << ',' << kind << ',' << f.frame_ms << ',' << f.swap_ms << ',' << f.panels_ms << ','
+          << f.viewport_ms << ',' << f.imgui_ms << ',' << f.present_ms << ',' << f.redrawn_pixels << ','
+          << (run_pending ? 1 : 0) << '\n';
+  }
+  // Written whole, atomically (io::write_file_atomic); false (and why on stderr) when it cannot be.
+  bool write(const std::string& path) const {
+    try {
+      io::write_file_atomic(path, std::string(kHeader) + text_.str());
+      return true;
+    } catch (const io::FileWriteError& e) {
+      std::cerr << "error: " << e.what() << "\n";  // it names the file, as every other write's error
+      return false;
+    }
+  }
+
+ private:
+  static constexpr const char* kHeader =
+      "frame,kind,frame_ms,swap_ms,panels_ms,viewport_ms,imgui_draw_ms,present_ms,panel_pixels_redrawn,run_pending\n";
+  std::ostringstream text_;
+};
+
 // What a scripted run (--frames, --bench-frames) does to the state before its frames: the
 // second file half-way (--then), the benchmark's weight changes, playing from the start, the
 // screenshot of the last frame.
@@ -377,6 +406,7 @@ int run_viewer(const ViewOptions& options) {
   if (script.bench()) state.playback().set_playing(true);
   host.set_profile_gl(script.bench());
   BenchReport report;
+  FrameLog frame_log;
   int frame_index = 0;
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(handle)) {
@@ -403,6 +433,8 @@ int run_viewer(const ViewOptions& options) {
       } else if (frame_index > 0) {  // frame 0 builds fonts and caches
         report.add_playing(figures);
       }
+      frame_log.add(frame_index, weight_frame ? "weight-change" : frame_index == 0 ? "first" : "playing", figures,
+                    state.run_pending());
       script.after_frame(state, report, figures);
     }
     ++frame_index;
@@ -414,6 +446,7 @@ int run_viewer(const ViewOptions& options) {
                                 "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap");
     report.print(std::cout, state.clip() ? state.clip()->name : "-", window->framebuffer_width(),
                  window->framebuffer_height(), setting);
+    if (!options.bench_frame_log.empty() && !frame_log.write(options.bench_frame_log)) return 1;
   } else if (script.frames() > 0) {
     std::cout << "ran " << frame_index << " frames; clip " << (state.clip() ? state.clip()->path : "-") << "\n";
   }
@@ -440,6 +473,10 @@ void register_view(CLI::App& app) {
                    "each once the previous change's keys are shown; those frames and their runs (time to the new "
                    "keys, extraction, follow-up) are reported apart, then the slowest frame of all")
       ->check(CLI::NonNegativeNumber);
+  view->add_option("--bench-frame-log", options->bench_frame_log,
+                   "With --bench-frames: write every frame's figures to this CSV file (frame, kind: first, "
+                   "playing or weight-change, the frame's ms and its parts' as the report names them, panel pixels "
+                   "redrawn, run_pending: 1 while a background run is on)");
   view->add_option("--frames", options->frames, "Play N frames of the UI, then exit (scripted runs, smoke test)")
       ->check(CLI::PositiveNumber);
   view->add_option("--then", options->then_open,

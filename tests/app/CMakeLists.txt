@@ -124,6 +124,22 @@ if(TARGET keyscope_viewer_gl)
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --frames 40 --then ${KEYSCOPE_CMU_DIR}/01_03.bvh
       --screenshot ${smoke_screenshot})
   set_tests_properties(viewer_window_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
+  # --bench-frame-log: every frame's figures in a CSV, checked row by row (check_frame_log.sh);
+  # and a log that cannot be written is an error that names the file, exit 1.
+  set(frame_log ${CMAKE_BINARY_DIR}/screenshots/viewer_frame_log_01_01.csv)
+  add_test(NAME viewer_bench_frame_log
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_frame_log.sh 40 3 ${frame_log} --
+      ${KEYSCOPE_WITH_XVFB}
+      $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --bench-frames 40 --bench-weight-changes 3
+      --bench-frame-log ${frame_log})
+  set_tests_properties(viewer_bench_frame_log PROPERTIES TIMEOUT 300 ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
+  set(unwritable_log ${CMAKE_BINARY_DIR}/no-such-folder/frames.csv)
+  add_test(NAME viewer_bench_frame_log_unwritable
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_frame_log.sh unwritable 0 ${unwritable_log} --
+      ${KEYSCOPE_WITH_XVFB}
+      $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --bench-frames 3 --bench-frame-log ${unwritable_log})
+  set_tests_properties(viewer_bench_frame_log_unwritable PROPERTIES TIMEOUT 300
+    ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
   # The viewer's keys through the real GLFW platform backend in a hidden window (suite
   # ViewerWindowInput): the input tests' key map is the backend's.
   add_executable(test_viewer_window_input test_viewer_window_input.cpp)
