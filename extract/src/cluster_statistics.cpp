@@ -41,17 +41,26 @@ void ClusterStatistics::place(Cluster& cluster) {
 }
 
 void ClusterStatistics::recompute(Cluster& cluster, double* scratch) const {
+  invalidate(cluster);
+  if (cluster.slot < 0 && cluster.size() == 1) return;  // no row to fill (most initial classes)
+  fill_row(cluster, cluster.slot >= 0 ? pool_.row(cluster.slot) : scratch);
+}
+
+// The spread is computed only when §5 rule (1) asks for it (split_step: of the clusters it
+// could split), not at every recompute and merge: in the merge steps of 01_01 (903 initial
+// classes, some 800 merges) it was a tenth of ISODATA's time. The row it reads is the one the
+// eager spread read (every change of a row invalidates it), so the same max_std and widest.
+void ClusterStatistics::ensure_spread(Cluster& cluster, double* scratch) const {
+  if (cluster.spread_valid) return;
   if (cluster.slot < 0 && cluster.size() == 1) {
     // What spread gives one frame, whatever its values: each variance x^2 / 1 - x * x is 0 (or
-    // NaN, which max(0, .) makes 0), so no spread; no row to fill (most initial classes).
+    // NaN, which max(0, .) makes 0), so no spread.
     cluster.max_std = 0.0;
     cluster.widest = 0;
-    cluster.dispersion_valid = false;
-    return;
+  } else {
+    spread(cluster, stats(cluster, scratch));
   }
-  double* row = cluster.slot >= 0 ? pool_.row(cluster.slot) : scratch;
-  fill_row(cluster, row);
-  spread(cluster, row);
+  cluster.spread_valid = true;
 }
 
 void ClusterStatistics::release(Cluster& cluster) {
@@ -60,6 +69,7 @@ void ClusterStatistics::release(Cluster& cluster) {
 }
 
 void ClusterStatistics::merge(Cluster& into, const Cluster& from, int size, double* scratch) {
+  invalidate(into);
   if (size <= kImplicitFrames) return;
   if (into.slot < 0) {  // its row becomes a stored one
     const int slot = pool_.acquire();
@@ -112,7 +122,6 @@ void ClusterStatistics::spread(Cluster& cluster, const double* row) const {
       cluster.widest = k;
     }
   }
-  cluster.dispersion_valid = false;
 }
 
 // The features are time-unwrapped (FrameDistance), so plain means (the centres) are right

@@ -228,21 +228,29 @@ class Isodata {
     // Every rule asks first for a spread (above O_s, or above 0 in the band): when no cluster
     // of two or more frames has one, nothing splits whatever the dispersions are, and the
     // N distances of the mean dispersion are not needed (finish computes them, the same).
-    const auto spread_enough = [&](const Cluster& cluster) {
-      return cluster.size() >= 2 && cluster.max_std > (band ? 0.0 : O_s_);
-    };
-    if (std::none_of(clusters_.begin(), clusters_.end(), spread_enough)) return 0;
-    const bool few = static_cast<double>(count()) <= result_.K / 2.0;
     // Above K/2 (and outside the band) rule (1) also asks for a large cluster: when no cluster
     // with the spread is large, none is wanted whatever the dispersions are, and their N
     // distances are skipped as well (finish computes them, the same sums in the same order).
+    // The spreads are computed here (ensure_spread), of the clusters the rule could split only.
+    const bool few = static_cast<double>(count()) <= result_.K / 2.0;
     const auto large = [&](const Cluster& cluster) {
       return static_cast<double>(cluster.size()) > 2.0 * (result_.O_N + 1.0);
     };
-    if (!band && !few &&
-        std::none_of(clusters_.begin(), clusters_.end(),
-                     [&](const Cluster& cluster) { return spread_enough(cluster) && large(cluster); }))
-      return 0;
+    const bool needs_large = !band && !few;
+    const auto splittable = [&](const Cluster& cluster) {
+      return cluster.size() >= 2 && (!needs_large || large(cluster));
+    };
+    std::vector<Cluster*> asked;
+    for (Cluster& cluster : clusters_)
+      if (splittable(cluster)) asked.push_back(&cluster);
+    base::for_each_block(workers_, asked.size(), 8, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
+      for (std::size_t i = begin; i < end; ++i) statistics_.ensure_spread(*asked[i], scratch.data());
+    });
+    const auto spread_enough = [&](const Cluster& cluster) {
+      return splittable(cluster) && cluster.max_std > (band ? 0.0 : O_s_);
+    };
+    if (std::none_of(clusters_.begin(), clusters_.end(), spread_enough)) return 0;
     compute_dispersions();
     double weighted = 0.0;  // in cluster order
     for (const Cluster& cluster : clusters_)
@@ -314,12 +322,12 @@ class Isodata {
     return pairs;
   }
 
-  // Cluster `from` joins `into` (which comes first in frame order): members, sums, centre, spread.
+  // Cluster `from` joins `into` (which comes first in frame order): members, sums and centre (its
+  // spread is computed when a split step asks, ensure_spread).
   void absorb(Cluster& into, Cluster& from) {
     const int size = into.size() + from.size();
     statistics_.merge(into, from, size, scratch_b_.data());
     into.add_members(from);
-    statistics_.spread(into, statistics_.stats(into, scratch_a_.data()));
     statistics_.release(from);
     from.first = from.last = 0;  // empty: dropped by merge_step
     from.members.clear();

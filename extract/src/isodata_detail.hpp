@@ -72,6 +72,7 @@ struct Cluster {
   bool dispersion_valid = false;
   double max_std = 0.0;      // largest per-feature standard deviation ("along each axis")
   int widest = 0;            // the feature of max_std
+  bool spread_valid = false;  // max_std and widest are of the current row (lazy: only §5 rule (1) reads them)
   bool stale = true;         // statistics to recompute (new or changed members)
 
   bool is_run() const { return members.empty(); }
@@ -134,8 +135,8 @@ class ClusterStatistics {
   void release(Cluster& cluster);
 
   // The statistics of `from` join those of `into` (sums added, centre of the `size` frames the
-  // two hold together); `into` gets a stored row when it had none. Members and spread are the
-  // caller's: the spread needs the merged count, which this reads only as `size`.
+  // two hold together); `into` gets a stored row when it had none, and its spread and dispersion
+  // are invalid. Members are the caller's: ensure_spread reads the merged count from them.
   void merge(Cluster& into, const Cluster& from, int size, double* scratch);
 
   // The statistics of `cluster` from its members, into `row` (3R values).
@@ -143,8 +144,17 @@ class ClusterStatistics {
   // The centre fill_row gives the single frame `frame`, (0 + x) / 1, into `centre` (R values).
   const double* single_frame_centre(int frame, double* centre) const;
   // max_std and widest from a row (Eq. 1, rotation reading: per quaternion component, in the
-  // features' degree-like scale, FrameFeatures). Invalidates the dispersion.
+  // features' degree-like scale, FrameFeatures).
   void spread(Cluster& cluster, const double* row) const;
+  // The spread of `cluster` from its current row unless it is valid already. Touches only
+  // `cluster`: any thread.
+  void ensure_spread(Cluster& cluster, double* scratch) const;
+  // After the members or the row of `cluster` changed: its spread and dispersion are to be
+  // computed again when asked for.
+  static void invalidate(Cluster& cluster) {
+    cluster.spread_valid = false;
+    cluster.dispersion_valid = false;
+  }
   // The mean Eq. 1 distance of the members to the centre.
   double mean_distance(const Cluster& cluster, double* scratch) const;
 

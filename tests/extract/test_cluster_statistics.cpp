@@ -116,6 +116,9 @@ TEST(ClusterStatistics, SpreadIsTheLargestPerFeatureStandardDeviationAndItsFirst
   for (kd::Cluster cluster : {run(0, 40), run(5, 17), list({2, 9, 30, 31, 38})}) {
     statistics.place(cluster);
     statistics.recompute(cluster, fx.scratch.data());
+    EXPECT_FALSE(cluster.spread_valid) << "a recompute leaves the spread to be computed when asked";
+    statistics.ensure_spread(cluster, fx.scratch.data());
+    EXPECT_TRUE(cluster.spread_valid);
     double largest = 0.0;
     int widest = 0;
     for (int k = 0; k < fx.dims; ++k) {
@@ -151,8 +154,11 @@ TEST(ClusterStatistics, MergedStatisticsAreThoseOfAllTheFrames) {
     statistics.recompute(into, fx.scratch.data());
     statistics.recompute(from, fx.scratch.data());
     const int size = into.size() + from.size();
+    statistics.ensure_spread(into, fx.scratch.data());
     statistics.merge(into, from, size, fx.scratch.data());
     EXPECT_GE(into.slot, 0);  // a single frame's statistics become a stored row
+    EXPECT_FALSE(into.spread_valid) << "a merge leaves the spread of the merged frames to compute";
+    EXPECT_FALSE(into.dispersion_valid);
     into.add_members(from);
     statistics.release(from);
 
