@@ -376,7 +376,9 @@ int run_viewer(const ViewOptions& options) {
   scheduling.wait_ms = kSameFrameWaitMs;
   scheduling.long_wait_ms = 0.0;
   scheduling.warm_up = true;
-  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion)), viewer::library_extractor(),
+  scheduling.background_priority = true;
+  viewer::ViewerState state(viewer::clip_file_loader(reading_of(options.motion), scheduling.long_clip_frames),
+                            viewer::library_extractor(),
                             scheduling);
   if (!options.file.empty() && !state.open(options.file)) {
     std::cerr << state.load_error() << "\n";  // the window shows it too, and stays open

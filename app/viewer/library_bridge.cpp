@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <functional>
 #include <thread>
 
 #include "analysis/errors.hpp"
@@ -9,6 +10,7 @@
 #include "keyscope/extract/methods.hpp"
 #include "method_comparison.hpp"
 #include "run_view.hpp"
+#include "thread_priority.hpp"
 #include "weight_presets.hpp"
 
 namespace keyscope::viewer {
@@ -61,12 +63,14 @@ ExtractionView run_extraction(const LoadedClip& clip, const ExtractionRequest& r
 
 }  // namespace
 
-ClipLoader clip_file_loader(const analysis::MotionReading& reading) {
-  return [reading](const std::string& path) -> LoadResult {
+ClipLoader clip_file_loader(const analysis::MotionReading& reading, int background_from_frames) {
+  return [reading, background_from_frames](const std::string& path) -> LoadResult {
     try {
       std::shared_ptr<LoadedClip> clip = analysis::read_clip(path, reading);
+      const bool background = background_from_frames > 0 && clip->frame_count() >= background_from_frames;
       clip->workers = std::make_shared<base::WorkerPool>(
-          static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+          static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+          background ? [] { lower_this_thread_priority(); } : std::function<void()>{});
       return {std::move(clip), ""};
     } catch (const analysis::InputError& error) {
       return {nullptr, error.what()};

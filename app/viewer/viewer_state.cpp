@@ -13,6 +13,7 @@
 
 #include "analysis/run_json.hpp"
 #include "picture_inputs.hpp"
+#include "thread_priority.hpp"
 
 namespace keyscope::viewer {
 
@@ -85,14 +86,26 @@ class RunThread {
     }
     wake_.notify_all();
     if (thread_.joinable()) thread_.join();
+    for (std::thread& retired : retired_) retired.join();
   }
 
-  void post(int number, Job job, Prepare prepare) {
+  // `background`: the run goes at the lowered priority (RunScheduling::background_priority).
+  void post(int number, Job job, Prepare prepare, bool background = false) {
     {
       std::lock_guard lock(mutex_);
       if (running_control_) running_control_->cancelled = true;
-      pending_.emplace(Posted{number, std::move(job), std::move(prepare)});
-      if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+      pending_.emplace(Posted{number, std::move(job), std::move(prepare), background});
+      // A lowered thread cannot be raised again (thread_priority.hpp): a run at the normal
+      // priority gets a new thread, started here from this (normal) one; the lowered thread
+      // ends after its run, which the line above cancelled, and is joined at the end.
+      if (thread_.joinable() && lowered_ && !background) {
+        retired_.push_back(std::move(thread_));
+        lowered_ = false;
+      }
+      if (!thread_.joinable()) {
+        ++generation_;
+        thread_ = std::thread([this, generation = generation_] { loop(generation); });
+      }
     }
     wake_.notify_all();
   }
@@ -148,11 +161,13 @@ class RunThread {
   }
 
  private:
-  void loop() {
+  // The run loop of thread number `generation`; a retired thread (another generation is the
+  // current one) ends at its next wake-up, taking no run and no trash.
+  void loop(unsigned generation) {
     std::unique_lock lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [&] { return stopping_ || pending_ || !trash_.empty(); });
-      if (stopping_) return;
+      wake_.wait(lock, [&] { return stopping_ || generation != generation_ || pending_ || !trash_.empty(); });
+      if (stopping_ || generation != generation_) return;
       if (!trash_.empty()) {
         std::vector<ExtractionView> freed = std::move(trash_);
         trash_.clear();
@@ -163,6 +178,7 @@ class RunThread {
       }
       Posted posted = std::move(*pending_);
       pending_.reset();
+      if (posted.background && !lowered_) lowered_ = lower_this_thread_priority();
       running_control_ = std::make_shared<RunControl>();
       const std::shared_ptr<RunControl> control = running_control_;
       lock.unlock();
@@ -182,7 +198,7 @@ class RunThread {
       }
       posted.prepare = nullptr;
       lock.lock();
-      running_control_.reset();
+      if (running_control_ == control) running_control_.reset();  // a newer thread's run may be going
       if (!control->cancelled) result_.emplace(posted.number, Finished{std::move(view), std::move(pictures)});
       finished_.notify_all();
     }
@@ -195,6 +211,7 @@ class RunThread {
     int number = 0;
     Job job;
     Prepare prepare;  // empty: no pictures
+    bool background = false;
   };
   std::optional<Posted> pending_;
   std::shared_ptr<RunControl> running_control_;  // of the run going, null when none
@@ -202,7 +219,10 @@ class RunThread {
   std::shared_ptr<const PictureLayouts> layouts_;  // the panels' latest (set_layouts)
   std::vector<ExtractionView> trash_;  // results to free on the thread (discard)
   bool stopping_ = false;
+  bool lowered_ = false;           // thread_ runs at the lowered priority
+  unsigned generation_ = 0;        // of thread_; a retired thread has an older one
   std::thread thread_;
+  std::vector<std::thread> retired_;  // lowered threads replaced by a normal one, joined at the end
 };
 
 ViewerState::ViewerState(ClipLoader loader, Extractor extractor, RunScheduling scheduling)
@@ -512,7 +532,8 @@ void ViewerState::rerun_extraction() {
    shown = shown_of_this_clip_ ? std::optional<base::KeySet>(extraction_.keys) : std::nullopt](
       const ExtractionView& next, const PictureLayouts& layouts) {
     return prepare_pictures(layouts, *clip, next, edits, shown ? &*shown : nullptr);
-  });
+  },
+  scheduling_.background_priority && clip_->frame_count() >= scheduling_.long_clip_frames);
   if (wait > 0.0) runs_->wait_for(number, wait);
   poll_runs();
 }

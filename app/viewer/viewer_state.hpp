@@ -164,6 +164,12 @@ struct RunScheduling {
   // change needs them. Without it the first weight change's run on 01_03 took 14-18 ms, the
   // later ones 5. A newer change supersedes it like any run. The window sets it.
   bool warm_up = false;
+  // Run a long clip's runs (long_clip_frames and up, the ones no frame waits for) at a lower
+  // priority than the UI (thread_priority.hpp), so that frames stay within 16 ms on a busy
+  // machine while they go; a short clip's, which the frame of the change waits for, at the
+  // normal one. The window sets it, with clip_file_loader's `background_from_frames` for the
+  // clip's worker pool.
+  bool background_priority = false;
 };
 
 class RunThread;

@@ -5,6 +5,7 @@
 // (scripts/test.sh).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "viewer/picture_inputs.hpp"
+#include "viewer/thread_priority.hpp"
 #include "viewer/viewer_state.hpp"
 
 namespace kv = keyscope::viewer;
@@ -64,6 +66,7 @@ struct Gate {
   int cancelled_seen = 0;   // runs that found themselves cancelled
   bool heed_cancel = true;  // false: a slow run that ends anyway, its result late
   std::vector<double> weights;  // joint 0's weight of each run, in start order
+  std::vector<int> nices;       // the run thread's nice value in each run, in start order
 
   void release(int runs) {
     std::lock_guard lock(mutex);
@@ -93,6 +96,7 @@ kv::Extractor gated_extractor(const std::shared_ptr<Gate>& gate) {
     std::unique_lock lock(gate->mutex);
     const int mine = gate->started++;
     gate->weights.push_back(request.joint_weights.at(0));
+    gate->nices.push_back(kv::this_thread_nice());
     gate->changed.notify_all();
     // The cancel flag is the state's: look at it every millisecond.
     while (gate->released <= mine && !(gate->heed_cancel && control.cancelled))
@@ -282,6 +286,49 @@ TEST(ViewerRuns, AShortClipWaitsInTheFrameOfTheChangeALongOneDoesNot) {
 // The warm-up (RunScheduling::warm_up): once a short clip's first result is shown, the same
 // request runs once more on the run thread; its result is never shown nor counted, a change
 // cancels it when it is still going, and a long clip gets none.
+// RunScheduling::background_priority: a long clip's runs go at the lowered priority, a short
+// clip's (which the frame of a change waits for) at the UI thread's again, on a new run thread,
+// since a lowered thread cannot be raised back; the UI thread itself is never lowered.
+TEST(ViewerRuns, ALongClipsRunsGoBelowTheUiAndAShortClipsAtItsPriority) {
+#ifndef __linux__
+  GTEST_SKIP() << "per-thread priorities are Linux's";
+#endif
+  const int ui = kv::this_thread_nice();
+  const int lowered = std::min(19, ui + kv::kBackgroundNiceIncrement);
+  auto gate = std::make_shared<Gate>();
+  gate->release(100);  // every run ends at once
+  kv::RunScheduling scheduling = in_the_background();
+  scheduling.long_clip_frames = 50;  // a.bvh (40 frames) is short, b.bvh (60) long
+  scheduling.background_priority = true;
+  kv::ViewerState state(fake_load, gated_extractor(gate), scheduling);
+  ASSERT_TRUE(state.open("b.bvh"));
+  state.finish_runs();
+  state.set_joint_weight(0, 0.2);
+  state.finish_runs();
+  ASSERT_TRUE(state.open("a.bvh"));
+  state.finish_runs();
+  state.set_joint_weight(0, 0.3);
+  state.finish_runs();
+  ASSERT_TRUE(state.open("b.bvh"));
+  state.finish_runs();
+  EXPECT_EQ(state.extraction().keys, keys_every(60, 10));
+  {
+    std::lock_guard lock(gate->mutex);
+    EXPECT_EQ(gate->nices, (std::vector<int>{lowered, lowered, ui, ui, lowered}));
+  }
+  EXPECT_EQ(kv::this_thread_nice(), ui) << "the UI thread was lowered";
+  // Off (the default): every run at the UI's priority.
+  auto plain_gate = std::make_shared<Gate>();
+  plain_gate->release(100);
+  kv::RunScheduling plain = in_the_background();
+  plain.long_clip_frames = 50;
+  kv::ViewerState plain_state(fake_load, gated_extractor(plain_gate), plain);
+  ASSERT_TRUE(plain_state.open("b.bvh"));
+  plain_state.finish_runs();
+  std::lock_guard lock(plain_gate->mutex);
+  EXPECT_EQ(plain_gate->nices, (std::vector<int>{ui}));
+}
+
 TEST(ViewerRuns, TheWarmUpRunIsNeverShownAndTheFirstChangeSupersedesIt) {
   auto gate = std::make_shared<Gate>();
   gate->release(1);  // the load's run ends, the warm-up waits at the gate

@@ -4,7 +4,10 @@
 
 #include <atomic>
 #include <cstddef>
+#include <mutex>
+#include <set>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -53,3 +56,24 @@ TEST(WorkerPool, WithoutAPoolTheCallerRunsTheWholeRange) {
 }
 
 }  // namespace
+
+// worker_start runs once on each worker's own thread, before any work (the viewer lowers a
+// long clip's workers' priority with it); the caller's thread is not one of them.
+TEST(WorkerPool, EachWorkerCallsItsStartOnceOnItsOwnThread) {
+  std::mutex mutex;
+  std::set<std::thread::id> started;
+  int calls = 0;
+  {
+    kb::WorkerPool pool(4, [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      started.insert(std::this_thread::get_id());
+      ++calls;
+    });
+    std::atomic<int> visited{0};
+    pool.for_each(1000, 1, [&](std::size_t begin, std::size_t end) { visited += static_cast<int>(end - begin); });
+    EXPECT_EQ(visited.load(), 1000);
+  }  // joined: every worker has started
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(started.size(), 3u);
+  EXPECT_EQ(started.count(std::this_thread::get_id()), 0u);
+}

@@ -27,8 +27,12 @@ bool poll_for(Ready&& ready) {
 
 }  // namespace
 
-WorkerPool::WorkerPool(int threads) {
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
+WorkerPool::WorkerPool(int threads, std::function<void()> worker_start) {
+  for (int t = 1; t < threads; ++t)
+    workers_.emplace_back([this, worker_start] {
+      if (worker_start) worker_start();
+      work();
+    });
 }
 
 WorkerPool::~WorkerPool() {

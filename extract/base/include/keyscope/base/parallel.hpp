@@ -21,8 +21,9 @@ namespace keyscope::base {
 
 class WorkerPool {
  public:
-  // `threads` counts the caller: threads - 1 workers are started (none for 1 or less).
-  explicit WorkerPool(int threads);
+  // `threads` counts the caller: threads - 1 workers are started (none for 1 or less). Each
+  // worker calls `worker_start` first, if given, on its own thread (e.g. to lower its priority).
+  explicit WorkerPool(int threads, std::function<void()> worker_start = nullptr);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
