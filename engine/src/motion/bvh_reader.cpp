@@ -3,6 +3,7 @@
 #include "keyscope/motion/bvh_reader.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <string>
 #include <system_error>
 
+#include "bvh_reader_detail.hpp"
 #include "bvh_text.hpp"
 
 namespace keyscope::motion {
@@ -47,8 +49,8 @@ struct OpenJoint {
 
 class Reader {
  public:
-  Reader(std::string_view text, std::string_view source_name, const BvhLimits& limits)
-      : text_(text), limits_(limits), cursor_(text.data()), end_(text.data() + text.size()),
+  Reader(std::string_view text, std::string_view source_name, const BvhLimits& limits, bool wide_rows)
+      : text_(text), limits_(limits), wide_rows_(wide_rows), cursor_(text.data()), end_(text.data() + text.size()),
         line_start_(text.data()) {
     result_.clip.emplace();
     clip().source_name = std::string(source_name);
@@ -451,35 +453,7 @@ class Reader {
       const std::size_t row_start = values.size();
       values.resize(row_start + static_cast<std::size_t>(channels));
       double* out = values.data() + row_start;
-      for (int column = 0; column < channels; ++column) {
-        while (cursor_ != end_ && is_blank(*cursor_)) ++cursor_;
-        if (cursor_ == end_ || is_line_end(*cursor_))
-          fail(BvhErrorCode::RowTooShort, line_, column_of(cursor_),
-               "expected a number, found the end of the " + std::string(cursor_ == end_ ? "file" : "line") + " (the row has " +
-                   std::to_string(column) + " of " + std::to_string(channels) + " values)",
-               static_cast<int>(rows), clip().column_label(column));
-        if (*cursor_ == '+' && cursor_ + 1 != end_ && cursor_[1] != '-' && cursor_[1] != '+') ++cursor_;
-        const char* number_end = parse_plain_decimal(cursor_, end_, out[column]);
-        if (number_end == nullptr) {  // the general case; a plain decimal is always finite
-          number_end = parse_number(cursor_, end_, out[column]);
-          if (number_end == nullptr) fail_number(column, rows);
-          if (!std::isfinite(out[column]) && (number_end == end_ || is_space(*number_end)))
-            fail(BvhErrorCode::NonFiniteNumber, line_, column_of(cursor_),
-                 "expected a finite number, found " + quote_token(std::string_view(cursor_, static_cast<std::size_t>(number_end - cursor_))),
-                 static_cast<int>(rows), clip().column_label(column));
-        }
-        if (number_end != end_ && !is_space(*number_end)) fail_number(column, rows);
-        cursor_ = number_end;
-      }
-      while (cursor_ != end_ && is_blank(*cursor_)) ++cursor_;
-      if (cursor_ != end_ && !is_line_end(*cursor_)) {
-        const char* start = cursor_;
-        while (cursor_ != end_ && !is_space(*cursor_)) ++cursor_;
-        fail(BvhErrorCode::RowTooLong, line_, column_of(start),
-             "expected the end of the row after " + std::to_string(channels) + " values, found " +
-                 quote_token(std::string_view(start, static_cast<std::size_t>(cursor_ - start))),
-             static_cast<int>(rows));
-      }
+      if (!wide_rows_ || !read_row_wide(out, channels)) read_row(out, channels, rows);
       ++rows;
     }
     if (channels == 0) rows = header_frames;  // rows of no values leave nothing to count
@@ -492,6 +466,115 @@ class Reader {
                " more motion row(s) follow; they are ignored");
     clip().frame_count = static_cast<int>(rows);
   }
+
+  // One row of `channels` values at the cursor, byte by byte: the reference for every value,
+  // message and position. Leaves the cursor at the row's line end (or the end of the input).
+  void read_row(double* out, int channels, std::int64_t rows) {
+    for (int column = 0; column < channels; ++column) {
+      while (cursor_ != end_ && is_blank(*cursor_)) ++cursor_;
+      if (cursor_ == end_ || is_line_end(*cursor_))
+        fail(BvhErrorCode::RowTooShort, line_, column_of(cursor_),
+             "expected a number, found the end of the " + std::string(cursor_ == end_ ? "file" : "line") + " (the row has " +
+                 std::to_string(column) + " of " + std::to_string(channels) + " values)",
+             static_cast<int>(rows), clip().column_label(column));
+      if (*cursor_ == '+' && cursor_ + 1 != end_ && cursor_[1] != '-' && cursor_[1] != '+') ++cursor_;
+      const char* number_end = parse_plain_decimal(cursor_, end_, out[column]);
+      if (number_end == nullptr) {  // the general case; a plain decimal is always finite
+        number_end = parse_number(cursor_, end_, out[column]);
+        if (number_end == nullptr) fail_number(column, rows);
+        if (!std::isfinite(out[column]) && (number_end == end_ || is_space(*number_end)))
+          fail(BvhErrorCode::NonFiniteNumber, line_, column_of(cursor_),
+               "expected a finite number, found " + quote_token(std::string_view(cursor_, static_cast<std::size_t>(number_end - cursor_))),
+               static_cast<int>(rows), clip().column_label(column));
+      }
+      if (number_end != end_ && !is_space(*number_end)) fail_number(column, rows);
+      cursor_ = number_end;
+    }
+    while (cursor_ != end_ && is_blank(*cursor_)) ++cursor_;
+    if (cursor_ != end_ && !is_line_end(*cursor_)) {
+      const char* start = cursor_;
+      while (cursor_ != end_ && !is_space(*cursor_)) ++cursor_;
+      fail(BvhErrorCode::RowTooLong, line_, column_of(start),
+           "expected the end of the row after " + std::to_string(channels) + " values, found " +
+               quote_token(std::string_view(start, static_cast<std::size_t>(cursor_ - start))),
+           static_cast<int>(rows));
+    }
+  }
+
+#if KEYSCOPE_BVH_WIDE_ROWS
+  // The row at the cursor when it has the usual shape: exactly `channels` plain decimals (an
+  // optional '-', digits, at most one '.', 1 to 15 digits, at most 16 bytes), blanks between
+  // them, a line end after them, and at least 64 bytes of input from every block. Masks of 64
+  // bytes at a time (SSE2) give the tokens' starts and ends, so no branch waits on a number's
+  // length and finding the next value does not wait for the previous one. Leaves the cursor at
+  // the line end, as read_row does. Anything else returns false with the cursor where it was
+  // (`out` partly written): read_row then reads the row again and gives today's values or error.
+  bool read_row_wide(double* out, int channels) {
+    // The value loads reach 17 bytes before a token's end: keep them after the start of the input.
+    if (cursor_ - text_.data() < 16) return false;
+    const char* block = cursor_;
+    std::uint64_t space_before = 1;  // the row starts at a token: the byte before it is space
+    int column = 0;
+    // Tokens that start in the first 48 bytes of a block end inside it (at most 16 bytes).
+    constexpr unsigned kStride = 48;
+    constexpr std::uint64_t kLastBit = std::uint64_t{1} << 63;
+    // The index of the lowest set bit of a mask that has one (no test for zero, unlike countr_zero).
+    const auto first_bit = [](std::uint64_t mask) { return static_cast<unsigned>(std::countr_zero(mask)); };
+    while (end_ - block >= 64) {
+      std::uint64_t spaces = 0, line_ends = 0, numeric = 0, points = 0, minuses = 0;
+      for (unsigned part = 0; part < 4; ++part) {
+        const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * part));
+        const __m128i line_end = _mm_or_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\n')), _mm_cmpeq_epi8(bytes, _mm_set1_epi8('\r')));
+        const __m128i blank = _mm_or_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8(' ')), _mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')));
+        // '0'..'9', '-' and '.' ('/' sits between them and is taken out): (byte - '-') < 13 unsigned.
+        const __m128i from_minus = _mm_add_epi8(bytes, _mm_set1_epi8(static_cast<char>(0x80 - '-')));
+        const __m128i in_range = _mm_cmplt_epi8(from_minus, _mm_set1_epi8(static_cast<char>(-128 + 13)));
+        const __m128i number_byte = _mm_andnot_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('/')), in_range);
+        const auto shift = 16 * part;
+        const auto bits = [&](__m128i mask) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(mask))) << shift; };
+        spaces |= bits(_mm_or_si128(line_end, blank));
+        line_ends |= bits(line_end);
+        numeric |= bits(number_byte);
+        points |= bits(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('.')));
+        minuses |= bits(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('-')));
+      }
+      const std::uint64_t after_space = (spaces << 1) | space_before;
+      const std::uint64_t all_starts = ~spaces & after_space;
+      const auto line_end_at = static_cast<unsigned>(std::countr_zero(line_ends));  // 64: none here
+      const std::uint64_t in_row = line_end_at == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << line_end_at) - 1;
+      // Any byte of the row that is no number's, or a '-' inside a token: not this shape.
+      if (((~(spaces | numeric) | (minuses & ~all_starts)) & in_row) != 0) return false;
+      std::uint64_t starts = all_starts & in_row & ((std::uint64_t{1} << kStride) - 1);
+      // The ends of this block's tokens: the first space after each, skipping the ends of
+      // tokens that started in the block before.
+      std::uint64_t ends = spaces & ~after_space & ~((starts & (0 - starts)) - 1);
+      for (; starts != 0; starts &= starts - 1, ends &= ends - 1) {
+        const unsigned start = first_bit(starts);
+        // No end in the block reads as bit 63: a length past 16, refused below.
+        const unsigned length = first_bit(ends | kLastBit) - start;
+        const std::uint64_t points_on = (points >> start) | kLastBit;
+        const unsigned point_at = first_bit(points_on);
+        const unsigned second_point_at = first_bit((points_on & (points_on - 1)) | kLastBit);
+        const unsigned negative = static_cast<unsigned>(minuses >> start) & 1;
+        const unsigned has_point = point_at < length ? 1 : 0;
+        const unsigned digit_count = length - negative - has_point;
+        if (column == channels || length > 16 || second_point_at < length || digit_count - 1 >= 15) return false;
+        const unsigned fraction_digits = has_point != 0 ? length - 1 - point_at : 0;
+        out[column++] = detail::value_of_checked_decimal(block + start + length, negative != 0, has_point != 0, digit_count, fraction_digits);
+      }
+      if (line_end_at <= kStride) {
+        if (column != channels) return false;
+        cursor_ = block + line_end_at;
+        return true;
+      }
+      space_before = (spaces >> (kStride - 1)) & 1;
+      block += kStride;
+    }
+    return false;
+  }
+#else
+  bool read_row_wide(double*, int) { return false; }
+#endif
 
   // Non-blank lines from the cursor to the end of the input.
   std::int64_t count_remaining_lines() {
@@ -520,6 +603,7 @@ class Reader {
 
   std::string_view text_;
   const BvhLimits& limits_;
+  const bool wide_rows_;  // false: every row byte by byte (the reference of the differential tests)
   const char* cursor_;
   const char* end_;
   const char* line_start_;
@@ -533,8 +617,14 @@ class Reader {
 }  // namespace
 
 BvhReadResult read_bvh(std::string_view text, std::string_view source_name, const BvhLimits& limits) {
-  return Reader(text, source_name, limits).run();
+  return Reader(text, source_name, limits, true).run();
 }
+
+namespace detail {
+BvhReadResult read_bvh_byte_by_byte(std::string_view text, std::string_view source_name, const BvhLimits& limits) {
+  return Reader(text, source_name, limits, false).run();
+}
+}  // namespace detail
 
 BvhReadResult read_bvh_file(const std::filesystem::path& path, const BvhLimits& limits) {
   const std::string name = path.string();

@@ -4,13 +4,20 @@
 // public: tests reach it with engine/src/motion on their include path. The byte classes and the
 // plain decimal are inline, as they were inside the reader: the motion rows' loop runs on them.
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "keyscope/motion/clip.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define KEYSCOPE_BVH_WIDE_ROWS 1
+#endif
 
 namespace keyscope::motion::detail {
 
@@ -90,5 +97,57 @@ inline const char* parse_plain_decimal(const char* cursor, const char* end, doub
   value = negative ? -result : result;
   return cursor;
 }
+
+#if KEYSCOPE_BVH_WIDE_ROWS
+// 16 zero bytes, then 16 0xFF: the 16 bytes from kTailMasks + n have their last n bytes set.
+alignas(32) inline constexpr unsigned char kTailMasks[32] = {
+    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+inline __m128i last_bytes_mask(unsigned count) {  // count 0 to 16
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(kTailMasks + count));
+}
+
+// The integer the 16 digit values of `digits` spell (one per byte, 0 to 9, the most significant
+// first), with SSE2 multiply-adds: pairs, fours, eights, then one 64-bit step.
+inline std::uint64_t value_of_16_digits(__m128i digits) {
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i pairs_weights = _mm_set1_epi32(0x0001000A);      // 10, 1
+  const __m128i fours_weights = _mm_set1_epi32(0x00010064);      // 100, 1
+  const __m128i eights_weights = _mm_set1_epi32(0x00012710);     // 10000, 1
+  const __m128i pairs = _mm_packs_epi32(_mm_madd_epi16(_mm_unpacklo_epi8(digits, zero), pairs_weights),
+                                        _mm_madd_epi16(_mm_unpackhi_epi8(digits, zero), pairs_weights));
+  const __m128i fours = _mm_madd_epi16(pairs, fours_weights);
+  const __m128i eights = _mm_madd_epi16(_mm_packs_epi32(fours, fours), eights_weights);
+  const auto both = static_cast<std::uint64_t>(_mm_cvtsi128_si64(eights));
+  return (both & 0xFFFFFFFFULL) * 100000000ULL + (both >> 32);
+}
+
+// The value of a plain decimal token [first, last) whose shape the caller has checked: an
+// optional '-' (`negative`), digits and at most one '.', `digit_count` digits (1 to 15) of which
+// `fraction_digits` follow the point (`has_point`). Reads the 17 bytes before `last`, which the
+// caller guarantees are inside the input. The two loads put the digits before and after the point
+// side by side, right-aligned, without a branch on where the point is; below 10^15 < 2^53 the
+// digits convert exactly and so does 10^fraction: one correctly rounded division, the double
+// parse_plain_decimal gives.
+inline double value_of_checked_decimal(const char* last, bool negative, bool has_point, unsigned digit_count,
+                                       unsigned fraction_digits) {
+  static constexpr double kPowersOfTen[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const __m128i ending_here = _mm_loadu_si128(reinterpret_cast<const __m128i*>(last - 16));
+  const __m128i one_earlier = _mm_loadu_si128(reinterpret_cast<const __m128i*>(last - 17));
+  // After the point (or all of it, without one) from the first load, before it from the second.
+  const __m128i from_first = last_bytes_mask(has_point ? fraction_digits : 16);
+  const __m128i joined = _mm_or_si128(_mm_and_si128(from_first, ending_here), _mm_andnot_si128(from_first, one_earlier));
+  const __m128i digits = _mm_and_si128(_mm_sub_epi8(joined, _mm_set1_epi8('0')), last_bytes_mask(digit_count));
+  const double magnitude = static_cast<double>(static_cast<std::int64_t>(value_of_16_digits(digits))) / kPowersOfTen[fraction_digits];
+  // The sign as a bit, not a branch: mocap rows mix signs at random.
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &magnitude, sizeof bits);
+  bits |= static_cast<std::uint64_t>(negative) << 63;
+  double value = 0;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+#endif
 
 }  // namespace keyscope::motion::detail
