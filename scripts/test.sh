@@ -10,8 +10,10 @@
 #   DRI driver loaded to the end (tests/sanitize/keep_gl_driver_loaded.sh). Nothing of our code
 #   is suppressed: tests/sanitize/ checks a deliberate leak of ours is still reported and fails.
 # - the threaded tests built with ThreadSanitizer (build-tsan/, g++ -O1): the viewer state's runs
-#   in the background (test_viewer_state: ordering, cancellation, a load or the end during a run)
-#   and the worker pool (test_base). Only those two targets are built; any report fails.
+#   in the background (test_viewer_state: ordering, cancellation, a load or the end during a run),
+#   the worker pool (test_base) and the BVH reader's two-thread rows (test_motion, whose
+#   BvhReaderPaths tests force that path on small inputs). Only those targets are built; any
+#   report fails.
 # - every fuzzer for a short fixed time plus a replay of the corpus (build-fuzz/, clang).
 # KEYSCOPE_QUICK=1 stops after the first ctest (for local runs).
 set -euo pipefail
@@ -32,8 +34,8 @@ echo "test: sanitizer build and suite took $((SECONDS - started)) s"
 started=$SECONDS
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
   -DKEYSCOPE_TSAN=ON -DKEYSCOPE_BUILD_VIEWER=ON -DKEYSCOPE_BUILD_BENCH=OFF >/dev/null
-cmake --build build-tsan --parallel "$(nproc)" --target test_viewer_state test_base
-for test in build-tsan/tests/app/test_viewer_state build-tsan/tests/base/test_base; do
+cmake --build build-tsan --parallel "$(nproc)" --target test_viewer_state test_base test_motion
+for test in build-tsan/tests/app/test_viewer_state build-tsan/tests/base/test_base build-tsan/tests/motion/test_motion; do
   TSAN_OPTIONS=halt_on_error=1:abort_on_error=1:second_deadlock_stack=1 "$test"
 done
 echo "test: thread sanitizer build and tests took $((SECONDS - started)) s"

@@ -4,6 +4,7 @@ keyscope_add_test(test_motion
     test_cmu_clips.cpp
     test_bvh_reader_variants.cpp
     test_bvh_reader_errors.cpp
+    test_bvh_reader_paths.cpp
     test_bvh_text.cpp
     test_bvh_writer.cpp
     test_clip.cpp

@@ -8,9 +8,13 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <functional>
+#include <new>
 #include <set>
 #include <string>
 #include <system_error>
+#include <thread>
+#include <vector>
 
 #include "bvh_reader_detail.hpp"
 #include "bvh_text.hpp"
@@ -47,10 +51,139 @@ struct OpenJoint {
   bool has_child = false;
 };
 
+#if KEYSCOPE_BVH_WIDE_ROWS
+// The row at the cursor when it has the usual shape: exactly `channels` plain decimals (an
+// optional '-', digits, at most one '.', 1 to 15 digits, at most 16 bytes), blanks between
+// them, a line end after them, and at least 64 bytes of input from every block. Masks of 64
+// bytes at a time (SSE2) give the tokens' starts and ends, so no branch waits on a number's
+// length and finding the next value does not wait for the previous one. Returns the row's line
+// end, where read_row leaves the cursor; nullptr for anything else (`out` partly written):
+// read_row then reads the row again and gives today's values or error.
+const char* read_wide_row(const char* row, const char* text_begin, const char* end, double* out, int channels) {
+  // The value loads reach 17 bytes before a token's end: keep them after the start of the input.
+  if (row - text_begin < 16) return nullptr;
+  const char* block = row;
+  std::uint64_t space_before = 1;  // the row starts at a token: the byte before it is space
+  int column = 0;
+  // Tokens that start in the first 48 bytes of a block end inside it (at most 16 bytes).
+  constexpr unsigned kStride = 48;
+  constexpr std::uint64_t kLastBit = std::uint64_t{1} << 63;
+  // The index of the lowest set bit of a mask that has one (kLastBit where none may be).
+  const auto first_bit = [](std::uint64_t mask) { return static_cast<unsigned>(std::countr_zero(mask)); };
+  while (end - block >= 64) {
+    std::uint64_t spaces = 0, line_ends = 0, numeric = 0, points = 0, minuses = 0;
+    for (unsigned part = 0; part < 4; ++part) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * part));
+      const __m128i line_end = _mm_or_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\n')), _mm_cmpeq_epi8(bytes, _mm_set1_epi8('\r')));
+      const __m128i blank = _mm_or_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8(' ')), _mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')));
+      // '0'..'9', '-' and '.' ('/' sits between them and is taken out): (byte - '-') < 13 unsigned.
+      const __m128i from_minus = _mm_add_epi8(bytes, _mm_set1_epi8(static_cast<char>(0x80 - '-')));
+      const __m128i in_range = _mm_cmplt_epi8(from_minus, _mm_set1_epi8(static_cast<char>(-128 + 13)));
+      const __m128i number_byte = _mm_andnot_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('/')), in_range);
+      const auto shift = 16 * part;
+      const auto bits = [&](__m128i mask) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(mask))) << shift; };
+      spaces |= bits(_mm_or_si128(line_end, blank));
+      line_ends |= bits(line_end);
+      numeric |= bits(number_byte);
+      points |= bits(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('.')));
+      minuses |= bits(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('-')));
+    }
+    const std::uint64_t after_space = (spaces << 1) | space_before;
+    const std::uint64_t all_starts = ~spaces & after_space;
+    const auto line_end_at = static_cast<unsigned>(std::countr_zero(line_ends));  // 64: none here
+    const std::uint64_t in_row = line_end_at == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << line_end_at) - 1;
+    // Any byte of the row that is no number's, or a '-' inside a token: not this shape.
+    if (((~(spaces | numeric) | (minuses & ~all_starts)) & in_row) != 0) return nullptr;
+    std::uint64_t starts = all_starts & in_row & ((std::uint64_t{1} << kStride) - 1);
+    // The ends of this block's tokens: the first space after each, skipping the ends of
+    // tokens that started in the block before.
+    std::uint64_t ends = spaces & ~after_space & ~((starts & (0 - starts)) - 1);
+    for (; starts != 0; starts &= starts - 1, ends &= ends - 1) {
+      const unsigned start = first_bit(starts);
+      // No end in the block reads as 64: a length past 16 (start < 48), refused below.
+      const unsigned length = static_cast<unsigned>(std::countr_zero(ends)) - start;
+      const std::uint64_t points_on = (points >> start) | kLastBit;
+      const unsigned point_at = first_bit(points_on);
+      const unsigned second_point_at = first_bit((points_on & (points_on - 1)) | kLastBit);
+      const unsigned negative = static_cast<unsigned>(minuses >> start) & 1;
+      const unsigned has_point = point_at < length ? 1 : 0;
+      const unsigned digit_count = length - negative - has_point;
+      if (column == channels || length > 16 || second_point_at < length || digit_count - 1 >= 15) return nullptr;
+      const unsigned fraction_digits = has_point != 0 ? length - 1 - point_at : 0;
+      out[column++] = detail::value_of_checked_decimal(block + start + length, negative != 0, has_point != 0, digit_count, fraction_digits);
+    }
+    if (line_end_at <= kStride) {
+      if (column != channels) return nullptr;
+      return block + line_end_at;
+    }
+    space_before = (spaces >> (kStride - 1)) & 1;
+    block += kStride;
+  }
+  return nullptr;
+}
+#else
+const char* read_wide_row(const char*, const char*, const char*, double*, int) { return nullptr; }
+#endif
+
+// read_row's arithmetic without its messages, for the rows a helper thread reads: the row at
+// `row` (its first byte not blank) with exactly `channels` values, each parse_plain_decimal or
+// fast_float reads to a finite double ended by a blank or a line end, then only blanks up to a
+// line end or `end`. Returns where read_row would leave the cursor, nullptr for anything read_row
+// would stop at (the caller then lets read_row find it, with its message).
+const char* read_plain_row(const char* row, const char* end, double* out, int channels) {
+  const char* cursor = row;
+  for (int column = 0; column < channels; ++column) {
+    while (cursor != end && is_blank(*cursor)) ++cursor;
+    if (cursor == end || is_line_end(*cursor)) return nullptr;
+    if (*cursor == '+' && cursor + 1 != end && cursor[1] != '-' && cursor[1] != '+') ++cursor;
+    const char* number_end = parse_plain_decimal(cursor, end, out[column]);
+    if (number_end == nullptr) {
+      number_end = parse_number(cursor, end, out[column]);
+      if (number_end == nullptr || !std::isfinite(out[column])) return nullptr;
+    }
+    if (number_end != end && !is_space(*number_end)) return nullptr;
+    cursor = number_end;
+  }
+  while (cursor != end && is_blank(*cursor)) ++cursor;
+  return cursor == end || is_line_end(*cursor) ? cursor : nullptr;
+}
+
+// The rows of [first, last) as one helper thread reads them: every non-blank line one row.
+struct RowsChunk {
+  std::vector<double> values;
+  std::int64_t rows = 0;
+  bool usual = false;  // false: something read_row has to look at (an error, a limit, odd text)
+};
+
+// Reads the rows of [first, last); `last` is just after a line end or the end of the input, so
+// no row is cut. `end` (the input's end) bounds the wide loads. At most `max_rows` rows.
+void read_rows_chunk(const char* first, const char* last, const char* text_begin, const char* end, int channels,
+                     std::int64_t max_rows, RowsChunk& chunk) {
+  try {
+    const char* cursor = first;
+    while (true) {
+      while (cursor != last && is_space(*cursor)) ++cursor;
+      if (cursor == last) break;
+      if (chunk.rows == max_rows) return;
+      const std::size_t row_start = chunk.values.size();
+      chunk.values.resize(row_start + static_cast<std::size_t>(channels));
+      double* out = chunk.values.data() + row_start;
+      const char* row_end = read_wide_row(cursor, text_begin, end, out, channels);
+      if (row_end == nullptr) row_end = read_plain_row(cursor, last, out, channels);
+      if (row_end == nullptr) return;
+      cursor = row_end;
+      ++chunk.rows;
+    }
+    chunk.usual = true;
+  } catch (const std::bad_alloc&) {
+    // Left to the sequential reading, which meets the same shortage where it always did.
+  }
+}
+
 class Reader {
  public:
-  Reader(std::string_view text, std::string_view source_name, const BvhLimits& limits, bool wide_rows)
-      : text_(text), limits_(limits), wide_rows_(wide_rows), cursor_(text.data()), end_(text.data() + text.size()),
+  Reader(std::string_view text, std::string_view source_name, const BvhLimits& limits, const detail::RowReading& options)
+      : text_(text), limits_(limits), options_(options), wide_rows_(options.wide_rows), cursor_(text.data()), end_(text.data() + text.size()),
         line_start_(text.data()) {
     result_.clip.emplace();
     clip().source_name = std::string(source_name);
@@ -424,6 +557,7 @@ class Reader {
       values.reserve(static_cast<std::size_t>(std::min(header_frames, rows_that_fit)) * channels);
     }
     const std::int64_t max_rows = channels > 0 ? limits_.max_motion_values / channels : limits_.max_frames;
+    if (read_rows_in_two_halves(header_frames)) return;
     std::int64_t rows = 0;
     int first_extra_row_line = 0;
     std::int64_t extra_rows = 0;
@@ -467,6 +601,44 @@ class Reader {
     clip().frame_count = static_cast<int>(rows);
   }
 
+  // Big motion sections on two threads: the rows split at a line end near the middle, the
+  // second half read by a helper thread, the first by this one. Only a fast path: unless both
+  // halves are rows of the usual kind and together exactly Frames: of them with nothing after,
+  // it returns false having changed nothing, and read_rows reads every row from the first, so
+  // every message, warning and limit is the sequential one by construction.
+  bool read_rows_in_two_halves(std::int64_t header_frames) {
+    const int channels = clip().channel_count;
+    if (channels == 0 || header_frames < 2 || !wide_rows_) return false;
+    if (end_ - cursor_ < static_cast<std::ptrdiff_t>(options_.two_threads_from_bytes)) return false;
+    const char* middle = cursor_ + (end_ - cursor_) / 2;
+    while (middle != end_ && !is_line_end(*middle)) ++middle;
+    if (middle == end_) return false;
+    ++middle;  // just after a line end byte; a CR LF split there leaves the LF as a blank line
+    RowsChunk first_half;
+    RowsChunk second_half;
+    first_half.values = std::move(clip().values);  // empty, with the capacity reserved for all rows
+    std::thread helper;
+    try {
+      helper = std::thread(read_rows_chunk, middle, end_, text_.data(), end_, channels, header_frames, std::ref(second_half));
+    } catch (const std::system_error&) {
+      // No thread to be had: the rows are read on this one.
+    }
+    if (helper.joinable()) {
+      read_rows_chunk(cursor_, middle, text_.data(), end_, channels, header_frames, first_half);
+      helper.join();
+    }
+    std::vector<double>& values = clip().values;
+    values = std::move(first_half.values);
+    if (!first_half.usual || !second_half.usual || first_half.rows + second_half.rows != header_frames) {
+      values.clear();
+      return false;
+    }
+    values.insert(values.end(), second_half.values.begin(), second_half.values.end());
+    cursor_ = end_;
+    clip().frame_count = static_cast<int>(header_frames);
+    return true;
+  }
+
   // One row of `channels` values at the cursor, byte by byte: the reference for every value,
   // message and position. Leaves the cursor at the row's line end (or the end of the input).
   void read_row(double* out, int channels, std::int64_t rows) {
@@ -501,80 +673,13 @@ class Reader {
     }
   }
 
-#if KEYSCOPE_BVH_WIDE_ROWS
-  // The row at the cursor when it has the usual shape: exactly `channels` plain decimals (an
-  // optional '-', digits, at most one '.', 1 to 15 digits, at most 16 bytes), blanks between
-  // them, a line end after them, and at least 64 bytes of input from every block. Masks of 64
-  // bytes at a time (SSE2) give the tokens' starts and ends, so no branch waits on a number's
-  // length and finding the next value does not wait for the previous one. Leaves the cursor at
-  // the line end, as read_row does. Anything else returns false with the cursor where it was
-  // (`out` partly written): read_row then reads the row again and gives today's values or error.
   bool read_row_wide(double* out, int channels) {
-    // The value loads reach 17 bytes before a token's end: keep them after the start of the input.
-    if (cursor_ - text_.data() < 16) return false;
-    const char* block = cursor_;
-    std::uint64_t space_before = 1;  // the row starts at a token: the byte before it is space
-    int column = 0;
-    // Tokens that start in the first 48 bytes of a block end inside it (at most 16 bytes).
-    constexpr unsigned kStride = 48;
-    constexpr std::uint64_t kLastBit = std::uint64_t{1} << 63;
-    // The index of the lowest set bit of a mask that has one (no test for zero, unlike countr_zero).
-    const auto first_bit = [](std::uint64_t mask) { return static_cast<unsigned>(std::countr_zero(mask)); };
-    while (end_ - block >= 64) {
-      std::uint64_t spaces = 0, line_ends = 0, numeric = 0, points = 0, minuses = 0;
-      for (unsigned part = 0; part < 4; ++part) {
-        const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * part));
-        const __m128i line_end = _mm_or_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('\n')), _mm_cmpeq_epi8(bytes, _mm_set1_epi8('\r')));
-        const __m128i blank = _mm_or_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8(' ')), _mm_cmpeq_epi8(bytes, _mm_set1_epi8('\t')));
-        // '0'..'9', '-' and '.' ('/' sits between them and is taken out): (byte - '-') < 13 unsigned.
-        const __m128i from_minus = _mm_add_epi8(bytes, _mm_set1_epi8(static_cast<char>(0x80 - '-')));
-        const __m128i in_range = _mm_cmplt_epi8(from_minus, _mm_set1_epi8(static_cast<char>(-128 + 13)));
-        const __m128i number_byte = _mm_andnot_si128(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('/')), in_range);
-        const auto shift = 16 * part;
-        const auto bits = [&](__m128i mask) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(mask))) << shift; };
-        spaces |= bits(_mm_or_si128(line_end, blank));
-        line_ends |= bits(line_end);
-        numeric |= bits(number_byte);
-        points |= bits(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('.')));
-        minuses |= bits(_mm_cmpeq_epi8(bytes, _mm_set1_epi8('-')));
-      }
-      const std::uint64_t after_space = (spaces << 1) | space_before;
-      const std::uint64_t all_starts = ~spaces & after_space;
-      const auto line_end_at = static_cast<unsigned>(std::countr_zero(line_ends));  // 64: none here
-      const std::uint64_t in_row = line_end_at == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << line_end_at) - 1;
-      // Any byte of the row that is no number's, or a '-' inside a token: not this shape.
-      if (((~(spaces | numeric) | (minuses & ~all_starts)) & in_row) != 0) return false;
-      std::uint64_t starts = all_starts & in_row & ((std::uint64_t{1} << kStride) - 1);
-      // The ends of this block's tokens: the first space after each, skipping the ends of
-      // tokens that started in the block before.
-      std::uint64_t ends = spaces & ~after_space & ~((starts & (0 - starts)) - 1);
-      for (; starts != 0; starts &= starts - 1, ends &= ends - 1) {
-        const unsigned start = first_bit(starts);
-        // No end in the block reads as bit 63: a length past 16, refused below.
-        const unsigned length = first_bit(ends | kLastBit) - start;
-        const std::uint64_t points_on = (points >> start) | kLastBit;
-        const unsigned point_at = first_bit(points_on);
-        const unsigned second_point_at = first_bit((points_on & (points_on - 1)) | kLastBit);
-        const unsigned negative = static_cast<unsigned>(minuses >> start) & 1;
-        const unsigned has_point = point_at < length ? 1 : 0;
-        const unsigned digit_count = length - negative - has_point;
-        if (column == channels || length > 16 || second_point_at < length || digit_count - 1 >= 15) return false;
-        const unsigned fraction_digits = has_point != 0 ? length - 1 - point_at : 0;
-        out[column++] = detail::value_of_checked_decimal(block + start + length, negative != 0, has_point != 0, digit_count, fraction_digits);
-      }
-      if (line_end_at <= kStride) {
-        if (column != channels) return false;
-        cursor_ = block + line_end_at;
-        return true;
-      }
-      space_before = (spaces >> (kStride - 1)) & 1;
-      block += kStride;
-    }
-    return false;
+    const char* line_end = read_wide_row(cursor_, text_.data(), end_, out, channels);
+    if (line_end == nullptr) return false;
+    cursor_ = line_end;
+    return true;
   }
-#else
-  bool read_row_wide(double*, int) { return false; }
-#endif
+
 
   // Non-blank lines from the cursor to the end of the input.
   std::int64_t count_remaining_lines() {
@@ -603,6 +708,7 @@ class Reader {
 
   std::string_view text_;
   const BvhLimits& limits_;
+  const detail::RowReading options_;
   const bool wide_rows_;  // false: every row byte by byte (the reference of the differential tests)
   const char* cursor_;
   const char* end_;
@@ -617,12 +723,16 @@ class Reader {
 }  // namespace
 
 BvhReadResult read_bvh(std::string_view text, std::string_view source_name, const BvhLimits& limits) {
-  return Reader(text, source_name, limits, true).run();
+  return Reader(text, source_name, limits, detail::RowReading{}).run();
 }
 
 namespace detail {
 BvhReadResult read_bvh_byte_by_byte(std::string_view text, std::string_view source_name, const BvhLimits& limits) {
-  return Reader(text, source_name, limits, false).run();
+  return Reader(text, source_name, limits, RowReading{false, 0}).run();
+}
+BvhReadResult read_bvh_with(std::string_view text, std::string_view source_name, const BvhLimits& limits,
+                            const RowReading& options) {
+  return Reader(text, source_name, limits, options).run();
 }
 }  // namespace detail
 
