@@ -14,3 +14,5 @@ target_link_libraries(keyscope_bench PRIVATE keyscope_viewer_state keyscope_view
   benchmark::benchmark benchmark::benchmark_main keyscope_warnings)
 target_compile_definitions(keyscope_bench PRIVATE
   KEYSCOPE_CMU_DIR="${KEYSCOPE_CMU_DIR}" KEYSCOPE_SOURCE_DIR="${KEYSCOPE_SOURCE_DIR}")
+# BM_Parse01_03_KeyScopeOneThread reaches the reader's detail entry point (bvh_reader_detail.hpp).
+target_include_directories(keyscope_bench PRIVATE ${KEYSCOPE_SOURCE_DIR}/engine/src/motion)

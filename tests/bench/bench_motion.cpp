@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bvh_reader_detail.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
 #include "keyscope/motion/bvh_writer.hpp"
 #include "keyscope/extract/reconstruct.hpp"
@@ -47,7 +48,22 @@ void BM_Parse01_03_KeyScope(benchmark::State& state) {
   }
   set_bytes(state, text.size());
 }
-BENCHMARK(BM_Parse01_03_KeyScope)->Unit(benchmark::kMillisecond);
+// Wall time (UseRealTime): read_bvh reads 01_03's rows on two threads, and the CPU time of this
+// one would leave the helper's half out.
+BENCHMARK(BM_Parse01_03_KeyScope)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same reading kept on one thread (the two-thread path off): the SSE2 rows alone.
+void BM_Parse01_03_KeyScopeOneThread(benchmark::State& state) {
+  const std::string& text = clip_text_01_03();
+  const keyscope::motion::detail::RowReading one_thread{true, text.size() + 1};
+  for (auto _ : state) {
+    keyscope::motion::BvhReadResult result = keyscope::motion::detail::read_bvh_with(text, "01_03.bvh", {}, one_thread);
+    if (!result.ok()) state.SkipWithError("read_bvh failed");
+    benchmark::DoNotOptimize(result.clip->values.data());
+  }
+  set_bytes(state, text.size());
+}
+BENCHMARK(BM_Parse01_03_KeyScopeOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The baseline: Assimp's own BVH loader on the same bytes, from memory, no post-processing.
 void BM_Parse01_03_Assimp(benchmark::State& state) {
@@ -60,7 +76,7 @@ void BM_Parse01_03_Assimp(benchmark::State& state) {
   }
   set_bytes(state, text.size());
 }
-BENCHMARK(BM_Parse01_03_Assimp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Parse01_03_Assimp)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ForwardKinematicsAllFrames01_03(benchmark::State& state) {
   const keyscope::motion::Clip& clip = clip_01_03();

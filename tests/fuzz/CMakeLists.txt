@@ -18,6 +18,8 @@ function(keyscope_add_fuzzer name)
 endfunction()
 
 keyscope_add_fuzzer(fuzz_bvh_read SOURCES fuzz_bvh_read.cpp LIBS keyscope_motion)
+# The differential check reaches the reader's detail entry points (engine/src/motion/bvh_reader_detail.hpp).
+target_include_directories(fuzz_bvh_read PRIVATE ${KEYSCOPE_SOURCE_DIR}/engine/src/motion)
 keyscope_add_fuzzer(fuzz_bvh_roundtrip SOURCES fuzz_bvh_roundtrip.cpp LIBS keyscope_motion)
 # The extraction target needs the paper's pipeline (extract/isodata.hpp).
 if(EXISTS ${KEYSCOPE_SOURCE_DIR}/extract/include/keyscope/extract/isodata.hpp)

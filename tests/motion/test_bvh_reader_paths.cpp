@@ -47,8 +47,6 @@ void expect_same_reading(const km::BvhReadResult& fast, const km::BvhReadResult&
   if (!reference.ok()) return;
   EXPECT_EQ(fast.clip->frame_count, reference.clip->frame_count);
   ASSERT_EQ(fast.clip->values.size(), reference.clip->values.size());
-  EXPECT_EQ(std::memcmp(fast.clip->values.data(), reference.clip->values.data(), fast.clip->values.size() * sizeof(double)), 0)
-      << "values differ";
   for (std::size_t i = 0; i < fast.clip->values.size(); ++i)
     if (std::memcmp(&fast.clip->values[i], &reference.clip->values[i], sizeof(double)) != 0) {
       ADD_FAILURE() << "value " << i << " of " << fast.clip->values.size() << ": " << fast.clip->values[i] << " against "

@@ -160,6 +160,10 @@ struct RowsChunk {
 void read_rows_chunk(const char* first, const char* last, const char* text_begin, const char* end, int channels,
                      std::int64_t max_rows, RowsChunk& chunk) {
   try {
+    // As read_rows reserves: no more rows than the bytes could hold, so a lying header cannot
+    // allocate; without it the vector's growth would copy the half about twice over.
+    const std::int64_t rows_that_fit = static_cast<std::int64_t>(last - first) / (2 * channels) + 1;
+    chunk.values.reserve(static_cast<std::size_t>(std::min(max_rows, rows_that_fit)) * static_cast<std::size_t>(channels));
     const char* cursor = first;
     while (true) {
       while (cursor != last && is_space(*cursor)) ++cursor;
