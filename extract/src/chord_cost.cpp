@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "keyscope/extract/simplify.hpp"
 
 namespace keyscope::extract {
 
@@ -37,10 +36,6 @@ std::vector<int> every_column(const base::ChannelMatrix& values) {
 }  // namespace
 
 ChordCost::ChordCost(const base::ChannelMatrix& values) : ChordCost(values, every_column(values)) {}
-
-base::KeySet ChordCost::quick_key_set(int key_count) const {
-  return simplify_keys(*this, SimplifyOptions{key_count, 0.0});
-}
 
 void ChordCost::build() {
   if (frames_ > 0) centred_.rowwise() -= centred_.colwise().mean();

@@ -636,17 +636,14 @@ OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const Optimal
   const std::vector<int> lowest = lowest_starts(forced, n);
   const bool pinned = !lowest.empty();
 
-  // Fact 1: a feasible key set bounds the optimum (with pins: one that holds them).
-  base::KeySet best = cost.quick_key_set(key_count);
+  // Fact 1: a feasible key set bounds the optimum (with pins: one that holds them): the evenly
+  // spaced set. The priced programme's first set below tightens the bound at once, so a closer
+  // first set does not pay for itself: curve simplification's took 7% of the chord optimum's time
+  // on 01_03, and the keys found on the CMU and corpus clips are the same.
+  base::KeySet best = evenly_spaced(n, key_count);
   if (pinned) best = holding_forced(cost, best, forced, key_count);
-  double upper = best.empty() ? kInfinity : cost.key_set(best);
-  base::KeySet uniform = evenly_spaced(n, key_count);
-  if (pinned) uniform = holding_forced(cost, uniform, forced, key_count);
-  if (const double u = uniform.empty() ? kInfinity : cost.key_set(uniform); u < upper) {
-    upper = u;
-    best = uniform;
-  }
   if (best.empty()) return optimal_keys_plain(cost, key_count, options.pinned);  // never: K >= the forced count
+  double upper = cost.key_set(best);
   // A closer bound from the same programme on short segments only (any key set it finds is
   // feasible for the whole problem): the full segment set below shrinks with the bound.
   // Fact 4 makes it the answer when no longer segment would improve it at the same price.

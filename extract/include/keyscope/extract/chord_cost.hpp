@@ -43,7 +43,6 @@ class ChordCost : public SegmentCost {
   double interior_line_fit(int i, int j) const;
   // The optimum's pruning bound (segment_cost.hpp): the interior line fit.
   double segment_lower_bound(int i, int j) const override { return interior_line_fit(i, j); }
-  base::KeySet quick_key_set(int key_count) const override;
 
   // A lower bound of segment(i, j) that never decreases as the start moves back (i down, j
   // fixed): the least-squares fit of the interior frames (i, j) by a line through x[j], per

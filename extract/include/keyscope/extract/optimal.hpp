@@ -9,7 +9,7 @@
 //   (about 20 s on a 4511-frame clip). The reference for the tests.
 // - optimal_keys: the same programme over a pruned segment set, exact by these three facts
 //   (each proved where the code uses it):
-//   1. a feasible key set of cost UB (curve simplification for the chord, the uniform set) bounds
+//   1. a feasible key set of cost UB (the uniform set, then the priced programme's) bounds
 //      the optimum, so a segment whose own cost exceeds UB is in no optimal key set;
 //   2. a segment's cost is at least the least-squares line fit of its interior frames, which
 //      never decreases as the segment grows, so each end frame j needs only the starts
@@ -44,8 +44,8 @@
 // segments (i, j) has i < p < j, so the optimum among sets that hold the pins is the same
 // programme over the segments that jump over no pin: each end j keeps only the starts
 // i >= the last pin before j. The four facts hold over that smaller graph unchanged: fact 1
-// needs a feasible set, so its bound is taken from sets that hold the pins (the simplified and
-// the uniform set with the pins added, trimmed back to K without dropping one); fact 2 only
+// needs a feasible set, so its bound is taken from a set that holds the pins (the uniform set
+// with the pins added, trimmed back to K without dropping one); fact 2 only
 // raises each end's first start, which stays non-decreasing in j; facts 3 and 4 are statements
 // about shortest paths in whatever graph the programme runs on, and the relaxation search of
 // fact 4 scans only the starts that graph has.

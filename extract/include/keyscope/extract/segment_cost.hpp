@@ -47,14 +47,6 @@ class SegmentCost {
   // O(log N) rather than O(D): the check tries it before end_anchored_lower_bound. By default 0.
   virtual double quick_lower_bound(int /*i*/, int /*j*/) const { return 0.0; }
 
-  // A feasible key set of `key_count` keys (the first and last frame among them) that a cheap
-  // walk finds, for the optimum's first bound (fact 1 of optimal.hpp); empty when the cost has
-  // none cheaper to find than the evenly spaced set, which the optimum tries as well. The chord
-  // gives curve simplification's (simplify.hpp); the cubic none (its own chord cost would be a
-  // second set of prefix sums over the clip, and the priced programme's first key set tightens
-  // the bound at once).
-  virtual base::KeySet quick_key_set(int /*key_count*/) const { return {}; }
-
   // The error of the whole clip reconstructed from `keys` (first and last frame included): the
   // sum of its segments.
   virtual double key_set(const base::KeySet& keys) const {
