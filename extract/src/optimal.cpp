@@ -172,37 +172,51 @@ BestStart scan_starts(const SegmentSet& set, const Priced& out, double price, st
 }
 
 #if defined(__SSE2__)
-// scan_starts when the starts are consecutive frames (the capped graph's): two starts per packet,
-// each lane keeping its own best by the same rule, then the lanes and the odd start merged by
-// (value, count, start): the same start as the scan, since a lane's best is the first of its
-// starts with the lane's smallest (value, count) and the merge takes the smallest start among
-// equal ones.
+// scan_starts when the starts are consecutive frames (the capped graph's): four starts per step in
+// two packets of two lanes, each lane keeping its own best by the same rule, then the lanes and
+// the last starts merged by (value, count, start): the same start as the scan, since a lane's
+// best is the first of its starts with the lane's smallest (value, count) and the merge takes the
+// smallest start among equal ones. Two packets, not one: each lane's best is a chain of compares
+// and selects from one start to the next, and two independent chains keep the core busy (about
+// 5% of the optimum on 01_03 over one packet). The sums are the scan's, (G(i) + c) + price.
+struct LaneBests {
+  __m128d value = _mm_set1_pd(kInfinity);
+  __m128d count = _mm_setzero_pd();
+  __m128d start = _mm_set1_pd(-1.0);
+
+  // Starts i and i + 1 (as doubles in `starts`), segment costs at `cost`.
+  void take(const Priced& out, const double* cost, int i, __m128d starts, __m128d price) {
+    const __m128d v = _mm_add_pd(_mm_add_pd(_mm_loadu_pd(out.value.data() + i), _mm_loadu_pd(cost)), price);
+    const __m128d c = _mm_add_pd(_mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(out.count.data() + i))),
+                                 _mm_set1_pd(1.0));
+    const __m128d better = _mm_or_pd(_mm_cmplt_pd(v, value), _mm_and_pd(_mm_cmpeq_pd(v, value), _mm_cmplt_pd(c, count)));
+    value = _mm_or_pd(_mm_and_pd(better, v), _mm_andnot_pd(better, value));
+    count = _mm_or_pd(_mm_and_pd(better, c), _mm_andnot_pd(better, count));
+    start = _mm_or_pd(_mm_and_pd(better, starts), _mm_andnot_pd(better, start));
+  }
+};
+
 BestStart scan_consecutive_starts(const SegmentSet& set, const Priced& out, double price, std::int64_t e0,
                                   std::int64_t e1) {
   const int first = set.start[e0];
   const std::int64_t n = e1 - e0;
-  const __m128d price2 = _mm_set1_pd(price), one = _mm_set1_pd(1.0);
-  __m128d best_value = _mm_set1_pd(kInfinity), best_count = _mm_setzero_pd();
-  __m128d best_start = _mm_set1_pd(-1.0);
-  __m128d start = _mm_setr_pd(first, first + 1.0);
-  const __m128d two = _mm_set1_pd(2.0);
+  const __m128d price2 = _mm_set1_pd(price);
+  const __m128d four = _mm_set1_pd(4.0);
+  LaneBests low, high;  // starts first + 4m + {0, 1} and first + 4m + {2, 3}
+  __m128d low_starts = _mm_setr_pd(first, first + 1.0);
+  __m128d high_starts = _mm_setr_pd(first + 2.0, first + 3.0);
   std::int64_t k = 0;
-  for (; k + 2 <= n; k += 2) {
+  for (; k + 4 <= n; k += 4) {
     const int i = first + static_cast<int>(k);
-    const __m128d v = _mm_add_pd(_mm_add_pd(_mm_loadu_pd(out.value.data() + i), _mm_loadu_pd(set.cost.data() + e0 + k)), price2);
-    const __m128d c = _mm_add_pd(
-        _mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(out.count.data() + i))), one);
-    const __m128d better = _mm_or_pd(_mm_cmplt_pd(v, best_value),
-                                     _mm_and_pd(_mm_cmpeq_pd(v, best_value), _mm_cmplt_pd(c, best_count)));
-    best_value = _mm_or_pd(_mm_and_pd(better, v), _mm_andnot_pd(better, best_value));
-    best_count = _mm_or_pd(_mm_and_pd(better, c), _mm_andnot_pd(better, best_count));
-    best_start = _mm_or_pd(_mm_and_pd(better, start), _mm_andnot_pd(better, best_start));
-    start = _mm_add_pd(start, two);
+    low.take(out, set.cost.data() + e0 + k, i, low_starts, price2);
+    high.take(out, set.cost.data() + e0 + k + 2, i + 2, high_starts, price2);
+    low_starts = _mm_add_pd(low_starts, four);
+    high_starts = _mm_add_pd(high_starts, four);
   }
-  double values[2], counts[2], starts[2];
-  _mm_storeu_pd(values, best_value);
-  _mm_storeu_pd(counts, best_count);
-  _mm_storeu_pd(starts, best_start);
+  if (k + 2 <= n) {  // two more starts, on the first packet's lanes (their starts come later)
+    low.take(out, set.cost.data() + e0 + k, first + static_cast<int>(k), low_starts, price2);
+    k += 2;
+  }
   BestStart best;
   // Lane candidates, then the odd start: take the smallest (value, count, start).
   const auto take = [&](double v, int c, int parent) {
@@ -211,14 +225,16 @@ BestStart scan_consecutive_starts(const SegmentSet& set, const Priced& out, doub
                         (v == best.value && c == best.count && parent < best.parent);
     if (better) best = {v, c, parent};
   };
-  take(values[0], static_cast<int>(counts[0]), static_cast<int>(starts[0]));
-  take(values[1], static_cast<int>(counts[1]), static_cast<int>(starts[1]));
-  if (k < n) {
-    const int i = first + static_cast<int>(k);
-    const double v = out.value[i] + set.cost[e0 + k] + price;
-    const int c = out.count[i] + 1;
-    if (v < best.value || (v == best.value && c < best.count)) best = {v, c, i};
+  for (const LaneBests* lanes : {&low, &high}) {
+    double values[2], counts[2], starts[2];
+    _mm_storeu_pd(values, lanes->value);
+    _mm_storeu_pd(counts, lanes->count);
+    _mm_storeu_pd(starts, lanes->start);
+    take(values[0], static_cast<int>(counts[0]), static_cast<int>(starts[0]));
+    take(values[1], static_cast<int>(counts[1]), static_cast<int>(starts[1]));
   }
+  if (k < n) take(out.value[first + static_cast<int>(k)] + set.cost[e0 + k] + price,
+                  out.count[first + static_cast<int>(k)] + 1, first + static_cast<int>(k));
   return best;
 }
 #endif
