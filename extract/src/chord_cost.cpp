@@ -1,6 +1,11 @@
 #include "keyscope/extract/chord_cost.hpp"
 
 #include <algorithm>
+#include <cstddef>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <stdexcept>
 
 
@@ -120,27 +125,68 @@ void ChordCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out,
   }
   auto prefix_end = workspace.prefix_end.topLeftCorner(m, b);
   prefix_end.noalias() = prefixes * centred_.middleRows(j0, b).transpose();
+  // The chord's weight of |x_j - x_i|^2 for a segment of h frames, (h - 1)(2h - 1) / 6h, by h:
+  // the same operations as in the formula, once per length instead of once per pair.
+  auto& chord_weight = workspace.chord_weight;
+  const int longest = j1 - 1 - first;
+  if (static_cast<int>(chord_weight.size()) <= longest) {
+    const int from = static_cast<int>(chord_weight.size());
+    chord_weight.resize(static_cast<std::size_t>(longest) + 1);
+    for (int h = from; h <= longest; ++h) {
+      const double hd = static_cast<double>(h);
+      chord_weight[static_cast<std::size_t>(h)] = (hd - 1.0) * (2.0 * hd - 1.0) / (6.0 * hd);
+    }
+  }
   for (int col = 0; col < b; ++col) {
     const int j = j0 + col;
     const double e_j = own_sx_[j] - own_xx_[j];                            // x_j . SX[j]
     const double c_j = own_stx_[j] - static_cast<double>(j) * own_xx_[j];  // x_j . STX[j]
     const double n_j = own_xx_[j];
-    for (int r = 0; r < m; ++r) {
+    const double jd = static_cast<double>(j);
+    const int rows = std::min(m, j - 1 - first);  // starts past j - 2 give 0 (and past j, nothing)
+    const double* se = &start_end(0, col);
+    const double* se_same = &start_end(0, b + col);
+    const double* pe = &prefix_end(0, col);
+    double* result = &out(0, col);
+    // One pair (start first + r, end j): every operation in the order of the formula, so that two
+    // at a time (SSE2 lanes, element by element) give the same doubles as one at a time.
+    const auto one = [&](int r) {
       const int i = first + r;
       const int h = j - i;
-      if (h <= 1) break;  // starts past j - 2 give 0 (and past j, nothing)
       const double hd = static_cast<double>(h);
-      const double xi_xj = start_end(r, b + col);
+      const double xi_xj = se_same[r];
       // h cross = x_i.W_j + V_i.x_j + x_j.STX[j] - i x_j.SX[j] + x_i.STX[i+1] - j x_i.SX[i+1]
-      const double cross = (start_end(r, col) + prefix_end(r, col) + c_j - static_cast<double>(i) * e_j +
-                            own_stx_[i] - static_cast<double>(j) * own_sx_[i]) /
-                           hd;
+      const double cross = (se[r] + pe[r] + c_j - static_cast<double>(i) * e_j + own_stx_[i] - jd * own_sx_[i]) / hd;
       const double d_sq = n_j - 2.0 * xi_xj + own_xx_[i];
-      const double sxx = sum_xx_[j] - sum_xx_[i + 1];
-      const double value =
-          sxx - 2.0 * cross + (hd - 1.0) * xi_xj + (hd - 1.0) * (2.0 * hd - 1.0) / (6.0 * hd) * d_sq;
-      out(r, col) = std::max(0.0, value);
+      const double sxx = sum_xx_[static_cast<std::size_t>(j)] - sum_xx_[static_cast<std::size_t>(i) + 1];
+      const double value = sxx - 2.0 * cross + (hd - 1.0) * xi_xj + chord_weight[static_cast<std::size_t>(h)] * d_sq;
+      result[r] = std::max(0.0, value);
+    };
+    int r = 0;
+#if defined(__SSE2__)
+    const __m128d two = _mm_set1_pd(2.0), unit = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+    const __m128d e2 = _mm_set1_pd(e_j), c2 = _mm_set1_pd(c_j), n2 = _mm_set1_pd(n_j), j2 = _mm_set1_pd(jd);
+    const __m128d sxx_j = _mm_set1_pd(sum_xx_[static_cast<std::size_t>(j)]);
+    for (; r + 2 <= rows; r += 2) {
+      const int i = first + r;
+      const __m128d id = _mm_setr_pd(static_cast<double>(i), static_cast<double>(i + 1));
+      const __m128d hd = _mm_sub_pd(j2, id);  // j - i, exact in doubles
+      const __m128d xi_xj = _mm_loadu_pd(se_same + r);
+      __m128d cross = _mm_add_pd(_mm_add_pd(_mm_loadu_pd(se + r), _mm_loadu_pd(pe + r)), c2);
+      cross = _mm_sub_pd(cross, _mm_mul_pd(id, e2));
+      cross = _mm_add_pd(cross, _mm_loadu_pd(own_stx_.data() + i));
+      cross = _mm_sub_pd(cross, _mm_mul_pd(j2, _mm_loadu_pd(own_sx_.data() + i)));
+      cross = _mm_div_pd(cross, hd);
+      const __m128d d_sq = _mm_add_pd(_mm_sub_pd(n2, _mm_mul_pd(two, xi_xj)), _mm_loadu_pd(own_xx_.data() + i));
+      const __m128d sxx = _mm_sub_pd(sxx_j, _mm_loadu_pd(sum_xx_.data() + i + 1));
+      const __m128d weight = _mm_setr_pd(chord_weight[static_cast<std::size_t>(j - i)], chord_weight[static_cast<std::size_t>(j - i - 1)]);
+      __m128d value = _mm_sub_pd(sxx, _mm_mul_pd(two, cross));
+      value = _mm_add_pd(value, _mm_mul_pd(_mm_sub_pd(hd, unit), xi_xj));
+      value = _mm_add_pd(value, _mm_mul_pd(weight, d_sq));
+      _mm_storeu_pd(result + r, _mm_max_pd(value, zero));  // max(0, value): 0 for NaN and -0 too
     }
+#endif
+    for (; r < rows; ++r) one(r);
   }
 }
 
