@@ -124,6 +124,13 @@ kv::RunScheduling in_the_background() {
   return scheduling;
 }
 
+// in_the_background() with a.bvh (40 frames) a short clip and b.bvh (60) a long one.
+kv::RunScheduling short_a_long_b() {
+  kv::RunScheduling scheduling = in_the_background();
+  scheduling.long_clip_frames = 50;
+  return scheduling;
+}
+
 // Polls as the window does once a frame until a result is swapped in; false after 10 s.
 bool poll_until_shown(kv::ViewerState& state) {
   for (int i = 0; i < 10000; ++i) {
@@ -297,8 +304,7 @@ TEST(ViewerRuns, ALongClipsRunsGoBelowTheUiAndAShortClipsAtItsPriority) {
   const int lowered = std::min(19, ui + kv::kBackgroundNiceIncrement);
   auto gate = std::make_shared<Gate>();
   gate->release(100);  // every run ends at once
-  kv::RunScheduling scheduling = in_the_background();
-  scheduling.long_clip_frames = 50;  // a.bvh (40 frames) is short, b.bvh (60) long
+  kv::RunScheduling scheduling = short_a_long_b();
   scheduling.background_priority = true;
   kv::ViewerState state(fake_load, gated_extractor(gate), scheduling);
   ASSERT_TRUE(state.open("b.bvh"));
@@ -320,9 +326,7 @@ TEST(ViewerRuns, ALongClipsRunsGoBelowTheUiAndAShortClipsAtItsPriority) {
   // Off (the default): every run at the UI's priority.
   auto plain_gate = std::make_shared<Gate>();
   plain_gate->release(100);
-  kv::RunScheduling plain = in_the_background();
-  plain.long_clip_frames = 50;
-  kv::ViewerState plain_state(fake_load, gated_extractor(plain_gate), plain);
+  kv::ViewerState plain_state(fake_load, gated_extractor(plain_gate), short_a_long_b());
   ASSERT_TRUE(plain_state.open("b.bvh"));
   plain_state.finish_runs();
   std::lock_guard lock(plain_gate->mutex);
@@ -332,8 +336,7 @@ TEST(ViewerRuns, ALongClipsRunsGoBelowTheUiAndAShortClipsAtItsPriority) {
 TEST(ViewerRuns, TheWarmUpRunIsNeverShownAndTheFirstChangeSupersedesIt) {
   auto gate = std::make_shared<Gate>();
   gate->release(1);  // the load's run ends, the warm-up waits at the gate
-  kv::RunScheduling scheduling = in_the_background();
-  scheduling.long_clip_frames = 50;  // a.bvh (40 frames) is short, b.bvh (60) long
+  kv::RunScheduling scheduling = short_a_long_b();
   scheduling.warm_up = true;
   kv::ViewerState state(fake_load, gated_extractor(gate), scheduling);
   ASSERT_TRUE(state.open("a.bvh"));
