@@ -409,6 +409,7 @@ int run_viewer(const ViewOptions& options) {
   host.set_profile_gl(script.bench());
   BenchReport report;
   FrameLog frame_log;
+  int status = 0;  // 1: the frame log could not be written (after the shutdown below, as always)
   int frame_index = 0;
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(handle)) {
@@ -448,12 +449,12 @@ int run_viewer(const ViewOptions& options) {
                                 "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap");
     report.print(std::cout, state.clip() ? state.clip()->name : "-", window->framebuffer_width(),
                  window->framebuffer_height(), setting);
-    if (!options.bench_frame_log.empty() && !frame_log.write(options.bench_frame_log)) return 1;
+    if (!options.bench_frame_log.empty() && !frame_log.write(options.bench_frame_log)) status = 1;
   } else if (script.frames() > 0) {
     std::cout << "ran " << frame_index << " frames; clip " << (state.clip() ? state.clip()->path : "-") << "\n";
   }
   ImGui_ImplGlfw_Shutdown();
-  return 0;
+  return status;
 }
 
 }  // namespace
