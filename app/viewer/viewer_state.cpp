@@ -98,9 +98,12 @@ class RunThread {
       // A lowered thread cannot be raised again (thread_priority.hpp): a run at the normal
       // priority gets a new thread, started here from this (normal) one; the lowered thread
       // ends after its run, which the line above cancelled, and is joined at the end.
+      // The new thread starts no run before the retired one's has stopped (retired_running_):
+      // one run at a time, as on one thread (the clip's worker pool is not reentrant).
       if (thread_.joinable() && lowered_ && !background) {
         retired_.push_back(std::move(thread_));
         lowered_ = false;
+        if (running_control_) ++retired_running_;
       }
       if (!thread_.joinable()) {
         ++generation_;
@@ -166,7 +169,9 @@ class RunThread {
   void loop(unsigned generation) {
     std::unique_lock lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [&] { return stopping_ || generation != generation_ || pending_ || !trash_.empty(); });
+      wake_.wait(lock, [&] {
+        return stopping_ || generation != generation_ || (pending_ && retired_running_ == 0) || !trash_.empty();
+      });
       if (stopping_ || generation != generation_) return;
       if (!trash_.empty()) {
         std::vector<ExtractionView> freed = std::move(trash_);
@@ -198,8 +203,12 @@ class RunThread {
       }
       posted.prepare = nullptr;
       lock.lock();
-      if (running_control_ == control) running_control_.reset();  // a newer thread's run may be going
+      if (running_control_ == control) running_control_.reset();
       if (!control->cancelled) result_.emplace(posted.number, Finished{std::move(view), std::move(pictures)});
+      if (generation != generation_) {  // retired during this run: the new thread may start its own
+        --retired_running_;
+        wake_.notify_all();
+      }
       finished_.notify_all();
     }
   }
@@ -221,6 +230,7 @@ class RunThread {
   bool stopping_ = false;
   bool lowered_ = false;           // thread_ runs at the lowered priority
   unsigned generation_ = 0;        // of thread_; a retired thread has an older one
+  int retired_running_ = 0;        // retired threads whose (cancelled) run has not ended yet
   std::thread thread_;
   std::vector<std::thread> retired_;  // lowered threads replaced by a normal one, joined at the end
 };

@@ -67,6 +67,8 @@ struct Gate {
   bool heed_cancel = true;  // false: a slow run that ends anyway, its result late
   std::vector<double> weights;  // joint 0's weight of each run, in start order
   std::vector<int> nices;       // the run thread's nice value in each run, in start order
+  int running = 0;              // runs started and not ended
+  int most_running = 0;         // the most at once (one: the runs never overlap)
 
   void release(int runs) {
     std::lock_guard lock(mutex);
@@ -97,11 +99,13 @@ kv::Extractor gated_extractor(const std::shared_ptr<Gate>& gate) {
     const int mine = gate->started++;
     gate->weights.push_back(request.joint_weights.at(0));
     gate->nices.push_back(kv::this_thread_nice());
+    gate->most_running = std::max(gate->most_running, ++gate->running);
     gate->changed.notify_all();
     // The cancel flag is the state's: look at it every millisecond.
     while (gate->released <= mine && !(gate->heed_cancel && control.cancelled))
       gate->changed.wait_for(lock, std::chrono::milliseconds(1));
     if (control.cancelled) ++gate->cancelled_seen;
+    --gate->running;
     ++gate->ended;
     gate->changed.notify_all();
     kv::ExtractionView view;
@@ -323,6 +327,26 @@ TEST(ViewerRuns, ALongClipsRunsGoBelowTheUiAndAShortClipsAtItsPriority) {
     EXPECT_EQ(gate->nices, (std::vector<int>{lowered, lowered, ui, ui, lowered}));
   }
   EXPECT_EQ(kv::this_thread_nice(), ui) << "the UI thread was lowered";
+  // A short clip's run, on its new thread, starts only once the lowered thread's run (cancelled)
+  // has ended: one run at a time, as the clip's worker pool needs.
+  {
+    std::lock_guard lock(gate->mutex);
+    gate->released = gate->started;  // the next run waits at the gate, cancelled or not
+    gate->heed_cancel = false;
+    gate->most_running = 0;
+  }
+  state.set_joint_weight(0, 0.4);  // b.bvh: a background run, held at the gate
+  ASSERT_TRUE(gate->wait_started(6));
+  ASSERT_TRUE(state.open("a.bvh"));  // cancels it; a's run goes on a new thread
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // time for a's run to start too early
+  gate->release(100);
+  state.finish_runs();
+  {
+    std::lock_guard lock(gate->mutex);
+    EXPECT_EQ(gate->most_running, 1) << "a retired thread's run and the new thread's overlapped";
+    EXPECT_EQ(gate->nices.back(), ui);
+  }
+  EXPECT_EQ(state.extraction().keys, keys_every(40, 10));
   // Off (the default): every run at the UI's priority.
   auto plain_gate = std::make_shared<Gate>();
   plain_gate->release(100);
