@@ -293,6 +293,7 @@ struct PriceSearch {
   base::KeySet too_many;  // at the largest price tried whose best set had more than K keys (or empty)
   double best_price = 0.0;
   double price = 0.0;  // the price that gave `keys`
+  Priced priced;       // the priced pass at that price, which gave `keys` (empty without keys)
   int iterations = 0;
 };
 
@@ -351,6 +352,7 @@ PriceSearch search_price(const SegmentSet& set, int frames, int segments, double
     if (count == segments) {
       search.keys = trace(priced.parent, frames - 1);
       search.price = price;
+      search.priced = std::move(priced);
       return search;
     }
     if (count > segments && (search.too_many.empty() || price > low)) search.too_many = trace(priced.parent, frames - 1);
@@ -692,10 +694,9 @@ OptimalResult optimal_keys(const SegmentCost& cost, int key_count, const Optimal
         upper = c;
         best = search.keys;
       }
-      Priced priced;
-      priced_forward(graph, n, search.price, priced);
+      // Fact 4's check reads the priced values of the pass that found the keys.
       std::vector<Segment> relaxing =
-          long_segments_that_relax(cost, priced, search.price, cap, result.stats.verified_segments, lowest,
+          long_segments_that_relax(cost, search.priced, search.price, cap, result.stats.verified_segments, lowest,
                                    options.workers);
       if (relaxing.empty()) {
         result.keys = search.keys;
