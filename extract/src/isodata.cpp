@@ -119,9 +119,16 @@ class Isodata {
         stale.push_back(&cluster);
         cluster.stale = false;
       }
-    base::for_each_block(workers_, stale.size(), 8, [&](std::size_t begin, std::size_t end) {
+    on_each(stale, [&](Cluster& cluster, double* scratch) { statistics_.recompute(cluster, scratch); });
+  }
+
+  // visit(cluster, scratch) for each of `clusters` on any thread, each with a scratch row of 3R
+  // values of its thread's: a visit touches its cluster only (ClusterStatistics).
+  template <typename Visit>
+  void on_each(const std::vector<Cluster*>& clusters, const Visit& visit) {
+    base::for_each_block(workers_, clusters.size(), 8, [&](std::size_t begin, std::size_t end) {
       std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
-      for (std::size_t i = begin; i < end; ++i) statistics_.recompute(*stale[i], scratch.data());
+      for (std::size_t i = begin; i < end; ++i) visit(*clusters[i], scratch.data());
     });
   }
 
@@ -130,12 +137,9 @@ class Isodata {
     std::vector<Cluster*> todo;
     for (Cluster& cluster : clusters_)
       if (!cluster.dispersion_valid) todo.push_back(&cluster);
-    base::for_each_block(workers_, todo.size(), 8, [&](std::size_t begin, std::size_t end) {
-      std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
-      for (std::size_t i = begin; i < end; ++i) {
-        todo[i]->dispersion = statistics_.mean_distance(*todo[i], scratch.data());
-        todo[i]->dispersion_valid = true;
-      }
+    on_each(todo, [&](Cluster& cluster, double* scratch) {
+      cluster.dispersion = statistics_.mean_distance(cluster, scratch);
+      cluster.dispersion_valid = true;
     });
   }
 
@@ -243,10 +247,7 @@ class Isodata {
     std::vector<Cluster*> asked;
     for (Cluster& cluster : clusters_)
       if (splittable(cluster)) asked.push_back(&cluster);
-    base::for_each_block(workers_, asked.size(), 8, [&](std::size_t begin, std::size_t end) {
-      std::vector<double> scratch(static_cast<std::size_t>(3 * dims_));
-      for (std::size_t i = begin; i < end; ++i) statistics_.ensure_spread(*asked[i], scratch.data());
-    });
+    on_each(asked, [&](Cluster& cluster, double* scratch) { statistics_.ensure_spread(cluster, scratch); });
     const auto spread_enough = [&](const Cluster& cluster) {
       return splittable(cluster) && cluster.max_std > (band ? 0.0 : O_s_);
     };
