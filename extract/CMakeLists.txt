@@ -28,6 +28,16 @@ add_library(keyscope_extract
   src/max_error.cpp
   src/kmeans.cpp
   src/beyond.cpp
+  src/row_products.cpp
 )
+# The chord blocks' product kernels for AVX and AVX-512 (src/row_products.hpp), chosen at run
+# time. Multiply and add must round apart, as in the SSE2 product they reproduce: no FMA.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(keyscope_extract PRIVATE src/row_products_avx.cpp src/row_products_avx512.cpp)
+  set_source_files_properties(src/row_products_avx.cpp PROPERTIES COMPILE_OPTIONS "-mavx;-ffp-contract=off")
+  set_source_files_properties(src/row_products_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off")
+  set_source_files_properties(src/row_products.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  target_compile_definitions(keyscope_extract PRIVATE KEYSCOPE_ROW_PRODUCTS_X86=1)
+endif()
 target_include_directories(keyscope_extract PUBLIC include)
 target_link_libraries(keyscope_extract PUBLIC keyscope_base Eigen3::Eigen PRIVATE keyscope_warnings)

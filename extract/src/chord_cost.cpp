@@ -8,6 +8,8 @@
 #endif
 #include <stdexcept>
 
+#include "row_products.hpp"
+
 
 namespace keyscope::extract {
 
@@ -117,14 +119,23 @@ void ChordCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out,
   }
   ends.bottomRows(b) = centred_.middleRows(j0, b);
   auto start_end = workspace.start_end.topLeftCorner(m, 2 * b);
-  start_end.noalias() = centred_.middleRows(first, m) * ends.transpose();
+  // The products in Eigen's order for `x * ends.transpose()`, on the widest vectors the machine
+  // has (row_products.hpp): the same doubles everywhere.
+  const auto products = [&](const double* lhs, long lhs_stride, int lhs_rows, const double* rhs, long rhs_stride,
+                            int rhs_rows, auto& product) {
+    detail::row_products({.a = lhs, .a_stride = lhs_stride, .rows_a = lhs_rows, .b = rhs, .b_stride = rhs_stride,
+                          .rows_b = rhs_rows, .depth = columns_, .out = product.data(),
+                          .out_stride = product.outerStride()},
+                         workspace.packed);
+  };
+  products(row(first), columns_, m, ends.data(), ends.outerStride(), 2 * b, start_end);
   auto prefixes = workspace.prefixes.topRows(m);
   for (int r = 0; r < m; ++r) {
     const int i = first + r;
     prefixes.row(r) = static_cast<double>(i) * sum_x_.row(i + 1) - sum_tx_.row(i + 1);
   }
   auto prefix_end = workspace.prefix_end.topLeftCorner(m, b);
-  prefix_end.noalias() = prefixes * centred_.middleRows(j0, b).transpose();
+  products(prefixes.data(), prefixes.outerStride(), m, row(j0), columns_, b, prefix_end);
   // The chord's weight of |x_j - x_i|^2 for a segment of h frames, (h - 1)(2h - 1) / 6h, by h:
   // the same operations as in the formula, once per length instead of once per pair.
   auto& chord_weight = workspace.chord_weight;

@@ -5,7 +5,7 @@ set(keyscope_extract_private_headers ${KEYSCOPE_SOURCE_DIR}/extract/src)
 keyscope_add_test(test_extract
   SOURCES test_reconstruct.cpp test_error.cpp test_distance.cpp test_threshold.cpp test_isodata.cpp
     test_initial_classes.cpp test_cluster_statistics.cpp test_row_pool.cpp test_tpose.cpp test_settings.cpp
-    test_baselines.cpp test_rotation.cpp test_continuous.cpp test_glitches.cpp test_cubic.cpp
+    test_baselines.cpp test_rotation.cpp test_continuous.cpp test_glitches.cpp test_cubic.cpp test_row_products.cpp
   LIBS keyscope_extract)
 target_include_directories(test_extract PRIVATE ${keyscope_extract_private_headers})
 

@@ -34,6 +34,7 @@ class SegmentCost {
     base::ChannelMatrix running;
     std::vector<int> running_start, running_count;
     std::vector<double> chord_weight;  // the chord's weight of |x_j - x_i|^2 by segment length
+    std::vector<double> packed;        // the chord's products' packed rows (src/row_products.hpp)
   };
   virtual void segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const = 0;
 
