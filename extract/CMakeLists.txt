@@ -30,12 +30,14 @@ add_library(keyscope_extract
   src/beyond.cpp
   src/row_products.cpp
 )
-# The chord blocks' product kernels for AVX and AVX-512 (src/row_products.hpp), chosen at run
-# time. Multiply and add must round apart, as in the SSE2 product they reproduce: no FMA.
+# The chord blocks' product kernels for AVX and AVX-512 (src/row_products.hpp) and the cubic's
+# block kernel for AVX-512 (src/cubic_block.hpp), chosen at run time. Multiply and add must round
+# apart, as in the SSE2 code they reproduce: no FMA.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_sources(keyscope_extract PRIVATE src/row_products_avx.cpp src/row_products_avx512.cpp)
+  target_sources(keyscope_extract PRIVATE src/row_products_avx.cpp src/row_products_avx512.cpp src/cubic_block_avx512.cpp)
   set_source_files_properties(src/row_products_avx.cpp PROPERTIES COMPILE_OPTIONS "-mavx;-ffp-contract=off")
-  set_source_files_properties(src/row_products_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off")
+  set_source_files_properties(src/row_products_avx512.cpp src/cubic_block_avx512.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off")
   set_source_files_properties(src/row_products.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
   target_compile_definitions(keyscope_extract PRIVATE KEYSCOPE_ROW_PRODUCTS_X86=1)
 endif()

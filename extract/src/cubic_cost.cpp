@@ -6,14 +6,28 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
+#include "cubic_block.hpp"
 #include "keyscope/extract/cubic.hpp"
+#include "row_products.hpp"
 
 namespace keyscope::extract {
+
+namespace detail {
+bool has_cubic_block_avx512() {
+#if defined(KEYSCOPE_ROW_PRODUCTS_X86)
+  return has_row_product_kernel(RowProductKernel::Avx512);
+#else
+  return false;
+#endif
+}
+}  // namespace detail
 
 namespace {
 
@@ -597,6 +611,10 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
   if (out.rows() < m || out.cols() != b) out.resize(std::max<Eigen::Index>(m, 2 * out.rows()), b);
   out.topRows(m).setZero();
   if (columns_ == 0) return;
+  if (detail::has_cubic_block_avx512()) {
+    lane_block(first, j0, j1, out, workspace);
+    return;
+  }
   // Each start's state is kept between calls (blocks come with increasing ends), in a slot of its
   // own: start i in slot i mod slots. The steps are segment()'s, in the same order, so the values
   // are the same bit for bit.
@@ -646,6 +664,41 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
       ++j;
     }
   }
+}
+
+// segment_block on AVX-512, eight starts per vector (cubic_block.hpp: the same steps in the same
+// order, so the same values).
+void CubicCost::lane_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const {
+  const int m = j1 - 1 - first;
+  const long values = detail::cubic_lane_values(columns_);
+  int slots = static_cast<int>(workspace.running_start.size()) / 8;
+  const auto size_for = [&](int groups) {
+    return static_cast<std::size_t>(groups) * 8 * static_cast<std::size_t>(values) + 8 * static_cast<std::size_t>(columns_) + 8;
+  };
+  if (slots < detail::cubic_group_slots(m) || workspace.lanes.size() != size_for(slots)) {
+    slots = std::max(detail::cubic_group_slots(m), 2 * slots);
+    workspace.lanes.assign(size_for(slots), 0.0);
+    workspace.running_start.assign(static_cast<std::size_t>(slots) * 8, -1);
+    workspace.running_count.assign(static_cast<std::size_t>(slots) * 8, 0);
+  }
+  // 64-byte aligned for the vector loads: the states, then the block's start rows.
+  const auto address = reinterpret_cast<std::uintptr_t>(workspace.lanes.data());
+  double* states = workspace.lanes.data() + ((64 - address % 64) % 64) / sizeof(double);
+  detail::CubicLanes lanes{.states = states,
+                           .lane_start = workspace.running_start.data(),
+                           .lane_summed = workspace.running_count.data(),
+                           .group_slots = slots};
+  static_assert(std::is_standard_layout_v<LengthTerms> && sizeof(LengthTerms) % sizeof(double) == 0);
+  const detail::CubicBlock block{.x = row(0),
+                                 .columns = columns_,
+                                 .gram = terms_.front().gram.data(),
+                                 .gram_stride = static_cast<long>(sizeof(LengthTerms) / sizeof(double)),
+                                 .first = first,
+                                 .j0 = j0,
+                                 .j1 = j1,
+                                 .out = out.data(),
+                                 .out_stride = out.rows()};
+  detail::cubic_block_avx512(block, lanes, states + static_cast<long>(slots) * 8 * values);
 }
 
 void CubicCost::build_levels() {

@@ -134,6 +134,8 @@ class CubicCost : public SegmentCost {
   base::ChannelMatrix chunk_local_[4], chunk_cumulative_[4], squares_;
   void build_chunks();
   double long_segment(int i, int j) const;
+  // segment_block on AVX-512 (src/cubic_block.hpp).
+  void lane_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const;
   // The interior (i, j)'s moments sum (u - i - 1)^m x[u] (m = 0..3) and its squares, per column.
   struct InteriorMoments {
     Eigen::ArrayXd m[4];

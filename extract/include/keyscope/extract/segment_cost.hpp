@@ -30,9 +30,11 @@ class SegmentCost {
     Eigen::MatrixXd start_end, prefix_end;
     // A cost that sums per start (the cubic) keeps each start's sums here between blocks of
     // increasing ends: running.row(slot) for start running_start[slot], over running_count[slot]
-    // interior frames.
+    // interior frames; on AVX-512 in `lanes`, eight starts per group, with running_start and
+    // running_count per lane (src/cubic_block.hpp).
     base::ChannelMatrix running;
     std::vector<int> running_start, running_count;
+    std::vector<double> lanes;
     std::vector<double> chord_weight;  // the chord's weight of |x_j - x_i|^2 by segment length
     std::vector<double> packed;        // the chord's products' packed rows (src/row_products.hpp)
   };

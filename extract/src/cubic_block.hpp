@@ -1,0 +1,47 @@
+#pragma once
+// The cubic's cost blocks (CubicCost::segment_block) on AVX-512: eight starts per vector, one
+// lane each, where cubic_cost.cpp's SSE2 steps take one start at a time, two columns per packet.
+// Every lane takes its start's steps in segment_block's order with the same operations, so the
+// values are the same bit for bit:
+// - the step of frame i + k: d = x[i+k] - x[i] per column, the products Z_m . d and d . d summed
+//   over the columns in two partial sums, the even columns and the odd ones (the SSE2 packet's
+//   two lanes), added, then the last column when the count is odd; then, when a later end needs
+//   the frame, Z_m += k^m d and the seven scalars (add_to_scalars);
+// - at an end, the residual from the scalars before the step joins and the step's products.
+// The running sums are kept between blocks per group of eight starts (i / 8), as the SSE2 steps
+// keep them per start, and started afresh where the SSE2 steps would start them afresh.
+
+namespace keyscope::extract::detail {
+
+struct CubicBlock {
+  const double* x = nullptr;  // the centred values, row t at x + t * columns
+  int columns = 0;
+  const double* gram = nullptr;  // the residual's ten terms for length L at gram + L * gram_stride
+  long gram_stride = 0;
+  int first = 0, j0 = 0, j1 = 0;  // starts first .. j1 - 2, ends j0 .. j1 - 1
+  double* out = nullptr;          // segment (i, j) at out[(j - j0) * out_stride + (i - first)]
+  long out_stride = 0;
+};
+
+// The running sums of groups of eight starts, kept by the caller between blocks: group g in slot
+// g mod group_slots, lane l of its values at states + slot * 8 * lane_values(columns) + v * 8 + l;
+// lane_start and lane_summed (8 per slot) say whose sums they are and how many frames they hold.
+struct CubicLanes {
+  double* states = nullptr;
+  int* lane_start = nullptr;
+  int* lane_summed = nullptr;
+  int group_slots = 0;
+};
+
+// Z1, Z2, Z3 (columns each) and the seven scalars.
+inline long cubic_lane_values(int columns) { return 3L * columns + 7; }
+// The slots a block of `starts` starts needs (its groups, with one to spare for the alignment).
+inline int cubic_group_slots(int starts) { return starts / 8 + 2; }
+
+// Whether this build and machine run cubic_block_avx512.
+bool has_cubic_block_avx512();
+// The block's ends into out (the entries of no end untouched). `starts_scratch` holds 8 * columns
+// doubles.
+void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* starts_scratch);
+
+}  // namespace keyscope::extract::detail
