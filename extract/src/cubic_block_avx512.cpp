@@ -16,23 +16,115 @@ struct Products {
   __m512d z1d, z2d, z3d, dd;
 };
 
-// One column's step on the lanes' sums at z (Z1 at z, Z2 at z + z_gap, Z3 at z + 2 z_gap): the
-// four products into `sum`, then the step joined in the lanes of `extend`.
-inline void column_step(__m512d d, double* z, long z_gap, __m512d p1, __m512d p2, __m512d p3, __mmask8 extend,
-                        Products& sum) {
-  const __m512d a1 = _mm512_load_pd(z), a2 = _mm512_load_pd(z + z_gap), a3 = _mm512_load_pd(z + 2 * z_gap);
-  sum.z1d = _mm512_add_pd(sum.z1d, _mm512_mul_pd(a1, d));
-  sum.z2d = _mm512_add_pd(sum.z2d, _mm512_mul_pd(a2, d));
-  sum.z3d = _mm512_add_pd(sum.z3d, _mm512_mul_pd(a3, d));
-  sum.dd = _mm512_add_pd(sum.dd, _mm512_mul_pd(d, d));
-  if (extend != 0) {
-    _mm512_store_pd(z, _mm512_mask_add_pd(a1, extend, a1, _mm512_mul_pd(p1, d)));
-    _mm512_store_pd(z + z_gap, _mm512_mask_add_pd(a2, extend, a2, _mm512_mul_pd(p2, d)));
-    _mm512_store_pd(z + 2 * z_gap, _mm512_mask_add_pd(a3, extend, a3, _mm512_mul_pd(p3, d)));
+// One frame of a pass: its d = x[frame] - x[start] per lane, k^m, and which lanes take it (an end,
+// a step that joins the sums).
+struct Frame {
+  const double* x;  // the frame's row
+  __m512d p1, p2, p3;
+  __mmask8 active, ends, extend;
+};
+
+inline __m512d masked_add(__m512d s, __mmask8 mask, __m512d value) { return _mm512_mask_add_pd(s, mask, s, value); }
+
+// One column of Frames frames on the lanes' sums at z (Z1 at z, Z2 at z + z_gap, Z3 at
+// z + 2 z_gap), loaded and stored once for all of them: per frame the four products into
+// sum[f], then the step joined in the lanes of its `extend` (as two_steps in cubic_cost.cpp).
+template <int Frames>
+inline void column_steps(int c, const double* starts, double* z, long z_gap, const Frame (&frame)[Frames],
+                         Products (&sum)[Frames]) {
+  __m512d a1 = _mm512_load_pd(z), a2 = _mm512_load_pd(z + z_gap), a3 = _mm512_load_pd(z + 2 * z_gap);
+  const __m512d xi = _mm512_load_pd(starts);
+  for (int f = 0; f < Frames; ++f) {
+    const __m512d d = _mm512_sub_pd(_mm512_set1_pd(frame[f].x[c]), xi);
+    sum[f].z1d = _mm512_add_pd(sum[f].z1d, _mm512_mul_pd(a1, d));
+    sum[f].z2d = _mm512_add_pd(sum[f].z2d, _mm512_mul_pd(a2, d));
+    sum[f].z3d = _mm512_add_pd(sum[f].z3d, _mm512_mul_pd(a3, d));
+    sum[f].dd = _mm512_add_pd(sum[f].dd, _mm512_mul_pd(d, d));
+    a1 = masked_add(a1, frame[f].extend, _mm512_mul_pd(frame[f].p1, d));
+    a2 = masked_add(a2, frame[f].extend, _mm512_mul_pd(frame[f].p2, d));
+    a3 = masked_add(a3, frame[f].extend, _mm512_mul_pd(frame[f].p3, d));
+  }
+  _mm512_store_pd(z, a1);
+  _mm512_store_pd(z + z_gap, a2);
+  _mm512_store_pd(z + 2 * z_gap, a3);
+}
+
+// A group's view of the block for one pass.
+struct Group {
+  const CubicBlock* block;
+  double* state;  // Z1, Z2, Z3, then the seven scalars, eight lanes per value
+  const double* starts;
+  long z_gap;
+  int start[kLanes];
+};
+
+// The lanes at an end of `frame`: the residual from the scalars before its step joins.
+void residuals(const Group& g, const Frame& frame, const Products& sum, int frame_index) {
+  const CubicBlock& block = *g.block;
+  const double* scalars = g.state + 3 * g.z_gap;
+  alignas(64) double s[7][kLanes], q[4][kLanes];
+  for (int v = 0; v < 7; ++v) _mm512_store_pd(s[v], _mm512_load_pd(scalars + v * kLanes));
+  _mm512_store_pd(q[0], sum.z1d);
+  _mm512_store_pd(q[1], sum.z2d);
+  _mm512_store_pd(q[2], sum.z3d);
+  _mm512_store_pd(q[3], sum.dd);
+  for (int l = 0; l < kLanes; ++l) {
+    if ((frame.ends >> l & 1u) == 0) continue;
+    const double* t = block.gram + static_cast<long>(frame_index - g.start[l]) * block.gram_stride;
+    const double value = s[kZZ][l] + t[0] * s[kS11][l] + t[1] * s[kS12][l] + t[2] * s[kS13][l] + t[3] * s[kS22][l] +
+                         t[4] * s[kS23][l] + t[5] * s[kS33][l] + t[6] * q[0][l] + t[7] * q[1][l] + t[8] * q[2][l] +
+                         t[9] * q[3][l];
+    block.out[static_cast<long>(frame_index - block.j0) * block.out_stride + (g.start[l] - block.first)] =
+        0.0 < value ? value : 0.0;
   }
 }
 
-inline __m512d masked_add(__m512d s, __mmask8 mask, __m512d value) { return _mm512_mask_add_pd(s, mask, s, value); }
+// add_to_scalars of cubic_cost.cpp in the lanes whose step joins.
+void add_to_scalars(const Group& g, const Frame& frame, const Products& sum) {
+  if (frame.extend == 0) return;
+  double* scalars = g.state + 3 * g.z_gap;
+  const __m512d k1 = frame.p1, k2 = frame.p2, k3 = frame.p3;
+  const __m512d k4 = _mm512_mul_pd(k2, k2), k5 = _mm512_mul_pd(k4, k1), k6 = _mm512_mul_pd(k3, k3);
+  const __m512d two = _mm512_set1_pd(2.0);
+  const auto put = [&](int v, __m512d value) {
+    double* at = scalars + v * kLanes;
+    _mm512_store_pd(at, masked_add(_mm512_load_pd(at), frame.extend, value));
+  };
+  put(kZZ, sum.dd);
+  put(kS11, _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(two, k1), sum.z1d), _mm512_mul_pd(k2, sum.dd)));
+  put(kS12, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(k2, sum.z1d), _mm512_mul_pd(k1, sum.z2d)), _mm512_mul_pd(k3, sum.dd)));
+  put(kS13, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(k3, sum.z1d), _mm512_mul_pd(k1, sum.z3d)), _mm512_mul_pd(k4, sum.dd)));
+  put(kS22, _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(two, k2), sum.z2d), _mm512_mul_pd(k4, sum.dd)));
+  put(kS23, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(k3, sum.z2d), _mm512_mul_pd(k2, sum.z3d)), _mm512_mul_pd(k5, sum.dd)));
+  put(kS33, _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(two, k3), sum.z3d), _mm512_mul_pd(k6, sum.dd)));
+}
+
+// Frames frames from `first_frame` in one pass over the columns: the products summed over the
+// even columns and the odd ones apart, added, then the odd last column; then frame by frame its
+// ends' residuals and its scalars.
+template <int Frames>
+void pass(const Group& g, const Frame (&frame)[Frames], int first_frame, int columns) {
+  const __m512d zero = _mm512_setzero_pd();
+  Products even[Frames], odd[Frames];
+  for (int f = 0; f < Frames; ++f) even[f] = odd[f] = {zero, zero, zero, zero};
+  const int pairs_end = columns / 2 * 2;
+  for (int c = 0; c < pairs_end; c += 2) {
+    column_steps(c, g.starts + c * kLanes, g.state + c * kLanes, g.z_gap, frame, even);
+    column_steps(c + 1, g.starts + (c + 1) * kLanes, g.state + (c + 1) * kLanes, g.z_gap, frame, odd);
+  }
+  Products sum[Frames];
+  for (int f = 0; f < Frames; ++f)
+    sum[f] = {_mm512_add_pd(even[f].z1d, odd[f].z1d), _mm512_add_pd(even[f].z2d, odd[f].z2d),
+              _mm512_add_pd(even[f].z3d, odd[f].z3d), _mm512_add_pd(even[f].dd, odd[f].dd)};
+  if (pairs_end < columns) {
+    const int c = pairs_end;
+    column_steps(c, g.starts + c * kLanes, g.state + c * kLanes, g.z_gap, frame, sum);
+  }
+  for (int f = 0; f < Frames; ++f) {
+    if (frame[f].ends != 0) residuals(g, frame[f], sum[f], first_frame + f);
+    add_to_scalars(g, frame[f], sum[f]);
+  }
+}
 
 }  // namespace
 
@@ -40,12 +132,10 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
   const int columns = block.columns;
   const long values = cubic_lane_values(columns);
   const long z_gap = static_cast<long>(columns) * kLanes;
-  const int pairs_end = columns / 2 * 2;
   const int last_start = block.j1 - 2;
   for (int group = block.first / kLanes; group <= last_start / kLanes; ++group) {
     const int slot = group % lanes.group_slots;
     double* state = lanes.states + static_cast<long>(slot) * kLanes * values;
-    double* scalars = state + 3 * z_gap;
     int* lane_start = lanes.lane_start + slot * kLanes;
     int* lane_summed = lanes.lane_summed + slot * kLanes;
     // Each lane's start, its first end, and the first frame its sums lack.
@@ -73,73 +163,42 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
     for (int c = 0; c < columns; ++c)
       for (int l = 0; l < kLanes; ++l)
         starts[c * kLanes + l] = (in_block >> l & 1u) != 0 ? block.x[static_cast<long>(start[l]) * columns + c] : 0.0;
-    const __m512d zero = _mm512_setzero_pd();
-    for (int f = frame_from; f < block.j1; ++f) {
-      __mmask8 active = 0, ends = 0;
+    Group g{&block, state, starts, z_gap, {}};
+    for (int l = 0; l < kLanes; ++l) g.start[l] = start[l];
+    // The lanes' view of frame f: active from the first frame its sums lack, an end from its
+    // first end, joining the sums unless it is the block's last end (no later end needs it).
+    const auto frame_at = [&](int f) {
+      Frame frame{block.x + static_cast<long>(f) * columns, {}, {}, {}, 0, 0, 0};
       alignas(64) double k_of[kLanes];
       for (int l = 0; l < kLanes; ++l) {
         k_of[l] = static_cast<double>(f - start[l]);
         if ((in_block >> l & 1u) == 0 || next[l] > f) continue;
-        active = static_cast<__mmask8>(active | (1u << l));
-        if (f >= first_end[l]) ends = static_cast<__mmask8>(ends | (1u << l));
+        frame.active = static_cast<__mmask8>(frame.active | (1u << l));
+        if (f >= first_end[l]) frame.ends = static_cast<__mmask8>(frame.ends | (1u << l));
       }
-      // The block's last end does not join: no later end of this block needs it.
-      const __mmask8 extend = f + 1 < block.j1 ? active : static_cast<__mmask8>(0);
-      const __m512d p1 = _mm512_load_pd(k_of);
-      const __m512d p2 = _mm512_mul_pd(p1, p1), p3 = _mm512_mul_pd(p2, p1);
-      const double* xf = block.x + static_cast<long>(f) * columns;
-      Products even{zero, zero, zero, zero}, odd{zero, zero, zero, zero};
-      for (int c = 0; c < pairs_end; c += 2) {
-        const __m512d d0 = _mm512_sub_pd(_mm512_set1_pd(xf[c]), _mm512_load_pd(starts + c * kLanes));
-        column_step(d0, state + c * kLanes, z_gap, p1, p2, p3, extend, even);
-        const __m512d d1 = _mm512_sub_pd(_mm512_set1_pd(xf[c + 1]), _mm512_load_pd(starts + (c + 1) * kLanes));
-        column_step(d1, state + (c + 1) * kLanes, z_gap, p1, p2, p3, extend, odd);
-      }
-      Products sum{_mm512_add_pd(even.z1d, odd.z1d), _mm512_add_pd(even.z2d, odd.z2d),
-                   _mm512_add_pd(even.z3d, odd.z3d), _mm512_add_pd(even.dd, odd.dd)};
-      if (pairs_end < columns) {
-        const int c = pairs_end;
-        const __m512d d = _mm512_sub_pd(_mm512_set1_pd(xf[c]), _mm512_load_pd(starts + c * kLanes));
-        column_step(d, state + c * kLanes, z_gap, p1, p2, p3, extend, sum);
-      }
-      // The residuals of the lanes at an end, from the scalars before this step joins.
-      if (ends != 0) {
-        alignas(64) double s[7][kLanes], q[4][kLanes];
-        for (int v = 0; v < 7; ++v) _mm512_store_pd(s[v], _mm512_load_pd(scalars + v * kLanes));
-        _mm512_store_pd(q[0], sum.z1d);
-        _mm512_store_pd(q[1], sum.z2d);
-        _mm512_store_pd(q[2], sum.z3d);
-        _mm512_store_pd(q[3], sum.dd);
-        for (int l = 0; l < kLanes; ++l) {
-          if ((ends >> l & 1u) == 0) continue;
-          const double* g = block.gram + static_cast<long>(f - start[l]) * block.gram_stride;
-          const double value = s[kZZ][l] + g[0] * s[kS11][l] + g[1] * s[kS12][l] + g[2] * s[kS13][l] +
-                               g[3] * s[kS22][l] + g[4] * s[kS23][l] + g[5] * s[kS33][l] + g[6] * q[0][l] +
-                               g[7] * q[1][l] + g[8] * q[2][l] + g[9] * q[3][l];
-          block.out[static_cast<long>(f - block.j0) * block.out_stride + (start[l] - block.first)] =
-              0.0 < value ? value : 0.0;
-        }
-      }
-      if (extend == 0) continue;
-      // add_to_scalars, lane by lane where the step joins.
-      const __m512d k1 = p1, k2 = p2, k3 = p3;
-      const __m512d k4 = _mm512_mul_pd(k2, k2), k5 = _mm512_mul_pd(k4, k1), k6 = _mm512_mul_pd(k3, k3);
-      const __m512d two = _mm512_set1_pd(2.0);
-      double* sv = scalars;
-      const auto at = [&](int v) { return _mm512_load_pd(sv + v * kLanes); };
-      const auto put = [&](int v, __m512d value) { _mm512_store_pd(sv + v * kLanes, masked_add(at(v), extend, value)); };
-      put(kZZ, sum.dd);
-      put(kS11, _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(two, k1), sum.z1d), _mm512_mul_pd(k2, sum.dd)));
-      put(kS12, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(k2, sum.z1d), _mm512_mul_pd(k1, sum.z2d)),
-                              _mm512_mul_pd(k3, sum.dd)));
-      put(kS13, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(k3, sum.z1d), _mm512_mul_pd(k1, sum.z3d)),
-                              _mm512_mul_pd(k4, sum.dd)));
-      put(kS22, _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(two, k2), sum.z2d), _mm512_mul_pd(k4, sum.dd)));
-      put(kS23, _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(k3, sum.z2d), _mm512_mul_pd(k2, sum.z3d)),
-                              _mm512_mul_pd(k5, sum.dd)));
-      put(kS33, _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(two, k3), sum.z3d), _mm512_mul_pd(k6, sum.dd)));
+      frame.extend = f + 1 < block.j1 ? frame.active : static_cast<__mmask8>(0);
+      frame.p1 = _mm512_load_pd(k_of);
+      frame.p2 = _mm512_mul_pd(frame.p1, frame.p1);
+      frame.p3 = _mm512_mul_pd(frame.p2, frame.p1);
+      return frame;
+    };
+    // `next` moves on once per frame a lane takes, so that frame_at(f + 1) sees frame f joined.
+    const auto joined = [&](const Frame& frame) {
       for (int l = 0; l < kLanes; ++l)
-        if ((extend >> l & 1u) != 0) ++lane_summed[l], ++next[l];
+        if ((frame.extend >> l & 1u) != 0) ++lane_summed[l], ++next[l];
+    };
+    int f = frame_from;
+    for (; f + 1 < block.j1; f += 2) {
+      const Frame first_frame = frame_at(f);
+      joined(first_frame);
+      const Frame frames[2] = {first_frame, frame_at(f + 1)};
+      joined(frames[1]);
+      pass(g, frames, f, columns);
+    }
+    if (f < block.j1) {
+      const Frame frames[1] = {frame_at(f)};
+      joined(frames[0]);
+      pass(g, frames, f, columns);
     }
   }
 }
