@@ -203,4 +203,30 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
   }
 }
 
+void add_moments_avx512(double* const (&m)[4], const double* const (&high)[4], const double* const* low, double delta,
+                        int columns) {
+  // The scalars of interior_moments' expression, as C++ groups them: (2 delta), (delta delta),
+  // (3 delta), (3 delta) delta, (delta delta) delta.
+  const __m512d d1 = _mm512_set1_pd(delta), d2 = _mm512_set1_pd(2 * delta), dd = _mm512_set1_pd(delta * delta);
+  const __m512d d3 = _mm512_set1_pd(3 * delta), d3d = _mm512_set1_pd(3 * delta * delta);
+  const __m512d ddd = _mm512_set1_pd(delta * delta * delta);
+  for (int c = 0; c < columns; c += kLanes) {
+    const int left = columns - c;
+    const __mmask8 lanes = left >= kLanes ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
+    __m512d a[4];
+    for (int r = 0; r < 4; ++r) {
+      a[r] = _mm512_maskz_loadu_pd(lanes, high[r] + c);
+      if (low != nullptr) a[r] = _mm512_sub_pd(a[r], _mm512_maskz_loadu_pd(lanes, low[r] + c));
+    }
+    const auto add_to = [&](int r, __m512d value) {
+      _mm512_mask_storeu_pd(m[r] + c, lanes, _mm512_add_pd(_mm512_maskz_loadu_pd(lanes, m[r] + c), value));
+    };
+    add_to(0, a[0]);
+    add_to(1, _mm512_add_pd(a[1], _mm512_mul_pd(d1, a[0])));
+    add_to(2, _mm512_add_pd(_mm512_add_pd(a[2], _mm512_mul_pd(d2, a[1])), _mm512_mul_pd(dd, a[0])));
+    add_to(3, _mm512_add_pd(_mm512_add_pd(_mm512_add_pd(a[3], _mm512_mul_pd(d3, a[2])), _mm512_mul_pd(d3d, a[1])),
+                            _mm512_mul_pd(ddd, a[0])));
+  }
+}
+
 }  // namespace keyscope::extract::detail

@@ -322,6 +322,44 @@ void CubicCost::interior_moments(int i, int j, InteriorMoments& out, bool chunk_
     m3 += a3 + 3 * delta * a2 + 3 * delta * delta * a1 + delta * delta * delta * a0;
   };
   const auto local = [&](int m, int g, int w) { return chunk_local_[m].row(static_cast<Eigen::Index>(g) * (kChunk + 1) + w).array(); };
+  // On AVX-512 the same additions, eight columns at a time (cubic_block.hpp).
+  if (detail::has_cubic_block_avx512()) {
+    double* const sums[4] = {m0.data(), m1.data(), m2.data(), m3.data()};
+    const auto row_of = [&](const base::ChannelMatrix& table, Eigen::Index r) { return table.row(r).data(); };
+    const auto local_row = [&](int m, int g, int w) {
+      return row_of(chunk_local_[m], static_cast<Eigen::Index>(g) * (kChunk + 1) + w);
+    };
+    const auto add_part = [&](int g_high, int w_high, int g_low, int w_low, double origin) {
+      const double* const high[4] = {local_row(0, g_high, w_high), local_row(1, g_high, w_high),
+                                     local_row(2, g_high, w_high), local_row(3, g_high, w_high)};
+      if (g_low < 0) {
+        detail::add_moments_avx512(sums, high, nullptr, origin - first, columns_);
+      } else {
+        const double* const low[4] = {local_row(0, g_low, w_low), local_row(1, g_low, w_low),
+                                      local_row(2, g_low, w_low), local_row(3, g_low, w_low)};
+        detail::add_moments_avx512(sums, high, low, origin - first, columns_);
+      }
+    };
+    const int g1 = first / kChunk, g2 = (j - 1) / kChunk;
+    const int w1 = first - g1 * kChunk;
+    if (g1 == g2) {
+      add_part(g1, j - g1 * kChunk, g1, w1, static_cast<double>(g1) * kChunk);
+    } else {
+      add_part(g1, kChunk, g1, w1, static_cast<double>(g1) * kChunk);
+      if (g2 > g1 + 1 && chunk_by_chunk) {
+        for (int g = g1 + 1; g < g2; ++g) add_part(g, kChunk, -1, 0, static_cast<double>(g) * kChunk);
+      } else if (g2 > g1 + 1) {
+        const double* const high[4] = {row_of(chunk_cumulative_[0], g2), row_of(chunk_cumulative_[1], g2),
+                                       row_of(chunk_cumulative_[2], g2), row_of(chunk_cumulative_[3], g2)};
+        const double* const low[4] = {row_of(chunk_cumulative_[0], g1 + 1), row_of(chunk_cumulative_[1], g1 + 1),
+                                      row_of(chunk_cumulative_[2], g1 + 1), row_of(chunk_cumulative_[3], g1 + 1)};
+        detail::add_moments_avx512(sums, high, low, 0.0 - first, columns_);
+      }
+      add_part(g2, j - g2 * kChunk, -1, 0, static_cast<double>(g2) * kChunk);
+    }
+    out.squares = squares_.row(j).array() - squares_.row(first).array();
+    return;
+  }
   const int g1 = first / kChunk, g2 = (j - 1) / kChunk;
   const int w1 = first - g1 * kChunk;
   if (g1 == g2) {
