@@ -5,6 +5,7 @@
 #include <Eigen/QR>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -90,6 +91,26 @@ TEST(CubicCost, BlocksMatchTheSegmentsBitForBitOnEveryColumnCount) {
     }
     EXPECT_GT(compared, 3000);
   }
+}
+
+// The running sums kept between blocks are started afresh when a block comes back to earlier
+// ends (another run of blocks on the same workspace) or to starts it has not seen, and a block's
+// starts need not begin at a group of eight (the AVX-512 blocks keep them per group).
+TEST(CubicCost, BlocksThatGoBackStartTheirSumsAfresh) {
+  const ke::CubicCost cost(random_motion(400, 9, 71));
+  Eigen::MatrixXd block;
+  ke::SegmentCost::BlockWorkspace workspace;
+  int compared = 0;
+  const std::vector<std::array<int, 3>> blocks = {{101, 150, 182}, {137, 182, 214}, {99, 130, 162},  // back
+                                                  {130, 162, 190}, {3, 20, 52},     {250, 300, 301},
+                                                  {251, 300, 333}, {333, 334, 340}};
+  for (const auto& [first, j0, j1] : blocks) {
+    cost.segment_block(first, j0, j1, block, workspace);
+    for (int i = first; i < j1 - 1; ++i)
+      for (int j = std::max(j0, i + 2); j < j1 && j - i <= ke::CubicCost::kLongSegment; ++j, ++compared)
+        ASSERT_EQ(block(i - first, j - j0), cost.segment(i, j)) << first << " " << j0 << " " << j1 << ": " << i << " " << j;
+  }
+  EXPECT_GT(compared, 1500);
 }
 
 TEST(CubicCost, BothLowerBoundsAreBelowTheCostAndNeverShrinkAsTheSegmentGrows) {
