@@ -24,19 +24,18 @@ struct CubicBlock {
 };
 
 // The running sums of groups of eight starts, kept by the caller between blocks: group g in slot
-// g mod group_slots, lane l of its values at states + slot * 8 * lane_values(columns) + v * 8 + l;
-// lane_start and lane_summed (8 per slot) say whose sums they are and how many frames they hold.
+// g mod group_slots, lane l of its values at states + slot * 8 * lane_values + v * 8 + l (Z1, Z2,
+// Z3, `columns` values each, then the seven scalars: lane_values = 3 columns + 7); lane_start and
+// lane_summed (8 per slot) say whose sums they are and how many frames they hold. No inline
+// function is shared with cubic_block_avx512.cpp (built for AVX-512): the sizes are data here.
 struct CubicLanes {
   double* states = nullptr;
+  long lane_values = 0;
   int* lane_start = nullptr;
   int* lane_summed = nullptr;
   int group_slots = 0;
 };
 
-// Z1, Z2, Z3 (columns each) and the seven scalars.
-inline long cubic_lane_values(int columns) { return 3L * columns + 7; }
-// The slots a block of `starts` starts needs (its groups, with one to spare for the alignment).
-inline int cubic_group_slots(int starts) { return starts / 8 + 2; }
 
 // Whether this build and machine run cubic_block_avx512.
 bool has_cubic_block_avx512();

@@ -130,7 +130,7 @@ void pass(const Group& g, const Frame (&frame)[Frames], int first_frame, int col
 
 void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* starts) {
   const int columns = block.columns;
-  const long values = cubic_lane_values(columns);
+  const long values = lanes.lane_values;
   const long z_gap = static_cast<long>(columns) * kLanes;
   const int last_start = block.j1 - 2;
   for (int group = block.first / kLanes; group <= last_start / kLanes; ++group) {

@@ -708,13 +708,14 @@ void CubicCost::segment_block(int first, int j0, int j1, Eigen::MatrixXd& out, B
 // order, so the same values).
 void CubicCost::lane_block(int first, int j0, int j1, Eigen::MatrixXd& out, BlockWorkspace& workspace) const {
   const int m = j1 - 1 - first;
-  const long values = detail::cubic_lane_values(columns_);
+  const long values = 3L * columns_ + kStateScalars;  // Z1, Z2, Z3 and the scalars, per lane
   int slots = static_cast<int>(workspace.running_start.size()) / 8;
   const auto size_for = [&](int groups) {
     return static_cast<std::size_t>(groups) * 8 * static_cast<std::size_t>(values) + 8 * static_cast<std::size_t>(columns_) + 8;
   };
-  if (slots < detail::cubic_group_slots(m) || workspace.lanes.size() != size_for(slots)) {
-    slots = std::max(detail::cubic_group_slots(m), 2 * slots);
+  const int groups = m / 8 + 2;  // the block's groups of eight starts, one to spare for alignment
+  if (slots < groups || workspace.lanes.size() != size_for(slots)) {
+    slots = std::max(groups, 2 * slots);
     workspace.lanes.assign(size_for(slots), 0.0);
     workspace.running_start.assign(static_cast<std::size_t>(slots) * 8, -1);
     workspace.running_count.assign(static_cast<std::size_t>(slots) * 8, 0);
@@ -723,6 +724,7 @@ void CubicCost::lane_block(int first, int j0, int j1, Eigen::MatrixXd& out, Bloc
   const auto address = reinterpret_cast<std::uintptr_t>(workspace.lanes.data());
   double* states = workspace.lanes.data() + ((64 - address % 64) % 64) / sizeof(double);
   detail::CubicLanes lanes{.states = states,
+                           .lane_values = values,
                            .lane_start = workspace.running_start.data(),
                            .lane_summed = workspace.running_count.data(),
                            .group_slots = slots};

@@ -5,68 +5,29 @@
 // program.
 #include <immintrin.h>
 
-#include "row_products.hpp"
+#include "row_products_kernel.hpp"
 
 namespace keyscope::extract::detail {
 namespace {
 
-constexpr int kLanes = 4;
-
-// Rows of `a` by depth, k-major: packed[k * rows + r], rows padded with zeros to `rows`.
-void pack_rows(const RowProducts& p, int rows, double* packed) {
-  for (int r = 0; r < p.rows_a; ++r) {
-    const double* a = p.a + r * p.a_stride;
-    for (int k = 0; k < p.depth; ++k) packed[static_cast<long>(k) * rows + r] = a[k];
+struct Avx {
+  static constexpr int kLanes = 4;
+  using Reg = __m256d;
+  static Reg zero() { return _mm256_setzero_pd(); }
+  static Reg load(const double* p) { return _mm256_load_pd(p); }
+  static Reg broadcast(double v) { return _mm256_set1_pd(v); }
+  static Reg add(Reg a, Reg b) { return _mm256_add_pd(a, b); }
+  static Reg mul(Reg a, Reg b) { return _mm256_mul_pd(a, b); }
+  // The lanes of rows below rows_a (sign bits, for _mm256_maskstore_pd).
+  static void store_rows(double* out, int first_row, int rows_a, Reg value) {
+    const long long left = rows_a - first_row;
+    const __m256i lanes = _mm256_setr_epi64x(left > 0 ? -1 : 0, left > 1 ? -1 : 0, left > 2 ? -1 : 0, left > 3 ? -1 : 0);
+    _mm256_maskstore_pd(out, lanes, value);
   }
-  for (int k = 0; k < p.depth; ++k)
-    for (int r = p.rows_a; r < rows; ++r) packed[static_cast<long>(k) * rows + r] = 0.0;
-}
-
-// The lanes of rows below rows_a (sign bits, for _mm256_maskstore_pd).
-__m256i rows_mask(int first_row, int rows_a) {
-  const long long left = rows_a - first_row;
-  return _mm256_setr_epi64x(left > 0 ? -1 : 0, left > 1 ? -1 : 0, left > 2 ? -1 : 0, left > 3 ? -1 : 0);
-}
-
-// Rows [row, row + kLanes * Vectors) by columns [column, column + Columns).
-template <int Vectors, int Columns>
-void tile(const RowProducts& p, const double* packed, int rows, int row, int column) {
-  __m256d sum[Vectors][Columns];
-  for (int v = 0; v < Vectors; ++v)
-    for (int c = 0; c < Columns; ++c) sum[v][c] = _mm256_setzero_pd();
-  const double* b[Columns];
-  for (int c = 0; c < Columns; ++c) b[c] = p.b + (column + c) * p.b_stride;
-  const double* a = packed + row;
-  for (int k = 0; k < p.depth; ++k, a += rows) {
-    __m256d x[Vectors];
-    for (int v = 0; v < Vectors; ++v) x[v] = _mm256_load_pd(a + v * kLanes);
-    for (int c = 0; c < Columns; ++c) {
-      const __m256d y = _mm256_set1_pd(b[c][k]);
-      for (int v = 0; v < Vectors; ++v) sum[v][c] = _mm256_add_pd(sum[v][c], _mm256_mul_pd(x[v], y));
-    }
-  }
-  for (int c = 0; c < Columns; ++c) {
-    double* out = p.out + (column + c) * p.out_stride + row;
-    for (int v = 0; v < Vectors; ++v)
-      _mm256_maskstore_pd(out + v * kLanes, rows_mask(row + v * kLanes, p.rows_a), sum[v][c]);
-  }
-}
-
-template <int Columns>
-void column_group(const RowProducts& p, const double* packed, int rows, int column) {
-  int row = 0;
-  for (; row + 2 * kLanes <= rows; row += 2 * kLanes) tile<2, Columns>(p, packed, rows, row, column);
-  if (row < rows) tile<1, Columns>(p, packed, rows, row, column);
-}
+};
 
 }  // namespace
 
-void row_products_avx(const RowProducts& p, double* pack) {
-  const int rows = (p.rows_a + kLanes - 1) & ~(kLanes - 1);
-  pack_rows(p, rows, pack);
-  int column = 0;
-  for (; column + 4 <= p.rows_b; column += 4) column_group<4>(p, pack, rows, column);
-  for (; column < p.rows_b; ++column) column_group<1>(p, pack, rows, column);
-}
+void row_products_avx(const RowProducts& p, double* pack) { row_kernel::products<Avx>(p, pack); }
 
 }  // namespace keyscope::extract::detail
