@@ -31,6 +31,7 @@ add_library(keyscope_viewer_state STATIC
   viewer/panel_pictures.cpp
   viewer/picture_inputs.cpp
   viewer/thread_priority.cpp
+  viewer/core_sharing.cpp
 )
 target_include_directories(keyscope_viewer_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keyscope_viewer_state PUBLIC keyscope_analysis keyscope_gltf keyscope_motion keyscope_extract

@@ -25,6 +25,7 @@
 #include "commands.hpp"
 #include "keyscope/io/atomic_file.hpp"
 #include "keyscope/render/window_context.hpp"
+#include "viewer/core_sharing.hpp"
 #include "viewer/dropped_files.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/viewer_host.hpp"
@@ -388,6 +389,10 @@ int run_viewer(const ViewOptions& options) {
   viewer::UiState ui;
   ui.prefs.path_field = options.file;
 
+  // Starting on a long clip: llvmpipe (if that is the driver) on one rasterizer thread, the
+  // runs on the other cores (core_sharing.hpp). Before the window: llvmpipe reads it once.
+  const bool one_rasterizer =
+      state.clip() && viewer::rasterize_on_one_thread_for(state.clip()->frame_count(), scheduling.long_clip_frames);
   const std::unique_ptr<render::WindowContext> window = open_window(options, /*vsync=*/!script.bench());
   if (!window) return 1;
   GLFWwindow* handle = window->handle();
@@ -446,7 +451,8 @@ int run_viewer(const ViewOptions& options) {
   if (!ui.requests.message.empty() && script.frames() > 0) std::cout << ui.requests.message << "\n";
   if (script.bench()) {
     const std::string setting = std::string("renderer: ") + render::gl_renderer_string() +
-                                "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap");
+                                "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap") +
+                                (one_rasterizer ? "; LP_NUM_THREADS=1 (long clip)" : "");
     report.print(std::cout, state.clip() ? state.clip()->name : "-", window->framebuffer_width(),
                  window->framebuffer_height(), setting);
     if (!options.bench_frame_log.empty() && !frame_log.write(options.bench_frame_log)) status = 1;
@@ -463,10 +469,13 @@ void register_view(CLI::App& app) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* view = app.add_subcommand("view", "Open the viewer window on a BVH clip");
   view->footer(
-      "Keys: Space play/pause, Left/Right step, Home/End first/last frame, PageUp/PageDown previous/next key.\n"
-      "Key editing: click a key marker on the timeline to pin or unpin it, K adds a key at the playhead,\n"
+      std::string("Keys: Space play/pause, Left/Right step, Home/End first/last frame, PageUp/PageDown previous/next key.\n")
+      + "Key editing: click a key marker on the timeline to pin or unpin it, K adds a key at the playhead,\n"
       "Delete removes the key there, Ctrl+Z / Ctrl+Shift+Z undo and redo key edits and weight changes\n"
-      "(docs/viewer.md).");
+      "(docs/viewer.md).\n"
+      "Environment: started on a clip of " + std::to_string(viewer::RunScheduling{}.long_clip_frames) +
+      " frames or more, the viewer sets LP_NUM_THREADS=1 (Mesa llvmpipe's\n"
+      "rasterizer threads) unless it is set, leaving the other cores to the background runs (docs/cli.md).");
   view->add_option("file", options->file, "BVH file to open (later: drop one on the window or type its path in the field; of several dropped at once, the first that loads opens)");
   view->add_option("--bench-frames", options->bench_frames,
                    "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "analysis/errors.hpp"
+#include "core_sharing.hpp"
 #include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/methods.hpp"
 #include "method_comparison.hpp"
@@ -68,8 +69,10 @@ ClipLoader clip_file_loader(const analysis::MotionReading& reading, int backgrou
     try {
       std::shared_ptr<LoadedClip> clip = analysis::read_clip(path, reading);
       const bool background = background_from_frames > 0 && clip->frame_count() >= background_from_frames;
+      const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+      // A long clip's runs leave a core to the UI (core_sharing.hpp), below its priority.
       clip->workers = std::make_shared<base::WorkerPool>(
-          static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+          background ? background_pool_threads(cores) : static_cast<int>(cores),
           background ? [] { lower_this_thread_priority(); } : std::function<void()>{});
       return {std::move(clip), ""};
     } catch (const analysis::InputError& error) {

@@ -11,8 +11,9 @@ namespace keyscope::viewer {
 // Reads BVH files with this reading (`keyscope view --position-channels ...`); a file that does not
 // read gives the reader's message (file, line, column, what was expected). Each clip gets threads
 // of its own for the weight changes a person waits for.
-// A clip of `background_from_frames` frames or more gets a worker pool whose threads run at the
-// lowered priority of thread_priority.hpp (RunScheduling::background_priority; 0: never).
+// A clip of `background_from_frames` frames or more gets a worker pool of every core but one
+// (core_sharing.hpp) whose threads run at the lowered priority of thread_priority.hpp
+// (RunScheduling::background_priority; 0: never).
 ClipLoader clip_file_loader(const analysis::MotionReading& reading = {}, int background_from_frames = 0);
 // clip_file_loader()'s loader: the commands' default reading.
 LoadResult load_clip_file(const std::string& path);

@@ -14,6 +14,7 @@
 #include <iterator>
 #include <regex>
 #include <string>
+#include <thread>
 
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
@@ -21,6 +22,7 @@
 #include "keyscope/motion/clip.hpp"
 #include "analysis/run.hpp"
 #include "analysis/run_json.hpp"
+#include "viewer/core_sharing.hpp"
 #include "viewer/library_bridge.hpp"
 #include "viewer/viewer_state.hpp"
 
@@ -434,4 +436,32 @@ TEST(ViewerLibrary, ARunInTheBackgroundShowsWhatARunInTheFrameShows) {
   EXPECT_FALSE(behind.run_pending());
   EXPECT_EQ(behind.extraction().keys, in_frame.extraction().keys);
   EXPECT_EQ(without_time(behind.export_json()), without_time(in_frame.export_json()));
+}
+
+// A long clip's runs leave a core to the UI (core_sharing.hpp): its worker pool has every core
+// but one (at least one), a short clip's every core.
+TEST(ViewerLibrary, ALongClipsPoolLeavesACoreToTheUi) {
+  EXPECT_EQ(kv::background_pool_threads(1), 1);
+  EXPECT_EQ(kv::background_pool_threads(2), 1);
+  EXPECT_EQ(kv::background_pool_threads(16), 15);
+  const std::string& clip = kClip0101;  // 2752 frames
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const kv::LoadResult long_one = kv::clip_file_loader({}, 2000)(clip);
+  const kv::LoadResult short_one = kv::clip_file_loader({}, 3000)(clip);
+  const kv::LoadResult never = kv::clip_file_loader({}, 0)(clip);
+  ASSERT_TRUE(long_one.clip && short_one.clip && never.clip);
+  EXPECT_EQ(long_one.clip->workers->threads(), kv::background_pool_threads(cores));
+  EXPECT_EQ(short_one.clip->workers->threads(), static_cast<int>(cores));
+  EXPECT_EQ(never.clip->workers->threads(), static_cast<int>(cores));
+}
+
+// llvmpipe on one rasterizer thread for a viewer that starts on a long clip, unless the user
+// chose LP_NUM_THREADS (theirs is kept, whatever it says).
+TEST(ViewerLibrary, OneRasterizerThreadOnlyForALongClipAndNeverOverTheUsersSetting) {
+  EXPECT_TRUE(kv::wants_one_rasterizer_thread(100000, 5000, nullptr));
+  EXPECT_TRUE(kv::wants_one_rasterizer_thread(5000, 5000, nullptr));
+  EXPECT_FALSE(kv::wants_one_rasterizer_thread(4999, 5000, nullptr));
+  EXPECT_FALSE(kv::wants_one_rasterizer_thread(100000, 5000, "4"));
+  EXPECT_FALSE(kv::wants_one_rasterizer_thread(100000, 5000, ""));
+  EXPECT_FALSE(kv::wants_one_rasterizer_thread(100000, 0, nullptr));  // no long clips
 }
