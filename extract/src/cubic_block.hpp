@@ -44,12 +44,12 @@ bool has_cubic_block_avx512();
 void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* starts_scratch);
 
 // One part of an interior's moments added (CubicCost::interior_moments' `add`): with a_r =
-// high[r] - low[r] (high[r] alone where low is null), per column
+// high[r] - low[r] (r = 0..3; high[r] alone where low is null), per column
 //   m0 += a0, m1 += a1 + delta a0, m2 += a2 + 2 delta a1 + delta^2 a0,
 //   m3 += a3 + 3 delta a2 + 3 delta^2 a1 + delta^3 a0,
 // every operation in the order of that expression (elementwise, so any vector width gives the
 // same doubles). AVX-512 only: the caller checks has_cubic_block_avx512.
-void add_moments_avx512(double* const (&m)[4], const double* const (&high)[4], const double* const* low, double delta,
+void add_moments_avx512(double* const* m, const double* const* high, const double* const* low, double delta,
                         int columns);
 
 }  // namespace keyscope::extract::detail

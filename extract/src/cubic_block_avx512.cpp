@@ -203,7 +203,7 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
   }
 }
 
-void add_moments_avx512(double* const (&m)[4], const double* const (&high)[4], const double* const* low, double delta,
+void add_moments_avx512(double* const* m, const double* const* high, const double* const* low, double delta,
                         int columns) {
   // The scalars of interior_moments' expression, as C++ groups them: (2 delta), (delta delta),
   // (3 delta), (3 delta) delta, (delta delta) delta.

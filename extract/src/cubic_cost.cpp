@@ -314,76 +314,59 @@ void CubicCost::interior_moments(int i, int j, InteriorMoments& out, bool chunk_
   m1.setZero(columns_);
   m2.setZero(columns_);
   m3.setZero(columns_);
-  const auto add = [&](const auto& a0, const auto& a1, const auto& a2, const auto& a3, double origin) {
-    const double delta = origin - first;  // sum (u - first)^m x = sum_r C(m, r) delta^(m-r) a_r
+  // A part's moments a_r (r = 0..3) about `origin`, as rows high[r] - low[r] (high[r] alone where
+  // low is null), added shifted to the interior's first frame:
+  // sum (u - first)^m x = sum_r C(m, r) delta^(m-r) a_r. On AVX-512 the same operations eight
+  // columns at a time (cubic_block.hpp).
+  const bool wide = detail::has_cubic_block_avx512();
+  double* const sums[4] = {m0.data(), m1.data(), m2.data(), m3.data()};
+  const auto add = [&](const auto& a0, const auto& a1, const auto& a2, const auto& a3, double delta) {
     m0 += a0;
     m1 += a1 + delta * a0;
     m2 += a2 + 2 * delta * a1 + delta * delta * a0;
     m3 += a3 + 3 * delta * a2 + 3 * delta * delta * a1 + delta * delta * delta * a0;
   };
-  const auto local = [&](int m, int g, int w) { return chunk_local_[m].row(static_cast<Eigen::Index>(g) * (kChunk + 1) + w).array(); };
-  // On AVX-512 the same additions, eight columns at a time (cubic_block.hpp).
-  if (detail::has_cubic_block_avx512()) {
-    double* const sums[4] = {m0.data(), m1.data(), m2.data(), m3.data()};
-    const auto row_of = [&](const base::ChannelMatrix& table, Eigen::Index r) { return table.row(r).data(); };
-    const auto local_row = [&](int m, int g, int w) {
-      return row_of(chunk_local_[m], static_cast<Eigen::Index>(g) * (kChunk + 1) + w);
-    };
-    const auto add_part = [&](int g_high, int w_high, int g_low, int w_low, double origin) {
-      const double* const high[4] = {local_row(0, g_high, w_high), local_row(1, g_high, w_high),
-                                     local_row(2, g_high, w_high), local_row(3, g_high, w_high)};
-      if (g_low < 0) {
-        detail::add_moments_avx512(sums, high, nullptr, origin - first, columns_);
-      } else {
-        const double* const low[4] = {local_row(0, g_low, w_low), local_row(1, g_low, w_low),
-                                      local_row(2, g_low, w_low), local_row(3, g_low, w_low)};
-        detail::add_moments_avx512(sums, high, low, origin - first, columns_);
-      }
-    };
-    const int g1 = first / kChunk, g2 = (j - 1) / kChunk;
-    const int w1 = first - g1 * kChunk;
-    if (g1 == g2) {
-      add_part(g1, j - g1 * kChunk, g1, w1, static_cast<double>(g1) * kChunk);
-    } else {
-      add_part(g1, kChunk, g1, w1, static_cast<double>(g1) * kChunk);
-      if (g2 > g1 + 1 && chunk_by_chunk) {
-        for (int g = g1 + 1; g < g2; ++g) add_part(g, kChunk, -1, 0, static_cast<double>(g) * kChunk);
-      } else if (g2 > g1 + 1) {
-        const double* const high[4] = {row_of(chunk_cumulative_[0], g2), row_of(chunk_cumulative_[1], g2),
-                                       row_of(chunk_cumulative_[2], g2), row_of(chunk_cumulative_[3], g2)};
-        const double* const low[4] = {row_of(chunk_cumulative_[0], g1 + 1), row_of(chunk_cumulative_[1], g1 + 1),
-                                      row_of(chunk_cumulative_[2], g1 + 1), row_of(chunk_cumulative_[3], g1 + 1)};
-        detail::add_moments_avx512(sums, high, low, 0.0 - first, columns_);
-      }
-      add_part(g2, j - g2 * kChunk, -1, 0, static_cast<double>(g2) * kChunk);
+  using Rows = std::array<const double*, 4>;  // one row of each of the four moments
+  const auto part = [&](const Rows& high, const Rows* low, double origin) {
+    const double delta = origin - first;
+    if (wide) {
+      detail::add_moments_avx512(sums, high.data(), low != nullptr ? low->data() : nullptr, delta, columns_);
+      return;
     }
-    out.squares = squares_.row(j).array() - squares_.row(first).array();
-    return;
-  }
+    const auto at = [&](const double* row_data) { return RowMap(row_data, columns_); };
+    if (low == nullptr) {
+      add(at(high[0]), at(high[1]), at(high[2]), at(high[3]), delta);
+    } else {
+      const Rows& l = *low;
+      add(at(high[0]) - at(l[0]), at(high[1]) - at(l[1]), at(high[2]) - at(l[2]), at(high[3]) - at(l[3]), delta);
+    }
+  };
+  // Row w of chunk g's local moments (about its first frame), and row r of the cumulative ones.
+  const auto local = [&](int g, int w) {
+    const Eigen::Index r = static_cast<Eigen::Index>(g) * (kChunk + 1) + w;
+    return Rows{chunk_local_[0].row(r).data(), chunk_local_[1].row(r).data(), chunk_local_[2].row(r).data(),
+                chunk_local_[3].row(r).data()};
+  };
+  const auto cumulative = [&](int r) {
+    return Rows{chunk_cumulative_[0].row(r).data(), chunk_cumulative_[1].row(r).data(),
+                chunk_cumulative_[2].row(r).data(), chunk_cumulative_[3].row(r).data()};
+  };
   const int g1 = first / kChunk, g2 = (j - 1) / kChunk;
   const int w1 = first - g1 * kChunk;
+  const auto start_of_first = local(g1, w1);
   if (g1 == g2) {
-    const int w2 = j - g1 * kChunk;
-    add(local(0, g1, w2) - local(0, g1, w1), local(1, g1, w2) - local(1, g1, w1), local(2, g1, w2) - local(2, g1, w1),
-        local(3, g1, w2) - local(3, g1, w1), static_cast<double>(g1) * kChunk);
+    part(local(g1, j - g1 * kChunk), &start_of_first, static_cast<double>(g1) * kChunk);
   } else {
-    add(local(0, g1, kChunk) - local(0, g1, w1), local(1, g1, kChunk) - local(1, g1, w1),
-        local(2, g1, kChunk) - local(2, g1, w1), local(3, g1, kChunk) - local(3, g1, w1),
-        static_cast<double>(g1) * kChunk);
+    part(local(g1, kChunk), &start_of_first, static_cast<double>(g1) * kChunk);
     if (g2 > g1 + 1 && chunk_by_chunk) {
       // Each whole chunk about its own first frame, shifted to the interior's: no cancellation
       // beyond that of the direct sum.
-      for (int g = g1 + 1; g < g2; ++g)
-        add(local(0, g, kChunk), local(1, g, kChunk), local(2, g, kChunk), local(3, g, kChunk),
-            static_cast<double>(g) * kChunk);
+      for (int g = g1 + 1; g < g2; ++g) part(local(g, kChunk), nullptr, static_cast<double>(g) * kChunk);
     } else if (g2 > g1 + 1) {
-      const auto whole = [&](int m) {
-        return chunk_cumulative_[m].row(g2).array() - chunk_cumulative_[m].row(g1 + 1).array();
-      };
-      add(whole(0), whole(1), whole(2), whole(3), 0.0);
+      const auto before = cumulative(g1 + 1);
+      part(cumulative(g2), &before, 0.0);
     }
-    const int w2 = j - g2 * kChunk;
-    add(local(0, g2, w2), local(1, g2, w2), local(2, g2, w2), local(3, g2, w2), static_cast<double>(g2) * kChunk);
+    part(local(g2, j - g2 * kChunk), nullptr, static_cast<double>(g2) * kChunk);
   }
   out.squares = squares_.row(j).array() - squares_.row(first).array();
 }
