@@ -138,14 +138,13 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
     double* state = lanes.states + static_cast<long>(slot) * kLanes * values;
     int* lane_start = lanes.lane_start + slot * kLanes;
     int* lane_summed = lanes.lane_summed + slot * kLanes;
-    Group g{&block, state, starts, z_gap, {}};
-    // Each lane's start (g.start), its first end, and the first frame its sums lack.
-    int first_end[kLanes], next[kLanes];
+    // Each lane's start, its first end, and the first frame its sums lack.
+    int start[kLanes], first_end[kLanes], next[kLanes];
     __mmask8 in_block = 0;
     int frame_from = block.j1;
     for (int l = 0; l < kLanes; ++l) {
       const int i = group * kLanes + l;
-      g.start[l] = i;
+      start[l] = i;
       first_end[l] = block.j0 > i + 3 ? block.j0 : i + 3;
       next[l] = block.j1;
       if (i < block.first || i > last_start || first_end[l] >= block.j1) continue;
@@ -163,14 +162,16 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
     if (in_block == 0) continue;
     for (int c = 0; c < columns; ++c)
       for (int l = 0; l < kLanes; ++l)
-        starts[c * kLanes + l] = (in_block >> l & 1u) != 0 ? block.x[static_cast<long>(g.start[l]) * columns + c] : 0.0;
+        starts[c * kLanes + l] = (in_block >> l & 1u) != 0 ? block.x[static_cast<long>(start[l]) * columns + c] : 0.0;
+    Group g{&block, state, starts, z_gap, {}};
+    for (int l = 0; l < kLanes; ++l) g.start[l] = start[l];
     // The lanes' view of frame f: active from the first frame its sums lack, an end from its
     // first end, joining the sums unless it is the block's last end (no later end needs it).
     const auto frame_at = [&](int f) {
       Frame frame{block.x + static_cast<long>(f) * columns, {}, {}, {}, 0, 0, 0};
       alignas(64) double k_of[kLanes];
       for (int l = 0; l < kLanes; ++l) {
-        k_of[l] = static_cast<double>(f - g.start[l]);
+        k_of[l] = static_cast<double>(f - start[l]);
         if ((in_block >> l & 1u) == 0 || next[l] > f) continue;
         frame.active = static_cast<__mmask8>(frame.active | (1u << l));
         if (f >= first_end[l]) frame.ends = static_cast<__mmask8>(frame.ends | (1u << l));
