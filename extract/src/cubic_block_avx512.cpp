@@ -138,7 +138,8 @@ void cubic_block_avx512(const CubicBlock& block, CubicLanes& lanes, double* star
     double* state = lanes.states + static_cast<long>(slot) * kLanes * values;
     int* lane_start = lanes.lane_start + slot * kLanes;
     int* lane_summed = lanes.lane_summed + slot * kLanes;
-    // Each lane's start, its first end, and the first frame its sums lack.
+    // Each lane's start, its first end, and the first frame its sums lack. Local arrays, which the
+    // frame loop keeps in registers (the starts read through Group instead cost 7%).
     int start[kLanes], first_end[kLanes], next[kLanes];
     __mmask8 in_block = 0;
     int frame_from = block.j1;
