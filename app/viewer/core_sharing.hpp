@@ -7,7 +7,7 @@
 // So a long clip's runs leave a core to the UI, and a viewer that starts on a long clip has
 // llvmpipe rasterize on one thread: the UI then needs one core (the drawing thread and its
 // rasterizer take turns), the run has the others. Measured on the 100k-frame clip (2 cores,
-// docs/performance.md, "A core for the UI"): the slowest frame passed 16 ms in 4 runs of 31,
+// docs/performance.md, "A core for the UI"): the slowest frame passed 16 ms in 4 runs of 38,
 // against 4 of 11 before, and the runs took no longer.
 
 namespace keyscope::viewer {
