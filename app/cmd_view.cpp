@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -217,10 +218,17 @@ class BenchReport {
 // find where the slowest ones go (the report gives medians and the slowest only).
 class FrameLog {
  public:
-  void add(int index, const char* kind, const FrameFigures& f, bool run_pending) {
+  // `start`: when the frame began. It is logged in seconds on the system's monotonic clock
+  // (steady_clock is CLOCK_MONOTONIC on Linux), the clock `perf record -k CLOCK_MONOTONIC` stamps
+  // its samples with, so a slow frame can be lined up with a system-wide trace
+  // (scripts/attribute-frame-spikes.sh).
+  void add(int index, const char* kind, const FrameFigures& f, bool run_pending,
+           std::chrono::steady_clock::time_point start) {
+    char start_s[32];  // to the microsecond: the default 6 significant digits would round to 0.1 s
+    std::snprintf(start_s, sizeof start_s, "%.6f", std::chrono::duration<double>(start.time_since_epoch()).count());
     text_ << index << ',' << kind << ',' << f.frame_ms << ',' << f.swap_ms << ',' << f.panels_ms << ','
           << f.viewport_ms << ',' << f.imgui_ms << ',' << f.present_ms << ',' << f.redrawn_pixels << ','
-          << (run_pending ? 1 : 0) << '\n';
+          << (run_pending ? 1 : 0) << ',' << start_s << '\n';
   }
   // Written whole, atomically (io::write_file_atomic); false (and why on stderr) when it cannot be.
   bool write(const std::string& path) const {
@@ -235,7 +243,8 @@ class FrameLog {
 
  private:
   static constexpr const char* kHeader =
-      "frame,kind,frame_ms,swap_ms,panels_ms,viewport_ms,imgui_draw_ms,present_ms,panel_pixels_redrawn,run_pending\n";
+      "frame,kind,frame_ms,swap_ms,panels_ms,viewport_ms,imgui_draw_ms,present_ms,panel_pixels_redrawn,run_pending,"
+      "start_s\n";
   std::ostringstream text_;
 };
 
@@ -442,7 +451,7 @@ int run_viewer(const ViewOptions& options) {
         report.add_playing(figures);
       }
       frame_log.add(frame_index, weight_frame ? "weight-change" : frame_index == 0 ? "first" : "playing", figures,
-                    state.run_pending());
+                    state.run_pending(), start);
       script.after_frame(state, report, figures);
     }
     ++frame_index;
@@ -488,7 +497,8 @@ void register_view(CLI::App& app) {
   view->add_option("--bench-frame-log", options->bench_frame_log,
                    "With --bench-frames: write every frame's figures to this CSV file (frame, kind: first, "
                    "playing or weight-change, the frame's ms and its parts' as the report names them, panel pixels "
-                   "redrawn, run_pending: 1 while a background run is on)");
+                   "redrawn, run_pending: 1 while a background run is on, start_s: the frame's start in seconds on "
+                   "CLOCK_MONOTONIC, as perf record -k CLOCK_MONOTONIC stamps a trace)");
   view->add_option("--frames", options->frames, "Play N frames of the UI, then exit (scripted runs, smoke test)")
       ->check(CLI::PositiveNumber);
   view->add_option("--then", options->then_open,

@@ -182,6 +182,11 @@ if(TARGET keyscope_viewer_gl)
     ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
 endif()
 
+# scripts/frame-silences.awk (scripts/attribute-frame-spikes.sh's analysis: how much of a slow
+# frame no CPU ran) on a made-up trace and frame log with a known answer. No display, no perf.
+add_test(NAME frame_silences_analysis
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_frame_silences.sh ${KEYSCOPE_SOURCE_DIR}/scripts/frame-silences.awk)
+
 # `keyscope info` end to end: runs the built executable.
 keyscope_add_test(test_cmd_info
   SOURCES test_cmd_info.cpp
