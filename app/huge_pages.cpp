@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -28,6 +29,12 @@ std::optional<std::string> huge_page_tunables(const HugePageInputs& inputs) {
 #endif
 }
 
+std::string restart_executable() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error || self.empty() ? std::string("/proc/self/exe") : self.string();
+}
+
 void restart_with_huge_pages(char** argv) {
   HugePageInputs inputs;
   inputs.tunables = std::getenv("GLIBC_TUNABLES");
@@ -38,7 +45,10 @@ void restart_with_huge_pages(char** argv) {
   const std::optional<std::string> tunables = huge_page_tunables(inputs);
   if (!tunables) return;
   if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
-  execv("/proc/self/exe", argv);
+  const std::string executable = restart_executable();
+  execv(executable.c_str(), argv);
+  // A binary replaced since it started (rebuilt, say) has no path: the running file itself.
+  if (executable != "/proc/self/exe") execv("/proc/self/exe", argv);
   // The exec failed (no /proc, say): go on without huge pages, and never try again below.
   if (inputs.tunables != nullptr) {
     setenv("GLIBC_TUNABLES", inputs.tunables, 1);

@@ -24,6 +24,11 @@ struct HugePageInputs {
 // kernel gives no huge pages ("[never]").
 std::optional<std::string> huge_page_tunables(const HugePageInputs& inputs);
 
+// The file the restart executes: the running binary's own path (Linux names a process after the
+// file it executes, and "exe", after /proc/self/exe, is what top, ps and perf would show), or
+// /proc/self/exe where that path cannot be read.
+std::string restart_executable();
+
 // Reads the inputs and, when huge_page_tunables says so, replaces the process with the same
 // executable and arguments under the new GLIBC_TUNABLES. Returns only when it does not (or when
 // the exec fails, and then the process goes on as it is).

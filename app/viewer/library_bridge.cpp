@@ -73,7 +73,10 @@ ClipLoader clip_file_loader(const analysis::MotionReading& reading, int backgrou
       // A long clip's runs leave a core to the UI (core_sharing.hpp), below its priority.
       clip->workers = std::make_shared<base::WorkerPool>(
           background ? background_pool_threads(cores) : static_cast<int>(cores),
-          background ? [] { lower_this_thread_priority(); } : std::function<void()>{});
+          [background] {
+            name_this_thread("keyscope-pool");
+            if (background) lower_this_thread_priority();
+          });
       return {std::move(clip), ""};
     } catch (const analysis::InputError& error) {
       return {nullptr, error.what()};

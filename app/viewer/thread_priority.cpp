@@ -4,6 +4,7 @@
 #include <cerrno>
 
 #ifdef __linux__
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -28,9 +29,12 @@ bool lower_this_thread_priority() {
   const int target = std::min(19, this_thread_nice() + kBackgroundNiceIncrement);
   return setpriority(PRIO_PROCESS, this_thread_id(), target) == 0;
 }
+
+bool name_this_thread(const char* name) { return pthread_setname_np(pthread_self(), name) == 0; }
 #else
 int this_thread_nice() { return 0; }
 bool lower_this_thread_priority() { return false; }
+bool name_this_thread(const char*) { return false; }
 #endif
 
 }  // namespace keyscope::viewer

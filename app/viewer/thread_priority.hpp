@@ -22,4 +22,9 @@ bool lower_this_thread_priority();
 // The calling thread's nice value (0 where the system has none).
 int this_thread_nice();
 
+// Names the calling thread (Linux: its comm, at most 15 characters), as top -H, gdb and perf show
+// it: "keyscope-run" for the runs' thread, "keyscope-pool" for a clip's worker pool. False where
+// the system has no thread names or refused.
+bool name_this_thread(const char* name);
+
 }  // namespace keyscope::viewer

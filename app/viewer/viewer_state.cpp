@@ -107,7 +107,10 @@ class RunThread {
       }
       if (!thread_.joinable()) {
         ++generation_;
-        thread_ = std::thread([this, generation = generation_] { loop(generation); });
+        thread_ = std::thread([this, generation = generation_] {
+          name_this_thread("keyscope-run");
+          loop(generation);
+        });
       }
     }
     wake_.notify_all();

@@ -46,6 +46,23 @@ TEST(HugePages, TheTunableIsAddedOnceAndOnlyWhereItHelps) {
   EXPECT_TRUE(huge_page_tunables(inputs(nullptr, nullptr, nullptr, "")));  // unknown: try
 }
 
+// The restart executes the binary by its own path, so that the process keeps the binary's name
+// (the kernel names it after the file executed: "exe" after /proc/self/exe).
+TEST(HugePages, TheRestartKeepsTheProgramsName) {
+#ifndef __linux__
+  GTEST_SKIP() << "/proc/self/exe is Linux's";
+#else
+  const std::filesystem::path executable = keyscope::cli::restart_executable();
+  EXPECT_TRUE(executable.is_absolute()) << executable;
+  EXPECT_NE(executable, "/proc/self/exe");
+  EXPECT_TRUE(std::filesystem::equivalent(executable, "/proc/self/exe")) << executable;
+  std::ifstream comm("/proc/self/comm");
+  std::string name;
+  std::getline(comm, name);
+  EXPECT_EQ(executable.filename().string().substr(0, 15), name);  // this test binary's own name
+#endif
+}
+
 // How many times the dynamic loader started the program (LD_DEBUG=libs names each start).
 int program_starts(const std::string& environment, const std::string& args) {
   const CliRun run =

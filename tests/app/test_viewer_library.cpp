@@ -2,20 +2,27 @@
 // the viewer shows is the one the library gives for the same settings, a weight change changes
 // it as the library says, and a file that does not read leaves the current clip in place.
 #include <gtest/gtest.h>
+#ifdef __linux__
+#include <pthread.h>
+#endif
 #include "keyscope/extract/methods.hpp"
 #include "cli_run.hpp"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <regex>
+#include <set>
 #include <string>
 #include <thread>
 
+#include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/isodata.hpp"
 #include "keyscope/extract/reconstruct.hpp"
 #include "keyscope/motion/bvh_reader.hpp"
@@ -453,6 +460,39 @@ TEST(ViewerLibrary, ALongClipsPoolLeavesACoreToTheUi) {
   EXPECT_EQ(long_one.clip->workers->threads(), kv::background_pool_threads(cores));
   EXPECT_EQ(short_one.clip->workers->threads(), static_cast<int>(cores));
   EXPECT_EQ(never.clip->workers->threads(), static_cast<int>(cores));
+}
+
+// A clip's worker pool threads are named for what they are, long clip or short, so that top -H,
+// gdb and perf tell them from the UI thread and the runs' thread.
+TEST(ViewerLibrary, AClipsPoolThreadsAreNamed) {
+#ifndef __linux__
+  GTEST_SKIP() << "thread names are Linux's";
+#else
+  for (const int long_from : {2000, 3000}) {  // kClip0101 (2752 frames): long, then short
+    const kv::LoadResult loaded = kv::clip_file_loader({}, long_from)(kClip0101);
+    ASSERT_TRUE(loaded.clip);
+    keyscope::base::WorkerPool& pool = *loaded.clip->workers;
+    if (pool.threads() < 2) continue;  // the caller alone: no pool thread to name
+    // Every chunk waits (up to 5 s) until a pool thread has taken one, so that one does.
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::set<std::string> names;
+    const std::thread::id caller = std::this_thread::get_id();
+    bool pool_thread_seen = false;
+    pool.for_each(64, 1, [&](std::size_t, std::size_t) {
+      std::unique_lock lock(mutex);
+      if (std::this_thread::get_id() != caller) {
+        char name[16] = {};
+        pthread_getname_np(pthread_self(), name, sizeof name);
+        names.insert(name);
+        pool_thread_seen = true;
+        changed.notify_all();
+      }
+      changed.wait_for(lock, std::chrono::seconds(5), [&] { return pool_thread_seen; });
+    });
+    EXPECT_EQ(names, std::set<std::string>{"keyscope-pool"}) << "long from " << long_from;
+  }
+#endif
 }
 
 // llvmpipe on one rasterizer thread for a viewer that starts on a long clip, unless the user

@@ -4,6 +4,9 @@
 // a run; the pictures a run rasterizes with its result. Built and run under ThreadSanitizer too
 // (scripts/test.sh).
 #include <gtest/gtest.h>
+#ifdef __linux__
+#include <pthread.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -57,6 +60,15 @@ KeySet keys_every(int frames, int step) {
 
 // Runs that start, then wait until the test releases them (in order) or, when they heed it,
 // until they are cancelled. Shared by the test and the state's run thread.
+// The calling thread's name: Linux's comm, "" where there is none.
+std::string this_thread_name() {
+#ifdef __linux__
+  char name[16] = {};
+  if (pthread_getname_np(pthread_self(), name, sizeof name) == 0) return name;
+#endif
+  return "";
+}
+
 struct Gate {
   std::mutex mutex;
   std::condition_variable changed;
@@ -67,6 +79,7 @@ struct Gate {
   bool heed_cancel = true;  // false: a slow run that ends anyway, its result late
   std::vector<double> weights;  // joint 0's weight of each run, in start order
   std::vector<int> nices;       // the run thread's nice value in each run, in start order
+  std::vector<std::string> thread_names;  // and its name (Linux; empty elsewhere)
   int running = 0;              // runs started and not ended
   int most_running = 0;         // the most at once (one: the runs never overlap)
 
@@ -99,6 +112,7 @@ kv::Extractor gated_extractor(const std::shared_ptr<Gate>& gate) {
     const int mine = gate->started++;
     gate->weights.push_back(request.joint_weights.at(0));
     gate->nices.push_back(kv::this_thread_nice());
+    gate->thread_names.push_back(this_thread_name());
     gate->most_running = std::max(gate->most_running, ++gate->running);
     gate->changed.notify_all();
     // The cancel flag is the state's: look at it every millisecond.
@@ -325,6 +339,8 @@ TEST(ViewerRuns, ALongClipsRunsGoBelowTheUiAndAShortClipsAtItsPriority) {
   {
     std::lock_guard lock(gate->mutex);
     EXPECT_EQ(gate->nices, (std::vector<int>{lowered, lowered, ui, ui, lowered}));
+    // Lowered or not, the runs' threads say what they are (top -H, perf, gdb).
+    EXPECT_EQ(gate->thread_names, std::vector<std::string>(5, "keyscope-run"));
   }
   EXPECT_EQ(kv::this_thread_nice(), ui) << "the UI thread was lowered";
   // A short clip's run, on its new thread, starts only once the lowered thread's run (cancelled)
