@@ -2,8 +2,9 @@
 # Whether the viewer's slow frames are the viewer's or the machine's: runs a `keyscope view
 # --bench-frames` command RUNS times under a system-wide perf trace (every CPU sampled every
 # 0.25 ms, the idle loop included, stamped on CLOCK_MONOTONIC like the frame log's start_s), then
-# for every frame over THRESHOLD ms says how much of it no CPU of the machine ran at all
-# (frame-silences.awk). On a VM that time is the host's: it took every virtual CPU away at once.
+# for every frame over THRESHOLD ms says how much of it the host took: time in which no CPU of the
+# machine ran, or in which the CPU running the UI, llvmpipe or the X server did not
+# (frame-silences.awk), and which tasks ran the rest. On a VM that time is the host's.
 #   scripts/attribute-frame-spikes.sh RUNS THRESHOLD_MS -- COMMAND [ARGS...]
 # COMMAND is a benchmark run; the script adds --bench-frame-log. For example, on the 100k-frame
 # clip (scripts/make-long-clip.sh) under Xvfb:
@@ -36,4 +37,4 @@ for run in $(seq 1 "$runs"); do
   read -r s e < <(awk '/^slow frames/ { print $3, $5 }' "$work/out.txt")
   slow=$((slow + s)) explained=$((explained + e))
 done
-echo "$runs runs: $slow frames over $threshold ms; $explained of them within $threshold ms but for the time no CPU ran"
+echo "$runs runs: $slow frames over $threshold ms; $explained of them within $threshold ms but for the time the host took"
