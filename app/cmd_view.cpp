@@ -400,8 +400,9 @@ int run_viewer(const ViewOptions& options) {
 
   // Starting on a long clip: llvmpipe (if that is the driver) on one rasterizer thread, the
   // runs on the other cores (core_sharing.hpp). Before the window: llvmpipe reads it once.
-  const bool one_rasterizer =
-      state.clip() && viewer::rasterize_on_one_thread_for(state.clip()->frame_count(), scheduling.long_clip_frames);
+  const bool drawing_thread_rasterizes =
+      state.clip() &&
+      viewer::rasterize_on_drawing_thread_for(state.clip()->frame_count(), scheduling.long_clip_frames);
   const std::unique_ptr<render::WindowContext> window = open_window(options, /*vsync=*/!script.bench());
   if (!window) return 1;
   GLFWwindow* handle = window->handle();
@@ -459,9 +460,13 @@ int run_viewer(const ViewOptions& options) {
   }
   if (!ui.requests.message.empty() && script.frames() > 0) std::cout << ui.requests.message << "\n";
   if (script.bench()) {
-    const std::string setting = std::string("renderer: ") + render::gl_renderer_string() +
-                                "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap") +
-                                (one_rasterizer ? "; LP_NUM_THREADS=1 (long clip)" : "");
+    const std::string renderer = render::gl_renderer_string();
+    // llvmpipe's rasterizer threads as the process has them, whoever chose their number.
+    const int rasterizers = renderer.find("llvmpipe") != std::string::npos ? viewer::threads_named("llvmpipe-") : -1;
+    const std::string setting =
+        "renderer: " + renderer + "; present: " + (present == render::PresentMode::Regions ? "regions" : "swap") +
+        (rasterizers >= 0 ? "; llvmpipe rasterizer threads: " + std::to_string(rasterizers) : "") +
+        (drawing_thread_rasterizes ? "; LP_NUM_THREADS=0 (long clip)" : "");
     report.print(std::cout, state.clip() ? state.clip()->name : "-", window->framebuffer_width(),
                  window->framebuffer_height(), setting);
     if (!options.bench_frame_log.empty() && !frame_log.write(options.bench_frame_log)) status = 1;
@@ -483,8 +488,9 @@ void register_view(CLI::App& app) {
       "Delete removes the key there, Ctrl+Z / Ctrl+Shift+Z undo and redo key edits and weight changes\n"
       "(docs/viewer.md).\n"
       "Environment: started on a clip of " + std::to_string(viewer::RunScheduling{}.long_clip_frames) +
-      " frames or more, the viewer sets LP_NUM_THREADS=1 (Mesa llvmpipe's\n"
-      "rasterizer threads) unless it is set, leaving the other cores to the background runs (docs/cli.md).");
+      " frames or more, the viewer sets LP_NUM_THREADS=0 (Mesa llvmpipe\n"
+      "rasterizes on the drawing thread) unless it is set, leaving the other cores to the background runs\n"
+      "(docs/cli.md).");
   view->add_option("file", options->file, "BVH file to open (later: drop one on the window or type its path in the field; of several dropped at once, the first that loads opens)");
   view->add_option("--bench-frames", options->bench_frames,
                    "Run N whole-UI frames while playing, print the median and slowest frame time in ms, exit")

@@ -2,18 +2,42 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <system_error>
 
 namespace keyscope::viewer {
 
 int background_pool_threads(unsigned cores) { return std::max(1, static_cast<int>(cores) - 1); }
 
-bool wants_one_rasterizer_thread(int frames, int long_clip_frames, const char* user_setting) {
+bool wants_rasterizing_on_drawing_thread(int frames, int long_clip_frames, const char* user_setting) {
   return user_setting == nullptr && long_clip_frames > 0 && frames >= long_clip_frames;
 }
 
-bool rasterize_on_one_thread_for(int frames, int long_clip_frames) {
-  if (!wants_one_rasterizer_thread(frames, long_clip_frames, std::getenv("LP_NUM_THREADS"))) return false;
-  return setenv("LP_NUM_THREADS", "1", 0) == 0;
+bool rasterize_on_drawing_thread_for(int frames, int long_clip_frames) {
+  if (!wants_rasterizing_on_drawing_thread(frames, long_clip_frames, std::getenv("LP_NUM_THREADS"))) return false;
+  return setenv("LP_NUM_THREADS", "0", 0) == 0;
+}
+
+int threads_named(const char* prefix) {
+#ifdef __linux__
+  std::error_code error;
+  std::filesystem::directory_iterator task("/proc/self/task", error);
+  if (error) return -1;
+  const std::string_view wanted(prefix);
+  int count = 0;
+  for (const std::filesystem::directory_entry& thread : task) {
+    std::ifstream comm(thread.path() / "comm");
+    std::string name;
+    if (std::getline(comm, name) && name.compare(0, wanted.size(), wanted) == 0) ++count;
+  }
+  return count;
+#else
+  (void)prefix;
+  return -1;
+#endif
 }
 
 }  // namespace keyscope::viewer

@@ -5,10 +5,14 @@
 // them wait for a core at every draw, several times a frame, and on a VM the host also takes a
 // virtual CPU away for milliseconds whenever all of them are busy (scripts/measure-cpu-stalls.sh).
 // So a long clip's runs leave a core to the UI, and a viewer that starts on a long clip has
-// llvmpipe rasterize on one thread: the UI then needs one core (the drawing thread and its
-// rasterizer take turns), the run has the others. Measured on the 100k-frame clip (2 cores,
-// docs/performance.md, "A core for the UI"): the slowest frame passed 16 ms in 4 runs of 38,
-// against 4 of 11 before, and the runs took no longer.
+// llvmpipe rasterize on the drawing thread itself (LP_NUM_THREADS=0): the UI then needs one core
+// and one thread, with no hand-over to a rasterizer thread that must be woken and scheduled for
+// every draw (behind the run's thread, on a kernel without wake-up preemption, until the next
+// 4 ms tick). Measured on the 100k-frame clip (2 cores, docs/performance.md, "A core for the UI"
+// and "Whose are the slow frames"): one rasterizer thread took the runs' past 16 ms from 4 of
+// 11 to 4 of 38; the drawing thread instead of that one took the frames over 10 ms from 17 to 3
+// in ten runs each, the UI's waits for a core over 1 ms from 12-15 to 0-8 per run. A short clip
+// keeps llvmpipe's default: its frames draw on every core, 2.5 ms against 3.8 on one.
 
 namespace keyscope::viewer {
 
@@ -16,14 +20,18 @@ namespace keyscope::viewer {
 // one, at least one.
 int background_pool_threads(unsigned cores);
 
-// Whether a viewer starting on a clip of `frames` frames should have llvmpipe rasterize on one
-// thread: a long clip (`long_clip_frames` and up; 0: never), and no LP_NUM_THREADS of the user's
-// (`user_setting`, null when unset; theirs is kept).
-bool wants_one_rasterizer_thread(int frames, int long_clip_frames, const char* user_setting);
+// Whether a viewer starting on a clip of `frames` frames should have llvmpipe rasterize on the
+// drawing thread: a long clip (`long_clip_frames` and up; 0: never), and no LP_NUM_THREADS of
+// the user's (`user_setting`, null when unset; theirs is kept).
+bool wants_rasterizing_on_drawing_thread(int frames, int long_clip_frames, const char* user_setting);
 
-// Sets LP_NUM_THREADS=1 for the GL context about to be made when wants_one_rasterizer_thread
-// says so (llvmpipe reads it once, when its first context is made; other drivers ignore it).
-// True when it set it.
-bool rasterize_on_one_thread_for(int frames, int long_clip_frames);
+// Sets LP_NUM_THREADS=0 for the GL context about to be made when
+// wants_rasterizing_on_drawing_thread says so (llvmpipe reads it once, when its first context is
+// made; other drivers ignore it). True when it set it.
+bool rasterize_on_drawing_thread_for(int frames, int long_clip_frames);
+
+// How many threads of this process have a name that starts with `prefix` (Linux: their comm;
+// llvmpipe names its rasterizers "llvmpipe-N"); -1 where the system cannot tell.
+int threads_named(const char* prefix);
 
 }  // namespace keyscope::viewer

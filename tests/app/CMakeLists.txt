@@ -140,12 +140,13 @@ if(TARGET keyscope_viewer_gl)
       $<TARGET_FILE:keyscope> view ${KEYSCOPE_CMU_DIR}/01_01.bvh --bench-frames 3 --bench-frame-log ${unwritable_log})
   set_tests_properties(viewer_bench_frame_log_unwritable PROPERTIES TIMEOUT 300
     ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
-  # A viewer started on a long clip (01_01's rows to 6,000 frames) has llvmpipe rasterize on one
-  # thread, unless LP_NUM_THREADS is the user's; on a short clip the driver keeps its default.
-  add_test(NAME viewer_long_clip_one_rasterizer_thread
+  # A viewer started on a long clip (01_01's rows to 6,000 frames) has llvmpipe rasterize on the
+  # drawing thread (no rasterizer thread in the process), unless LP_NUM_THREADS is the user's;
+  # on a short clip the driver keeps its default.
+  add_test(NAME viewer_long_clip_rasterizes_on_drawing_thread
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_rasterizer_threads.sh ${KEYSCOPE_SOURCE_DIR}/scripts/make-long-clip.sh
       ${KEYSCOPE_CMU_DIR}/01_01.bvh -- ${KEYSCOPE_WITH_XVFB} $<TARGET_FILE:keyscope>)
-  set_tests_properties(viewer_long_clip_one_rasterizer_thread PROPERTIES TIMEOUT 300
+  set_tests_properties(viewer_long_clip_rasterizes_on_drawing_thread PROPERTIES TIMEOUT 300
     ENVIRONMENT "${KEYSCOPE_TEST_ENVIRONMENT}")
   # The viewer's keys through the real GLFW platform backend in a hidden window (suite
   # ViewerWindowInput): the input tests' key map is the backend's.

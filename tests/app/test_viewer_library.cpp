@@ -21,6 +21,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "keyscope/base/parallel.hpp"
 #include "keyscope/extract/isodata.hpp"
@@ -495,13 +496,48 @@ TEST(ViewerLibrary, AClipsPoolThreadsAreNamed) {
 #endif
 }
 
-// llvmpipe on one rasterizer thread for a viewer that starts on a long clip, unless the user
-// chose LP_NUM_THREADS (theirs is kept, whatever it says).
-TEST(ViewerLibrary, OneRasterizerThreadOnlyForALongClipAndNeverOverTheUsersSetting) {
-  EXPECT_TRUE(kv::wants_one_rasterizer_thread(100000, 5000, nullptr));
-  EXPECT_TRUE(kv::wants_one_rasterizer_thread(5000, 5000, nullptr));
-  EXPECT_FALSE(kv::wants_one_rasterizer_thread(4999, 5000, nullptr));
-  EXPECT_FALSE(kv::wants_one_rasterizer_thread(100000, 5000, "4"));
-  EXPECT_FALSE(kv::wants_one_rasterizer_thread(100000, 5000, ""));
-  EXPECT_FALSE(kv::wants_one_rasterizer_thread(100000, 0, nullptr));  // no long clips
+// llvmpipe rasterizes on the drawing thread for a viewer that starts on a long clip, unless the
+// user chose LP_NUM_THREADS (theirs is kept, whatever it says).
+TEST(ViewerLibrary, TheDrawingThreadRasterizesOnlyForALongClipAndNeverOverTheUsersSetting) {
+  EXPECT_TRUE(kv::wants_rasterizing_on_drawing_thread(100000, 5000, nullptr));
+  EXPECT_TRUE(kv::wants_rasterizing_on_drawing_thread(5000, 5000, nullptr));
+  EXPECT_FALSE(kv::wants_rasterizing_on_drawing_thread(4999, 5000, nullptr));
+  EXPECT_FALSE(kv::wants_rasterizing_on_drawing_thread(100000, 5000, "4"));
+  EXPECT_FALSE(kv::wants_rasterizing_on_drawing_thread(100000, 5000, ""));
+  EXPECT_FALSE(kv::wants_rasterizing_on_drawing_thread(100000, 0, nullptr));  // no long clips
+}
+
+// threads_named counts this process's threads by name: the test's own, then two more named here.
+TEST(ViewerLibrary, ThreadsAreCountedByName) {
+#ifndef __linux__
+  GTEST_SKIP() << "thread names are Linux's";
+#else
+  EXPECT_EQ(kv::threads_named("ks-counted-"), 0);
+  std::mutex mutex;
+  std::condition_variable changed;
+  int named = 0;
+  bool done = false;
+  std::vector<std::thread> threads;
+  for (const char* name : {"ks-counted-1", "ks-counted-2"})
+    threads.emplace_back([&, name] {
+      pthread_setname_np(pthread_self(), name);
+      std::unique_lock lock(mutex);
+      ++named;
+      changed.notify_all();
+      changed.wait(lock, [&] { return done; });
+    });
+  {
+    std::unique_lock lock(mutex);
+    changed.wait(lock, [&] { return named == 2; });
+  }
+  EXPECT_EQ(kv::threads_named("ks-counted-"), 2);
+  EXPECT_EQ(kv::threads_named("ks-counted-2"), 1);
+  EXPECT_GE(kv::threads_named(""), 3);  // every thread, this one among them
+  {
+    std::lock_guard lock(mutex);
+    done = true;
+  }
+  changed.notify_all();
+  for (std::thread& thread : threads) thread.join();
+#endif
 }
