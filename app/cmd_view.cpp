@@ -398,8 +398,8 @@ int run_viewer(const ViewOptions& options) {
   viewer::UiState ui;
   ui.prefs.path_field = options.file;
 
-  // Starting on a long clip: llvmpipe (if that is the driver) on one rasterizer thread, the
-  // runs on the other cores (core_sharing.hpp). Before the window: llvmpipe reads it once.
+  // Starting on a long clip: llvmpipe (if that is the driver) rasterizes on this thread, the
+  // runs have the other cores (core_sharing.hpp). Before the window: llvmpipe reads it once.
   const bool drawing_thread_rasterizes =
       state.clip() &&
       viewer::rasterize_on_drawing_thread_for(state.clip()->frame_count(), scheduling.long_clip_frames);

@@ -28,12 +28,14 @@ int threads_named(const char* prefix) {
   if (error) return -1;
   const std::string_view wanted(prefix);
   int count = 0;
-  for (const std::filesystem::directory_entry& thread : task) {
-    std::ifstream comm(thread.path() / "comm");
+  // increment(error), not ++: the listing changes while threads come and go, and must not throw.
+  for (; task != std::filesystem::directory_iterator(); task.increment(error)) {
+    if (error) return -1;
+    std::ifstream comm(task->path() / "comm");  // a thread that has just ended: no name, not counted
     std::string name;
     if (std::getline(comm, name) && name.compare(0, wanted.size(), wanted) == 0) ++count;
   }
-  return count;
+  return error ? -1 : count;
 #else
   (void)prefix;
   return -1;

@@ -9,10 +9,11 @@
 // and one thread, with no hand-over to a rasterizer thread that must be woken and scheduled for
 // every draw (behind the run's thread, on a kernel without wake-up preemption, until the next
 // 4 ms tick). Measured on the 100k-frame clip (2 cores, docs/performance.md, "A core for the UI"
-// and "Whose are the slow frames"): one rasterizer thread took the runs' past 16 ms from 4 of
-// 11 to 4 of 38; the drawing thread instead of that one took the frames over 10 ms from 17 to 3
-// in ten runs each, the UI's waits for a core over 1 ms from 12-15 to 0-8 per run. A short clip
-// keeps llvmpipe's default: its frames draw on every core, 2.5 ms against 3.8 on one.
+// and "Whose are the slow frames"): runs with a frame past 16 ms, 4 of 11 with a rasterizer per
+// core, 4 of 38 with one rasterizer thread, 1 of 30 on the drawing thread; frames over 10 ms,
+// 17 with one rasterizer thread and 3 on the drawing thread in ten runs each, the UI's waits for
+// a core over 1 ms 12-15 and 0-8 per run. A short clip keeps llvmpipe's default: its frames draw
+// on every core, 2.5 ms against 3.8 on one.
 
 namespace keyscope::viewer {
 

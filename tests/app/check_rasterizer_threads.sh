@@ -3,7 +3,7 @@
 # (LP_NUM_THREADS=0, app/viewer/core_sharing.hpp), unless the user set LP_NUM_THREADS; on a short
 # clip it leaves the driver alone. The benchmark's first line says when it set it, and how many
 # rasterizer threads the process has: none on a long clip, the user's number where it is theirs,
-# llvmpipe's default (one per core, a single core: none) on a short clip.
+# llvmpipe's default on a short clip (one per core, up to its maximum; none on a single core).
 #   tests/app/check_rasterizer_threads.sh MAKE_LONG_CLIP SHORT.bvh -- COMMAND...
 # COMMAND... runs keyscope (under Xvfb); it is given `view CLIP --bench-frames 3`.
 set -u
@@ -17,8 +17,8 @@ marker="LP_NUM_THREADS=0 (long clip)"
 cores=$(nproc)
 failed=0
 # view CLIP WANT THREADS [SETTING...]: the benchmark's output must (WANT 1) or must not (0) name
-# the setting, and name THREADS rasterizer threads; SETTING (VAR=VALUE) goes into the
-# environment, which has no LP_NUM_THREADS otherwise.
+# the setting, and name THREADS rasterizer threads (an extended regex); SETTING (VAR=VALUE) goes
+# into the environment, which has no LP_NUM_THREADS otherwise.
 view() {
   local clip=$1 want=$2 threads=$3 status=0 found=0 output
   shift 3
@@ -41,5 +41,5 @@ view() {
 }
 view "$dir/long.bvh" 1 0
 view "$dir/long.bvh" 0 2 LP_NUM_THREADS=2
-view "$short" 0 "$([ "$cores" -gt 1 ] && echo "$cores" || echo 0)"
+view "$short" 0 "$([ "$cores" -gt 1 ] && echo "[1-9][0-9]*" || echo 0)"
 exit "$failed"
